@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(ringtire VERSION 0.1.0 LANGUAGES CXX)
+
+# Flexible-ring model of the in-plane dynamics of tires (S. Gong, "A Study of In-Plane Dynamics of
+# Tires", TU Delft, 1993). Layout: solver/ (physics, no I/O), sweeps/ (parallel evaluation),
+# reports/ (figures, tables, HTML), cli/ (the ringtire executable), tests/ (GoogleTest).
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+
+# Version and commit for the provenance of every output file.
+execute_process(
+  COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE RINGTIRE_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_QUIET)
+if(NOT RINGTIRE_GIT_COMMIT)
+  set(RINGTIRE_GIT_COMMIT "unknown")
+endif()
+configure_file(cli/version.h.in ${CMAKE_BINARY_DIR}/generated/ringtire/version.h @ONLY)
+
+# The thesis reference tables (../shared/reference) are the independent references of the tests.
+set(RINGTIRE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with thesis/ and reference/")
+
+add_subdirectory(solver)
+add_subdirectory(sweeps)
+add_subdirectory(reports)
+add_subdirectory(cli)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

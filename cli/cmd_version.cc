@@ -1,0 +1,15 @@
+// `ringtire version`: version and commit, for scripts that record provenance.
+#include <iostream>
+
+#include "cli/command.h"
+#include "ringtire/version.h"
+
+namespace ringtire::cli {
+namespace {
+int run_version(const std::vector<std::string>&) {
+  std::cout << "ringtire " << kVersion << " (" << kGitCommit << ")\n";
+  return 0;
+}
+const CommandRegistrar reg{{"version", "print the version and commit", &run_version}};
+}  // namespace
+}  // namespace ringtire::cli

@@ -1,0 +1,251 @@
+#include "cli/common.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli/command.h"
+#include "ringtire/version.h"
+#include "solver/params_toml.h"
+
+namespace ringtire::cli {
+
+void add_common_options(po::options_description& desc) {
+  std::string presets;
+  for (const auto& n : preset_names()) presets += (presets.empty() ? "" : ", ") + n;
+  desc.add_options()
+      ("help,h", "show this help")
+      ("preset", po::value<std::string>()->default_value(kDefaultPreset),
+       ("tire preset: " + presets).c_str())
+      ("params", po::value<std::string>(),
+       "parameter file (TOML, KEY = VALUE in SI units), applied after the preset")
+      ("set", po::value<std::vector<std::string>>()->composing(),
+       ("override one parameter, KEY=VALUE in SI units, repeatable; keys: " + param_keys_list())
+           .c_str())
+      ("format", po::value<std::string>()->default_value("table"), "output format: table, csv, json")
+      ("output,o", po::value<std::string>(), "output file (default: standard output)");
+}
+
+bool parse_command_line(const std::vector<std::string>& args, const po::options_description& desc,
+                        po::variables_map& vm, const std::string& usage,
+                        const std::string& details,
+                        const po::positional_options_description* positional) {
+  po::command_line_parser parser(args);
+  parser.options(desc);
+  if (positional != nullptr) parser.positional(*positional);
+  po::store(parser.run(), vm);
+  if (vm.count("help")) {
+    std::cout << usage << "\n\n" << desc << "\n";
+    if (!details.empty()) std::cout << details << "\n";
+    std::cout << "Parameters (--set KEY=VALUE, or KEY = VALUE in a --params file):\n";
+    for (const auto& info : param_table()) {
+      std::string key = info.key;
+      key.resize(8, ' ');
+      std::cout << "  " << key << info.help << ", " << param_range_text(info) << "\n";
+    }
+    return false;
+  }
+  po::notify(vm);
+  return true;
+}
+
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(what + " '" + path + "' cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CommonOptions read_common_options(const po::variables_map& vm) {
+  CommonOptions c;
+  c.preset_name = vm["preset"].as<std::string>();
+  c.params = preset(c.preset_name);
+  if (vm.count("params")) {
+    c.params_file = vm["params"].as<std::string>();
+    c.params = parse_params_toml(read_text_file(c.params_file, "parameter file"), c.params_file,
+                                 c.params);
+  }
+  if (vm.count("set")) {
+    c.overrides = vm["set"].as<std::vector<std::string>>();
+    for (const auto& s : c.overrides) set_param_assignment(c.params, s);
+  }
+  c.params.validate();
+  const std::string fmt = vm["format"].as<std::string>();
+  if (fmt == "table") {
+    c.format = Format::table;
+  } else if (fmt == "csv") {
+    c.format = Format::csv;
+  } else if (fmt == "json") {
+    c.format = Format::json;
+  } else {
+    throw InputError("--format '" + fmt + "' is not one of: table, csv, json");
+  }
+  if (vm.count("output")) c.output = vm["output"].as<std::string>();
+  return c;
+}
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(v)) {
+      throw InputError(option + ": '" + item + "' in '" + text +
+                       "' is not a number (expected a comma-separated list such as 0,50,100)");
+    }
+    out.push_back(v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// ---- results ------------------------------------------------------------------------------------
+
+nlohmann::json provenance_json(const CommonOptions& common,
+                               const std::vector<std::pair<std::string, std::string>>& settings) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& info : param_table()) params[info.key] = common.params.*(info.field);
+  nlohmann::json units = nlohmann::json::object();
+  for (const auto& info : param_table()) units[info.key] = info.unit;
+  nlohmann::json s = nlohmann::json::object();
+  for (const auto& [k, v] : settings) s[k] = v;
+  return {{"program", "ringtire"},
+          {"version", kVersion},
+          {"commit", kGitCommit},
+          {"command", invocation()},
+          {"preset", common.preset_name},
+          {"params_file", common.params_file},
+          {"parameters", params},
+          {"parameter_units", units},
+          {"settings", s}};
+}
+
+namespace {
+std::string cell_text(const Cell& c, int decimals, bool csv) {
+  if (const auto* d = std::get_if<double>(&c)) {
+    if (!std::isfinite(*d)) return std::isnan(*d) ? "nan" : (*d > 0 ? "inf" : "-inf");
+    char buf[64];
+    if (!csv && decimals >= 0) {
+      std::snprintf(buf, sizeof buf, "%.*f", decimals, *d);
+    } else {
+      std::snprintf(buf, sizeof buf, "%.12g", *d);
+    }
+    return buf;
+  }
+  if (const auto* i = std::get_if<long long>(&c)) return std::to_string(*i);
+  return std::get<std::string>(c);
+}
+}  // namespace
+
+nlohmann::json table_json(const ResultTable& table) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : table.rows) {
+    nlohmann::json obj = nlohmann::json::object();
+    for (std::size_t i = 0; i < row.size() && i < table.columns.size(); ++i) {
+      std::visit([&](const auto& v) { obj[table.columns[i].name] = v; }, row[i]);
+    }
+    rows.push_back(std::move(obj));
+  }
+  return rows;
+}
+
+void write_csv(std::ostream& os, const ResultTable& table, const nlohmann::json& provenance) {
+  os << "# ringtire " << provenance.value("version", "") << " (" << provenance.value("commit", "")
+     << "): " << provenance.value("command", "") << "\n";
+  os << "# parameters:";
+  for (const auto& [k, v] : provenance["parameters"].items()) {
+    os << " " << k << "=" << v.dump() << provenance["parameter_units"].value(k, "");
+  }
+  os << "\n";
+  if (!provenance["settings"].empty()) {
+    os << "# settings:";
+    for (const auto& [k, v] : provenance["settings"].items()) {
+      os << " " << k << "=" << v.get<std::string>();
+    }
+    os << "\n";
+  }
+  for (std::size_t i = 0; i < table.columns.size(); ++i) {
+    os << (i ? "," : "") << table.columns[i].name;
+  }
+  os << "\n";
+  for (const auto& row : table.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << cell_text(row[i], -1, true);
+    os << "\n";
+  }
+}
+
+void write_text_table(std::ostream& os, const ResultTable& table, const std::string& title) {
+  std::vector<std::size_t> width(table.columns.size());
+  std::vector<std::vector<std::string>> text;
+  for (std::size_t i = 0; i < table.columns.size(); ++i) width[i] = table.columns[i].name.size();
+  for (const auto& row : table.rows) {
+    std::vector<std::string> t;
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      t.push_back(cell_text(row[i], table.columns[i].decimals, false));
+      width[i] = std::max(width[i], t.back().size());
+    }
+    text.push_back(std::move(t));
+  }
+  if (!title.empty()) os << title << "\n";
+  for (std::size_t i = 0; i < table.columns.size(); ++i) {
+    os << (i ? "  " : "") << std::setw(static_cast<int>(width[i])) << table.columns[i].name;
+  }
+  os << "\n";
+  for (const auto& t : text) {
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      os << (i ? "  " : "") << std::setw(static_cast<int>(width[i])) << t[i];
+    }
+    os << "\n";
+  }
+}
+
+// ---- atomic output ------------------------------------------------------------------------------
+
+OutputFile::OutputFile(const std::string& path) : path_(path) {
+  if (path_.empty() || path_ == "-") return;
+  const std::filesystem::path p(path_);
+  tmp_path_ = (p.parent_path() / ("." + p.filename().string() + ".tmp." +
+                                  std::to_string(::getpid())))
+                  .string();
+  file_ = std::make_unique<std::ofstream>(tmp_path_, std::ios::binary | std::ios::trunc);
+  if (!*file_) {
+    throw InputError("--output '" + path_ + "' cannot be written (folder missing or read-only)");
+  }
+}
+
+OutputFile::~OutputFile() {
+  if (file_ && !committed_) {
+    file_->close();
+    std::remove(tmp_path_.c_str());
+  }
+}
+
+std::ostream& OutputFile::stream() { return file_ ? *file_ : std::cout; }
+
+void OutputFile::commit() {
+  if (!file_) {
+    std::cout.flush();
+    return;
+  }
+  file_->flush();
+  const bool ok = static_cast<bool>(*file_);
+  file_->close();
+  if (!ok || std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
+    std::remove(tmp_path_.c_str());
+    throw std::runtime_error("writing '" + path_ + "' failed");
+  }
+  committed_ = true;
+}
+
+}  // namespace ringtire::cli

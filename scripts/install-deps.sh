@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages that ringtire builds, tests and plots with. Idempotent: a package
+# that is already installed is not fetched again, and nothing is installed when all are present.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config git
+  libeigen3-dev              # dense linear algebra (Eigen3::Eigen)
+  libboost-program-options-dev
+  libgtest-dev libgmock-dev  # GoogleTest for ctest
+  libtomlplusplus-dev        # parameter and sweep files (TOML)
+  nlohmann-json3-dev         # JSON output
+  libsuitesparse-dev         # sparse direct solver
+  libhdf5-dev                # sweep output
+  libgnuplot-iostream-dev gnuplot-nox
+  libkainjow-mustache-dev    # HTML report templates
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: must run as root to install packages" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"

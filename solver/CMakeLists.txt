@@ -1,0 +1,5 @@
+# The physics and numerics of the ring model: no I/O, no printing.
+file(GLOB RINGTIRE_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(ringtire_solver STATIC ${RINGTIRE_SOLVER_SOURCES})
+target_include_directories(ringtire_solver PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ringtire_solver PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)

@@ -1,0 +1,115 @@
+#pragma once
+// Parameters of the flexible-ring tire model (Gong 1993, Ch. 2, Table 3.1, Tables 8.2/8.3) and the
+// model switches shared by all solvers. SI units throughout; field names are the thesis symbols.
+//
+// Layers (as in Chrono's tire models): this header holds the parameter type and its validation,
+// presets.cc the concrete tires, params_toml.cc the loader. Every key that a parameter file, a
+// --set override or a sweep axis may name is listed once in param_table().
+
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ringtire {
+
+/// Thrown for misuse: an invalid parameter value, an unknown key, an impossible option.
+class InputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Tire-wheel parameters. Defaults are Table 3.1 (Bohm's tire, preset `bohm`).
+struct TireParams {
+  double R = 0.273;       ///< ring (treadband) mean radius [m]
+  double b = 0.075;       ///< ring width [m]
+  double rhoA = 1.59;     ///< ring mass per unit length [kg/m]
+  double m = 10.0;        ///< wheel mass [kg]
+  double Ir = 0.25;       ///< wheel moment of inertia about the axle [kg m^2]
+  double EI = 0.706;      ///< bending stiffness of the ring [N m^2]
+  double EA = 6e5;        ///< extensional stiffness of the ring [N]
+  double kw = 7.63e5;     ///< radial foundation (sidewall) stiffness per unit length [N/m^2]
+  double kv = 1.30e5;     ///< tangential foundation stiffness per unit length [N/m^2]
+  double p0 = 1.25e5;     ///< inflation pressure [N/m^2]
+  double lambda = 0.05;   ///< dimensionless damping coefficient, Eq. (4.9) [-]
+  double k2 = 5e7;        ///< tread (secondary radial spring) stiffness per unit length [N/m^2]
+  double tau = 0.01;      ///< tread thickness [m]
+  double mt = 0.0;        ///< total tire mass for the sidewall correction, 0 = not given [kg]
+  double Rr = 0.160;      ///< wheel (rim) radius for the sidewall correction, Eq. (8.4) [m]
+
+  /// Throws InputError naming the first field that is non-finite or out of its range
+  /// (param_table()) or inconsistent with another field.
+  void validate() const;
+
+  /// Ring prestress resultant sigma_theta^0 A at rotating speed Omega, Eq. (2.9) [N].
+  [[nodiscard]] double prestress_N(double Omega_rad_s) const {
+    return p0 * b * R + rhoA * R * R * Omega_rad_s * Omega_rad_s;
+  }
+  /// Mass of the ring, 2 pi R rhoA [kg].
+  [[nodiscard]] double ring_mass_kg() const;
+};
+
+/// One settable parameter: its key (the thesis symbol), unit, help and allowed range.
+struct ParamInfo {
+  const char* key;
+  double TireParams::*field;
+  const char* unit;
+  const char* help;
+  double lo;         ///< lower bound [unit]
+  bool lo_open;      ///< true: value must be > lo; false: >= lo
+  double hi;         ///< upper bound (inclusive) [unit]
+};
+
+/// All settable parameters, in the order of TireParams.
+std::span<const ParamInfo> param_table();
+/// The entry for a key, or nullptr.
+const ParamInfo* find_param(std::string_view key);
+/// "R, b, rhoA, ..." for error messages.
+std::string param_keys_list();
+/// "[lo, hi] unit" or "(lo, hi] unit".
+std::string param_range_text(const ParamInfo& info);
+
+/// Sets one parameter by key. Throws InputError for an unknown key (listing the valid ones) or a
+/// value outside the key's range. Cross-field checks happen in TireParams::validate().
+void set_param(TireParams& p, std::string_view key, double value);
+/// Parses "KEY=VALUE" (VALUE a number in the key's SI unit) and sets it.
+void set_param_assignment(TireParams& p, std::string_view assignment);
+/// Reads one parameter by key (InputError for an unknown key).
+double get_param(const TireParams& p, std::string_view key);
+
+// ---- presets ------------------------------------------------------------------------------------
+
+/// Named tires: "bohm" (Table 3.1, the default), "pirelli-heavy" and "pirelli-light" (Tables 8.2
+/// and 8.3 with the heavy steel or the light alloy wheel).
+TireParams preset(std::string_view name);
+std::vector<std::string> preset_names();
+inline constexpr const char* kDefaultPreset = "bohm";
+
+/// The sidewall-mass correction of the wheel, Eqs. (8.4)/(8.5): the part of the tire that is not
+/// the ring, mt - 2 pi R rhoA, moves with the wheel at the rim radius Rr. Needs mt > 2 pi R rhoA.
+TireParams with_sidewall_correction(const TireParams& p);
+
+// ---- model switches -----------------------------------------------------------------------------
+
+/// Extensible ring (finite EA, Eqs. 2.23/3.2) or the in-extensible limit EA -> inf (Eq. 2.25).
+enum class RingType { inextensible, extensible };
+/// Free wheel (three in-plane DOFs x, z, theta_r) or fixed wheel (x = z = theta_r = 0).
+enum class WheelType { free, fixed };
+/// The inflation-pressure follower term -p0 b/R (1 - n^2) in k_n (Eq. 2.17): kept (default) or
+/// omitted. Table 3.2's rows n >= 2 are reproduced only with it omitted (docs/errata.md).
+enum class PressureTerm { follower, omitted };
+/// Definition of natural frequencies: rotating frame (thesis default) or non-rotating,
+/// omega' = omega - n Omega (Eq. 3.24).
+enum class Frame { rotating, nonrotating };
+
+const char* to_string(RingType v);
+const char* to_string(WheelType v);
+const char* to_string(PressureTerm v);
+const char* to_string(Frame v);
+RingType parse_ring_type(std::string_view s);
+WheelType parse_wheel_type(std::string_view s);
+PressureTerm parse_pressure_term(std::string_view s);
+Frame parse_frame(std::string_view s);
+
+}  // namespace ringtire

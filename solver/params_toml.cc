@@ -1,0 +1,59 @@
+#include "solver/params_toml.h"
+
+#include <string>
+#include <toml++/toml.h>
+
+namespace ringtire {
+
+TireParams parse_params_toml(std::string_view text, std::string_view source_name,
+                             const TireParams& base) {
+  const std::string src(source_name);
+  toml::table table;
+  try {
+    table = toml::parse(text, src);
+  } catch (const toml::parse_error& e) {
+    throw InputError(src + ":" + std::to_string(e.source().begin.line) + ": TOML syntax error: " +
+                     std::string(e.description()));
+  }
+  auto where = [&](const toml::node& node) {
+    return src + ":" + std::to_string(node.source().begin.line) + ": ";
+  };
+
+  TireParams p = base;
+  if (const toml::node* node = table.get("preset")) {
+    const auto name = node->value<std::string>();
+    if (!name) throw InputError(where(*node) + "'preset' must be a string");
+    try {
+      p = preset(*name);
+    } catch (const InputError& e) {
+      throw InputError(where(*node) + e.what());
+    }
+  }
+  for (const auto& [key, node] : table) {
+    const std::string k(key.str());
+    if (k == "preset") continue;
+    const ParamInfo* info = find_param(k);
+    if (info == nullptr) {
+      throw InputError(where(node) + "unknown parameter '" + k + "'; valid keys: preset, " +
+                       param_keys_list());
+    }
+    const auto value = node.value<double>();  // accepts integers and floats
+    if (!value || node.is_boolean() || node.is_string()) {
+      throw InputError(where(node) + "parameter '" + k + "' must be a number in " + info->unit +
+                       " (allowed " + param_range_text(*info) + ")");
+    }
+    try {
+      set_param(p, k, *value);
+    } catch (const InputError& e) {
+      throw InputError(where(node) + e.what());
+    }
+  }
+  try {
+    p.validate();
+  } catch (const InputError& e) {
+    throw InputError(src + ": " + e.what());
+  }
+  return p;
+}
+
+}  // namespace ringtire

@@ -1,0 +1,48 @@
+// Concrete tires of the thesis. Each preset states where its numbers come from.
+#include "solver/params.h"
+
+namespace ringtire {
+namespace {
+
+// Tables 8.2 and 8.3: Pirelli P4 175/70R13 at p0 = 2 bar. EI, kw, kv were estimated from the
+// fixed-wheel frequencies n = 0, 5, 6 of Table 8.1 with Eq. (8.3). The thesis gives no EA for this
+// tire (it uses the in-extensible ring); Table 3.1's 6e5 N stands in for the extensible ring.
+TireParams pirelli_common() {
+  TireParams p;
+  p.R = 0.280;
+  p.b = 0.130;
+  p.rhoA = 2.500;
+  p.EI = 1.571;
+  p.EA = 6e5;
+  p.kw = 1.156e6;
+  p.kv = 4.699e5;
+  p.p0 = 2e5;
+  p.mt = 6.900;
+  p.Rr = 0.160;  // not printed; 0.160 m reproduces the thesis (docs/errata.md, Eq. 8.4)
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> preset_names() { return {"bohm", "pirelli-heavy", "pirelli-light"}; }
+
+TireParams preset(std::string_view name) {
+  if (name == "bohm") return TireParams{};  // Table 3.1 (the defaults of TireParams)
+  if (name == "pirelli-heavy") {
+    TireParams p = pirelli_common();
+    p.m = 24.900;  // Table 8.2, heavy steel wheel
+    p.Ir = 0.319;
+    return p;
+  }
+  if (name == "pirelli-light") {
+    TireParams p = pirelli_common();
+    p.m = 3.550;  // Table 8.2, light alloy wheel
+    p.Ir = 0.045;
+    return p;
+  }
+  std::string list;
+  for (const auto& n : preset_names()) list += (list.empty() ? "" : ", ") + n;
+  throw InputError("unknown preset '" + std::string(name) + "'; valid presets: " + list);
+}
+
+}  // namespace ringtire

@@ -1,0 +1,141 @@
+// Parameter validation, presets and the TOML loader.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "solver/params.h"
+#include "solver/params_toml.h"
+#include "tests/test_support.h"
+
+namespace ringtire {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const auto& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Params, DefaultsAreTable31) {
+  const auto ref = test::read_reference_csv("table_3_1_bohm_parameters.csv");
+  const TireParams p = preset("bohm");
+  ASSERT_EQ(ref.rows.size(), 10u);
+  for (std::size_t i = 0; i < ref.rows.size(); ++i) {
+    const std::string symbol = ref.rows[i][ref.col("symbol")];
+    EXPECT_DOUBLE_EQ(get_param(p, symbol), ref.num(i, "value")) << symbol;
+  }
+  EXPECT_NO_THROW(p.validate());
+}
+
+TEST(Params, PirellePresetsAreTables82And83) {
+  const auto ref = test::read_reference_csv("table_8_2_8_3_pirelli_parameters.csv");
+  const TireParams heavy = preset("pirelli-heavy");
+  const TireParams light = preset("pirelli-light");
+  for (std::size_t i = 0; i < ref.rows.size(); ++i) {
+    const std::string symbol = ref.rows[i][ref.col("symbol")];
+    const double v = ref.num(i, "value");
+    if (symbol == "m_heavy") {
+      EXPECT_DOUBLE_EQ(heavy.m, v);
+    } else if (symbol == "Ir_heavy") {
+      EXPECT_DOUBLE_EQ(heavy.Ir, v);
+    } else if (symbol == "m_light") {
+      EXPECT_DOUBLE_EQ(light.m, v);
+    } else if (symbol == "Ir_light") {
+      EXPECT_DOUBLE_EQ(light.Ir, v);
+    } else {
+      EXPECT_DOUBLE_EQ(get_param(heavy, symbol), v) << symbol;
+      EXPECT_DOUBLE_EQ(get_param(light, symbol), v) << symbol;
+    }
+  }
+}
+
+TEST(Params, PrestressIsEquation29) {
+  const TireParams p;
+  // sigma0 A = p0 b R + rhoA R^2 Omega^2
+  EXPECT_DOUBLE_EQ(p.prestress_N(0.0), 1.25e5 * 0.075 * 0.273);
+  EXPECT_DOUBLE_EQ(p.prestress_N(100.0), 1.25e5 * 0.075 * 0.273 + 1.59 * 0.273 * 0.273 * 1e4);
+}
+
+TEST(Params, FreeRingWithoutFoundationIsValid) {
+  TireParams p;
+  set_param(p, "kw", 0.0);
+  set_param(p, "kv", 0.0);
+  EXPECT_NO_THROW(p.validate());
+}
+
+TEST(Params, NonPositiveRadiusMassOrBendingStiffnessIsRejectedWithUnitAndRange) {
+  for (const char* key : {"R", "rhoA", "EI"}) {
+    TireParams p;
+    for (double bad : {0.0, -1.0}) {
+      const std::string msg = error_of([&] { set_param(p, key, bad); });
+      EXPECT_THAT(msg, HasSubstr(std::string("'") + key + "'"));
+      EXPECT_THAT(msg, HasSubstr("out of range"));
+      EXPECT_THAT(msg, HasSubstr("allowed ("));
+    }
+  }
+  TireParams p;
+  EXPECT_THAT(error_of([&] { set_param(p, "kw", -5.0); }), HasSubstr("N/m^2"));
+  EXPECT_THAT(error_of([&] { set_param(p, "kw", std::numeric_limits<double>::quiet_NaN()); }),
+              HasSubstr("'kw'"));
+  EXPECT_THAT(error_of([&] { set_param(p, "EA", std::numeric_limits<double>::infinity()); }),
+              HasSubstr("'EA'"));
+}
+
+TEST(Params, UnknownKeyListsTheValidKeys) {
+  TireParams p;
+  const std::string msg = error_of([&] { set_param_assignment(p, "kx=5"); });
+  EXPECT_THAT(msg, HasSubstr("unknown parameter 'kx'"));
+  EXPECT_THAT(msg, HasSubstr("kw, kv"));
+}
+
+TEST(Params, AssignmentNeedsANumber) {
+  TireParams p;
+  EXPECT_THAT(error_of([&] { set_param_assignment(p, "kw=abc"); }), HasSubstr("not a number"));
+  EXPECT_THAT(error_of([&] { set_param_assignment(p, "kw"); }), HasSubstr("KEY=VALUE"));
+  set_param_assignment(p, "kw=1.5e6");
+  EXPECT_DOUBLE_EQ(p.kw, 1.5e6);
+}
+
+TEST(Params, SidewallCorrectionIsEquations84And85) {
+  const TireParams p = preset("pirelli-light");
+  const TireParams c = with_sidewall_correction(p);
+  const double extra = 6.9 - 2.0 * M_PI * 0.28 * 2.5;  // mt - 2 pi R rhoA
+  EXPECT_NEAR(c.m, 3.55 + extra, 1e-12);
+  EXPECT_NEAR(c.Ir, 0.045 + extra * 0.16 * 0.16, 1e-12);
+  EXPECT_THAT(error_of([] { with_sidewall_correction(preset("bohm")); }), HasSubstr("'mt'"));
+}
+
+TEST(ParamsToml, ReadsPresetAndOverridesInSiUnits) {
+  const TireParams p = parse_params_toml("preset = \"pirelli-light\"\nkw = 1.0e6\nlambda = 0\n",
+                                         "tire.toml", TireParams{});
+  EXPECT_DOUBLE_EQ(p.kw, 1.0e6);
+  EXPECT_DOUBLE_EQ(p.m, 3.55);
+  EXPECT_DOUBLE_EQ(p.lambda, 0.0);
+}
+
+TEST(ParamsToml, ErrorsNameFileLineKeyAndRange) {
+  const TireParams base;
+  EXPECT_THAT(error_of([&] { parse_params_toml("R = 0.3\nkw = -1\n", "t.toml", base); }),
+              HasSubstr("t.toml:2:"));
+  EXPECT_THAT(error_of([&] { parse_params_toml("R = 0.3\nkw = -1\n", "t.toml", base); }),
+              HasSubstr("N/m^2"));
+  const std::string unknown = error_of([&] { parse_params_toml("kww = 1\n", "t.toml", base); });
+  EXPECT_THAT(unknown, HasSubstr("t.toml:1: unknown parameter 'kww'"));
+  EXPECT_THAT(unknown, HasSubstr("valid keys: preset, R, b"));
+  EXPECT_THAT(error_of([&] { parse_params_toml("kw = \"stiff\"\n", "t.toml", base); }),
+              HasSubstr("must be a number in N/m^2"));
+  EXPECT_THAT(error_of([&] { parse_params_toml("kw = = 3\n", "t.toml", base); }),
+              HasSubstr("TOML syntax error"));
+  EXPECT_THAT(error_of([&] { parse_params_toml("preset = \"michelin\"\n", "t.toml", base); }),
+              HasSubstr("valid presets: bohm, pirelli-heavy, pirelli-light"));
+}
+
+}  // namespace
+}  // namespace ringtire

@@ -1,0 +1,92 @@
+#include "tests/test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace ringtire::test {
+
+namespace {
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+std::size_t CsvTable::col(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return i;
+  }
+  ADD_FAILURE() << "column '" << name << "' missing";
+  return 0;
+}
+double CsvTable::num(std::size_t row, const std::string& name) const {
+  return std::stod(rows.at(row).at(col(name)));
+}
+bool CsvTable::empty_cell(std::size_t row, const std::string& name) const {
+  const auto c = col(name);
+  return c >= rows.at(row).size() || rows.at(row)[c].empty();
+}
+
+CsvTable parse_csv(const std::string& text) {
+  CsvTable t;
+  std::istringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (t.header.empty()) {
+      t.header = split_csv_line(line);
+    } else {
+      t.rows.push_back(split_csv_line(line));
+    }
+  }
+  return t;
+}
+
+CsvTable read_reference_csv(const std::string& file_name) {
+  const std::string path = std::string(RINGTIRE_SHARED_DIR) + "/reference/" + file_name;
+  const std::string text = slurp(path);
+  EXPECT_FALSE(text.empty()) << "reference table " << path << " missing";
+  return parse_csv(text);
+}
+
+std::string temp_dir(const std::string& tag) {
+  const auto base = std::filesystem::temp_directory_path() /
+                    ("ringtire-test-" + tag + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(base);
+  std::filesystem::create_directories(base);
+  return base.string();
+}
+
+RunResult run_cli(const std::string& args) {
+  const std::string dir = temp_dir("cli");
+  const std::string out = dir + "/out.txt";
+  const std::string err = dir + "/err.txt";
+  const std::string cmd =
+      std::string(RINGTIRE_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+}  // namespace ringtire::test
