@@ -215,9 +215,11 @@ void write_text_table(std::ostream& os, const ResultTable& table, const std::str
 OutputFile::OutputFile(const std::string& path) : path_(path) {
   if (path_.empty() || path_ == "-") return;
   const std::filesystem::path p(path_);
-  tmp_path_ = (p.parent_path() / ("." + p.filename().string() + ".tmp." +
-                                  std::to_string(::getpid())))
-                  .string();
+  std::string tmp_name = ".";
+  tmp_name += p.filename().string();
+  tmp_name += ".tmp.";
+  tmp_name += std::to_string(::getpid());
+  tmp_path_ = (p.parent_path() / tmp_name).string();
   file_ = std::make_unique<std::ofstream>(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!*file_) {
     throw InputError("--output '" + path_ + "' cannot be written (folder missing or read-only)");
