@@ -1,5 +1,21 @@
 # Thesis tables, figures and the HTML report.
 file(GLOB RINGTIRE_REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(ringtire_reports STATIC ${RINGTIRE_REPORTS_SOURCES})
-target_include_directories(ringtire_reports PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ringtire_reports PUBLIC ringtire_solver ringtire_sweeps)
+
+# The templates and docs/errata.md are compiled in (reports/embed.cmake).
+file(GLOB_RECURSE RINGTIRE_EMBEDDED_INPUTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*
+  ${CMAKE_SOURCE_DIR}/docs/errata.md)
+set(RINGTIRE_EMBEDDED_CC ${CMAKE_BINARY_DIR}/generated/ringtire/embedded_files.cc)
+add_custom_command(OUTPUT ${RINGTIRE_EMBEDDED_CC}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -DOUT=${RINGTIRE_EMBEDDED_CC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS ${RINGTIRE_EMBEDDED_INPUTS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  COMMENT "Embedding the report templates")
+
+# gnuplot-iostream needs Boost.Iostreams and Boost.Filesystem.
+find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
+
+add_library(ringtire_reports STATIC ${RINGTIRE_REPORTS_SOURCES} ${RINGTIRE_EMBEDDED_CC})
+target_include_directories(ringtire_reports PUBLIC ${CMAKE_SOURCE_DIR}
+  PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(ringtire_reports PUBLIC ringtire_solver ringtire_sweeps
+  PRIVATE Boost::iostreams Boost::filesystem nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

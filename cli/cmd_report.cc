@@ -1,0 +1,95 @@
+// `ringtire report`: regenerates every data figure of the thesis and its key tables from computed
+// data and assembles the HTML report.
+//
+//   ringtire report                          the full report in report/ (index.html)
+//   ringtire report --out /tmp/r --only 3.1,3.6a,table-3.2 --threads 2
+//   ringtire report --set kw=8e5             every figure with the changed tire
+#include <iostream>
+
+#include "cli/command.h"
+#include "cli/common.h"
+#include "reports/report.h"
+
+namespace ringtire::cli {
+namespace {
+
+std::vector<std::string> split_ids(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t c = s.find(',', start);
+    const std::string item = s.substr(start, c == std::string::npos ? std::string::npos : c - start);
+    if (item.empty()) throw InputError("--only '" + s + "': empty id in the list");
+    out.push_back(item);
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  return out;
+}
+
+int run_report(const std::vector<std::string>& args) {
+  po::options_description desc("options");
+  desc.add_options()
+      ("help,h", "show this help")
+      ("out", po::value<std::string>()->default_value("report"), "report folder (created or replaced)")
+      ("only", po::value<std::string>(),
+       "comma-separated figure ids (3.1a; 3.1 = all panels of Fig. 3.1), table ids (table-3.2) "
+       "or 'tables'; default: everything")
+      ("threads", po::value<int>()->default_value(2), "worker threads [1, 256]")
+      ("set", po::value<std::vector<std::string>>()->composing(),
+       ("override a parameter of every figure's tire, KEY=VALUE in SI units, repeatable; keys: " +
+        param_keys_list()).c_str())
+      ("no-plots", "write data, tables and HTML without running gnuplot");
+  po::variables_map vm;
+  if (!parse_command_line(args, desc, vm,
+                          "usage: ringtire report [--out DIR] [--only IDS] [--threads N] "
+                          "[--set KEY=VALUE]...",
+                          "Writes DIR/index.html, DIR/fig-<id>.{csv,svg,png}, "
+                          "DIR/table-<id>.csv and DIR/report.json.")) {
+    return 0;
+  }
+  report::ReportOptions o;
+  o.out_dir = vm["out"].as<std::string>();
+  if (vm.count("only")) o.only = split_ids(vm["only"].as<std::string>());
+  o.threads = vm["threads"].as<int>();
+  o.plots = vm.count("no-plots") == 0;
+  o.command_line = invocation();
+  if (vm.count("set")) {
+    for (const auto& s : vm["set"].as<std::vector<std::string>>()) {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos) {
+        throw InputError("--set '" + s + "': expected KEY=VALUE; keys: " + param_keys_list());
+      }
+      TireParams probe;
+      set_param_assignment(probe, s);  // validates key and range
+      o.extra.emplace_back(s.substr(0, eq), get_param(probe, s.substr(0, eq)));
+    }
+  }
+  const report::ReportResult r = report::run_report(o);
+  int computed = 0, pending = 0;
+  for (const auto& f : r.figures) {
+    if (f.status == "computed") ++computed;
+    if (f.status == "not yet computed") ++pending;
+    if (f.status == "failed" || !f.message.empty()) {
+      if (f.status != "not yet computed") {
+        std::cerr << "ringtire report: figure " << f.spec->id << ": " << f.message << "\n";
+      }
+    }
+    for (const auto& c : f.checks) {
+      if (!c.pass) {
+        std::cerr << "ringtire report: figure " << f.spec->id << ": check failed: " << c.claim
+                  << " (" << c.detail << ")\n";
+      }
+    }
+  }
+  std::cout << "ringtire report: " << computed << " figures computed, " << pending
+            << " not yet computed, " << r.tables.size() << " tables, " << r.failed_checks
+            << " failed checks, in " << r.seconds << " s -> " << o.out_dir << "/index.html\n";
+  return (r.failed_figures > 0 || r.failed_checks > 0) ? 1 : 0;
+}
+
+const CommandRegistrar reg{{"report", "regenerate the thesis figures and tables as an HTML report",
+                            &run_report}};
+
+}  // namespace
+}  // namespace ringtire::cli

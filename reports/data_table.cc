@@ -1,0 +1,106 @@
+#include "reports/data_table.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace ringtire::report {
+
+std::size_t DataTable::col(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return i;
+  }
+  throw std::out_of_range("data column '" + name + "' does not exist");
+}
+
+bool DataTable::has(const std::string& name) const {
+  for (const auto& c : columns) {
+    if (c == name) return true;
+  }
+  return false;
+}
+
+std::vector<double> DataTable::column(const std::string& name) const {
+  const std::size_t c = col(name);
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (const auto& r : rows) out.push_back(r.at(c));
+  return out;
+}
+
+bool is_frequency_column(const std::string& name) {
+  auto ends_with = [&](const std::string& s) {
+    return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
+  };
+  return ends_with("_rad_s") || ends_with("_hz");
+}
+
+std::string to_csv(const DataTable& t, const std::vector<std::string>& provenance) {
+  std::string out;
+  for (const auto& p : provenance) out += "# " + p + "\n";
+  for (std::size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + t.columns[i];
+  out += "\n";
+  char buf[64];
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i) out += ',';
+      if (std::isfinite(row[i])) {
+        std::snprintf(buf, sizeof buf, "%.17g", row[i]);
+        out += buf;
+      }
+    }
+    out += '\n';
+    if (t.block_rows > 0 && (r + 1) % t.block_rows == 0 && r + 1 < t.rows.size()) out += '\n';
+  }
+  return out;
+}
+
+DataTable parse_data_csv(const std::string& text, const std::string& what) {
+  DataTable t;
+  std::istringstream ss(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(ss, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (line.back() == ',') cells.emplace_back();
+    if (t.columns.empty()) {
+      t.columns = cells;
+      continue;
+    }
+    if (cells.size() != t.columns.size()) {
+      throw std::runtime_error(what + ": line " + std::to_string(line_no) + " has " +
+                               std::to_string(cells.size()) + " cells, the header " +
+                               std::to_string(t.columns.size()));
+    }
+    std::vector<double> row;
+    row.reserve(cells.size());
+    for (const auto& c : cells) {
+      if (c.empty()) {
+        row.push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
+      double v = 0.0;
+      const auto res = std::from_chars(c.data(), c.data() + c.size(), v);
+      if (res.ec != std::errc() || res.ptr != c.data() + c.size()) {
+        throw std::runtime_error(what + ": line " + std::to_string(line_no) + ": '" + c +
+                                 "' is not a number");
+      }
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (t.columns.empty()) throw std::runtime_error(what + ": no header line");
+  return t;
+}
+
+}  // namespace ringtire::report

@@ -1,0 +1,112 @@
+#pragma once
+// The figure registry: each data figure of the thesis is one declarative entry (id, caption,
+// parameters, the sweep that produces its data, the plot, and the checks of what FIGURES.md says
+// it must show). Adding a figure means adding an entry to one of the figures_ch*.cc files.
+//
+// Files are named by thesis figure id and panel: fig-3.1a.csv / .svg / .png.
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reports/data_table.h"
+#include "reports/sweep_spec.h"
+
+namespace ringtire::report {
+
+/// One line of a plot: a gnuplot `using` expression on the figure's CSV, e.g.
+/// "1:(abs(column('omega_n1_low_fwd_rad_s')))".
+struct Curve {
+  std::string using_expr;
+  std::string title;      ///< legend (gnuplot enhanced text); "" = no legend entry
+  int style = 1;          ///< colour index of the report style, 1..8
+  bool dashed = false;    ///< the negative (backward) branch, as Fig. 3.6
+  bool thin = false;      ///< reference lines (limits, undeformed ring)
+  bool points = false;    ///< markers instead of lines (measurements)
+};
+
+/// One plot (a panel, or one cell of a multiplot).
+struct Plot {
+  std::string title;
+  std::string xlabel;
+  std::string ylabel;
+  std::string zlabel;       ///< surfaces only
+  bool logx = false;
+  bool logy = false;
+  bool surface = false;     ///< splot of a gridded table
+  bool square = false;      ///< equal axis scales (mode shapes)
+  bool no_axes = false;     ///< mode shapes: no tics and border
+  std::string extra;        ///< further gnuplot commands (ranges, key position)
+  std::vector<Curve> curves;
+};
+
+/// A figure's computed data and its plots.
+struct FigureData {
+  DataTable table;
+  std::vector<Plot> plots;            ///< more than one: a multiplot of layout rows x cols
+  int rows = 1;
+  int cols = 1;
+  std::vector<std::string> notes;     ///< computed remarks shown under the figure
+};
+
+/// The data of every computed figure, by id, for checks that compare panels (e.g. "the
+/// influence on the low set shrinks with n" over Figs. 3.1a, c, e, g, i).
+using DataLookup = std::function<const DataTable*(const std::string& id)>;
+
+struct CheckResult {
+  bool pass = false;
+  std::string detail;  ///< the measured numbers behind the verdict
+};
+
+/// One "must show" claim of FIGURES.md and its test on the data.
+struct Check {
+  using Fn = std::function<CheckResult(const DataTable&, const DataLookup&)>;
+  Check(std::string claim_text, Fn fn, std::vector<std::string> needed = {})
+      : claim(std::move(claim_text)), run(std::move(fn)), needs(std::move(needed)) {}
+  std::string claim;
+  Fn run;
+  std::vector<std::string> needs;  ///< other figure ids whose data the check reads
+};
+
+struct FigureSpec {
+  std::string id;              ///< thesis id and panel, "3.1a"
+  int chapter = 3;
+  std::string caption;         ///< the thesis caption
+  std::string panel;           ///< the panel's label, "(a) n = 1, low set"
+  std::string preset = "bohm";
+  std::vector<std::pair<std::string, std::string>> settings;  ///< model settings shown
+  std::vector<std::string> swept;  ///< parameter keys that are axes (marked in the table)
+
+  /// Data source, exactly one of: a sweep (plot curves derived from its columns), a custom
+  /// computation, or a reason why it is not yet computed.
+  std::optional<SweepSpec> sweep;
+  std::function<FigureData(const std::vector<Assignment>& extra)> custom;
+  std::string pending;
+
+  Plot plot;                   ///< labels and axes (sweep figures: curves are added)
+  std::vector<Check> checks;
+  /// Computed remarks (e.g. a value the thesis text quotes), from the parameters.
+  std::function<std::vector<std::string>(const std::vector<Assignment>& extra)> notes;
+};
+
+/// All figures in thesis order.
+const std::vector<FigureSpec>& figure_registry();
+/// The entry of an id, or nullptr.
+const FigureSpec* find_figure(const std::string& id);
+
+/// Computes a figure's data (not for pending figures).
+FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads);
+
+/// The parameters a figure is computed with (its preset, overrides and --set).
+TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& extra);
+
+// Registration of the chapters (figures_ch*.cc).
+void add_chapter3_figures(std::vector<FigureSpec>& out);
+void add_chapter5_figures(std::vector<FigureSpec>& out);
+void add_chapter6_7_figures(std::vector<FigureSpec>& out);
+void add_chapter8_figures(std::vector<FigureSpec>& out);
+
+}  // namespace ringtire::report

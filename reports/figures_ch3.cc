@@ -1,0 +1,636 @@
+// Chapter 3 figures: natural frequencies and modes of the ring model (Figs. 3.1-3.8).
+// Parameters: Table 3.1 (preset bohm) unless the caption says otherwise; extensible ring with a
+// free wheel (the model of Ch. 3), follower pressure term, rotating-frame frequencies.
+#include <cmath>
+#include <numbers>
+
+#include "reports/checks.h"
+#include "reports/figure.h"
+#include "reports/mode_shapes.h"
+
+namespace ringtire::report {
+namespace {
+
+using checks::num;
+
+ModeOptions extensible_free() {
+  ModeOptions o;
+  o.ring = RingType::extensible;
+  o.wheel = WheelType::free;
+  return o;
+}
+ModeOptions inextensible_free() {
+  ModeOptions o;
+  o.ring = RingType::inextensible;
+  o.wheel = WheelType::free;
+  return o;
+}
+
+std::vector<std::pair<std::string, std::string>> settings(const ModeOptions& o, double Omega) {
+  return {{"ring", to_string(o.ring)},
+          {"wheel", to_string(o.wheel)},
+          {"pressure term", to_string(o.pressure)},
+          {"frequency definition", std::string(to_string(o.frame)) + " frame"},
+          {"Omega", num(Omega) + " rad/s"}};
+}
+
+const char* kOmegaLabel = "natural frequency |ω_{ni}| [rad/s]";
+
+std::string set_name(FrequencySet s) { return s == FrequencySet::low ? "low" : "high"; }
+std::string fwd(const std::string& label) { return "omega_" + label + "_fwd_rad_s"; }
+std::string bwd(const std::string& label) { return "omega_" + label + "_bwd_rad_s"; }
+
+// A low set saturates once it is within this fraction of its value at the largest EA.
+constexpr double kTolSaturation = 0.01;
+// Monotonicity allows this fraction of the range for the root polishing noise.
+constexpr double kTolMonotone = 1e-6;
+
+CheckResult branches_differ(const DataTable& t, const std::string& label) {
+  // Coriolis: at Omega > 0 the magnitude of the backward root differs from the forward root.
+  // Relative split that counts as "differs": far above the root precision (about 1e-12) and below
+  // the smallest physical split of these panels (the high set of n = 5 at 50 rad/s, about 3e-4).
+  constexpr double kMinSplit = 1e-5;
+  const auto f = checks::abs_column(t, fwd(label));
+  const auto b = checks::abs_column(t, bwd(label));
+  double min_split = 1e300;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    min_split = std::min(min_split, std::abs(f[i] - b[i]) / f[i]);
+  }
+  return {min_split > kMinSplit, "smallest relative split |ω+| vs |ω−|: " + num(min_split)};
+}
+
+/// Smallest EA at which the forward root is within kTolSaturation of its value at the largest EA.
+double saturation_x(const std::vector<double>& x, const std::vector<double>& y) {
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (std::abs(y[i]) >= (1.0 - kTolSaturation) * std::abs(y.back())) return x[i];
+  }
+  return x.back();
+}
+
+// ---- Fig. 3.1 -----------------------------------------------------------------------------------
+
+void add_fig_3_1(std::vector<FigureSpec>& out) {
+  constexpr double kOmega = 50.0;
+  const char letters[] = "abcdefghij";
+  for (int n = 1; n <= 5; ++n) {
+    for (const FrequencySet set : {FrequencySet::low, FrequencySet::high}) {
+      const int panel = 2 * (n - 1) + (set == FrequencySet::high ? 1 : 0);
+      FigureSpec f;
+      f.id = std::string("3.1") + letters[panel];
+      f.caption = "The influence of extensional stiffness on the natural frequencies ω_ni "
+                  "(Ω = 50 rad/s)";
+      f.panel = "(" + std::string(1, letters[panel]) + ") n = " + std::to_string(n) + ", " +
+                set_name(set) + " set";
+      f.settings = settings(extensible_free(), kOmega);
+      f.swept = {"EA"};
+      SweepSpec s;
+      s.Omega_rad_s = kOmega;
+      s.x_key = "EA";
+      s.x_column = "EA_N";
+      s.x_values = logspace(1e4, 1e8, 81);
+      const std::string label = "n" + std::to_string(n) + "_" + set_name(set);
+      s.quantities.push_back({label, "extensible ring", n, set, extensible_free(), true, 1, false});
+      if (set == FrequencySet::low) {
+        s.quantities.push_back({"n" + std::to_string(n) + "_inext", "in-extensible limit", n,
+                                FrequencySet::low, inextensible_free(), true, 8, true});
+      }
+      f.sweep = s;
+      f.plot.xlabel = "extensional stiffness EA [N]";
+      f.plot.ylabel = kOmegaLabel;
+      f.plot.logx = true;
+      f.plot.extra = "set key left top";
+
+      f.checks.push_back({"the negative branch differs from the positive one (Coriolis)",
+                          [label](const DataTable& t, const DataLookup&) {
+                            return branches_differ(t, label);
+                          }});
+      if (set == FrequencySet::high) {
+        f.checks.push_back(
+            {"the high set grows without limit, about as sqrt(EA)",
+             [label](const DataTable& t, const DataLookup&) {
+               // Over the last decade of EA the log-log slope tends to 1/2.
+               constexpr double kTolSlope = 0.05;
+               const auto x = t.column("EA_N");
+               const auto y = checks::abs_column(t, fwd(label));
+               const double slope = checks::loglog_slope(x, y, x.size() - 21, x.size() - 1);
+               const bool rising = checks::non_decreasing(y, kTolMonotone);
+               return CheckResult{rising && std::abs(slope - 0.5) < kTolSlope,
+                                  "d log ω / d log EA over 1e7..1e8 N: " + num(slope) +
+                                      (rising ? ", monotone" : ", NOT monotone")};
+             }});
+      } else {
+        const std::string inext = "n" + std::to_string(n) + "_inext";
+        f.checks.push_back(
+            {"the low set rises with EA, then saturates at the in-extensible value",
+             [label, inext](const DataTable& t, const DataLookup&) {
+               // At EA = 1e8 N the extensible low set is within 0.5 % of the in-extensible ring.
+               constexpr double kTolLimit = 5e-3;
+               const auto y = checks::abs_column(t, fwd(label));
+               const auto yb = checks::abs_column(t, bwd(label));
+               const auto lim = checks::abs_column(t, fwd(inext));
+               const auto limb = checks::abs_column(t, bwd(inext));
+               const bool rising = checks::non_decreasing(y, kTolMonotone) &&
+                                   checks::non_decreasing(yb, kTolMonotone);
+               const double dev = std::abs(y.back() - lim.back()) / lim.back();
+               const double devb = std::abs(yb.back() - limb.back()) / limb.back();
+               return CheckResult{rising && dev < kTolLimit && devb < kTolLimit,
+                                  std::string(rising ? "monotone" : "NOT monotone") +
+                                      "; at EA = 1e8 N: (+) " + num(y.back()) + " vs limit " +
+                                      num(lim.back()) + " rad/s, (−) " + num(yb.back()) +
+                                      " vs " + num(limb.back()) + " rad/s"};
+             }});
+      }
+      if (n == 5) {
+        // Cross-panel claims, checked on the n = 5 panels with the lower orders as references.
+        std::vector<std::string> ids;
+        for (int k = 1; k <= 5; ++k) {
+          ids.push_back(std::string("3.1") + letters[2 * (k - 1) + (set == FrequencySet::high)]);
+        }
+        const bool low = set == FrequencySet::low;
+        f.checks.push_back(
+            {low ? "the influence of EA on the low set shrinks with n"
+                 : "the influence of EA on the high set grows with n",
+             [ids, low](const DataTable&, const DataLookup& lookup) {
+               // Influence: relative rise of the forward root over EA = 1e4 .. 1e8 N.
+               std::vector<double> infl;
+               std::string detail = "relative rise over the EA range, n = 1..5:";
+               for (int k = 1; k <= 5; ++k) {
+                 const DataTable* t = lookup(ids[static_cast<std::size_t>(k - 1)]);
+                 if (t == nullptr) return CheckResult{false, "panel data missing"};
+                 const std::string lab = "n" + std::to_string(k) + (low ? "_low" : "_high");
+                 infl.push_back(checks::relative_rise(checks::abs_column(*t, fwd(lab))));
+                 detail += " " + num(infl.back());
+               }
+               bool ok = true;
+               for (std::size_t i = 1; i < infl.size(); ++i) {
+                 ok = ok && (low ? infl[i] < infl[i - 1] : infl[i] > infl[i - 1]);
+               }
+               return CheckResult{ok, detail};
+             },
+             {ids.begin(), ids.end() - 1}});
+      }
+      if (n == 1 && set == FrequencySet::high) {
+        f.notes = [](const std::vector<Assignment>& extra) {
+          // Section 3.4.2 quotes about 3500 rad/s for the lowest high-set frequency (ERRATA 9).
+          SweepSpec base;
+          const TireParams p = sweep_base(base, extra);
+          std::vector<std::string> notes;
+          for (int k = 0; k <= 1; ++k) {
+            for (const auto& r : natural_frequencies(p, extensible_free(), k, 0.0)) {
+              if (r.set == FrequencySet::high && r.branch == Branch::forward) {
+                notes.push_back("Lowest high-set frequencies at Ω = 0, EA = " + num(p.EA) +
+                                " N: n = " + std::to_string(k) + ": " + num(r.omega_rad_s) +
+                                " rad/s (" + num(r.f_hz()) + " Hz). Section 3.4.2 says about "
+                                "3500 rad/s (560 Hz); see the errata section.");
+                break;
+              }
+            }
+          }
+          return notes;
+        };
+      }
+      out.push_back(std::move(f));
+    }
+  }
+}
+
+// ---- Figs. 3.2, 3.3 -----------------------------------------------------------------------------
+
+const std::vector<double> kFoundationFamily = {2e5, 5e5, 1e6, 2e6};  // kw [N/m^2]
+
+std::string kw_tag(double kw) { return "kw" + num(kw); }
+
+CheckResult saturation_widens(const DataTable& t, const std::string& label,
+                              const std::vector<std::string>& tags) {
+  const auto x = t.column("EA_N");
+  std::vector<double> sat;
+  std::string detail = "EA where the (+) root reaches 99 % of its EA = 1e8 N value:";
+  for (const auto& tag : tags) {
+    sat.push_back(saturation_x(x, t.column("omega_" + label + "_" + tag + "_fwd_rad_s")));
+    detail += " " + num(sat.back()) + " N";
+  }
+  bool ok = true;
+  for (std::size_t i = 1; i < sat.size(); ++i) ok = ok && sat[i] > sat[i - 1];
+  return {ok, detail + " (kw ascending)"};
+}
+
+void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
+  for (const FrequencySet set : {FrequencySet::low, FrequencySet::high}) {
+    constexpr double kOmega = 50.0;
+    FigureSpec f;
+    const bool low = set == FrequencySet::low;
+    f.id = low ? "3.2a" : "3.2b";
+    f.caption = "The influence of foundation stiffness on the ω_ni-EA relations (kv = 0.6 kw, "
+                "Ω = 50 rad/s)";
+    f.panel = low ? "(a) n = 2, low set" : "(b) n = 2, high set";
+    f.settings = settings(extensible_free(), kOmega);
+    f.settings.push_back({"kw family", "2e5, 5e5, 1e6, 2e6 N/m^2, kv = 0.6 kw"});
+    f.swept = {"EA", "kw", "kv"};
+    SweepSpec s;
+    s.Omega_rad_s = kOmega;
+    s.x_key = "EA";
+    s.x_column = "EA_N";
+    s.x_values = logspace(1e4, 1e8, 81);
+    s.groups.clear();
+    std::vector<std::string> tags;
+    for (double kw : kFoundationFamily) {
+      s.groups.push_back({kw_tag(kw), "k_w = " + num(kw) + " N/m^2", "", {{"kw", kw}}});
+      tags.push_back(kw_tag(kw));
+    }
+    s.couplings = {{"kv", "kw", 0.6}};
+    const std::string label = low ? "n2_low" : "n2_high";
+    s.quantities.push_back({label, "n = 2", 2, set, extensible_free(), true, 0, false});
+    f.sweep = s;
+    f.plot.xlabel = "extensional stiffness EA [N]";
+    f.plot.ylabel = kOmegaLabel;
+    f.plot.logx = true;
+    f.plot.extra = "set key left top";
+    if (low) {
+      f.checks.push_back({"larger foundation stiffness widens the EA range over which the low "
+                          "set depends on EA",
+                          [label, tags](const DataTable& t, const DataLookup&) {
+                            return saturation_widens(t, label, tags);
+                          }});
+    } else {
+      f.checks.push_back(
+          {"the high set grows without limit for every foundation stiffness",
+           [label, tags](const DataTable& t, const DataLookup&) {
+             constexpr double kTolSlope = 0.05;  // log-log slope 1/2 at large EA
+             const auto x = t.column("EA_N");
+             bool ok = true;
+             std::string detail = "d log ω / d log EA over 1e7..1e8 N:";
+             for (const auto& tag : tags) {
+               const auto y = checks::abs_column(t, "omega_" + label + "_" + tag + "_fwd_rad_s");
+               const double slope = checks::loglog_slope(x, y, x.size() - 21, x.size() - 1);
+               ok = ok && std::abs(slope - 0.5) < kTolSlope;
+               detail += " " + num(slope);
+             }
+             return CheckResult{ok, detail};
+           }});
+    }
+    out.push_back(std::move(f));
+  }
+
+  constexpr double kOmega3 = 100.0;
+  FigureSpec f;
+  f.id = "3.3";
+  f.caption = "Three dimensional description of the effect of foundation stiffness on the "
+              "ω_ni-EA relations (kv = 0.6 kw, n = 3, Ω = 100 rad/s, low set)";
+  f.settings = settings(extensible_free(), kOmega3);
+  f.settings.push_back({"kv", "0.6 kw"});
+  f.swept = {"EA", "kw", "kv"};
+  SweepSpec s;
+  s.Omega_rad_s = kOmega3;
+  s.x_key = "EA";
+  s.x_column = "EA_N";
+  s.x_values = logspace(1e4, 1e8, 33);
+  s.y_key = "kw";
+  s.y_column = "kw_N_per_m2";
+  s.y_values = linspace(2e5, 2e6, 10);
+  s.couplings = {{"kv", "kw", 0.6}};
+  s.quantities.push_back({"n3_low", "n = 3", 3, FrequencySet::low, extensible_free(), true, 0,
+                          false});
+  f.sweep = s;
+  f.plot.xlabel = "EA [N]";
+  f.plot.ylabel = "k_w [N/m^2]";
+  f.plot.zlabel = "ω_{3i} [rad/s]";
+  f.plot.logx = true;
+  f.plot.extra = "set view 60,30\nset key at screen 0.98,0.95";
+  f.checks.push_back(
+      {"larger foundation stiffness widens the EA range over which the low set depends on EA",
+       [](const DataTable& t, const DataLookup&) {
+         const auto x = t.column("EA_N");
+         const auto kw = t.column("kw_N_per_m2");
+         const auto y = t.column(fwd("n3_low"));
+         std::vector<double> sat;
+         std::string detail = "EA of 99 % saturation for kw = 2e5 .. 2e6 N/m^2:";
+         for (std::size_t b = 0; b < t.rows.size(); b += t.block_rows) {
+           std::vector<double> xb(x.begin() + b, x.begin() + b + t.block_rows);
+           std::vector<double> yb(y.begin() + b, y.begin() + b + t.block_rows);
+           sat.push_back(saturation_x(xb, yb));
+           detail += " " + num(sat.back());
+         }
+         bool ok = true;
+         for (std::size_t i = 1; i < sat.size(); ++i) ok = ok && sat[i] >= sat[i - 1];
+         ok = ok && sat.back() > sat.front();
+         (void)kw;
+         return CheckResult{ok, detail};
+       }});
+  f.checks.push_back({"the negative branch lies on one side (ω < 0), the positive on the other",
+                      [](const DataTable& t, const DataLookup&) {
+                        const auto p = t.column(fwd("n3_low"));
+                        const auto m = t.column(bwd("n3_low"));
+                        bool ok = true;
+                        for (std::size_t i = 0; i < p.size(); ++i) ok = ok && p[i] > 0 && m[i] < 0;
+                        return CheckResult{ok, ok ? "all (+) roots > 0, all (−) roots < 0"
+                                                  : "a root has the wrong sign"};
+                      }});
+  out.push_back(std::move(f));
+}
+
+// ---- Fig. 3.4 -----------------------------------------------------------------------------------
+
+void add_fig_3_4(std::vector<FigureSpec>& out) {
+  constexpr double kOmega = 50.0;
+  const char letters[] = "abcdef";
+  const int orders[] = {2, 4, 6};
+  for (int k = 0; k < 3; ++k) {
+    const int n = orders[k];
+    for (const FrequencySet set : {FrequencySet::low, FrequencySet::high}) {
+      const int panel = 2 * k + (set == FrequencySet::high ? 1 : 0);
+      FigureSpec f;
+      f.id = std::string("3.4") + letters[panel];
+      f.caption = "The influence of bending stiffness on the natural frequencies ω_ni "
+                  "(Ω = 50 rad/s)";
+      f.panel = "(" + std::string(1, letters[panel]) + ") n = " + std::to_string(n) + ", " +
+                set_name(set) + " set";
+      f.settings = settings(extensible_free(), kOmega);
+      f.swept = {"EI"};
+      SweepSpec s;
+      s.Omega_rad_s = kOmega;
+      s.x_key = "EI";
+      s.x_column = "EI_N_m2";
+      s.x_values = logspace(0.01, 100, 81);
+      const std::string label = "n" + std::to_string(n) + "_" + set_name(set);
+      s.quantities.push_back({label, "n = " + std::to_string(n), n, set, extensible_free(), true,
+                              1, false});
+      f.sweep = s;
+      f.plot.xlabel = "bending stiffness EI [N m^2]";
+      f.plot.ylabel = kOmegaLabel;
+      f.plot.logx = true;
+      f.plot.extra = "set key left top";
+      if (set == FrequencySet::low && n == 6) {
+        f.checks.push_back(
+            {"EI barely matters for low n and changes the low set for high n",
+             [](const DataTable& t, const DataLookup& lookup) {
+               // Relative change of the (+) root over the plotted EI = 0.01 .. 100 N m^2:
+               // "barely" is below 10 % over these four decades, "changes" is more than doubling.
+               constexpr double kBarely = 0.10;
+               constexpr double kChanges = 1.0;
+               const DataTable* t2 = lookup("3.4a");
+               if (t2 == nullptr) return CheckResult{false, "panel 3.4a missing"};
+               const double c2 = checks::relative_rise(checks::abs_column(*t2, fwd("n2_low")));
+               const double c6 = checks::relative_rise(checks::abs_column(t, fwd("n6_low")));
+               // relative_rise is (last - first) / last; as a ratio to the first value:
+               const double r2 = c2 / (1.0 - c2);
+               const double r6 = c6 / (1.0 - c6);
+               return CheckResult{r2 < kBarely && r6 > kChanges,
+                                  "relative change over EI = 0.01..100 N m^2: n = 2: " + num(r2) +
+                                      ", n = 6: " + num(r6)};
+             },
+             {"3.4a"}});
+      }
+      f.checks.push_back({"the frequencies do not decrease with EI",
+                          [label](const DataTable& t, const DataLookup&) {
+                            const auto y = checks::abs_column(t, fwd(label));
+                            const bool ok = checks::non_decreasing(y, kTolMonotone);
+                            return CheckResult{ok, ok ? "monotone" : "NOT monotone"};
+                          }});
+      out.push_back(std::move(f));
+    }
+  }
+}
+
+// ---- Fig. 3.5 -----------------------------------------------------------------------------------
+
+void add_fig_3_5(std::vector<FigureSpec>& out) {
+  constexpr double kOmega = 100.0;
+  const char letters[] = "abc";
+  for (int n = 2; n <= 4; ++n) {
+    FigureSpec f;
+    f.id = std::string("3.5") + letters[n - 2];
+    f.caption = "The influence of foundation stiffnesses on natural frequencies ω_ni "
+                "(Ω = 100 rad/s, low set)";
+    f.panel = "(" + std::string(1, letters[n - 2]) + ") n = " + std::to_string(n);
+    f.settings = settings(extensible_free(), kOmega);
+    f.settings.push_back({"families", "kw varied (kv = Table 3.1), kv varied (kw = Table 3.1)"});
+    f.swept = {"kw", "kv"};
+    SweepSpec s;
+    s.Omega_rad_s = kOmega;
+    s.x_key = "kw";
+    s.x_column = "k_N_per_m2";
+    s.x_values = logspace(1e5, 2e6, 61);
+    s.groups = {{"kw", "k_w varied", "kw", {}}, {"kv", "k_v varied", "kv", {}}};
+    const std::string label = "n" + std::to_string(n) + "_low";
+    s.quantities.push_back({label, "n = " + std::to_string(n), n, FrequencySet::low,
+                            extensible_free(), true, 0, false});
+    f.sweep = s;
+    f.plot.xlabel = "foundation stiffness k_w or k_v [N/m^2]";
+    f.plot.ylabel = kOmegaLabel;
+    f.plot.logx = true;
+    f.plot.extra = "set key left top";
+    f.checks.push_back(
+        {"the frequencies rise with kw and with kv; kw matters more than kv",
+         [label](const DataTable& t, const DataLookup&) {
+           bool rising = true;
+           for (const char* g : {"kw", "kv"}) {
+             for (const char* b : {"fwd", "bwd"}) {
+               const auto y = checks::abs_column(
+                   t, "omega_" + label + "_" + g + "_" + b + "_rad_s");
+               rising = rising && checks::non_decreasing(y, kTolMonotone) && y.back() > y.front();
+             }
+           }
+           const auto yw = checks::abs_column(t, "omega_" + label + "_kw_fwd_rad_s");
+           const auto yv = checks::abs_column(t, "omega_" + label + "_kv_fwd_rad_s");
+           const double dw = yw.back() - yw.front();
+           const double dv = yv.back() - yv.front();
+           return CheckResult{rising && dw > dv,
+                              std::string(rising ? "all branches rise" : "NOT all rising") +
+                                  "; rise of (+) over 1e5..2e6 N/m^2: kw " + num(dw) +
+                                  " rad/s, kv " + num(dv) + " rad/s"};
+         }});
+    out.push_back(std::move(f));
+  }
+}
+
+// ---- Fig. 3.6 -----------------------------------------------------------------------------------
+
+void add_fig_3_6(std::vector<FigureSpec>& out) {
+  const char letters[] = "abcdef";
+  for (int n = 1; n <= 6; ++n) {
+    FigureSpec f;
+    f.id = std::string("3.6") + letters[n - 1];
+    f.caption = "The bifurcation effect of natural frequencies (ω_ni) due to rotation (low set)";
+    f.panel = "(" + std::string(1, letters[n - 1]) + ") n = " + std::to_string(n);
+    f.settings = settings(inextensible_free(), 0.0);
+    f.settings.back() = {"Omega", "0 .. 600 rad/s (beyond the suggested 300 rad/s, so that the "
+                                  "minimum of Eq. (3.32) for n = 2, at about 500 rad/s, shows)"};
+    f.swept = {"Omega"};
+    SweepSpec s;
+    s.x_key = "Omega";
+    s.x_column = "Omega_rad_s";
+    s.x_values = linspace(0.0, 600.0, 241);
+    const std::string label = "n" + std::to_string(n) + "_low";
+    s.quantities.push_back({label, "n = " + std::to_string(n), n, FrequencySet::low,
+                            inextensible_free(), true, 1, false});
+    f.sweep = s;
+    f.plot.xlabel = "rotating speed Ω [rad/s]";
+    f.plot.ylabel = kOmegaLabel;
+    f.plot.extra = "set key left top";
+    f.checks.push_back(
+        {"the root splits into two branches when rotating",
+         [label](const DataTable& t, const DataLookup&) {
+           constexpr double kTolEqual = 1e-9;  // the two roots coincide at Omega = 0
+           const auto p = checks::abs_column(t, fwd(label));
+           const auto m = checks::abs_column(t, bwd(label));
+           const double d0 = std::abs(p[0] - m[0]) / p[0];
+           const double d1 = std::abs(p.back() - m.back()) / p.back();
+           return CheckResult{d0 < kTolEqual && d1 > 0.01,
+                              "relative split at Ω = 0: " + num(d0) + ", at 600 rad/s: " + num(d1)};
+         }});
+    if (n == 1) {
+      f.checks.push_back(
+          {"for n = 1 the branches are Ω ± const, the constant of Eq. (3.30)",
+           [](const DataTable& t, const DataLookup&) {
+             constexpr double kTolConst = 1e-8;  // root polishing precision, relative
+             const TireParams p = preset("bohm");
+             // Eq. (3.30): omega = Omega +/- sqrt((2 pi R rhoA + m)(kw + kv) / (2 rhoA m))
+             const double c = std::sqrt((2.0 * std::numbers::pi * p.R * p.rhoA + p.m) *
+                                        (p.kw + p.kv) / (2.0 * p.rhoA * p.m));
+             const auto O = t.column("Omega_rad_s");
+             const auto f1 = t.column(fwd("n1_low"));
+             const auto b1 = t.column(bwd("n1_low"));
+             double dev = 0.0;
+             for (std::size_t i = 0; i < O.size(); ++i) {
+               dev = std::max(dev, std::abs(f1[i] - O[i] - c) / c);
+               dev = std::max(dev, std::abs(b1[i] - O[i] + c) / c);
+             }
+             return CheckResult{dev < kTolConst, "Eq. (3.30) constant " + num(c) +
+                                                     " rad/s; max relative deviation " + num(dev)};
+           }});
+    } else {
+      f.checks.push_back(
+          {"one branch rises monotonically, the other dips to the minimum of Eq. (3.32) and "
+           "rises",
+           [label, n](const DataTable& t, const DataLookup&) {
+             const TireParams p = preset("bohm");
+             const double nn = n;
+             const double R4 = std::pow(p.R, 4);
+             // Eq. (3.32): the speed of the minimum of the backward branch
+             const double k = (p.EI / R4 * (1 - nn * nn) - p.p0 * p.b / p.R) * nn * nn *
+                                  (1 - nn * nn) + p.kv + p.kw * nn * nn;
+             const double O2 = 4 * (1 + nn * nn) /
+                               (p.rhoA * std::pow(1 - nn * nn, 2) * nn * nn *
+                                (std::pow(nn, 4) - 2 * nn * nn - 3)) * k;
+             const double Omin = std::sqrt(O2);
+             const auto O = t.column("Omega_rad_s");
+             const auto up = checks::abs_column(t, fwd(label));
+             const auto dn = checks::abs_column(t, bwd(label));
+             const std::size_t i = checks::argmin(dn);
+             const double step = O[1] - O[0];
+             // the grid minimum lies within one and a half grid steps of the exact minimum
+             const bool ok = checks::non_decreasing(up, kTolMonotone) && up.back() > up.front() &&
+                             i > 0 && i + 1 < dn.size() && std::abs(O[i] - Omin) <= 1.5 * step;
+             return CheckResult{ok, "minimum of |ω−| at Ω = " + num(O[i]) +
+                                        " rad/s on the grid, Eq. (3.32): " + num(Omin) +
+                                        " rad/s; (+) branch " +
+                                        (checks::non_decreasing(up, kTolMonotone)
+                                             ? "monotone"
+                                             : "NOT monotone")};
+           }});
+    }
+    out.push_back(std::move(f));
+  }
+}
+
+// ---- Figs. 3.7, 3.8 -----------------------------------------------------------------------------
+
+void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
+  constexpr double kOmega = 50.0;
+  constexpr int kPoints = 181;
+  {
+    FigureSpec f;
+    f.id = "3.7";
+    f.caption = "Mode shapes of the ring model";
+    f.panel = "orders n = 1..4, forward (top) and backward (bottom) modes of the low set, "
+              "Ω = 50 rad/s, t = 0";
+    f.settings = settings(extensible_free(), kOmega);
+    f.custom = [](const std::vector<Assignment>& extra) {
+      SweepSpec base;
+      const TireParams p = sweep_base(base, extra);
+      std::vector<ShapeRequest> req;
+      for (const Branch b : {Branch::forward, Branch::backward}) {
+        for (int n = 1; n <= 4; ++n) {
+          req.push_back({n, FrequencySet::low, b,
+                         "n" + std::to_string(n) + (b == Branch::forward ? "_fwd" : "_bwd"),
+                         "n = " + std::to_string(n) +
+                             (b == Branch::forward ? ", forward" : ", backward")});
+        }
+      }
+      return mode_shape_figure(p, extensible_free(), kOmega, req, 2, 4, kPoints);
+    };
+    f.checks.push_back({"shapes of order n = 1..4 have n waves; forward and backward pairs",
+                        [](const DataTable& t, const DataLookup&) {
+                          constexpr double kZero = 1e-9;  // normalized amplitude 1
+                          bool ok = true;
+                          std::string detail = "sign changes of w around the ring:";
+                          for (int n = 1; n <= 4; ++n) {
+                            for (const char* b : {"_fwd", "_bwd"}) {
+                              const int c = checks::periodic_sign_changes(
+                                  t.column("w_n" + std::to_string(n) + b), kZero);
+                              ok = ok && c == 2 * n;
+                              detail += ' ';
+                              detail += std::to_string(c);
+                            }
+                          }
+                          return CheckResult{ok, detail + " (expected 2n)"};
+                        }});
+    out.push_back(std::move(f));
+  }
+  {
+    FigureSpec f;
+    f.id = "3.8";
+    f.caption = "The zeroth mode shapes of the ring model";
+    f.panel = "breathing mode (ω_01, high set) and rotational mode (ω_02, low set), n = 0, "
+              "Ω = 0";
+    f.settings = settings(extensible_free(), 0.0);
+    f.custom = [](const std::vector<Assignment>& extra) {
+      SweepSpec base;
+      const TireParams p = sweep_base(base, extra);
+      const std::vector<ShapeRequest> req = {
+          {0, FrequencySet::high, Branch::forward, "breathing", "breathing mode"},
+          {0, FrequencySet::low, Branch::forward, "rotational", "rotational mode"}};
+      FigureData d = mode_shape_figure(p, extensible_free(), 0.0, req, 1, 2, kPoints);
+      // Eq. (3.33): the closed forms at Omega = 0, shown for comparison
+      const double w01 = std::sqrt((p.EA / (p.R * p.R) - p.p0 * p.b / p.R + p.kw) / p.rhoA);
+      const double w02 = std::sqrt((p.Ir + 2 * std::numbers::pi * p.rhoA * std::pow(p.R, 3)) /
+                                   (p.Ir * p.rhoA) * p.kv);
+      d.notes.push_back("Eq. (3.33a) ω_01 = " + num(w01) + " rad/s, Eq. (3.33b) ω_02 = " +
+                        num(w02) + " rad/s.");
+      return d;
+    };
+    f.checks.push_back(
+        {"the breathing mode keeps the circle and changes the radius; the rotational mode turns "
+         "the ring",
+         [](const DataTable& t, const DataLookup&) {
+           constexpr double kTolShape = 1e-9;  // decoupled exactly at Omega = 0
+           const auto wb = t.column("w_breathing");
+           const auto vb = t.column("v_breathing");
+           const auto wr = t.column("w_rotational");
+           const auto vr = t.column("v_rotational");
+           const bool ok = checks::relative_spread(wb) < kTolShape &&
+                           checks::max_abs(vb) < kTolShape * checks::max_abs(wb) &&
+                           checks::relative_spread(vr) < kTolShape &&
+                           checks::max_abs(wr) < kTolShape * checks::max_abs(vr);
+           return CheckResult{ok, "breathing: w spread " + num(checks::relative_spread(wb)) +
+                                      ", |v|max " + num(checks::max_abs(vb)) +
+                                      "; rotational: v spread " +
+                                      num(checks::relative_spread(vr)) + ", |w|max " +
+                                      num(checks::max_abs(wr))};
+         }});
+    out.push_back(std::move(f));
+  }
+}
+
+}  // namespace
+
+void add_chapter3_figures(std::vector<FigureSpec>& out) {
+  add_fig_3_1(out);
+  add_fig_3_2_3_3(out);
+  add_fig_3_4(out);
+  add_fig_3_5(out);
+  add_fig_3_6(out);
+  add_fig_3_7_3_8(out);
+}
+
+}  // namespace ringtire::report

@@ -1,0 +1,125 @@
+// Chapter 8 figures: the Pirelli P4 175/70R13 tire with the stiffnesses estimated from Table 8.1
+// (Section 8.2.3). In-extensible ring, fixed wheel, Omega = 0, follower pressure term.
+#include <cmath>
+#include <numbers>
+
+#include "reports/checks.h"
+#include "reports/figure.h"
+#include "reports/mode_shapes.h"
+#include "reports/tables.h"
+#include "reports/thesis_tables.h"
+
+namespace ringtire::report {
+namespace {
+
+using checks::num;
+
+ModeOptions fixed_inextensible() {
+  ModeOptions o;
+  o.ring = RingType::inextensible;
+  o.wheel = WheelType::fixed;
+  return o;
+}
+
+std::vector<std::pair<std::string, std::string>> ch8_settings() {
+  return {{"ring", "in-extensible"},
+          {"wheel", "fixed"},
+          {"pressure term", "follower"},
+          {"Omega", "0 rad/s"},
+          {"stiffnesses", "EI, kw, kv estimated from Table 8.1 (n = 0, 5, 6), Eq. (8.3)"}};
+}
+
+// prefix + n (appending, which also avoids a false -Wrestrict of GCC 12 on operator+)
+std::string with_number(const char* prefix, int n) {
+  std::string s(prefix);
+  s += std::to_string(n);
+  return s;
+}
+
+}  // namespace
+
+void add_chapter8_figures(std::vector<FigureSpec>& out) {
+  {
+    FigureSpec f;
+    f.id = "8.2";
+    f.chapter = 8;
+    f.preset = "pirelli-heavy";
+    f.caption = "The comparison of theoretical and experimental natural frequencies of the "
+                "Pirelli tire with a fixed wheel";
+    f.settings = ch8_settings();
+    f.custom = [](const std::vector<Assignment>& extra) {
+      const TireParams p = pirelli_estimated("pirelli-heavy", extra);
+      FigureData d;
+      d.table.columns = {"n", "measured_hz", "calculated_hz"};
+      for (const auto& row : thesis::table_8_1()) {
+        const auto r =
+            find_root(p, fixed_inextensible(), row.n, 0.0, FrequencySet::low, Branch::forward);
+        d.table.add_row({static_cast<double>(row.n), row.fixed_hz,
+                         r ? std::abs(r->omega_rad_s) / (2 * std::numbers::pi) : NAN});
+      }
+      Plot plot;
+      plot.xlabel = "order n";
+      plot.ylabel = "natural frequency f_n [Hz]";
+      plot.extra = "set key left top\nset xrange [-0.5:6.5]\nset xtics 1";
+      plot.curves.push_back({"1:(column('calculated_hz'))", "calculated (model)", 1, false, false,
+                             false});
+      plot.curves.push_back({"1:(column('measured_hz'))", "measured (Table 8.1)", 2, false, false,
+                             true});
+      d.plots.push_back(plot);
+      return d;
+    };
+    f.checks.push_back(
+        {"theory and experiment agree within a few percent",
+         [](const DataTable& t, const DataLookup&) {
+           // "A few percent": every order within 3 % (Table 8.4's largest error is 2.02 %).
+           constexpr double kFewPercent = 3.0;
+           const auto m = t.column("measured_hz");
+           const auto c = t.column("calculated_hz");
+           double worst = 0.0;
+           for (std::size_t i = 0; i < m.size(); ++i) {
+             worst = std::max(worst, 100.0 * std::abs(c[i] - m[i]) / m[i]);
+           }
+           return CheckResult{worst < kFewPercent, "largest deviation " + num(worst) + " %"};
+         }});
+    out.push_back(std::move(f));
+  }
+  {
+    FigureSpec f;
+    f.id = "8.3";
+    f.chapter = 8;
+    f.preset = "pirelli-heavy";
+    f.caption = "The measured mode shapes of the Pirelli tire with a fixed wheel";
+    f.panel = "the thesis prints no numbers for the measured shapes: shown are the model's mode "
+              "shapes of the Pirelli tire, n = 0..6";
+    f.settings = ch8_settings();
+    f.custom = [](const std::vector<Assignment>& extra) {
+      const TireParams p = pirelli_estimated("pirelli-heavy", extra);
+      std::vector<ShapeRequest> req;
+      for (int n = 0; n <= 6; ++n) {
+        req.push_back({n, FrequencySet::low, Branch::forward, with_number("n", n),
+                       with_number("n = ", n)});
+      }
+      FigureData d = mode_shape_figure(p, fixed_inextensible(), 0.0, req, 2, 4, 181);
+      d.notes.push_back("Model mode shapes, not measurements: the thesis shows the measured "
+                        "shapes only as pictures.");
+      return d;
+    };
+    f.checks.push_back({"the shape of order n = 1..6 has n waves",
+                        [](const DataTable& t, const DataLookup&) {
+                          constexpr double kZero = 1e-9;
+                          bool ok = true;
+                          std::string detail = "sign changes of w:";
+                          for (int n = 1; n <= 6; ++n) {
+                            const int c = checks::periodic_sign_changes(
+                                t.column(with_number("w_n", n)), kZero);
+                            ok = ok && c == 2 * n;
+                            detail += ' ';
+                              detail += std::to_string(c);
+                          }
+                          return CheckResult{ok, detail + " (expected 2n)"};
+                        }});
+    out.push_back(std::move(f));
+  }
+}
+
+}  // namespace ringtire::report

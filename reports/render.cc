@@ -1,0 +1,125 @@
+#include "reports/render.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gnuplot-iostream.h>
+#include <kainjow/mustache.hpp>
+#include <sstream>
+
+#include "reports/embedded.h"
+
+namespace ringtire::report {
+namespace fs = std::filesystem;
+namespace mu = kainjow::mustache;
+
+namespace {
+
+/// gnuplot single-quoted strings: a quote is doubled.
+std::string gp_quote(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+std::string gnuplot_script(const std::string& id, const std::string& title, const FigureData& d,
+                           const std::string& csv_path, const std::string& kind,
+                           const std::string& output_path) {
+  const bool multi = d.plots.size() > 1;
+  const int width = multi ? 300 * d.cols : 720;
+  const int height = multi ? 320 * d.rows : 480;
+  mu::data data;
+  data.set("id", id);
+  data.set("style", std::string(embedded_file("templates/gnuplot/style.gp")));
+  data.set("terminal", kind == "svg"
+                           ? "svg size " + std::to_string(width) + "," + std::to_string(height) +
+                                 " dynamic enhanced font 'Helvetica,11' background rgb 'white'"
+                           : "pngcairo size " + std::to_string(width * 3 / 2) + "," +
+                                 std::to_string(height * 3 / 2) +
+                                 " enhanced font 'Helvetica,14' background rgb 'white'");
+  data.set("output", gp_quote(output_path));
+  data.set("multiplot", multi);
+  data.set("rows", std::to_string(d.rows));
+  data.set("cols", std::to_string(d.cols));
+  data.set("title", gp_quote(title));
+  mu::data plots{mu::data::type::list};
+  for (const auto& p : d.plots) {
+    mu::data pd;
+    pd.set("cell_title", gp_quote(multi ? p.title : (p.title.empty() ? title : p.title)));
+    pd.set("xlabel", gp_quote(p.xlabel));
+    pd.set("ylabel", gp_quote(p.ylabel));
+    if (!p.zlabel.empty()) pd.set("zlabel", gp_quote(p.zlabel));
+    pd.set("logx", p.logx);
+    pd.set("logy", p.logy);
+    pd.set("square", p.square);
+    pd.set("no_axes", p.no_axes);
+    pd.set("surface", p.surface);
+    pd.set("extra", p.extra);
+    pd.set("command", p.surface ? "splot" : "plot");
+    mu::data curves{mu::data::type::list};
+    for (std::size_t i = 0; i < p.curves.size(); ++i) {
+      const Curve& c = p.curves[i];
+      mu::data cd;
+      cd.set("data", gp_quote(csv_path));
+      cd.set("using", c.using_expr);
+      cd.set("with", c.points ? "points" : "lines");
+      const int base = c.thin ? 8 : ((c.style - 1) % 7 + 1);
+      cd.set("ls", std::to_string(base + (c.dashed ? 10 : 0)));
+      if (!c.title.empty()) cd.set("title", gp_quote(c.title));
+      cd.set("last", i + 1 == p.curves.size());
+      curves.push_back(cd);
+    }
+    pd.set("curves", curves);
+    plots.push_back(pd);
+  }
+  data.set("plots", plots);
+  mu::mustache tmpl{std::string(embedded_file("templates/gnuplot/figure.gp.mustache"))};
+  if (!tmpl.is_valid()) throw std::runtime_error("figure.gp.mustache: " + tmpl.error_message());
+  return tmpl.render(data);
+}
+
+std::string render_figure(const std::string& dir, const std::string& stem, const std::string& id,
+                          const std::string& title, const FigureData& d) {
+  const fs::path base = fs::absolute(fs::path(dir));
+  const std::string csv = (base / (stem + ".csv")).string();
+  const fs::path err = base / (stem + ".gnuplot-errors.tmp");
+  // One gnuplot process writes both files (its start-up is a good part of the cost).
+  std::string script;
+  for (const std::string kind : {"svg", "png"}) {
+    script += gnuplot_script(id, title, d, csv, kind, (base / (stem + "." + kind + ".tmp")).string());
+    script += "\nset output\n";
+  }
+  {
+    Gnuplot gp("gnuplot 2>'" + gp_quote(err.string()) + "'");
+    gp << script << "exit\n";
+  }  // the destructor closes the pipe and waits for gnuplot
+  const std::string err_text = slurp(err);
+  std::error_code ec;
+  fs::remove(err, ec);
+  // gnuplot warnings (e.g. an empty range) count as problems as well
+  std::string problems = err_text;
+  for (const std::string kind : {"svg", "png"}) {
+    const fs::path final_path = base / (stem + "." + kind);
+    const fs::path tmp = base / (stem + "." + kind + ".tmp");
+    if (!fs::exists(tmp) || fs::file_size(tmp) == 0) {
+      fs::remove(tmp, ec);
+      if (problems.empty()) problems = kind + ": gnuplot wrote no output";
+      continue;
+    }
+    fs::rename(tmp, final_path);
+  }
+  return problems;
+}
+
+}  // namespace ringtire::report

@@ -1,0 +1,540 @@
+#include "reports/report.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <kainjow/mustache.hpp>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "reports/embedded.h"
+#include "reports/render.h"
+#include "ringtire/version.h"
+
+namespace ringtire::report {
+namespace fs = std::filesystem;
+namespace mu = kainjow::mustache;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string fmt(double v, const char* f = "%.4g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+void write_file(const fs::path& p, const std::string& content) {
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("writing '" + tmp.string() + "' failed");
+  }
+  fs::rename(tmp, p);
+}
+
+std::string chapter_title(int ch) {
+  switch (ch) {
+    case 3: return "Natural frequencies and modes";
+    case 5: return "Rolling contact with a flat road";
+    case 6: return "The free tire-wheel system";
+    case 7: return "Boundary conditions (Cases I, II, III)";
+    case 8: return "Parameter estimation and validation (Pirelli P4 175/70R13)";
+    default: return "";
+  }
+}
+
+int table_chapter(const std::string& id) { return id.rfind("3.", 0) == 0 ? 3 : 8; }
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  return buf;
+}
+
+std::string params_text(const TireParams& p) {
+  std::string s;
+  for (const auto& info : param_table()) {
+    s += (s.empty() ? "" : ", ") + std::string(info.key) + "=" + fmt(p.*info.field, "%.10g") +
+         " " + info.unit;
+  }
+  return s;
+}
+
+std::vector<std::string> provenance(const ReportOptions& o, const std::string& what,
+                                    const std::string& preset_name, const TireParams* p,
+                                    const std::vector<std::pair<std::string, std::string>>& s) {
+  std::vector<std::string> lines = {
+      std::string("ringtire ") + kVersion + " (" + kGitCommit + "): " + o.command_line, what};
+  if (p != nullptr) lines.push_back("preset " + preset_name + "; parameters: " + params_text(*p));
+  std::string settings;
+  for (const auto& [k, v] : s) settings += (settings.empty() ? "" : "; ") + k + ": " + v;
+  if (!settings.empty()) lines.push_back("settings: " + settings);
+  std::string extra;
+  for (const auto& [k, v] : o.extra) extra += (extra.empty() ? "" : ", ") + k + "=" + fmt(v, "%.10g");
+  if (!extra.empty()) lines.push_back("--set " + extra);
+  return lines;
+}
+
+// ---- errata (docs/errata.md) as sections of paragraphs and list items ---------------------------
+
+mu::data errata_data() {
+  mu::data sections{mu::data::type::list};
+  std::string text;
+  try {
+    text = std::string(embedded_file("docs/errata.md"));
+  } catch (const std::out_of_range&) {
+    return sections;
+  }
+  mu::data current;
+  mu::data items{mu::data::type::list};
+  std::string heading;
+  std::string para;
+  bool any = false;
+  auto flush_para = [&] {
+    if (!para.empty()) {
+      items.push_back(mu::data{"text", para});
+      para.clear();
+    }
+  };
+  auto flush_section = [&] {
+    flush_para();
+    if (any) {
+      mu::data sec;
+      sec.set("heading", heading);
+      sec.set("items", items);
+      sections.push_back(sec);
+    }
+    items = mu::data{mu::data::type::list};
+    any = false;
+  };
+  std::istringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) {
+    if (line.rfind("#", 0) == 0) {
+      flush_section();
+      heading = line.substr(line.find_first_not_of('#'));
+      if (!heading.empty() && heading[0] == ' ') heading.erase(0, 1);
+      any = true;
+      continue;
+    }
+    const bool item_start = line.rfind("- ", 0) == 0 ||
+                            (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])) &&
+                             line.find(". ") != std::string::npos &&
+                             line.find(". ") < 4);
+    if (line.find_first_not_of(' ') == std::string::npos) {
+      flush_para();
+    } else if (item_start) {
+      flush_para();
+      para = line;
+      any = true;
+    } else {
+      para += (para.empty() ? "" : " ") + line.substr(line.find_first_not_of(' '));
+      any = true;
+    }
+  }
+  flush_section();
+  return sections;
+}
+
+}  // namespace
+
+std::string figure_stem(const std::string& id) { return "fig-" + id; }
+
+std::vector<const FigureSpec*> select_figures(const std::vector<std::string>& only) {
+  const auto& all = figure_registry();
+  std::set<std::string> chosen;
+  bool any_table = false;
+  for (const auto& want : only) {
+    if (want == "tables" || want.rfind("table-", 0) == 0) {
+      if (want != "tables") {
+        const std::string tid = want.substr(6);
+        if (tid != "3.2" && tid != "8.3" && tid != "8.4" && tid != "8.5" && tid != "8.6") {
+          throw InputError("--only: unknown table '" + want +
+                           "'; tables: table-3.2, table-8.3, table-8.4, table-8.5, table-8.6");
+        }
+      }
+      any_table = true;
+      continue;
+    }
+    bool matched = false;
+    for (const auto& f : all) {
+      const bool panel_of = f.id.size() == want.size() + 1 && f.id.rfind(want, 0) == 0 &&
+                            std::isalpha(static_cast<unsigned char>(f.id.back()));
+      if (f.id == want || panel_of) {
+        chosen.insert(f.id);
+        matched = true;
+      }
+    }
+    if (!matched) {
+      std::string ids;
+      for (const auto& f : all) ids += (ids.empty() ? "" : ", ") + f.id;
+      throw InputError("--only: no figure '" + want + "'; figures: " + ids +
+                       "; tables: table-3.2, table-8.3 .. table-8.6, or 'tables'");
+    }
+  }
+  (void)any_table;
+  // the figures whose data a selected figure's checks compare with
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& f : all) {
+      if (!chosen.count(f.id)) continue;
+      for (const auto& c : f.checks) {
+        for (const auto& n : c.needs) grew = chosen.insert(n).second || grew;
+      }
+    }
+  }
+  std::vector<const FigureSpec*> out;
+  for (const auto& f : all) {
+    if (only.empty() || chosen.count(f.id)) out.push_back(&f);
+  }
+  return out;
+}
+
+bool tables_selected(const std::vector<std::string>& only, const std::string& table_id) {
+  if (only.empty()) return true;
+  for (const auto& w : only) {
+    if (w == "tables" || w == "table-" + table_id) return true;
+  }
+  return false;
+}
+
+std::vector<FigureResult> compute_figures(const std::vector<const FigureSpec*>& figures,
+                                          const std::vector<Assignment>& extra, int threads) {
+  std::vector<FigureResult> results(figures.size());
+  // Validate the overrides once, before the parallel region (InputError for misuse).
+  for (const auto* f : figures) {
+    if (f->pending.empty()) (void)figure_params(*f, extra);
+  }
+  const long n = static_cast<long>(figures.size());
+  // Figures differ widely in cost (a surface vs. a table of seven roots): dynamic scheduling
+  // balances them; each result slot is written by one thread only, so the data are the same for
+  // any thread count.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : 1)
+  for (long i = 0; i < n; ++i) {
+    FigureResult& r = results[static_cast<std::size_t>(i)];
+    r.spec = figures[static_cast<std::size_t>(i)];
+    if (!r.spec->pending.empty()) {
+      r.status = "not yet computed";
+      r.message = r.spec->pending;
+      continue;
+    }
+    const auto t0 = Clock::now();
+    try {
+      r.data = compute_figure(*r.spec, extra, 1);
+      if (r.spec->notes) {
+        for (auto& s : r.spec->notes(extra)) r.data.notes.push_back(std::move(s));
+      }
+      r.status = "computed";
+    } catch (const std::exception& e) {
+      r.status = "failed";
+      r.message = e.what();
+    }
+    r.compute_s = seconds_since(t0);
+  }
+  // Checks after all data exist (some compare panels).
+  std::map<std::string, const DataTable*> by_id;
+  for (const auto& r : results) {
+    if (r.status == "computed") by_id[r.spec->id] = &r.data.table;
+  }
+  const DataLookup lookup = [&](const std::string& id) -> const DataTable* {
+    const auto it = by_id.find(id);
+    return it == by_id.end() ? nullptr : it->second;
+  };
+  for (auto& r : results) {
+    if (r.status != "computed") continue;
+    for (const auto& c : r.spec->checks) {
+      CheckOutcome o;
+      o.claim = c.claim;
+      try {
+        const CheckResult cr = c.run(r.data.table, lookup);
+        o.pass = cr.pass;
+        o.detail = cr.detail;
+      } catch (const std::exception& e) {
+        o.pass = false;
+        o.detail = std::string("check failed to run: ") + e.what();
+      }
+      r.checks.push_back(std::move(o));
+    }
+  }
+  return results;
+}
+
+ReportResult run_report(const ReportOptions& o) {
+  const auto t_start = Clock::now();
+  if (o.out_dir.empty()) throw InputError("--out: the report folder must not be empty");
+  if (o.out_dir.find('\'') != std::string::npos) {
+    throw InputError("--out '" + o.out_dir + "': the folder name must not contain a quote");
+  }
+  if (o.threads < 1 || o.threads > 256) {
+    throw InputError("--threads " + std::to_string(o.threads) + ": must be in [1, 256]");
+  }
+  ReportResult res;
+  const auto selected = select_figures(o.only);
+  for (const auto& [k, v] : o.extra) {
+    TireParams probe;
+    set_param(probe, k, v);  // InputError for an unknown key or a value out of range
+  }
+
+  const fs::path out = fs::absolute(fs::path(o.out_dir));
+  const fs::path work = out.string() + ".partial";
+  std::error_code ec;
+  fs::remove_all(work, ec);
+  fs::create_directories(work);
+
+  res.figures = compute_figures(selected, o.extra, o.threads);
+  for (auto& t : compute_tables(o.extra)) {
+    if (tables_selected(o.only, t.id)) res.tables.push_back(std::move(t));
+  }
+
+  // Data files, then plots (one gnuplot process per figure, in parallel).
+  for (auto& r : res.figures) {
+    if (r.status != "computed") continue;
+    const FigureSpec& f = *r.spec;
+    const TireParams p = figure_params(f, o.extra);
+    std::vector<std::pair<std::string, std::string>> s = f.settings;
+    std::string swept;
+    for (const auto& k : f.swept) swept += (swept.empty() ? "" : ", ") + k;
+    if (!swept.empty()) s.push_back({"axes", swept});
+    write_file(work / (figure_stem(f.id) + ".csv"),
+               to_csv(r.data.table, provenance(o, "figure " + f.id + ": " + f.caption +
+                                                      (f.panel.empty() ? "" : "; " + f.panel),
+                                               f.preset, &p, s)));
+  }
+  for (const auto& t : res.tables) {
+    write_file(work / ("table-" + t.id + ".csv"),
+               to_csv(t.data, provenance(o, "Table " + t.id + ": " + t.title, "", nullptr,
+                                         t.settings)));
+  }
+  if (o.plots) {
+    const long n = static_cast<long>(res.figures.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(o.threads)
+    for (long i = 0; i < n; ++i) {
+      FigureResult& r = res.figures[static_cast<std::size_t>(i)];
+      if (r.status != "computed") continue;
+      const auto t0 = Clock::now();
+      const bool multi = r.data.plots.size() > 1;
+      const std::string title =
+          "Fig. " + r.spec->id + (multi || r.spec->panel.empty() ? "" : " " + r.spec->panel);
+      const std::string problems =
+          render_figure(work.string(), figure_stem(r.spec->id), r.spec->id, title, r.data);
+      if (!problems.empty()) r.message = "gnuplot: " + problems;
+      r.render_s = seconds_since(t0);
+    }
+  }
+
+  for (const auto& r : res.figures) {
+    if (r.status == "failed") ++res.failed_figures;
+    if (o.plots && r.status == "computed" &&
+        (!fs::exists(work / (figure_stem(r.spec->id) + ".svg")) ||
+         !fs::exists(work / (figure_stem(r.spec->id) + ".png")))) {
+      ++res.failed_figures;
+    }
+    for (const auto& c : r.checks) res.failed_checks += c.pass ? 0 : 1;
+  }
+
+  // ---- manifest --------------------------------------------------------------------------------
+  nlohmann::json manifest;
+  manifest["ringtire_version"] = kVersion;
+  manifest["commit"] = kGitCommit;
+  manifest["command"] = o.command_line;
+  manifest["generated"] = utc_now();
+  manifest["threads"] = o.threads;
+  manifest["complete"] = o.only.empty();
+  manifest["only"] = o.only;
+  nlohmann::json setj = nlohmann::json::object();
+  for (const auto& [k, v] : o.extra) setj[k] = v;
+  manifest["set"] = setj;
+  manifest["figures"] = nlohmann::json::array();
+  for (const auto& r : res.figures) {
+    nlohmann::json fj;
+    fj["id"] = r.spec->id;
+    fj["status"] = r.status;
+    fj["message"] = r.message;
+    fj["compute_s"] = r.compute_s;
+    fj["render_s"] = r.render_s;
+    if (r.status == "computed") fj["csv"] = figure_stem(r.spec->id) + ".csv";
+    fj["checks"] = nlohmann::json::array();
+    for (const auto& c : r.checks) {
+      fj["checks"].push_back({{"claim", c.claim}, {"pass", c.pass}, {"detail", c.detail}});
+    }
+    manifest["figures"].push_back(fj);
+  }
+  manifest["tables"] = nlohmann::json::array();
+  for (const auto& t : res.tables) manifest["tables"].push_back("table-" + t.id);
+
+  // ---- HTML --------------------------------------------------------------------------------------
+  mu::data page;
+  page.set("version", std::string(kVersion));
+  page.set("commit", std::string(kGitCommit));
+  page.set("command", o.command_line);
+  page.set("generated", utc_now());
+  page.set("threads", std::to_string(o.threads));
+  std::string extra_text;
+  for (const auto& [k, v] : o.extra) extra_text += (extra_text.empty() ? "" : ", ") + k + " = " + fmt(v, "%.10g");
+  page.set("overrides", extra_text.empty() ? std::string("none") : extra_text);
+
+  int n_computed = 0, n_pending = 0, n_checks = 0;
+  std::map<int, mu::data> chapter_figs;
+  std::map<int, mu::data> chapter_tabs;
+  mu::data timing{mu::data::type::list};
+  for (const auto& r : res.figures) {
+    const FigureSpec& f = *r.spec;
+    mu::data fd;
+    fd.set("id", f.id);
+    fd.set("caption", f.caption);
+    if (!f.panel.empty()) fd.set("panel", f.panel);
+    const bool computed = r.status == "computed";
+    const std::string stem = figure_stem(f.id);
+    if (computed) {
+      ++n_computed;
+      fd.set("computed", true);
+      fd.set("svg", stem + ".svg");
+      fd.set("png", stem + ".png");
+      fd.set("csv", stem + ".csv");
+    } else if (r.status == "not yet computed") {
+      ++n_pending;
+      fd.set("pending", r.message);
+    } else {
+      fd.set("failed", r.message);
+    }
+    if (computed && !r.message.empty()) fd.set("problem", r.message);
+    mu::data notes{mu::data::type::list};
+    for (const auto& nt : r.data.notes) notes.push_back(mu::data{"text", nt});
+    fd.set("notes", notes);
+    mu::data checks{mu::data::type::list};
+    for (const auto& c : r.checks) {
+      ++n_checks;
+      mu::data cd;
+      cd.set("claim", c.claim);
+      cd.set("detail", c.detail);
+      cd.set("cls", c.pass ? "pass" : "fail");
+      cd.set("mark", c.pass ? "✓" : "✗");
+      checks.push_back(cd);
+    }
+    fd.set("checks", checks);
+    fd.set("has_checks", !r.checks.empty());
+    if (f.pending.empty()) {
+      const TireParams p = figure_params(f, o.extra);
+      mu::data params{mu::data::type::list};
+      for (const auto& info : param_table()) {
+        mu::data pd;
+        pd.set("key", std::string(info.key));
+        bool swept = false;
+        for (const auto& k : f.swept) swept = swept || k == info.key;
+        pd.set("value", swept ? std::string("axis") : fmt(p.*info.field, "%.6g"));
+        pd.set("unit", std::string(info.unit));
+        pd.set("help", std::string(info.help));
+        params.push_back(pd);
+      }
+      fd.set("params", params);
+      fd.set("has_params", true);
+      fd.set("preset", f.preset);
+      mu::data settings{mu::data::type::list};
+      for (const auto& [k, v] : f.settings) {
+        mu::data sd;
+        sd.set("name", k);
+        sd.set("value", v);
+        settings.push_back(sd);
+      }
+      fd.set("settings", settings);
+    }
+    if (!chapter_figs.count(f.chapter)) chapter_figs[f.chapter] = mu::data{mu::data::type::list};
+    chapter_figs[f.chapter].push_back(fd);
+    mu::data td;
+    td.set("id", f.id);
+    td.set("status", r.status);
+    td.set("compute_ms", fmt(1e3 * r.compute_s, "%.1f"));
+    td.set("render_ms", fmt(1e3 * r.render_s, "%.1f"));
+    timing.push_back(td);
+  }
+  for (const auto& t : res.tables) {
+    mu::data td;
+    td.set("id", t.id);
+    td.set("title", t.title);
+    td.set("csv", "table-" + t.id + ".csv");
+    mu::data header{mu::data::type::list};
+    for (const auto& h : t.header) header.push_back(mu::data{"text", h});
+    td.set("header", header);
+    mu::data rows{mu::data::type::list};
+    for (const auto& row : t.cells) {
+      mu::data cells{mu::data::type::list};
+      for (const auto& c : row) cells.push_back(mu::data{"text", c});
+      rows.push_back(mu::data{"cells", cells});
+    }
+    td.set("rows", rows);
+    mu::data settings{mu::data::type::list};
+    for (const auto& [k, v] : t.settings) {
+      mu::data sd;
+      sd.set("name", k);
+      sd.set("value", v);
+      settings.push_back(sd);
+    }
+    td.set("settings", settings);
+    mu::data notes{mu::data::type::list};
+    for (const auto& nt : t.notes) notes.push_back(mu::data{"text", nt});
+    td.set("notes", notes);
+    const int ch = table_chapter(t.id);
+    if (!chapter_tabs.count(ch)) chapter_tabs[ch] = mu::data{mu::data::type::list};
+    chapter_tabs[ch].push_back(td);
+  }
+  mu::data chapters{mu::data::type::list};
+  for (int ch : {3, 5, 6, 7, 8}) {
+    if (!chapter_figs.count(ch) && !chapter_tabs.count(ch)) continue;
+    mu::data cd;
+    cd.set("number", std::to_string(ch));
+    cd.set("title", chapter_title(ch));
+    cd.set("figures", chapter_figs.count(ch) ? chapter_figs[ch] : mu::data{mu::data::type::list});
+    cd.set("tables", chapter_tabs.count(ch) ? chapter_tabs[ch] : mu::data{mu::data::type::list});
+    chapters.push_back(cd);
+  }
+  page.set("chapters", chapters);
+  page.set("errata", errata_data());
+  page.set("timing", timing);
+  page.set("n_figures", std::to_string(res.figures.size()));
+  page.set("n_computed", std::to_string(n_computed));
+  page.set("n_pending", std::to_string(n_pending));
+  page.set("n_checks", std::to_string(n_checks));
+  page.set("n_failed_checks", std::to_string(res.failed_checks));
+  page.set("all_checks_pass", res.failed_checks == 0);
+  res.seconds = seconds_since(t_start);
+  page.set("total_s", fmt(res.seconds, "%.2f"));
+  manifest["seconds"] = res.seconds;
+
+  mu::mustache tmpl{std::string(embedded_file("templates/report.html.mustache"))};
+  if (!tmpl.is_valid()) throw std::runtime_error("report.html.mustache: " + tmpl.error_message());
+  write_file(work / "index.html", tmpl.render(page));
+  write_file(work / "report.css", std::string(embedded_file("templates/report.css")));
+  write_file(work / "report.json", manifest.dump(2) + "\n");
+
+  // Move the finished report into place.
+  if (fs::exists(out)) {
+    const fs::path old = out.string() + ".old";
+    fs::remove_all(old, ec);
+    fs::rename(out, old);
+    fs::rename(work, out);
+    fs::remove_all(old, ec);
+  } else {
+    if (out.has_parent_path()) fs::create_directories(out.parent_path());
+    fs::rename(work, out);
+  }
+  return res;
+}
+
+}  // namespace ringtire::report

@@ -1,0 +1,34 @@
+#pragma once
+// The thesis tables the report reproduces (3.2, 8.3, 8.4, 8.5, 8.6): computed values side by
+// side with the printed ones (reports/thesis_tables) and the deviation, with the model settings.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reports/data_table.h"
+#include "reports/estimation.h"
+#include "reports/sweep_spec.h"
+
+namespace ringtire::report {
+
+struct ReportTable {
+  std::string id;      ///< "3.2" -> table-3.2.csv
+  std::string title;   ///< the thesis caption
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::vector<std::string> header;                 ///< display header
+  std::vector<std::vector<std::string>> cells;     ///< display rows, formatted
+  DataTable data;                                  ///< the numbers, for the CSV and report-diff
+  std::vector<std::string> notes;
+};
+
+/// The Pirelli tire of Ch. 8 (preset pirelli-heavy or pirelli-light, then `extra`) with EI, kw,
+/// kv estimated from the fixed-wheel frequencies n = 0, 5, 6 of Table 8.1 (Section 8.2.3),
+/// unrounded (docs/errata.md: Table 8.4 was computed from the unrounded estimates).
+TireParams pirelli_estimated(const std::string& preset_name, const std::vector<Assignment>& extra);
+StiffnessEstimate pirelli_estimate(const std::vector<Assignment>& extra);
+
+/// Tables 3.2, 8.3, 8.4, 8.5, 8.6 in that order.
+std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra);
+
+}  // namespace ringtire::report
