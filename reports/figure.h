@@ -26,6 +26,7 @@ struct Curve {
   bool dashed = false;    ///< the negative (backward) branch, as Fig. 3.6
   bool thin = false;      ///< reference lines (limits, undeformed ring)
   bool points = false;    ///< markers instead of lines (measurements)
+  std::string data;       ///< CSV file to read; "" = the figure's own CSV
 };
 
 /// One plot (a panel, or one cell of a multiplot).
@@ -63,7 +64,8 @@ struct CheckResult {
 
 /// One "must show" claim of FIGURES.md and its test on the data.
 struct Check {
-  using Fn = std::function<CheckResult(const DataTable&, const DataLookup&)>;
+  /// The figure's data, the other figures' data and the parameters the figure was computed with.
+  using Fn = std::function<CheckResult(const DataTable&, const DataLookup&, const TireParams&)>;
   Check(std::string claim_text, Fn fn, std::vector<std::string> needed = {})
       : claim(std::move(claim_text)), run(std::move(fn)), needs(std::move(needed)) {}
   std::string claim;

@@ -101,13 +101,13 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
       f.plot.extra = "set key left top";
 
       f.checks.push_back({"the negative branch differs from the positive one (Coriolis)",
-                          [label](const DataTable& t, const DataLookup&) {
+                          [label](const DataTable& t, const DataLookup&, const TireParams&) {
                             return branches_differ(t, label);
                           }});
       if (set == FrequencySet::high) {
         f.checks.push_back(
             {"the high set grows without limit, about as sqrt(EA)",
-             [label](const DataTable& t, const DataLookup&) {
+             [label](const DataTable& t, const DataLookup&, const TireParams&) {
                // Over the last decade of EA the log-log slope tends to 1/2.
                constexpr double kTolSlope = 0.05;
                const auto x = t.column("EA_N");
@@ -122,7 +122,7 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
         const std::string inext = "n" + std::to_string(n) + "_inext";
         f.checks.push_back(
             {"the low set rises with EA, then saturates at the in-extensible value",
-             [label, inext](const DataTable& t, const DataLookup&) {
+             [label, inext](const DataTable& t, const DataLookup&, const TireParams&) {
                // At EA = 1e8 N the extensible low set is within 0.5 % of the in-extensible ring.
                constexpr double kTolLimit = 5e-3;
                const auto y = checks::abs_column(t, fwd(label));
@@ -150,7 +150,7 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
         f.checks.push_back(
             {low ? "the influence of EA on the low set shrinks with n"
                  : "the influence of EA on the high set grows with n",
-             [ids, low](const DataTable&, const DataLookup& lookup) {
+             [ids, low](const DataTable&, const DataLookup& lookup, const TireParams&) {
                // Influence: relative rise of the forward root over EA = 1e4 .. 1e8 N.
                std::vector<double> infl;
                std::string detail = "relative rise over the EA range, n = 1..5:";
@@ -248,13 +248,13 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
     if (low) {
       f.checks.push_back({"larger foundation stiffness widens the EA range over which the low "
                           "set depends on EA",
-                          [label, tags](const DataTable& t, const DataLookup&) {
+                          [label, tags](const DataTable& t, const DataLookup&, const TireParams&) {
                             return saturation_widens(t, label, tags);
                           }});
     } else {
       f.checks.push_back(
           {"the high set grows without limit for every foundation stiffness",
-           [label, tags](const DataTable& t, const DataLookup&) {
+           [label, tags](const DataTable& t, const DataLookup&, const TireParams&) {
              constexpr double kTolSlope = 0.05;  // log-log slope 1/2 at large EA
              const auto x = t.column("EA_N");
              bool ok = true;
@@ -298,7 +298,7 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
   f.plot.extra = "set view 60,30\nset key at screen 0.98,0.95";
   f.checks.push_back(
       {"larger foundation stiffness widens the EA range over which the low set depends on EA",
-       [](const DataTable& t, const DataLookup&) {
+       [](const DataTable& t, const DataLookup&, const TireParams&) {
          const auto x = t.column("EA_N");
          const auto kw = t.column("kw_N_per_m2");
          const auto y = t.column(fwd("n3_low"));
@@ -317,7 +317,7 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
          return CheckResult{ok, detail};
        }});
   f.checks.push_back({"the negative branch lies on one side (ω < 0), the positive on the other",
-                      [](const DataTable& t, const DataLookup&) {
+                      [](const DataTable& t, const DataLookup&, const TireParams&) {
                         const auto p = t.column(fwd("n3_low"));
                         const auto m = t.column(bwd("n3_low"));
                         bool ok = true;
@@ -362,7 +362,7 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
       if (set == FrequencySet::low && n == 6) {
         f.checks.push_back(
             {"EI barely matters for low n and changes the low set for high n",
-             [](const DataTable& t, const DataLookup& lookup) {
+             [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
                // Relative change of the (+) root over the plotted EI = 0.01 .. 100 N m^2:
                // "barely" is below 10 % over these four decades, "changes" is more than doubling.
                constexpr double kBarely = 0.10;
@@ -381,7 +381,7 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
              {"3.4a"}});
       }
       f.checks.push_back({"the frequencies do not decrease with EI",
-                          [label](const DataTable& t, const DataLookup&) {
+                          [label](const DataTable& t, const DataLookup&, const TireParams&) {
                             const auto y = checks::abs_column(t, fwd(label));
                             const bool ok = checks::non_decreasing(y, kTolMonotone);
                             return CheckResult{ok, ok ? "monotone" : "NOT monotone"};
@@ -421,7 +421,7 @@ void add_fig_3_5(std::vector<FigureSpec>& out) {
     f.plot.extra = "set key left top";
     f.checks.push_back(
         {"the frequencies rise with kw and with kv; kw matters more than kv",
-         [label](const DataTable& t, const DataLookup&) {
+         [label](const DataTable& t, const DataLookup&, const TireParams&) {
            bool rising = true;
            for (const char* g : {"kw", "kv"}) {
              for (const char* b : {"fwd", "bwd"}) {
@@ -469,7 +469,7 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     f.plot.extra = "set key left top";
     f.checks.push_back(
         {"the root splits into two branches when rotating",
-         [label](const DataTable& t, const DataLookup&) {
+         [label](const DataTable& t, const DataLookup&, const TireParams&) {
            constexpr double kTolEqual = 1e-9;  // the two roots coincide at Omega = 0
            const auto p = checks::abs_column(t, fwd(label));
            const auto m = checks::abs_column(t, bwd(label));
@@ -481,9 +481,8 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     if (n == 1) {
       f.checks.push_back(
           {"for n = 1 the branches are Ω ± const, the constant of Eq. (3.30)",
-           [](const DataTable& t, const DataLookup&) {
+           [](const DataTable& t, const DataLookup&, const TireParams& p) {
              constexpr double kTolConst = 1e-8;  // root polishing precision, relative
-             const TireParams p = preset("bohm");
              // Eq. (3.30): omega = Omega +/- sqrt((2 pi R rhoA + m)(kw + kv) / (2 rhoA m))
              const double c = std::sqrt((2.0 * std::numbers::pi * p.R * p.rhoA + p.m) *
                                         (p.kw + p.kv) / (2.0 * p.rhoA * p.m));
@@ -502,8 +501,7 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
       f.checks.push_back(
           {"one branch rises monotonically, the other dips to the minimum of Eq. (3.32) and "
            "rises",
-           [label, n](const DataTable& t, const DataLookup&) {
-             const TireParams p = preset("bohm");
+           [label, n](const DataTable& t, const DataLookup&, const TireParams& p) {
              const double nn = n;
              const double R4 = std::pow(p.R, 4);
              // Eq. (3.32): the speed of the minimum of the backward branch
@@ -560,7 +558,7 @@ void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
       return mode_shape_figure(p, extensible_free(), kOmega, req, 2, 4, kPoints);
     };
     f.checks.push_back({"shapes of order n = 1..4 have n waves; forward and backward pairs",
-                        [](const DataTable& t, const DataLookup&) {
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
                           constexpr double kZero = 1e-9;  // normalized amplitude 1
                           bool ok = true;
                           std::string detail = "sign changes of w around the ring:";
@@ -602,7 +600,7 @@ void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
     f.checks.push_back(
         {"the breathing mode keeps the circle and changes the radius; the rotational mode turns "
          "the ring",
-         [](const DataTable& t, const DataLookup&) {
+         [](const DataTable& t, const DataLookup&, const TireParams&) {
            constexpr double kTolShape = 1e-9;  // decoupled exactly at Omega = 0
            const auto wb = t.column("w_breathing");
            const auto vb = t.column("v_breathing");

@@ -61,16 +61,16 @@ void add_chapter8_figures(std::vector<FigureSpec>& out) {
       plot.xlabel = "order n";
       plot.ylabel = "natural frequency f_n [Hz]";
       plot.extra = "set key left top\nset xrange [-0.5:6.5]\nset xtics 1";
-      plot.curves.push_back({"1:(column('calculated_hz'))", "calculated (model)", 1, false, false,
-                             false});
-      plot.curves.push_back({"1:(column('measured_hz'))", "measured (Table 8.1)", 2, false, false,
-                             true});
+      plot.curves.push_back(
+          {"1:(column('calculated_hz'))", "calculated (model)", 1, false, false, false, ""});
+      plot.curves.push_back(
+          {"1:(column('measured_hz'))", "measured (Table 8.1)", 2, false, false, true, ""});
       d.plots.push_back(plot);
       return d;
     };
     f.checks.push_back(
         {"theory and experiment agree within a few percent",
-         [](const DataTable& t, const DataLookup&) {
+         [](const DataTable& t, const DataLookup&, const TireParams&) {
            // "A few percent": every order within 3 % (Table 8.4's largest error is 2.02 %).
            constexpr double kFewPercent = 3.0;
            const auto m = t.column("measured_hz");
@@ -105,7 +105,7 @@ void add_chapter8_figures(std::vector<FigureSpec>& out) {
       return d;
     };
     f.checks.push_back({"the shape of order n = 1..6 has n waves",
-                        [](const DataTable& t, const DataLookup&) {
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
                           constexpr double kZero = 1e-9;
                           bool ok = true;
                           std::string detail = "sign changes of w:";

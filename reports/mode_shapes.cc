@@ -44,10 +44,10 @@ FigureData mode_shape_figure(const TireParams& p, const ModeOptions& opt, double
     const std::string s = std::to_string(kScale);
     const std::string w = "column('w_" + r.tag + "')";
     const std::string v = "column('v_" + r.tag + "')";
-    plot.curves.push_back({"(cos($1)):(sin($1))", "", 8, true, true, false});
+    plot.curves.push_back({"(cos($1)):(sin($1))", "", 8, true, true, false, ""});
     plot.curves.push_back({"((1+" + s + "*" + w + ")*cos($1)-" + s + "*" + v + "*sin($1)):((1+" +
                                s + "*" + w + ")*sin($1)+" + s + "*" + v + "*cos($1))",
-                           "", 1, false, false, false});
+                           "", 1, false, false, false, ""});
     d.plots.push_back(plot);
   }
   for (int i = 0; i < points; ++i) {

@@ -71,7 +71,7 @@ std::string gnuplot_script(const std::string& id, const std::string& title, cons
     for (std::size_t i = 0; i < p.curves.size(); ++i) {
       const Curve& c = p.curves[i];
       mu::data cd;
-      cd.set("data", gp_quote(csv_path));
+      cd.set("data", gp_quote(c.data.empty() ? csv_path : c.data));
       cd.set("using", c.using_expr);
       cd.set("with", c.points ? "points" : "lines");
       const int base = c.thin ? 8 : ((c.style - 1) % 7 + 1);

@@ -263,7 +263,7 @@ std::vector<FigureResult> compute_figures(const std::vector<const FigureSpec*>& 
       CheckOutcome o;
       o.claim = c.claim;
       try {
-        const CheckResult cr = c.run(r.data.table, lookup);
+        const CheckResult cr = c.run(r.data.table, lookup, figure_params(*r.spec, extra));
         o.pass = cr.pass;
         o.detail = cr.detail;
       } catch (const std::exception& e) {

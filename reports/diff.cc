@@ -1,0 +1,315 @@
+#include "reports/diff.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <kainjow/mustache.hpp>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "reports/data_table.h"
+#include "reports/embedded.h"
+#include "reports/render.h"
+#include "ringtire/version.h"
+#include "solver/params.h"
+
+namespace ringtire::report {
+namespace fs = std::filesystem;
+namespace mu = kainjow::mustache;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// The data part of a CSV (provenance comments removed), for the bitwise "same" verdict.
+std::string data_lines(const std::string& text) {
+  std::string out;
+  std::istringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) {
+    if (!line.empty() && line[0] == '#') continue;
+    out += line + "\n";
+  }
+  return out;
+}
+
+/// Resonance positions of |y| over x: interior local maxima, refined by a parabola through the
+/// three points around each (in x, log|y|).
+std::vector<double> peaks(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<double> out;
+  for (std::size_t i = 1; i + 1 < y.size(); ++i) {
+    const double a = std::abs(y[i - 1]), b = std::abs(y[i]), c = std::abs(y[i + 1]);
+    if (!(b > a && b >= c) || a <= 0 || c <= 0) continue;
+    const double la = std::log(a), lb = std::log(b), lc = std::log(c);
+    const double den = la - 2 * lb + lc;
+    double t = den != 0 ? 0.5 * (la - lc) / den : 0.0;  // offset in grid steps, |t| <= 1/2
+    t = std::clamp(t, -0.5, 0.5);
+    out.push_back(t >= 0 ? x[i] + t * (x[i + 1] - x[i]) : x[i] + t * (x[i] - x[i - 1]));
+  }
+  return out;
+}
+
+bool strictly_increasing(const std::vector<double>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    if (!(v[i] > v[i - 1])) return false;
+  }
+  return v.size() > 2;
+}
+
+bool has_manifest_complete(const fs::path& dir) {
+  const fs::path m = dir / "report.json";
+  if (!fs::exists(m)) return true;  // a bare data folder (a baseline) counts as complete
+  try {
+    const auto j = nlohmann::json::parse(slurp(m));
+    return j.value("complete", true);
+  } catch (const std::exception&) {
+    return true;
+  }
+}
+
+std::set<std::string> csv_files(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".csv") out.insert(e.path().filename());
+  }
+  return out;
+}
+
+}  // namespace
+
+FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
+                  const std::string& new_text, const DiffOptions& o) {
+  FileDiff d;
+  d.file = file;
+  auto problem = [&](const std::string& p) {
+    d.regression = true;
+    if (d.problems.size() < 5) d.problems.push_back(p);
+  };
+  if (data_lines(baseline_text) == data_lines(new_text)) {
+    d.status = "same";
+    return d;
+  }
+  DataTable a, b;
+  try {
+    a = parse_data_csv(baseline_text, "baseline " + file);
+    b = parse_data_csv(new_text, "new " + file);
+  } catch (const std::exception& e) {
+    problem(e.what());
+    d.status = "REGRESSION";
+    return d;
+  }
+  if (a.columns != b.columns) {
+    problem("the columns differ");
+    d.status = "REGRESSION";
+    return d;
+  }
+  if (a.rows.size() != b.rows.size()) {
+    problem("rows: baseline " + std::to_string(a.rows.size()) + ", new " +
+            std::to_string(b.rows.size()));
+    d.status = "REGRESSION";
+    return d;
+  }
+  for (std::size_t c = 0; c < a.columns.size(); ++c) {
+    const bool freq = is_frequency_column(a.columns[c]);
+    const double rtol = freq ? o.freq_shift_tol : o.rtol;
+    for (std::size_t r = 0; r < a.rows.size(); ++r) {
+      const double x = a.rows[r][c];
+      const double y = b.rows[r][c];
+      if (std::isnan(x) || std::isnan(y)) {
+        if (std::isnan(x) != std::isnan(y)) {
+          problem(a.columns[c] + " row " + std::to_string(r + 1) + ": " +
+                  (std::isnan(x) ? "no value in the baseline, " + g(y) + " now"
+                                 : g(x) + " in the baseline, no value now"));
+        }
+        continue;
+      }
+      const double diff = std::abs(x - y);
+      const double rel = diff / std::max(std::abs(x), 1e-300);
+      if (rel > d.max_rel && diff > o.atol) {
+        d.max_rel = rel;
+        d.worst_column = a.columns[c];
+      }
+      if (diff > o.atol + rtol * std::abs(x)) {
+        problem(a.columns[c] + " row " + std::to_string(r + 1) + ": " + g(x) + " -> " + g(y) +
+                " (relative " + g(rel) + (freq ? ", frequency tolerance " : ", tolerance ") +
+                g(rtol) + ")");
+      }
+    }
+  }
+  // Resonance positions of series over a frequency axis.
+  if (!a.columns.empty() && is_frequency_column(a.columns[0])) {
+    const auto xa = a.column(a.columns[0]);
+    if (strictly_increasing(xa)) {
+      for (std::size_t c = 1; c < a.columns.size(); ++c) {
+        if (is_frequency_column(a.columns[c])) continue;
+        const auto pa = peaks(xa, a.column(a.columns[c]));
+        const auto pb = peaks(b.column(b.columns[0]), b.column(b.columns[c]));
+        if (pa.size() != pb.size()) {
+          problem(a.columns[c] + ": " + std::to_string(pa.size()) + " resonances in the baseline, " +
+                  std::to_string(pb.size()) + " now");
+          continue;
+        }
+        for (std::size_t k = 0; k < pa.size(); ++k) {
+          const double shift = std::abs(pb[k] - pa[k]) / pa[k];
+          if (shift > o.freq_shift_tol) {
+            problem(a.columns[c] + ": resonance " + std::to_string(k + 1) + " moved " + g(pa[k]) +
+                    " -> " + g(pb[k]) + " (relative " + g(shift) + ")");
+          }
+        }
+      }
+    }
+  }
+  d.status = d.regression ? "REGRESSION" : "within tolerance";
+  return d;
+}
+
+DiffResult diff_reports(const std::string& baseline_dir, const std::string& new_dir,
+                        const DiffOptions& o) {
+  for (const auto& [dir, what] : {std::pair{baseline_dir, "BASELINE_DIR"}, std::pair{new_dir, "NEW_DIR"}}) {
+    if (!fs::is_directory(dir)) {
+      throw InputError(std::string(what) + " '" + dir + "' is not a folder");
+    }
+  }
+  if (!(o.rtol >= 0) || !(o.atol >= 0) || !(o.freq_shift_tol >= 0)) {
+    throw InputError("--rtol, --atol and --freq-shift-tol must be >= 0 (got " + g(o.rtol) + ", " +
+                     g(o.atol) + ", " + g(o.freq_shift_tol) + ")");
+  }
+  const auto base_files = csv_files(baseline_dir);
+  const auto new_files = csv_files(new_dir);
+  if (base_files.empty()) {
+    throw InputError("BASELINE_DIR '" + baseline_dir + "' holds no CSV data files");
+  }
+  const bool complete = has_manifest_complete(new_dir);
+  DiffResult res;
+  for (const auto& f : base_files) {
+    if (!new_files.count(f)) {
+      FileDiff d;
+      d.file = f;
+      d.status = complete ? "missing" : "not in this report";
+      d.regression = complete;
+      if (complete) d.problems.push_back("not in the new report");
+      res.files.push_back(d);
+      continue;
+    }
+    res.files.push_back(diff_csv(f, slurp(fs::path(baseline_dir) / f),
+                                 slurp(fs::path(new_dir) / f), o));
+  }
+  for (const auto& f : new_files) {
+    if (base_files.count(f)) continue;
+    FileDiff d;
+    d.file = f;
+    d.status = "new";
+    res.files.push_back(d);
+  }
+  for (const auto& f : res.files) res.regressions += f.regression ? 1 : 0;
+  return res;
+}
+
+std::string write_diff_html(const DiffResult& result, const std::string& baseline_dir,
+                            const std::string& new_dir, const std::string& html_dir,
+                            const DiffOptions& o, const std::string& command_line) {
+  const fs::path out = fs::absolute(fs::path(html_dir));
+  fs::create_directories(out);
+  std::string problems;
+  mu::data rows{mu::data::type::list};
+  mu::data overlays{mu::data::type::list};
+  for (const auto& f : result.files) {
+    mu::data r;
+    r.set("file", f.file);
+    r.set("status", f.status);
+    r.set("cls", f.regression ? "fail" : (f.status == "same" || f.status == "within tolerance")
+                                            ? "pass"
+                                            : "other");
+    r.set("max_rel", f.max_rel > 0 ? g(f.max_rel) : std::string(""));
+    r.set("worst", f.worst_column);
+    std::string p;
+    for (const auto& s : f.problems) p += (p.empty() ? "" : "; ") + s;
+    r.set("problems", p);
+    rows.push_back(r);
+
+    const bool changed = f.status == "REGRESSION" || f.status == "within tolerance";
+    if (!changed || f.file.rfind("fig-", 0) != 0) continue;
+    // Overlay: every data column over the first (or the row number when that is not monotone).
+    const fs::path bpath = fs::absolute(fs::path(baseline_dir) / f.file);
+    const fs::path npath = fs::absolute(fs::path(new_dir) / f.file);
+    DataTable t;
+    try {
+      t = parse_data_csv(slurp(npath), f.file);
+    } catch (const std::exception& e) {
+      problems += f.file + ": " + e.what() + "\n";
+      continue;
+    }
+    const bool mono = strictly_increasing(t.column(t.columns[0]));
+    FigureData fd;
+    Plot plot;
+    plot.xlabel = mono ? t.columns[0] : "row";
+    plot.ylabel = "value";
+    plot.logx = mono && t.columns[0].find("_hz") == std::string::npos &&
+                t.column(t.columns[0]).front() > 0 &&
+                t.column(t.columns[0]).back() / t.column(t.columns[0]).front() > 100;
+    plot.extra = "set key outside right top";
+    int style = 1;
+    for (std::size_t c = 1; c < t.columns.size(); ++c) {
+      const std::string x = mono ? "1" : "0";
+      const std::string y = "(column('" + t.columns[c] + "'))";
+      plot.curves.push_back({x + ":" + y, "", 8, false, true, false, bpath.string()});
+      plot.curves.push_back({x + ":" + y, t.columns[c], style, false, false, false,
+                             npath.string()});
+      style = style % 7 + 1;
+    }
+    fd.plots.push_back(plot);
+    const std::string stem = "overlay-" + f.file.substr(0, f.file.size() - 4);
+    // render_figure reads "<stem>.csv" for curves without their own file: none here
+    const std::string err = render_figure(out.string(), stem, f.file,
+                                          f.file + ": baseline (grey) and new (colour)", fd);
+    if (!err.empty()) problems += f.file + ": " + err + "\n";
+    mu::data ov;
+    ov.set("file", f.file);
+    ov.set("svg", stem + ".svg");
+    overlays.push_back(ov);
+  }
+  mu::data page;
+  page.set("version", std::string(kVersion));
+  page.set("commit", std::string(kGitCommit));
+  page.set("command", command_line);
+  page.set("baseline", baseline_dir);
+  page.set("new", new_dir);
+  page.set("rtol", g(o.rtol));
+  page.set("atol", g(o.atol));
+  page.set("ftol", g(o.freq_shift_tol));
+  page.set("regressions", std::to_string(result.regressions));
+  page.set("ok", result.regressions == 0);
+  page.set("rows", rows);
+  page.set("overlays", overlays);
+  mu::mustache tmpl{std::string(embedded_file("templates/diff.html.mustache"))};
+  if (!tmpl.is_valid()) throw std::runtime_error("diff.html.mustache: " + tmpl.error_message());
+  const fs::path html = out / "index.html";
+  {
+    std::ofstream os(html.string() + ".tmp", std::ios::binary);
+    os << tmpl.render(page);
+  }
+  fs::rename(html.string() + ".tmp", html);
+  {
+    std::ofstream os((out / "report.css").string() + ".tmp", std::ios::binary);
+    os << embedded_file("templates/report.css");
+  }
+  fs::rename((out / "report.css").string() + ".tmp", out / "report.css");
+  return problems;
+}
+
+}  // namespace ringtire::report
