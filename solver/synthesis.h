@@ -1,0 +1,48 @@
+#pragma once
+// Receptance (modal) synthesis of the constrained tire-wheel system, Gong 1993 Ch. 7:
+//   Eq. (7.10):  partition U = H F into boundary DOFs b (prescribed displacement) and remainder
+//                DOFs r (prescribed force)
+//   Eq. (7.13):  F_b = H_bb^-1 (U_b - H_br F_r),  U_r = H_rb F_b + H_rr F_r
+//   Table 7.1:   Case I (V = 0, input W), Case II (V = 0, X = Z = 0, input W),
+//                Case III (V = W = 0, inputs F_x, F_z)
+//   Eqs. (7.15)-(7.22): the closed forms H_alpha1 ... H_gamma3.
+// DOF order as in Eq. (6.12): u = (v, w, theta_r, x, z), f = (p_v, p_w, T, f_x, f_z).
+
+#include <array>
+
+#include "solver/transfer.h"
+
+namespace ringtire {
+
+/// What is prescribed at a DOF: its displacement (a boundary DOF: constraint or displacement
+/// input) or its force (a remainder DOF: free, or a force input).
+enum class Prescribed { displacement, force };
+
+struct SynthesisResult {
+  Vector5c u = Vector5c::Zero();  ///< all displacements (prescribed ones copied)
+  Vector5c f = Vector5c::Zero();  ///< all forces (prescribed ones copied)
+  bool finite = true;             ///< false when H_bb is singular or a value is not finite
+};
+
+/// The general synthesis of Eqs. (7.10)-(7.14): for each DOF i either u_i or f_i is given in
+/// `value`; returns the complete response. H is the free-system matrix.
+SynthesisResult synthesize(const Matrix5c& H, const std::array<Prescribed, 5>& kind,
+                           const Vector5c& value);
+
+/// The three configurations of Table 7.1.
+enum class BoundaryCase { I, II, III };
+/// The prescribed kinds of a case (the constraints of Table 7.1; everything else force-free).
+std::array<Prescribed, 5> case_kinds(BoundaryCase c);
+
+/// The eight functions of Eqs. (7.15)-(7.22).
+struct CaseValues {
+  cdouble Ha1, Ha2, Hb1, Hb2, Hb3, Hg1, Hg2, Hg3;
+  bool finite = true;
+  [[nodiscard]] cdouble get(CaseFunction f) const;
+};
+/// The closed forms of Eqs. (7.15)-(7.22), with the alpha_ij of Eq. (7.14) for Case II.
+CaseValues case_functions_closed_form(const Matrix5c& H);
+/// The same functions from synthesize() (one unit input per function).
+CaseValues case_functions_generic(const Matrix5c& H);
+
+}  // namespace ringtire

@@ -1,0 +1,782 @@
+#include "solver/transfer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "solver/ring_coefficients.h"
+#include "solver/synthesis.h"
+
+namespace ringtire {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr cdouble kJ{0.0, 1.0};
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+bool finite(cdouble z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
+
+// 2 lambda sqrt(m k), with k clipped at 0 (a negative k'_n would mean an unstable order).
+double modal_damper(double lambda, double m, double k) {
+  return 2.0 * lambda * std::sqrt(m * std::max(k, 0.0));
+}
+// eta = 2 lambda sqrt(m / k): the ratio of the relative (stiffness-proportional) damper.
+double relative_ratio(double lambda, double m, double k) {
+  return k > 0.0 ? 2.0 * lambda * std::sqrt(m / k) : 0.0;
+}
+
+}  // namespace
+
+const char* to_string(DampingModel v) {
+  return v == DampingModel::thesis ? "thesis" : "relative";
+}
+const char* to_string(Quantity v) {
+  switch (v) {
+    case Quantity::receptance: return "receptance";
+    case Quantity::mobility: return "mobility";
+    case Quantity::accelerance: return "accelerance";
+  }
+  return "?";
+}
+DampingModel parse_damping_model(std::string_view s) {
+  if (s == "thesis") return DampingModel::thesis;
+  if (s == "relative") return DampingModel::relative;
+  throw InputError("--damping-model '" + std::string(s) + "' is not one of: thesis, relative");
+}
+Quantity parse_quantity(std::string_view s) {
+  if (s == "receptance") return Quantity::receptance;
+  if (s == "mobility") return Quantity::mobility;
+  if (s == "accelerance") return Quantity::accelerance;
+  throw InputError("--quantity '" + std::string(s) +
+                   "' is not one of: receptance, mobility, accelerance");
+}
+
+void FrfOptions::validate() const {
+  if (!std::isfinite(Omega_rad_s) || std::abs(Omega_rad_s) > 1e4) {
+    throw InputError("--speed (rotating speed Omega) = " + num(Omega_rad_s) +
+                     " rad/s is out of range: allowed [-10000, 10000] rad/s");
+  }
+  if (modes < 1 || modes > kMaxModes) {
+    throw InputError("--modes (highest order N) = " + std::to_string(modes) +
+                     " is out of range: allowed [1, " + std::to_string(kMaxModes) + "]");
+  }
+  if (!std::isfinite(phi_rad) || !std::isfinite(phi0_rad)) {
+    throw InputError("--points: the angles phi, phi0 must be finite (degrees)");
+  }
+}
+
+// ---- model --------------------------------------------------------------------------------------
+
+FrfModel::FrfModel(const TireParams& params, const FrfOptions& options)
+    : params_(params), options_(options) {
+  params_.validate();
+  options_.validate();
+  if (options_.ring == RingType::inextensible) {
+    build_inextensible();
+  } else {
+    build_extensible();
+  }
+}
+
+ModalDamped FrfModel::modal(int n) const {
+  // Section 4.2: m'_n, g'_n, k'_n; Eq. (4.9): c'_n = 2 lambda sqrt(m'_n k'_n)
+  const auto c = inextensible_modal(params_, options_.pressure, Frame::nonrotating, n,
+                                    options_.Omega_rad_s);
+  // The relative model's eta_n k'_n is the same number for the ring coordinate of every order.
+  return {c.m, c.g, c.k, modal_damper(params_.lambda, c.m, c.k)};
+}
+
+void FrfModel::build_inextensible() {
+  const TireParams& p = params_;
+  const double lam = p.lambda;
+  const bool rel = options_.damping == DampingModel::relative;
+  const auto wm = wheel_modal(p, Frame::nonrotating, options_.Omega_rad_s);
+  {
+    const auto a = modal(0);
+    o0.m0 = a.m;
+    o0.k0 = a.k;
+    o0.c0 = a.c;
+    o0.mr = wm.m_r;
+    o0.kr = wm.k_r;
+    o0.k0r = wm.k_0r;
+    if (rel) {
+      // relative: C_0 = eta_0 K'_0 (a damper in parallel with the tangential sidewall spring)
+      const double eta = relative_ratio(lam, a.m, a.k);
+      o0.cr = eta * wm.k_r;
+      o0.c0r = eta * wm.k_0r;
+    } else {
+      o0.cr = modal_damper(lam, wm.m_r, wm.k_r);  // Eq. (4.9a): c'_r = 2 lambda sqrt(m'_r k'_r)
+      o0.c0r = 0.0;
+    }
+  }
+  {
+    const auto a = modal(1);
+    o1.m1 = a.m;
+    o1.k1 = a.k;
+    o1.c1 = a.c;
+    o1.ma = wm.m_a;
+    o1.ka = wm.k_a;
+    o1.k12 = wm.k_12;
+    if (rel) {
+      // relative: C_1 = eta_1 K'_1 (dampers in parallel with the sidewall springs)
+      const double eta = relative_ratio(lam, a.m, a.k);
+      o1.ca = eta * wm.k_a;
+      o1.c12 = eta * wm.k_12;
+    } else {
+      o1.ca = modal_damper(lam, wm.m_a, wm.k_a);  // Eq. (4.9b): c'_a = 2 lambda sqrt(m'_a k'_a)
+      o1.c12 = 0.0;
+    }
+  }
+  const int N = options_.modes;
+  const double psi = options_.phi_rad - options_.phi0_rad;
+  cos1_ = std::cos(psi);
+  sin1_ = std::sin(psi);
+  const auto count = static_cast<std::size_t>(std::max(N - 1, 0));
+  for (auto* v : {&n_, &m_, &g_, &k_, &c_, &cos_, &sin_}) v->resize(count);
+  for (int n = 2; n <= N; ++n) {
+    const auto i = static_cast<std::size_t>(n - 2);
+    const auto a = modal(n);
+    n_[i] = n;
+    m_[i] = a.m;
+    g_[i] = a.g;
+    k_[i] = a.k;
+    c_[i] = a.c;
+    cos_[i] = std::cos(n * psi);
+    sin_[i] = std::sin(n * psi);
+  }
+  tail_ = {};
+  if (!options_.tail) return;
+  // Residual of the orders n > N: the low-frequency expansion of each term in s = j omega,
+  //   t11_n = 1/k - (c/k^2) s + ((c^2 - g^2)/k^3 - m/k^2) s^2 + O(s^3)
+  //   t12_n = -(g/k^2) s + (2 g c/k^3) s^2 + O(s^3)
+  // (from t11 = d/(d^2 + g^2 s^2), t12 = -g s/(d^2 + g^2 s^2), d = k + c s + m s^2, Eq. 6.8),
+  // summed with the weights of Eq. (6.11) once per model. The explicit tail runs to
+  // max(kTailOrders, 2N); beyond, the terms of H22 fall as n^-4 and their sum is below 1e-10 of
+  // H22 (docs/transfer-functions.md).
+  const int n_end = std::max(kTailOrders, 2 * N);
+  for (int n = N + 1; n <= n_end; ++n) {
+    const auto a = modal(n);
+    const double k = a.k, c = a.c, g = a.g, m = a.m;
+    const double ik = 1.0 / k, ik2 = ik * ik, ik3 = ik2 * ik;
+    const std::array<double, 3> t11{ik, -c * ik2, (c * c - g * g) * ik3 - m * ik2};
+    const std::array<double, 3> t12{0.0, -g * ik2, 2.0 * g * c * ik3};
+    const double cn = psi == 0.0 ? 1.0 : std::cos(n * psi);
+    const double sn = psi == 0.0 ? 0.0 : std::sin(n * psi);
+    const double nn = n;
+    for (std::size_t o = 0; o < 3; ++o) {
+      tail_.s11[o] += t11[o] * cn - t12[o] * sn;
+      tail_.s12[o] += nn * (t11[o] * sn + t12[o] * cn);
+      tail_.s22[o] += nn * nn * (t11[o] * cn - t12[o] * sn);
+    }
+  }
+}
+
+Receptance0 FrfModel::receptance0(double w) const {
+  // Eq. (6.8), n = 0 (a_0, theta_r; b_0 never enters T, ERRATA 12), with Eq. (4.9a)
+  const cdouble s{0.0, w};
+  const cdouble d0 = o0.m0 * s * s + o0.c0 * s + o0.k0;
+  const cdouble dr = o0.mr * s * s + o0.cr * s + o0.kr;
+  const cdouble e = o0.k0r + o0.c0r * s;
+  const cdouble det = d0 * dr - e * e;
+  return {dr / det, -e / det, d0 / det};
+}
+
+Receptance1 FrfModel::receptance1(double w) const {
+  // Eq. (6.8), n = 1, non-rotating frame: g'_1 = g'_a = 0, so the 4x4 block splits into (a_1, z)
+  // with coupling -k12 and (b_1, x) with +k23; both have the determinant d1 da - k12^2
+  // (the printed t_m1 uses k_1 for k12, ERRATA 14).
+  const cdouble s{0.0, w};
+  const cdouble d1 = o1.m1 * s * s + o1.c1 * s + o1.k1;
+  const cdouble da = o1.ma * s * s + o1.ca * s + o1.ka;
+  const cdouble e = o1.k12 + o1.c12 * s;
+  const cdouble det = d1 * da - e * e;
+  return {da / det, e / det, d1 / det};
+}
+
+void FrfModel::build_extensible() {
+  const TireParams& p = params_;
+  const double O = options_.Omega_rad_s;
+  const double lam = p.lambda;
+  const bool rel = options_.damping == DampingModel::relative;
+  const double piR = kPi * p.R;
+  const auto wm = wheel_modal(p, Frame::nonrotating, O);
+  const double cr_thesis = modal_damper(lam, wm.m_r, wm.k_r);
+  const double ca_thesis = modal_damper(lam, wm.m_a, wm.k_a);
+
+  // Rotating-frame matrices of Eqs. (3.3)-(3.5) for order n (any sign) at speed Om.
+  auto matrices = [&](int n, double Om, Eigen::Matrix3cd& M, Eigen::Matrix3cd& G,
+                      Eigen::Matrix3cd& K) {
+    M.setZero();
+    G.setZero();
+    K.setZero();
+    const auto ks = extensible_stiffness(p, options_.pressure, n, Om);
+    M(0, 0) = M(1, 1) = p.rhoA;                 // Eq. (3.3): m11 = m22 = rhoA
+    G(0, 1) = -2.0 * p.rhoA * Om;               // Eq. (3.3): g12 = -2 rhoA Omega
+    G(1, 0) = 2.0 * p.rhoA * Om;                // g21 = -g12
+    K(0, 0) = ks.k11;
+    K(0, 1) = kJ * ks.k12;                      // Eq. (3.3): K = [[k11, j k12], [-j k12, k22]]
+    K(1, 0) = -kJ * ks.k12;
+    K(1, 1) = ks.k22;
+    if (n == 0) {
+      M(2, 2) = p.Ir / (2.0 * piR);             // Eq. (3.5): m33 = Ir/(2 pi R)
+      K(1, 2) = K(2, 1) = -p.kv * p.R;          // k23 = k32 = -kv R
+      K(2, 2) = p.kv * p.R * p.R;               // k33 = kv R^2
+    } else if (n == 1 || n == -1) {
+      const double nn = n;
+      M(2, 2) = p.m / (4.0 * piR);                           // Eq. (3.4): m33 = m/(4 pi R)
+      G(2, 2) = kJ * (-nn * 2.0 * Om * p.m / (4.0 * piR));   // j g33, g33 = -2 n Omega m/(4piR)
+      K(0, 2) = K(2, 0) = -0.5 * p.kw;                       // k13 = k31 = -kw/2
+      K(1, 2) = kJ * (-0.5 * p.kv * nn);                     // j k23, k23 = -kv n/2
+      K(2, 1) = kJ * (0.5 * p.kv * nn);                      // j k32, k32 = -k23
+      K(2, 2) = 0.25 * (p.kw + p.kv) - p.m * Om * Om / (4.0 * piR);  // k33
+    }
+  };
+
+  const int N = options_.modes;
+  ext_.clear();
+  ext_.reserve(static_cast<std::size_t>(2 * N + 1));
+  auto make_order = [&](int n) {
+    ExtOrder o;
+    o.n = n;
+    o.size = (n >= -1 && n <= 1) ? 3 : 2;
+    matrices(n, O, o.M, o.G, o.K);
+    const auto a = modal(std::abs(n));  // in-extensible reference order |n|
+    o.D.setZero();
+    if (rel) {
+      // relative: D = eta_|n| K_n(Omega = 0); as EA -> inf the EA part acts along the constraint
+      // and the limit is the in-extensible eta_n K'_n (docs/transfer-functions.md)
+      Eigen::Matrix3cd M0, G0, K0;
+      matrices(n, 0.0, M0, G0, K0);
+      o.D = relative_ratio(lam, a.m, a.k) * K0;
+    } else {
+      // thesis-like: c'_|n| spread as c/(1+n^2) on w and v, so that tangential + d/dtheta of the
+      // radial equation gives the in-extensible c'_n; the wheel as Eq. (4.9)
+      const double d = a.c / (1.0 + static_cast<double>(n) * n);
+      o.D(0, 0) = o.D(1, 1) = d;
+      if (n == 0) o.D(2, 2) = cr_thesis;
+      if (n == 1 || n == -1) o.D(2, 2) = 0.25 * ca_thesis;  // rows divided by 4 pi R
+    }
+    o.e_phi = std::polar(1.0, n * options_.phi_rad);
+    o.e_phi0 = std::polar(1.0, -n * options_.phi0_rad);
+    return o;
+  };
+  for (int n = -N; n <= N; ++n) ext_.push_back(make_order(n));
+
+  ext_tail_ = {Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero()};
+  if (!options_.tail) return;
+  // Residual of |n| > N: X_n(omega) = [A0 + omega A1 + omega^2 A2]^-1 expanded to omega^2, with
+  // A0 = P_n(n Omega) (the static stiffness seen from the non-rotating frame), A1 = -2 n Omega M
+  // + j G + j D, A2 = -M.
+  const int n_end = std::max(kTailOrders, 2 * N);
+  const double psi = options_.phi_rad - options_.phi0_rad;
+  for (int an = N + 1; an <= n_end; ++an) {
+    for (int n : {an, -an}) {
+      const ExtOrder o = make_order(n);
+      const double wn = n * O;
+      const Eigen::Matrix2cd M = o.M.topLeftCorner<2, 2>();
+      const Eigen::Matrix2cd A0 =
+          -wn * wn * M + kJ * wn * o.G.topLeftCorner<2, 2>() + o.K.topLeftCorner<2, 2>();
+      const Eigen::Matrix2cd A1 = -2.0 * wn * M + kJ * o.G.topLeftCorner<2, 2>() +
+                                  kJ * o.D.topLeftCorner<2, 2>();
+      const Eigen::Matrix2cd B0 = A0.inverse();
+      const Eigen::Matrix2cd B1 = -B0 * A1 * B0;
+      const Eigen::Matrix2cd B2 = B0 * M * B0 + B0 * A1 * B0 * A1 * B0;
+      const cdouble e = std::polar(1.0, n * psi) / (2.0 * piR);
+      ext_tail_[0] += e * B0;
+      ext_tail_[1] += e * B1;
+      ext_tail_[2] += e * B2;
+    }
+  }
+}
+
+FrfWorkspace::FrfWorkspace(const FrfModel&) {}
+
+// ---- evaluation ---------------------------------------------------------------------------------
+
+namespace {
+
+void fill_status(TransferMatrix& out) {
+  bool ok = true;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) ok = ok && finite(out.T(i, j));
+  }
+  out.finite = ok;
+}
+
+void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
+  const TireParams& p = m.params();
+  const FrfOptions& opt = m.options();
+  const double piR = kPi * p.R;
+  const auto r0 = m.receptance0(w);
+  const auto r1 = m.receptance1(w);
+  // n = 1 ring terms (t12_1 = 0 since g'_1 = 0)
+  double s11r = (r1.t11 * m.cos1_).real(), s11i = (r1.t11 * m.cos1_).imag();
+  double s12r = (r1.t11 * m.sin1_).real(), s12i = (r1.t11 * m.sin1_).imag();
+  double s22r = s11r, s22i = s11i;
+  const double w2 = w * w;
+  const std::size_t count = m.n_.size();
+  const double* nv = m.n_.data();
+  const double* mv = m.m_.data();
+  const double* gv = m.g_.data();
+  const double* kv = m.k_.data();
+  const double* cv = m.c_.data();
+  const double* co = m.cos_.data();
+  const double* si = m.sin_.data();
+  for (std::size_t i = 0; i < count; ++i) {
+    // Eq. (6.8), n >= 2: t11 = d/(d^2 + (g s)^2), t12 = -g s/(d^2 + (g s)^2), s = j omega
+    const double dr = kv[i] - mv[i] * w2;
+    const double di = cv[i] * w;
+    const double gw = gv[i] * w;
+    const double qr = dr * dr - di * di - gw * gw;
+    const double qi = 2.0 * dr * di;
+    const double iq = 1.0 / (qr * qr + qi * qi);
+    const double t11r = (dr * qr + di * qi) * iq;
+    const double t11i = (di * qr - dr * qi) * iq;
+    const double t12r = -gw * qi * iq;
+    const double t12i = -gw * qr * iq;
+    const double n = nv[i];
+    // Eq. (6.11a,b,g) weights
+    const double ar = t11r * co[i] - t12r * si[i];
+    const double ai = t11i * co[i] - t12i * si[i];
+    s11r += ar;
+    s11i += ai;
+    s22r += n * n * ar;
+    s22i += n * n * ai;
+    s12r += n * (t11r * si[i] + t12r * co[i]);
+    s12i += n * (t11i * si[i] + t12i * co[i]);
+  }
+  cdouble S11{s11r, s11i}, S12{s12r, s12i}, S22{s22r, s22i};
+  if (opt.tail) {
+    const cdouble s{0.0, w};
+    S11 += m.tail_.s11[0] + s * (m.tail_.s11[1] + s * m.tail_.s11[2]);
+    S12 += m.tail_.s12[0] + s * (m.tail_.s12[1] + s * m.tail_.s12[2]);
+    S22 += m.tail_.s22[0] + s * (m.tail_.s22[1] + s * m.tail_.s22[2]);
+  }
+  const double sp = std::sin(opt.phi_rad), cp = std::cos(opt.phi_rad);
+  const double sp0 = std::sin(opt.phi0_rad), cp0 = std::cos(opt.phi0_rad);
+  const cdouble t14 = r1.t14 / piR;
+  Matrix5c& T = out.T;
+  T.setZero();
+  T(0, 0) = (0.5 * r0.t11 + S11) / piR;   // Eq. (6.11a), sum from n = 1 (ERRATA 15)
+  T(0, 1) = -S12 / piR;                   // Eq. (6.11b)
+  T(0, 2) = r0.t13 / (2.0 * piR);         // Eq. (6.11c)
+  T(0, 3) = -t14 * sp;                    // Eq. (6.11d)
+  T(0, 4) = t14 * cp;                     // Eq. (6.11e)
+  T(1, 0) = S12 / piR;                    // Eq. (6.11f)
+  T(1, 1) = S22 / piR;                    // Eq. (6.11g)
+  T(1, 3) = t14 * cp;                     // Eq. (6.11i)
+  T(1, 4) = t14 * sp;                     // Eq. (6.11j)
+  T(2, 0) = r0.t13 / (2.0 * piR);         // Eq. (6.11k)
+  T(2, 2) = r0.t33 / (2.0 * piR);         // Eq. (6.11m)
+  T(3, 0) = -t14 * sp0;                   // Eq. (6.11p)
+  T(3, 1) = t14 * cp0;                    // Eq. (6.11q)
+  T(3, 3) = r1.t33 / piR;                 // Eq. (6.11s)
+  T(4, 0) = t14 * cp0;                    // Eq. (6.11u)
+  T(4, 1) = t14 * sp0;                    // Eq. (6.11v)
+  T(4, 4) = r1.t33 / piR;                 // Eq. (6.11y)
+}
+
+void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
+  const TireParams& p = m.params();
+  const double O = m.options().Omega_rad_s;
+  const double piR = kPi * p.R;
+  const double f_ring = 1.0 / (2.0 * piR);  // q_n = p e^{-j n phi0}/(2 pi R), T/(2 pi R)
+  const double f_u = 1.0 / (4.0 * piR);     // u rows divided by 4 pi R: (f_x - j n f_z)/(4 pi R)
+  Matrix5c& T = out.T;
+  T.setZero();
+  constexpr int kRow[2] = {1, 0};  // local (w, v) -> global rows (w = 1, v = 0)
+  constexpr int kCol[2] = {1, 0};  // local (q_w, q_v) -> global columns (p_w = 1, p_v = 0)
+  for (const auto& o : m.ext_) {
+    // P_n = -w_n^2 M + j w_n G + K + j omega D at the rotating-frame frequency w_n = omega + n Omega
+    const double wn = w + o.n * O;
+    const Eigen::Matrix3cd P = -wn * wn * o.M + kJ * wn * o.G + o.K + kJ * w * o.D;
+    Eigen::Matrix3cd X;
+    if (o.size == 2) {
+      const cdouble det = P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0);
+      X.setZero();
+      X(0, 0) = P(1, 1) / det;
+      X(0, 1) = -P(0, 1) / det;
+      X(1, 0) = -P(1, 0) / det;
+      X(1, 1) = P(0, 0) / det;
+    } else {
+      X = P.inverse();
+    }
+    const cdouble ring = o.e_phi * o.e_phi0 * f_ring;
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += X(a, b) * ring;
+    }
+    if (o.n == 0) {
+      for (int a = 0; a < 2; ++a) {
+        T(kRow[a], 2) += X(a, 2) * f_ring;  // ring response to the torque
+        T(2, kCol[a]) += X(2, a) * f_ring;  // theta_r response to the ring forces
+      }
+      T(2, 2) += X(2, 2) * f_ring;
+    } else if (o.n == 1 || o.n == -1) {
+      const double nn = o.n;
+      const cdouble jn = kJ * nn;
+      // x = (U_1 + U_-1)/2, z = j (U_1 - U_-1)/2; forcing (f_x - j n f_z)/(4 pi R)
+      for (int a = 0; a < 2; ++a) {
+        T(kRow[a], 3) += X(a, 2) * o.e_phi * f_u;
+        T(kRow[a], 4) += X(a, 2) * o.e_phi * (-jn) * f_u;
+        T(3, kCol[a]) += 0.5 * X(2, a) * o.e_phi0 * f_ring;
+        T(4, kCol[a]) += 0.5 * jn * X(2, a) * o.e_phi0 * f_ring;
+      }
+      T(3, 3) += 0.5 * X(2, 2) * f_u;
+      T(3, 4) += 0.5 * (-jn) * X(2, 2) * f_u;
+      T(4, 3) += 0.5 * jn * X(2, 2) * f_u;
+      T(4, 4) += 0.5 * X(2, 2) * f_u;
+    }
+  }
+  if (m.options().tail) {
+    const Eigen::Matrix2cd tail = m.ext_tail_[0] + w * (m.ext_tail_[1] + w * m.ext_tail_[2]);
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += tail(a, b);
+    }
+  }
+}
+
+}  // namespace
+
+void evaluate_transfer(const FrfModel& model, FrfWorkspace&, double omega_rad_s,
+                       TransferMatrix& out) {
+  if (model.options().ring == RingType::inextensible) {
+    evaluate_inextensible(model, omega_rad_s, out);
+  } else {
+    evaluate_extensible(model, omega_rad_s, out);
+  }
+  fill_status(out);
+}
+
+// ---- reference assembly -------------------------------------------------------------------------
+
+ModalMatrices modal_matrices(const TireParams& p, PressureTerm pressure, Frame frame,
+                             DampingModel damping, int n, double Omega_rad_s) {
+  const int size = n == 0 ? 3 : (n == 1 ? 4 : 2);
+  ModalMatrices mm;
+  mm.M = Eigen::MatrixXd::Zero(size, size);
+  mm.G = Eigen::MatrixXd::Zero(size, size);
+  mm.K = Eigen::MatrixXd::Zero(size, size);
+  auto stiffness = [&](Eigen::MatrixXd& K, const InextensibleModal& c, const WheelModal& w) {
+    K(0, 0) = K(1, 1) = c.k;
+    if (n == 0) {
+      K(0, 2) = K(2, 0) = w.k_0r;  // Eq. (4.3), n = 0
+      K(2, 2) = w.k_r;
+    } else if (n == 1) {
+      K(0, 3) = K(3, 0) = -w.k_12;  // Eq. (4.3), n = 1: k12 = k23 = kw + kv
+      K(1, 2) = K(2, 1) = w.k_12;
+      K(2, 2) = K(3, 3) = w.k_a;
+    }
+  };
+  const auto c = inextensible_modal(p, pressure, frame, n, Omega_rad_s);
+  const auto w = wheel_modal(p, frame, Omega_rad_s);
+  mm.M(0, 0) = mm.M(1, 1) = c.m;
+  mm.G(0, 1) = c.g;
+  mm.G(1, 0) = -c.g;
+  if (n == 0) mm.M(2, 2) = w.m_r;
+  if (n == 1) {
+    mm.M(2, 2) = mm.M(3, 3) = w.m_a;
+    mm.G(2, 3) = -w.g_a;
+    mm.G(3, 2) = w.g_a;
+  }
+  stiffness(mm.K, c, w);
+  const double lam = p.lambda;
+  if (damping == DampingModel::thesis) {
+    // Eq. (4.9): c_n on the ring diagonal, c_r, c_a on the wheel's
+    const double cn = modal_damper(lam, c.m, c.k);
+    mm.G(0, 0) += cn;
+    mm.G(1, 1) += cn;
+    if (n == 0) mm.G(2, 2) += modal_damper(lam, w.m_r, w.k_r);
+    if (n == 1) {
+      const double ca = modal_damper(lam, w.m_a, w.k_a);
+      mm.G(2, 2) += ca;
+      mm.G(3, 3) += ca;
+    }
+  } else {
+    // relative: eta_n times the stiffness at Omega = 0 (the elastic part in either frame)
+    const auto c0 = inextensible_modal(p, pressure, frame, n, 0.0);
+    const auto w0 = wheel_modal(p, frame, 0.0);
+    Eigen::MatrixXd K0 = Eigen::MatrixXd::Zero(size, size);
+    stiffness(K0, c0, w0);
+    mm.G += relative_ratio(lam, c0.m, c0.k) * K0;
+  }
+  return mm;
+}
+
+TransferMatrix transfer_by_assembly(const TireParams& p, const FrfOptions& opt, double w) {
+  const double piR = kPi * p.R;
+  const cdouble s{0.0, w};
+  TransferMatrix out;
+  out.T.setZero();
+  for (int n = 0; n <= opt.modes; ++n) {
+    const auto mm = modal_matrices(p, opt.pressure, Frame::nonrotating, opt.damping, n,
+                                   opt.Omega_rad_s);
+    const auto size = mm.M.rows();
+    // Eq. (6.8): T_mn = [M s^2 + G s + K]^-1
+    const Eigen::MatrixXcd Tm =
+        (mm.M.cast<cdouble>() * (s * s) + mm.G.cast<cdouble>() * s + mm.K.cast<cdouble>())
+            .inverse();
+    const double nn = n;
+    const double c = std::cos(nn * opt.phi_rad), sn = std::sin(nn * opt.phi_rad);
+    const double c0 = std::cos(nn * opt.phi0_rad), s0 = std::sin(nn * opt.phi0_rad);
+    Eigen::MatrixXcd Td = Eigen::MatrixXcd::Zero(5, size);
+    Eigen::MatrixXcd Tf = Eigen::MatrixXcd::Zero(size, 5);
+    // Eq. (6.6): rows v, w from a_n, b_n
+    Td(0, 0) = c;
+    Td(0, 1) = sn;
+    Td(1, 0) = nn * sn;
+    Td(1, 1) = -nn * c;
+    // Eq. (6.4)
+    const double scale = n == 0 ? 1.0 / (2.0 * piR) : 1.0 / piR;
+    Tf(0, 0) = scale * c0;
+    Tf(0, 1) = scale * nn * s0;
+    Tf(1, 0) = scale * s0;
+    Tf(1, 1) = -scale * nn * c0;
+    if (n == 0) {
+      Tf(1, 0) = 0.0;  // Eq. (6.4a): second row zero
+      Tf(1, 1) = 0.0;
+      Td(2, 2) = 1.0;
+      Tf(2, 2) = scale;
+    } else if (n == 1) {
+      Td(3, 2) = 1.0;
+      Td(4, 3) = 1.0;
+      Tf(2, 3) = scale;
+      Tf(3, 4) = scale;
+    }
+    out.T += Td * Tm * Tf;  // Eq. (6.10)
+  }
+  fill_status(out);
+  return out;
+}
+
+// ---- named functions ----------------------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kRowName[5] = {"v", "w", "theta_r", "x", "z"};
+constexpr const char* kColName[5] = {"p_v", "p_w", "T", "f_x", "f_z"};
+constexpr const char* kRowUnit[5] = {"m", "m", "rad", "m", "m"};
+constexpr const char* kColUnit[5] = {"N", "N", "N m", "N", "N"};
+
+struct NameStore {
+  std::vector<std::string> names, units, meanings;
+  std::vector<FunctionInfo> table;
+  NameStore() {
+    constexpr std::array<std::pair<int, int>, 13> h{{{1, 1}, {1, 2}, {1, 3}, {1, 4}, {2, 1},
+                                                     {2, 2}, {2, 5}, {3, 1}, {3, 3}, {4, 1},
+                                                     {4, 4}, {5, 2}, {5, 5}}};
+    struct CaseDef {
+      const char* name;
+      CaseFunction f;
+      const char* unit;
+      const char* meaning;
+      bool out_motion;
+    };
+    const std::array<CaseDef, 8> cases{{
+        {"Ha1", CaseFunction::Ha1, "m/m", "Case I: Z / W (V = 0), Eq. (7.15)", true},
+        {"Ha2", CaseFunction::Ha2, "m/m", "Case I: X / W (V = 0), Eq. (7.16)", true},
+        {"Hb1", CaseFunction::Hb1, "N/m", "Case II: F_z / W (V = X = Z = 0), Eq. (7.17)", false},
+        {"Hb2", CaseFunction::Hb2, "N/m", "Case II: F_x / W (V = X = Z = 0), Eq. (7.18)", false},
+        {"Hb3", CaseFunction::Hb3, "rad/m", "Case II: Theta_r / W (V = X = Z = 0), Eq. (7.19)",
+         true},
+        {"Hg1", CaseFunction::Hg1, "m/N", "Case III: Z / F_z (V = W = 0), Eq. (7.20)", true},
+        {"Hg2", CaseFunction::Hg2, "m/N", "Case III: X / F_z (V = W = 0), Eq. (7.21)", true},
+        {"Hg3", CaseFunction::Hg3, "m/N", "Case III: X / F_x (V = W = 0), Eq. (7.22)", true},
+    }};
+    const std::size_t total = h.size() + cases.size() + 25;
+    names.reserve(total);
+    units.reserve(total);
+    meanings.reserve(total);
+    // Strings are built by appending (GCC 12 warns falsely on "literal" + std::string&&).
+    auto unit = [](int i, int j) {
+      std::string u = kRowUnit[i];
+      const std::string c = kColUnit[j];
+      u += '/';
+      if (c.find(' ') != std::string::npos) {
+        u += '(';
+        u += c;
+        u += ')';
+      } else {
+        u += c;
+      }
+      return u;
+    };
+    auto label = [](char prefix, int i, int j) {
+      std::string s(1, prefix);
+      s += std::to_string(i);
+      s += std::to_string(j);
+      return s;
+    };
+    auto meaning = [](int i, int j, const char* at_ring, const char* at_force) {
+      std::string s = kRowName[i];
+      s += i <= 1 ? at_ring : " at O";
+      s += " / ";
+      s += kColName[j];
+      s += j <= 1 ? at_force : " at O";
+      return s;
+    };
+    for (const auto& [i, j] : h) {
+      names.push_back(label('H', i, j));
+      units.push_back(unit(i - 1, j - 1));
+      meanings.push_back(meaning(i - 1, j - 1, " at G", " at G"));
+      table.push_back({nullptr, FunctionKind::free_h, i - 1, j - 1, nullptr, nullptr, true,
+                       false});
+    }
+    for (const auto& c : cases) {
+      names.emplace_back(c.name);
+      units.emplace_back(c.unit);
+      meanings.emplace_back(c.meaning);
+      table.push_back({nullptr, FunctionKind::case_fn, static_cast<int>(c.f), 0, nullptr,
+                       nullptr, c.out_motion, true});
+    }
+    // Case III inputs are forces
+    for (auto& t : table) {
+      if (t.kind == FunctionKind::case_fn && t.row >= static_cast<int>(CaseFunction::Hg1)) {
+        t.input_motion = false;
+      }
+    }
+    for (int i = 1; i <= 5; ++i) {
+      for (int j = 1; j <= 5; ++j) {
+        names.push_back(label('T', i, j));
+        units.push_back(unit(i - 1, j - 1));
+        meanings.push_back(meaning(i - 1, j - 1, " at phi", " at phi0"));
+        table.push_back({nullptr, FunctionKind::free_t, i - 1, j - 1, nullptr, nullptr, true,
+                         false});
+      }
+    }
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      table[k].name = names[k].c_str();
+      table[k].unit = units[k].c_str();
+      table[k].meaning = meanings[k].c_str();
+    }
+  }
+};
+
+const NameStore& names() {
+  static const NameStore store;
+  return store;
+}
+
+}  // namespace
+
+std::span<const FunctionInfo> function_table() { return names().table; }
+
+const FunctionInfo* find_function(std::string_view name) {
+  for (const auto& f : names().table) {
+    if (name == f.name) return &f;
+  }
+  return nullptr;
+}
+
+std::string function_unit(const FunctionInfo& f, Quantity q) {
+  const std::string u = f.unit;
+  if (q == Quantity::receptance) return u;
+  const bool out = f.output_motion, in = f.input_motion;
+  if (out && in) return u;  // motion/motion: the same ratio for displacement, velocity, accel.
+  const std::size_t slash = u.find('/');
+  const std::string num_u = u.substr(0, slash), den_u = u.substr(slash + 1);
+  const char* rate = q == Quantity::mobility ? "/s" : "/s^2";
+  if (out) return "(" + num_u + rate + ")/" + den_u;
+  return num_u + "/(" + den_u + rate + ")";
+}
+
+std::vector<const FunctionInfo*> resolve_functions(const std::vector<std::string>& list,
+                                                   const FrfOptions& options) {
+  std::vector<const FunctionInfo*> out;
+  for (const auto& name : list) {
+    const FunctionInfo* f = find_function(name);
+    if (f == nullptr) {
+      std::string valid;
+      for (const auto& g : function_table()) {
+        if (!valid.empty()) valid += ' ';
+        valid += g.name;
+      }
+      throw InputError("--functions: unknown function '" + name + "'; valid names: " + valid);
+    }
+    if (f->kind != FunctionKind::free_t && !options.at_contact_point()) {
+      throw InputError("--functions: '" + name +
+                       "' is defined at the contact point (phi = phi0 = -90 deg); with --points "
+                       "use the T names (T11 ... T55)");
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double w,
+                    std::span<const FunctionInfo* const> fns, Quantity quantity,
+                    std::span<cdouble> out) {
+  evaluate_transfer(model, ws, w, ws.free);
+  bool need_case = false;
+  for (const auto* f : fns) need_case = need_case || f->kind == FunctionKind::case_fn;
+  CaseValues cv{};
+  if (need_case) cv = case_functions_closed_form(ws.free.T);
+  const cdouble jw{0.0, w};
+  const cdouble factor = quantity == Quantity::receptance ? cdouble{1.0}
+                         : quantity == Quantity::mobility ? jw
+                                                          : jw * jw;
+  bool ok = true;
+  for (std::size_t i = 0; i < fns.size() && i < out.size(); ++i) {
+    const FunctionInfo& f = *fns[i];
+    cdouble v = f.kind == FunctionKind::case_fn ? cv.get(static_cast<CaseFunction>(f.row))
+                                                : ws.free.T(f.row, f.col);
+    if (f.output_motion && !f.input_motion) v *= factor;
+    if (!f.output_motion && f.input_motion) v /= factor;
+    out[i] = v;
+    ok = ok && finite(v);
+  }
+  return ok;
+}
+
+int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omegas,
+                 double rel_tol) {
+  if (!(rel_tol > 0.0) || rel_tol > 0.1) {
+    throw InputError("--tol (relative accuracy) = " + num(rel_tol) +
+                     " is out of range: allowed (0, 0.1]");
+  }
+  std::vector<const FunctionInfo*> fns;
+  for (const auto& f : function_table()) {
+    if (f.kind == FunctionKind::free_t || (options.at_contact_point() &&
+                                           f.kind == FunctionKind::case_fn)) {
+      fns.push_back(&f);
+    }
+  }
+  const std::size_t nf = fns.size();
+  auto evaluate_all = [&](int N) {
+    options.modes = N;
+    const FrfModel model(params, options);
+    FrfWorkspace ws(model);
+    std::vector<cdouble> v(omegas.size() * nf);
+    for (std::size_t k = 0; k < omegas.size(); ++k) {
+      evaluate_named(model, ws, omegas[k], fns, Quantity::receptance,
+                     std::span<cdouble>(v.data() + k * nf, nf));
+    }
+    return v;
+  };
+  int N = 8;
+  std::vector<cdouble> prev = evaluate_all(N);
+  while (2 * N <= kMaxModes) {
+    const std::vector<cdouble> next = evaluate_all(2 * N);
+    bool ok = true;
+    for (std::size_t j = 0; j < nf && ok; ++j) {
+      double peak = 0.0, err = 0.0;
+      for (std::size_t k = 0; k < omegas.size(); ++k) {
+        peak = std::max(peak, std::abs(next[k * nf + j]));
+        err = std::max(err, std::abs(next[k * nf + j] - prev[k * nf + j]));
+      }
+      if (std::isfinite(peak) && err > rel_tol * peak) ok = false;
+    }
+    N *= 2;
+    if (ok) return N;
+    prev = next;
+  }
+  throw InputError("--tol " + num(rel_tol) + " is not reached with N <= " +
+                   std::to_string(kMaxModes) + " modes");
+}
+
+}  // namespace ringtire

@@ -1,0 +1,207 @@
+#pragma once
+// Transfer functions of the free tire-wheel system (Gong 1993, Ch. 4 and 6), in-extensible ring
+// (the thesis's) and extensible ring (finite EA, from the Fourier form of Eqs. 2.23/3.2).
+//
+//   Eq. (4.8)/(4.9): M'_n u'' + G'_n u' + K'_n u = f'_n, non-rotating frame, damping in G'_n
+//   Eq. (6.8):       T_mn = [M_n s^2 + G_n s + K_n]^-1, s = j omega
+//   Eq. (6.10):      T(phi, phi0) = sum_n T_dn T_mn T_fn   (5x5, truncated n-series)
+//   Eq. (6.12):      H = T(-90 deg, -90 deg), the contact point G and the wheel centre O
+//
+// Displacements u = (v, w, theta_r, x, z) [m, m, rad, m, m], forces f = (p_v, p_w, T, f_x, f_z)
+// [N, N, N m, N, N]; T[i][j] = u_i / f_j (receptance).
+//
+// Design (model / workspace / algorithm): FrfModel is immutable and holds everything that does not
+// depend on frequency (per-order coefficients, the tail moment sums); evaluate_transfer() and
+// evaluate_named() are free functions that are thread-safe (each thread its own FrfWorkspace) and
+// allocate nothing per frequency. A non-finite result (an undamped pole exactly on a grid point) is
+// reported as a status, never thrown.
+
+#include <array>
+#include <complex>
+#include <numbers>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "solver/params.h"
+
+namespace ringtire {
+
+using cdouble = std::complex<double>;
+using Matrix5c = Eigen::Matrix<cdouble, 5, 5>;
+using Vector5c = Eigen::Matrix<cdouble, 5, 1>;
+
+/// Damping of the modal equations.
+///   thesis:   Eq. (4.9), dampers c'_n = 2 lambda sqrt(m'_n k'_n), c'_r, c'_a on the diagonal of
+///             G'_n, i.e. acting on the absolute coordinates (dampers to ground).
+///   relative: dampers in parallel with the sidewall springs and within the ring: per order n the
+///             damping matrix is eta_n K'_n (the elastic stiffness at Omega = 0), with
+///             eta_n = 2 lambda sqrt(m'_n / k'_n). For n >= 2 this equals the thesis's c'_n; for
+///             n = 0, 1 it leaves the rigid-body motions undamped (docs/transfer-functions.md).
+enum class DampingModel { thesis, relative };
+/// The response motion as displacement (receptance), velocity (mobility, x j omega) or
+/// acceleration (accelerance, x -omega^2).
+enum class Quantity { receptance, mobility, accelerance };
+const char* to_string(DampingModel v);
+const char* to_string(Quantity v);
+DampingModel parse_damping_model(std::string_view s);
+Quantity parse_quantity(std::string_view s);
+
+/// The contact point G of Figure 6.1, phi = phi0 = -90 degrees [rad].
+inline constexpr double kContactPointRad = -0.5 * std::numbers::pi;
+
+struct FrfOptions {
+  RingType ring = RingType::inextensible;
+  PressureTerm pressure = PressureTerm::follower;
+  DampingModel damping = DampingModel::thesis;
+  double Omega_rad_s = 0.0;          ///< rotating speed [rad/s]
+  int modes = 100;                   ///< N: the orders n = 0..N (|n| <= N) are summed explicitly
+  bool tail = true;                  ///< add the residual of the orders n > N
+  double phi_rad = kContactPointRad;   ///< response point on the treadband [rad]
+  double phi0_rad = kContactPointRad;  ///< force point on the treadband [rad]
+  /// Throws InputError naming the option, its value, unit and allowed range.
+  void validate() const;
+  [[nodiscard]] bool at_contact_point() const {
+    return phi_rad == kContactPointRad && phi0_rad == kContactPointRad;
+  }
+};
+
+/// Largest allowed N (the explicit sum), and the order up to which the tail sums are taken
+/// explicitly before the power-law remainder.
+inline constexpr int kMaxModes = 200000;
+inline constexpr int kTailOrders = 16384;
+
+/// The non-rotating generalized receptances of order 0 and 1 (Eq. 6.8 with damping, Eq. 4.9) and
+/// of one order n >= 2; the n = 1 block derived from M, G, K (ERRATA 14: coupling k12 = kw + kv).
+struct Receptance0 {
+  cdouble t11, t13, t33;  ///< a_0/xi_0, a_0/(T/2piR), theta_r/(T/2piR)
+};
+struct Receptance1 {
+  cdouble t11, t14, t33;  ///< a_1/xi_1, a_1/(f_z/piR) (= z/xi_1), x/(f_x/piR) = z/(f_z/piR)
+};
+struct ReceptanceN {
+  cdouble t11, t12;  ///< a_n/xi_n, a_n/eta_n
+};
+
+/// Per-order coefficients of the non-rotating modal equations with damping (Sections 4.2, 4.3).
+struct ModalDamped {
+  double m, g, k, c;  ///< m'_n [kg/m], g'_n [kg/(m s)], k'_n [N/m^2], c'_n [kg/(m s)]
+};
+
+/// The immutable model: parameters, options and all frequency-independent precomputation.
+class FrfModel {
+ public:
+  /// Validates params and options (InputError) and precomputes the coefficients and tail sums.
+  FrfModel(const TireParams& params, const FrfOptions& options);
+
+  [[nodiscard]] const TireParams& params() const { return params_; }
+  [[nodiscard]] const FrfOptions& options() const { return options_; }
+
+  // ---- in-extensible ring -----------------------------------------------------------------------
+  /// Receptances of order 0, 1 at s = j omega (non-rotating frame, with damping).
+  [[nodiscard]] Receptance0 receptance0(double omega_rad_s) const;
+  [[nodiscard]] Receptance1 receptance1(double omega_rad_s) const;
+  /// Coefficients of order n (any n >= 0), computed from ring_coefficients.h.
+  [[nodiscard]] ModalDamped modal(int n) const;
+
+  // Internal data used by the evaluation functions (public for the free-function algorithms).
+  struct Order0 { double m0, k0, c0, mr, kr, cr, k0r, c0r; };
+  struct Order1 { double m1, k1, c1, ma, ka, ca, k12, c12; };
+  struct Tail { std::array<cdouble, 3> s11, s12, s22; };  ///< coefficients of s^0, s^1, s^2
+  Order0 o0{};
+  Order1 o1{};
+  // n = 2..N, structure of arrays (index i = n - 2)
+  std::vector<double> n_, m_, g_, k_, c_, cos_, sin_;
+  double cos1_ = 1.0, sin1_ = 0.0;  ///< cos(psi), sin(psi), psi = phi - phi0
+  Tail tail_{};
+
+  // ---- extensible ring --------------------------------------------------------------------------
+  struct ExtOrder {
+    int n = 0;
+    int size = 2;                       ///< 2 (w, v), 3 (w, v, theta_r) n = 0, 3 (w, v, u) |n| = 1
+    Eigen::Matrix3cd M, G, K, D;        ///< P = -w_n^2 M + j w_n G + K + j omega D, w_n = omega + n Omega
+    cdouble e_phi, e_phi0;              ///< e^{j n phi}, e^{-j n phi0}
+  };
+  std::vector<ExtOrder> ext_;              ///< n = -N..N
+  std::array<Eigen::Matrix2cd, 3> ext_tail_{};  ///< ring-ring tail, coefficients of omega^0,1,2
+
+ private:
+  void build_inextensible();
+  void build_extensible();
+  TireParams params_;
+  FrfOptions options_;
+};
+
+/// Result of one frequency: the 5x5 transfer matrix and its status.
+struct TransferMatrix {
+  Matrix5c T = Matrix5c::Zero();
+  bool finite = true;  ///< false when any element is not finite (singular point)
+};
+
+/// Per-thread scratch. Construct once per thread and model; reuse for every frequency.
+struct FrfWorkspace {
+  explicit FrfWorkspace(const FrfModel& model);
+  TransferMatrix free;  ///< the free-system matrix of the last evaluation
+};
+
+/// T(phi, phi0) of Eqs. (6.10)/(6.11) at the model's points (H of Eq. 6.13 at the contact point).
+void evaluate_transfer(const FrfModel& model, FrfWorkspace& ws, double omega_rad_s,
+                       TransferMatrix& out);
+
+/// T by the literal assembly sum T_dn T_mn T_fn of Eq. (6.10) with dense inverses, n = 0..N, no
+/// tail (in-extensible ring). The slow reference for the tests and the benchmark baseline.
+TransferMatrix transfer_by_assembly(const TireParams& params, const FrfOptions& options,
+                                    double omega_rad_s);
+
+/// The modal matrices of Eq. (4.3) (rotating frame) or (4.8) with the damping of Eq. (4.9) or the
+/// relative model (non-rotating frame) for order n: size 3 (n = 0), 4 (n = 1), 2 (n >= 2).
+struct ModalMatrices {
+  Eigen::MatrixXd M, G, K;
+};
+ModalMatrices modal_matrices(const TireParams& params, PressureTerm pressure, Frame frame,
+                             DampingModel damping, int n, double Omega_rad_s);
+
+// ---- named functions ----------------------------------------------------------------------------
+
+/// free_h: an element of H (contact point); free_t: an element of T(phi, phi0); case_fn: a
+/// Case I/II/III function of Chapter 7 (contact point).
+enum class FunctionKind { free_h, free_t, case_fn };
+enum class CaseFunction { Ha1, Ha2, Hb1, Hb2, Hb3, Hg1, Hg2, Hg3 };
+
+struct FunctionInfo {
+  const char* name;       ///< H22, T13, Hb1, ...
+  FunctionKind kind;
+  int row, col;           ///< element of H / T (free_h, free_t); row = CaseFunction (case_fn)
+  const char* unit;       ///< unit as receptance: m/N, rad/(N m), N/m, m/m, ...
+  const char* meaning;    ///< e.g. "w at G / p_w at G"
+  bool output_motion;     ///< the numerator is a displacement (v, w, theta_r, x, z)
+  bool input_motion;      ///< the denominator is a displacement (W of Cases I, II)
+};
+/// All names: H11 H12 H13 H14 H21 H22 H25 H31 H33 H41 H44 H52 H55, Ha1 Ha2 Hb1 Hb2 Hb3 Hg1 Hg2
+/// Hg3, T11 ... T55.
+std::span<const FunctionInfo> function_table();
+/// The entry for a name, or nullptr.
+const FunctionInfo* find_function(std::string_view name);
+/// The unit of a function for a quantity ("m/N" -> "m/(N s)" for mobility, ...).
+std::string function_unit(const FunctionInfo& f, Quantity q);
+/// Resolves names for a model; InputError for an unknown name (listing the valid ones) or an H/Case
+/// name with points other than the contact point (or a T name at the contact point is fine).
+std::vector<const FunctionInfo*> resolve_functions(const std::vector<std::string>& names,
+                                                   const FrfOptions& options);
+/// Evaluates the functions at one frequency into out (out.size() == fns.size()). Returns false when
+/// any value is not finite. Thread-safe with one workspace per thread; no allocation.
+bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double omega_rad_s,
+                    std::span<const FunctionInfo* const> fns, Quantity quantity,
+                    std::span<cdouble> out);
+
+/// Smallest N (from 8, doubling) such that the tail-corrected (or plain) functions of the model
+/// change between N and 2N by at most rel_tol times each function's maximum over the grid; returns
+/// the larger N of the last pair. All 25 T elements and, at the contact point, the case functions
+/// are checked. InputError when rel_tol is not in (0, 0.1] or no N <= kMaxModes meets it.
+int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omega_rad_s,
+                 double rel_tol);
+
+}  // namespace ringtire
