@@ -1,0 +1,443 @@
+// Transfer functions of the free tire-wheel system (Ch. 4, 6): the element formulas against the
+// assembly sum, the identities of Section 6.5, the poles against Table 3.2, the truncation and its
+// tail correction against long sums, the extensible ring against its in-extensible limit, the two
+// damping models against the rigid-body limit.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "solver/transfer.h"
+#include "tests/test_support.h"
+
+namespace ringtire {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+TransferMatrix eval(const TireParams& p, const FrfOptions& o, double w) {
+  const FrfModel model(p, o);
+  FrfWorkspace ws(model);
+  TransferMatrix t;
+  evaluate_transfer(model, ws, w, t);
+  return t;
+}
+
+double rel(const Matrix5c& a, const Matrix5c& b) { return (a - b).norm() / b.norm(); }
+
+// ---- element formulas (6.11) vs the assembly sum (6.10) -----------------------------------------
+
+// Both sides sum the same orders in double precision; only rounding separates them.
+constexpr double kTolAssembly = 1e-12;
+
+TEST(TransferMatrix, ElementFormulasEqualTheAssemblySumOfTdTmTf) {
+  const TireParams p = preset("bohm");
+  for (const auto damping : {DampingModel::thesis, DampingModel::relative}) {
+    for (const double Omega : {0.0, 100.0}) {
+      FrfOptions o;
+      o.modes = 40;
+      o.tail = false;
+      o.damping = damping;
+      o.Omega_rad_s = Omega;
+      o.phi_rad = 17.0 * kDeg;
+      o.phi0_rad = -123.0 * kDeg;
+      for (const double w : {30.0, 640.0, 2500.0}) {
+        const auto fast = eval(p, o, w);
+        const auto ref = transfer_by_assembly(p, o, w);
+        EXPECT_LT(rel(fast.T, ref.T), kTolAssembly)
+            << to_string(damping) << " Omega " << Omega << " omega " << w;
+      }
+    }
+  }
+}
+
+TEST(TransferMatrix, ContactPointMatrixIsTheGeneralMatrixAtMinus90Degrees) {
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.Omega_rad_s = 100.0;
+  const auto h = eval(p, o, 900.0);
+  o.phi_rad = o.phi0_rad = -90.0 * kDeg;
+  o.tail = false;
+  const auto ref = transfer_by_assembly(p, o, 900.0);
+  // Eq. (6.12): the zero pattern of H
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{
+           {0, 4}, {1, 2}, {1, 3}, {2, 1}, {2, 3}, {2, 4}, {3, 1}, {3, 2}, {3, 4}, {4, 0}, {4, 2},
+           {4, 3}}) {
+    // zero up to cos(-pi/2) = 6e-17 in double precision
+    EXPECT_LT(std::abs(h.T(i, j)), 1e-15 * h.T.norm()) << i << "," << j;
+    EXPECT_LT(std::abs(ref.T(i, j)), 1e-15 * h.T.norm()) << i << "," << j;
+  }
+}
+
+// ---- Section 6.5 identities ----------------------------------------------------------------------
+
+// The identities are exact in the model; both sides come from the same sums, so only rounding.
+constexpr double kTolIdentity = 1e-14;
+
+TEST(FreeSystem, Section65IdentitiesHoldAtSpeed) {
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.Omega_rad_s = 100.0;
+  for (const double w : {20.0, 400.0, 1500.0, 3000.0}) {
+    const Matrix5c H = eval(p, o, w).T;
+    const double scale = H.norm();
+    EXPECT_LT(std::abs(H(0, 1) + H(1, 0)), kTolIdentity * scale) << "H12 = -H21 at " << w;
+    EXPECT_LT(std::abs(H(3, 3) - H(4, 4)), kTolIdentity * scale) << "H44 = H55 at " << w;
+    EXPECT_LT(std::abs(H(4, 1) + H(3, 0)), kTolIdentity * scale) << "H52 = -H41 at " << w;
+    EXPECT_LT(std::abs(H(0, 2) - H(2, 0)), kTolIdentity * scale) << "H13 = H31 at " << w;
+    EXPECT_LT(std::abs(H(1, 4) - H(4, 1)), kTolIdentity * scale) << "H25 = H52 at " << w;
+    EXPECT_GT(std::abs(H(0, 1)), 1e-6 * std::abs(H(0, 0))) << "H12 != 0 at speed";
+  }
+}
+
+TEST(FreeSystem, H12VanishesWithoutRotation) {
+  const TireParams p = preset("bohm");
+  const FrfOptions o;  // Omega = 0
+  for (const double w : {20.0, 700.0, 3000.0}) {
+    const Matrix5c H = eval(p, o, w).T;
+    EXPECT_EQ(std::abs(H(0, 1)), 0.0);
+    EXPECT_EQ(std::abs(H(1, 0)), 0.0);
+  }
+}
+
+TEST(FreeSystem, TIsReciprocalAtRestAndTransposesWithReversedSpeed) {
+  const TireParams p = preset("bohm");
+  for (const double Omega : {0.0, 80.0}) {
+    FrfOptions a, b;
+    a.phi_rad = 35.0 * kDeg;
+    a.phi0_rad = -70.0 * kDeg;
+    b.phi_rad = a.phi0_rad;
+    b.phi0_rad = a.phi_rad;
+    a.Omega_rad_s = Omega;
+    b.Omega_rad_s = -Omega;  // T(phi, phi0; Omega) = T(phi0, phi; -Omega)^T
+    for (const double w : {50.0, 800.0, 2200.0}) {
+      const Matrix5c Ta = eval(p, a, w).T;
+      const Matrix5c Tb = eval(p, b, w).T;
+      EXPECT_LT(rel(Ta, Tb.transpose()), kTolIdentity * 10) << "Omega " << Omega << " w " << w;
+    }
+  }
+}
+
+// ---- poles ---------------------------------------------------------------------------------------
+
+// Golden-section search for the maximum of f on [a, b].
+double arg_max(const std::function<double(double)>& f, double a, double b) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = b - g * (b - a), x2 = a + g * (b - a);
+  double f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 200 && b - a > 1e-9; ++it) {
+    if (f1 < f2) {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + g * (b - a);
+      f2 = f(x2);
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - g * (b - a);
+      f1 = f(x1);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// Table 3.2 is printed to 0.01 rad/s; with lambda = 1e-5 the peaks sit within lambda^2 omega of the
+// undamped poles and the neighbouring modes shift them far less than that rounding.
+constexpr double kTolTable32 = 0.006;
+constexpr double kLambdaSmall = 1e-5;
+
+double peak_near(const TireParams& p, const FrfOptions& o, int row, int col, double guess) {
+  const FrfModel model(p, o);
+  FrfWorkspace ws(model);
+  auto mag = [&](double w) {
+    TransferMatrix t;
+    evaluate_transfer(model, ws, w, t);
+    return std::abs(t.T(row, col));
+  };
+  // coarse scan (the peak half-width is lambda omega ~ 0.01 rad/s), then refine
+  double best = guess, best_v = 0.0;
+  for (double w = guess - 1.0; w <= guess + 1.0; w += 0.002) {
+    const double v = mag(w);
+    if (v > best_v) {
+      best_v = v;
+      best = w;
+    }
+  }
+  return arg_max(mag, best - 0.004, best + 0.004);
+}
+
+TEST(FreeSystemPoles, H33AndH44PeakAtTheFreeWheelFrequenciesOfTable32) {
+  const auto ref = test::read_reference_csv("table_3_2_natural_frequencies.csv");
+  TireParams p = preset("bohm");
+  p.lambda = kLambdaSmall;
+  const FrfOptions o;
+  double n0 = 0, n1 = 0;
+  for (std::size_t r = 0; r < ref.rows.size(); ++r) {
+    if (ref.num(r, "Omega") != 0.0) continue;
+    if (ref.num(r, "n") == 0) n0 = ref.num(r, "free_forward");
+    if (ref.num(r, "n") == 1) n1 = ref.num(r, "free_forward");
+  }
+  ASSERT_GT(n0, 0.0);
+  EXPECT_NEAR(peak_near(p, o, 2, 2, n0), n0, kTolTable32);  // H33: n = 0 free wheel
+  EXPECT_NEAR(peak_near(p, o, 3, 3, n1), n1, kTolTable32);  // H44: n = 1 free wheel
+}
+
+TEST(FreeSystemPoles, H22PeaksAtTheNonRotatingFrequenciesOfOrdersTwoToFour) {
+  // Table 3.2 rows n >= 2 are the model without the pressure follower term (ERRATA 1); they are
+  // rotating-frame frequencies, the non-rotating ones are omega' = omega - n Omega (Eq. 3.24).
+  const auto ref = test::read_reference_csv("table_3_2_natural_frequencies.csv");
+  TireParams p = preset("bohm");
+  p.lambda = kLambdaSmall;
+  int checked = 0;
+  for (std::size_t r = 0; r < ref.rows.size(); ++r) {
+    const double Omega = ref.num(r, "Omega");
+    const int n = static_cast<int>(ref.num(r, "n"));
+    if (n < 2 || (Omega != 0.0 && Omega != 100.0)) continue;
+    FrfOptions o;
+    o.pressure = PressureTerm::omitted;
+    o.Omega_rad_s = Omega;
+    const double fwd = ref.num(r, "free_forward") - n * Omega;
+    const double bwd = ref.num(r, "free_backward") + n * Omega;  // |-w_b - n Omega|
+    for (const double w : {std::abs(fwd), bwd}) {
+      EXPECT_NEAR(peak_near(p, o, 1, 1, w), w, kTolTable32) << "n " << n << " Omega " << Omega;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 12);
+}
+
+// ---- truncation and the tail correction ----------------------------------------------------------
+
+FrfOptions long_sum(FrfOptions o) {
+  o.modes = 20000;
+  o.tail = false;
+  return o;
+}
+
+// The figure (1e-7 at 3000 rad/s) with margin; measured 5.7e-9.
+constexpr double kTolTail3000 = 1e-7;
+// At 50 rad/s the 20000-mode reference itself lacks sum_{n > 20000} n^2/k_n ~ 1.5e-11 of H22.
+constexpr double kTolTail50 = 1e-10;
+
+TEST(Truncation, TailCorrectedH22WithHundredModesMatchesTwentyThousandModes) {
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.Omega_rad_s = 100.0;
+  const FrfOptions r = long_sum(o);
+  for (const auto& [w, tol] : {std::pair{3000.0, kTolTail3000}, std::pair{50.0, kTolTail50}}) {
+    const cdouble h = eval(p, o, w).T(1, 1);
+    const cdouble ref = eval(p, r, w).T(1, 1);
+    EXPECT_LT(std::abs(h - ref) / std::abs(ref), tol) << "omega " << w;
+  }
+}
+
+TEST(Truncation, PlainH22ConvergesAsNToTheMinusThree) {
+  // terms n^2 t11_n ~ n^2 / k'_n ~ R^4 / (EI n^4): the remainder falls as N^-3
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.tail = false;
+  const cdouble ref = eval(p, long_sum(o), 500.0).T(1, 1);
+  auto err = [&](int N) {
+    o.modes = N;
+    return std::abs(eval(p, o, 500.0).T(1, 1) - ref);
+  };
+  const double rate = std::log2(err(100) / err(200));
+  EXPECT_NEAR(rate, 3.0, 0.15);
+}
+
+TEST(Truncation, TailCorrectionConvergesAtLeastAsNToTheMinusSeven) {
+  // after the s^0..s^2 terms the first neglected term is ~ omega^3 n^2 c m / k^3 ~ n^-8 per order
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  const double w = 3000.0;
+  const cdouble ref = eval(p, long_sum(o), w).T(1, 1);
+  auto err = [&](int N) {
+    o.modes = N;
+    return std::abs(eval(p, o, w).T(1, 1) - ref);
+  };
+  const double rate = std::log2(err(50) / err(100));
+  EXPECT_GT(rate, 7.0);
+}
+
+// The brief's accuracy contract: 1e-6 of each function's maximum over the default grid.
+constexpr double kTolDefault = 1e-6;
+
+TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGrid) {
+  const TireParams p = preset("bohm");
+  std::vector<double> grid;
+  for (int i = 0; i < 1000; ++i) grid.push_back(2.0 * kPi * std::pow(500.0, i / 999.0));
+  for (const double Omega : {0.0, 100.0}) {
+    FrfOptions o;
+    o.Omega_rad_s = Omega;
+    std::vector<const FunctionInfo*> fns;
+    for (const auto& f : function_table()) {
+      if (f.kind != FunctionKind::free_t) fns.push_back(&f);
+    }
+    const FrfModel fast(p, o), ref(p, long_sum(o));
+    FrfWorkspace wf(fast), wr(ref);
+    std::vector<double> peak(fns.size()), err(fns.size());
+    std::vector<cdouble> a(fns.size()), b(fns.size());
+    for (const double w : grid) {
+      evaluate_named(fast, wf, w, fns, Quantity::receptance, a);
+      evaluate_named(ref, wr, w, fns, Quantity::receptance, b);
+      for (std::size_t j = 0; j < fns.size(); ++j) {
+        peak[j] = std::max(peak[j], std::abs(b[j]));
+        err[j] = std::max(err[j], std::abs(a[j] - b[j]));
+      }
+    }
+    for (std::size_t j = 0; j < fns.size(); ++j) {
+      if (peak[j] == 0.0) continue;  // identically zero at Omega = 0 (H12, Ha2, ...)
+      EXPECT_LT(err[j], kTolDefault * peak[j]) << fns[j]->name << " Omega " << Omega;
+    }
+  }
+}
+
+TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.tail = false;
+  std::vector<double> grid;
+  for (int i = 0; i < 60; ++i) grid.push_back(2.0 * kPi * std::pow(500.0, i / 59.0));
+  const int N = choose_modes(p, o, grid, 1e-4);
+  EXPECT_GE(N, 64);  // the plain H22 needs hundreds of modes for 1e-4 near 3000 rad/s
+  o.modes = N;
+  const FrfModel m(p, o), r(p, long_sum(o));
+  FrfWorkspace wm(m), wr(r);
+  double peak = 0.0, err = 0.0;
+  for (const double w : grid) {
+    TransferMatrix a, b;
+    evaluate_transfer(m, wm, w, a);
+    evaluate_transfer(r, wr, w, b);
+    peak = std::max(peak, std::abs(b.T(1, 1)));
+    err = std::max(err, std::abs(a.T(1, 1) - b.T(1, 1)));
+  }
+  // the doubling test estimates the error of N/2; the returned N is better by about 8x
+  EXPECT_LT(err, 1e-4 * peak);
+  EXPECT_THROW(choose_modes(p, o, grid, 0.0), InputError);
+}
+
+// ---- extensible ring -----------------------------------------------------------------------------
+
+TEST(ExtensibleRing, ConvergesToTheInextensibleRingAsOneOverEA) {
+  TireParams p = preset("bohm");
+  for (const auto damping : {DampingModel::thesis, DampingModel::relative}) {
+    FrfOptions o;
+    o.Omega_rad_s = 100.0;
+    o.damping = damping;
+    o.phi_rad = 10.0 * kDeg;
+    o.phi0_rad = -90.0 * kDeg;
+    const Matrix5c inext = eval(p, o, 700.0).T;
+    o.ring = RingType::extensible;
+    auto diff = [&](double EA) {
+      p.EA = EA;
+      return rel(eval(p, o, 700.0).T, inext);
+    };
+    const double d7 = diff(6e7), d9 = diff(6e9), d11 = diff(6e11);
+    // first order in 1/EA: a factor 100 per two decades
+    EXPECT_NEAR(std::log10(d7 / d9), 2.0, 0.05) << to_string(damping);
+    EXPECT_LT(d11, 1e-6) << to_string(damping);
+  }
+}
+
+TEST(ExtensibleRing, KeepsTheIsotropyIdentitiesAtFiniteEA) {
+  // H12 = -H21, H44 = H55 and H45 = -H54 follow from the axisymmetry and hold at any EA;
+  // H52 = -H41 and H45 = 0 are in-extensible identities (w_1, v_1 are no longer locked to a rigid
+  // translation): at EA = 6e5 N H52 + H41 is 1.6e-3 of H41 and vanishes as EA -> inf (test above).
+  const TireParams p = preset("bohm");  // EA = 6e5 N
+  FrfOptions o;
+  o.ring = RingType::extensible;
+  o.Omega_rad_s = 100.0;
+  for (const double w : {100.0, 1200.0}) {
+    const Matrix5c H = eval(p, o, w).T;
+    const double scale = H.norm();
+    EXPECT_LT(std::abs(H(0, 1) + H(1, 0)), kTolIdentity * scale);
+    EXPECT_LT(std::abs(H(3, 3) - H(4, 4)), kTolIdentity * scale);
+    EXPECT_LT(std::abs(H(3, 4) + H(4, 3)), kTolIdentity * scale);
+    EXPECT_GT(std::abs(H(4, 1) + H(3, 0)), 1e-4 * std::abs(H(3, 0)));
+  }
+}
+
+// ---- damping models ------------------------------------------------------------------------------
+
+// At 1 rad/s the free wheel's flexible modes (>= 385 rad/s) add ~1e-5 of the rigid-body term.
+constexpr double kTolRigidBody = 1e-3;
+
+TEST(DampingModels, RelativeDampingGivesTheRigidBodyReceptanceOfTheFreeWheel) {
+  const TireParams p = preset("bohm");
+  const double M = p.m + 2.0 * kPi * p.R * p.rhoA;
+  const double w = 1.0;
+  FrfOptions o;
+  o.damping = DampingModel::relative;
+  const cdouble h44 = eval(p, o, w).T(3, 3);
+  const double rigid = -1.0 / (M * w * w);
+  EXPECT_LT(std::abs(h44 - rigid) / std::abs(rigid), kTolRigidBody);
+  // the thesis's dampers to ground: damping-dominated, about -7e-5 - 2.4e-3 j m/N (ERRATA remark)
+  o.damping = DampingModel::thesis;
+  const cdouble t44 = eval(p, o, w).T(3, 3);
+  EXPECT_GT(std::abs(t44 - rigid), 0.9 * std::abs(rigid));
+  EXPECT_NEAR(t44.imag(), -2.4e-3, 0.1e-3);
+}
+
+TEST(DampingModels, AgreeForTheRingOrdersAboveOne) {
+  // n >= 2 damping is identical; only the n = 0, 1 blocks differ, and they do not enter the
+  // sum over n >= 2 of H22 except through the n = 1 term.
+  const TireParams p = preset("bohm");
+  FrfOptions a, b;
+  b.damping = DampingModel::relative;
+  a.phi_rad = b.phi_rad = 0.0;
+  const FrfModel ma(p, a), mb(p, b);
+  for (const double w : {100.0, 800.0}) {
+    const auto r1a = ma.receptance1(w), r1b = mb.receptance1(w);
+    EXPECT_GT(std::abs(r1a.t33 - r1b.t33), 1e-3 * std::abs(r1a.t33));
+    for (int n = 2; n < 50; ++n) EXPECT_DOUBLE_EQ(ma.modal(n).c, mb.modal(n).c);
+  }
+}
+
+// ---- status and quantities -----------------------------------------------------------------------
+
+TEST(Status, AnExactRigidBodyPoleIsReportedNotThrown) {
+  const TireParams p = preset("bohm");
+  const FrfOptions o;
+  TransferMatrix t;
+  EXPECT_NO_THROW(t = eval(p, o, 0.0));  // omega = 0: the free wheel's translation is a pole
+  EXPECT_FALSE(t.finite);
+  EXPECT_TRUE(eval(p, o, 10.0).finite);
+}
+
+TEST(Quantities, MobilityAndAccelerationMultiplyMotionsByJOmega) {
+  const TireParams p = preset("bohm");
+  const FrfOptions o;
+  const FrfModel m(p, o);
+  FrfWorkspace ws(m);
+  const std::vector<const FunctionInfo*> fns{find_function("H22"), find_function("Ha1"),
+                                             find_function("Hb1")};
+  std::vector<cdouble> r(3), mob(3), acc(3);
+  const double w = 321.0;
+  evaluate_named(m, ws, w, fns, Quantity::receptance, r);
+  evaluate_named(m, ws, w, fns, Quantity::mobility, mob);
+  evaluate_named(m, ws, w, fns, Quantity::accelerance, acc);
+  const cdouble jw{0.0, w};
+  EXPECT_LT(std::abs(mob[0] - jw * r[0]), 1e-15 * std::abs(mob[0]));
+  EXPECT_LT(std::abs(acc[0] + w * w * r[0]), 1e-15 * std::abs(acc[0]));
+  EXPECT_EQ(mob[1], r[1]);  // Z/W is the same ratio of velocities
+  EXPECT_LT(std::abs(mob[2] - r[2] / jw), 1e-15 * std::abs(mob[2]));  // F_z / (j omega W)
+  EXPECT_EQ(function_unit(*fns[0], Quantity::mobility), "(m/s)/N");
+  EXPECT_EQ(function_unit(*fns[2], Quantity::accelerance), "N/(m/s^2)");
+}
+
+TEST(Names, UnknownOrMisplacedNamesAreInputErrors) {
+  FrfOptions o;
+  EXPECT_THROW(resolve_functions({"H23"}, o), InputError);
+  o.phi_rad = 0.0;
+  EXPECT_THROW(resolve_functions({"H22"}, o), InputError);
+  EXPECT_EQ(resolve_functions({"T22"}, o).front()->row, 1);
+  EXPECT_EQ(function_table().size(), 13u + 8u + 25u);
+}
+
+}  // namespace
+}  // namespace ringtire
