@@ -137,7 +137,9 @@ std::string cell_text(const Cell& c, int decimals, bool csv) {
     if (!std::isfinite(*d)) return std::isnan(*d) ? "nan" : (*d > 0 ? "inf" : "-inf");
     char buf[64];
     if (!csv && decimals >= 0) {
-      std::snprintf(buf, sizeof buf, "%.*f", decimals, *d);
+      // no "-0.00" for a value that rounds to zero
+      const double v = std::abs(*d) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *d;
+      std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     } else {
       std::snprintf(buf, sizeof buf, "%.12g", *d);
     }

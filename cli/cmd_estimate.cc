@@ -1,0 +1,207 @@
+// `ringtire estimate`: EI, kw, kv from measured fixed-wheel natural frequencies (thesis Ch. 8).
+//
+//   ringtire estimate --preset pirelli-heavy --measured "0:69,5:186,6:216"
+//   ringtire estimate --preset pirelli-heavy --measured table81.csv --use 0,5,6   (Table 8.4)
+//   ringtire estimate --preset pirelli-heavy --measured table81.csv --format json
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "cli/command.h"
+#include "cli/common.h"
+#include "solver/estimate.h"
+
+namespace ringtire::cli {
+namespace {
+
+int parse_order(const std::string& text, const std::string& where) {
+  int n = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
+    throw InputError(where + ": mode order '" + text + "' is not an integer n >= 0");
+  }
+  return n;
+}
+
+double parse_hz(const std::string& text, const std::string& where) {
+  double f = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), f);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
+    throw InputError(where + ": frequency '" + text + "' is not a number of Hz");
+  }
+  return f;
+}
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  const auto e = s.find_last_not_of(" \t\r");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+/// "0:69,5:186" or a CSV file with columns n,f_hz.
+std::vector<MeasuredFrequency> read_measured(const std::string& arg) {
+  std::vector<MeasuredFrequency> out;
+  if (arg.find(':') != std::string::npos) {
+    std::istringstream ss(arg);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      const auto colon = item.find(':');
+      if (colon == std::string::npos) {
+        throw InputError("--measured: '" + item + "' is not an n:f_hz pair (e.g. 0:69,5:186,6:216)");
+      }
+      out.push_back({parse_order(trim(item.substr(0, colon)), "--measured"),
+                     parse_hz(trim(item.substr(colon + 1)), "--measured")});
+    }
+    return out;
+  }
+  std::istringstream ss(read_text_file(arg, "--measured file"));
+  std::string line;
+  int line_no = 0;
+  int n_col = -1;
+  int f_col = -1;
+  while (std::getline(ss, line)) {
+    ++line_no;
+    line = trim(line);
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::istringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) cells.push_back(trim(c));
+    const std::string where = arg + ":" + std::to_string(line_no);
+    if (n_col < 0) {
+      for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
+        if (cells[i] == "n") n_col = i;
+        if (cells[i] == "f_hz") f_col = i;
+      }
+      if (n_col < 0 || f_col < 0) {
+        throw InputError(where + ": the header must name the columns 'n' and 'f_hz'");
+      }
+      continue;
+    }
+    if (static_cast<int>(cells.size()) <= std::max(n_col, f_col)) {
+      throw InputError(where + ": expected columns n and f_hz");
+    }
+    out.push_back({parse_order(cells[n_col], where), parse_hz(cells[f_col], where)});
+  }
+  if (n_col < 0) throw InputError("--measured file '" + arg + "' has no header line n,f_hz");
+  return out;
+}
+
+std::string fmt(double v, const char* spec) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, spec, v);
+  return buf;
+}
+
+int run_estimate(const std::vector<std::string>& args) {
+  po::options_description desc("ringtire estimate options");
+  add_common_options(desc);
+  desc.add_options()
+      ("measured", po::value<std::string>()->required(),
+       "measured fixed-wheel natural frequencies at Omega = 0: n:f_hz pairs (\"0:69,5:186,6:216\") "
+       "or a CSV file with columns n,f_hz [Hz]")
+      ("use", po::value<std::string>(),
+       "orders used in the fit, e.g. 0,5,6 (default: all measured); the others are compared only")
+      ("pressure-term", po::value<std::string>()->default_value("follower"),
+       "inflation-pressure term of Eq. (8.3): follower or omitted")
+      ("max-condition", po::value<double>()->default_value(EstimateOptions{}.max_condition),
+       "largest accepted condition number of the (column-equilibrated) estimation matrix");
+  po::variables_map vm;
+  if (!parse_command_line(
+          args, desc, vm, "usage: ringtire estimate --measured PAIRS|FILE.csv [options]",
+          "Fits EI [N m^2], kw and kv [N/m^2] of Eq. (8.3) to measured natural frequencies of the\n"
+          "tire on a fixed wheel; R, b, rhoA and p0 come from the preset/parameter file. Three\n"
+          "orders give the thesis's exact solve, more a least-squares fit. Prints, for every\n"
+          "measured mode, measured and calculated frequency and the error (as Table 8.4).\n")) {
+    return 0;
+  }
+  const CommonOptions common = read_common_options(vm);
+  const auto measured = read_measured(vm["measured"].as<std::string>());
+  std::set<int> use;
+  if (vm.count("use")) {
+    std::istringstream ss(vm["use"].as<std::string>());
+    std::string item;
+    while (std::getline(ss, item, ',')) use.insert(parse_order(trim(item), "--use"));
+    for (int n : use) {
+      bool found = false;
+      for (const auto& m : measured) found = found || m.n == n;
+      if (!found) throw InputError("--use: order n = " + std::to_string(n) + " is not measured");
+    }
+  }
+  std::vector<MeasuredFrequency> fit;
+  for (const auto& m : measured) {
+    if (use.empty() || use.count(m.n)) fit.push_back(m);
+  }
+  EstimateOptions opt;
+  opt.pressure = parse_pressure_term(vm["pressure-term"].as<std::string>());
+  opt.max_condition = vm["max-condition"].as<double>();
+  if (!(opt.max_condition >= 1.0)) {
+    throw InputError("--max-condition must be >= 1 (got " + fmt(opt.max_condition, "%g") + ")");
+  }
+  const EstimateResult r = estimate_stiffness(common.params, fit, opt);
+
+  TireParams fitted = common.params;
+  fitted.EI = r.EI;
+  fitted.kw = r.kw;
+  fitted.kv = r.kv;
+  ResultTable t;
+  t.columns = {{"n"}, {"measured_hz", 1}, {"calculated_hz", 2}, {"error_percent", 2}, {"used"}};
+  for (const auto& m : measured) {
+    const double f = fixed_wheel_frequency_hz(fitted, opt.pressure, m.n);
+    const bool used = use.empty() || use.count(m.n);
+    t.add_row({static_cast<long long>(m.n), m.f_hz, f, (f / m.f_hz - 1.0) * 100.0,
+               std::string(used ? "yes" : "no")});
+  }
+  const std::vector<std::pair<std::string, std::string>> settings = {
+      {"pressure_term", to_string(opt.pressure)}, {"fitted_modes", std::to_string(fit.size())}};
+  const std::string fit_line = "EI = " + fmt(r.EI, "%.6g") + " N m^2, kw = " + fmt(r.kw, "%.6g") +
+                               " N/m^2, kv = " + fmt(r.kv, "%.6g") +
+                               " N/m^2, condition number " + fmt(r.condition_number, "%.3g") +
+                               ", rms residual " + fmt(100.0 * r.rms_relative_residual, "%.3g") +
+                               " %";
+  OutputFile out(common.output);
+  nlohmann::json prov = provenance_json(common, settings);
+  switch (common.format) {
+    case Format::table:
+      out.stream() << "Stiffnesses from " << fit.size()
+                   << " fixed-wheel natural frequencies, Eq. (8.3), pressure term "
+                   << to_string(opt.pressure) << "; tire " << common.preset_name << "\n"
+                   << "  EI = " << fmt(r.EI, "%.4g") << " N m^2\n"
+                   << "  kw = " << fmt(r.kw, "%.4g") << " N/m^2\n"
+                   << "  kv = " << fmt(r.kv, "%.4g") << " N/m^2\n"
+                   << "  condition number " << fmt(r.condition_number, "%.3g")
+                   << ", rms residual of the fitted modes " << fmt(100.0 * r.rms_relative_residual, "%.3g")
+                   << " %\n\n";
+      write_text_table(out.stream(), t, "Natural frequencies, fixed wheel, Omega = 0 (as Table 8.4)");
+      break;
+    case Format::csv:
+      prov["settings"]["fit"] = fit_line;
+      write_csv(out.stream(), t, prov);
+      break;
+    case Format::json: {
+      const nlohmann::json j = {{"EI", r.EI},
+                                {"kw", r.kw},
+                                {"kv", r.kv},
+                                {"units", {{"EI", "N m^2"}, {"kw", "N/m^2"}, {"kv", "N/m^2"},
+                                           {"frequencies", "Hz"}, {"error", "percent"}}},
+                                {"condition_number", r.condition_number},
+                                {"rms_relative_residual", r.rms_relative_residual},
+                                {"residuals", table_json(t)},
+                                {"provenance", prov}};
+      out.stream() << j.dump(2) << "\n";
+      break;
+    }
+  }
+  out.commit();
+  return 0;
+}
+
+const CommandRegistrar reg{
+    {"estimate", "EI, kw, kv from measured natural frequencies (Ch. 8), Tables 8.3/8.4",
+     &run_estimate}};
+
+}  // namespace
+}  // namespace ringtire::cli
