@@ -219,8 +219,9 @@ int run_modes(const std::vector<std::string>& args) {
   s.speeds = parse_number_list(vm["speed"].as<std::string>(), "--speed");
   for (double v : s.speeds) {
     if (std::abs(v) > kMaxSpeedRadS) {
-      throw InputError("--speed " + std::to_string(v) + " rad/s is out of range: allowed -1e4..1e4 "
-                       "rad/s");
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "--speed %g rad/s is out of range: allowed -1e4..1e4 rad/s", v);
+      throw InputError(buf);
     }
   }
   s.sidewall = vm["sidewall-correction"].as<bool>();

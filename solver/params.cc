@@ -29,9 +29,9 @@ constexpr std::array<ParamInfo, 15> kParams{{
     {"Rr", &TireParams::Rr, "m", "wheel (rim) radius", 0.0, true, 5.0},
 }};
 
-std::string format_number(double v) {
+std::string format_number(double v, int digits = 12) {
   std::ostringstream os;
-  os.precision(12);
+  os.precision(digits);
   os << v;
   return os.str();
 }
@@ -66,8 +66,8 @@ std::string param_keys_list() {
 }
 
 std::string param_range_text(const ParamInfo& info) {
-  return std::string(info.lo_open ? "(" : "[") + format_number(info.lo) + ", " +
-         format_number(info.hi) + "] " + info.unit;
+  return std::string(info.lo_open ? "(" : "[") + format_number(info.lo, 6) + ", " +
+         format_number(info.hi, 6) + "] " + info.unit;
 }
 
 void set_param(TireParams& p, std::string_view key, double value) {
