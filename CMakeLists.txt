@@ -23,17 +23,15 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 
-# Version and commit for the provenance of every output file.
-execute_process(
-  COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE RINGTIRE_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE
-  ERROR_QUIET)
-if(NOT RINGTIRE_GIT_COMMIT)
-  set(RINGTIRE_GIT_COMMIT "unknown")
-endif()
-configure_file(cli/version.h.in ${CMAKE_BINARY_DIR}/generated/ringtire/version.h @ONLY)
+# Version and commit for the provenance of every output file, refreshed on every build.
+add_custom_target(ringtire_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DINPUT=${CMAKE_SOURCE_DIR}/cli/version.h.in
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/ringtire/version.h
+          -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/ringtire/version.h
+  COMMENT "ringtire version header")
 
 # The thesis reference tables (../shared/reference) are the independent references of the tests.
 set(RINGTIRE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with thesis/ and reference/")

@@ -166,8 +166,11 @@ void write_csv(std::ostream& os, const ResultTable& table, const nlohmann::json&
   os << "# ringtire " << provenance.value("version", "") << " (" << provenance.value("commit", "")
      << "): " << provenance.value("command", "") << "\n";
   os << "# parameters:";
-  for (const auto& [k, v] : provenance["parameters"].items()) {
-    os << " " << k << "=" << v.dump() << provenance["parameter_units"].value(k, "");
+  for (const auto& info : param_table()) {
+    const auto& v = provenance["parameters"][info.key];
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.12g", v.get<double>());
+    os << " " << info.key << "=" << buf << " [" << info.unit << "]";
   }
   os << "\n";
   if (!provenance["settings"].empty()) {
