@@ -137,7 +137,9 @@ std::string cell_text(const Cell& c, int decimals, bool csv) {
     if (!std::isfinite(*d)) return std::isnan(*d) ? "nan" : (*d > 0 ? "inf" : "-inf");
     char buf[64];
     if (!csv && decimals >= 0) {
-      std::snprintf(buf, sizeof buf, "%.*f", decimals, *d);
+      // no "-0.00" for a value that rounds to zero
+      const double v = std::abs(*d) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *d;
+      std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     } else {
       std::snprintf(buf, sizeof buf, "%.12g", *d);
     }
@@ -164,8 +166,11 @@ void write_csv(std::ostream& os, const ResultTable& table, const nlohmann::json&
   os << "# ringtire " << provenance.value("version", "") << " (" << provenance.value("commit", "")
      << "): " << provenance.value("command", "") << "\n";
   os << "# parameters:";
-  for (const auto& [k, v] : provenance["parameters"].items()) {
-    os << " " << k << "=" << v.dump() << provenance["parameter_units"].value(k, "");
+  for (const auto& info : param_table()) {
+    const auto& v = provenance["parameters"][info.key];
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.12g", v.get<double>());
+    os << " " << info.key << "=" << buf << " [" << info.unit << "]";
   }
   os << "\n";
   if (!provenance["settings"].empty()) {
@@ -215,9 +220,11 @@ void write_text_table(std::ostream& os, const ResultTable& table, const std::str
 OutputFile::OutputFile(const std::string& path) : path_(path) {
   if (path_.empty() || path_ == "-") return;
   const std::filesystem::path p(path_);
-  tmp_path_ = (p.parent_path() / ("." + p.filename().string() + ".tmp." +
-                                  std::to_string(::getpid())))
-                  .string();
+  std::string tmp_name = ".";
+  tmp_name += p.filename().string();
+  tmp_name += ".tmp.";
+  tmp_name += std::to_string(::getpid());
+  tmp_path_ = (p.parent_path() / tmp_name).string();
   file_ = std::make_unique<std::ofstream>(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!*file_) {
     throw InputError("--output '" + path_ + "' cannot be written (folder missing or read-only)");
