@@ -96,8 +96,10 @@ double front_residual(const ContactSolution& s) {
 
 // Finds phi_f for the given phi_r: initial guess (5.19), bracket by expanding steps, then false
 // position with the Illinois modification (halving the weight of an end point retained twice,
-// which keeps the superlinear rate where plain false position stalls at one end).
-bool solve_front(ContactSolution& s, double phi_r) {
+// which keeps the superlinear rate where plain false position stalls at one end). `slope` carries
+// d kappa(phi_f) / d phi_f [m/rad] from one call to the next (0: unknown), so that the bracketing
+// step of the next phi_r iterate lands close to the root.
+bool solve_front(ContactSolution& s, double phi_r, double& slope) {
   const double tol_m = s.options.tolerance * s.Rbar_m;
   const double lo_limit = -0.5 * kPi * (1.0 - 1e-9);
   int evals = 0;
@@ -121,7 +123,8 @@ bool solve_front(ContactSolution& s, double phi_r) {
   // kappa(phi_f) > 0: the tread is still compressed at the front edge, the patch must grow
   // (phi_f more negative); kappa < 0: it must shrink.
   const double dir = fa > 0.0 ? -1.0 : 1.0;
-  double step = 0.02 * phi_r;
+  // Overshoot the estimated root by 20 % so that the first step usually brackets it.
+  double step = slope > 0.0 ? std::min(1.2 * std::abs(fa) / slope, 0.2 * phi_r) : 0.02 * phi_r;
   double b = a;
   double fb = fa;
   bool bracketed = false;
@@ -150,7 +153,10 @@ bool solve_front(ContactSolution& s, double phi_r) {
     const double c = b - fb * (b - a) / (fb - fa);
     double fc = 0.0;
     if (!eval(c, fc)) return finish(false, fc);
-    if (std::abs(fc) <= tol_m || std::abs(b - a) <= 1e-15) return finish(true, fc);
+    if (std::abs(fc) <= tol_m || std::abs(b - a) <= 1e-15) {
+      if (fb != fa) slope = std::abs((fb - fa) / (b - a));
+      return finish(true, fc);
+    }
     if ((fc > 0.0) == (fb > 0.0)) {
       b = c;
       fb = fc;
@@ -212,9 +218,10 @@ ContactSolution solve_rear(const TireParams& p, const ContactOptions& o, double 
   const double tol = o.tolerance * goal;
   const double hi_limit = 0.5 * kPi * (1.0 - 1e-9);
   int evals = 0;
+  double slope = 0.0;
   auto eval = [&](double phi_r, double& f) {
     ++evals;
-    if (!solve_front(s, phi_r)) return false;
+    if (!solve_front(s, phi_r, slope)) return false;
     f = quantity(s) - goal;
     return true;
   };
@@ -454,7 +461,8 @@ ContactSolution solve_contact_rear_angle(const TireParams& p, const ContactOptio
                                          double phi_r) {
   check_angles(-phi_r, phi_r);
   ContactSolution s = make_solution(p, options);
-  if (solve_front(s, phi_r)) check_tread(s);
+  double slope = 0.0;
+  if (solve_front(s, phi_r, slope)) check_tread(s);
   return s;
 }
 

@@ -24,7 +24,9 @@ TireParams pirelli_common() {
 
 }  // namespace
 
-std::vector<std::string> preset_names() { return {"bohm", "pirelli-heavy", "pirelli-light"}; }
+std::vector<std::string> preset_names() {
+  return {"bohm", "pirelli-heavy", "pirelli-light", "fig-5-8"};
+}
 
 TireParams preset(std::string_view name) {
   if (name == "bohm") return TireParams{};  // Table 3.1 (the defaults of TireParams)
@@ -38,6 +40,23 @@ TireParams preset(std::string_view name) {
     TireParams p = pirelli_common();
     p.m = 3.550;  // Table 8.2, light alloy wheel
     p.Ir = 0.045;
+    return p;
+  }
+  if (name == "fig-5-8") {
+    // Fig. 5.8 (contact pressure patterns): the thesis prints R, b, tau and kv = 0 only; its other
+    // values come from a paper it cites without printing them. Chosen (docs/contact.md): with
+    // EI = 8 N m^2 and kw = 4 p0 the patterns of Fig. 5.8 appear (a central dip at d0 = 0.04 m
+    // that deepens as p0 falls, none at d0 = 0.02 m). k2 = E b / tau with E = 7 MPa tread rubber.
+    TireParams p;  // Table 3.1 for m, Ir, EA, lambda, which the contact solution does not use
+    p.R = 0.300;   // Fig. 5.8
+    p.b = 0.140;   // Fig. 5.8
+    p.tau = 0.014; // Fig. 5.8
+    p.kv = 0.0;    // Fig. 5.8
+    p.rhoA = 2.5;  // chosen: a belt of the Pirelli tire's mass per length (Table 8.3)
+    p.EI = 8.0;    // chosen: a stiff belt, needed for the concave pattern
+    p.p0 = 2e5;    // chosen: the middle of the three pressures 1.5, 2.0, 2.5 bar
+    p.kw = 8e5;    // chosen: kw = 4 p0
+    p.k2 = 7e7;    // chosen: 7e6 N/m^2 * 0.14 m / 0.014 m
     return p;
   }
   std::string list;
