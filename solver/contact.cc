@@ -81,7 +81,8 @@ bool solve_at(ContactSolution& s, double phi_f, double phi_r) {
   const double w_f = radial_displacement_m(s.modal, s.coefficients, phi_f);
   s.d0_m = s.Rbar_m * (1.0 - std::cos(phi_r)) - w_r;  // Eq. (5.13)
   s.Fz_N = s.params.R * s.coefficients.alpha_N_per_m[0];  // Eq. (5.16a): Fz = R alpha_1
-  s.Fx_N = -s.params.R * s.coefficients.beta_N_per_m[0];  // Eq. (5.16b): Fx = -R beta_1
+  // Eq. (5.16b): Fx = -R beta_1 (+ 0.0 turns the -0 of a symmetric patch into 0)
+  s.Fx_N = -s.params.R * s.coefficients.beta_N_per_m[0] + 0.0;
   s.contact_length_m = (s.Rbar_m + w_r) * std::sin(phi_r) - (s.Rbar_m + w_f) * std::sin(phi_f);
   return true;
 }
