@@ -313,7 +313,7 @@ void ContactOptions::validate(const TireParams& p) const {
   }
   for (int n = 1; n <= n_modes; ++n) {
     const InextensibleModal c = inextensible_modal(p, pressure, Frame::rotating, n, Omega_rad_s);
-    if (!(c.k > 0.0)) {
+    if (!(c.k > 0.0)) {  // docs/errata.md, entry C2
       throw InputError("rotating speed Omega = " + num(Omega_rad_s) +
                        " rad/s is too high for this tire: the rotating-frame stiffness k_" +
                        std::to_string(n) + " = " + num(c.k) +
@@ -487,8 +487,8 @@ ContactSolution solve_contact_load(const TireParams& p, const ContactOptions& op
     throw InputError("vertical load Fz = " + num(Fz) + " N is out of range: allowed (0, inf) N");
   }
   const double Rbar = p.R + p.tau;
-  // Eq. (5.18): phi_r = asin(Fz / (p0 b Rbar)); clamped where the estimate leaves [0, 1]
-  // (p0 = 0 or a load above p0 b Rbar), see docs/errata.md (Chapter 5).
+  // Eq. (5.18): phi_r = asin(Fz / (p0 b Rbar)); its argument exceeds 1 for most loads, so it is
+  // clamped at 0.95 (also for p0 = 0), see docs/errata.md, entry C1.
   const double arg = p.p0 > 0.0 ? Fz / (p.p0 * p.b * Rbar) : 1.0;
   const double phi0 = std::asin(std::min(arg, 0.95));
   return solve_rear(p, options, Fz, phi0, "Fz", "N", &quantity_Fz);
