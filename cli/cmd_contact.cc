@@ -60,7 +60,7 @@ int run_contact(const std::vector<std::string>& args) {
       ("speed", po::value<double>()->default_value(0.0), "rotating speed Omega [rad/s], >= 0")
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("modes", po::value<int>()->default_value(ContactOptions{}.n_modes),
-       "number of ring modes N [-], 2..2000")
+       "number of ring modes N [-], 2..500")
       ("pressure-term", po::value<std::string>()->default_value("follower"),
        "inflation-pressure term in k_n: follower or omitted")
       ("profile", po::value<std::string>(),

@@ -14,7 +14,9 @@ namespace ringtire {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr int kMaxModes = 2000;
+// Beyond a few hundred modes A'_n (~ n^-4) is below rounding relative to A'_1, and the 2N x 2N
+// LU of each iterate would take seconds.
+constexpr int kMaxModes = 500;
 // Grid on the patch for the check of (5.14); q and kappa are smooth there, 400 points resolve
 // any sign change of kappa far below the resolution at which it could matter.
 constexpr int kTreadCheckPoints = 400;

@@ -33,7 +33,7 @@ namespace ringtire {
 /// TireParams).
 struct ContactOptions {
   double Omega_rad_s = 0.0;   ///< rotating speed of the wheel [rad/s], >= 0
-  int n_modes = 100;          ///< N: ring modes n = 1..N in the expansion [-], 2..2000
+  int n_modes = 100;          ///< N: ring modes n = 1..N in the expansion [-], 2..500
   PressureTerm pressure = PressureTerm::follower;  ///< follower term in k_n (Section 4.1)
   int max_iterations = 60;    ///< limit for each of the secant and false-position iterations [-]
   double tolerance = 1e-10;   ///< relative tolerance: |kappa(phi_f)| <= tol Rbar,

@@ -88,6 +88,13 @@ TEST(ContactCli, NeedsExactlyOneOfDeflectionAndLoad) {
   }
 }
 
+TEST(ContactCli, ViolatedTreadConstraintIsAWarningOnStderr) {
+  const test::RunResult r = test::run_cli("contact --deflection 0.02 --modes 30 --set tau=0.0004");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: constraint (5.14) violated"));
+  EXPECT_THAT(r.out, HasSubstr("[constraint (5.14) violated, see warnings]"));
+}
+
 TEST(ContactCli, NonPositiveTreadStiffnessIsRejectedByName) {
   const test::RunResult r = test::run_cli("contact --deflection 0.02 --set k2=0");
   EXPECT_EQ(r.exit_code, 2);

@@ -420,6 +420,28 @@ TEST(ContactSolution, ConcurrentCallsGiveIdenticalResults) {
   }
 }
 
+TEST(ContactSolution, TreadCompressionBeyondTheTreadThicknessIsAWarningNotAFailure) {
+  // Eq. (5.14): kappa < tau. With tau = 0.4 mm the 0.54 mm compression at d0 = 20 mm violates it.
+  TireParams p = bohm(0.05);
+  p.tau = 0.0004;
+  const ContactSolution s = solve_contact_deflection(p, options(0.0), 0.02);
+  EXPECT_EQ(s.status, ContactStatus::converged);
+  EXPECT_FALSE(s.tread.ok);
+  EXPECT_GT(s.tread.kappa_max_m, p.tau);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_THAT(s.warnings[0], HasSubstr("(5.14)"));
+  EXPECT_THAT(s.warnings[0], HasSubstr("tau = 0.0004 m"));
+}
+
+TEST(ContactSolution, ArbitraryAnglesThatViolateTheEdgeConditionPutTheTreadInTension) {
+  // Both angles given, (5.15) not enforced: a patch much longer at the front than the solution
+  // forces kappa < 0 near the front edge, which (5.14) flags.
+  const ContactSolution s = solve_contact_angles(bohm(0.05), options(0.0), -0.45, 0.25);
+  EXPECT_FALSE(s.tread.ok);
+  EXPECT_LT(s.tread.kappa_min_m, 0.0);
+  EXPECT_LT(s.tread.phi_at_min_rad, 0.0);
+}
+
 // ---- input checks -----------------------------------------------------------------------------
 
 TEST(ContactInput, DeflectionOutsideZeroToRbarIsRejectedWithUnitAndRange) {
