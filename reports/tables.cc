@@ -88,7 +88,7 @@ ReportTable table_3_2(const std::vector<Assignment>& extra) {
 }
 
 ReportTable table_8_3(const std::vector<Assignment>& extra) {
-  const StiffnessEstimate e = pirelli_estimate(extra);
+  const EstimateResult e = pirelli_estimate(extra);
   const auto printed = thesis::table_8_3();
   ReportTable t;
   t.id = "8.3";
@@ -98,7 +98,7 @@ ReportTable table_8_3(const std::vector<Assignment>& extra) {
                 {"ring", "in-extensible, follower pressure term"}};
   t.header = {"parameter", "unit", "ours", "thesis", "deviation %"};
   t.data.columns = {"row", "value", "thesis"};
-  const double ours[] = {e.EI_N_m2, e.kw_N_per_m2, e.kv_N_per_m2};
+  const double ours[] = {e.EI, e.kw, e.kv};
   const double thes[] = {printed.EI_N_m2, printed.kw_N_per_m2, printed.kv_N_per_m2};
   const char* names[] = {"bending stiffness EI", "radial spring stiffness k_w",
                          "tangential spring stiffness k_v"};
@@ -108,7 +108,7 @@ ReportTable table_8_3(const std::vector<Assignment>& extra) {
                        fixed(100.0 * (ours[i] - thes[i]) / thes[i], 2)});
     t.data.add_row({static_cast<double>(i), ours[i], thes[i]});
   }
-  if (!e.ok) t.notes.push_back("The estimate is not physical (a stiffness is not positive).");
+  t.notes.push_back("Condition number of the (column-equilibrated) system: " + sci(e.condition_number) + ".");
   return t;
 }
 
@@ -176,26 +176,26 @@ ReportTable table_8_5_8_6(const std::vector<Assignment>& extra, bool corrected) 
 
 }  // namespace
 
-StiffnessEstimate pirelli_estimate(const std::vector<Assignment>& extra) {
+EstimateResult pirelli_estimate(const std::vector<Assignment>& extra) {
   TireParams p = preset("pirelli-heavy");
   for (const auto& [k, v] : extra) set_param(p, k, v);
   const auto& m = thesis::table_8_1();
   // Section 8.2.3: the zeroth, fifth and sixth fixed-wheel frequencies
-  return estimate_stiffness(p, {0, 5, 6}, {m.at(0).fixed_hz, m.at(5).fixed_hz, m.at(6).fixed_hz});
+  const std::vector<MeasuredFrequency> measured = {
+      {0, m.at(0).fixed_hz}, {5, m.at(5).fixed_hz}, {6, m.at(6).fixed_hz}};
+  return estimate_stiffness(p, measured);
 }
 
 TireParams pirelli_estimated(const std::string& preset_name,
                              const std::vector<Assignment>& extra) {
   TireParams p = preset(preset_name);
   for (const auto& [k, v] : extra) set_param(p, k, v);
-  const StiffnessEstimate e = pirelli_estimate(extra);
-  if (!e.ok) {
-    throw InputError("the stiffness estimate of Section 8.2.3 is not physical for these "
-                     "parameters (EI, kw, kv must come out positive)");
-  }
-  TireParams q = with_estimate(p, e);
-  q.validate();
-  return q;
+  const EstimateResult e = pirelli_estimate(extra);
+  p.EI = e.EI;
+  p.kw = e.kw;
+  p.kv = e.kv;
+  p.validate();
+  return p;
 }
 
 std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra) {

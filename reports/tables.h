@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "reports/data_table.h"
-#include "reports/estimation.h"
 #include "reports/sweep_spec.h"
+#include "solver/estimate.h"
 
 namespace ringtire::report {
 
@@ -26,7 +26,7 @@ struct ReportTable {
 /// kv estimated from the fixed-wheel frequencies n = 0, 5, 6 of Table 8.1 (Section 8.2.3),
 /// unrounded (docs/errata.md: Table 8.4 was computed from the unrounded estimates).
 TireParams pirelli_estimated(const std::string& preset_name, const std::vector<Assignment>& extra);
-StiffnessEstimate pirelli_estimate(const std::vector<Assignment>& extra);
+EstimateResult pirelli_estimate(const std::vector<Assignment>& extra);
 
 /// Tables 3.2, 8.3, 8.4, 8.5, 8.6 in that order.
 std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra);
