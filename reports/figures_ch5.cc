@@ -1,50 +1,559 @@
-// Chapter 5 figures: rolling contact with a flat road. Their data come from the contact solver;
-// until it is part of this build they are listed as not yet computed (never invented data).
+// Chapter 5 figures: rolling contact with a flat road (solver/contact.h). Table 3.1 tire with the
+// tread defaults k2 = 5e7 N/m^2, tau = 0.01 m (docs/contact.md explains the choice; the thesis
+// prints none), Fig. 5.8 with the preset fig-5-8. Angles are plotted in degrees, negative towards
+// the front of the patch.
+#include <cmath>
+#include <numbers>
+
+#include "reports/checks.h"
 #include "reports/figure.h"
+#include "solver/contact.h"
 
 namespace ringtire::report {
 namespace {
 
-FigureSpec pending(const std::string& id, const std::string& caption, const std::string& panel,
-                   const std::string& why) {
-  FigureSpec f;
-  f.id = id;
-  f.chapter = 5;
-  f.caption = caption;
-  f.panel = panel;
-  f.pending = why;
-  return f;
+using checks::num;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::vector<std::pair<std::string, std::string>> contact_settings(const std::string& extra) {
+  return {{"wheel", "centre fixed, rotating at Ω (Section 5.2)"},
+          {"tread", "k2 and tau of the preset (bohm: k2 = 5e7 N/m^2, tau = 0.01 m)"},
+          {"pressure term", "follower"},
+          {"conditions", extra}};
+}
+
+ContactSolution solve(const TireParams& p, double Omega, int N, double d0) {
+  ContactOptions o;
+  o.Omega_rad_s = Omega;
+  o.n_modes = N;
+  ContactSolution s = solve_contact_deflection(p, o, d0);
+  if (s.status != ContactStatus::converged) {
+    throw std::runtime_error("contact at d0 = " + num(d0) + " m, Omega = " + num(Omega) +
+                             " rad/s, N = " + std::to_string(N) + ": " + s.message);
+  }
+  return s;
+}
+
+Plot profile_plot(const std::string& ylabel) {
+  Plot p;
+  p.xlabel = "angle φ [deg] (front < 0 < rear)";
+  p.ylabel = ylabel;
+  p.extra = "set key left top";
+  return p;
+}
+
+/// The base tire of a contact figure (preset, --set) with the given overrides.
+TireParams base_params(const std::string& preset_name, const std::vector<Assignment>& extra) {
+  TireParams p = preset(preset_name);
+  for (const auto& [k, v] : extra) set_param(p, k, v);
+  p.validate();
+  return p;
+}
+
+// ---- Figs. 5.5 / 5.6: convergence in N --------------------------------------------------------
+
+const int kOrders[] = {10, 20, 30, 50};
+// Reference solution for the convergence checks: at N = 120 the errors are about 1e-5 (w) and
+// 1e-4 (q) (docs/contact.md), far below those of N <= 50 that the checks compare.
+constexpr int kReferenceN = 120;
+
+FigureData convergence_data(const std::vector<Assignment>& extra, double d0, bool pressure) {
+  const TireParams p = base_params("bohm", extra);
+  constexpr double kOmega = 100.0;
+  std::vector<ContactSolution> sols;
+  for (int N : kOrders) sols.push_back(solve(p, kOmega, N, d0));
+  sols.push_back(solve(p, kOmega, kReferenceN, d0));
+  FigureData d;
+  d.table.columns = {"phi_deg"};
+  for (int N : kOrders) {
+    d.table.columns.push_back((pressure ? "q_N" : "w_N") + std::to_string(N) +
+                              (pressure ? "_N_per_m" : "_m"));
+  }
+  d.table.columns.push_back(pressure ? "q_ref_N_per_m" : "w_ref_m");
+  // w around the whole ring; q over the widest patch plus a margin
+  double lo = -180.0, hi = 180.0;
+  if (pressure) {
+    lo = hi = 0.0;
+    for (const auto& s : sols) {
+      lo = std::min(lo, s.phi_f_rad * kDeg);
+      hi = std::max(hi, s.phi_r_rad * kDeg);
+    }
+    lo -= 1.0;
+    hi += 1.0;
+  }
+  constexpr int kPoints = 361;
+  for (int i = 0; i < kPoints; ++i) {
+    const double phi_deg = lo + (hi - lo) * i / (kPoints - 1);
+    std::vector<double> row = {phi_deg};
+    for (const auto& s : sols) {
+      row.push_back(pressure ? contact_pressure_N_per_m(s, phi_deg / kDeg)
+                             : radial_displacement_m(s.modal, s.coefficients, phi_deg / kDeg));
+    }
+    d.table.add_row(std::move(row));
+  }
+  Plot plot = profile_plot(pressure ? "contact pressure q [N/m]" : "radial displacement w [m]");
+  int style = 1;
+  for (int N : kOrders) {
+    const std::string c = d.table.columns[static_cast<std::size_t>(style)];
+    plot.curves.push_back({"1:(column('" + c + "'))", "N = " + std::to_string(N), style, false,
+                           false, false, ""});
+    ++style;
+  }
+  d.plots.push_back(plot);
+  d.notes.push_back("Reference for the checks: N = " + std::to_string(kReferenceN) +
+                    " (column " + d.table.columns.back() + ", not plotted).");
+  return d;
+}
+
+/// max |series(N) - reference| / max |reference| for the orders of kOrders.
+std::vector<double> convergence_errors(const DataTable& t, const std::string& prefix,
+                                       const std::string& unit, const std::string& ref) {
+  const auto r = t.column(ref);
+  const double scale = checks::max_abs(r);
+  std::vector<double> e;
+  for (int N : kOrders) {
+    const auto v = t.column(prefix + std::to_string(N) + unit);
+    double m = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i) m = std::max(m, std::abs(v[i] - r[i]));
+    e.push_back(m / scale);
+  }
+  return e;
+}
+
+std::string list(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ", ") + num(x);
+  return s;
+}
+
+// ---- pressure-shape measures ---------------------------------------------------------------------
+
+/// Central dip (q_max - q(0)) / q_max of a pressure column over phi_deg.
+double central_dip(const DataTable& t, const std::string& c) {
+  const auto phi = t.column("phi_deg");
+  const auto q = t.column(c);
+  double qmax = 0.0, q0 = 0.0, best = 1e300;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    qmax = std::max(qmax, q[i]);
+    if (std::abs(phi[i]) < best) {
+      best = std::abs(phi[i]);
+      q0 = q[i];
+    }
+  }
+  return (qmax - q0) / qmax;
+}
+
+/// Pressure centroid sum(phi q) / sum(q) [deg] (negative: towards the front).
+double centroid_deg(const DataTable& t, const std::string& c) {
+  const auto phi = t.column("phi_deg");
+  const auto q = t.column(c);
+  double a = 0.0, b = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    a += phi[i] * q[i];
+    b += q[i];
+  }
+  return a / b;
+}
+
+/// max |q(phi) - q(-phi)| / max q (the grid is symmetric about 0).
+double asymmetry(const DataTable& t, const std::string& c) {
+  const auto q = t.column(c);
+  double m = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) m = std::max(m, std::abs(q[i] - q[q.size() - 1 - i]));
+  return m / checks::max_abs(q);
+}
+
+/// Pressure profiles q(phi) of several solutions on one symmetric grid covering all patches.
+DataTable pressure_table(const std::vector<ContactSolution>& sols,
+                         const std::vector<std::string>& names) {
+  double half = 0.0;
+  for (const auto& s : sols) half = std::max({half, -s.phi_f_rad * kDeg, s.phi_r_rad * kDeg});
+  half += 1.0;
+  DataTable t;
+  t.columns = {"phi_deg"};
+  for (const auto& n : names) t.columns.push_back(n);
+  constexpr int kPoints = 301;
+  for (int i = 0; i < kPoints; ++i) {
+    const double phi = -half + 2.0 * half * i / (kPoints - 1);
+    std::vector<double> row = {phi};
+    for (const auto& s : sols) row.push_back(contact_pressure_N_per_m(s, phi / kDeg));
+    t.add_row(std::move(row));
+  }
+  return t;
 }
 
 }  // namespace
 
 void add_chapter5_figures(std::vector<FigureSpec>& out) {
-  const std::string solver = "the contact solver (Ch. 5) is not yet part of this build";
-  out.push_back(pending("5.3", "Amplitude-mode number relation", "", solver));
-  out.push_back(pending("5.5a", "Convergence of the radial treadband displacement (Ω = 100 rad/s, "
-                        "λ = 0.05)", "(a) d0 = 0.015 m", solver));
-  out.push_back(pending("5.5b", "Convergence of the radial treadband displacement (Ω = 100 rad/s, "
-                        "λ = 0.05)", "(b) d0 = 0.03 m", solver));
-  out.push_back(pending("5.6a", "Convergence of the contact pressure distribution",
-                        "(a) d0 = 0.015 m", solver));
-  out.push_back(pending("5.6b", "Convergence of the contact pressure distribution",
-                        "(b) d0 = 0.03 m", solver));
-  out.push_back(pending("5.7", "Comparison with measured contact pressure (Yamagishi)", "",
-                        "not reproduced: the thesis compares with measurements and tire "
-                        "parameters of Yamagishi that it does not print, and the report does not "
-                        "invent them"));
-  out.push_back(pending("5.8a", "Pressure distribution patterns (R = 0.3 m, b = 0.14 m, "
-                        "τ = 0.014 m, kv = 0)", "(a) d0 = 0.04 m", solver));
-  out.push_back(pending("5.8b", "Pressure distribution patterns (R = 0.3 m, b = 0.14 m, "
-                        "τ = 0.014 m, kv = 0)", "(b) d0 = 0.02 m", solver));
-  const std::string c59 = "Influence of rotating speed on the contact pressure (d0 = 0.02 m)";
-  out.push_back(pending("5.9a", c59, "(a) λ = 0.05", solver));
-  out.push_back(pending("5.9b", c59, "(b) λ = 0.10", solver));
-  out.push_back(pending("5.9c", c59, "(c) λ = 0.15", solver));
-  out.push_back(pending("5.10", "Influence of rotating speed on the contact angles (d0 = 0.02 m)",
-                        "", solver));
-  out.push_back(pending("5.11", "Vertical axle force vs tire deflection (λ = 0.10)", "", solver));
-  out.push_back(pending("5.12", "Contact angles vs tire deflection (λ = 0.10)", "", solver));
+  // ---- Fig. 5.3 -----------------------------------------------------------------------------
+  {
+    FigureSpec f;
+    f.id = "5.3";
+    f.chapter = 5;
+    f.caption = "Amplitude-mode number relation";
+    f.settings = contact_settings("Ω = 100 rad/s, unit concentrated radial load, N = 60");
+    f.custom = [](const std::vector<Assignment>& extra) {
+      const TireParams p = base_params("bohm", extra);
+      ContactOptions o;
+      o.Omega_rad_s = 100.0;
+      o.n_modes = 60;
+      const ModalResponse m = concentrated_load_response(p, o);
+      FigureData d;
+      d.table.columns = {"n", "A_abs_m2_per_N"};
+      for (int n = 1; n <= o.n_modes; ++n) d.table.add_row({double(n), m.A_abs_m2_per_N(n)});
+      Plot plot;
+      plot.xlabel = "mode number n";
+      plot.ylabel = "|A_n| per unit load [m^2/N]";
+      plot.logy = true;
+      plot.extra = "unset key";
+      plot.curves.push_back({"1:(column('A_abs_m2_per_N'))", "|A_n|", 1, false, false, true, ""});
+      d.plots.push_back(plot);
+      return d;
+    };
+    f.checks.push_back({"A_n decreases very quickly with n",
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
+                          // "very quickly": faster than n^-3 beyond n = 10, and by more than
+                          // three decades from n = 1 to n = 30
+                          const auto n = t.column("n");
+                          const auto a = t.column("A_abs_m2_per_N");
+                          const double slope = checks::loglog_slope(n, a, 9, 39);
+                          const double drop = a[29] / a[0];
+                          return CheckResult{slope < -3.0 && drop < 1e-3,
+                                             "d log|A_n| / d log n over n = 10..40: " + num(slope) +
+                                                 "; |A_30| / |A_1| = " + num(drop)};
+                        }});
+    out.push_back(std::move(f));
+  }
+  // ---- Figs. 5.5, 5.6 -------------------------------------------------------------------------
+  for (const bool pressure : {false, true}) {
+    for (const double d0 : {0.015, 0.03}) {
+      const bool a = d0 < 0.02;
+      FigureSpec f;
+      f.id = std::string(pressure ? "5.6" : "5.5") + (a ? "a" : "b");
+      f.chapter = 5;
+      f.caption = pressure ? "Convergence of the contact pressure distribution (Ω = 100 rad/s, "
+                             "λ = 0.05)"
+                           : "Convergence of the radial treadband displacement (Ω = 100 rad/s, "
+                             "λ = 0.05)";
+      f.panel = std::string(a ? "(a)" : "(b)") + " d0 = " + num(d0) + " m";
+      f.settings = contact_settings("Ω = 100 rad/s, λ = 0.05, d0 = " + num(d0) +
+                                    " m; N = 10, 20, 30, 50 and the reference N = 200");
+      f.custom = [d0, pressure](const std::vector<Assignment>& extra) {
+        return convergence_data(extra, d0, pressure);
+      };
+      if (!pressure) {
+        f.checks.push_back(
+            {"the displacement converges fast with N",
+             [](const DataTable& t, const DataLookup&, const TireParams&) {
+               // "fast": the error falls with every N and is below 1 % at N = 30
+               const auto e = convergence_errors(t, "w_N", "_m", "w_ref_m");
+               const bool ok = e[0] > e[1] && e[1] > e[2] && e[2] > e[3] && e[2] < 0.01;
+               return CheckResult{ok, "max |w_N - w_ref| / max |w_ref| for N = 10, 20, 30, 50: " +
+                                          list(e)};
+             }});
+      } else {
+        const std::string wid = std::string("5.5") + (a ? "a" : "b");
+        f.checks.push_back(
+            {"the pressure converges slower than the displacement; 30 or more modes needed",
+             [wid](const DataTable& t, const DataLookup& lookup, const TireParams&) {
+               const DataTable* tw = lookup(wid);
+               if (tw == nullptr) return CheckResult{false, "Fig. " + wid + " data missing"};
+               const auto eq = convergence_errors(t, "q_N", "_N_per_m", "q_ref_N_per_m");
+               const auto ew = convergence_errors(*tw, "w_N", "_m", "w_ref_m");
+               bool slower = true;
+               for (std::size_t i = 0; i < eq.size(); ++i) slower = slower && eq[i] > ew[i];
+               // "needed": below N = 30 the pressure is off by more than 5 %, from 30 on less
+               constexpr double kGood = 0.05;
+               const bool needed = eq[0] > kGood && eq[1] > eq[2] && eq[2] < kGood;
+               return CheckResult{slower && needed, "relative error of q for N = 10, 20, 30, 50: " +
+                                                        list(eq) + "; of w: " + list(ew)};
+             },
+             {wid}});
+      }
+      out.push_back(std::move(f));
+    }
+  }
+  // ---- Fig. 5.7 ---------------------------------------------------------------------------------
+  {
+    FigureSpec f;
+    f.id = "5.7";
+    f.chapter = 5;
+    f.caption = "Comparison with measured contact pressure (Yamagishi)";
+    f.pending = "not reproduced: the thesis compares with measurements and tire parameters of "
+                "Yamagishi that it does not print, and the report does not invent them";
+    out.push_back(std::move(f));
+  }
+  // ---- Fig. 5.8 ---------------------------------------------------------------------------------
+  for (const double d0 : {0.04, 0.02}) {
+    const bool a = d0 > 0.03;
+    FigureSpec f;
+    f.id = std::string("5.8") + (a ? "a" : "b");
+    f.chapter = 5;
+    f.preset = "fig-5-8";
+    f.caption = "Pressure distribution patterns (R = 0.3 m, b = 0.14 m, τ = 0.014 m, kv = 0)";
+    f.panel = std::string(a ? "(a)" : "(b)") + " d0 = " + num(d0) + " m";
+    f.settings = contact_settings("Ω = 0, d0 = " + num(d0) +
+                                  " m, N = 80; p0 = 1.5, 2.0, 2.5 bar with kw = 4 p0");
+    f.swept = {"p0", "kw"};
+    f.custom = [d0](const std::vector<Assignment>& extra) {
+      std::vector<ContactSolution> sols;
+      std::vector<std::string> names;
+      for (const double p0 : {1.5e5, 2.0e5, 2.5e5}) {
+        TireParams p = base_params("fig-5-8", extra);
+        p.p0 = p0;
+        p.kw = 4.0 * p0;  // docs/contact.md: the sidewall stiffness is mostly pneumatic
+        sols.push_back(solve(p, 0.0, 80, d0));
+        names.push_back("q_p0_" + num(p0 / 1e5) + "bar_N_per_m");
+      }
+      FigureData d;
+      d.table = pressure_table(sols, names);
+      Plot plot = profile_plot("contact pressure q [N/m]");
+      const char* titles[] = {"p_0 = 1.5 bar", "p_0 = 2.0 bar", "p_0 = 2.5 bar"};
+      for (int i = 0; i < 3; ++i) {
+        plot.curves.push_back({"1:(column('" + names[static_cast<std::size_t>(i)] + "'))",
+                               titles[i], i + 1, false, false, false, ""});
+      }
+      d.plots.push_back(plot);
+      return d;
+    };
+    if (a) {
+      f.checks.push_back({"at d0 = 0.04 m the pressure is concave (a central dip), deeper for "
+                          "lower pressure",
+                          [](const DataTable& t, const DataLookup&, const TireParams&) {
+                            const double d15 = central_dip(t, "q_p0_1.5bar_N_per_m");
+                            const double d20 = central_dip(t, "q_p0_2bar_N_per_m");
+                            const double d25 = central_dip(t, "q_p0_2.5bar_N_per_m");
+                            return CheckResult{d25 > 0.005 && d20 > d25 && d15 > d20,
+                                               "dip (q_max - q(0)) / q_max for 1.5, 2.0, 2.5 bar: " +
+                                                   num(d15) + ", " + num(d20) + ", " + num(d25)};
+                          }});
+    } else {
+      f.checks.push_back({"at d0 = 0.02 m there is no dip",
+                          [](const DataTable& t, const DataLookup&, const TireParams&) {
+                            constexpr double kNoDip = 1e-3;  // q(0) is the maximum on the grid
+                            double worst = 0.0;
+                            for (const char* c : {"q_p0_1.5bar_N_per_m", "q_p0_2bar_N_per_m",
+                                                  "q_p0_2.5bar_N_per_m"}) {
+                              worst = std::max(worst, central_dip(t, c));
+                            }
+                            return CheckResult{worst < kNoDip, "largest dip " + num(worst)};
+                          }});
+    }
+    out.push_back(std::move(f));
+  }
+  // ---- Fig. 5.9 ---------------------------------------------------------------------------------
+  const double speeds[] = {0.0, 100.0, 200.0};
+  const double lambdas[] = {0.05, 0.10, 0.15};
+  for (int k = 0; k < 3; ++k) {
+    const double lam = lambdas[k];
+    FigureSpec f;
+    f.id = std::string("5.9") + "abc"[k];
+    f.chapter = 5;
+    f.caption = "Influence of rotating speed on the contact pressure (d0 = 0.02 m)";
+    f.panel = "(" + std::string(1, "abc"[k]) + ") λ = " + num(lam);
+    f.settings = contact_settings("d0 = 0.02 m, N = 100, Ω = 0, 100, 200 rad/s; the λ = 0 "
+                                  "series at 200 rad/s as a thin line");
+    f.swept = {"lambda"};
+    f.custom = [lam, speeds](const std::vector<Assignment>& extra) {
+      std::vector<ContactSolution> sols;
+      std::vector<std::string> names;
+      TireParams p = base_params("bohm", extra);
+      p.lambda = lam;
+      for (double Om : speeds) {
+        sols.push_back(solve(p, Om, 100, 0.02));
+        names.push_back("q_Omega" + num(Om) + "_N_per_m");
+      }
+      TireParams p0 = p;
+      p0.lambda = 0.0;
+      sols.push_back(solve(p0, 200.0, 100, 0.02));
+      names.push_back("q_undamped_Omega200_N_per_m");
+      FigureData d;
+      d.table = pressure_table(sols, names);
+      Plot plot = profile_plot("contact pressure q [N/m]");
+      for (int i = 0; i < 3; ++i) {
+        plot.curves.push_back({"1:(column('" + names[static_cast<std::size_t>(i)] + "'))",
+                               "Ω = " + num(speeds[i]) + " rad/s", i + 1, false, false, false,
+                               ""});
+      }
+      plot.curves.push_back({"1:(column('q_undamped_Omega200_N_per_m'))",
+                             "λ = 0, Ω = 200 rad/s", 8, true, true, false, ""});
+      d.plots.push_back(plot);
+      return d;
+    };
+    f.checks.push_back(
+        {"symmetric at Ω = 0; with speed the front pressure rises and the rear falls; always "
+         "symmetric when λ = 0",
+         [](const DataTable& t, const DataLookup&, const TireParams&) {
+           constexpr double kTolSym = 1e-6;  // relative to max q (iteration tolerance 1e-10)
+           const double a0 = asymmetry(t, "q_Omega0_N_per_m");
+           const double au = asymmetry(t, "q_undamped_Omega200_N_per_m");
+           const double c0 = centroid_deg(t, "q_Omega0_N_per_m");
+           const double c1 = centroid_deg(t, "q_Omega100_N_per_m");
+           const double c2 = centroid_deg(t, "q_Omega200_N_per_m");
+           const bool ok = a0 < kTolSym && au < kTolSym && c1 < c0 && c2 < c1;
+           return CheckResult{ok, "asymmetry at Ω = 0: " + num(a0) + ", λ = 0 at 200 rad/s: " +
+                                      num(au) + "; pressure centroid at Ω = 0, 100, 200: " +
+                                      num(c0) + ", " + num(c1) + ", " + num(c2) + " deg"};
+         }});
+    if (k == 2) {
+      f.checks.push_back(
+          {"the effect of speed is stronger with more damping",
+           [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
+             const DataTable* ta = lookup("5.9a");
+             const DataTable* tb = lookup("5.9b");
+             if (ta == nullptr || tb == nullptr) return CheckResult{false, "panels missing"};
+             const double sa = centroid_deg(*ta, "q_Omega200_N_per_m");
+             const double sb = centroid_deg(*tb, "q_Omega200_N_per_m");
+             const double sc = centroid_deg(t, "q_Omega200_N_per_m");
+             return CheckResult{sc < sb && sb < sa,
+                                "pressure centroid at 200 rad/s for λ = 0.05, 0.10, 0.15: " +
+                                    num(sa) + ", " + num(sb) + ", " + num(sc) + " deg"};
+           },
+           {"5.9a", "5.9b"}});
+    }
+    out.push_back(std::move(f));
+  }
+  // ---- Fig. 5.10 --------------------------------------------------------------------------------
+  {
+    FigureSpec f;
+    f.id = "5.10";
+    f.chapter = 5;
+    f.caption = "Influence of rotating speed on the contact angles (d0 = 0.02 m)";
+    f.settings = contact_settings("d0 = 0.02 m, N = 60, λ = 0, 0.05, 0.10, 0.15");
+    f.swept = {"Omega", "lambda"};
+    f.custom = [](const std::vector<Assignment>& extra) {
+      FigureData d;
+      d.table.columns = {"Omega_rad_s"};
+      const double lams[] = {0.0, 0.05, 0.10, 0.15};
+      for (double l : lams) {
+        d.table.columns.push_back("phi_f_lambda" + num(l) + "_deg");
+        d.table.columns.push_back("phi_r_lambda" + num(l) + "_deg");
+      }
+      for (double Om : linspace(0.0, 200.0, 11)) {
+        std::vector<double> row = {Om};
+        for (double l : lams) {
+          TireParams p = base_params("bohm", extra);
+          p.lambda = l;
+          const auto s = solve(p, Om, 60, 0.02);
+          row.push_back(s.phi_f_rad * kDeg);
+          row.push_back(s.phi_r_rad * kDeg);
+        }
+        d.table.add_row(std::move(row));
+      }
+      Plot plot;
+      plot.xlabel = "rotating speed Ω [rad/s]";
+      plot.ylabel = "contact angle [deg]";
+      plot.extra = "set key outside right top";
+      int style = 1;
+      for (double l : lams) {
+        plot.curves.push_back({"1:(column('phi_f_lambda" + num(l) + "_deg'))",
+                               "φ_f, λ = " + num(l), style, true, false, false, ""});
+        plot.curves.push_back({"1:(column('phi_r_lambda" + num(l) + "_deg'))",
+                               "φ_r, λ = " + num(l), style, false, false, false, ""});
+        ++style;
+      }
+      d.plots.push_back(plot);
+      return d;
+    };
+    f.checks.push_back(
+        {"the contact length stays nearly constant; the patch shifts forward with speed, more "
+         "with damping",
+         [](const DataTable& t, const DataLookup&, const TireParams&) {
+           constexpr double kNearlyConstant = 0.03;  // span phi_r - phi_f within 3 %
+           double span_dev = 0.0;
+           std::vector<double> shift;
+           for (const char* l : {"0", "0.05", "0.1", "0.15"}) {
+             const auto f = t.column(std::string("phi_f_lambda") + l + "_deg");
+             const auto r = t.column(std::string("phi_r_lambda") + l + "_deg");
+             const double span0 = r[0] - f[0];
+             for (std::size_t i = 0; i < f.size(); ++i) {
+               span_dev = std::max(span_dev, std::abs((r[i] - f[i]) - span0) / span0);
+             }
+             shift.push_back(0.5 * (f.back() + r.back()));  // patch centre at 200 rad/s
+           }
+           const bool ok = span_dev < kNearlyConstant && std::abs(shift[0]) < 1e-6 &&
+                           shift[1] < 0 && shift[2] < shift[1] && shift[3] < shift[2];
+           return CheckResult{ok, "largest change of φ_r - φ_f: " + num(100 * span_dev) +
+                                      " %; patch centre at 200 rad/s for λ = 0, 0.05, 0.10, "
+                                      "0.15: " + list(shift) + " deg"};
+         }});
+    out.push_back(std::move(f));
+  }
+  // ---- Figs. 5.11, 5.12 --------------------------------------------------------------------------
+  for (const bool angles : {false, true}) {
+    FigureSpec f;
+    f.id = angles ? "5.12" : "5.11";
+    f.chapter = 5;
+    f.caption = angles ? "Contact angles vs tire deflection (λ = 0.10)"
+                       : "Vertical axle force vs tire deflection (λ = 0.10)";
+    f.settings = contact_settings("λ = 0.10, Ω = 100 rad/s, N = 60");
+    f.swept = {"lambda"};
+    f.custom = [angles](const std::vector<Assignment>& extra) {
+      TireParams p = base_params("bohm", extra);
+      p.lambda = 0.10;
+      FigureData d;
+      d.table.columns = {"d0_m", "Fz_N", "phi_f_deg", "phi_r_deg"};
+      for (double d0 : linspace(0.0025, 0.04, 16)) {
+        const auto s = solve(p, 100.0, 60, d0);
+        d.table.add_row({d0, s.Fz_N, s.phi_f_rad * kDeg, s.phi_r_rad * kDeg});
+      }
+      Plot plot;
+      plot.xlabel = "tire deflection d_0 [m]";
+      plot.extra = "set key left top";
+      if (angles) {
+        plot.ylabel = "contact angle [deg]";
+        plot.curves.push_back({"1:(column('phi_f_deg'))", "φ_f (front)", 1, true, false, false, ""});
+        plot.curves.push_back({"1:(column('phi_r_deg'))", "φ_r (rear)", 1, false, false, false, ""});
+      } else {
+        plot.ylabel = "vertical axle force F_z [N]";
+        plot.curves.push_back({"1:(column('Fz_N'))", "F_z", 1, false, false, false, ""});
+      }
+      d.plots.push_back(plot);
+      return d;
+    };
+    if (angles) {
+      f.checks.push_back(
+          {"the contact angles are almost linear in the deflection",
+           [](const DataTable& t, const DataLookup&, const TireParams& p) {
+             // "almost linear": closer to a straight line than the purely geometric angle
+             // acos(1 - d0/Rbar) of a rigid circle cut by the road, which goes as sqrt(d0)
+             const auto x = t.column("d0_m");
+             auto chord_dev = [&](const std::vector<double>& y) {
+               const double range = y.back() - y.front();
+               double worst = 0.0;
+               for (std::size_t i = 0; i < y.size(); ++i) {
+                 const double c = y.front() + range * (x[i] - x.front()) / (x.back() - x.front());
+                 worst = std::max(worst, std::abs(y[i] - c) / std::abs(range));
+               }
+               return worst;
+             };
+             std::vector<double> geo;
+             for (double d0 : x) geo.push_back(std::acos(1.0 - d0 / (p.R + p.tau)) * kDeg);
+             const double g = chord_dev(geo);
+             const double f = chord_dev(t.column("phi_f_deg"));
+             const double r = chord_dev(t.column("phi_r_deg"));
+             return CheckResult{f < g && r < g,
+                                "largest deviation from the chord, % of the range: φ_f " +
+                                    num(100 * f) + ", φ_r " + num(100 * r) +
+                                    "; geometric angle " + num(100 * g)};
+           }});
+    } else {
+      f.checks.push_back({"Fz grows nonlinearly with the deflection, although the model is linear",
+                          [](const DataTable& t, const DataLookup&, const TireParams&) {
+                            // nonlinear: the secant stiffness Fz/d0 rises by more than 20 %
+                            const auto x = t.column("d0_m");
+                            const auto fz = t.column("Fz_N");
+                            const double k0 = fz.front() / x.front();
+                            const double k1 = fz.back() / x.back();
+                            const bool mono = checks::non_decreasing(fz, 0.0);
+                            return CheckResult{mono && k1 > 1.2 * k0,
+                                               "secant stiffness Fz/d0 from " + num(k0) + " to " +
+                                                   num(k1) + " N/m" +
+                                                   (mono ? ", monotone" : ", NOT monotone")};
+                          }});
+    }
+    out.push_back(std::move(f));
+  }
 }
 
 }  // namespace ringtire::report
