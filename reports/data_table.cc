@@ -49,7 +49,7 @@ std::string to_csv(const DataTable& t, const std::vector<std::string>& provenanc
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i) out += ',';
       if (std::isfinite(row[i])) {
-        std::snprintf(buf, sizeof buf, "%.17g", row[i]);
+        std::snprintf(buf, sizeof buf, "%.12g", row[i]);
         out += buf;
       }
     }

@@ -28,8 +28,8 @@ struct DataTable {
 /// Column unit classes for comparisons: frequencies are compared with a frequency tolerance.
 [[nodiscard]] bool is_frequency_column(const std::string& name);
 
-/// CSV text: each provenance line prefixed by "# ", then the header, then the rows (17 significant
-/// digits, so that a baseline round-trips exactly).
+/// CSV text: each provenance line prefixed by "# ", then the header, then the rows (12 significant
+/// digits: far below any comparison tolerance, and a baseline stays small).
 [[nodiscard]] std::string to_csv(const DataTable& t, const std::vector<std::string>& provenance);
 /// Parses CSV written by to_csv ('#' lines and blank lines skipped; empty cell = NaN). Throws
 /// std::runtime_error naming `what` and the line for malformed input.

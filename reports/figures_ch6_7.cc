@@ -15,9 +15,9 @@ using checks::num;
 
 constexpr double kLo = 1.0;      // [rad/s]
 constexpr double kHi = 3000.0;   // [rad/s]
-constexpr int kPoints = 700;     // log grid: about 1.1 % per step
-// Resonances "sit at" antiresonances when they agree within about three grid steps (the extrema
-// are refined by a parabola).
+constexpr int kPoints = 500;     // log grid: about 1.6 % per step
+// Resonances "sit at" antiresonances when they agree within two grid steps (the extrema are
+// refined by a parabola).
 constexpr double kTolMatch = 0.03;
 // Resonance positions and counts are read from companion series at this light damping (columns
 // <fn>_light_abs): at the thesis's lambda = 0.05 the dampers to ground (Eq. 4.9) wash out most
@@ -61,7 +61,13 @@ FigureSpec frf_figure(const std::string& id, int chapter, const std::string& cap
     d.table = frf_magnitudes(p, Omega, fns, kLo, kHi, kPoints, with_det);
     TireParams light = p;
     light.lambda = kLightLambda;
-    const DataTable t2 = frf_magnitudes(light, Omega, fns, kLo, kHi, kPoints, with_det);
+    // light-damping companions of the plotted series and of the references of the checks only
+    std::vector<std::string> light_fns;
+    for (const auto& s : series) light_fns.push_back(s.fn);
+    for (const auto& h : hidden) {
+      if (h == "H11" || h == "H22" || h == "Ha1") light_fns.push_back(h);
+    }
+    const DataTable t2 = frf_magnitudes(light, Omega, light_fns, kLo, kHi, kPoints, with_det);
     for (std::size_t c = 2; c < t2.columns.size(); ++c) {
       std::string name = t2.columns[c];
       name.insert(name.size() - 4, "_light");  // H22_abs -> H22_light_abs
@@ -244,6 +250,8 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
             : std::vector<Series>{{"Hb1", "|H_{β1}| = |F_z/W| [N/m]", 1, false}},
         rot ? std::vector<std::string>{"H22"} : std::vector<std::string>{"Hb2", "Hb3", "H22", "Ha1"},
         false);
+    // Fig. 7.2b's claim (resonances where alpha44 alpha55 - alpha45 alpha54 = 0) needs the
+    // alpha_ij of Eq. (7.14), which solver/synthesis.h does not expose; it is not checked here.
     // Case III
     FigureSpec c = frf_figure(
         pre + "c", 7, cap, "(c) Case III: H_γ1 = Z/F_z, H_γ3 = X/F_x", Omega,

@@ -15,16 +15,16 @@ DataTable frf_magnitudes(const TireParams& p, double Omega_rad_s,
   FrfOptions opt;  // in-extensible ring, thesis damping, N = 100 with the tail correction
   opt.Omega_rad_s = Omega_rad_s;
   std::vector<std::string> names = functions;
-  if (with_det) {
-    for (const char* n : {"H11", "H12", "H21", "H22"}) names.emplace_back(n);
-  }
   const auto fns = resolve_functions(names, opt);
   const FrfModel model(p, opt);
   FrfWorkspace ws(model);
   DataTable t;
   t.columns = {"omega_rad_s", "f_hz"};
   for (const auto& f : functions) t.columns.push_back(f + "_abs");
-  if (with_det) t.columns.push_back("det_abs");
+  if (with_det) {
+    t.columns.push_back("det_abs");
+  }
+  TransferMatrix full;
   std::vector<cdouble> out(fns.size());
   for (double w : logspace(omega_lo_rad_s, omega_hi_rad_s, points)) {
     std::vector<double> row = {w, w / (2.0 * std::numbers::pi)};
@@ -33,10 +33,12 @@ DataTable frf_magnitudes(const TireParams& p, double Omega_rad_s,
       row.push_back(ok ? std::abs(out[i]) : std::numeric_limits<double>::quiet_NaN());
     }
     if (with_det) {
-      const std::size_t k = functions.size();
-      // H11 H22 - H12 H21, the determinant whose zeros are the Case I/III resonances (Sec. 7.5)
-      row.push_back(ok ? std::abs(out[k] * out[k + 3] - out[k + 1] * out[k + 2])
-                       : std::numeric_limits<double>::quiet_NaN());
+      evaluate_transfer(model, ws, w, full);
+      const Matrix5c& H = full.T;  // DOFs (v, w, theta_r, x, z)
+      // H11 H22 - H12 H21, whose zeros are the Case I/III resonances (Section 7.5)
+      const cdouble det = H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      row.push_back(ok && full.finite ? std::abs(det) : nan);
     }
     t.add_row(std::move(row));
   }

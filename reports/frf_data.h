@@ -12,8 +12,8 @@
 namespace ringtire::report {
 
 /// Columns omega_rad_s, f_hz, then <name>_abs per function (receptance magnitude in the
-/// function's unit); NaN at a singular point. Also det_abs = |H11 H22 - H12 H21| when
-/// with_det is set.
+/// function's unit); NaN at a singular point. With with_det also det_abs = |H11 H22 - H12 H21|
+/// (whose zeros are the Case I and III resonances).
 DataTable frf_magnitudes(const TireParams& p, double Omega_rad_s,
                          const std::vector<std::string>& functions, double omega_lo_rad_s,
                          double omega_hi_rad_s, int points, bool with_det);
