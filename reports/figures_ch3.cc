@@ -171,7 +171,8 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
       }
       if (n == 1 && set == FrequencySet::high) {
         f.notes = [](const std::vector<Assignment>& extra) {
-          // Section 3.4.2 quotes about 3500 rad/s for the lowest high-set frequency (ERRATA 9).
+          // Section 3.4.2 quotes about 3500 rad/s for the lowest high-set frequency
+          // (docs/errata.md, entries 9 and R1).
           SweepSpec base;
           const TireParams p = sweep_base(base, extra);
           std::vector<std::string> notes;
@@ -459,7 +460,7 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     SweepSpec s;
     s.x_key = "Omega";
     s.x_column = "Omega_rad_s";
-    s.x_values = linspace(0.0, 600.0, 241);
+    s.x_values = linspace(0.0, 600.0, 241);  // beyond the suggested 300: docs/errata.md, R3
     const std::string label = "n" + std::to_string(n) + "_low";
     s.quantities.push_back({label, "n = " + std::to_string(n), n, FrequencySet::low,
                             inextensible_free(), true, 1, false});

@@ -22,7 +22,7 @@ constexpr double kTolMatch = 0.03;
 // Resonance positions and counts are read from companion series at this light damping (columns
 // <fn>_light_abs): at the thesis's lambda = 0.05 the dampers to ground (Eq. 4.9) wash out most
 // higher peaks and shift the low ones by several percent, while the claims of Sections 6.5 and
-// 7.5 are about the positions of poles and zeros.
+// 7.5 are about the positions of poles and zeros (docs/errata.md, entry R4).
 constexpr double kLightLambda = 0.002;
 
 struct Series {
