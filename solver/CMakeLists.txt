@@ -3,3 +3,8 @@ file(GLOB RINGTIRE_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(ringtire_solver STATIC ${RINGTIRE_SOLVER_SOURCES})
 target_include_directories(ringtire_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ringtire_solver PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+
+# The direct solver (solver/direct*.cc) factorizes its sparse systems with UMFPACK.
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+find_package(SuiteSparse REQUIRED)
+target_link_libraries(ringtire_solver PRIVATE SuiteSparse::UMFPACK)

@@ -1,0 +1,576 @@
+#include "solver/direct.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <Eigen/SparseCore>
+
+namespace ringtire {
+namespace {
+
+using cd = std::complex<double>;
+using SpR = Eigen::SparseMatrix<double>;
+using Trip = Eigen::Triplet<cd>;
+constexpr cd kJ{0.0, 1.0};
+constexpr double kPi = std::numbers::pi;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+/// Periodic central-difference matrix from a stencil c[k], k = -r..r (offset r), scaled by 1/h^d.
+SpR circulant(int M, const std::vector<double>& c, double scale) {
+  const int r = static_cast<int>(c.size() / 2);
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(M) * c.size());
+  for (int i = 0; i < M; ++i) {
+    for (int k = -r; k <= r; ++k) {
+      const double a = c[static_cast<std::size_t>(k + r)];
+      if (a != 0.0) t.emplace_back(i, ((i + k) % M + M) % M, a * scale);
+    }
+  }
+  SpR D(M, M);
+  D.setFromTriplets(t.begin(), t.end());
+  return D;
+}
+
+/// First and second derivative matrices of the given order on the periodic grid of step h.
+std::pair<SpR, SpR> derivative_matrices(int M, int order, double h) {
+  if (order == 2) {
+    // (f_{i+1} - f_{i-1}) / 2h and (f_{i+1} - 2 f_i + f_{i-1}) / h^2
+    return {circulant(M, {-0.5, 0.0, 0.5}, 1.0 / h), circulant(M, {1.0, -2.0, 1.0}, 1.0 / (h * h))};
+  }
+  // (-f_{i+2} + 8 f_{i+1} - 8 f_{i-1} + f_{i-2}) / 12h and
+  // (-f_{i+2} + 16 f_{i+1} - 30 f_i + 16 f_{i-1} - f_{i-2}) / 12h^2
+  return {circulant(M, {1.0, -8.0, 0.0, 8.0, -1.0}, 1.0 / (12.0 * h)),
+          circulant(M, {-1.0, 16.0, -30.0, 16.0, -1.0}, 1.0 / (12.0 * h * h))};
+}
+
+/// Adds alpha * B (M x M) to the triplets, B's rows/columns mapped to DOFs rmap(i), cmap(j).
+template <class RowMap, class ColMap>
+void add_block(std::vector<Trip>& t, const SpR& B, cd alpha, RowMap rmap, ColMap cmap) {
+  if (alpha == cd{0.0}) return;
+  for (int k = 0; k < B.outerSize(); ++k) {
+    for (SpR::InnerIterator it(B, k); it; ++it) {
+      t.emplace_back(rmap(static_cast<int>(it.row())), cmap(static_cast<int>(it.col())),
+                     alpha * it.value());
+    }
+  }
+}
+
+/// The 2x2 block operator [[Bww, Bwv], [Bvw, Bvv]] of ring terms (M x M each).
+struct RingBlock {
+  SpR ww, wv, vw, vv;
+};
+
+void add_ring(std::vector<Trip>& t, const DirectDofs& d, const RingBlock& B, cd alpha) {
+  auto W = [&](int i) { return d.w(i); };
+  auto V = [&](int i) { return d.v(i); };
+  add_block(t, B.ww, alpha, W, W);
+  add_block(t, B.wv, alpha, W, V);
+  add_block(t, B.vw, alpha, V, W);
+  add_block(t, B.vv, alpha, V, V);
+}
+
+RingBlock times(const SpR& D, const RingBlock& B) {
+  return {SpR(D * B.ww), SpR(D * B.wv), SpR(D * B.vw), SpR(D * B.vv)};
+}
+
+Eigen::SparseMatrix<cd> from_triplets(int n, const std::vector<Trip>& t) {
+  Eigen::SparseMatrix<cd> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
+}  // namespace
+
+// ---- options ------------------------------------------------------------------------------------
+
+DirectDamping relative_damping(const TireParams& p) {
+  DirectDamping d;
+  d.c_w = 2.0 * p.lambda * std::sqrt(p.rhoA * p.kw);
+  d.c_v = 2.0 * p.lambda * std::sqrt(p.rhoA * p.kv);
+  d.beta = 0.0;
+  return d;
+}
+
+void DirectOptions::validate() const {
+  if (grid < 16 || grid > 2000000) {
+    throw InputError("option 'grid' (number of grid points M) = " + std::to_string(grid) +
+                     " is out of range: allowed [16, 2000000]");
+  }
+  if (order != 2 && order != 4) {
+    throw InputError("option 'order' (finite-difference order) = " + std::to_string(order) +
+                     " is invalid: allowed 2 or 4");
+  }
+  if (!std::isfinite(Omega_rad_s) || std::abs(Omega_rad_s) > 1e4) {
+    throw InputError("option 'speed' (Omega) = " + num(Omega_rad_s) +
+                     " rad/s is out of range: allowed [-1e4, 1e4] rad/s");
+  }
+  const auto check_damping = [](const char* key, double v, const char* unit) {
+    if (!std::isfinite(v) || v < 0.0) {
+      throw InputError(std::string("damping '") + key + "' = " + num(v) + " " + unit +
+                       " is out of range: allowed [0, inf) " + unit);
+    }
+  };
+  check_damping("c_w", damping.c_w, "N s/m^2");
+  check_damping("c_v", damping.c_v, "N s/m^2");
+  check_damping("beta", damping.beta, "s");
+  if (!(singular_rcond >= 0.0 && singular_rcond < 1.0)) {
+    throw InputError("option 'singular_rcond' = " + num(singular_rcond) +
+                     " is out of range: allowed [0, 1)");
+  }
+}
+
+void ContactPatch::validate() const {
+  if (!std::isfinite(phi_f_rad) || !std::isfinite(phi_r_rad) || phi_f_rad > 0.0 ||
+      phi_r_rad < 0.0 || phi_r_rad - phi_f_rad <= 0.0 || phi_r_rad - phi_f_rad > kPi) {
+    throw InputError("option 'contact-patch' = " + num(phi_f_rad * 180.0 / kPi) + "," +
+                     num(phi_r_rad * 180.0 / kPi) +
+                     " deg is invalid: need PHI_F <= 0 <= PHI_R, PHI_F < PHI_R and a patch of at "
+                     "most 180 deg");
+  }
+  if (!(k2 > 0.0) || !std::isfinite(k2)) {
+    throw InputError("patch 'k2' (tread stiffness) = " + num(k2) +
+                     " N/m^2 is out of range: allowed (0, inf) N/m^2");
+  }
+  if (tangential_tied && (!(kt > 0.0) || !std::isfinite(kt))) {
+    throw InputError("patch 'kt' (tangential tread stiffness) = " + num(kt) +
+                     " N/m^2 is out of range: allowed (0, inf) N/m^2");
+  }
+}
+
+// ---- model ----------------------------------------------------------------------------------------
+
+double DirectModel::h_rad() const { return 2.0 * kPi / opt_.grid; }
+double DirectModel::phi_rad(int i) const { return -0.5 * kPi + i * h_rad(); }
+
+DirectModel::DirectModel(const TireParams& p, const DirectOptions& opt,
+                         std::optional<ContactPatch> patch)
+    : p_(p), opt_(opt), patch_(std::move(patch)) {
+  p_.validate();
+  opt_.validate();
+  if (patch_) patch_->validate();
+  const int M = opt_.grid;
+  dofs_.M = M;
+  const int N = dofs_.size();
+  const double h = h_rad();
+  const double R = p_.R;
+  const double Rh = R * h;  // weight of a node: ring rows are nodal forces, integrals sum R h
+  const double Om = opt_.Omega_rad_s;
+
+  const auto [D1, D2] = derivative_matrices(M, opt_.order, h);
+  const SpR D3 = D1 * D2;  // d^3/dphi^3
+  const SpR D4 = D2 * D2;  // d^4/dphi^4
+  SpR I(M, M);
+  I.setIdentity();
+
+  const double a = p_.EI / (R * R * R * R);                 // EI / R^4
+  const double e = p_.EA / (R * R);                          // EA / R^2
+  const double s = p_.prestress_N(Om) / (R * R);             // sigma0 A / R^2, Eq. (2.9)
+  const double pb = opt_.pressure == PressureTerm::follower ? p_.p0 * p_.b / R : 0.0;  // p0 b/R
+  const double rA = p_.rhoA;
+
+  // Eq. (2.23a,b), elastic part: EI/R^4 (w'''' - v''') + EA/R^2 (w + v'),
+  //                              EI/R^4 (w''' - v'') - EA/R^2 (w' + v'')
+  const RingBlock E{SpR(a * D4 + e * I), SpR(-a * D3 + e * D1), SpR(a * D3 - e * D1),
+                    SpR(-(a + e) * D2)};
+  // Eq. (2.23a,b), prestress and follower pressure: sigma0A/R^2 (v' - w'') - p0 b/R (v' + w),
+  //                                                  sigma0A/R^2 (v - w') + p0 b/R (w' - v)
+  const RingBlock P{SpR(-s * D2 - pb * I), SpR((s - pb) * D1), SpR(-(s - pb) * D1),
+                    SpR((s - pb) * I)};
+
+  std::vector<Trip> t0, t1, t2;  // coefficients of omega^0, omega^1, omega^2
+  add_ring(t0, dofs_, E, Rh);
+  add_ring(t0, dofs_, P, Rh);
+  // Inertia, Eq. (2.23a,b) with the material rate D = j omega + Omega d/dphi:
+  //   rhoA (D^2 w - 2 Omega D v - Omega^2 w),  rhoA (D^2 v + 2 Omega D w - Omega^2 v),
+  //   D^2 = -omega^2 + 2 j omega Omega d/dphi + Omega^2 d^2/dphi^2
+  const RingBlock inert0{SpR(rA * Om * Om * (D2 - I)), SpR(-2.0 * rA * Om * Om * D1),
+                         SpR(2.0 * rA * Om * Om * D1), SpR(rA * Om * Om * (D2 - I))};
+  add_ring(t0, dofs_, inert0, Rh);
+  const RingBlock inert1{SpR(2.0 * rA * Om * D1), SpR(-2.0 * rA * Om * I), SpR(2.0 * rA * Om * I),
+                         SpR(2.0 * rA * Om * D1)};
+  add_ring(t1, dofs_, inert1, kJ * Rh);
+  const RingBlock inert2{SpR(-rA * I), SpR(0.0 * I), SpR(0.0 * I), SpR(-rA * I)};
+  add_ring(t2, dofs_, inert2, Rh);
+  // Ring damping (Kelvin-Voigt on bending and extension): beta D E
+  if (opt_.damping.beta > 0.0) {
+    add_ring(t0, dofs_, times(D1, E), Rh * opt_.damping.beta * Om);
+    add_ring(t1, dofs_, E, kJ * Rh * opt_.damping.beta);
+  }
+  // Wheel inertia, Eqs. (2.23c-e) in the non-rotating frame: Ir theta'', m x'', m z''
+  t2.emplace_back(dofs_.theta(), dofs_.theta(), -p_.Ir);
+  t2.emplace_back(dofs_.x(), dofs_.x(), -p_.m);
+  t2.emplace_back(dofs_.z(), dofs_.z(), -p_.m);
+
+  // Sidewall: relative deformation B u = (w~_i, v~_i), Eq. (2.15):
+  //   w~ = w - x cos phi - z sin phi,  v~ = v + x sin phi - z cos phi - R theta_r;
+  // springs kw, kv and dampers c_w, c_v (rate D) in parallel; the foundation's virtual work gives
+  // the ring terms of (2.23a,b) and the integrals of (2.23c-e): R h B^T (k + c D) B.
+  std::vector<Eigen::Triplet<double>> tb;
+  for (int i = 0; i < M; ++i) {
+    const double c = std::cos(phi_rad(i)), sn = std::sin(phi_rad(i));
+    tb.emplace_back(2 * i, dofs_.w(i), 1.0);
+    tb.emplace_back(2 * i, dofs_.x(), -c);
+    tb.emplace_back(2 * i, dofs_.z(), -sn);
+    tb.emplace_back(2 * i + 1, dofs_.v(i), 1.0);
+    tb.emplace_back(2 * i + 1, dofs_.x(), sn);
+    tb.emplace_back(2 * i + 1, dofs_.z(), -c);
+    tb.emplace_back(2 * i + 1, dofs_.theta(), -R);
+  }
+  SpR B(2 * M, N);
+  B.setFromTriplets(tb.begin(), tb.end());
+  std::vector<Eigen::Triplet<double>> tk, tc, td;
+  for (int i = 0; i < M; ++i) {
+    tk.emplace_back(2 * i, 2 * i, p_.kw);
+    tk.emplace_back(2 * i + 1, 2 * i + 1, p_.kv);
+    tc.emplace_back(2 * i, 2 * i, opt_.damping.c_w);
+    tc.emplace_back(2 * i + 1, 2 * i + 1, opt_.damping.c_v);
+  }
+  for (int k = 0; k < D1.outerSize(); ++k) {
+    for (SpR::InnerIterator it(D1, k); it; ++it) {
+      const int r = static_cast<int>(it.row()), c = static_cast<int>(it.col());
+      td.emplace_back(2 * r, 2 * c, it.value());
+      td.emplace_back(2 * r + 1, 2 * c + 1, it.value());
+    }
+  }
+  SpR Kd(2 * M, 2 * M), Cd(2 * M, 2 * M), D1b(2 * M, 2 * M);
+  Kd.setFromTriplets(tk.begin(), tk.end());
+  Cd.setFromTriplets(tc.begin(), tc.end());
+  D1b.setFromTriplets(td.begin(), td.end());
+  const SpR Bt = B.transpose();
+  const SpR S_k = Bt * Kd * B;
+  const auto add_full = [](std::vector<Trip>& t, const SpR& S, cd alpha) {
+    for (int k = 0; k < S.outerSize(); ++k) {
+      for (SpR::InnerIterator it(S, k); it; ++it) {
+        t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), alpha * it.value());
+      }
+    }
+  };
+  add_full(t0, S_k, Rh);
+  if (opt_.damping.c_w > 0.0 || opt_.damping.c_v > 0.0) {
+    const SpR S_c = Bt * Cd * B;
+    const SpR S_cd = Bt * Cd * D1b * B;
+    add_full(t1, S_c, kJ * Rh);
+    add_full(t0, S_cd, Rh * Om);
+  }
+
+  // Finite patch: tread springs k2 (and kt) on the nodes' shares of the patch (Eq. 5.2).
+  road_load.clear();
+  if (patch_) {
+    road_load.assign(static_cast<std::size_t>(N), cd{0.0});
+    for (int i = 0; i < M; ++i) {
+      double psi = i * h;  // angle from the patch centre (node 0)
+      if (psi > kPi) psi -= 2.0 * kPi;
+      const double lo = std::max(psi - 0.5 * h, patch_->phi_f_rad);
+      const double hi = std::min(psi + 0.5 * h, patch_->phi_r_rad);
+      if (hi <= lo) continue;
+      const double L = R * (hi - lo);  // length of the node's share of the patch [m]
+      // radial tread force on the ring: -k2 (w - W cos psi)
+      t0.emplace_back(dofs_.w(i), dofs_.w(i), patch_->k2 * L);
+      road_load[static_cast<std::size_t>(dofs_.w(i))] = patch_->k2 * L * std::cos(psi);
+      if (patch_->tangential_tied) {
+        // tangential tread force: -kt (v - v_road), v_road = -W sin psi
+        t0.emplace_back(dofs_.v(i), dofs_.v(i), patch_->kt * L);
+        road_load[static_cast<std::size_t>(dofs_.v(i))] = -patch_->kt * L * std::sin(psi);
+      }
+    }
+  }
+
+  // One pattern for all three coefficient matrices.
+  std::vector<Trip> all;
+  all.reserve(t0.size() + t1.size() + t2.size());
+  for (const auto* t : {&t0, &t1, &t2}) {
+    for (const auto& x : *t) all.emplace_back(x.row(), x.col(), cd{1.0});
+  }
+  const Eigen::SparseMatrix<cd> pattern = from_triplets(N, all);
+  col_ptr.assign(pattern.outerIndexPtr(), pattern.outerIndexPtr() + N + 1);
+  row_idx.assign(pattern.innerIndexPtr(), pattern.innerIndexPtr() + pattern.nonZeros());
+  const auto scatter = [&](const std::vector<Trip>& t, std::vector<cd>& vals) {
+    vals.assign(row_idx.size(), cd{0.0});
+    const Eigen::SparseMatrix<cd> A = from_triplets(N, t);
+    for (int c = 0; c < N; ++c) {
+      for (Eigen::SparseMatrix<cd>::InnerIterator it(A, c); it; ++it) {
+        const auto first = row_idx.begin() + col_ptr[static_cast<std::size_t>(c)];
+        const auto last = row_idx.begin() + col_ptr[static_cast<std::size_t>(c) + 1];
+        const auto pos = std::lower_bound(first, last, static_cast<int>(it.row()));
+        vals[static_cast<std::size_t>(pos - row_idx.begin())] += it.value();
+      }
+    }
+  };
+  scatter(t0, a0);
+  scatter(t1, a1);
+  scatter(t2, a2);
+}
+
+// ---- one constrained system ---------------------------------------------------------------------
+
+namespace {
+
+SparseLu make_reduced_lu(const DirectModel& m, const std::vector<int>& reduced_of,
+                         std::vector<int>& full_entry) {
+  const int N = m.dofs().size();
+  std::vector<int> cp{0}, ri;
+  full_entry.clear();
+  for (int c = 0; c < N; ++c) {
+    if (reduced_of[static_cast<std::size_t>(c)] < 0) continue;
+    for (int k = m.col_ptr[static_cast<std::size_t>(c)];
+         k < m.col_ptr[static_cast<std::size_t>(c) + 1]; ++k) {
+      const int r = reduced_of[static_cast<std::size_t>(m.row_idx[static_cast<std::size_t>(k)])];
+      if (r < 0) continue;
+      ri.push_back(r);
+      full_entry.push_back(k);
+    }
+    cp.push_back(static_cast<int>(ri.size()));
+  }
+  const int n = static_cast<int>(cp.size()) - 1;
+  return SparseLu(n, std::move(cp), std::move(ri));
+}
+
+std::vector<int> reduced_index(const DirectModel& m, const std::vector<int>& fixed) {
+  std::vector<int> r(static_cast<std::size_t>(m.dofs().size()), 0);
+  for (int f : fixed) r[static_cast<std::size_t>(f)] = -1;
+  int k = 0;
+  for (auto& x : r) {
+    if (x == 0) x = k++;
+  }
+  return r;
+}
+
+}  // namespace
+
+DirectSystem::DirectSystem(std::shared_ptr<const DirectModel> model, std::vector<int> fixed_dofs)
+    : model_(std::move(model)),
+      fixed_(std::move(fixed_dofs)),
+      reduced_of_(reduced_index(*model_, fixed_)),
+      lu_(make_reduced_lu(*model_, reduced_of_, full_entry_)) {
+  const int N = model_->dofs().size();
+  fixed_row_entries_.assign(fixed_.size(), {});
+  for (int c = 0; c < N; ++c) {
+    for (int k = model_->col_ptr[static_cast<std::size_t>(c)];
+         k < model_->col_ptr[static_cast<std::size_t>(c) + 1]; ++k) {
+      const int r = model_->row_idx[static_cast<std::size_t>(k)];
+      for (std::size_t f = 0; f < fixed_.size(); ++f) {
+        if (fixed_[f] == r) fixed_row_entries_[f].emplace_back(k, c);
+      }
+    }
+  }
+  const auto n = static_cast<std::size_t>(lu_.size());
+  re_.resize(full_entry_.size());
+  im_.resize(full_entry_.size());
+  b_re_.resize(n);
+  b_im_.resize(n);
+  x_re_.resize(n);
+  x_im_.resize(n);
+}
+
+DirectStatus DirectSystem::factorize(double omega_rad_s) {
+  const DirectModel& m = *model_;
+  omega_ = omega_rad_s;
+  const double w2 = omega_rad_s * omega_rad_s;
+  a_.resize(m.a0.size());
+  for (std::size_t k = 0; k < a_.size(); ++k) a_[k] = m.a0[k] + omega_rad_s * m.a1[k] + w2 * m.a2[k];
+  for (std::size_t k = 0; k < full_entry_.size(); ++k) {
+    const cd v = a_[static_cast<std::size_t>(full_entry_[k])];
+    re_[k] = v.real();
+    im_[k] = v.imag();
+  }
+  DirectStatus st;
+  st.factor = lu_.factorize(re_, im_, m.options().singular_rcond);
+  st.rcond = lu_.rcond();
+  return st;
+}
+
+void DirectSystem::solve(const std::vector<cd>& f, const std::vector<cd>& u_fixed,
+                         std::vector<cd>& u, std::vector<cd>& reactions) {
+  const DirectModel& m = *model_;
+  const int N = m.dofs().size();
+  u.assign(static_cast<std::size_t>(N), cd{0.0});
+  for (std::size_t k = 0; k < fixed_.size(); ++k) u[static_cast<std::size_t>(fixed_[k])] = u_fixed[k];
+  // right-hand side of the free rows: f - A_fc u_c
+  for (int c = 0; c < N; ++c) {
+    const int r = reduced_of_[static_cast<std::size_t>(c)];
+    if (r >= 0) {
+      b_re_[static_cast<std::size_t>(r)] = f[static_cast<std::size_t>(c)].real();
+      b_im_[static_cast<std::size_t>(r)] = f[static_cast<std::size_t>(c)].imag();
+    }
+  }
+  for (std::size_t k = 0; k < fixed_.size(); ++k) {
+    const cd uc = u_fixed[k];
+    if (uc == cd{0.0}) continue;
+    const int c = fixed_[k];
+    for (int e = m.col_ptr[static_cast<std::size_t>(c)];
+         e < m.col_ptr[static_cast<std::size_t>(c) + 1]; ++e) {
+      const int r = reduced_of_[static_cast<std::size_t>(m.row_idx[static_cast<std::size_t>(e)])];
+      if (r < 0) continue;
+      const cd v = a_[static_cast<std::size_t>(e)] * uc;
+      b_re_[static_cast<std::size_t>(r)] -= v.real();
+      b_im_[static_cast<std::size_t>(r)] -= v.imag();
+    }
+  }
+  lu_.solve(b_re_.data(), b_im_.data(), x_re_.data(), x_im_.data());
+  for (int c = 0; c < N; ++c) {
+    const int r = reduced_of_[static_cast<std::size_t>(c)];
+    if (r >= 0) {
+      u[static_cast<std::size_t>(c)] =
+          cd{x_re_[static_cast<std::size_t>(r)], x_im_[static_cast<std::size_t>(r)]};
+    }
+  }
+  // reactions: the external force each fixed row needs, A_c u - f_c
+  reactions.assign(fixed_.size(), cd{0.0});
+  for (std::size_t k = 0; k < fixed_.size(); ++k) {
+    cd s = -f[static_cast<std::size_t>(fixed_[k])];
+    for (const auto& [e, c] : fixed_row_entries_[k]) {
+      s += a_[static_cast<std::size_t>(e)] * u[static_cast<std::size_t>(c)];
+    }
+    reactions[k] = s;
+  }
+}
+
+// ---- point contact ------------------------------------------------------------------------------
+
+namespace {
+
+std::vector<int> contact_dofs(const DirectModel& m) { return {m.dofs().v(0), m.dofs().w(0)}; }
+std::vector<int> case2_dofs(const DirectModel& m) {
+  return {m.dofs().v(0), m.dofs().w(0), m.dofs().x(), m.dofs().z()};
+}
+
+}  // namespace
+
+DirectWorkspace::DirectWorkspace(std::shared_ptr<const DirectModel> model)
+    : free_(model, {}), contact_(model, contact_dofs(*model)), case2_(model, case2_dofs(*model)) {}
+
+DirectPoint evaluate_point_contact(DirectWorkspace& ws, double omega_rad_s,
+                                   const DirectSelection& sel) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const cd nan{kNaN, kNaN};
+  DirectPoint pt;
+  pt.omega_rad_s = omega_rad_s;
+  for (auto& row : pt.H) row.fill(nan);
+  pt.Ha1 = pt.Ha2 = pt.Hb1 = pt.Hb2 = pt.Hb3 = pt.Hg1 = pt.Hg2 = pt.Hg3 = nan;
+  const DirectDofs& d = ws.free_system().model().dofs();
+  const auto N = static_cast<std::size_t>(d.size());
+  const std::array<int, 5> io{d.v(0), d.w(0), d.theta(), d.x(), d.z()};  // Eq. (6.12) order
+
+  if (sel.free) {
+    DirectSystem& sys = ws.free_system();
+    pt.free_status = sys.factorize(omega_rad_s);
+    if (pt.free_status.ok()) {
+      for (std::size_t k = 0; k < 5; ++k) {
+        ws.f.assign(N, cd{0.0});
+        ws.f[static_cast<std::size_t>(io[k])] = 1.0;
+        sys.solve(ws.f, {}, ws.u, ws.reactions);
+        for (std::size_t i = 0; i < 5; ++i) pt.H[i][k] = ws.u[static_cast<std::size_t>(io[i])];
+      }
+    }
+  }
+  if (sel.contact) {
+    DirectSystem& sys = ws.contact_system();
+    pt.contact_status = sys.factorize(omega_rad_s);
+    if (pt.contact_status.ok()) {
+      // Case I: V = 0, W = 1 prescribed, no other force (Table 7.1)
+      ws.f.assign(N, cd{0.0});
+      sys.solve(ws.f, {cd{0.0}, cd{1.0}}, ws.u, ws.reactions);
+      pt.Ha1 = ws.u[static_cast<std::size_t>(d.z())];  // Eq. (7.2): Z/W
+      pt.Ha2 = ws.u[static_cast<std::size_t>(d.x())];  // Eq. (7.3): X/W
+      // Case III: V = W = 0, unit axle force (Eq. 7.8)
+      ws.f.assign(N, cd{0.0});
+      ws.f[static_cast<std::size_t>(d.z())] = 1.0;
+      sys.solve(ws.f, {cd{0.0}, cd{0.0}}, ws.u, ws.reactions);
+      pt.Hg1 = ws.u[static_cast<std::size_t>(d.z())];  // Eq. (7.9): Z/Fz
+      pt.Hg2 = ws.u[static_cast<std::size_t>(d.x())];  // X/Fz
+      ws.f.assign(N, cd{0.0});
+      ws.f[static_cast<std::size_t>(d.x())] = 1.0;
+      sys.solve(ws.f, {cd{0.0}, cd{0.0}}, ws.u, ws.reactions);
+      pt.Hg3 = ws.u[static_cast<std::size_t>(d.x())];  // X/Fx
+    }
+  }
+  if (sel.case2) {
+    DirectSystem& sys = ws.case2_system();
+    pt.case2_status = sys.factorize(omega_rad_s);
+    if (pt.case2_status.ok()) {
+      // Case II: V = 0, W = 1, X = Z = 0 (Eq. 7.4); the axle forces are the reactions
+      ws.f.assign(N, cd{0.0});
+      sys.solve(ws.f, {cd{0.0}, cd{1.0}, cd{0.0}, cd{0.0}}, ws.u, ws.reactions);
+      pt.Hb1 = ws.reactions[3];                            // Eq. (7.5): Fz/W
+      pt.Hb2 = ws.reactions[2];                            // Eq. (7.6): Fx/W
+      pt.Hb3 = ws.u[static_cast<std::size_t>(d.theta())];  // Eq. (7.7): Theta_r/W
+    }
+  }
+  return pt;
+}
+
+std::vector<std::string> direct_function_names() {
+  return {"H11", "H12", "H13", "H14", "H21", "H22", "H25", "H31", "H33", "H41", "H44",
+          "H52", "H55", "Ha1", "Ha2", "Hb1", "Hb2", "Hb3", "Hg1", "Hg2", "Hg3"};
+}
+
+std::complex<double> direct_function(const DirectPoint& pt, std::string_view name) {
+  if (name.size() == 3 && name[0] == 'H' && name[1] >= '1' && name[1] <= '5' && name[2] >= '1' &&
+      name[2] <= '5') {
+    return pt.H[static_cast<std::size_t>(name[1] - '1')][static_cast<std::size_t>(name[2] - '1')];
+  }
+  if (name == "Ha1") return pt.Ha1;
+  if (name == "Ha2") return pt.Ha2;
+  if (name == "Hb1") return pt.Hb1;
+  if (name == "Hb2") return pt.Hb2;
+  if (name == "Hb3") return pt.Hb3;
+  if (name == "Hg1") return pt.Hg1;
+  if (name == "Hg2") return pt.Hg2;
+  if (name == "Hg3") return pt.Hg3;
+  std::string list;
+  for (const auto& n : direct_function_names()) list += (list.empty() ? "" : " ") + n;
+  throw InputError("unknown function '" + std::string(name) + "' for the direct solver; valid: " +
+                   list + " (and any Hik, i, k in 1..5)");
+}
+
+// ---- finite patch -------------------------------------------------------------------------------
+
+namespace {
+const DirectModel& require_patch(const std::shared_ptr<const DirectModel>& m) {
+  if (!m->patch()) throw InputError("the finite-patch solver needs a model with a contact patch");
+  return *m;
+}
+}  // namespace
+
+PatchWorkspace::PatchWorkspace(std::shared_ptr<const DirectModel> model)
+    : free_axle_(model, {}),
+      fixed_axle_(model, {require_patch(model).dofs().x(), model->dofs().z()}) {}
+
+PatchPoint evaluate_patch(PatchWorkspace& ws, double omega_rad_s) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const cd nan{kNaN, kNaN};
+  PatchPoint pt;
+  pt.omega_rad_s = omega_rad_s;
+  pt.Z = pt.X = pt.Theta_r = pt.Fz = pt.Fx = pt.Theta_fixed = nan;
+  const DirectModel& m = ws.free_axle().model();
+  const DirectDofs& d = m.dofs();
+  pt.free_axle_status = ws.free_axle().factorize(omega_rad_s);
+  if (pt.free_axle_status.ok()) {
+    ws.free_axle().solve(m.road_load, {}, ws.u, ws.reactions);
+    pt.Z = ws.u[static_cast<std::size_t>(d.z())];
+    pt.X = ws.u[static_cast<std::size_t>(d.x())];
+    pt.Theta_r = ws.u[static_cast<std::size_t>(d.theta())];
+  }
+  pt.fixed_axle_status = ws.fixed_axle().factorize(omega_rad_s);
+  if (pt.fixed_axle_status.ok()) {
+    ws.fixed_axle().solve(m.road_load, {cd{0.0}, cd{0.0}}, ws.u, ws.reactions);
+    pt.Fx = ws.reactions[0];
+    pt.Fz = ws.reactions[1];
+    pt.Theta_fixed = ws.u[static_cast<std::size_t>(d.theta())];
+  }
+  return pt;
+}
+
+}  // namespace ringtire
