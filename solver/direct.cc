@@ -511,6 +511,27 @@ DirectPoint evaluate_point_contact(DirectWorkspace& ws, double omega_rad_s,
   return pt;
 }
 
+DirectPoint richardson(const DirectPoint& coarse, const DirectPoint& fine) {
+  const auto ex = [](cd c, cd f) { return (4.0 * f - c) / 3.0; };
+  const auto worse = [](const DirectStatus& a, const DirectStatus& b) { return a.ok() ? b : a; };
+  DirectPoint r = fine;
+  r.free_status = worse(coarse.free_status, fine.free_status);
+  r.contact_status = worse(coarse.contact_status, fine.contact_status);
+  r.case2_status = worse(coarse.case2_status, fine.case2_status);
+  for (std::size_t i = 0; i < 5; ++i) {
+    for (std::size_t k = 0; k < 5; ++k) r.H[i][k] = ex(coarse.H[i][k], fine.H[i][k]);
+  }
+  r.Ha1 = ex(coarse.Ha1, fine.Ha1);
+  r.Ha2 = ex(coarse.Ha2, fine.Ha2);
+  r.Hb1 = ex(coarse.Hb1, fine.Hb1);
+  r.Hb2 = ex(coarse.Hb2, fine.Hb2);
+  r.Hb3 = ex(coarse.Hb3, fine.Hb3);
+  r.Hg1 = ex(coarse.Hg1, fine.Hg1);
+  r.Hg2 = ex(coarse.Hg2, fine.Hg2);
+  r.Hg3 = ex(coarse.Hg3, fine.Hg3);
+  return r;
+}
+
 std::vector<std::string> direct_function_names() {
   return {"H11", "H12", "H13", "H14", "H21", "H22", "H25", "H31", "H33", "H41", "H44",
           "H52", "H55", "Ha1", "Ha2", "Hb1", "Hb2", "Hb3", "Hg1", "Hg2", "Hg3"};

@@ -196,6 +196,11 @@ class DirectWorkspace {
 DirectPoint evaluate_point_contact(DirectWorkspace& ws, double omega_rad_s,
                                    const DirectSelection& sel = {});
 
+/// Richardson extrapolation h -> 0 of the second-order scheme from grids M (coarse) and 2M (fine):
+/// (4 fine - coarse) / 3 for every function; the status is the worse of the two. Typically 10-30
+/// times more accurate than the fine grid (docs/direct-solver.md).
+DirectPoint richardson(const DirectPoint& coarse, const DirectPoint& fine);
+
 /// Value of a named function of a DirectPoint: H11 H12 H13 H14 H21 H22 H25 H31 H33 H41 H44 H52 H55
 /// (any Hik, i, k in 1..5) and Ha1 Ha2 Hb1 Hb2 Hb3 Hg1 Hg2 Hg3. Throws InputError for an unknown
 /// name (listing the valid ones).
