@@ -8,6 +8,14 @@
 #include <umfpack.h>
 
 namespace ringtire {
+namespace {
+// The ring's pattern is structurally symmetric (central differences, symmetric wheel coupling):
+// UMFPACK's symmetric strategy (AMD on A + A^T, diagonal pivots preferred) keeps the fill small.
+void set_controls(double control[UMFPACK_CONTROL]) {
+  umfpack_zi_defaults(control);
+  control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+}
+}  // namespace
 
 const char* to_string(FactorStatus s) {
   switch (s) {
@@ -24,7 +32,7 @@ SparseLu::SparseLu(int n, std::vector<int> col_ptr, std::vector<int> row_idx)
   const std::vector<double> ones(nnz, 1.0), zeros(nnz, 0.0);
   double control[UMFPACK_CONTROL];
   double info[UMFPACK_INFO];
-  umfpack_zi_defaults(control);
+  set_controls(control);
   const int status = umfpack_zi_symbolic(n_, n_, col_ptr_.data(), row_idx_.data(), ones.data(),
                                          zeros.data(), &symbolic_, control, info);
   if (status != UMFPACK_OK) {
@@ -70,7 +78,7 @@ FactorStatus SparseLu::factorize(const std::vector<double>& re, const std::vecto
   im_ = im;
   double control[UMFPACK_CONTROL];
   double info[UMFPACK_INFO];
-  umfpack_zi_defaults(control);
+  set_controls(control);
   const int status = umfpack_zi_numeric(col_ptr_.data(), row_idx_.data(), re_.data(), im_.data(),
                                         symbolic_, &numeric_, control, info);
   ++numeric_count_;
@@ -88,7 +96,7 @@ FactorStatus SparseLu::factorize(const std::vector<double>& re, const std::vecto
 void SparseLu::solve(const double* b_re, const double* b_im, double* x_re, double* x_im) const {
   double control[UMFPACK_CONTROL];
   double info[UMFPACK_INFO];
-  umfpack_zi_defaults(control);
+  set_controls(control);
   umfpack_zi_solve(UMFPACK_A, col_ptr_.data(), row_idx_.data(), re_.data(), im_.data(), x_re, x_im,
                    b_re, b_im, numeric_, control, info);
 }
