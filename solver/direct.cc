@@ -42,16 +42,28 @@ SpR circulant(int M, const std::vector<double>& c, double scale) {
   return D;
 }
 
-/// First and second derivative matrices of the given order on the periodic grid of step h.
+/// First and second derivative matrices of the given order on the periodic grid of step h, each
+/// rescaled by 1 + O(h^order) so that it is exact on the first harmonic: D1 cos = -sin,
+/// D2 cos = -cos. The rigid-body translation of ring and wheel (w = x cos phi, v = -x sin phi) is
+/// then an exact null vector of the discrete static operator, as of the continuous one, and the
+/// n = 0, 1 blocks (which carry all wheel couplings) are reproduced without discretization error.
 std::pair<SpR, SpR> derivative_matrices(int M, int order, double h) {
+  std::vector<double> c1, c2;
   if (order == 2) {
-    // (f_{i+1} - f_{i-1}) / 2h and (f_{i+1} - 2 f_i + f_{i-1}) / h^2
-    return {circulant(M, {-0.5, 0.0, 0.5}, 1.0 / h), circulant(M, {1.0, -2.0, 1.0}, 1.0 / (h * h))};
+    c1 = {-0.5, 0.0, 0.5};  // (f_{i+1} - f_{i-1}) / 2h
+    c2 = {1.0, -2.0, 1.0};  // (f_{i+1} - 2 f_i + f_{i-1}) / h^2
+  } else {
+    c1 = {1.0 / 12, -8.0 / 12, 0.0, 8.0 / 12, -1.0 / 12};  // (-f2 + 8 f1 - 8 f-1 + f-2) / 12h
+    c2 = {-1.0 / 12, 16.0 / 12, -30.0 / 12, 16.0 / 12, -1.0 / 12};  // (-f2 + 16 f1 - 30 f0 ...) / 12h^2
   }
-  // (-f_{i+2} + 8 f_{i+1} - 8 f_{i-1} + f_{i-2}) / 12h and
-  // (-f_{i+2} + 16 f_{i+1} - 30 f_i + 16 f_{i-1} - f_{i-2}) / 12h^2
-  return {circulant(M, {1.0, -8.0, 0.0, 8.0, -1.0}, 1.0 / (12.0 * h)),
-          circulant(M, {-1.0, 16.0, -30.0, 16.0, -1.0}, 1.0 / (12.0 * h * h))};
+  // symbols at n = 1: D1 e^{j phi} = j s1 e^{j phi}, D2 e^{j phi} = -s2 e^{j phi}
+  double s1 = 0.0, s2 = 0.0;
+  const int r = static_cast<int>(c1.size() / 2);
+  for (int k = -r; k <= r; ++k) {
+    s1 += c1[static_cast<std::size_t>(k + r)] * std::sin(k * h) / h;
+    s2 -= c2[static_cast<std::size_t>(k + r)] * std::cos(k * h) / (h * h);
+  }
+  return {circulant(M, c1, 1.0 / (h * s1)), circulant(M, c2, 1.0 / (h * h * s2))};
 }
 
 /// Adds alpha * B (M x M) to the triplets, B's rows/columns mapped to DOFs rmap(i), cmap(j).

@@ -53,7 +53,7 @@ struct DirectOptions {
   double Omega_rad_s = 0.0;      ///< rotating speed [rad/s]
   PressureTerm pressure = PressureTerm::follower;
   DirectDamping damping;         ///< relative damping (all zero: undamped)
-  double singular_rcond = 1e-14; ///< reciprocal condition below which a point is singular [-]
+  double singular_rcond = 1e-12; ///< reciprocal condition below which a point is singular [-]
   /// Throws InputError naming the option, its value and the allowed range.
   void validate() const;
 };

@@ -29,8 +29,8 @@ constexpr double kOrderHighH11 = 3.6;
 // 0.1 %.
 constexpr double kTolFinest = 1e-2;
 constexpr double kTolExtrapolated = 1e-3;
-// The n = 0 functions (H13, H33) involve constant fields only, which central differences
-// reproduce exactly: round-off level.
+// The functions of the orders n = 0, 1 only (H13, H33; H14, H44, H25, H52) are exact: the
+// difference stencils are scaled to be exact on the first harmonic. Round-off level.
 constexpr double kTolExact = 1e-8;
 
 struct Case {
@@ -59,7 +59,10 @@ void check_convergence(const Case& cs, const std::vector<std::string>& names) {
   opt.order = 2;
   opt.Omega_rad_s = cs.Omega_rad_s;
   opt.damping = relative_damping(cs.p);
-  opt.damping.beta = 1e-5;  // exercise the ring's Kelvin-Voigt damping too
+  // The ring's Kelvin-Voigt damping is exercised without rotation: with Omega != 0 its material
+  // rate j (omega + n Omega) is resolved only for n << M by the central D1, which makes H11's error
+  // irregular (docs/direct-solver.md).
+  if (cs.Omega_rad_s == 0.0) opt.damping.beta = 1e-5;
   const std::vector<int> grids{360, 720, 1440};
   std::vector<std::unique_ptr<DirectWorkspace>> ws;
   for (int M : grids) {
@@ -80,7 +83,7 @@ void check_convergence(const Case& cs, const std::vector<std::string>& names) {
       std::vector<double> err;
       for (const auto& pt : pts) err.push_back(std::abs(direct_function(pt, n) - ref) / std::abs(ref));
       const std::string where = cs.name + " omega " + std::to_string(w) + " " + n;
-      if (n == "H13" || n == "H33") {
+      if (n == "H13" || n == "H33" || n == "H14" || n == "H44" || n == "H25" || n == "H52") {
         EXPECT_LT(err[2], kTolExact) << where;
         continue;
       }
