@@ -232,8 +232,9 @@ class PatchWorkspace {
   DirectSystem free_axle_, fixed_axle_;
 };
 
-/// The finite-patch functions at one frequency; omega = 0 is allowed for the fixed axle (the
-/// static stiffness) and gives a singular status for the free axle (rigid-body translation).
+/// The finite-patch functions at one frequency; omega = 0 gives the static stiffness (the tread
+/// holds the wheel; with a free tangential tread the wheel rotation stays a rigid-body mode and the
+/// free-axle system is singular at omega = 0).
 PatchPoint evaluate_patch(PatchWorkspace& ws, double omega_rad_s);
 
 }  // namespace ringtire
