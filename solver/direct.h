@@ -48,8 +48,8 @@ struct DirectDamping {
 DirectDamping relative_damping(const TireParams& p);
 
 struct DirectOptions {
-  int grid = 720;                ///< number M of grid points around the ring [-], >= 16
-  int order = 4;                 ///< order of the central differences: 2 or 4 [-]
+  int grid = 1440;               ///< number M of grid points around the ring [-], >= 16
+  int order = 2;                 ///< order of the central differences: 2 (default) or 4 [-]
   double Omega_rad_s = 0.0;      ///< rotating speed [rad/s]
   PressureTerm pressure = PressureTerm::follower;
   DirectDamping damping;         ///< relative damping (all zero: undamped)
