@@ -102,9 +102,21 @@ double front_residual(const ContactSolution& s) {
 // which keeps the superlinear rate where plain false position stalls at one end). `slope` carries
 // d kappa(phi_f) / d phi_f [m/rad] from one call to the next (0: unknown), so that the bracketing
 // step of the next phi_r iterate lands close to the root.
+//
+// kappa(phi_f) also changes sign across poles, where (5.12) is singular for that pair of angles
+// (they appear for short patches when gamma_1 is large against phi_r, i.e. with strong damping at
+// high speed), and it vanishes trivially as phi_f -> phi_r (an empty patch). So phi_f is kept
+// negative (the patch of a freely rolling tire includes the point below the centre and shifts
+// forwards), and a bracket on which the false-position residual grows instead of falling is taken
+// as a pole: the search then continues beyond it in the same direction.
 bool solve_front(ContactSolution& s, double phi_r, double& slope) {
-  const double tol_m = s.options.tolerance * s.Rbar_m;
+  // The tolerance scales with the geometric deflection at phi_r, Rbar (1 - cos phi_r), the size
+  // of w and d0: for given angles the solution is linear in it, so the relative accuracy is the
+  // same for a 10 micrometre and a 40 mm deflection.
+  const double tol_m = s.options.tolerance * s.Rbar_m * (1.0 - std::cos(phi_r));
   const double lo_limit = -0.5 * kPi * (1.0 - 1e-9);
+  const double hi_limit = -1e-9 * phi_r;
+  constexpr double kPoleGrowth = 10.0;  // residual growth over the bracket ends that marks a pole
   int evals = 0;
   auto eval = [&](double phi_f, double& r) {
     ++evals;
@@ -118,8 +130,14 @@ bool solve_front(ContactSolution& s, double phi_r, double& slope) {
     s.front_iterations_total += evals;
     return ok;
   };
+  auto fail = [&](const std::string& what, double r) {
+    s.status = ContactStatus::front_not_converged;
+    s.message = what + " for phi_r = " + num(phi_r) + " rad after " + std::to_string(evals) +
+                " evaluations (residual " + num(r) + " m, tolerance " + num(tol_m) + " m)";
+    return finish(false, r);
+  };
   // Eq. (5.19): phi_f = -(phi_r + gamma_1)
-  double a = std::max(-(phi_r + s.modal.gamma_rad(1)), lo_limit);
+  double a = std::clamp(-(phi_r + s.modal.gamma_rad(1)), lo_limit, hi_limit);
   double fa = 0.0;
   if (!eval(a, fa)) return finish(false, fa);
   if (std::abs(fa) <= tol_m) return finish(true, fa);
@@ -128,64 +146,76 @@ bool solve_front(ContactSolution& s, double phi_r, double& slope) {
   const double dir = fa > 0.0 ? -1.0 : 1.0;
   // Overshoot the estimated root by 20 % so that the first step usually brackets it.
   double step = slope > 0.0 ? std::min(1.2 * std::abs(fa) / slope, 0.2 * phi_r) : 0.02 * phi_r;
-  double b = a;
-  double fb = fa;
-  bool bracketed = false;
   while (evals < s.options.max_iterations) {
-    b = std::clamp(a + dir * step, lo_limit, phi_r * (1.0 - 1e-9));
-    if (!eval(b, fb)) return finish(false, fb);
-    if (std::abs(fb) <= tol_m) return finish(true, fb);
-    if ((fa > 0.0) != (fb > 0.0)) {
-      bracketed = true;
-      break;
+    double b = a;
+    double fb = fa;
+    bool bracketed = false;
+    while (evals < s.options.max_iterations) {
+      b = std::clamp(a + dir * step, lo_limit, hi_limit);
+      if (!eval(b, fb)) return finish(false, fb);
+      if (std::abs(fb) <= tol_m) return finish(true, fb);
+      if ((fa > 0.0) != (fb > 0.0)) {
+        bracketed = true;
+        break;
+      }
+      if (b == lo_limit || b == hi_limit) break;
+      a = b;
+      fa = fb;
+      step *= 2.0;
     }
-    if (b == lo_limit || b >= phi_r * (1.0 - 1e-9)) break;
-    a = b;
-    fa = fb;
-    step *= 2.0;
-  }
-  if (!bracketed) {
-    s.status = ContactStatus::front_not_converged;
-    s.message = "no front contact angle satisfying (5.15) found for phi_r = " + num(phi_r) +
-                " rad (kappa(phi_f) = " + num(fb) + " m at phi_f = " + num(b) + " rad after " +
-                std::to_string(evals) + " evaluations)";
-    return finish(false, fb);
-  }
-  int side = 0;  // which end was retained last: -1 a, +1 b
-  while (evals < s.options.max_iterations) {
-    const double c = b - fb * (b - a) / (fb - fa);
-    double fc = 0.0;
-    if (!eval(c, fc)) return finish(false, fc);
-    if (std::abs(fc) <= tol_m || std::abs(b - a) <= 1e-15) {
-      if (fb != fa) slope = std::abs((fb - fa) / (b - a));
-      return finish(true, fc);
+    if (!bracketed) {
+      return fail("no front contact angle satisfying (5.15) in (-pi/2, 0) rad (last phi_f = " +
+                      num(b) + " rad)",
+                  fb);
     }
-    if ((fc > 0.0) == (fb > 0.0)) {
-      b = c;
-      fb = fc;
-      if (side == -1) fa *= 0.5;
-      side = -1;
-    } else {
-      a = c;
-      fa = fc;
-      if (side == 1) fb *= 0.5;
-      side = 1;
+    const double far = dir > 0.0 ? std::max(a, b) : std::min(a, b);  // end in the search direction
+    const double bound = kPoleGrowth * std::max(std::abs(fa), std::abs(fb));
+    int side = 0;  // which end was retained last: -1 a, +1 b
+    bool pole = false;
+    while (evals < s.options.max_iterations) {
+      const double c = b - fb * (b - a) / (fb - fa);
+      double fc = 0.0;
+      if (!eval(c, fc)) return finish(false, fc);
+      if (std::abs(fc) <= tol_m) {
+        if (fb != fa) slope = std::abs((fb - fa) / (b - a));
+        return finish(true, fc);
+      }
+      if (std::abs(fc) > bound || std::abs(b - a) <= 1e-13 * phi_r) {
+        pole = true;
+        break;
+      }
+      if ((fc > 0.0) == (fb > 0.0)) {
+        b = c;
+        fb = fc;
+        if (side == -1) fa *= 0.5;
+        side = -1;
+      } else {
+        a = c;
+        fa = fc;
+        if (side == 1) fb *= 0.5;
+        side = 1;
+      }
     }
+    if (!pole) break;
+    // Continue from the far end of the pole's bracket, in the same direction.
+    a = far;
+    if (!eval(a, fa)) return finish(false, fa);
+    if (a == lo_limit || a == hi_limit) {
+      return fail("only a singular point of (5.12), no root of (5.15), found near phi_f = " +
+                      num(a) + " rad",
+                  fa);
+    }
+    step = 0.02 * phi_r;
   }
-  // The last evaluation left s at c; report it.
-  const double r = front_residual(s);
-  s.status = ContactStatus::front_not_converged;
-  s.message = "false position for phi_f (5.15) did not converge in " +
-              std::to_string(s.options.max_iterations) + " evaluations at phi_r = " + num(phi_r) +
-              " rad (residual " + num(r) + " m, tolerance " + num(tol_m) + " m)";
-  return finish(false, r);
+  return fail("false position for phi_f (5.15) did not converge", front_residual(s));
 }
 
 void check_tread(ContactSolution& s) {
   TreadCheck t;
   t.kappa_min_m = std::numeric_limits<double>::infinity();
   t.kappa_max_m = -std::numeric_limits<double>::infinity();
-  const double tol_m = 10.0 * s.options.tolerance * s.Rbar_m;  // the edges are zero to tolerance
+  // the edges are zero to the tolerance of the front iteration
+  const double tol_m = 10.0 * s.options.tolerance * s.Rbar_m * (1.0 - std::cos(s.phi_r_rad));
   for (int k = 0; k <= kTreadCheckPoints; ++k) {
     const double phi = s.phi_f_rad + (s.phi_r_rad - s.phi_f_rad) * k / kTreadCheckPoints;
     const double kappa = tread_compression_m(s, phi);
@@ -213,7 +243,11 @@ void check_tread(ContactSolution& s) {
   s.tread = t;
 }
 
-// Secant iteration on phi_r for target(s) = goal, from two starting angles.
+// Secant iteration on phi_r for quantity(s) = goal, from two starting angles, safeguarded by a
+// bracket: d0 and Fz vanish with the patch (phi_r -> 0) and grow with phi_r, so [0, pi/2) holds
+// the root; a secant step that leaves the current bracket is replaced by a bisection (or, while
+// no upper end is known, by doubling). Without the safeguard the secant can jump to angles where
+// the front iteration meets a singularity of (5.12) instead of its root.
 ContactSolution solve_rear(const TireParams& p, const ContactOptions& o, double goal,
                            double phi0, const char* what, const char* unit,
                            double (*quantity)(const ContactSolution&)) {
@@ -222,53 +256,65 @@ ContactSolution solve_rear(const TireParams& p, const ContactOptions& o, double 
   const double hi_limit = 0.5 * kPi * (1.0 - 1e-9);
   int evals = 0;
   double slope = 0.0;
+  double lo = 0.0, hi = hi_limit;  // quantity(lo) < goal; quantity(hi) > goal once hi_found
+  bool hi_found = false;
   auto eval = [&](double phi_r, double& f) {
     ++evals;
     if (!solve_front(s, phi_r, slope)) return false;
     f = quantity(s) - goal;
+    if (f < 0.0) {
+      lo = std::max(lo, phi_r);
+    } else {
+      hi = std::min(hi, phi_r);
+      hi_found = true;
+    }
     return true;
   };
-  auto fail = [&](double f) {
+  auto done = [&](double f) {
     s.rear.iterations = evals;
     s.rear.residual = f;
     return s;
   };
+  auto not_converged = [&](double f) {
+    s.status = ContactStatus::rear_not_converged;
+    s.message = std::string("secant iteration for phi_r did not converge to ") + what + " = " +
+                num(goal) + " " + unit + " in " + std::to_string(evals) + " evaluations (residual " +
+                num(f) + " " + unit + ", tolerance " + num(tol) + " " + unit + ", phi_r in [" +
+                num(lo) + ", " + num(hi) + "] rad)";
+    return done(f);
+  };
   double x0 = std::clamp(phi0, 1e-6, hi_limit);
   double f0 = 0.0;
-  if (!eval(x0, f0)) return fail(f0);
-  double f = f0;
-  if (std::abs(f0) > tol) {
-    // Second start: the quantity grows roughly as phi_r^2 (d0 ~ Rbar phi^2 / 2, and Fz nearly
-    // proportional to d0), so scale phi0 by sqrt(goal / value), kept within a factor of two.
-    const double ratio = std::clamp(goal / (f0 + goal), 0.25, 4.0);
-    double x1 = std::clamp(x0 * std::sqrt(ratio), 1e-6, hi_limit);
-    if (x1 == x0) x1 = 0.9 * x0;
-    double f1 = 0.0;
-    if (!eval(x1, f1)) return fail(f1);
-    f = f1;
-    while (std::abs(f1) > tol) {
-      if (evals >= o.max_iterations || f1 == f0) {
-        s.status = ContactStatus::rear_not_converged;
-        s.message = std::string("secant iteration for phi_r did not converge to ") + what +
-                    " = " + num(goal) + " " + unit + " in " + std::to_string(evals) +
-                    " evaluations (residual " + num(f1) + " " + unit + ", tolerance " + num(tol) +
-                    " " + unit + ")";
-        return fail(f1);
-      }
-      double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-      if (!(x2 > 0.0)) x2 = 0.5 * x1;                   // stay in the physical range
-      if (!(x2 < hi_limit)) x2 = 0.5 * (x1 + hi_limit);
-      x0 = x1;
-      f0 = f1;
-      x1 = x2;
-      if (!eval(x1, f1)) return fail(f1);
-      f = f1;
+  if (!eval(x0, f0)) return done(f0);
+  if (std::abs(f0) <= tol) {
+    check_tread(s);
+    return done(f0);
+  }
+  // Second start: the quantity grows roughly as phi_r^2 (d0 ~ Rbar phi^2 / 2, and Fz nearly
+  // proportional to d0), so scale phi0 by sqrt(goal / value), kept within a factor of two.
+  const double ratio = std::clamp(goal / (f0 + goal), 0.25, 4.0);
+  double x1 = std::clamp(x0 * std::sqrt(ratio), 1e-6, hi_limit);
+  if (x1 == x0) x1 = 0.9 * x0;
+  double f1 = 0.0;
+  if (!eval(x1, f1)) return done(f1);
+  while (std::abs(f1) > tol) {
+    if (evals >= o.max_iterations || hi - lo <= 1e-15 * hi) return not_converged(f1);
+    double x2 = f1 != f0 ? x1 - f1 * (x1 - x0) / (f1 - f0) : lo;  // Eq. (5.13)/(5.16a) secant
+    if (!(x2 > lo && x2 < hi)) x2 = hi_found ? 0.5 * (lo + hi) : std::min(2.0 * x1, 0.5 * (x1 + hi));
+    x0 = x1;
+    f0 = f1;
+    x1 = x2;
+    // A failed front iteration at a trial phi_r (a singular point of (5.12) near its root) is
+    // not the answer: retreat halfway towards the last good angle, a few times at most.
+    for (int retreat = 0; !eval(x1, f1); ++retreat) {
+      if (retreat == 3 || evals >= o.max_iterations) return done(f1);
+      s.status = ContactStatus::converged;
+      s.message.clear();
+      x1 = 0.5 * (x0 + x1);
     }
   }
-  s.rear.iterations = evals;
-  s.rear.residual = f;
   check_tread(s);
-  return s;
+  return done(f1);
 }
 
 double quantity_d0(const ContactSolution& s) { return s.d0_m; }
@@ -490,9 +536,10 @@ ContactSolution solve_contact_load(const TireParams& p, const ContactOptions& op
   }
   const double Rbar = p.R + p.tau;
   // Eq. (5.18): phi_r = asin(Fz / (p0 b Rbar)); its argument exceeds 1 for most loads, so it is
-  // clamped at 0.95 (also for p0 = 0), see docs/errata.md, entry C1.
+  // clamped at 0.95 (also for p0 = 0), and the angle is kept above 0.02 rad, below which the
+  // secant's first steps meet the singular short patches; see docs/errata.md, entry C1.
   const double arg = p.p0 > 0.0 ? Fz / (p.p0 * p.b * Rbar) : 1.0;
-  const double phi0 = std::asin(std::min(arg, 0.95));
+  const double phi0 = std::max(std::asin(std::min(arg, 0.95)), 0.02);
   return solve_rear(p, options, Fz, phi0, "Fz", "N", &quantity_Fz);
 }
 

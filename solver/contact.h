@@ -36,7 +36,7 @@ struct ContactOptions {
   int n_modes = 100;          ///< N: ring modes n = 1..N in the expansion [-], 2..500
   PressureTerm pressure = PressureTerm::follower;  ///< follower term in k_n (Section 4.1)
   int max_iterations = 60;    ///< limit for each of the secant and false-position iterations [-]
-  double tolerance = 1e-10;   ///< relative tolerance: |kappa(phi_f)| <= tol Rbar,
+  double tolerance = 1e-10;   ///< relative tolerance: |kappa(phi_f)| <= tol Rbar (1 - cos phi_r),
                               ///< |d0 - d0*| <= tol d0*, |Fz - Fz*| <= tol Fz* [-]
 
   /// Throws InputError naming the option (or the parameter), its value, unit and allowed range;

@@ -221,7 +221,7 @@ TEST(ContactSolution, PressureCoefficientsAreTheFourierIntegralsOfThePressure) {
     EXPECT_NEAR(s.coefficients.alpha_N_per_m[i - 1], a, kTolRel * scale) << i;
     EXPECT_NEAR(s.coefficients.beta_N_per_m[i - 1], b, kTolRel * scale) << i;
   }
-  const double kTolEdge = 10 * s.options.tolerance * s.Rbar_m;
+  const double kTolEdge = 10 * s.options.tolerance * s.Rbar_m * (1.0 - std::cos(s.phi_r_rad));
   EXPECT_NEAR(tread_compression_m(s, s.phi_f_rad), 0.0, kTolEdge);
   EXPECT_NEAR(tread_compression_m(s, s.phi_r_rad), 0.0, kTolEdge);
   EXPECT_NEAR(s.d0_m, 0.025, 0.025 * s.options.tolerance * 10);
