@@ -228,6 +228,42 @@ TEST(ContactSolution, PressureCoefficientsAreTheFourierIntegralsOfThePressure) {
   EXPECT_TRUE(s.tread.ok);
 }
 
+TEST(ContactSolution, PressureEqualsANystromSolutionOfTheContactIntegralEquation) {
+  // A second formulation without Fourier moments or the closed forms: the integral equation
+  // q(phi) = k2 [ int (G(phi, phi0) - G(phi_r, phi0)) q(phi0) dphi0 + Rbar (cos phi - cos phi_r) ]
+  // (Eqs. 5.2, 5.9, 5.13) with G(phi, phi0) = sum_n A'_n cos n(phi0 - phi + gamma_n), collocated
+  // at Gauss-Legendre nodes on the patch. Its kernel is a trigonometric polynomial, so the Nystrom
+  // solution converges exponentially to the exact solution of the truncated model.
+  constexpr double kTolRel = 1e-9;
+  const TireParams p = bohm(0.1);
+  const double phi_f = -0.27, phi_r = 0.24;
+  const ContactSolution s = solve_contact_angles(p, options(150.0, 30), phi_f, phi_r);
+  ASSERT_EQ(s.status, ContactStatus::converged) << s.message;
+  const ModalResponse& m = s.modal;
+  auto G = [&](double phi, double phi0) {
+    double g = 0.0;
+    for (int n = 1; n <= m.n_modes(); ++n) {
+      g += m.A_prime_m2_per_N[n] * std::cos(n * (phi0 - phi) + m.phase_rad[n]);
+    }
+    return g;
+  };
+  const Quadrature q = gauss_legendre(160, phi_f, phi_r);
+  const int M = static_cast<int>(q.x.size());
+  Eigen::MatrixXd K(M, M);
+  Eigen::VectorXd rhs(M);
+  for (int k = 0; k < M; ++k) {
+    rhs(k) = s.Rbar_m * (std::cos(q.x[k]) - std::cos(phi_r));
+    for (int l = 0; l < M; ++l) {
+      K(k, l) = (G(q.x[k], q.x[l]) - G(phi_r, q.x[l])) * q.w[l] - (k == l ? 1.0 / p.k2 : 0.0);
+    }
+  }
+  const Eigen::VectorXd qn = -K.partialPivLu().solve(rhs);
+  const double scale = qn.cwiseAbs().maxCoeff();
+  for (int k = 0; k < M; k += 7) {
+    EXPECT_NEAR(contact_pressure_N_per_m(s, q.x[k]), qn(k), kTolRel * scale) << q.x[k];
+  }
+}
+
 // ---- symmetries and the effect of speed -------------------------------------------------------
 
 void expect_symmetric(const ContactSolution& s) {
@@ -359,7 +395,11 @@ TEST(ContactSolution, DisplacementAndPressureConvergeAsAPowerOfTheNumberOfModes)
   // displacement's (k2 magnifies the absolute error of w, Section 5.6).
   constexpr double kMinRate = 3.5;
   const TireParams p = bohm(0.05);
-  const ContactSolution ref = solve_contact_deflection(p, options(100.0, 320), 0.015);
+  // the angles of the d0 = 15 mm solution (N = 60); the reference is one solve at N = 320
+  const ContactSolution at = solve_contact_deflection(p, options(100.0, 60), 0.015);
+  ASSERT_EQ(at.status, ContactStatus::converged) << at.message;
+  const ContactSolution ref =
+      solve_contact_angles(p, options(100.0, 320), at.phi_f_rad, at.phi_r_rad);
   ASSERT_EQ(ref.status, ContactStatus::converged) << ref.message;
   double wmax = 0.0, qmax = 0.0;
   for (int k = 0; k < 720; ++k) {
