@@ -10,6 +10,8 @@
 
 #include <Eigen/SparseCore>
 
+#include "solver/contact.h"
+
 namespace ringtire {
 namespace {
 
@@ -159,6 +161,23 @@ void ContactPatch::validate() const {
     throw InputError("patch 'kt' (tangential tread stiffness) = " + num(kt) +
                      " N/m^2 is out of range: allowed (0, inf) N/m^2");
   }
+}
+
+ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad_s, double d0_m) {
+  ContactOptions co;
+  co.Omega_rad_s = Omega_rad_s;
+  const ContactSolution s = solve_contact_deflection(p, co, d0_m);
+  if (s.status != ContactStatus::converged) {
+    throw InputError("option 'deflection' = " + num(d0_m) +
+                     " m: the contact solution for the patch did not converge (" + s.message + ")");
+  }
+  ContactPatch patch;
+  patch.phi_f_rad = s.phi_f_rad;
+  patch.phi_r_rad = s.phi_r_rad;
+  patch.k2 = p.k2;
+  patch.kt = p.k2;
+  patch.tangential_tied = true;
+  return patch;
 }
 
 // ---- model ----------------------------------------------------------------------------------------

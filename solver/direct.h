@@ -83,6 +83,11 @@ struct ContactPatch {
   void validate() const;
 };
 
+/// `--contact-patch auto`: the edges of the rolling-contact solution (Chapter 5, solver/contact.h)
+/// at deflection d0 and speed Omega, with the tread k2 = kt = p.k2, tangential tread tied. Throws
+/// InputError naming d0 when the contact iterations do not converge.
+ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad_s, double d0_m);
+
 /// The immutable model: parameters, options and the frequency-independent matrices
 /// A(omega) = A0 + omega A1 + omega^2 A2 on one CSC pattern over all DOFs (the full, free system),
 /// plus the tread springs of an optional patch. Build once per parameter set; share between

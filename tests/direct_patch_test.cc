@@ -177,5 +177,23 @@ TEST(DirectPatch, ShrinkingStiffPatchTendsToThePointContactCaseIAndII) {
   }
 }
 
+TEST(DirectPatch, AutomaticPatchComesFromTheContactSolverAndIsSymmetricAtRest) {
+  // Omega = 0: the contact solution is symmetric (Section 5.5, phi_f = -phi_r); the patch it gives
+  // holds the fixed axle with a positive static stiffness. A non-converging contact input (here a
+  // negative deflection) is an InputError.
+  const TireParams p = preset("bohm");
+  const ContactPatch patch = contact_patch_from_deflection(p, 0.0, 0.02);
+  EXPECT_NEAR(patch.phi_f_rad, -patch.phi_r_rad, 1e-9);
+  EXPECT_GT(patch.phi_r_rad, 0.05);
+  EXPECT_LT(patch.phi_r_rad, 0.6);
+  DirectOptions opt;
+  opt.grid = 720;
+  PatchWorkspace ws(std::make_shared<const DirectModel>(p, opt, patch));
+  const PatchPoint st = evaluate_patch(ws, 0.0);
+  ASSERT_TRUE(st.fixed_axle_status.ok());
+  EXPECT_GT(st.Fz.real(), 0.0);
+  EXPECT_THROW(contact_patch_from_deflection(p, 0.0, -0.01), InputError);
+}
+
 }  // namespace
 }  // namespace ringtire
