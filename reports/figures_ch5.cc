@@ -38,7 +38,8 @@ Plot profile_plot(const std::string& ylabel) {
   Plot p;
   p.xlabel = "angle φ [deg] (front < 0 < rear)";
   p.ylabel = ylabel;
-  p.extra = "set key left top";
+  // pressure profiles peak near the front edge: the key goes below them, inside the patch
+  p.extra = ylabel.rfind("contact pressure", 0) == 0 ? "set key center bottom" : "set key left top";
   return p;
 }
 

@@ -79,7 +79,7 @@ FigureSpec frf_figure(const std::string& id, int chapter, const std::string& cap
     plot.ylabel = "receptance magnitude |H|";
     plot.logx = true;
     plot.logy = true;
-    plot.extra = "set key outside right top\nset xrange [1:3000]";
+    plot.extra = "set key outside right top width 2\nset xrange [1:3000]";
     for (const auto& s : series) {
       plot.curves.push_back({"1:(column('" + s.fn + "_abs'))", s.title, s.style, false, s.thin,
                              false, ""});
