@@ -9,6 +9,7 @@
 #include <functional>
 #include <numbers>
 
+#include "solver/modes.h"
 #include "solver/transfer.h"
 #include "tests/test_support.h"
 
@@ -159,9 +160,10 @@ double peak_near(const TireParams& p, const FrfOptions& o, int row, int col, dou
     evaluate_transfer(model, ws, w, t);
     return std::abs(t.T(row, col));
   };
-  // coarse scan (the peak half-width is lambda omega ~ 0.01 rad/s), then refine
+  // coarse scan (the peak half-width is lambda omega ~ 0.01 rad/s), then refine; +-0.3 rad/s
+  // keeps the n = 4 forward peak (597.25 rad/s at Omega = 100) apart from the n = 1 (597.83)
   double best = guess, best_v = 0.0;
-  for (double w = guess - 1.0; w <= guess + 1.0; w += 0.002) {
+  for (double w = guess - 0.3; w <= guess + 0.3; w += 0.002) {
     const double v = mag(w);
     if (v > best_v) {
       best_v = v;
@@ -209,6 +211,58 @@ TEST(FreeSystemPoles, H22PeaksAtTheNonRotatingFrequenciesOfOrdersTwoToFour) {
     }
   }
   EXPECT_EQ(checked, 12);
+}
+
+// The modes code (Ch. 3, an eigen-solver of Eq. 3.11) and these receptances share only the
+// coefficients of ring_coefficients.h; with lambda -> 0 the peaks sit at its eigenvalues.
+constexpr double kTolModes = 0.005;  // rad/s, a fraction of the peak width at lambda = 1e-5
+
+TEST(FreeSystemPoles, PeaksAgreeWithTheModesSolverInTheNonRotatingDefinition) {
+  TireParams p = preset("bohm");
+  p.lambda = kLambdaSmall;
+  for (const auto ring : {RingType::inextensible, RingType::extensible}) {
+    for (const double Omega : {0.0, 100.0}) {
+      FrfOptions o;
+      o.ring = ring;
+      o.Omega_rad_s = Omega;
+      ModeOptions mo;
+      mo.ring = ring;
+      mo.frame = Frame::nonrotating;  // Eq. (3.24)
+      for (int n = 0; n <= 4; ++n) {
+        // n = 0 enters theta_r (H33), n = 1 the wheel (H44), n >= 2 the treadband (H22)
+        const int k = n == 0 ? 2 : (n == 1 ? 3 : 1);
+        for (const auto& f : natural_frequencies(p, mo, n, Omega)) {
+          if (f.set != FrequencySet::low) continue;
+          if (n <= 1 && f.branch == Branch::backward) continue;  // same magnitude at Omega = 0
+          if (n <= 1 && Omega != 0.0 && ring == RingType::extensible) continue;
+          const double w = std::abs(f.omega_rad_s);
+          EXPECT_NEAR(peak_near(p, o, k, k, w), w, kTolModes)
+              << to_string(ring) << " n " << n << " Omega " << Omega << " " << to_string(f.branch);
+        }
+      }
+    }
+  }
+}
+
+TEST(ExtensibleRing, MatricesAreThoseOfTheModesSolver) {
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.ring = RingType::extensible;
+  o.Omega_rad_s = 70.0;
+  o.modes = 4;
+  o.tail = false;
+  const FrfModel m(p, o);
+  ModeOptions mo;
+  mo.ring = RingType::extensible;
+  for (const auto& e : m.ext_) {
+    if (e.n < 0) continue;  // modal_block covers n >= 0
+    const auto b = modal_block(p, mo, e.n, o.Omega_rad_s);
+    const int s = e.size;
+    const double scale = b.K.norm();
+    EXPECT_LT((b.M - e.M.topLeftCorner(s, s)).norm(), 1e-15 * scale) << e.n;
+    EXPECT_LT((b.C - cdouble(0.0, 1.0) * e.G.topLeftCorner(s, s)).norm(), 1e-15 * scale) << e.n;
+    EXPECT_LT((b.K - e.K.topLeftCorner(s, s)).norm(), 1e-15 * scale) << e.n;
+  }
 }
 
 // ---- truncation and the tail correction ----------------------------------------------------------
