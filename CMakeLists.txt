@@ -40,6 +40,7 @@ add_subdirectory(solver)
 add_subdirectory(sweeps)
 add_subdirectory(reports)
 add_subdirectory(cli)
+add_subdirectory(bench)  # benchmarks: built, never run by ctest
 
 include(CTest)
 if(BUILD_TESTING)

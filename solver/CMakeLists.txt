@@ -3,3 +3,5 @@ file(GLOB RINGTIRE_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(ringtire_solver STATIC ${RINGTIRE_SOLVER_SOURCES})
 target_include_directories(ringtire_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ringtire_solver PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+# `#pragma omp simd` reductions in the n-series loops (no OpenMP runtime needed)
+target_compile_options(ringtire_solver PRIVATE -fopenmp-simd)

@@ -328,7 +328,29 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   const double* cv = m.c_.data();
   const double* co = m.cos_.data();
   const double* si = m.sin_.data();
-  for (std::size_t i = 0; i < count; ++i) {
+  const bool same_point = opt.phi_rad == opt.phi0_rad;  // psi = 0: cos n psi = 1, sin n psi = 0
+  if (same_point) {
+    // The loop of the contact point (H, Eq. 6.13b,f): independent iterations, vectorized.
+#pragma omp simd reduction(+ : s11r, s11i, s12r, s12i, s22r, s22i)
+    for (std::size_t i = 0; i < count; ++i) {
+      const double dr = kv[i] - mv[i] * w2;
+      const double di = cv[i] * w;
+      const double gw = gv[i] * w;
+      const double qr = dr * dr - di * di - gw * gw;
+      const double qi = 2.0 * dr * di;
+      const double iq = 1.0 / (qr * qr + qi * qi);
+      const double t11r = (dr * qr + di * qi) * iq;
+      const double t11i = (di * qr - dr * qi) * iq;
+      const double n = nv[i];
+      s11r += t11r;
+      s11i += t11i;
+      s22r += n * n * t11r;
+      s22i += n * n * t11i;
+      s12r += n * (-gw * qi * iq);
+      s12i += n * (-gw * qr * iq);
+    }
+  }
+  for (std::size_t i = 0; i < (same_point ? 0 : count); ++i) {
     // Eq. (6.8), n >= 2: t11 = d/(d^2 + (g s)^2), t12 = -g s/(d^2 + (g s)^2), s = j omega
     const double dr = kv[i] - mv[i] * w2;
     const double di = cv[i] * w;
