@@ -76,7 +76,8 @@ int main() {
   o.Omega_rad_s = 100.0;
   o.modes = 100;
   std::vector<double> grid;
-  for (int i = 0; i < 1000; ++i) grid.push_back(2.0 * std::numbers::pi * std::pow(500.0, i / 999.0));
+  for (int i = 0; i < 1000; ++i)
+    grid.push_back(2.0 * std::numbers::pi * std::pow(500.0, i / 999.0));
   std::vector<const FunctionInfo*> fns;
   for (const auto& f : function_table()) {
     if (f.kind != FunctionKind::free_t) fns.push_back(&f);
@@ -86,11 +87,12 @@ int main() {
   const int reps = 20;
 
   const double t_build = seconds([&] {
-    for (int r = 0; r < reps; ++r) {
-      const FrfModel model(p, o);
-      sink += model.tail_.s22[0].real();
-    }
-  }) / reps;
+                           for (int r = 0; r < reps; ++r) {
+                             const FrfModel model(p, o);
+                             sink += model.tail_.s22[0].real();
+                           }
+                         }) /
+                         reps;
   const FrfModel model(p, o);  // built once per parameter set
   FrfWorkspace ws(model);
   const double t_model = seconds([&] {
@@ -139,20 +141,23 @@ int main() {
   const double r_scalar = reps * pts / t_scalar;
   const double r_assembly = reps_assembly * pts / t_assembly;
   const double r_ext = (reps / 4) * pts / t_ext;
-  std::printf("frf_bench: bohm, Omega = 100 rad/s, N = 100, %zu frequencies 1-500 Hz, %zu functions "
-              "(13 H + 8 case) per point, one core\n",
-              grid.size(), fns.size());
+  std::printf(
+      "frf_bench: bohm, Omega = 100 rad/s, N = 100, %zu frequencies 1-500 Hz, %zu functions "
+      "(13 H + 8 case) per point, one core\n",
+      grid.size(), fns.size());
   std::printf("  model (precomputed, closed-form T_mn, tail) : %10.0f points/s\n", r_model);
   std::printf("  straightforward scalar loop (no tail)        : %10.0f points/s   ratio %.1f\n",
               r_scalar, r_model / r_scalar);
   std::printf("  assembly T_dn T_mn T_fn, dense inverses      : %10.0f points/s   ratio %.1f\n",
               r_assembly, r_model / r_assembly);
-  std::printf("  extensible ring model (n = -N..N)            : %10.0f points/s   ratio %.2f to "
-              "the in-extensible model\n",
-              r_ext, r_ext / r_model);
-  std::printf("  model construction (coefficients + tail sums to n = %d): %.2f ms, i.e. %.0f "
-              "frequency points\n",
-              kTailOrders, 1e3 * t_build, t_build * r_model);
+  std::printf(
+      "  extensible ring model (n = -N..N)            : %10.0f points/s   ratio %.2f to "
+      "the in-extensible model\n",
+      r_ext, r_ext / r_model);
+  std::printf(
+      "  model construction (coefficients + tail sums to n = %d): %.2f ms, i.e. %.0f "
+      "frequency points\n",
+      kTailOrders, 1e3 * t_build, t_build * r_model);
   std::printf("  (checksum %.3e)\n", sink);
   return 0;
 }

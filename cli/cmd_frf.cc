@@ -67,8 +67,8 @@ Grid parse_grid(const std::string& spec, const std::string& unit) {
   }
   const char* u = hz ? "Hz" : "rad/s";
   if (!(lo > 0.0) || hi < lo || hi > 1e6) {
-    throw InputError("--freq '" + spec + "': need 0 < START <= STOP <= 1e6 " + u + " (START = " +
-                     text(lo) + " " + u + ", STOP = " + text(hi) + " " + u + ")");
+    throw InputError("--freq '" + spec + "': need 0 < START <= STOP <= 1e6 " + u +
+                     " (START = " + text(lo) + " " + u + ", STOP = " + text(hi) + " " + u + ")");
   }
   if (count_d < 1 || count_d > 1e6 || count_d != std::floor(count_d)) {
     throw InputError("--freq '" + spec + "': COUNT = " + text(count_d) +
@@ -105,40 +105,40 @@ std::vector<std::string> split_names(const std::string& list) {
 int run_frf(const std::vector<std::string>& args) {
   po::options_description desc("frf options");
   add_common_options(desc);
-  desc.add_options()
-      ("speed", po::value<double>()->default_value(0.0), "rotating speed Omega [rad/s]")
-      ("damping", po::value<double>(),
-       "dimensionless damping coefficient lambda [-] (default: the parameter set's, 0.05)")
-      ("damping-model", po::value<std::string>()->default_value("thesis"),
-       "thesis (Eq. 4.9, dampers to ground) or relative (dampers in parallel with the sidewall "
-       "springs and within the ring)")
-      ("freq", po::value<std::string>()->default_value("1:500:1000:log"),
-       "frequency grid START:STOP:COUNT[:log|lin] in --freq-unit")
-      ("freq-unit", po::value<std::string>()->default_value("hz"), "unit of --freq: hz or rad/s")
-      ("modes", po::value<int>(), "highest order N summed explicitly (default 100), n = 0..N")
-      ("tol", po::value<double>(),
-       "choose N adaptively: relative accuracy REL (of each function's maximum over the grid)")
-      ("no-tail", "switch off the residual correction of the orders n > N")
-      ("ring", po::value<std::string>()->default_value("inextensible"),
-       "inextensible (the thesis's, EA -> inf) or extensible (finite EA)")
-      ("pressure-term", po::value<std::string>()->default_value("follower"),
-       "the inflation-pressure follower term in k_n: follower or omitted")
-      ("functions", po::value<std::string>(),
-       "comma-separated names (default: the 13 H functions, or T11,T12,T21,T22 with --points)")
-      ("points", po::value<std::string>(),
-       "PHI,PHI0 [deg]: response and force points on the treadband; selects T11 ... T55")
-      ("quantity", po::value<std::string>()->default_value("receptance"),
-       "receptance (displacement), mobility (velocity, x j omega) or accelerance (x -omega^2)");
-  std::string details =
-      "Functions (receptance units):\n";
+  desc.add_options()("speed", po::value<double>()->default_value(0.0),
+                     "rotating speed Omega [rad/s]")(
+      "damping", po::value<double>(),
+      "dimensionless damping coefficient lambda [-] (default: the parameter set's, 0.05)")(
+      "damping-model", po::value<std::string>()->default_value("thesis"),
+      "thesis (Eq. 4.9, dampers to ground) or relative (dampers in parallel with the sidewall "
+      "springs and within the ring)")("freq",
+                                      po::value<std::string>()->default_value("1:500:1000:log"),
+                                      "frequency grid START:STOP:COUNT[:log|lin] in --freq-unit")(
+      "freq-unit", po::value<std::string>()->default_value("hz"), "unit of --freq: hz or rad/s")(
+      "modes", po::value<int>(), "highest order N summed explicitly (default 100), n = 0..N")(
+      "tol", po::value<double>(),
+      "choose N adaptively: relative accuracy REL (of each function's maximum over the grid)")(
+      "no-tail", "switch off the residual correction of the orders n > N")(
+      "ring", po::value<std::string>()->default_value("inextensible"),
+      "inextensible (the thesis's, EA -> inf) or extensible (finite EA)")(
+      "pressure-term", po::value<std::string>()->default_value("follower"),
+      "the inflation-pressure follower term in k_n: follower or omitted")(
+      "functions", po::value<std::string>(),
+      "comma-separated names (default: the 13 H functions, or T11,T12,T21,T22 with --points)")(
+      "points", po::value<std::string>(),
+      "PHI,PHI0 [deg]: response and force points on the treadband; selects T11 ... T55")(
+      "quantity", po::value<std::string>()->default_value("receptance"),
+      "receptance (displacement), mobility (velocity, x j omega) or accelerance (x -omega^2)");
+  std::string details = "Functions (receptance units):\n";
   for (const auto& f : function_table()) {
     if (f.kind == FunctionKind::free_t) continue;
     std::string name = f.name;
     name.resize(6, ' ');
     details += "  " + name + f.meaning + "  [" + f.unit + "]\n";
   }
-  details += "  T11..T55  T(phi, phi0) of Eq. (6.11): rows v, w, theta_r, x, z; columns p_v, p_w, "
-             "T, f_x, f_z\n";
+  details +=
+      "  T11..T55  T(phi, phi0) of Eq. (6.11): rows v, w, theta_r, x, z; columns p_v, p_w, "
+      "T, f_x, f_z\n";
   po::variables_map vm;
   if (!parse_command_line(args, desc, vm, "usage: ringtire frf [options]", details)) return 0;
   CommonOptions common = read_common_options(vm);
@@ -250,7 +250,8 @@ int run_frf(const std::vector<std::string>& args) {
                         " rad/s, lambda = " + text(common.params.lambda) + " (" +
                         to_string(opt.damping) + " damping), N = " + std::to_string(opt.modes) +
                         (opt.tail ? " + tail" : "") + "\nunits:";
-    for (const auto* f : fns) title += std::string(" ") + f->name + " " + function_unit(*f, quantity) + ";";
+    for (const auto* f : fns)
+      title += std::string(" ") + f->name + " " + function_unit(*f, quantity) + ";";
     write_text_table(os, table, title);
   }
   out.commit();
@@ -262,7 +263,9 @@ int run_frf(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistrar reg{{"frf", "transfer functions of the free and constrained tire-wheel system (Ch. 6, 7)", &run_frf}};
+const CommandRegistrar reg{
+    {"frf", "transfer functions of the free and constrained tire-wheel system (Ch. 6, 7)",
+     &run_frf}};
 
 }  // namespace
 }  // namespace ringtire::cli

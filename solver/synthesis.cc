@@ -68,23 +68,34 @@ std::array<Prescribed, 5> case_kinds(BoundaryCase c) {
   constexpr auto D = Prescribed::displacement;
   constexpr auto F = Prescribed::force;
   switch (c) {
-    case BoundaryCase::I: return {D, D, F, F, F};    // v = 0, w input
-    case BoundaryCase::II: return {D, D, F, D, D};   // v = 0, w input, x = z = 0
-    case BoundaryCase::III: return {D, D, F, F, F};  // v = w = 0, f_x or f_z input
+    case BoundaryCase::I:
+      return {D, D, F, F, F};  // v = 0, w input
+    case BoundaryCase::II:
+      return {D, D, F, D, D};  // v = 0, w input, x = z = 0
+    case BoundaryCase::III:
+      return {D, D, F, F, F};  // v = w = 0, f_x or f_z input
   }
   return {F, F, F, F, F};
 }
 
 cdouble CaseValues::get(CaseFunction f) const {
   switch (f) {
-    case CaseFunction::Ha1: return Ha1;
-    case CaseFunction::Ha2: return Ha2;
-    case CaseFunction::Hb1: return Hb1;
-    case CaseFunction::Hb2: return Hb2;
-    case CaseFunction::Hb3: return Hb3;
-    case CaseFunction::Hg1: return Hg1;
-    case CaseFunction::Hg2: return Hg2;
-    case CaseFunction::Hg3: return Hg3;
+    case CaseFunction::Ha1:
+      return Ha1;
+    case CaseFunction::Ha2:
+      return Ha2;
+    case CaseFunction::Hb1:
+      return Hb1;
+    case CaseFunction::Hb2:
+      return Hb2;
+    case CaseFunction::Hb3:
+      return Hb3;
+    case CaseFunction::Hg1:
+      return Hg1;
+    case CaseFunction::Hg2:
+      return Hg2;
+    case CaseFunction::Hg3:
+      return Hg3;
   }
   return {};
 }
@@ -120,8 +131,8 @@ CaseValues case_functions_closed_form(const Matrix5c& Hm) {
   c.Hg2 = H(4, 1) * H(1, 2) * H(2, 5) / det;
   // Eq. (7.22): H_gamma3 = H44 - H41 H22 H14 / (H11 H22 - H12 H21)
   c.Hg3 = H(4, 4) - H(4, 1) * H(2, 2) * H(1, 4) / det;
-  c.finite = finite(c.Ha1) && finite(c.Ha2) && finite(c.Hb1) && finite(c.Hb2) &&
-             finite(c.Hb3) && finite(c.Hg1) && finite(c.Hg2) && finite(c.Hg3);
+  c.finite = finite(c.Ha1) && finite(c.Ha2) && finite(c.Hb1) && finite(c.Hb2) && finite(c.Hb3) &&
+             finite(c.Hg1) && finite(c.Hg2) && finite(c.Hg3);
   return c;
 }
 

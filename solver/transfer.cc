@@ -33,14 +33,15 @@ double relative_ratio(double lambda, double m, double k) {
 
 }  // namespace
 
-const char* to_string(DampingModel v) {
-  return v == DampingModel::thesis ? "thesis" : "relative";
-}
+const char* to_string(DampingModel v) { return v == DampingModel::thesis ? "thesis" : "relative"; }
 const char* to_string(Quantity v) {
   switch (v) {
-    case Quantity::receptance: return "receptance";
-    case Quantity::mobility: return "mobility";
-    case Quantity::accelerance: return "accelerance";
+    case Quantity::receptance:
+      return "receptance";
+    case Quantity::mobility:
+      return "mobility";
+    case Quantity::accelerance:
+      return "accelerance";
   }
   return "?";
 }
@@ -86,8 +87,8 @@ FrfModel::FrfModel(const TireParams& params, const FrfOptions& options)
 
 ModalDamped FrfModel::modal(int n) const {
   // Section 4.2: m'_n, g'_n, k'_n; Eq. (4.9): c'_n = 2 lambda sqrt(m'_n k'_n)
-  const auto c = inextensible_modal(params_, options_.pressure, Frame::nonrotating, n,
-                                    options_.Omega_rad_s);
+  const auto c =
+      inextensible_modal(params_, options_.pressure, Frame::nonrotating, n, options_.Omega_rad_s);
   // The relative model's eta_n k'_n is the same number for the ring coordinate of every order.
   return {c.m, c.g, c.k, modal_damper(params_.lambda, c.m, c.k)};
 }
@@ -178,7 +179,8 @@ void FrfModel::build_inextensible() {
 }
 
 Receptance0 FrfModel::receptance0(double w) const {
-  // Eq. (6.8), n = 0 (a_0, theta_r; b_0 never enters T, ERRATA 12), with Eq. (4.9a)
+  // Eq. (6.8), n = 0 with Eq. (4.9a): (a_0, theta_r); b_0 never enters T (docs/errata.md,
+  // entry 11)
   const cdouble s{0.0, w};
   const cdouble d0 = o0.m0 * s * s + o0.c0 * s + o0.k0;
   const cdouble dr = o0.mr * s * s + o0.cr * s + o0.kr;
@@ -190,7 +192,7 @@ Receptance0 FrfModel::receptance0(double w) const {
 Receptance1 FrfModel::receptance1(double w) const {
   // Eq. (6.8), n = 1, non-rotating frame: g'_1 = g'_a = 0, so the 4x4 block splits into (a_1, z)
   // with coupling -k12 and (b_1, x) with +k23; both have the determinant d1 da - k12^2
-  // (the printed t_m1 uses k_1 for k12, ERRATA 14).
+  // (the printed t_m1 uses k_1 for k12, docs/errata.md entry 12).
   const cdouble s{0.0, w};
   const cdouble d1 = o1.m1 * s * s + o1.c1 * s + o1.k1;
   const cdouble da = o1.ma * s * s + o1.ca * s + o1.ka;
@@ -216,24 +218,24 @@ void FrfModel::build_extensible() {
     G.setZero();
     K.setZero();
     const auto ks = extensible_stiffness(p, options_.pressure, n, Om);
-    M(0, 0) = M(1, 1) = p.rhoA;                 // Eq. (3.3): m11 = m22 = rhoA
-    G(0, 1) = -2.0 * p.rhoA * Om;               // Eq. (3.3): g12 = -2 rhoA Omega
-    G(1, 0) = 2.0 * p.rhoA * Om;                // g21 = -g12
+    M(0, 0) = M(1, 1) = p.rhoA;    // Eq. (3.3): m11 = m22 = rhoA
+    G(0, 1) = -2.0 * p.rhoA * Om;  // Eq. (3.3): g12 = -2 rhoA Omega
+    G(1, 0) = 2.0 * p.rhoA * Om;   // g21 = -g12
     K(0, 0) = ks.k11;
-    K(0, 1) = kJ * ks.k12;                      // Eq. (3.3): K = [[k11, j k12], [-j k12, k22]]
+    K(0, 1) = kJ * ks.k12;  // Eq. (3.3): K = [[k11, j k12], [-j k12, k22]]
     K(1, 0) = -kJ * ks.k12;
     K(1, 1) = ks.k22;
     if (n == 0) {
-      M(2, 2) = p.Ir / (2.0 * piR);             // Eq. (3.5): m33 = Ir/(2 pi R)
-      K(1, 2) = K(2, 1) = -p.kv * p.R;          // k23 = k32 = -kv R
-      K(2, 2) = p.kv * p.R * p.R;               // k33 = kv R^2
+      M(2, 2) = p.Ir / (2.0 * piR);     // Eq. (3.5): m33 = Ir/(2 pi R)
+      K(1, 2) = K(2, 1) = -p.kv * p.R;  // k23 = k32 = -kv R
+      K(2, 2) = p.kv * p.R * p.R;       // k33 = kv R^2
     } else if (n == 1 || n == -1) {
       const double nn = n;
-      M(2, 2) = p.m / (4.0 * piR);                           // Eq. (3.4): m33 = m/(4 pi R)
-      G(2, 2) = kJ * (-nn * 2.0 * Om * p.m / (4.0 * piR));   // j g33, g33 = -2 n Omega m/(4piR)
-      K(0, 2) = K(2, 0) = -0.5 * p.kw;                       // k13 = k31 = -kw/2
-      K(1, 2) = kJ * (-0.5 * p.kv * nn);                     // j k23, k23 = -kv n/2
-      K(2, 1) = kJ * (0.5 * p.kv * nn);                      // j k32, k32 = -k23
+      M(2, 2) = p.m / (4.0 * piR);                          // Eq. (3.4): m33 = m/(4 pi R)
+      G(2, 2) = kJ * (-nn * 2.0 * Om * p.m / (4.0 * piR));  // j g33, g33 = -2 n Omega m/(4piR)
+      K(0, 2) = K(2, 0) = -0.5 * p.kw;                      // k13 = k31 = -kw/2
+      K(1, 2) = kJ * (-0.5 * p.kv * nn);                    // j k23, k23 = -kv n/2
+      K(2, 1) = kJ * (0.5 * p.kv * nn);                     // j k32, k32 = -k23
       K(2, 2) = 0.25 * (p.kw + p.kv) - p.m * Om * Om / (4.0 * piR);  // k33
     }
   };
@@ -282,8 +284,8 @@ void FrfModel::build_extensible() {
       const Eigen::Matrix2cd M = o.M.topLeftCorner<2, 2>();
       const Eigen::Matrix2cd A0 =
           -wn * wn * M + kJ * wn * o.G.topLeftCorner<2, 2>() + o.K.topLeftCorner<2, 2>();
-      const Eigen::Matrix2cd A1 = -2.0 * wn * M + kJ * o.G.topLeftCorner<2, 2>() +
-                                  kJ * o.D.topLeftCorner<2, 2>();
+      const Eigen::Matrix2cd A1 =
+          -2.0 * wn * M + kJ * o.G.topLeftCorner<2, 2>() + kJ * o.D.topLeftCorner<2, 2>();
       const Eigen::Matrix2cd B0 = A0.inverse();
       const Eigen::Matrix2cd B1 = -B0 * A1 * B0;
       const Eigen::Matrix2cd B2 = B0 * M * B0 + B0 * A1 * B0 * A1 * B0;
@@ -385,23 +387,23 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   const cdouble t14 = r1.t14 / piR;
   Matrix5c& T = out.T;
   T.setZero();
-  T(0, 0) = (0.5 * r0.t11 + S11) / piR;   // Eq. (6.11a), sum from n = 1 (ERRATA 15)
-  T(0, 1) = -S12 / piR;                   // Eq. (6.11b)
-  T(0, 2) = r0.t13 / (2.0 * piR);         // Eq. (6.11c)
-  T(0, 3) = -t14 * sp;                    // Eq. (6.11d)
-  T(0, 4) = t14 * cp;                     // Eq. (6.11e)
-  T(1, 0) = S12 / piR;                    // Eq. (6.11f)
-  T(1, 1) = S22 / piR;                    // Eq. (6.11g)
-  T(1, 3) = t14 * cp;                     // Eq. (6.11i)
-  T(1, 4) = t14 * sp;                     // Eq. (6.11j)
-  T(2, 0) = r0.t13 / (2.0 * piR);         // Eq. (6.11k)
-  T(2, 2) = r0.t33 / (2.0 * piR);         // Eq. (6.11m)
-  T(3, 0) = -t14 * sp0;                   // Eq. (6.11p)
-  T(3, 1) = t14 * cp0;                    // Eq. (6.11q)
-  T(3, 3) = r1.t33 / piR;                 // Eq. (6.11s)
-  T(4, 0) = t14 * cp0;                    // Eq. (6.11u)
-  T(4, 1) = t14 * sp0;                    // Eq. (6.11v)
-  T(4, 4) = r1.t33 / piR;                 // Eq. (6.11y)
+  T(0, 0) = (0.5 * r0.t11 + S11) / piR;  // Eq. (6.11a), sum from n = 1 (docs/errata.md, 13)
+  T(0, 1) = -S12 / piR;                  // Eq. (6.11b)
+  T(0, 2) = r0.t13 / (2.0 * piR);        // Eq. (6.11c)
+  T(0, 3) = -t14 * sp;                   // Eq. (6.11d)
+  T(0, 4) = t14 * cp;                    // Eq. (6.11e)
+  T(1, 0) = S12 / piR;                   // Eq. (6.11f)
+  T(1, 1) = S22 / piR;                   // Eq. (6.11g)
+  T(1, 3) = t14 * cp;                    // Eq. (6.11i)
+  T(1, 4) = t14 * sp;                    // Eq. (6.11j)
+  T(2, 0) = r0.t13 / (2.0 * piR);        // Eq. (6.11k)
+  T(2, 2) = r0.t33 / (2.0 * piR);        // Eq. (6.11m)
+  T(3, 0) = -t14 * sp0;                  // Eq. (6.11p)
+  T(3, 1) = t14 * cp0;                   // Eq. (6.11q)
+  T(3, 3) = r1.t33 / piR;                // Eq. (6.11s)
+  T(4, 0) = t14 * cp0;                   // Eq. (6.11u)
+  T(4, 1) = t14 * sp0;                   // Eq. (6.11v)
+  T(4, 4) = r1.t33 / piR;                // Eq. (6.11y)
 }
 
 void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
@@ -415,7 +417,8 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
   constexpr int kRow[2] = {1, 0};  // local (w, v) -> global rows (w = 1, v = 0)
   constexpr int kCol[2] = {1, 0};  // local (q_w, q_v) -> global columns (p_w = 1, p_v = 0)
   for (const auto& o : m.ext_) {
-    // P_n = -w_n^2 M + j w_n G + K + j omega D at the rotating-frame frequency w_n = omega + n Omega
+    // P_n = -w_n^2 M + j w_n G + K + j omega D at the rotating-frame frequency w_n = omega + n
+    // Omega
     const double wn = w + o.n * O;
     const Eigen::Matrix3cd P = -wn * wn * o.M + kJ * wn * o.G + o.K + kJ * w * o.D;
     Eigen::Matrix3cd X;
@@ -536,8 +539,8 @@ TransferMatrix transfer_by_assembly(const TireParams& p, const FrfOptions& opt, 
   TransferMatrix out;
   out.T.setZero();
   for (int n = 0; n <= opt.modes; ++n) {
-    const auto mm = modal_matrices(p, opt.pressure, Frame::nonrotating, opt.damping, n,
-                                   opt.Omega_rad_s);
+    const auto mm =
+        modal_matrices(p, opt.pressure, Frame::nonrotating, opt.damping, n, opt.Omega_rad_s);
     const auto size = mm.M.rows();
     // Eq. (6.8): T_mn = [M s^2 + G s + K]^-1
     const Eigen::MatrixXcd Tm =
@@ -589,9 +592,19 @@ struct NameStore {
   std::vector<std::string> names, units, meanings;
   std::vector<FunctionInfo> table;
   NameStore() {
-    constexpr std::array<std::pair<int, int>, 13> h{{{1, 1}, {1, 2}, {1, 3}, {1, 4}, {2, 1},
-                                                     {2, 2}, {2, 5}, {3, 1}, {3, 3}, {4, 1},
-                                                     {4, 4}, {5, 2}, {5, 5}}};
+    constexpr std::array<std::pair<int, int>, 13> h{{{1, 1},
+                                                     {1, 2},
+                                                     {1, 3},
+                                                     {1, 4},
+                                                     {2, 1},
+                                                     {2, 2},
+                                                     {2, 5},
+                                                     {3, 1},
+                                                     {3, 3},
+                                                     {4, 1},
+                                                     {4, 4},
+                                                     {5, 2},
+                                                     {5, 5}}};
     struct CaseDef {
       const char* name;
       CaseFunction f;
@@ -646,15 +659,14 @@ struct NameStore {
       names.push_back(label('H', i, j));
       units.push_back(unit(i - 1, j - 1));
       meanings.push_back(meaning(i - 1, j - 1, " at G", " at G"));
-      table.push_back({nullptr, FunctionKind::free_h, i - 1, j - 1, nullptr, nullptr, true,
-                       false});
+      table.push_back({nullptr, FunctionKind::free_h, i - 1, j - 1, nullptr, nullptr, true, false});
     }
     for (const auto& c : cases) {
       names.emplace_back(c.name);
       units.emplace_back(c.unit);
       meanings.emplace_back(c.meaning);
-      table.push_back({nullptr, FunctionKind::case_fn, static_cast<int>(c.f), 0, nullptr,
-                       nullptr, c.out_motion, true});
+      table.push_back({nullptr, FunctionKind::case_fn, static_cast<int>(c.f), 0, nullptr, nullptr,
+                       c.out_motion, true});
     }
     // Case III inputs are forces
     for (auto& t : table) {
@@ -667,8 +679,8 @@ struct NameStore {
         names.push_back(label('T', i, j));
         units.push_back(unit(i - 1, j - 1));
         meanings.push_back(meaning(i - 1, j - 1, " at phi", " at phi0"));
-        table.push_back({nullptr, FunctionKind::free_t, i - 1, j - 1, nullptr, nullptr, true,
-                         false});
+        table.push_back(
+            {nullptr, FunctionKind::free_t, i - 1, j - 1, nullptr, nullptr, true, false});
       }
     }
     for (std::size_t k = 0; k < table.size(); ++k) {
@@ -763,8 +775,8 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
   }
   std::vector<const FunctionInfo*> fns;
   for (const auto& f : function_table()) {
-    if (f.kind == FunctionKind::free_t || (options.at_contact_point() &&
-                                           f.kind == FunctionKind::case_fn)) {
+    if (f.kind == FunctionKind::free_t ||
+        (options.at_contact_point() && f.kind == FunctionKind::case_fn)) {
       fns.push_back(&f);
     }
   }
@@ -797,8 +809,8 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
     if (ok) return N;
     prev = next;
   }
-  throw InputError("--tol " + num(rel_tol) + " is not reached with N <= " +
-                   std::to_string(kMaxModes) + " modes");
+  throw InputError("--tol " + num(rel_tol) +
+                   " is not reached with N <= " + std::to_string(kMaxModes) + " modes");
 }
 
 }  // namespace ringtire

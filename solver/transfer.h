@@ -16,6 +16,7 @@
 // allocate nothing per frequency. A non-finite result (an undamped pole exactly on a grid point) is
 // reported as a status, never thrown.
 
+#include <Eigen/Dense>
 #include <array>
 #include <complex>
 #include <numbers>
@@ -23,8 +24,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "solver/params.h"
 
@@ -57,9 +56,9 @@ struct FrfOptions {
   RingType ring = RingType::inextensible;
   PressureTerm pressure = PressureTerm::follower;
   DampingModel damping = DampingModel::thesis;
-  double Omega_rad_s = 0.0;          ///< rotating speed [rad/s]
-  int modes = 100;                   ///< N: the orders n = 0..N (|n| <= N) are summed explicitly
-  bool tail = true;                  ///< add the residual of the orders n > N
+  double Omega_rad_s = 0.0;            ///< rotating speed [rad/s]
+  int modes = 100;                     ///< N: the orders n = 0..N (|n| <= N) are summed explicitly
+  bool tail = true;                    ///< add the residual of the orders n > N
   double phi_rad = kContactPointRad;   ///< response point on the treadband [rad]
   double phi0_rad = kContactPointRad;  ///< force point on the treadband [rad]
   /// Throws InputError naming the option, its value, unit and allowed range.
@@ -75,7 +74,8 @@ inline constexpr int kMaxModes = 200000;
 inline constexpr int kTailOrders = 16384;
 
 /// The non-rotating generalized receptances of order 0 and 1 (Eq. 6.8 with damping, Eq. 4.9) and
-/// of one order n >= 2; the n = 1 block derived from M, G, K (ERRATA 14: coupling k12 = kw + kv).
+/// of one order n >= 2; the n = 1 block derived from M, G, K (docs/errata.md, entry 12: the
+/// coupling is k12 = kw + kv).
 struct Receptance0 {
   cdouble t11, t13, t33;  ///< a_0/xi_0, a_0/(T/2piR), theta_r/(T/2piR)
 };
@@ -108,9 +108,15 @@ class FrfModel {
   [[nodiscard]] ModalDamped modal(int n) const;
 
   // Internal data used by the evaluation functions (public for the free-function algorithms).
-  struct Order0 { double m0, k0, c0, mr, kr, cr, k0r, c0r; };
-  struct Order1 { double m1, k1, c1, ma, ka, ca, k12, c12; };
-  struct Tail { std::array<cdouble, 3> s11, s12, s22; };  ///< coefficients of s^0, s^1, s^2
+  struct Order0 {
+    double m0, k0, c0, mr, kr, cr, k0r, c0r;
+  };
+  struct Order1 {
+    double m1, k1, c1, ma, ka, ca, k12, c12;
+  };
+  struct Tail {
+    std::array<cdouble, 3> s11, s12, s22;
+  };  ///< coefficients of s^0, s^1, s^2
   Order0 o0{};
   Order1 o1{};
   // n = 2..N, structure of arrays (index i = n - 2)
@@ -121,11 +127,11 @@ class FrfModel {
   // ---- extensible ring --------------------------------------------------------------------------
   struct ExtOrder {
     int n = 0;
-    int size = 2;                       ///< 2 (w, v), 3 (w, v, theta_r) n = 0, 3 (w, v, u) |n| = 1
-    Eigen::Matrix3cd M, G, K, D;        ///< P = -w_n^2 M + j w_n G + K + j omega D, w_n = omega + n Omega
-    cdouble e_phi, e_phi0;              ///< e^{j n phi}, e^{-j n phi0}
+    int size = 2;                 ///< 2 (w, v), 3 (w, v, theta_r) n = 0, 3 (w, v, u) |n| = 1
+    Eigen::Matrix3cd M, G, K, D;  ///< P = -w_n^2 M + j w_n G + K + j omega D, w_n = omega + n Omega
+    cdouble e_phi, e_phi0;        ///< e^{j n phi}, e^{-j n phi0}
   };
-  std::vector<ExtOrder> ext_;              ///< n = -N..N
+  std::vector<ExtOrder> ext_;                   ///< n = -N..N
   std::array<Eigen::Matrix2cd, 3> ext_tail_{};  ///< ring-ring tail, coefficients of omega^0,1,2
 
  private:
@@ -172,13 +178,13 @@ enum class FunctionKind { free_h, free_t, case_fn };
 enum class CaseFunction { Ha1, Ha2, Hb1, Hb2, Hb3, Hg1, Hg2, Hg3 };
 
 struct FunctionInfo {
-  const char* name;       ///< H22, T13, Hb1, ...
+  const char* name;  ///< H22, T13, Hb1, ...
   FunctionKind kind;
-  int row, col;           ///< element of H / T (free_h, free_t); row = CaseFunction (case_fn)
-  const char* unit;       ///< unit as receptance: m/N, rad/(N m), N/m, m/m, ...
-  const char* meaning;    ///< e.g. "w at G / p_w at G"
-  bool output_motion;     ///< the numerator is a displacement (v, w, theta_r, x, z)
-  bool input_motion;      ///< the denominator is a displacement (W of Cases I, II)
+  int row, col;         ///< element of H / T (free_h, free_t); row = CaseFunction (case_fn)
+  const char* unit;     ///< unit as receptance: m/N, rad/(N m), N/m, m/m, ...
+  const char* meaning;  ///< e.g. "w at G / p_w at G"
+  bool output_motion;   ///< the numerator is a displacement (v, w, theta_r, x, z)
+  bool input_motion;    ///< the denominator is a displacement (W of Cases I, II)
 };
 /// All names: H11 H12 H13 H14 H21 H22 H25 H31 H33 H41 H44 H52 H55, Ha1 Ha2 Hb1 Hb2 Hb3 Hg1 Hg2
 /// Hg3, T11 ... T55.

@@ -1,5 +1,7 @@
 // Receptance synthesis of Ch. 7: the generic partitioned solve against the closed forms
 // (7.15)-(7.22), and the resonance/antiresonance statements of Section 7.5.
+#include "solver/synthesis.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,7 +10,6 @@
 #include <limits>
 #include <numbers>
 
-#include "solver/synthesis.h"
 #include "solver/transfer.h"
 
 namespace ringtire {
@@ -35,9 +36,9 @@ TEST(Synthesis, GenericPartitionedSolveEqualsTheClosedForms) {
       const Matrix5c H = free_h(m, w);
       const auto c = case_functions_closed_form(H);
       const auto g = case_functions_generic(H);
-      for (const auto f : {CaseFunction::Ha1, CaseFunction::Ha2, CaseFunction::Hb1,
-                           CaseFunction::Hb2, CaseFunction::Hb3, CaseFunction::Hg1,
-                           CaseFunction::Hg2, CaseFunction::Hg3}) {
+      for (const auto f :
+           {CaseFunction::Ha1, CaseFunction::Ha2, CaseFunction::Hb1, CaseFunction::Hb2,
+            CaseFunction::Hb3, CaseFunction::Hg1, CaseFunction::Hg2, CaseFunction::Hg3}) {
         EXPECT_LT(std::abs(c.get(f) - g.get(f)), kTolForms * std::abs(c.get(f)))
             << static_cast<int>(f) << " at " << w;
       }
@@ -76,7 +77,8 @@ TEST(Synthesis, NonRotatingCrossFunctionsVanish) {
   }
 }
 
-// ---- Section 7.5 ---------------------------------------------------------------------------------
+// ---- Section 7.5
+// ---------------------------------------------------------------------------------
 //
 // Undamped (lambda = 0) every function below is real on the real frequency axis: at Omega = 0
 // trivially, at speed because H12 = -H21 is imaginary while H11, H22, H41, H52, ... are real. So
@@ -113,7 +115,7 @@ std::vector<double> zeros_of(const Fn& g, double lo, double hi, double step) {
 }
 
 // Rounding only: the undamped functions are evaluated in double precision on both sides.
-constexpr double kTolCoincide = 1e-6;  // rad/s
+constexpr double kTolCoincide = 1e-6;                     // rad/s
 constexpr double kLo = 20.0, kHi = 2500.0, kStep = 0.25;  // rad/s
 
 struct Section75 : ::testing::Test {
@@ -165,8 +167,8 @@ Fn abs_of(const FrfModel& m, std::function<cdouble(const Matrix5c&)> pick) {
 
 TEST_F(Section75, AlphaOneAndGammaOneResonateAtEveryAntiresonanceOfH22) {
   const FrfModel m(p, FrfOptions{});
-  const auto anti = zeros_of(real_of(m, [](const Matrix5c& H) { return H(1, 1); }), kLo, kHi,
-                             kStep);
+  const auto anti =
+      zeros_of(real_of(m, [](const Matrix5c& H) { return H(1, 1); }), kLo, kHi, kStep);
   ASSERT_GE(anti.size(), 8u);
   const auto a1 = zeros_of(inverse_of(m, case_fn(CaseFunction::Ha1)), kLo, kHi, kStep);
   ASSERT_EQ(a1.size(), anti.size());
@@ -174,8 +176,8 @@ TEST_F(Section75, AlphaOneAndGammaOneResonateAtEveryAntiresonanceOfH22) {
     EXPECT_NEAR(a1[i], anti[i], kTolCoincide) << "H_alpha1 pole " << i;
   }
   // H_gamma1 = H55 - H52^2/H22 has a zero within a few 1e-3 rad/s of each pole at the higher
-  // orders, so its poles are checked at the antiresonances directly (ERRATA 17: all of them,
-  // the second included), and every pole the grid does resolve is one of them.
+  // orders, so its poles are checked at the antiresonances directly (all of them, the second
+  // included: docs/errata.md, entry 15), and every pole the grid does resolve is one of them.
   expect_poles_at(abs_of(m, case_fn(CaseFunction::Hg1)), anti, "H_gamma1");
   expect_subset(zeros_of(inverse_of(m, case_fn(CaseFunction::Hg1)), kLo, kHi, kStep), anti,
                 kTolCoincide, "H_gamma1");
@@ -186,13 +188,14 @@ constexpr double kTolBeta1 = 1.5;  // rad/s
 
 TEST_F(Section75, BetaOneLacksTheLowestPeakAndApproachesTheHigherAntiresonances) {
   const FrfModel m(p, FrfOptions{});
-  const auto anti = zeros_of(real_of(m, [](const Matrix5c& H) { return H(1, 1); }), kLo, kHi,
-                             kStep);
+  const auto anti =
+      zeros_of(real_of(m, [](const Matrix5c& H) { return H(1, 1); }), kLo, kHi, kStep);
   const auto b1 = zeros_of(inverse_of(m, case_fn(CaseFunction::Hb1)), kLo, kHi, kStep);
   ASSERT_GE(anti.size(), 8u);
   ASSERT_EQ(b1.size() + 1, anti.size());
-  EXPECT_GT(b1[0], anti[0] + 10.0);                 // no pole at the lowest antiresonance
-  EXPECT_GT(std::abs(b1[0] - anti[1]), kTolBeta1);  // the first pole is elsewhere (ERRATA 17)
+  EXPECT_GT(b1[0], anti[0] + 10.0);  // no pole at the lowest antiresonance
+  EXPECT_GT(std::abs(b1[0] - anti[1]),
+            kTolBeta1);  // the first pole is elsewhere (docs/errata.md, 16)
   for (std::size_t i = 2; i < anti.size(); ++i) {
     EXPECT_LT(b1[i - 1], anti[i]) << "from below, pole " << i;
     EXPECT_NEAR(b1[i - 1], anti[i], kTolBeta1) << "pole " << i;
@@ -201,8 +204,8 @@ TEST_F(Section75, BetaOneLacksTheLowestPeakAndApproachesTheHigherAntiresonances)
 
 TEST_F(Section75, GammaThreeResonatesAtTheAntiresonancesOfH11) {
   const FrfModel m(p, FrfOptions{});
-  const auto anti = zeros_of(real_of(m, [](const Matrix5c& H) { return H(0, 0); }), kLo, kHi,
-                             kStep);
+  const auto anti =
+      zeros_of(real_of(m, [](const Matrix5c& H) { return H(0, 0); }), kLo, kHi, kStep);
   ASSERT_GE(anti.size(), 5u);
   expect_poles_at(abs_of(m, case_fn(CaseFunction::Hg3)), anti, "H_gamma3");
   expect_subset(zeros_of(inverse_of(m, case_fn(CaseFunction::Hg3)), kLo, kHi, kStep), anti,

@@ -18,8 +18,9 @@ using ::testing::HasSubstr;
 constexpr double kTolPrinted = 1e-11;
 
 TEST(FrfCommand, CsvHasTheContractColumnsAndTheLibraryValues) {
-  const auto r = test::run_cli("frf --speed 100 --freq 100:1000:3:lin --freq-unit rad/s "
-                               "--functions H22,Hg1 --format csv");
+  const auto r = test::run_cli(
+      "frf --speed 100 --freq 100:1000:3:lin --freq-unit rad/s "
+      "--functions H22,Hg1 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = test::parse_csv(r.out);
   EXPECT_THAT(csv.header, ::testing::ElementsAre("f_hz", "omega_rad_s", "H22_re", "H22_im",
@@ -43,8 +44,9 @@ TEST(FrfCommand, CsvHasTheContractColumnsAndTheLibraryValues) {
 }
 
 TEST(FrfCommand, JsonCarriesUnitsAndProvenance) {
-  const auto r = test::run_cli("frf --freq 10:20:2 --functions H33,Hb1 --quantity mobility "
-                               "--format json");
+  const auto r = test::run_cli(
+      "frf --freq 10:20:2 --functions H33,Hb1 --quantity mobility "
+      "--format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["functions"][0]["unit"], "(rad/s)/(N m)");
@@ -58,8 +60,8 @@ TEST(FrfCommand, PointsSelectTheGeneralMatrix) {
   const auto r = test::run_cli("frf --points 0,-90 --freq 50:60:2 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(test::parse_csv(r.out).header,
-              ::testing::ElementsAre("f_hz", "omega_rad_s", "T11_re", "T11_im", "T12_re",
-                                     "T12_im", "T21_re", "T21_im", "T22_re", "T22_im"));
+              ::testing::ElementsAre("f_hz", "omega_rad_s", "T11_re", "T11_im", "T12_re", "T12_im",
+                                     "T21_re", "T21_im", "T22_re", "T22_im"));
 }
 
 TEST(FrfCommand, BadInputNamesTheOptionAndFails) {

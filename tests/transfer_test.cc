@@ -2,6 +2,8 @@
 // assembly sum, the identities of Section 6.5, the poles against Table 3.2, the truncation and its
 // tail correction against long sums, the extensible ring against its in-extensible limit, the two
 // damping models against the rigid-body limit.
+#include "solver/transfer.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,7 +12,6 @@
 #include <numbers>
 
 #include "solver/modes.h"
-#include "solver/transfer.h"
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -64,16 +65,26 @@ TEST(TransferMatrix, ContactPointMatrixIsTheGeneralMatrixAtMinus90Degrees) {
   o.tail = false;
   const auto ref = transfer_by_assembly(p, o, 900.0);
   // Eq. (6.12): the zero pattern of H
-  for (const auto& [i, j] : std::vector<std::pair<int, int>>{
-           {0, 4}, {1, 2}, {1, 3}, {2, 1}, {2, 3}, {2, 4}, {3, 1}, {3, 2}, {3, 4}, {4, 0}, {4, 2},
-           {4, 3}}) {
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{{0, 4},
+                                                             {1, 2},
+                                                             {1, 3},
+                                                             {2, 1},
+                                                             {2, 3},
+                                                             {2, 4},
+                                                             {3, 1},
+                                                             {3, 2},
+                                                             {3, 4},
+                                                             {4, 0},
+                                                             {4, 2},
+                                                             {4, 3}}) {
     // zero up to cos(-pi/2) = 6e-17 in double precision
     EXPECT_LT(std::abs(h.T(i, j)), 1e-15 * h.T.norm()) << i << "," << j;
     EXPECT_LT(std::abs(ref.T(i, j)), 1e-15 * h.T.norm()) << i << "," << j;
   }
 }
 
-// ---- Section 6.5 identities ----------------------------------------------------------------------
+// ---- Section 6.5 identities
+// ----------------------------------------------------------------------
 
 // The identities are exact in the model; both sides come from the same sums, so only rounding.
 constexpr double kTolIdentity = 1e-14;
@@ -122,7 +133,8 @@ TEST(FreeSystem, TIsReciprocalAtRestAndTransposesWithReversedSpeed) {
   }
 }
 
-// ---- poles ---------------------------------------------------------------------------------------
+// ---- poles
+// ---------------------------------------------------------------------------------------
 
 // Golden-section search for the maximum of f on [a, b].
 double arg_max(const std::function<double(double)>& f, double a, double b) {
@@ -190,8 +202,9 @@ TEST(FreeSystemPoles, H33AndH44PeakAtTheFreeWheelFrequenciesOfTable32) {
 }
 
 TEST(FreeSystemPoles, H22PeaksAtTheNonRotatingFrequenciesOfOrdersTwoToFour) {
-  // Table 3.2 rows n >= 2 are the model without the pressure follower term (ERRATA 1); they are
-  // rotating-frame frequencies, the non-rotating ones are omega' = omega - n Omega (Eq. 3.24).
+  // Table 3.2 rows n >= 2 are the model without the pressure follower term (docs/errata.md entry
+  // 1); they are rotating-frame frequencies, the non-rotating ones are omega' = omega - n Omega
+  // (Eq. 3.24).
   const auto ref = test::read_reference_csv("table_3_2_natural_frequencies.csv");
   TireParams p = preset("bohm");
   p.lambda = kLambdaSmall;
@@ -265,7 +278,8 @@ TEST(ExtensibleRing, MatricesAreThoseOfTheModesSolver) {
   }
 }
 
-// ---- truncation and the tail correction ----------------------------------------------------------
+// ---- truncation and the tail correction
+// ----------------------------------------------------------
 
 FrfOptions long_sum(FrfOptions o) {
   o.modes = 20000;
@@ -375,7 +389,8 @@ TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
   EXPECT_THROW(choose_modes(p, o, grid, 0.0), InputError);
 }
 
-// ---- extensible ring -----------------------------------------------------------------------------
+// ---- extensible ring
+// -----------------------------------------------------------------------------
 
 TEST(ExtensibleRing, ConvergesToTheInextensibleRingAsOneOverEA) {
   TireParams p = preset("bohm");
@@ -416,7 +431,8 @@ TEST(ExtensibleRing, KeepsTheIsotropyIdentitiesAtFiniteEA) {
   }
 }
 
-// ---- damping models ------------------------------------------------------------------------------
+// ---- damping models
+// ------------------------------------------------------------------------------
 
 // At 1 rad/s the free wheel's flexible modes (>= 385 rad/s) add ~1e-5 of the rigid-body term.
 constexpr double kTolRigidBody = 1e-3;
@@ -430,7 +446,8 @@ TEST(DampingModels, RelativeDampingGivesTheRigidBodyReceptanceOfTheFreeWheel) {
   const cdouble h44 = eval(p, o, w).T(3, 3);
   const double rigid = -1.0 / (M * w * w);
   EXPECT_LT(std::abs(h44 - rigid) / std::abs(rigid), kTolRigidBody);
-  // the thesis's dampers to ground: damping-dominated, about -7e-5 - 2.4e-3 j m/N (ERRATA remark)
+  // the thesis's dampers to ground: damping-dominated, about -7e-5 - 2.4e-3 j m/N (docs/errata.md
+  // entry 17)
   o.damping = DampingModel::thesis;
   const cdouble t44 = eval(p, o, w).T(3, 3);
   EXPECT_GT(std::abs(t44 - rigid), 0.9 * std::abs(rigid));
@@ -452,7 +469,8 @@ TEST(DampingModels, AgreeForTheRingOrdersAboveOne) {
   }
 }
 
-// ---- status and quantities -----------------------------------------------------------------------
+// ---- status and quantities
+// -----------------------------------------------------------------------
 
 TEST(Status, AnExactRigidBodyPoleIsReportedNotThrown) {
   const TireParams p = preset("bohm");
