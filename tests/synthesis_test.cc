@@ -77,8 +77,7 @@ TEST(Synthesis, NonRotatingCrossFunctionsVanish) {
   }
 }
 
-// ---- Section 7.5
-// ---------------------------------------------------------------------------------
+// ---- Section 7.5 --------------------------------------------------------------------------------
 //
 // Undamped (lambda = 0) every function below is real on the real frequency axis: at Omega = 0
 // trivially, at speed because H12 = -H21 is imaginary while H11, H22, H41, H52, ... are real. So

@@ -83,8 +83,7 @@ TEST(TransferMatrix, ContactPointMatrixIsTheGeneralMatrixAtMinus90Degrees) {
   }
 }
 
-// ---- Section 6.5 identities
-// ----------------------------------------------------------------------
+// ---- Section 6.5 identities ---------------------------------------------------------------------
 
 // The identities are exact in the model; both sides come from the same sums, so only rounding.
 constexpr double kTolIdentity = 1e-14;
@@ -133,8 +132,7 @@ TEST(FreeSystem, TIsReciprocalAtRestAndTransposesWithReversedSpeed) {
   }
 }
 
-// ---- poles
-// ---------------------------------------------------------------------------------------
+// ---- poles --------------------------------------------------------------------------------------
 
 // Golden-section search for the maximum of f on [a, b].
 double arg_max(const std::function<double(double)>& f, double a, double b) {
@@ -278,8 +276,7 @@ TEST(ExtensibleRing, MatricesAreThoseOfTheModesSolver) {
   }
 }
 
-// ---- truncation and the tail correction
-// ----------------------------------------------------------
+// ---- truncation and the tail correction ---------------------------------------------------------
 
 FrfOptions long_sum(FrfOptions o) {
   o.modes = 20000;
@@ -339,14 +336,28 @@ TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGr
   const TireParams p = preset("bohm");
   std::vector<double> grid;
   for (int i = 0; i < 1000; ++i) grid.push_back(2.0 * kPi * std::pow(500.0, i / 999.0));
-  for (const double Omega : {0.0, 100.0}) {
+  struct Setting {
+    RingType ring;
+    double Omega;
+  };
+  for (const auto& [ring, Omega] : {Setting{RingType::inextensible, 0.0},
+                                     Setting{RingType::inextensible, 100.0},
+                                     Setting{RingType::extensible, 100.0}}) {
     FrfOptions o;
+    o.ring = ring;
     o.Omega_rad_s = Omega;
     std::vector<const FunctionInfo*> fns;
     for (const auto& f : function_table()) {
       if (f.kind != FunctionKind::free_t) fns.push_back(&f);
     }
-    const FrfModel fast(p, o), ref(p, long_sum(o));
+    // the extensible reference: 4000 orders with its own tail (the plain extensible H11 converges
+    // only as 1/N, so a plain sum would be a poor reference)
+    FrfOptions r = long_sum(o);
+    if (ring == RingType::extensible) {
+      r.modes = 4000;
+      r.tail = true;
+    }
+    const FrfModel fast(p, o), ref(p, r);
     FrfWorkspace wf(fast), wr(ref);
     std::vector<double> peak(fns.size()), err(fns.size());
     std::vector<cdouble> a(fns.size()), b(fns.size());
@@ -360,7 +371,8 @@ TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGr
     }
     for (std::size_t j = 0; j < fns.size(); ++j) {
       if (peak[j] == 0.0) continue;  // identically zero at Omega = 0 (H12, Ha2, ...)
-      EXPECT_LT(err[j], kTolDefault * peak[j]) << fns[j]->name << " Omega " << Omega;
+      EXPECT_LT(err[j], kTolDefault * peak[j])
+          << fns[j]->name << " " << to_string(ring) << " Omega " << Omega;
     }
   }
 }
@@ -389,8 +401,36 @@ TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
   EXPECT_THROW(choose_modes(p, o, grid, 0.0), InputError);
 }
 
-// ---- extensible ring
-// -----------------------------------------------------------------------------
+TEST(Parallel, ThreadsWithTheirOwnWorkspacesGiveTheSerialBits) {
+  // The sweep engine's use: one immutable model, one workspace per thread, one slot per point.
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.Omega_rad_s = 100.0;
+  const FrfModel model(p, o);
+  const auto fns = resolve_functions({"H11", "H22", "Hb1", "Hg1"}, o);
+  const int n_points = 400;
+  const std::size_t nf = fns.size();
+  std::vector<cdouble> serial(n_points * nf), parallel(serial.size());
+  {
+    FrfWorkspace ws(model);
+    for (int k = 0; k < n_points; ++k) {
+      evaluate_named(model, ws, 10.0 + 7.5 * k, fns, Quantity::receptance,
+                     std::span<cdouble>(serial.data() + k * nf, nf));
+    }
+  }
+#pragma omp parallel num_threads(2)
+  {
+    FrfWorkspace ws(model);
+#pragma omp for schedule(static)
+    for (int k = 0; k < n_points; ++k) {
+      evaluate_named(model, ws, 10.0 + 7.5 * k, fns, Quantity::receptance,
+                     std::span<cdouble>(parallel.data() + k * nf, nf));
+    }
+  }
+  EXPECT_EQ(serial, parallel);
+}
+
+// ---- extensible ring ----------------------------------------------------------------------------
 
 TEST(ExtensibleRing, ConvergesToTheInextensibleRingAsOneOverEA) {
   TireParams p = preset("bohm");
@@ -431,8 +471,7 @@ TEST(ExtensibleRing, KeepsTheIsotropyIdentitiesAtFiniteEA) {
   }
 }
 
-// ---- damping models
-// ------------------------------------------------------------------------------
+// ---- damping models -----------------------------------------------------------------------------
 
 // At 1 rad/s the free wheel's flexible modes (>= 385 rad/s) add ~1e-5 of the rigid-body term.
 constexpr double kTolRigidBody = 1e-3;
@@ -469,8 +508,7 @@ TEST(DampingModels, AgreeForTheRingOrdersAboveOne) {
   }
 }
 
-// ---- status and quantities
-// -----------------------------------------------------------------------
+// ---- status and quantities ----------------------------------------------------------------------
 
 TEST(Status, AnExactRigidBodyPoleIsReportedNotThrown) {
   const TireParams p = preset("bohm");
