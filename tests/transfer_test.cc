@@ -276,6 +276,27 @@ TEST(ExtensibleRing, MatricesAreThoseOfTheModesSolver) {
   }
 }
 
+TEST(ModalMatrices, RotatingFrameFormHasTheNaturalFrequenciesOfTheModesSolver) {
+  // Section 4.1 (the form Chapter 5 uses): the undamped P(w) = -w^2 M + j w G + K of Eq. (4.3) is
+  // singular at the rotating-frame natural frequencies of the in-extensible ring with a free wheel.
+  TireParams p = preset("bohm");
+  p.lambda = 0.0;
+  const double Omega = 100.0;
+  ModeOptions mo;  // in-extensible, free wheel, follower term, rotating frame
+  for (int n = 0; n <= 4; ++n) {
+    const auto mm = modal_matrices(p, PressureTerm::follower, Frame::rotating,
+                                   DampingModel::thesis, n, Omega);
+    for (const auto& f : natural_frequencies(p, mo, n, Omega)) {
+      if (f.set != FrequencySet::low) continue;
+      const double w = f.omega_rad_s;
+      const Eigen::MatrixXcd P = -w * w * mm.M.cast<cdouble>() +
+                                 cdouble(0.0, w) * mm.G.cast<cdouble>() + mm.K.cast<cdouble>();
+      const double smin = Eigen::JacobiSVD<Eigen::MatrixXcd>(P).singularValues().minCoeff();
+      EXPECT_LT(smin, 1e-9 * mm.K.norm()) << "n " << n << " w " << w;
+    }
+  }
+}
+
 // ---- truncation and the tail correction ---------------------------------------------------------
 
 FrfOptions long_sum(FrfOptions o) {
