@@ -192,7 +192,7 @@ Receptance0 FrfModel::receptance0(double w) const {
 Receptance1 FrfModel::receptance1(double w) const {
   // Eq. (6.8), n = 1, non-rotating frame: g'_1 = g'_a = 0, so the 4x4 block splits into (a_1, z)
   // with coupling -k12 and (b_1, x) with +k23; both have the determinant d1 da - k12^2
-  // (the printed t_m1 uses k_1 for k12, docs/errata.md entry 12).
+  // (the printed t_m1 uses k_1 for k12, docs/errata.md entry T1).
   const cdouble s{0.0, w};
   const cdouble d1 = o1.m1 * s * s + o1.c1 * s + o1.k1;
   const cdouble da = o1.ma * s * s + o1.ca * s + o1.ka;
@@ -387,7 +387,7 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   const cdouble t14 = r1.t14 / piR;
   Matrix5c& T = out.T;
   T.setZero();
-  T(0, 0) = (0.5 * r0.t11 + S11) / piR;  // Eq. (6.11a), sum from n = 1 (docs/errata.md, 13)
+  T(0, 0) = (0.5 * r0.t11 + S11) / piR;  // Eq. (6.11a), sum from n = 1 (docs/errata.md, T2)
   T(0, 1) = -S12 / piR;                  // Eq. (6.11b)
   T(0, 2) = r0.t13 / (2.0 * piR);        // Eq. (6.11c)
   T(0, 3) = -t14 * sp;                   // Eq. (6.11d)

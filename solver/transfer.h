@@ -74,7 +74,7 @@ inline constexpr int kMaxModes = 200000;
 inline constexpr int kTailOrders = 16384;
 
 /// The non-rotating generalized receptances of order 0 and 1 (Eq. 6.8 with damping, Eq. 4.9) and
-/// of one order n >= 2; the n = 1 block derived from M, G, K (docs/errata.md, entry 12: the
+/// of one order n >= 2; the n = 1 block derived from M, G, K (docs/errata.md, entry T1: the
 /// coupling is k12 = kw + kv).
 struct Receptance0 {
   cdouble t11, t13, t33;  ///< a_0/xi_0, a_0/(T/2piR), theta_r/(T/2piR)

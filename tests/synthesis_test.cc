@@ -176,7 +176,7 @@ TEST_F(Section75, AlphaOneAndGammaOneResonateAtEveryAntiresonanceOfH22) {
   }
   // H_gamma1 = H55 - H52^2/H22 has a zero within a few 1e-3 rad/s of each pole at the higher
   // orders, so its poles are checked at the antiresonances directly (all of them, the second
-  // included: docs/errata.md, entry 15), and every pole the grid does resolve is one of them.
+  // included: docs/errata.md, entry T4), and every pole the grid does resolve is one of them.
   expect_poles_at(abs_of(m, case_fn(CaseFunction::Hg1)), anti, "H_gamma1");
   expect_subset(zeros_of(inverse_of(m, case_fn(CaseFunction::Hg1)), kLo, kHi, kStep), anti,
                 kTolCoincide, "H_gamma1");
@@ -194,7 +194,7 @@ TEST_F(Section75, BetaOneLacksTheLowestPeakAndApproachesTheHigherAntiresonances)
   ASSERT_EQ(b1.size() + 1, anti.size());
   EXPECT_GT(b1[0], anti[0] + 10.0);  // no pole at the lowest antiresonance
   EXPECT_GT(std::abs(b1[0] - anti[1]),
-            kTolBeta1);  // the first pole is elsewhere (docs/errata.md, 16)
+            kTolBeta1);  // the first pole is elsewhere (docs/errata.md, T5)
   for (std::size_t i = 2; i < anti.size(); ++i) {
     EXPECT_LT(b1[i - 1], anti[i]) << "from below, pole " << i;
     EXPECT_NEAR(b1[i - 1], anti[i], kTolBeta1) << "pole " << i;

@@ -507,7 +507,7 @@ TEST(DampingModels, RelativeDampingGivesTheRigidBodyReceptanceOfTheFreeWheel) {
   const double rigid = -1.0 / (M * w * w);
   EXPECT_LT(std::abs(h44 - rigid) / std::abs(rigid), kTolRigidBody);
   // the thesis's dampers to ground: damping-dominated, about -7e-5 - 2.4e-3 j m/N (docs/errata.md
-  // entry 17)
+  // entry T6)
   o.damping = DampingModel::thesis;
   const cdouble t44 = eval(p, o, w).T(3, 3);
   EXPECT_GT(std::abs(t44 - rigid), 0.9 * std::abs(rigid));
