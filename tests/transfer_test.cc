@@ -116,18 +116,22 @@ TEST(FreeSystem, H12VanishesWithoutRotation) {
 
 TEST(FreeSystem, TIsReciprocalAtRestAndTransposesWithReversedSpeed) {
   const TireParams p = preset("bohm");
-  for (const double Omega : {0.0, 80.0}) {
-    FrfOptions a, b;
-    a.phi_rad = 35.0 * kDeg;
-    a.phi0_rad = -70.0 * kDeg;
-    b.phi_rad = a.phi0_rad;
-    b.phi0_rad = a.phi_rad;
-    a.Omega_rad_s = Omega;
-    b.Omega_rad_s = -Omega;  // T(phi, phi0; Omega) = T(phi0, phi; -Omega)^T
-    for (const double w : {50.0, 800.0, 2200.0}) {
-      const Matrix5c Ta = eval(p, a, w).T;
-      const Matrix5c Tb = eval(p, b, w).T;
-      EXPECT_LT(rel(Ta, Tb.transpose()), kTolIdentity * 10) << "Omega " << Omega << " w " << w;
+  for (const auto ring : {RingType::inextensible, RingType::extensible}) {
+    for (const double Omega : {0.0, 80.0}) {
+      FrfOptions a, b;
+      a.ring = b.ring = ring;
+      a.phi_rad = 35.0 * kDeg;
+      a.phi0_rad = -70.0 * kDeg;
+      b.phi_rad = a.phi0_rad;
+      b.phi0_rad = a.phi_rad;
+      a.Omega_rad_s = Omega;
+      b.Omega_rad_s = -Omega;  // T(phi, phi0; Omega) = T(phi0, phi; -Omega)^T
+      for (const double w : {50.0, 800.0, 2200.0}) {
+        const Matrix5c Ta = eval(p, a, w).T;
+        const Matrix5c Tb = eval(p, b, w).T;
+        EXPECT_LT(rel(Ta, Tb.transpose()), kTolIdentity * 10)
+            << to_string(ring) << " Omega " << Omega << " w " << w;
+      }
     }
   }
 }
@@ -284,8 +288,8 @@ TEST(ModalMatrices, RotatingFrameFormHasTheNaturalFrequenciesOfTheModesSolver) {
   const double Omega = 100.0;
   ModeOptions mo;  // in-extensible, free wheel, follower term, rotating frame
   for (int n = 0; n <= 4; ++n) {
-    const auto mm = modal_matrices(p, PressureTerm::follower, Frame::rotating,
-                                   DampingModel::thesis, n, Omega);
+    const auto mm =
+        modal_matrices(p, PressureTerm::follower, Frame::rotating, DampingModel::thesis, n, Omega);
     for (const auto& f : natural_frequencies(p, mo, n, Omega)) {
       if (f.set != FrequencySet::low) continue;
       const double w = f.omega_rad_s;
@@ -361,9 +365,9 @@ TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGr
     RingType ring;
     double Omega;
   };
-  for (const auto& [ring, Omega] : {Setting{RingType::inextensible, 0.0},
-                                     Setting{RingType::inextensible, 100.0},
-                                     Setting{RingType::extensible, 100.0}}) {
+  for (const auto& [ring, Omega] :
+       {Setting{RingType::inextensible, 0.0}, Setting{RingType::inextensible, 100.0},
+        Setting{RingType::extensible, 100.0}}) {
     FrfOptions o;
     o.ring = ring;
     o.Omega_rad_s = Omega;
