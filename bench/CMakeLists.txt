@@ -2,3 +2,5 @@
 # baseline measured in the same run.
 add_executable(frf_bench frf_bench.cc)
 target_link_libraries(frf_bench PRIVATE ringtire_solver)
+add_executable(direct_bench direct_bench.cc)
+target_link_libraries(direct_bench PRIVATE ringtire_solver)

@@ -749,7 +749,12 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double w,
   bool need_case = false;
   for (const auto* f : fns) need_case = need_case || f->kind == FunctionKind::case_fn;
   CaseValues cv{};
-  if (need_case) cv = case_functions_closed_form(ws.free.T);
+  if (need_case) {
+    // The closed forms (7.15)-(7.22) assume the zero pattern of Eq. (6.12); the rotating extensible
+    // ring has non-zero H15, H23, H24, H45 (docs/errata.md, D1), so it takes the general synthesis.
+    cv = model.options().ring == RingType::inextensible ? case_functions_closed_form(ws.free.T)
+                                                        : case_functions_generic(ws.free.T);
+  }
   const cdouble jw{0.0, w};
   const cdouble factor = quantity == Quantity::receptance ? cdouble{1.0}
                          : quantity == Quantity::mobility ? jw

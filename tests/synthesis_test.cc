@@ -77,6 +77,27 @@ TEST(Synthesis, NonRotatingCrossFunctionsVanish) {
   }
 }
 
+TEST(Synthesis, NamedCaseFunctionsOfTheRotatingExtensibleRingUseTheFullMatrix) {
+  // docs/errata.md, D1: the rotating extensible ring has H23 = -H32 != 0 (and small H15, H24,
+  // H45), which the closed forms (7.15)-(7.22) drop; evaluate_named must use the general synthesis.
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.ring = RingType::extensible;
+  o.Omega_rad_s = 100.0;
+  const FrfModel m(p, o);
+  FrfWorkspace ws(m);
+  const auto fns = resolve_functions({"Hb3", "Hg1"}, o);
+  std::vector<cdouble> v(2);
+  const double w = 60.0;
+  evaluate_named(m, ws, w, fns, Quantity::receptance, v);
+  const Matrix5c H = free_h(m, w);
+  EXPECT_GT(std::abs(H(1, 2)), 1e-3 * std::abs(H(1, 1)));  // H23 is not zero
+  const auto g = case_functions_generic(H);
+  EXPECT_LT(std::abs(v[0] - g.Hb3), kTolForms * std::abs(g.Hb3));
+  EXPECT_LT(std::abs(v[1] - g.Hg1), kTolForms * std::abs(g.Hg1));
+  EXPECT_GT(std::abs(case_functions_closed_form(H).Hb3 - g.Hb3), 0.1 * std::abs(g.Hb3));
+}
+
 // ---- Section 7.5 --------------------------------------------------------------------------------
 //
 // Undamped (lambda = 0) every function below is real on the real frequency axis: at Omega = 0
