@@ -5,13 +5,18 @@
 //   ringtire frf --speed 100 --functions H22,Ha1,Hg1 --format csv
 //   ringtire frf --points 0,-90 --functions T22,T21 --freq 10:300:200:lin
 //   ringtire frf --ring extensible --set EA=6e5 --functions H22 --quantity mobility
+//   ringtire frf --solver direct --grid 720 --functions H22,Hb1 --freq 10:200:20   (cross-check)
+//   ringtire frf --solver direct --contact-patch auto --deflection 0.02           (finite patch)
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "solver/direct.h"
 #include "solver/transfer.h"
 
 namespace ringtire::cli {
@@ -102,6 +107,263 @@ std::vector<std::string> split_names(const std::string& list) {
   return out;
 }
 
+/// Name, unit and meaning of one output function, for the headers and the JSON output.
+struct FnMeta {
+  std::string name, unit, meaning;
+};
+
+void write_frf_output(const CommonOptions& common, const ResultTable& table,
+                      const std::vector<FnMeta>& metas, const nlohmann::json& prov,
+                      std::size_t singular, const std::string& title_head) {
+  OutputFile out(common.output);
+  std::ostream& os = out.stream();
+  if (common.format == Format::csv) {
+    write_csv(os, table, prov);
+  } else if (common.format == Format::json) {
+    nlohmann::json fj = nlohmann::json::array();
+    for (const auto& m : metas) {
+      fj.push_back({{"name", m.name},
+                    {"unit", m.unit},
+                    {"meaning", m.meaning},
+                    {"columns", {m.name + "_re", m.name + "_im"}}});
+    }
+    nlohmann::json j{{"provenance", prov},
+                     {"units", {{"f_hz", "Hz"}, {"omega_rad_s", "rad/s"}}},
+                     {"functions", fj},
+                     {"singular_points", singular},
+                     {"rows", table_json(table)}};
+    os << j.dump(2) << "\n";
+  } else {
+    std::string title = title_head + "\nunits:";
+    for (const auto& m : metas) title += " " + m.name + " " + m.unit + ";";
+    write_text_table(os, table, title);
+  }
+  out.commit();
+  if (singular > 0) {
+    std::cerr << "ringtire frf: " << singular
+              << " frequency point(s) are singular (an undamped pole on the grid); their values "
+                 "are not finite\n";
+  }
+}
+
+ResultTable frf_table_header(const std::vector<FnMeta>& metas) {
+  ResultTable table;
+  table.columns.push_back({"f_hz", 4});
+  table.columns.push_back({"omega_rad_s", 3});
+  for (const auto& m : metas) {
+    table.columns.push_back({m.name + "_re", -1});
+    table.columns.push_back({m.name + "_im", -1});
+  }
+  return table;
+}
+
+// ---- the direct solver (solver/direct.h): an independent check of the modal sums -----------------
+
+/// The finite-patch functions per unit road displacement W (down), docs/direct-solver.md.
+struct PatchFn {
+  const char* name;
+  const char* unit;
+  const char* meaning;
+  bool output_motion;
+};
+constexpr PatchFn kPatchFunctions[] = {
+    {"patch_Z", "m/m", "free axle: Z / W_road", true},
+    {"patch_X", "m/m", "free axle: X / W_road", true},
+    {"patch_Theta", "rad/m", "free axle: Theta_r / W_road", true},
+    {"patch_Fz", "N/m", "fixed axle: F_z / W_road", false},
+    {"patch_Fx", "N/m", "fixed axle: F_x / W_road", false},
+    {"patch_Theta_fixed", "rad/m", "fixed axle: Theta_r / W_road", true},
+};
+
+std::complex<double> patch_value(const PatchPoint& pt, std::string_view name) {
+  if (name == "patch_Z") return pt.Z;
+  if (name == "patch_X") return pt.X;
+  if (name == "patch_Theta") return pt.Theta_r;
+  if (name == "patch_Fz") return pt.Fz;
+  if (name == "patch_Fx") return pt.Fx;
+  return pt.Theta_fixed;
+}
+
+int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& grid,
+               const Quantity quantity) {
+  for (const char* modal_only : {"modes", "tol", "no-tail", "points"}) {
+    if (vm.count(modal_only)) {
+      throw InputError(std::string("--") + modal_only + " applies to --solver modal only");
+    }
+  }
+  if (!vm["ring"].defaulted() && vm["ring"].as<std::string>() != "extensible") {
+    throw InputError("--solver direct discretizes the extensible ring (finite EA): use --ring "
+                     "extensible or leave --ring out");
+  }
+  // The thesis's modal damping (Eq. 4.9) is not local in space; the direct solver has the
+  // relative (sidewall and ring) damping, and the default damping model follows the solver.
+  const DampingModel damping = vm["damping-model"].defaulted()
+                                   ? DampingModel::relative
+                                   : parse_damping_model(vm["damping-model"].as<std::string>());
+  if (damping == DampingModel::thesis && common.params.lambda > 0.0) {
+    throw InputError("--solver direct has no model of the thesis damping (Eq. 4.9, not local in "
+                     "space): use --damping-model relative, or --damping 0");
+  }
+  DirectOptions dopt;
+  dopt.grid = vm["grid"].as<int>();
+  dopt.Omega_rad_s = vm["speed"].as<double>();
+  dopt.pressure = parse_pressure_term(vm["pressure-term"].as<std::string>());
+  if (damping == DampingModel::relative) dopt.damping = relative_damping(common.params);
+  dopt.validate();
+
+  std::optional<ContactPatch> patch;
+  std::string patch_text = "none (point contact)";
+  if (vm.count("contact-patch")) {
+    const std::string spec = vm["contact-patch"].as<std::string>();
+    if (spec == "auto") {
+      if (!vm.count("deflection")) {
+        throw InputError("--contact-patch auto needs --deflection D0 [m] (the tire deflection of "
+                         "the rolling-contact solution)");
+      }
+      patch = contact_patch_from_deflection(common.params, dopt.Omega_rad_s,
+                                            vm["deflection"].as<double>());
+    } else {
+      const auto edges = parse_number_list(spec, "--contact-patch");
+      if (edges.size() != 2) {
+        throw InputError("--contact-patch '" + spec +
+                         "' needs two angles PHI_F,PHI_R in degrees (front < 0 < rear) or auto");
+      }
+      ContactPatch c;
+      c.phi_f_rad = edges[0] * std::numbers::pi / 180.0;
+      c.phi_r_rad = edges[1] * std::numbers::pi / 180.0;
+      c.k2 = common.params.k2;
+      c.kt = common.params.k2;
+      patch = c;
+    }
+    const std::string tread = vm["tangential-tread"].as<std::string>();
+    if (tread != "tied" && tread != "free") {
+      throw InputError("--tangential-tread '" + tread + "' is not one of: tied, free");
+    }
+    patch->tangential_tied = tread == "tied";
+    patch->validate();
+    patch_text = text(patch->phi_f_rad * 180.0 / std::numbers::pi) + ".." +
+                 text(patch->phi_r_rad * 180.0 / std::numbers::pi) + " deg, k2 = " +
+                 text(patch->k2) + " N/m^2, tangential tread " + tread;
+  } else if (vm.count("deflection")) {
+    throw InputError("--deflection applies to --contact-patch auto only");
+  }
+
+  std::vector<std::string> names;
+  if (vm.count("functions")) {
+    names = split_names(vm["functions"].as<std::string>());
+  } else if (patch) {
+    for (const auto& f : kPatchFunctions) names.emplace_back(f.name);
+  } else {
+    for (const auto& f : function_table()) {
+      if (f.kind == FunctionKind::free_h) names.emplace_back(f.name);
+    }
+  }
+  std::vector<FnMeta> metas;
+  std::vector<const FunctionInfo*> point_fns;
+  std::vector<const PatchFn*> patch_fns;
+  for (const auto& name : names) {
+    if (patch) {
+      const PatchFn* found = nullptr;
+      for (const auto& f : kPatchFunctions) found = name == f.name ? &f : found;
+      if (found == nullptr) {
+        std::string valid;
+        for (const auto& f : kPatchFunctions) valid += (valid.empty() ? "" : ", ") + std::string(f.name);
+        throw InputError("function '" + name + "' is not a finite-patch function; valid: " + valid);
+      }
+      patch_fns.push_back(found);
+      std::string unit = found->unit;
+      if (quantity != Quantity::receptance && !found->output_motion) {
+        unit = quantity == Quantity::mobility ? "N s/m" : "N s^2/m";
+      }
+      metas.push_back({found->name, unit, found->meaning});
+    } else {
+      const FunctionInfo* f = find_function(name);
+      const auto valid = direct_function_names();
+      bool ok = false;
+      for (const auto& v : valid) ok = ok || v == name;
+      if (f == nullptr || !ok) {
+        std::string list;
+        for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+        throw InputError("function '" + name + "' is not available with --solver direct; valid: " +
+                         list);
+      }
+      point_fns.push_back(f);
+      metas.push_back({f->name, function_unit(*f, quantity), f->meaning});
+    }
+  }
+
+  const auto model = std::make_shared<const DirectModel>(common.params, dopt, patch);
+  ResultTable table = frf_table_header(metas);
+  std::size_t singular = 0;
+  if (patch) {
+    PatchWorkspace ws(model);
+    for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
+      const double w = grid.omega_rad_s[k];
+      const PatchPoint pt = evaluate_patch(ws, w);
+      std::vector<Cell> row{grid.f_hz[k], w};
+      bool finite_point = true;
+      for (const auto* f : patch_fns) {
+        std::complex<double> v = patch_value(pt, f->name);
+        if (!f->output_motion && quantity != Quantity::receptance) {
+          const std::complex<double> jw{0.0, w};
+          v /= quantity == Quantity::mobility ? jw : jw * jw;  // force per road velocity/accel.
+        }
+        finite_point = finite_point && std::isfinite(v.real()) && std::isfinite(v.imag());
+        row.emplace_back(v.real());
+        row.emplace_back(v.imag());
+      }
+      singular += finite_point ? 0 : 1;
+      table.add_row(std::move(row));
+    }
+  } else {
+    DirectSelection sel{false, false, false};
+    for (const auto* f : point_fns) {
+      const std::string n = f->name;
+      if (n[0] == 'H' && (n[1] == 'a' || n[1] == 'g')) {
+        sel.contact = true;
+      } else if (n[0] == 'H' && n[1] == 'b') {
+        sel.case2 = true;
+      } else {
+        sel.free = true;
+      }
+    }
+    DirectWorkspace ws(model);
+    for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
+      const double w = grid.omega_rad_s[k];
+      const DirectPoint pt = evaluate_point_contact(ws, w, sel);
+      std::vector<Cell> row{grid.f_hz[k], w};
+      bool finite_point = true;
+      for (const auto* f : point_fns) {
+        const auto v = apply_quantity(*f, quantity, w, direct_function(pt, f->name));
+        finite_point = finite_point && std::isfinite(v.real()) && std::isfinite(v.imag());
+        row.emplace_back(v.real());
+        row.emplace_back(v.imag());
+      }
+      singular += finite_point ? 0 : 1;
+      table.add_row(std::move(row));
+    }
+  }
+  const std::vector<std::pair<std::string, std::string>> settings{
+      {"solver", "direct"},
+      {"grid", std::to_string(dopt.grid)},
+      {"difference_order", std::to_string(dopt.order)},
+      {"speed_rad_s", text(dopt.Omega_rad_s)},
+      {"lambda", text(common.params.lambda)},
+      {"damping_model", to_string(damping)},
+      {"ring", "extensible"},
+      {"pressure_term", to_string(dopt.pressure)},
+      {"contact_patch", patch_text},
+      {"quantity", to_string(quantity)},
+      {"frame", "nonrotating"}};
+  write_frf_output(common, table, metas, provenance_json(common, settings), singular,
+                   std::string("Transfer functions (") + to_string(quantity) +
+                       "), direct solver (finite differences, M = " + std::to_string(dopt.grid) +
+                       "), extensible ring, Omega = " + text(dopt.Omega_rad_s) +
+                       " rad/s, lambda = " + text(common.params.lambda) + " (" +
+                       to_string(damping) + " damping), contact patch: " + patch_text);
+  return 0;
+}
+
 int run_frf(const std::vector<std::string>& args) {
   po::options_description desc("frf options");
   add_common_options(desc);
@@ -128,7 +390,18 @@ int run_frf(const std::vector<std::string>& args) {
       "points", po::value<std::string>(),
       "PHI,PHI0 [deg]: response and force points on the treadband; selects T11 ... T55")(
       "quantity", po::value<std::string>()->default_value("receptance"),
-      "receptance (displacement), mobility (velocity, x j omega) or accelerance (x -omega^2)");
+      "receptance (displacement), mobility (velocity, x j omega) or accelerance (x -omega^2)")(
+      "solver", po::value<std::string>()->default_value("modal"),
+      "modal (the n-series of Ch. 6/7) or direct (finite differences of the extensible ring with "
+      "UMFPACK: the independent check)")(
+      "grid", po::value<int>()->default_value(DirectOptions{}.grid),
+      "--solver direct: number M of grid points around the ring")(
+      "contact-patch", po::value<std::string>(),
+      "--solver direct: finite contact patch PHI_F,PHI_R [deg] (front < 0 < rear) or auto")(
+      "deflection", po::value<double>(),
+      "--contact-patch auto: tire deflection d0 [m] of the rolling-contact solution (Ch. 5)")(
+      "tangential-tread", po::value<std::string>()->default_value("tied"),
+      "--contact-patch: the tread's tangential motion tied to the road or free");
   std::string details = "Functions (receptance units):\n";
   for (const auto& f : function_table()) {
     if (f.kind == FunctionKind::free_t) continue;
@@ -163,6 +436,14 @@ int run_frf(const std::vector<std::string>& args) {
   }
   const Quantity quantity = parse_quantity(vm["quantity"].as<std::string>());
   const Grid grid = parse_grid(vm["freq"].as<std::string>(), vm["freq-unit"].as<std::string>());
+  const std::string solver = vm["solver"].as<std::string>();
+  if (solver == "direct") return run_direct(vm, common, grid, quantity);
+  if (solver != "modal") throw InputError("--solver '" + solver + "' is not one of: modal, direct");
+  for (const char* direct_only : {"contact-patch", "deflection"}) {
+    if (vm.count(direct_only)) {
+      throw InputError(std::string("--") + direct_only + " applies to --solver direct only");
+    }
+  }
 
   std::vector<std::string> names;
   if (vm.count("functions")) {
@@ -191,13 +472,9 @@ int run_frf(const std::vector<std::string>& args) {
   const FrfModel model(common.params, opt);
   FrfWorkspace ws(model);
 
-  ResultTable table;
-  table.columns.push_back({"f_hz", 4});
-  table.columns.push_back({"omega_rad_s", 3});
-  for (const auto* f : fns) {
-    table.columns.push_back({std::string(f->name) + "_re", -1});
-    table.columns.push_back({std::string(f->name) + "_im", -1});
-  }
+  std::vector<FnMeta> metas;
+  for (const auto* f : fns) metas.push_back({f->name, function_unit(*f, quantity), f->meaning});
+  ResultTable table = frf_table_header(metas);
   std::vector<cdouble> values(fns.size());
   std::size_t singular = 0;
   for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
@@ -223,43 +500,14 @@ int run_frf(const std::vector<std::string>& args) {
       {"phi_deg", text(opt.phi_rad * 180.0 / std::numbers::pi)},
       {"phi0_deg", text(opt.phi0_rad * 180.0 / std::numbers::pi)},
       {"quantity", to_string(quantity)},
+      {"solver", "modal"},
       {"frame", "nonrotating"}};
-  const auto prov = provenance_json(common, settings);
-
-  OutputFile out(common.output);
-  std::ostream& os = out.stream();
-  if (common.format == Format::csv) {
-    write_csv(os, table, prov);
-  } else if (common.format == Format::json) {
-    nlohmann::json fj = nlohmann::json::array();
-    for (const auto* f : fns) {
-      fj.push_back({{"name", f->name},
-                    {"unit", function_unit(*f, quantity)},
-                    {"meaning", f->meaning},
-                    {"columns", {std::string(f->name) + "_re", std::string(f->name) + "_im"}}});
-    }
-    nlohmann::json j{{"provenance", prov},
-                     {"units", {{"f_hz", "Hz"}, {"omega_rad_s", "rad/s"}}},
-                     {"functions", fj},
-                     {"singular_points", singular},
-                     {"rows", table_json(table)}};
-    os << j.dump(2) << "\n";
-  } else {
-    std::string title = std::string("Transfer functions (") + to_string(quantity) + "), " +
-                        to_string(opt.ring) + " ring, Omega = " + text(opt.Omega_rad_s) +
-                        " rad/s, lambda = " + text(common.params.lambda) + " (" +
-                        to_string(opt.damping) + " damping), N = " + std::to_string(opt.modes) +
-                        (opt.tail ? " + tail" : "") + "\nunits:";
-    for (const auto* f : fns)
-      title += std::string(" ") + f->name + " " + function_unit(*f, quantity) + ";";
-    write_text_table(os, table, title);
-  }
-  out.commit();
-  if (singular > 0) {
-    std::cerr << "ringtire frf: " << singular
-              << " frequency point(s) are singular (an undamped pole on the grid); their values "
-                 "are not finite\n";
-  }
+  write_frf_output(common, table, metas, provenance_json(common, settings), singular,
+                   std::string("Transfer functions (") + to_string(quantity) + "), " +
+                       to_string(opt.ring) + " ring, Omega = " + text(opt.Omega_rad_s) +
+                       " rad/s, lambda = " + text(common.params.lambda) + " (" +
+                       to_string(opt.damping) + " damping), N = " + std::to_string(opt.modes) +
+                       (opt.tail ? " + tail" : ""));
   return 0;
 }
 

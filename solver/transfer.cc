@@ -755,21 +755,28 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double w,
     cv = model.options().ring == RingType::inextensible ? case_functions_closed_form(ws.free.T)
                                                         : case_functions_generic(ws.free.T);
   }
-  const cdouble jw{0.0, w};
-  const cdouble factor = quantity == Quantity::receptance ? cdouble{1.0}
-                         : quantity == Quantity::mobility ? jw
-                                                          : jw * jw;
   bool ok = true;
   for (std::size_t i = 0; i < fns.size() && i < out.size(); ++i) {
     const FunctionInfo& f = *fns[i];
-    cdouble v = f.kind == FunctionKind::case_fn ? cv.get(static_cast<CaseFunction>(f.row))
-                                                : ws.free.T(f.row, f.col);
-    if (f.output_motion && !f.input_motion) v *= factor;
-    if (!f.output_motion && f.input_motion) v /= factor;
-    out[i] = v;
-    ok = ok && finite(v);
+    const cdouble v = f.kind == FunctionKind::case_fn ? cv.get(static_cast<CaseFunction>(f.row))
+                                                      : ws.free.T(f.row, f.col);
+    out[i] = apply_quantity(f, quantity, w, v);
+    ok = ok && finite(out[i]);
   }
   return ok;
+}
+
+cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_rad_s,
+                       cdouble receptance) {
+  const cdouble jw{0.0, omega_rad_s};
+  const cdouble factor = quantity == Quantity::receptance ? cdouble{1.0}
+                         : quantity == Quantity::mobility ? jw
+                                                          : jw * jw;
+  // A motion per force is multiplied by j omega (mobility) or -omega^2 (accelerance); a force per
+  // prescribed motion is divided; a motion per motion is unchanged.
+  if (f.output_motion && !f.input_motion) return receptance * factor;
+  if (!f.output_motion && f.input_motion) return receptance / factor;
+  return receptance;
 }
 
 int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omegas,

@@ -203,6 +203,11 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double omega_rad_s,
                     std::span<const FunctionInfo* const> fns, Quantity quantity,
                     std::span<cdouble> out);
 
+/// Converts a receptance value of function f at omega to the requested quantity (mobility: motions
+/// per force times j omega; accelerance: times -omega^2; forces per prescribed motion divided).
+cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_rad_s,
+                       cdouble receptance);
+
 /// Smallest N (from 8, doubling) such that the tail-corrected (or plain) functions of the model
 /// change between N and 2N by at most rel_tol times each function's maximum over the grid; returns
 /// the larger N of the last pair. All 25 T elements and, at the contact point, the case functions
