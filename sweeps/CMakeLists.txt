@@ -1,9 +1,8 @@
-# Parallel evaluation of solver quantities over grids and designs.
+# Parallel evaluation of solver quantities over grids and designs, HDF5/CSV output.
 file(GLOB RINGTIRE_SWEEPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-if(RINGTIRE_SWEEPS_SOURCES)
-  add_library(ringtire_sweeps STATIC ${RINGTIRE_SWEEPS_SOURCES})
-else()
-  add_library(ringtire_sweeps INTERFACE)
-endif()
-target_include_directories(ringtire_sweeps INTERFACE ${CMAKE_SOURCE_DIR})
-target_link_libraries(ringtire_sweeps INTERFACE ringtire_solver OpenMP::OpenMP_CXX)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+add_library(ringtire_sweeps STATIC ${RINGTIRE_SWEEPS_SOURCES})
+target_include_directories(ringtire_sweeps PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(ringtire_sweeps SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(ringtire_sweeps PUBLIC ${HDF5_DEFINITIONS})
+target_link_libraries(ringtire_sweeps PUBLIC ringtire_solver OpenMP::OpenMP_CXX ${HDF5_LIBRARIES})

@@ -1,0 +1,256 @@
+// `ringtire sweep SPEC.toml --output OUT.h5|OUT.csv`: parameter sweeps and designs of experiments
+// (sweeps/), checkpointed so that an interrupted or killed run resumes where it stopped.
+//
+//   ringtire sweep sweeps/examples/natural_frequencies_vs_EA.toml --output ea.h5
+//   ringtire sweep SPEC.toml --output out.h5 --resume          after Ctrl-C or kill -9
+//   ringtire sweep SPEC.toml --output part0.h5 --shard 0/4     one of four machines
+//   ringtire sweep SPEC.toml --output out.h5 --dry-run         size and work only
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <omp.h>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli/command.h"
+#include "cli/common.h"
+#include "ringtire/version.h"
+#include "sweeps/engine.h"
+#include "sweeps/output.h"
+#include "sweeps/spec.h"
+
+namespace ringtire::cli {
+namespace {
+
+using namespace ringtire::sweeps;
+
+/// CSV is for small sweeps; larger ones go to HDF5.
+constexpr std::size_t kMaxCsvRows = 1000000;
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+std::string human_bytes(double b) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB"};
+  int u = 0;
+  while (b >= 1000.0 && u < 4) {
+    b /= 1000.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", b, units[u]);
+  return buf;
+}
+
+std::string human_seconds(double s) {
+  if (!std::isfinite(s)) return "?";
+  const long long t = static_cast<long long>(s + 0.5);
+  char buf[32];
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", t / 3600, (t / 60) % 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lld:%02lld", t / 60, t % 60);
+  }
+  return buf;
+}
+
+/// Progress bar with rate and ETA on a terminal, a line every 10 s (and at the end) in a log.
+class ProgressPrinter {
+ public:
+  ProgressPrinter(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) != 0) {}
+  void operator()(const Progress& p) {
+    if (quiet_) return;
+    const double frac =
+        p.points_total == 0 ? 1.0 : static_cast<double>(p.points_done) / p.points_total;
+    const double rate = p.elapsed_s > 0 ? p.points_this_run / p.elapsed_s : 0.0;
+    const double eta = rate > 0 ? (p.points_total - p.points_done) / rate : INFINITY;
+    const auto now = std::chrono::steady_clock::now();
+    const bool done = p.points_done == p.points_total;
+    if (tty_) {
+      if (now - last_ < std::chrono::milliseconds(100) && !done) return;
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(frac * kWidth);
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.resize(kWidth, '.');
+      std::fprintf(stderr, "\r[%s] %5.1f%%  %zu/%zu points  %.4g points/s  ETA %s   ",
+                   bar.c_str(), 100.0 * frac, p.points_done, p.points_total, rate,
+                   human_seconds(eta).c_str());
+      if (done) std::fprintf(stderr, "\n");
+    } else {
+      if (now - last_ < std::chrono::seconds(10) && !done && p.points_this_run != 0) return;
+      std::fprintf(stderr, "sweep: %.1f%% (%zu/%zu points, chunk %zu/%zu), %.4g points/s, ETA %s\n",
+                   100.0 * frac, p.points_done, p.points_total, p.chunks_done, p.chunks_total,
+                   rate, human_seconds(eta).c_str());
+    }
+    last_ = now;
+  }
+
+ private:
+  bool quiet_;
+  bool tty_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+enum class OutKind { hdf5, csv };
+
+OutKind output_kind(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".h5" || ext == ".hdf5") return OutKind::hdf5;
+  if (ext == ".csv") return OutKind::csv;
+  throw InputError("--output '" + path + "' must end in .h5 or .hdf5 (HDF5) or .csv (CSV)");
+}
+
+/// Seconds per point, measured on a few points of the first chunk with one thread.
+double measure_seconds_per_point(const Plan& plan) {
+  ChunkEvaluator eval(plan, 1);
+  ChunkData data;
+  const auto t0 = std::chrono::steady_clock::now();
+  eval.compute(plan.chunk_begin(), data);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s / static_cast<double>(std::max<std::size_t>(1, data.points));
+}
+
+int run_sweep(const std::vector<std::string>& args) {
+  po::options_description desc("Options");
+  desc.add_options()
+      ("help,h", "show this help")
+      ("spec", po::value<std::string>(), "sweep specification (TOML, see docs/sweeps.md)")
+      ("output,o", po::value<std::string>(), "output file: .h5/.hdf5 (HDF5) or .csv")
+      ("threads", po::value<int>(), "OpenMP threads (default: all cores)")
+      ("resume", "continue an interrupted run from its checkpoint OUTPUT.partial")
+      ("shard", po::value<std::string>(), "compute only shard K/N of the chunks (0 <= K < N)")
+      ("dry-run", "print the number of points, the estimated work and output size; compute nothing")
+      ("quiet,q", "no progress output")
+      ("stop-after-chunks", po::value<std::size_t>(),
+       "testing aid: stop (resumably) after computing this many chunks");
+  po::positional_options_description pos;
+  pos.add("spec", 1);
+  po::variables_map vm;
+  if (!parse_command_line(args, desc, vm,
+                          "usage: ringtire sweep SPEC.toml --output OUT.h5 [--threads N] "
+                          "[--resume] [--shard K/N] [--dry-run] [--quiet]",
+                          "The checkpoint OUT.partial holds every finished chunk; after Ctrl-C "
+                          "or a kill, run the same command with --resume.\nThe output file "
+                          "appears only when the sweep is complete.",
+                          &pos)) {
+    return 0;
+  }
+  if (!vm.count("spec")) throw InputError("the sweep specification SPEC.toml is missing");
+  if (!vm.count("output")) throw InputError("--output OUT.h5 (or OUT.csv) is required");
+  const std::string spec_path = vm["spec"].as<std::string>();
+  const std::string out_path = vm["output"].as<std::string>();
+  const OutKind kind = output_kind(out_path);
+  int threads = omp_get_max_threads();
+  if (vm.count("threads")) {
+    threads = vm["threads"].as<int>();
+    if (threads < 1 || threads > 1024) {
+      throw InputError("--threads " + std::to_string(threads) + " is out of range: allowed [1, 1024]");
+    }
+  }
+  const Shard shard = vm.count("shard") ? parse_shard(vm["shard"].as<std::string>()) : Shard{};
+  if (kind == OutKind::csv && shard.count > 1) {
+    throw InputError("--shard needs HDF5 output (sweep-merge combines HDF5 shards)");
+  }
+  const bool quiet = vm.count("quiet") != 0;
+
+  const SweepSpec spec = parse_sweep_spec(read_text_file(spec_path, "sweep specification"), spec_path);
+  const Plan plan(spec, shard, std::string(kVersion) + " " + kGitCommit);
+  const std::size_t points = plan.point_end() - plan.point_begin();
+  if (kind == OutKind::csv && csv_rows(plan) > kMaxCsvRows) {
+    throw InputError("--output '" + out_path + "': the sweep has " + std::to_string(csv_rows(plan)) +
+                     " CSV rows (more than " + std::to_string(kMaxCsvRows) + "); use .h5");
+  }
+  const double out_bytes = static_cast<double>(points) *
+                           (8.0 * plan.doubles_per_point() + plan.quantities().size() * 1.0);
+
+  if (vm.count("dry-run")) {
+    const double spp = measure_seconds_per_point(plan);
+    std::cout << "sweep " << spec_path << ": " << to_string(spec.design) << " design\n"
+              << "  parameter points      " << points;
+    if (shard.count > 1) {
+      std::cout << " (shard " << shard.index << "/" << shard.count << " of "
+                << plan.design().size() << ")";
+    }
+    std::cout << "\n  frequency grid        " << spec.frequencies_rad_s.size() << " frequencies\n"
+              << "  entries per point     " << plan.entries_per_point() << " (";
+    for (std::size_t q = 0; q < plan.quantities().size(); ++q) {
+      const auto& qu = *plan.quantities()[q];
+      std::cout << (q ? ", " : "") << qu.name << " " << qu.size();
+    }
+    std::cout << ")\n"
+              << "  evaluations           " << static_cast<double>(points) * plan.entries_per_point()
+              << " frequency-parameter points\n"
+              << "  estimated work        " << plan.flops_per_point() * points << " flop\n"
+              << "  measured              " << spp * 1e3 << " ms per point (1 thread)\n"
+              << "  estimated time        " << human_seconds(spp * points / threads) << " on "
+              << threads << " threads\n"
+              << "  chunks                " << plan.chunk_end() - plan.chunk_begin() << " of "
+              << plan.chunk_points() << " points\n"
+              << "  output size           " << human_bytes(out_bytes) << " (" << out_path << ")\n";
+    return 0;
+  }
+
+  const std::string journal_path = out_path + ".partial";
+  std::optional<Journal> journal;
+  if (vm.count("resume")) {
+    if (!std::filesystem::exists(journal_path) && std::filesystem::exists(out_path)) {
+      throw InputError("--resume: '" + out_path + "' is already complete (no checkpoint '" +
+                       journal_path + "')");
+    }
+    journal.emplace(Journal::open_for_resume(journal_path, plan));
+  } else {
+    if (std::filesystem::exists(journal_path)) {
+      throw InputError("an unfinished run of '" + out_path + "' exists (checkpoint '" +
+                       journal_path + "'): add --resume to continue it, or delete it");
+    }
+    journal.emplace(Journal::create(journal_path, plan, static_cast<std::int64_t>(std::time(nullptr))));
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  ProgressPrinter printer(quiet);
+  RunOptions options;
+  options.threads = threads;
+  options.stop = &g_stop;
+  if (vm.count("stop-after-chunks")) options.stop_after_chunks = vm["stop-after-chunks"].as<std::size_t>();
+  options.progress = [&](const Progress& p) { printer(p); };
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunOutcome outcome = run_chunks(plan, *journal, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (!outcome.complete) {
+    if (!quiet) std::fprintf(stderr, "\n");
+    std::cerr << "ringtire sweep: stopped after " << journal->chunks_done() << " of "
+              << plan.chunk_end() - plan.chunk_begin() << " chunks; the checkpoint '"
+              << journal_path << "' is intact. Continue with:\n  " << invocation()
+              << " --resume\n";
+    return g_stop.load() ? 130 : 3;
+  }
+
+  Provenance prov{kVersion, kGitCommit, invocation(), iso_time_utc(journal->start_time_s()),
+                  iso_time_utc(static_cast<std::int64_t>(std::time(nullptr)))};
+  if (kind == OutKind::hdf5) {
+    write_hdf5(plan, *journal, out_path, prov);
+  } else {
+    write_csv(plan, *journal, out_path, prov);
+  }
+  std::filesystem::remove(journal_path);
+  if (!quiet) {
+    std::cerr << "ringtire sweep: " << points << " points (" << outcome.chunks_computed
+              << " chunks computed, " << outcome.chunks_reused << " from the checkpoint) in "
+              << human_seconds(seconds) << " on " << threads << " threads -> " << out_path
+              << "\n";
+  }
+  return 0;
+}
+
+const CommandRegistrar reg{{"sweep", "parameter sweeps and designs of experiments (HDF5/CSV)",
+                            &run_sweep}};
+
+}  // namespace
+}  // namespace ringtire::cli

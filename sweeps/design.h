@@ -1,0 +1,58 @@
+#pragma once
+// Designs of experiments over the axes of a sweep spec:
+//   factorial        every combination of the axis values (last axis fastest);
+//   latin-hypercube  `samples` points, each axis range cut into `samples` equal strata (in log
+//                    space for log axes) with exactly one point per stratum and axis; the strata
+//                    are paired by independent random permutations, the position inside a stratum
+//                    is random; reproducible from the seed on every platform (own generator);
+//   one-at-a-time    the base point, then each free axis over its values with the others at base.
+// Coupled axes follow their target in every design. A point is computed from its index on
+// demand, so a design of 1e7 points costs no memory beyond the permutations of the hypercube.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sweeps/spec.h"
+
+namespace ringtire::sweeps {
+
+/// The parameters of one point.
+struct PointParams {
+  TireParams params;
+  double Omega_rad_s = 0.0;  ///< rotating speed [rad/s]
+};
+
+class Design {
+ public:
+  explicit Design(const SweepSpec& spec);
+
+  std::size_t size() const { return size_; }
+  /// The value of every axis (spec.axes order) at point i [SI units].
+  void axis_values(std::size_t i, std::span<double> out) const;
+  /// The full parameter set of point i.
+  PointParams point(std::size_t i) const;
+  /// Factorial: the number of values of each free axis (the shape of the point index); empty for
+  /// the other designs.
+  const std::vector<std::size_t>& factorial_shape() const { return shape_; }
+
+  /// Checks every point's parameters (ranges and cross-field rules); InputError naming the point,
+  /// its axis values and the line of the first axis.
+  void validate_points() const;
+
+  /// The generator of the hypercube, exposed for its tests: SplitMix64 of (seed, stream, index)
+  /// mapped to [0, 1) with 53 bits.
+  static double unit_random(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);
+
+ private:
+  double free_value(std::size_t axis, std::size_t i) const;
+
+  const SweepSpec* spec_;
+  std::size_t size_ = 0;
+  std::vector<std::size_t> free_axes_;             ///< indices into spec.axes
+  std::vector<std::size_t> shape_;                 ///< factorial
+  std::vector<std::vector<std::uint32_t>> perm_;   ///< latin-hypercube, per free axis
+  std::vector<std::size_t> oat_offset_;            ///< one-at-a-time: first point of each axis
+};
+
+}  // namespace ringtire::sweeps

@@ -1,0 +1,428 @@
+#include "sweeps/engine.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <limits>
+#include <omp.h>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace ringtire::sweeps {
+namespace {
+
+constexpr char kJournalMagic[8] = {'R', 'T', 'S', 'W', 'J', 'R', 'N', '1'};
+constexpr std::uint64_t kRecordMagic = 0x4b4e484357535452ULL;  // "RTSWCHNK"
+constexpr std::size_t kHeaderBytes = 64;
+
+struct Fnv {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  void add(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= p[i];
+      h *= 0x100000001b3ULL;
+    }
+  }
+  void add(const std::string& s) {
+    add(s.data(), s.size());
+    add("\0", 1);
+  }
+  void add_u64(std::uint64_t v) { add(&v, sizeof v); }
+};
+
+/// Checksum of a record payload: 64-bit words mixed with a multiply-xorshift (fast enough to
+/// hash the journal at disk speed; detects torn and stale records, not adversarial edits).
+std::uint64_t payload_checksum(const unsigned char* p, std::size_t n, std::uint64_t chunk) {
+  std::uint64_t h = 0x243f6a8885a308d3ULL ^ (chunk * 0x9e3779b97f4a7c15ULL) ^ n;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    h = (h ^ w) * 0xff51afd7ed558ccdULL;
+    h ^= h >> 32;
+  }
+  for (; i < n; ++i) h = (h ^ p[i]) * 0xc4ceb9fe1a85ec53ULL;
+  return h ^ (h >> 29);
+}
+
+[[noreturn]] void io_fail(const std::string& what, const std::string& path) {
+  throw std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
+}
+
+void write_all(int fd, const void* data, std::size_t n, const std::string& path) {
+  const auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      io_fail("writing the checkpoint", path);
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+bool read_at(int fd, void* data, std::size_t n, std::int64_t offset) {
+  auto* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::pread(fd, p, n, offset);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<std::size_t>(r);
+    offset += r;
+  }
+  return true;
+}
+
+std::size_t payload_bytes(const Plan& plan, std::size_t points) {
+  std::size_t bytes = 0;
+  for (const auto& q : plan.quantities()) bytes += points * (q->stored_size() * 8 + 1);
+  return bytes;
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  auto num = [&](std::string_view t, std::size_t& v) {
+    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return !t.empty() && ec == std::errc() && ptr == t.data() + t.size();
+  };
+  if (slash == std::string::npos || !num(std::string_view(text).substr(0, slash), s.index) ||
+      !num(std::string_view(text).substr(slash + 1), s.count) || s.count == 0 ||
+      s.index >= s.count) {
+    throw InputError("--shard '" + text + "' must be K/N with 0 <= K < N, e.g. 0/4");
+  }
+  return s;
+}
+
+// ---- plan ---------------------------------------------------------------------------------------
+
+Plan::Plan(const SweepSpec& spec, Shard shard, const std::string& code_version)
+    : spec_(&spec), design_(spec), quantities_(build_quantities(spec)), shard_(shard) {
+  design_.validate_points();
+  const std::size_t per_point = std::max<std::size_t>(1, doubles_per_point());
+  chunk_points_ = spec.chunk_points != 0 ? spec.chunk_points
+                                          : std::max<std::size_t>(1, kTargetChunkDoubles / per_point);
+  total_chunks_ = (design_.size() + chunk_points_ - 1) / chunk_points_;
+  if (shard.count > total_chunks_ && total_chunks_ > 0) {
+    throw InputError("--shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                     ": the sweep has only " + std::to_string(total_chunks_) +
+                     " chunks; use at most that many shards (or a smaller design.chunk_points)");
+  }
+  chunk_begin_ = shard.index * total_chunks_ / shard.count;
+  chunk_end_ = (shard.index + 1) * total_chunks_ / shard.count;
+
+  Fnv f;
+  f.add(spec.text);
+  f.add(spec.preset_name);
+  for (const auto& info : param_table()) {
+    const double v = spec.base.*(info.field);
+    f.add(&v, sizeof v);
+  }
+  f.add(code_version);
+  f.add_u64(chunk_points_);
+  f.add_u64(design_.size());
+  fingerprint_ = f.h;
+}
+
+std::size_t Plan::chunk_first_point(std::size_t chunk) const {
+  return std::min(chunk * chunk_points_, design_.size());
+}
+std::size_t Plan::chunk_size(std::size_t chunk) const {
+  return chunk_first_point(chunk + 1) - chunk_first_point(chunk);
+}
+
+std::size_t Plan::doubles_per_point() const {
+  std::size_t n = 0;
+  for (const auto& q : quantities_) n += q->stored_size();
+  return n;
+}
+std::size_t Plan::entries_per_point() const {
+  std::size_t n = 0;
+  for (const auto& q : quantities_) n += q->size();
+  return n;
+}
+double Plan::flops_per_point() const {
+  double f = 0.0;
+  for (const auto& q : quantities_) f += q->flops_per_entry() * static_cast<double>(q->size());
+  return f;
+}
+
+// ---- evaluation ---------------------------------------------------------------------------------
+
+ChunkEvaluator::ChunkEvaluator(const Plan& plan, int threads)
+    : plan_(plan), threads_(std::max(1, threads)) {
+  workspaces_.resize(static_cast<std::size_t>(threads_));
+  for (auto& per_thread : workspaces_) {
+    for (const auto& q : plan.quantities()) per_thread.push_back(q->make_workspace());
+  }
+}
+
+void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
+  const auto& qs = plan_.quantities();
+  out.chunk = chunk;
+  out.point_begin = plan_.chunk_first_point(chunk);
+  out.points = plan_.chunk_size(chunk);
+  out.values.resize(qs.size());
+  out.status.resize(qs.size());
+  points_.resize(out.points);
+  for (std::size_t p = 0; p < out.points; ++p) points_[p] = plan_.design().point(out.point_begin + p);
+
+  // Items in (point, quantity, block) order: consecutive items of one thread usually share a
+  // point, so a quantity can reuse the model it built for that point.
+  items_.clear();
+  for (std::size_t p = 0; p < out.points; ++p) {
+    for (std::size_t q = 0; q < qs.size(); ++q) {
+      const std::size_t n = qs[q]->size();
+      const std::size_t block = std::max<std::size_t>(1, qs[q]->block_size());
+      for (std::size_t b = 0; b < n; b += block) items_.push_back({p, q, b, std::min(n, b + block)});
+    }
+  }
+  for (std::size_t q = 0; q < qs.size(); ++q) {
+    out.values[q].assign(out.points * qs[q]->stored_size(), 0.0);
+    out.status[q].assign(out.points, 0);
+  }
+  item_status_.assign(items_.size(), 0);
+
+  const auto n_items = static_cast<std::ptrdiff_t>(items_.size());
+  // schedule(dynamic): items differ in cost (a natural-frequency point vs an FRF block); the
+  // assignment of items to threads varies from run to run, but each item's result depends on the
+  // item alone, so the output does not.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+  for (std::ptrdiff_t it = 0; it < n_items; ++it) {
+    const Item& item = items_[static_cast<std::size_t>(it)];
+    const Quantity& q = *qs[item.quantity];
+    const std::size_t width = q.is_complex ? 2 : 1;
+    double* slot = out.values[item.quantity].data() + item.point * q.stored_size() +
+                   item.begin * width;
+    const std::span<double> dest(slot, (item.end - item.begin) * width);
+    QuantityWorkspace& ws =
+        *workspaces_[static_cast<std::size_t>(omp_get_thread_num())][item.quantity];
+    Status s = Status::ok;
+    try {
+      s = q.evaluate({out.point_begin + item.point, &points_[item.point]}, ws, item.begin,
+                     item.end, dest);
+    } catch (...) {
+      s = Status::failed;
+    }
+    if (s == Status::failed) {
+      std::fill(dest.begin(), dest.end(), std::numeric_limits<double>::quiet_NaN());
+    } else if (s == Status::ok &&
+               !std::all_of(dest.begin(), dest.end(), [](double v) { return std::isfinite(v); })) {
+      s = Status::singular;
+    }
+    item_status_[static_cast<std::size_t>(it)] = static_cast<std::uint8_t>(s);
+  }
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    auto& st = out.status[items_[i].quantity][items_[i].point];
+    st = std::max(st, item_status_[i]);
+  }
+}
+
+// ---- journal ------------------------------------------------------------------------------------
+
+Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t start_time_s) {
+  Journal j;
+  j.path_ = path;
+  j.plan_ = &plan;
+  j.start_time_s_ = start_time_s;
+  j.offset_.assign(plan.chunk_end() - plan.chunk_begin(), -1);
+  j.fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (j.fd_ < 0) io_fail("cannot create the checkpoint", path);
+  unsigned char header[kHeaderBytes] = {};
+  std::memcpy(header, kJournalMagic, 8);
+  const std::uint64_t fields[5] = {plan.fingerprint(), plan.total_chunks(), plan.shard().index,
+                                   plan.shard().count, static_cast<std::uint64_t>(start_time_s)};
+  std::memcpy(header + 8, fields, sizeof fields);
+  write_all(j.fd_, header, sizeof header, path);
+  if (::fdatasync(j.fd_) != 0) io_fail("cannot flush the checkpoint", path);
+  // Reopen for reading and appending.
+  ::close(j.fd_);
+  j.fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (j.fd_ < 0) io_fail("cannot open the checkpoint", path);
+  return j;
+}
+
+Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
+  Journal j;
+  j.path_ = path;
+  j.plan_ = &plan;
+  j.offset_.assign(plan.chunk_end() - plan.chunk_begin(), -1);
+  j.fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
+  if (j.fd_ < 0) {
+    throw InputError("--resume: no checkpoint '" + path + "' to resume (" + std::strerror(errno) +
+                     ")");
+  }
+  unsigned char header[kHeaderBytes];
+  std::uint64_t fields[5];
+  if (!read_at(j.fd_, header, sizeof header, 0) || std::memcmp(header, kJournalMagic, 8) != 0) {
+    throw InputError("--resume: '" + path + "' is not a ringtire sweep checkpoint");
+  }
+  std::memcpy(fields, header + 8, sizeof fields);
+  if (fields[0] != plan.fingerprint() || fields[1] != plan.total_chunks()) {
+    throw InputError("--resume: the checkpoint '" + path +
+                     "' was written for a different spec, base parameters or ringtire build; "
+                     "delete it to start afresh");
+  }
+  if (fields[2] != plan.shard().index || fields[3] != plan.shard().count) {
+    throw InputError("--resume: the checkpoint '" + path + "' belongs to shard " +
+                     std::to_string(fields[2]) + "/" + std::to_string(fields[3]));
+  }
+  j.start_time_s_ = static_cast<std::int64_t>(fields[4]);
+
+  struct stat st {};
+  if (::fstat(j.fd_, &st) != 0) io_fail("cannot inspect the checkpoint", path);
+  std::int64_t pos = kHeaderBytes;
+  std::vector<unsigned char> buf;
+  while (true) {
+    std::uint64_t head[3];
+    if (pos + static_cast<std::int64_t>(sizeof head) > st.st_size ||
+        !read_at(j.fd_, head, sizeof head, pos) || head[0] != kRecordMagic) {
+      break;
+    }
+    const std::uint64_t chunk = head[1];
+    const std::uint64_t length = head[2];
+    if (chunk < plan.chunk_begin() || chunk >= plan.chunk_end() ||
+        length != payload_bytes(plan, plan.chunk_size(chunk)) ||
+        pos + static_cast<std::int64_t>(sizeof head + length + 8) > st.st_size) {
+      break;
+    }
+    buf.resize(length + 8);
+    if (!read_at(j.fd_, buf.data(), buf.size(), pos + static_cast<std::int64_t>(sizeof head))) break;
+    std::uint64_t sum;
+    std::memcpy(&sum, buf.data() + length, 8);
+    if (sum != payload_checksum(buf.data(), length, chunk)) break;
+    j.offset_[chunk - plan.chunk_begin()] = pos + static_cast<std::int64_t>(sizeof head);
+    pos += static_cast<std::int64_t>(sizeof head + length + 8);
+  }
+  if (pos < st.st_size) {
+    // A record torn by a kill during its write: cut it off so appends continue cleanly.
+    if (::ftruncate(j.fd_, pos) != 0 || ::fdatasync(j.fd_) != 0) {
+      io_fail("cannot repair the checkpoint", path);
+    }
+  }
+  return j;
+}
+
+Journal::Journal(Journal&& o) noexcept
+    : path_(std::move(o.path_)), fd_(o.fd_), plan_(o.plan_), start_time_s_(o.start_time_s_),
+      offset_(std::move(o.offset_)) {
+  o.fd_ = -1;
+}
+Journal& Journal::operator=(Journal&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    path_ = std::move(o.path_);
+    fd_ = o.fd_;
+    plan_ = o.plan_;
+    start_time_s_ = o.start_time_s_;
+    offset_ = std::move(o.offset_);
+    o.fd_ = -1;
+  }
+  return *this;
+}
+Journal::~Journal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool Journal::has(std::size_t chunk) const {
+  return chunk >= plan_->chunk_begin() && chunk < plan_->chunk_end() &&
+         offset_[chunk - plan_->chunk_begin()] >= 0;
+}
+std::size_t Journal::chunks_done() const {
+  return static_cast<std::size_t>(
+      std::count_if(offset_.begin(), offset_.end(), [](std::int64_t o) { return o >= 0; }));
+}
+
+void Journal::append(const ChunkData& data) {
+  const std::size_t length = payload_bytes(*plan_, data.points);
+  std::vector<unsigned char> rec(24 + length + 8);
+  const std::uint64_t head[3] = {kRecordMagic, data.chunk, length};
+  std::memcpy(rec.data(), head, sizeof head);
+  std::size_t pos = 24;
+  for (std::size_t q = 0; q < data.values.size(); ++q) {
+    std::memcpy(rec.data() + pos, data.values[q].data(), data.values[q].size() * 8);
+    pos += data.values[q].size() * 8;
+    std::memcpy(rec.data() + pos, data.status[q].data(), data.status[q].size());
+    pos += data.status[q].size();
+  }
+  const std::uint64_t sum = payload_checksum(rec.data() + 24, length, data.chunk);
+  std::memcpy(rec.data() + pos, &sum, 8);
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) io_fail("cannot inspect the checkpoint", path_);
+  write_all(fd_, rec.data(), rec.size(), path_);
+  if (::fdatasync(fd_) != 0) io_fail("cannot flush the checkpoint", path_);
+  offset_[data.chunk - plan_->chunk_begin()] = st.st_size + 24;
+}
+
+void Journal::read(std::size_t chunk, ChunkData& out) const {
+  if (!has(chunk)) throw std::logic_error("chunk " + std::to_string(chunk) + " not in checkpoint");
+  const auto& qs = plan_->quantities();
+  out.chunk = chunk;
+  out.point_begin = plan_->chunk_first_point(chunk);
+  out.points = plan_->chunk_size(chunk);
+  out.values.resize(qs.size());
+  out.status.resize(qs.size());
+  std::int64_t pos = offset_[chunk - plan_->chunk_begin()];
+  for (std::size_t q = 0; q < qs.size(); ++q) {
+    out.values[q].resize(out.points * qs[q]->stored_size());
+    out.status[q].resize(out.points);
+    if (!read_at(fd_, out.values[q].data(), out.values[q].size() * 8, pos)) {
+      io_fail("cannot read the checkpoint", path_);
+    }
+    pos += static_cast<std::int64_t>(out.values[q].size() * 8);
+    if (!read_at(fd_, out.status[q].data(), out.status[q].size(), pos)) {
+      io_fail("cannot read the checkpoint", path_);
+    }
+    pos += static_cast<std::int64_t>(out.status[q].size());
+  }
+}
+
+// ---- run ----------------------------------------------------------------------------------------
+
+RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& options) {
+  RunOutcome outcome;
+  ChunkEvaluator evaluator(plan, options.threads);
+  ChunkData data;
+  Progress progress;
+  progress.chunks_total = plan.chunk_end() - plan.chunk_begin();
+  progress.points_total = plan.point_end() - plan.point_begin();
+  for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+    if (journal.has(c)) {
+      ++outcome.chunks_reused;
+      ++progress.chunks_done;
+      progress.points_done += plan.chunk_size(c);
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  if (options.progress) options.progress(progress);
+  for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+    if (journal.has(c)) continue;
+    if (options.stop != nullptr && options.stop->load()) return outcome;
+    if (options.stop_after_chunks != 0 && outcome.chunks_computed >= options.stop_after_chunks) {
+      return outcome;
+    }
+    evaluator.compute(c, data);
+    journal.append(data);
+    ++outcome.chunks_computed;
+    ++progress.chunks_done;
+    progress.points_done += data.points;
+    progress.points_this_run += data.points;
+    progress.elapsed_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (options.progress) options.progress(progress);
+  }
+  outcome.complete = true;
+  return outcome;
+}
+
+}  // namespace ringtire::sweeps

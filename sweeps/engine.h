@@ -1,0 +1,172 @@
+#pragma once
+// The sweep engine: a plan (design x quantities, cut into checkpoint chunks), the parallel
+// evaluation of one chunk, and the checkpointed run over all chunks of a shard.
+//
+// Work decomposition. The points of the design are cut into chunks of chunk_points consecutive
+// points; the chunk size depends on the spec only (never on the thread count or the shard), so
+// every run cuts the same chunks. A shard K/N owns the contiguous chunk range
+// [K*C/N, (K+1)*C/N). Inside a chunk the work items are (point, quantity, block of entries);
+// each item writes its own slice of the chunk buffers, and the per-point status is the maximum of
+// its items' statuses (order-independent). No floating-point value is ever combined across items,
+// so the results are bitwise identical for any thread count and any shard split.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sweeps/design.h"
+#include "sweeps/quantity.h"
+#include "sweeps/spec.h"
+
+namespace ringtire::sweeps {
+
+struct Shard {
+  std::size_t index = 0;  ///< K in --shard K/N (0-based)
+  std::size_t count = 1;  ///< N
+};
+/// Parses "K/N" (0 <= K < N); InputError naming --shard otherwise.
+Shard parse_shard(const std::string& text);
+
+/// Default checkpoint chunk: about this many stored doubles (~2 MB), at least one point.
+inline constexpr std::size_t kTargetChunkDoubles = 1 << 18;
+
+class Plan {
+ public:
+  /// Builds the design and the quantities and validates every point (before any work starts).
+  /// `code_version` enters the fingerprint: a checkpoint of another build is not resumed.
+  Plan(const SweepSpec& spec, Shard shard, const std::string& code_version);
+
+  const SweepSpec& spec() const { return *spec_; }
+  const Design& design() const { return design_; }
+  const QuantityList& quantities() const { return quantities_; }
+  Shard shard() const { return shard_; }
+
+  std::size_t chunk_points() const { return chunk_points_; }
+  std::size_t total_chunks() const { return total_chunks_; }
+  std::size_t chunk_begin() const { return chunk_begin_; }  ///< first chunk of the shard
+  std::size_t chunk_end() const { return chunk_end_; }      ///< one past the last
+  std::size_t point_begin() const { return chunk_first_point(chunk_begin_); }
+  std::size_t point_end() const { return chunk_first_point(chunk_end_); }
+  std::size_t chunk_first_point(std::size_t chunk) const;
+  std::size_t chunk_size(std::size_t chunk) const;
+
+  /// Stored doubles per point over all quantities.
+  std::size_t doubles_per_point() const;
+  /// Entries (values) per point, complex counted once: the "frequency-parameter points".
+  std::size_t entries_per_point() const;
+  /// Estimated floating-point operations per point.
+  double flops_per_point() const;
+  /// Hash of the spec text, the resolved base parameters and the code version (not the shard).
+  std::uint64_t fingerprint() const { return fingerprint_; }
+
+ private:
+  const SweepSpec* spec_;
+  Design design_;
+  QuantityList quantities_;
+  Shard shard_;
+  std::size_t chunk_points_ = 1;
+  std::size_t total_chunks_ = 0;
+  std::size_t chunk_begin_ = 0;
+  std::size_t chunk_end_ = 0;
+  std::uint64_t fingerprint_ = 0;
+};
+
+/// The results of one chunk: per quantity, points x stored_size doubles and points statuses.
+struct ChunkData {
+  std::size_t chunk = 0;
+  std::size_t point_begin = 0;
+  std::size_t points = 0;
+  std::vector<std::vector<double>> values;
+  std::vector<std::vector<std::uint8_t>> status;
+};
+
+/// Evaluates chunks with `threads` OpenMP threads, one workspace per thread and quantity.
+class ChunkEvaluator {
+ public:
+  ChunkEvaluator(const Plan& plan, int threads);
+  void compute(std::size_t chunk, ChunkData& out);
+  int threads() const { return threads_; }
+
+ private:
+  struct Item {
+    std::size_t point;     ///< index in the chunk
+    std::size_t quantity;
+    std::size_t begin, end;  ///< entries
+  };
+  const Plan& plan_;
+  int threads_;
+  std::vector<std::vector<std::unique_ptr<QuantityWorkspace>>> workspaces_;  ///< [thread][q]
+  std::vector<Item> items_;
+  std::vector<std::uint8_t> item_status_;
+  std::vector<PointParams> points_;
+};
+
+// ---- checkpoint journal -------------------------------------------------------------------------
+
+/// The checkpoint of a run: an append-only file of finished chunks, each record
+/// [magic, chunk, length, payload, checksum] made durable (fdatasync) before the next chunk
+/// starts. After a kill at any moment the file holds a prefix of complete records, possibly
+/// followed by a torn one that open_for_resume() cuts off.
+class Journal {
+ public:
+  /// Creates (truncates) the journal for this plan.
+  static Journal create(const std::string& path, const Plan& plan, std::int64_t start_time_s);
+  /// Opens an existing journal; InputError when it belongs to another plan, code version or
+  /// shard. A torn last record is removed.
+  static Journal open_for_resume(const std::string& path, const Plan& plan);
+
+  Journal(Journal&&) noexcept;
+  Journal& operator=(Journal&&) noexcept;
+  Journal(const Journal&) = delete;
+  ~Journal();
+
+  bool has(std::size_t chunk) const;
+  std::size_t chunks_done() const;
+  std::int64_t start_time_s() const { return start_time_s_; }
+  /// Appends a chunk and makes it durable.
+  void append(const ChunkData& data);
+  /// Reads a finished chunk back (layout of the plan).
+  void read(std::size_t chunk, ChunkData& out) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  Journal() = default;
+  std::string path_;
+  int fd_ = -1;
+  const Plan* plan_ = nullptr;
+  std::int64_t start_time_s_ = 0;
+  std::vector<std::int64_t> offset_;  ///< payload offset per shard chunk, -1: not done
+};
+
+// ---- running ------------------------------------------------------------------------------------
+
+struct Progress {
+  std::size_t chunks_done = 0;   ///< finished chunks of the shard (including earlier runs)
+  std::size_t chunks_total = 0;
+  std::size_t points_done = 0;
+  std::size_t points_total = 0;
+  std::size_t points_this_run = 0;  ///< computed in this run (for the rate)
+  double elapsed_s = 0.0;           ///< of this run
+};
+
+struct RunOptions {
+  int threads = 1;
+  /// Checked before each chunk: set by a SIGINT handler to stop with a resumable journal.
+  const std::atomic<bool>* stop = nullptr;
+  /// Testing aid: stop after computing this many chunks in this run (0: never).
+  std::size_t stop_after_chunks = 0;
+  std::function<void(const Progress&)> progress;
+};
+
+struct RunOutcome {
+  bool complete = false;
+  std::size_t chunks_computed = 0;  ///< in this run
+  std::size_t chunks_reused = 0;    ///< found finished in the journal
+};
+
+/// Computes every chunk of the shard that the journal does not hold yet, in order.
+RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& options);
+
+}  // namespace ringtire::sweeps

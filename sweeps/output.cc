@@ -1,0 +1,669 @@
+#include "sweeps/output.h"
+
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <unistd.h>
+
+namespace ringtire::sweeps {
+namespace {
+
+const H5::StrType& string_type() {
+  static const H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+  return t;
+}
+
+H5::CompType complex_type() {
+  H5::CompType t(2 * sizeof(double));
+  t.insertMember("r", 0, H5::PredType::NATIVE_DOUBLE);
+  t.insertMember("i", sizeof(double), H5::PredType::NATIVE_DOUBLE);
+  return t;
+}
+
+void attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
+  H5::Attribute a = obj.createAttribute(name, string_type(), H5::DataSpace(H5S_SCALAR));
+  a.write(string_type(), value);
+}
+void attr(H5::H5Object& obj, const std::string& name, const char* value) {
+  attr(obj, name, std::string(value));
+}
+void attr(H5::H5Object& obj, const std::string& name, double value) {
+  H5::Attribute a =
+      obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+void attr_int(H5::H5Object& obj, const std::string& name, long long value) {
+  H5::Attribute a =
+      obj.createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_LLONG, &value);
+}
+void attr(H5::H5Object& obj, const std::string& name, const std::vector<std::string>& values) {
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  const hsize_t n = values.size();
+  H5::Attribute a = obj.createAttribute(name, string_type(), H5::DataSpace(1, &n));
+  a.write(string_type(), ptrs.data());
+}
+
+void write_vector(H5::Group& g, const std::string& name, const std::vector<double>& v,
+                  const std::string& unit, const std::string& quantity) {
+  const hsize_t n = v.size();
+  H5::DataSet ds = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &n));
+  ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
+  attr(ds, "unit", unit);
+  attr(ds, "quantity", quantity);
+}
+
+/// A dataset whose leading dimension is the point index, chunked by rows and extensible along
+/// that dimension (so that sweep-merge can append the rows of further shards).
+H5::DataSet point_dataset(H5::Group& g, const std::string& name, const H5::DataType& type,
+                          hsize_t rows, hsize_t cols, hsize_t chunk_rows, bool matrix) {
+  const int rank = matrix ? 2 : 1;
+  const hsize_t dims[2] = {rows, cols};
+  const hsize_t maxdims[2] = {H5S_UNLIMITED, cols};
+  H5::DSetCreatPropList plist;
+  const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min(rows, chunk_rows)), std::max<hsize_t>(1, cols)};
+  plist.setChunk(rank, chunk);
+  return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxdims), plist);
+}
+
+void write_rows(H5::DataSet& ds, const void* data, const H5::DataType& memtype, hsize_t row0,
+                hsize_t rows, hsize_t cols, bool matrix) {
+  if (rows == 0) return;
+  H5::DataSpace fs = ds.getSpace();
+  const hsize_t start[2] = {row0, 0};
+  const hsize_t count[2] = {rows, cols};
+  const int rank = matrix ? 2 : 1;
+  fs.selectHyperslab(H5S_SELECT_SET, count, start);
+  H5::DataSpace ms(rank, count);
+  ds.write(data, memtype, ms, fs);
+}
+
+std::string help_of(const std::string& param) {
+  if (param == kOmegaKey) return "rotating speed";
+  const ParamInfo* info = find_param(param);
+  return info ? info->help : param;
+}
+
+std::string temp_path(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(::getpid())))
+      .string();
+}
+
+void commit_file(const std::string& tmp, const std::string& path) {
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("renaming '" + tmp + "' to '" + path + "' failed");
+  }
+}
+
+/// Removes the temporary file unless committed.
+struct TempGuard {
+  std::string path;
+  bool committed = false;
+  ~TempGuard() {
+    if (!committed) std::remove(path.c_str());
+  }
+};
+
+}  // namespace
+
+std::string iso_time_utc(std::int64_t unix_seconds) {
+  const std::time_t t = static_cast<std::time_t>(unix_seconds);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+void write_hdf5(const Plan& plan, const Journal& journal, const std::string& path,
+                const Provenance& prov) {
+  H5::Exception::dontPrint();
+  const SweepSpec& spec = plan.spec();
+  const auto& qs = plan.quantities();
+  const hsize_t rows = plan.point_end() - plan.point_begin();
+  TempGuard guard{temp_path(path)};
+  try {
+    H5::H5File file(guard.path, H5F_ACC_TRUNC);
+    attr(file, "format", "ringtire-sweep");
+    attr_int(file, "format_version", 1);
+    attr(file, "spec", spec.text);
+    attr(file, "spec_file", spec.source_name);
+    attr(file, "design", to_string(spec.design));
+    attr_int(file, "n_points", static_cast<long long>(plan.design().size()));
+    attr(file, "ringtire_version", prov.version);
+    attr(file, "ringtire_commit", prov.commit);
+    attr(file, "command_line", prov.command);
+    attr(file, "start_time", prov.start_time);
+    attr(file, "end_time", prov.end_time);
+    char fp[32];
+    std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(plan.fingerprint()));
+    attr(file, "fingerprint", std::string(fp));
+    if (plan.shard().count > 1) {
+      attr_int(file, "shard_index", static_cast<long long>(plan.shard().index));
+      attr_int(file, "shard_count", static_cast<long long>(plan.shard().count));
+      attr_int(file, "point_begin", static_cast<long long>(plan.point_begin()));
+      attr_int(file, "point_end", static_cast<long long>(plan.point_end()));
+    }
+
+    H5::Group base = file.createGroup("base_parameters");
+    for (const auto& info : param_table()) {
+      H5::DataSet ds = base.createDataSet(info.key, H5::PredType::NATIVE_DOUBLE,
+                                          H5::DataSpace(H5S_SCALAR));
+      const double v = spec.base.*(info.field);
+      ds.write(&v, H5::PredType::NATIVE_DOUBLE);
+      attr(ds, "unit", info.unit);
+      attr(ds, "quantity", info.help);
+    }
+    attr(base, "preset", spec.preset_name);
+    attr(base, "params_file", spec.params_file);
+    attr(base, "ring", to_string(spec.model.ring));
+    attr(base, "wheel", to_string(spec.model.wheel));
+    attr(base, "pressure", to_string(spec.model.pressure));
+    attr(base, "frame", to_string(spec.model.frame));
+    attr(base, "Omega", spec.model.Omega_rad_s);
+    attr(base, "Omega_unit", "rad/s");
+    attr_int(base, "modes", spec.model.modes);
+
+    H5::Group axes = file.createGroup("axes");
+    if (!spec.frequencies_rad_s.empty()) {
+      write_vector(axes, "frequency", spec.frequencies_rad_s, "rad/s", "angular frequency");
+      std::vector<double> hz;
+      for (double w : spec.frequencies_rad_s) hz.push_back(w / (2.0 * std::numbers::pi));
+      write_vector(axes, "frequency_hz", hz, "Hz", "frequency");
+    }
+    for (const Axis& a : spec.axes) {
+      if (a.kind == AxisKind::coupled) continue;
+      const bool range_only = spec.design == DesignType::latin_hypercube;
+      write_vector(axes, a.param, range_only ? std::vector<double>{a.from, a.to} : a.values,
+                   axis_unit(a.param), help_of(a.param));
+      H5::DataSet ds = axes.openDataSet(a.param);
+      attr(ds, "spacing", a.kind == AxisKind::log ? "log" : a.kind == AxisKind::lin ? "lin" : "list");
+      if (range_only) attr(ds, "role", "range [from, to] of the latin hypercube");
+    }
+    const auto& shape = plan.design().factorial_shape();
+    if (spec.design == DesignType::factorial) {
+      std::vector<std::string> order;
+      for (const Axis& a : spec.axes) {
+        if (a.kind != AxisKind::coupled) order.push_back(a.param);
+      }
+      attr(file, "factorial_axes", order);
+      std::vector<std::string> dims;
+      for (auto s : shape) dims.push_back(std::to_string(s));
+      attr(file, "factorial_shape", dims);
+    }
+
+    const hsize_t chunk_rows = plan.chunk_points();
+    H5::Group points = file.createGroup("points");
+    std::vector<H5::DataSet> point_sets;
+    for (const Axis& a : spec.axes) {
+      point_sets.push_back(point_dataset(points, a.param, H5::PredType::NATIVE_DOUBLE, rows, 1,
+                                         chunk_rows, false));
+      attr(point_sets.back(), "unit", axis_unit(a.param));
+      attr(point_sets.back(), "quantity", help_of(a.param));
+      if (a.kind == AxisKind::coupled) {
+        std::ostringstream os;
+        os.precision(12);
+        os << a.param << " = " << a.factor << " * " << a.coupled_to << " + " << a.offset;
+        attr(point_sets.back(), "coupled", os.str());
+      }
+    }
+    H5::Group quantities = file.createGroup("quantities");
+    H5::Group status = file.createGroup("status");
+    std::vector<H5::DataSet> q_sets, s_sets;
+    const H5::CompType ctype = complex_type();
+    for (const auto& q : qs) {
+      const H5::DataType& type =
+          q->is_complex ? static_cast<const H5::DataType&>(ctype) : H5::PredType::NATIVE_DOUBLE;
+      q_sets.push_back(point_dataset(quantities, q->name, type, rows, q->size(), chunk_rows, true));
+      H5::DataSet& ds = q_sets.back();
+      attr(ds, "unit", q->unit);
+      attr(ds, "quantity", q->description);
+      attr(ds, "kind", q->kind);
+      attr(ds, "dims", q->on_frequency_grid ? "point, frequency" : "point, column");
+      if (!q->columns.empty()) attr(ds, "columns", q->columns);
+      s_sets.push_back(point_dataset(status, q->name, H5::PredType::NATIVE_UINT8, rows, 1,
+                                     chunk_rows, false));
+      attr(s_sets.back(), "legend", status_legend());
+    }
+
+    ChunkData data;
+    std::vector<double> values(spec.axes.size());
+    std::vector<std::vector<double>> columns(spec.axes.size());
+    for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+      journal.read(c, data);
+      const hsize_t row0 = data.point_begin - plan.point_begin();
+      for (auto& col : columns) col.assign(data.points, 0.0);
+      for (std::size_t p = 0; p < data.points; ++p) {
+        plan.design().axis_values(data.point_begin + p, values);
+        for (std::size_t a = 0; a < values.size(); ++a) columns[a][p] = values[a];
+      }
+      for (std::size_t a = 0; a < columns.size(); ++a) {
+        write_rows(point_sets[a], columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0,
+                   data.points, 1, false);
+      }
+      for (std::size_t q = 0; q < qs.size(); ++q) {
+        const H5::DataType& type = qs[q]->is_complex ? static_cast<const H5::DataType&>(ctype)
+                                                     : H5::PredType::NATIVE_DOUBLE;
+        write_rows(q_sets[q], data.values[q].data(), type, row0, data.points, qs[q]->size(), true);
+        write_rows(s_sets[q], data.status[q].data(), H5::PredType::NATIVE_UINT8, row0, data.points,
+                   1, false);
+      }
+    }
+    // The completion marker, written last.
+    attr_int(file, "complete", 1);
+    file.close();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("writing '" + path + "' failed: " + e.getDetailMsg());
+  }
+  commit_file(guard.path, path);
+  guard.committed = true;
+}
+
+std::size_t csv_rows(const Plan& plan) {
+  const bool grid = std::any_of(plan.quantities().begin(), plan.quantities().end(),
+                                [](const auto& q) { return q->on_frequency_grid; });
+  const std::size_t points = plan.point_end() - plan.point_begin();
+  return grid ? points * plan.spec().frequencies_rad_s.size() : points;
+}
+
+namespace {
+std::string column_name(const std::string& name, const std::string& label) {
+  std::string out = name + "_";
+  for (char c : label) out += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  std::string squeezed;
+  for (char c : out) {
+    if (c == '_' && !squeezed.empty() && squeezed.back() == '_') continue;
+    squeezed += c;
+  }
+  while (!squeezed.empty() && squeezed.back() == '_') squeezed.pop_back();
+  return squeezed;
+}
+std::string unit_suffix(const std::string& unit) {
+  if (unit == "rad/s") return "_rad_s";
+  if (unit == "m/N") return "_m_per_N";
+  std::string s = "_";
+  for (char c : unit) s += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return s == "_" || s == "__" ? "" : s;
+}
+void put(std::ostream& os, double v) {
+  if (std::isnan(v)) {
+    os << "nan";
+  } else if (!std::isfinite(v)) {
+    os << (v > 0 ? "inf" : "-inf");
+  } else {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);  // round-trips exactly
+    os << buf;
+  }
+}
+}  // namespace
+
+void write_csv(const Plan& plan, const Journal& journal, const std::string& path,
+               const Provenance& prov) {
+  const SweepSpec& spec = plan.spec();
+  const auto& qs = plan.quantities();
+  TempGuard guard{temp_path(path)};
+  {
+    std::ofstream os(guard.path, std::ios::binary | std::ios::trunc);
+    if (!os) throw InputError("--output '" + path + "' cannot be written");
+    os << "# ringtire " << prov.version << " (" << prov.commit << "): " << prov.command << "\n";
+    os << "# sweep " << spec.source_name << ", design " << to_string(spec.design) << ", "
+       << plan.design().size() << " points, started " << prov.start_time << ", finished "
+       << prov.end_time << "\n";
+    os << "# base:";
+    for (const auto& info : param_table()) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.12g", spec.base.*(info.field));
+      os << " " << info.key << "=" << buf << info.unit;
+    }
+    os << " ring=" << to_string(spec.model.ring) << " wheel=" << to_string(spec.model.wheel)
+       << " pressure=" << to_string(spec.model.pressure)
+       << " frame=" << to_string(spec.model.frame) << " Omega=" << spec.model.Omega_rad_s
+       << "rad/s\n";
+    os << "# status: " << status_legend() << "\n";
+    const bool grid = std::any_of(qs.begin(), qs.end(), [](const auto& q) { return q->on_frequency_grid; });
+    os << "point";
+    for (const Axis& a : spec.axes) os << "," << a.param << unit_suffix(axis_unit(a.param));
+    if (grid) os << ",omega_rad_s,f_hz";
+    for (const auto& q : qs) {
+      const std::string u = unit_suffix(q->unit);
+      if (q->on_frequency_grid) {
+        if (q->is_complex) {
+          os << "," << q->name << "_re" << u << "," << q->name << "_im" << u;
+        } else {
+          os << "," << q->name << u;
+        }
+      } else {
+        for (const auto& label : q->columns) {
+          os << "," << column_name(q->name, label) << u;
+          if (q->unit == "rad/s") os << "," << column_name(q->name, label) << "_hz";
+        }
+      }
+      os << "," << q->name << "_status";
+    }
+    os << "\n";
+    ChunkData data;
+    std::vector<double> values(spec.axes.size());
+    const std::size_t n_rows = grid ? spec.frequencies_rad_s.size() : 1;
+    for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+      journal.read(c, data);
+      for (std::size_t p = 0; p < data.points; ++p) {
+        plan.design().axis_values(data.point_begin + p, values);
+        for (std::size_t r = 0; r < n_rows; ++r) {
+          os << (data.point_begin + p);
+          for (double v : values) {
+            os << ",";
+            put(os, v);
+          }
+          if (grid) {
+            os << ",";
+            put(os, spec.frequencies_rad_s[r]);
+            os << ",";
+            put(os, spec.frequencies_rad_s[r] / (2.0 * std::numbers::pi));
+          }
+          for (std::size_t q = 0; q < qs.size(); ++q) {
+            const double* row = data.values[q].data() + p * qs[q]->stored_size();
+            if (qs[q]->on_frequency_grid) {
+              const std::size_t w = qs[q]->is_complex ? 2 : 1;
+              for (std::size_t k = 0; k < w; ++k) {
+                os << ",";
+                put(os, row[r * w + k]);
+              }
+            } else {
+              for (std::size_t k = 0; k < qs[q]->size(); ++k) {
+                os << ",";
+                put(os, row[k]);
+                if (qs[q]->unit == "rad/s") {
+                  os << ",";
+                  put(os, row[k] / (2.0 * std::numbers::pi));
+                }
+              }
+            }
+            os << "," << static_cast<int>(data.status[q][p]);
+          }
+          os << "\n";
+        }
+      }
+    }
+    os.flush();
+    if (!os) throw std::runtime_error("writing '" + path + "' failed");
+  }
+  commit_file(guard.path, path);
+  guard.committed = true;
+}
+
+// ---- merge --------------------------------------------------------------------------------------
+
+namespace {
+
+long long int_attr(const H5::H5Object& obj, const std::string& name, const std::string& file) {
+  if (!obj.attrExists(name)) {
+    throw InputError("'" + file + "' is not a shard of a sweep (attribute '" + name + "' missing)");
+  }
+  long long v = 0;
+  obj.openAttribute(name).read(H5::PredType::NATIVE_LLONG, &v);
+  return v;
+}
+
+std::string str_attr(const H5::H5Object& obj, const std::string& name) {
+  if (!obj.attrExists(name)) return "";
+  std::string v;
+  H5::Attribute a = obj.openAttribute(name);
+  a.read(a.getStrType(), v);
+  return v;
+}
+
+/// Copies every root attribute of src to dst except those in `skip` (generic over type).
+void copy_attributes(hid_t src, hid_t dst, const std::vector<std::string>& skip) {
+  H5O_info_t info;
+  H5Oget_info2(src, &info, H5O_INFO_NUM_ATTRS);
+  for (hsize_t i = 0; i < info.num_attrs; ++i) {
+    const hid_t a2 =
+        H5Aopen_by_idx(src, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT);
+    char name[256];
+    H5Aget_name(a2, sizeof name, name);
+    if (std::find(skip.begin(), skip.end(), name) == skip.end()) {
+      const hid_t type = H5Aget_type(a2);
+      const hid_t space = H5Aget_space(a2);
+      const hssize_t n = H5Sget_simple_extent_npoints(space);
+      std::vector<unsigned char> buf(static_cast<std::size_t>(n) * H5Tget_size(type));
+      H5Aread(a2, type, buf.data());
+      const hid_t out = H5Acreate2(dst, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+      H5Awrite(out, type, buf.data());
+      H5Aclose(out);
+      H5Dvlen_reclaim(type, space, H5P_DEFAULT, buf.data());  // frees variable-length strings
+      H5Sclose(space);
+      H5Tclose(type);
+    }
+    H5Aclose(a2);
+  }
+}
+
+}  // namespace
+
+void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& path,
+                const std::string& command) {
+  H5::Exception::dontPrint();
+  if (shard_paths.empty()) throw InputError("sweep-merge needs the shard files");
+  struct ShardFile {
+    std::string path;
+    H5::H5File file;
+    long long index, count, begin, end;
+  };
+  std::vector<ShardFile> shards;
+  std::string fingerprint;
+  long long n_points = 0;
+  for (const auto& p : shard_paths) {
+    ShardFile s;
+    s.path = p;
+    try {
+      s.file.openFile(p, H5F_ACC_RDONLY);
+    } catch (const H5::Exception&) {
+      throw InputError("shard file '" + p + "' cannot be opened as HDF5");
+    }
+    if (str_attr(s.file, "format") != "ringtire-sweep" || int_attr(s.file, "complete", p) != 1) {
+      throw InputError("'" + p + "' is not a complete ringtire sweep file");
+    }
+    s.index = int_attr(s.file, "shard_index", p);
+    s.count = int_attr(s.file, "shard_count", p);
+    s.begin = int_attr(s.file, "point_begin", p);
+    s.end = int_attr(s.file, "point_end", p);
+    const std::string fp = str_attr(s.file, "fingerprint");
+    if (shards.empty()) {
+      fingerprint = fp;
+      n_points = int_attr(s.file, "n_points", p);
+    } else if (fp != fingerprint || s.count != shards.front().count) {
+      throw InputError("'" + p + "' belongs to a different sweep than '" + shards.front().path +
+                       "' (spec, base parameters, build or shard count differ)");
+    }
+    shards.push_back(std::move(s));
+  }
+  std::sort(shards.begin(), shards.end(),
+            [](const ShardFile& a, const ShardFile& b) { return a.index < b.index; });
+  const long long count = shards.front().count;
+  if (static_cast<long long>(shards.size()) != count) {
+    throw InputError("sweep-merge: " + std::to_string(shards.size()) + " files given for " +
+                     std::to_string(count) + " shards");
+  }
+  long long expect = 0;
+  for (long long k = 0; k < count; ++k) {
+    if (shards[k].index != k) {
+      throw InputError("sweep-merge: shard " + std::to_string(k) + "/" + std::to_string(count) +
+                       " is missing (or given twice)");
+    }
+    if (shards[k].begin != expect) throw InputError("sweep-merge: shards do not join up");
+    expect = shards[k].end;
+  }
+  if (expect != n_points) throw InputError("sweep-merge: shards do not cover all points");
+
+  TempGuard guard{temp_path(path)};
+  try {
+    H5::H5File out(guard.path, H5F_ACC_TRUNC);
+    const H5::H5File& first = shards.front().file;
+    copy_attributes(first.getId(), out.getId(),
+                    {"shard_index", "shard_count", "point_begin", "point_end", "command_line",
+                     "start_time", "end_time", "complete"});
+    attr(out, "command_line", command);
+    std::string start = str_attr(first, "start_time");
+    std::string end = str_attr(first, "end_time");
+    std::vector<std::string> sources;
+    for (const auto& s : shards) {
+      start = std::min(start, str_attr(s.file, "start_time"));
+      end = std::max(end, str_attr(s.file, "end_time"));
+      sources.push_back(s.path);
+    }
+    attr(out, "start_time", start);
+    attr(out, "end_time", end);
+    attr(out, "merged_from", sources);
+    // Point-independent groups are the same in every shard.
+    for (const char* g : {"base_parameters", "axes"}) {
+      H5Ocopy(first.getId(), g, out.getId(), g, H5P_DEFAULT, H5P_DEFAULT);
+    }
+    // Point datasets: copy shard 0 (with its attributes), extend, append the other shards.
+    for (const char* g : {"points", "quantities", "status"}) {
+      H5::Group src_group = first.openGroup(g);
+      H5Ocopy(first.getId(), g, out.getId(), g, H5P_DEFAULT, H5P_DEFAULT);
+      H5::Group dst_group = out.openGroup(g);
+      for (hsize_t i = 0; i < src_group.getNumObjs(); ++i) {
+        const std::string name = src_group.getObjnameByIdx(i);
+        H5::DataSet dst = dst_group.openDataSet(name);
+        const H5::DataType type = dst.getDataType();
+        const int rank = dst.getSpace().getSimpleExtentNdims();
+        hsize_t dims[2] = {0, 1};
+        dst.getSpace().getSimpleExtentDims(dims);
+        hsize_t rows = dims[0];
+        const hsize_t cols = rank == 2 ? dims[1] : 1;
+        const std::size_t row_bytes = cols * type.getSize();
+        for (long long k = 1; k < count; ++k) {
+          H5::DataSet src = shards[k].file.openGroup(g).openDataSet(name);
+          hsize_t sdims[2] = {0, 1};
+          src.getSpace().getSimpleExtentDims(sdims);
+          const hsize_t new_dims[2] = {rows + sdims[0], cols};
+          dst.extend(new_dims);
+          // Copy in blocks of rows (~8 MB) so memory stays bounded.
+          const hsize_t block = std::max<hsize_t>(1, (8u << 20) / std::max<std::size_t>(1, row_bytes));
+          std::vector<unsigned char> buf;
+          for (hsize_t r = 0; r < sdims[0]; r += block) {
+            const hsize_t n = std::min(block, sdims[0] - r);
+            buf.resize(n * row_bytes);
+            const hsize_t count2[2] = {n, cols};
+            const hsize_t sstart[2] = {r, 0};
+            H5::DataSpace ms(rank, count2);
+            H5::DataSpace sfs = src.getSpace();
+            sfs.selectHyperslab(H5S_SELECT_SET, count2, sstart);
+            src.read(buf.data(), type, ms, sfs);
+            const hsize_t dstart[2] = {rows + r, 0};
+            H5::DataSpace dfs = dst.getSpace();
+            dfs.selectHyperslab(H5S_SELECT_SET, count2, dstart);
+            dst.write(buf.data(), type, ms, dfs);
+          }
+          rows += sdims[0];
+        }
+      }
+    }
+    attr_int(out, "complete", 1);
+    out.close();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("writing '" + path + "' failed: " + e.getDetailMsg());
+  }
+  commit_file(guard.path, path);
+  guard.committed = true;
+}
+
+// ---- reading ------------------------------------------------------------------------------------
+
+DatasetValues read_dataset(const std::string& path, const std::string& name) {
+  H5::Exception::dontPrint();
+  H5::H5File file(path, H5F_ACC_RDONLY);
+  H5::DataSet ds = file.openDataSet(name);
+  DatasetValues out;
+  const int rank = ds.getSpace().getSimpleExtentNdims();
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  ds.getSpace().getSimpleExtentDims(dims.data());
+  std::size_t n = 1;
+  for (auto d : dims) {
+    out.dims.push_back(d);
+    n *= d;
+  }
+  out.is_complex = ds.getTypeClass() == H5T_COMPOUND;
+  out.values.resize(out.is_complex ? 2 * n : n);
+  if (out.is_complex) {
+    ds.read(out.values.data(), complex_type());
+  } else {
+    ds.read(out.values.data(), H5::PredType::NATIVE_DOUBLE);
+  }
+  return out;
+}
+
+std::vector<std::uint8_t> read_status(const std::string& path, const std::string& name) {
+  H5::Exception::dontPrint();
+  H5::H5File file(path, H5F_ACC_RDONLY);
+  H5::DataSet ds = file.openDataSet("status/" + name);
+  hsize_t n = 0;
+  ds.getSpace().getSimpleExtentDims(&n);
+  std::vector<std::uint8_t> out(n);
+  ds.read(out.data(), H5::PredType::NATIVE_UINT8);
+  return out;
+}
+
+namespace {
+H5::Attribute open_attribute(H5::H5File& file, const std::string& object,
+                             const std::string& attribute) {
+  if (object == "/") return file.openAttribute(attribute);
+  return file.openDataSet(object).openAttribute(attribute);
+}
+}  // namespace
+
+std::string read_string_attribute(const std::string& path, const std::string& object,
+                                  const std::string& attribute) {
+  H5::Exception::dontPrint();
+  H5::H5File file(path, H5F_ACC_RDONLY);
+  try {
+    H5::Attribute a = open_attribute(file, object, attribute);
+    std::string v;
+    a.read(a.getStrType(), v);
+    return v;
+  } catch (const H5::Exception&) {
+    return "";
+  }
+}
+
+std::vector<std::string> read_string_list_attribute(const std::string& path,
+                                                    const std::string& object,
+                                                    const std::string& attribute) {
+  H5::Exception::dontPrint();
+  H5::H5File file(path, H5F_ACC_RDONLY);
+  H5::Attribute a = open_attribute(file, object, attribute);
+  const hssize_t n = a.getSpace().getSimpleExtentNpoints();
+  std::vector<char*> ptrs(static_cast<std::size_t>(n));
+  a.read(string_type(), ptrs.data());
+  std::vector<std::string> out;
+  for (char* p : ptrs) {
+    out.emplace_back(p ? p : "");
+    std::free(p);
+  }
+  return out;
+}
+
+double read_number_attribute(const std::string& path, const std::string& object,
+                             const std::string& attribute) {
+  H5::Exception::dontPrint();
+  H5::H5File file(path, H5F_ACC_RDONLY);
+  H5::Attribute a = open_attribute(file, object, attribute);
+  double v = 0.0;
+  a.read(H5::PredType::NATIVE_DOUBLE, &v);
+  return v;
+}
+
+}  // namespace ringtire::sweeps

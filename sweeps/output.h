@@ -1,0 +1,73 @@
+#pragma once
+// Sweep outputs, written from a finished checkpoint chunk by chunk (memory bounded by a chunk):
+//
+// HDF5 (readable with h5py; docs/sweeps.md has the snippet):
+//   /                       attributes: format = "ringtire-sweep", format_version, complete = 1,
+//                           spec (the spec text), spec_file, design, n_points, ringtire_version,
+//                           ringtire_commit, command_line, start_time, end_time, fingerprint;
+//                           a shard file also shard_index, shard_count, point_begin, point_end
+//   /axes/frequency         [F] rad/s, /axes/frequency_hz [F] Hz (when a grid is given)
+//   /axes/PARAM             the values of each free axis (lin/log ranges of a hypercube: from, to)
+//   /points/PARAM           [points] the value of every swept parameter at each point (the
+//                           parameter table of a DOE design)
+//   /quantities/NAME        [points, entries] float64, or complex (compound r, i: numpy complex128)
+//                           attributes unit, quantity, kind, dims, columns (entry labels)
+//   /status/NAME            [points] uint8, attribute legend (sweeps::Status)
+//   /base_parameters/KEY    the base point (scalar, attribute unit); model switches as attributes
+// The file is written under a temporary name and renamed when complete.
+//
+// CSV (small sweeps): one row per point, or per point and frequency when a quantity is on the
+// frequency grid; '#' provenance lines above the header.
+
+#include <string>
+#include <vector>
+
+#include "sweeps/engine.h"
+
+namespace ringtire::sweeps {
+
+struct Provenance {
+  std::string version;
+  std::string commit;
+  std::string command;
+  std::string start_time;  ///< ISO 8601 UTC
+  std::string end_time;
+};
+
+/// "2026-12-13T17:40:00Z"
+std::string iso_time_utc(std::int64_t unix_seconds);
+
+/// Writes the HDF5 file of a finished journal (every chunk of the shard present).
+void write_hdf5(const Plan& plan, const Journal& journal, const std::string& path,
+                const Provenance& provenance);
+/// Writes the CSV file of a finished journal.
+void write_csv(const Plan& plan, const Journal& journal, const std::string& path,
+               const Provenance& provenance);
+/// Number of CSV data rows the plan would produce.
+std::size_t csv_rows(const Plan& plan);
+
+/// Combines the HDF5 files of all shards K/N of one sweep into one file equal to an unsharded
+/// run (same datasets and attributes except the command line and times). InputError when the
+/// files are not the complete set of shards of one sweep.
+void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& path,
+                const std::string& command);
+
+// ---- reading (tests, merge) ---------------------------------------------------------------------
+
+struct DatasetValues {
+  std::vector<unsigned long long> dims;
+  std::vector<double> values;  ///< complex datasets as re, im pairs
+  bool is_complex = false;
+};
+DatasetValues read_dataset(const std::string& path, const std::string& name);
+std::vector<std::uint8_t> read_status(const std::string& path, const std::string& name);
+/// A string attribute of an object ("/" or a dataset path); empty when missing.
+std::string read_string_attribute(const std::string& path, const std::string& object,
+                                  const std::string& attribute);
+std::vector<std::string> read_string_list_attribute(const std::string& path,
+                                                    const std::string& object,
+                                                    const std::string& attribute);
+double read_number_attribute(const std::string& path, const std::string& object,
+                             const std::string& attribute);
+
+}  // namespace ringtire::sweeps

@@ -1,0 +1,124 @@
+#pragma once
+// What a sweep evaluates at each parameter point: the Quantity interface.
+//
+// A quantity has a name (its dataset), a unit, a fixed number of entries per point (the frequency
+// grid, or one entry per natural frequency, or a few derived scalars), real or complex values, and
+// evaluate(point, workspace, entries [begin, end), out) -> Status. The engine splits the entries
+// into blocks of block_size() and evaluates blocks of different points and quantities in
+// parallel, each thread with its own workspace; evaluate() must therefore be a pure function of
+// (point, begin, end): the workspace only holds scratch memory and caches (e.g. the model of the
+// last point), never state that changes a result.
+//
+// Each solver plugs in through a small adapter (quantity_modes.cc, ...) that adds its kinds in an
+// add_*_quantities() function called by quantity_registry() (an explicit list rather than static
+// registrars, which the linker would drop from the static library).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sweeps/design.h"
+#include "sweeps/spec.h"
+
+namespace ringtire::sweeps {
+
+/// Outcome of one point of one quantity. Numeric failure is a value, not an abort: the entries of
+/// a failed point are NaN and the sweep goes on.
+enum class Status : std::uint8_t {
+  ok = 0,
+  singular = 1,  ///< a non-finite value (e.g. an undamped pole on a grid frequency)
+  failed = 2,    ///< the solver could not produce the value (no convergence, missing root)
+};
+const char* to_string(Status s);
+/// "0 = ok, 1 = singular ..." for file attributes.
+std::string status_legend();
+
+/// Per-thread scratch space of one quantity.
+class QuantityWorkspace {
+ public:
+  virtual ~QuantityWorkspace() = default;
+};
+
+/// The point being evaluated: its index in the design (usable as a cache key) and parameters.
+struct PointContext {
+  std::size_t index = 0;
+  const PointParams* point = nullptr;
+};
+
+class Quantity {
+ public:
+  virtual ~Quantity() = default;
+
+  std::string name;         ///< dataset name, unique within a sweep
+  std::string kind;         ///< the spec's kind
+  std::string unit;         ///< unit of the values, e.g. "rad/s", "m/N"
+  std::string description;  ///< the `quantity` attribute, e.g. "natural frequency"
+  bool is_complex = false;  ///< complex values are stored as (re, im) pairs
+  bool on_frequency_grid = false;  ///< entries are the spec's frequency grid
+  std::vector<std::string> columns;  ///< labels of the entries when not on the frequency grid
+
+  /// Entries per point.
+  virtual std::size_t size() const = 0;
+  /// Entries evaluated together (a divisor-free hint: the last block may be shorter).
+  virtual std::size_t block_size() const { return size(); }
+  /// Rough cost of one entry in floating-point operations, for --dry-run estimates.
+  virtual double flops_per_entry() const { return 0.0; }
+  virtual std::unique_ptr<QuantityWorkspace> make_workspace() const = 0;
+  /// Writes entries [begin, end) of the point into out (end - begin values, or twice that for
+  /// complex values as re, im pairs). Must not throw for a numeric failure: return the status.
+  virtual Status evaluate(const PointContext& pt, QuantityWorkspace& ws, std::size_t begin,
+                          std::size_t end, std::span<double> out) const = 0;
+
+  /// Doubles per point in storage.
+  std::size_t stored_size() const { return size() * (is_complex ? 2 : 1); }
+};
+
+using QuantityList = std::vector<std::unique_ptr<Quantity>>;
+
+// ---- the registry of quantity kinds -------------------------------------------------------------
+
+/// Reads a quantity's options with errors naming key and line; build() fails on unused keys.
+class QuantityOptions {
+ public:
+  QuantityOptions(const QuantitySpec& q, const SweepSpec& spec) : q_(q), spec_(spec) {}
+  const SweepSpec& spec() const { return spec_; }
+  const QuantitySpec& quantity() const { return q_; }
+  bool has(const std::string& key) const { return q_.options.count(key) != 0; }
+  std::string text(const std::string& key, const std::string& fallback);
+  /// One of `allowed`.
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  int integer(const std::string& key, int fallback, int lo, int hi);
+  /// "1,2,3" or a single integer, each in [lo, hi].
+  std::vector<int> integer_list(const std::string& key, const std::vector<int>& fallback, int lo,
+                                int hi);
+  /// InputError "FILE:LINE: quantity 'NAME' (kind K): MESSAGE".
+  [[noreturn]] void fail(const std::string& message) const;
+  /// Fails for an option that no reader consumed.
+  void check_all_used() const;
+
+ private:
+  const QuantitySpec& q_;
+  const SweepSpec& spec_;
+  std::vector<std::string> used_;
+};
+
+struct QuantityKind {
+  const char* kind;     ///< e.g. "natural_frequencies"
+  const char* summary;  ///< one line for the docs and error messages
+  std::function<std::unique_ptr<Quantity>(QuantityOptions&)> build;
+};
+const std::vector<QuantityKind>& quantity_registry();
+/// The adapters (one per solver).
+void add_mode_quantities(std::vector<QuantityKind>& registry);
+/// "natural_frequencies, lowest_high_set, ..." for messages.
+std::string quantity_kinds_list();
+
+/// Builds every quantity of the spec (InputError naming the line of a bad one).
+QuantityList build_quantities(const SweepSpec& spec);
+
+}  // namespace ringtire::sweeps

@@ -1,0 +1,177 @@
+// Natural-frequency quantities (thesis Ch. 3) from solver/modes.h:
+//   natural_frequencies  omega_n of the chosen orders, sets and branches          [rad/s]
+//   lowest_high_set      the lowest high-set (extensional) natural frequency,
+//                        min over n = 0..n_max of |omega| (Section 3.4.2, docs/errata.md) [rad/s]
+#include <cmath>
+#include <limits>
+
+#include "solver/modes.h"
+#include "sweeps/quantity.h"
+
+namespace ringtire::sweeps {
+namespace {
+
+class NoWorkspace final : public QuantityWorkspace {};
+
+struct Column {
+  int n;
+  FrequencySet set;
+  Branch branch;
+};
+
+ModeOptions mode_options(QuantityOptions& o) {
+  const ModelSpec& m = o.spec().model;
+  ModeOptions opt;
+  opt.ring = parse_ring_type(o.choice("ring", to_string(m.ring), {"inextensible", "extensible"}));
+  opt.wheel = parse_wheel_type(o.choice("wheel", to_string(m.wheel), {"free", "fixed"}));
+  opt.pressure = m.pressure;
+  opt.frame = parse_frame(o.choice("frame", to_string(m.frame), {"rotating", "nonrotating"}));
+  return opt;
+}
+
+class NaturalFrequencies final : public Quantity {
+ public:
+  NaturalFrequencies(ModeOptions opt, std::vector<Column> cols) : opt_(opt), cols_(std::move(cols)) {
+    unit = "rad/s";
+    description = std::string("natural frequency (") + to_string(opt_.frame) + " frame, " +
+                  to_string(opt_.ring) + " ring, " + to_string(opt_.wheel) + " wheel)";
+    for (const auto& c : cols_) {
+      columns.push_back("n=" + std::to_string(c.n) + " " + to_string(c.set) + " " +
+                        to_string(c.branch));
+    }
+  }
+  std::size_t size() const override { return cols_.size(); }
+  double flops_per_entry() const override { return 2e4; }  // a small eigenproblem + polish
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<NoWorkspace>();
+  }
+
+  Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
+                  std::span<double> out) const override {
+    Status status = Status::ok;
+    int cached_n = -1;
+    std::vector<NaturalFrequency> roots;
+    for (std::size_t c = begin; c < end; ++c) {
+      const Column& col = cols_[c];
+      double value = std::numeric_limits<double>::quiet_NaN();
+      if (col.n != cached_n) {
+        cached_n = col.n;
+        try {
+          roots = natural_frequencies(pt.point->params, opt_, col.n, pt.point->Omega_rad_s);
+        } catch (const std::exception&) {
+          roots.clear();
+        }
+      }
+      int found = 0;
+      for (const auto& r : roots) {
+        if (r.set == col.set && r.branch == col.branch) {
+          value = r.omega_rad_s;
+          ++found;
+        }
+      }
+      if (found != 1) {
+        value = std::numeric_limits<double>::quiet_NaN();
+        status = Status::failed;
+      }
+      out[c - begin] = value;
+    }
+    return status;
+  }
+
+ private:
+  ModeOptions opt_;
+  std::vector<Column> cols_;
+};
+
+std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
+  const ModeOptions opt = mode_options(o);
+  const std::vector<int> ns = o.integer_list("n", {0, 1, 2, 3, 4, 5, 6}, 0, 1000);
+  const std::string set = o.choice("set", "low", {"low", "high", "both"});
+  const std::string branch = o.choice("branch", "both", {"forward", "backward", "both"});
+  if (set != "low" && opt.ring != RingType::extensible) {
+    o.fail("set = '" + set + "' needs ring = \"extensible\" (the in-extensible ring has no "
+           "high set)");
+  }
+  std::vector<Column> cols;
+  for (int n : ns) {
+    for (FrequencySet s : {FrequencySet::low, FrequencySet::high}) {
+      if (set != "both" && set != to_string(s)) continue;
+      for (Branch b : {Branch::forward, Branch::backward}) {
+        if (branch != "both" && branch != to_string(b)) continue;
+        cols.push_back({n, s, b});
+      }
+    }
+  }
+  // Every requested root must exist for this model: checked once on the base point, so a
+  // wrong request is an input error rather than a sweep of NaN.
+  for (const auto& c : cols) {
+    const auto roots = natural_frequencies(o.spec().base, opt, c.n, o.spec().model.Omega_rad_s);
+    bool found = false;
+    for (const auto& r : roots) found = found || (r.set == c.set && r.branch == c.branch);
+    if (!found) {
+      o.fail(std::string("the model has no ") + to_string(c.set) + " " + to_string(c.branch) +
+             " root for n = " + std::to_string(c.n));
+    }
+  }
+  return std::make_unique<NaturalFrequencies>(opt, std::move(cols));
+}
+
+class LowestHighSet final : public Quantity {
+ public:
+  LowestHighSet(ModeOptions opt, int n_max) : opt_(opt), n_max_(n_max) {
+    unit = "rad/s";
+    description = std::string("lowest high-set natural frequency |omega| over n = 0..") +
+                  std::to_string(n_max) + " (" + to_string(opt_.frame) + " frame)";
+    columns = {"omega_rad_s"};
+  }
+  std::size_t size() const override { return 1; }
+  double flops_per_entry() const override { return 2e4 * (n_max_ + 1); }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<NoWorkspace>();
+  }
+  Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t, std::size_t,
+                  std::span<double> out) const override {
+    double lowest = std::numeric_limits<double>::infinity();
+    try {
+      for (int n = 0; n <= n_max_; ++n) {
+        for (const auto& r : natural_frequencies(pt.point->params, opt_, n, pt.point->Omega_rad_s)) {
+          if (r.set == FrequencySet::high) lowest = std::min(lowest, std::abs(r.omega_rad_s));
+        }
+      }
+    } catch (const std::exception&) {
+      out[0] = std::numeric_limits<double>::quiet_NaN();
+      return Status::failed;
+    }
+    if (!std::isfinite(lowest)) {
+      out[0] = std::numeric_limits<double>::quiet_NaN();
+      return Status::failed;
+    }
+    out[0] = lowest;
+    return Status::ok;
+  }
+
+ private:
+  ModeOptions opt_;
+  int n_max_;
+};
+
+std::unique_ptr<Quantity> build_lowest_high_set(QuantityOptions& o) {
+  ModeOptions opt = mode_options(o);
+  if (opt.ring != RingType::extensible) {
+    o.fail("needs ring = \"extensible\" (set it in [model] or in this quantity)");
+  }
+  const int n_max = o.integer("n_max", 6, 0, 1000);
+  return std::make_unique<LowestHighSet>(opt, n_max);
+}
+
+}  // namespace
+
+void add_mode_quantities(std::vector<QuantityKind>& registry) {
+  registry.push_back({"natural_frequencies",
+                      "natural frequencies per order n, low/high set, forward/backward branch",
+                      &build_natural_frequencies});
+  registry.push_back({"lowest_high_set", "the lowest high-set natural frequency over n = 0..n_max",
+                      &build_lowest_high_set});
+}
+
+}  // namespace ringtire::sweeps

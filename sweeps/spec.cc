@@ -1,0 +1,515 @@
+#include "sweeps/spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "solver/params_toml.h"
+
+namespace ringtire::sweeps {
+namespace {
+
+// Physical bounds of the two quantities that are not TireParams fields.
+constexpr double kMaxAbsOmega_rad_s = 1e4;     // 1e4 rad/s is 2700 m/s at R = 0.273 m
+constexpr double kMaxFrequency_rad_s = 1e7;    // far above any ring mode that the model resolves
+constexpr int kMaxModes = 100000;
+
+std::string number_text(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : src_(std::move(source)) {}
+
+  std::string where(const toml::node& node) const {
+    return src_ + ":" + std::to_string(node.source().begin.line) + ": ";
+  }
+  [[noreturn]] void fail(const toml::node& node, const std::string& msg) const {
+    throw InputError(where(node) + msg);
+  }
+
+  /// Every key of `table` must be in `allowed`.
+  void check_keys(const toml::table& table, const std::string& context,
+                  const std::vector<std::string>& allowed) const {
+    for (const auto& [key, node] : table) {
+      const std::string k(key.str());
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(node, "unknown key '" + k + "' in " + context + "; valid keys: " + list);
+      }
+    }
+  }
+
+  const toml::table* table(const toml::table& parent, const std::string& key,
+                           const std::string& context) const {
+    const toml::node* node = parent.get(key);
+    if (node == nullptr) return nullptr;
+    if (!node->is_table()) fail(*node, context + "." + key + " must be a table");
+    return node->as_table();
+  }
+
+  std::optional<std::string> string(const toml::table& t, const std::string& key,
+                                    const std::string& context) const {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) return std::nullopt;
+    if (!node->is_string()) fail(*node, context + "." + key + " must be a string");
+    return node->value<std::string>();
+  }
+
+  std::optional<double> number(const toml::table& t, const std::string& key,
+                               const std::string& context, const std::string& unit) const {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) return std::nullopt;
+    if (!(node->is_floating_point() || node->is_integer())) {
+      fail(*node, context + "." + key + " must be a number in " + unit);
+    }
+    const double v = *node->value<double>();
+    if (!std::isfinite(v)) fail(*node, context + "." + key + " must be finite");
+    return v;
+  }
+
+  std::optional<long long> integer(const toml::table& t, const std::string& key,
+                                   const std::string& context, long long lo, long long hi) const {
+    const toml::node* node = t.get(key);
+    if (node == nullptr) return std::nullopt;
+    if (!node->is_integer()) fail(*node, context + "." + key + " must be an integer");
+    const long long v = *node->value<long long>();
+    if (v < lo || v > hi) {
+      fail(*node, context + "." + key + " = " + std::to_string(v) + " is out of range: allowed [" +
+                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return v;
+  }
+
+  const std::string& source() const { return src_; }
+
+ private:
+  std::string src_;
+};
+
+/// Range check of one axis value: the parameter's own range, or the bounds of Omega/frequency.
+void check_axis_value(const Reader& r, const toml::node& node, const std::string& param,
+                      double v, const std::string& what) {
+  if (param == kOmegaKey) {
+    if (!std::isfinite(v) || std::abs(v) > kMaxAbsOmega_rad_s) {
+      r.fail(node, what + ": Omega = " + number_text(v) +
+                       " rad/s is out of range: allowed [-1e4, 1e4] rad/s");
+    }
+    return;
+  }
+  TireParams scratch;
+  try {
+    set_param(scratch, param, v);
+  } catch (const InputError& e) {
+    r.fail(node, what + ": " + e.what());
+  }
+}
+
+/// A grid given as values = [...], lin = {from, to, count} or log = {...}. `count_required`:
+/// false for the latin hypercube (ranges only). Values are converted by `scale` to SI.
+struct GridText {
+  AxisKind kind = AxisKind::list;
+  std::vector<double> values;
+  double from = 0.0, to = 0.0;
+  std::size_t count = 0;
+};
+
+GridText read_grid(const Reader& r, const toml::table& t, const std::string& context,
+                   const std::string& unit, bool count_required, bool allow_coupled,
+                   const toml::node& anchor) {
+  const char* forms[] = {"values", "lin", "log", "coupled"};
+  int given = 0;
+  for (const char* f : forms) {
+    if (t.get(f) != nullptr && (allow_coupled || std::string(f) != "coupled")) ++given;
+  }
+  const std::string options = allow_coupled ? "values, lin, log or coupled" : "values, lin or log";
+  if (given != 1) {
+    r.fail(anchor, context + " needs exactly one of " + options +
+                       (given == 0 ? "" : " (several given)"));
+  }
+  GridText g;
+  if (const toml::node* node = t.get("values")) {
+    g.kind = AxisKind::list;
+    const toml::array* arr = node->as_array();
+    if (arr == nullptr) r.fail(*node, context + ".values must be an array of numbers in " + unit);
+    if (arr->empty()) r.fail(*node, context + ".values is empty");
+    for (const auto& el : *arr) {
+      if (!(el.is_floating_point() || el.is_integer()) || !std::isfinite(*el.value<double>())) {
+        r.fail(*node, context + ".values must hold only finite numbers in " + unit);
+      }
+      g.values.push_back(*el.value<double>());
+    }
+    return g;
+  }
+  for (const char* f : {"lin", "log"}) {
+    const toml::node* node = t.get(f);
+    if (node == nullptr) continue;
+    const std::string ctx = context + "." + f;
+    if (!node->is_table()) {
+      r.fail(*node, ctx + " must be a table {from = ..., to = ..., count = ...}");
+    }
+    const toml::table& range = *node->as_table();
+    r.check_keys(range, ctx, {"from", "to", "count"});
+    g.kind = std::string(f) == "lin" ? AxisKind::lin : AxisKind::log;
+    const auto from = r.number(range, "from", ctx, unit);
+    const auto to = r.number(range, "to", ctx, unit);
+    if (!from || !to) r.fail(*node, ctx + " needs 'from' and 'to' [" + unit + "]");
+    g.from = *from;
+    g.to = *to;
+    if (g.from > g.to) {
+      r.fail(*node, ctx + " is inverted: from = " + number_text(g.from) + " > to = " +
+                        number_text(g.to) + " " + unit);
+    }
+    if (g.kind == AxisKind::log && !(g.from > 0.0)) {
+      r.fail(*node, ctx + " needs from > 0 for a logarithmic range, got " + number_text(g.from));
+    }
+    const auto count = r.integer(range, "count", ctx, 1, 100000000);
+    if (count_required && !count) r.fail(*node, ctx + " needs 'count' (number of values)");
+    g.count = count ? static_cast<std::size_t>(*count) : 0;
+    if (g.from == g.to && (!count_required || g.count > 1)) {
+      r.fail(*node, ctx + " is empty: from = to = " + number_text(g.from) + " " + unit);
+    }
+    if (count_required && g.count < 2 && g.from != g.to) {
+      r.fail(*node, ctx + ".count must be at least 2 for a range from " + number_text(g.from) +
+                        " to " + number_text(g.to));
+    }
+    for (std::size_t i = 0; i < g.count; ++i) {
+      const double s = g.count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(g.count - 1);
+      double v = g.kind == AxisKind::lin
+                     ? g.from + (g.to - g.from) * s
+                     : std::exp(std::log(g.from) + (std::log(g.to) - std::log(g.from)) * s);
+      if (i == 0) v = g.from;  // the end points exactly as written
+      if (i + 1 == g.count) v = g.to;
+      g.values.push_back(v);
+    }
+    return g;
+  }
+  g.kind = AxisKind::coupled;
+  return g;
+}
+
+void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::table* base = r.table(root, "base", "");
+  spec.base = preset(kDefaultPreset);
+  if (base == nullptr) return;
+  r.check_keys(*base, "[base]", {"preset", "params", "set"});
+  if (const auto name = r.string(*base, "preset", "base")) {
+    try {
+      spec.base = preset(*name);
+    } catch (const InputError& e) {
+      r.fail(*base->get("preset"), std::string("base.preset: ") + e.what());
+    }
+    spec.preset_name = *name;
+  }
+  if (const auto file = r.string(*base, "params", "base")) {
+    std::filesystem::path path(*file);
+    if (path.is_relative()) path = std::filesystem::path(r.source()).parent_path() / path;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) r.fail(*base->get("params"), "base.params: file '" + path.string() + "' cannot be read");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    spec.params_file = path.string();
+    spec.base = parse_params_toml(ss.str(), spec.params_file, spec.base);
+  }
+  if (const toml::table* set = r.table(*base, "set", "base")) {
+    for (const auto& [key, node] : *set) {
+      const std::string k(key.str());
+      const ParamInfo* info = find_param(k);
+      if (info == nullptr) {
+        r.fail(node, "base.set: unknown parameter '" + k + "'; valid keys: " + param_keys_list());
+      }
+      if (!(node.is_floating_point() || node.is_integer())) {
+        r.fail(node, "base.set." + k + " must be a number in " + info->unit + " (allowed " +
+                         param_range_text(*info) + ")");
+      }
+      try {
+        set_param(spec.base, k, *node.value<double>());
+      } catch (const InputError& e) {
+        r.fail(node, std::string("base.set: ") + e.what());
+      }
+    }
+  }
+  try {
+    spec.base.validate();
+  } catch (const InputError& e) {
+    r.fail(*base, std::string("[base]: ") + e.what());
+  }
+}
+
+void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::table* model = r.table(root, "model", "");
+  if (model == nullptr) return;
+  r.check_keys(*model, "[model]", {"ring", "wheel", "pressure", "frame", "Omega", "modes"});
+  auto parse_enum = [&](const char* key, auto parse, auto& field) {
+    if (const auto s = r.string(*model, key, "model")) {
+      try {
+        field = parse(*s);
+      } catch (const InputError& e) {
+        r.fail(*model->get(key), std::string("model.") + key + ": " + e.what());
+      }
+    }
+  };
+  parse_enum("ring", parse_ring_type, spec.model.ring);
+  parse_enum("wheel", parse_wheel_type, spec.model.wheel);
+  parse_enum("pressure", parse_pressure_term, spec.model.pressure);
+  parse_enum("frame", parse_frame, spec.model.frame);
+  if (const auto w = r.number(*model, "Omega", "model", "rad/s")) {
+    check_axis_value(r, *model->get("Omega"), kOmegaKey, *w, "model.Omega");
+    spec.model.Omega_rad_s = *w;
+  }
+  if (const auto n = r.integer(*model, "modes", "model", 1, kMaxModes)) {
+    spec.model.modes = static_cast<int>(*n);
+  }
+}
+
+void parse_design(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::table* design = r.table(root, "design", "");
+  if (design == nullptr) return;
+  r.check_keys(*design, "[design]", {"type", "samples", "seed", "chunk_points"});
+  if (const auto t = r.string(*design, "type", "design")) {
+    if (*t == "factorial") {
+      spec.design = DesignType::factorial;
+    } else if (*t == "latin-hypercube") {
+      spec.design = DesignType::latin_hypercube;
+    } else if (*t == "one-at-a-time") {
+      spec.design = DesignType::one_at_a_time;
+    } else {
+      r.fail(*design->get("type"), "design.type '" + *t +
+                                       "' is not one of: factorial, latin-hypercube, one-at-a-time");
+    }
+  }
+  const auto samples = r.integer(*design, "samples", "design", 2, 1000000000);
+  if (spec.design == DesignType::latin_hypercube) {
+    if (!samples) r.fail(*design, "design.samples (number of points) is required for latin-hypercube");
+    spec.samples = static_cast<std::size_t>(*samples);
+  } else if (samples) {
+    r.fail(*design->get("samples"), "design.samples applies to latin-hypercube only");
+  }
+  if (const auto seed = r.integer(*design, "seed", "design", 0, std::numeric_limits<long long>::max())) {
+    if (spec.design != DesignType::latin_hypercube) {
+      r.fail(*design->get("seed"), "design.seed applies to latin-hypercube only");
+    }
+    spec.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (const auto c = r.integer(*design, "chunk_points", "design", 1, 100000000)) {
+    spec.chunk_points = static_cast<std::size_t>(*c);
+  }
+}
+
+void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::node* node = root.get("axis");
+  if (node == nullptr) return;
+  const toml::array* arr = node->as_array();
+  if (arr == nullptr || !arr->is_array_of_tables()) {
+    r.fail(*node, "'axis' must be an array of tables: [[axis]]");
+  }
+  std::vector<Axis> free_axes;
+  std::vector<Axis> coupled;
+  std::vector<const toml::node*> coupled_nodes;
+  std::set<std::string> seen;
+  for (const auto& el : *arr) {
+    const toml::table& t = *el.as_table();
+    r.check_keys(t, "[[axis]]", {"param", "values", "lin", "log", "coupled"});
+    const auto param = r.string(t, "param", "axis");
+    if (!param) r.fail(el, "[[axis]] needs 'param' (one of " + param_keys_list() + ", Omega)");
+    if (*param != kOmegaKey && find_param(*param) == nullptr) {
+      r.fail(*t.get("param"), "axis.param: unknown parameter '" + *param + "'; valid keys: " +
+                                  param_keys_list() + ", Omega");
+    }
+    if (!seen.insert(*param).second) {
+      r.fail(*t.get("param"), "axis.param '" + *param + "' is swept twice");
+    }
+    const std::string unit = axis_unit(*param);
+    const std::string ctx = "axis '" + *param + "'";
+    const bool lhs = spec.design == DesignType::latin_hypercube;
+    GridText g = read_grid(r, t, ctx, unit, !lhs, true, el);
+    Axis a;
+    a.param = *param;
+    a.kind = g.kind;
+    a.line = static_cast<int>(el.source().begin.line);
+    if (g.kind == AxisKind::coupled) {
+      const toml::node* cn = t.get("coupled");
+      if (!cn->is_table()) r.fail(*cn, ctx + ".coupled must be a table {param, factor, offset}");
+      const toml::table& c = *cn->as_table();
+      r.check_keys(c, ctx + ".coupled", {"param", "factor", "offset"});
+      const auto target = r.string(c, "param", ctx + ".coupled");
+      if (!target) r.fail(*cn, ctx + ".coupled needs 'param' (the parameter it follows)");
+      if (*target == *param) r.fail(*cn, ctx + ".coupled cannot follow itself");
+      if (*target != kOmegaKey && find_param(*target) == nullptr) {
+        r.fail(*cn, ctx + ".coupled.param: unknown parameter '" + *target + "'");
+      }
+      a.coupled_to = *target;
+      a.factor = r.number(c, "factor", ctx + ".coupled", "-").value_or(1.0);
+      a.offset = r.number(c, "offset", ctx + ".coupled", unit).value_or(0.0);
+      coupled.push_back(a);
+      coupled_nodes.push_back(&el);
+      continue;
+    }
+    if (lhs && g.kind == AxisKind::list) {
+      r.fail(el, ctx + ": a latin-hypercube axis needs a range (lin or log), not a list");
+    }
+    if (lhs && g.count != 0) {
+      r.fail(el, ctx + ": 'count' does not apply to latin-hypercube (design.samples sets it)");
+    }
+    a.values = g.values;
+    a.from = g.kind == AxisKind::list ? 0.0 : g.from;
+    a.to = g.kind == AxisKind::list ? 0.0 : g.to;
+    a.count = g.values.size();
+    if (g.kind == AxisKind::list) {
+      for (double v : a.values) check_axis_value(r, el, a.param, v, ctx);
+    } else {
+      check_axis_value(r, el, a.param, a.from, ctx + " (from)");
+      check_axis_value(r, el, a.param, a.to, ctx + " (to)");
+    }
+    free_axes.push_back(std::move(a));
+  }
+  for (std::size_t i = 0; i < coupled.size(); ++i) {
+    for (const auto& other : coupled) {
+      if (other.param == coupled[i].coupled_to) {
+        r.fail(*coupled_nodes[i], "axis '" + coupled[i].param + "' follows '" +
+                                      coupled[i].coupled_to +
+                                      "', which is itself coupled; couple both to a free axis");
+      }
+    }
+  }
+  spec.axes = std::move(free_axes);
+  for (auto& c : coupled) spec.axes.push_back(std::move(c));
+}
+
+void parse_frequency(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::table* f = r.table(root, "frequency", "");
+  if (f == nullptr) return;
+  r.check_keys(*f, "[frequency]", {"unit", "values", "lin", "log"});
+  const auto unit = r.string(*f, "unit", "frequency");
+  if (!unit) r.fail(*f, "[frequency] needs unit = \"Hz\" or \"rad/s\"");
+  if (*unit != "Hz" && *unit != "rad/s") {
+    r.fail(*f->get("unit"), "frequency.unit '" + *unit + "' is not one of: Hz, rad/s");
+  }
+  spec.frequency_unit = *unit;
+  const GridText g = read_grid(r, *f, "frequency", *unit, true, false, *f);
+  const double scale = *unit == "Hz" ? 2.0 * std::numbers::pi : 1.0;
+  for (double v : g.values) {
+    if (v < 0.0 || v * scale > kMaxFrequency_rad_s) {
+      r.fail(*f, "frequency " + number_text(v) + " " + *unit +
+                     " is out of range: allowed [0, 1e7] rad/s");
+    }
+    spec.frequencies_rad_s.push_back(v * scale);
+  }
+}
+
+void parse_quantities(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::node* node = root.get("quantity");
+  if (node == nullptr) throw InputError(r.source() + ": no [[quantity]] given: nothing to compute");
+  const toml::array* arr = node->as_array();
+  if (arr == nullptr || !arr->is_array_of_tables() || arr->empty()) {
+    r.fail(*node, "'quantity' must be an array of tables: [[quantity]]");
+  }
+  std::set<std::string> names;
+  for (const auto& el : *arr) {
+    const toml::table& t = *el.as_table();
+    QuantitySpec q;
+    q.line = static_cast<int>(el.source().begin.line);
+    const auto kind = r.string(t, "kind", "quantity");
+    if (!kind) r.fail(el, "[[quantity]] needs 'kind'");
+    q.kind = *kind;
+    if (const auto name = r.string(t, "name", "quantity")) {
+      const bool ok = !name->empty() && std::all_of(name->begin(), name->end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+      });
+      if (!ok) r.fail(*t.get("name"), "quantity.name '" + *name + "' must be letters, digits and _");
+      if (!names.insert(*name).second) {
+        r.fail(*t.get("name"), "quantity.name '" + *name + "' is used twice");
+      }
+      q.name = *name;
+    }
+    for (const auto& [key, value] : t) {
+      const std::string k(key.str());
+      if (k == "kind" || k == "name") continue;
+      std::string text;
+      if (const toml::array* a = value.as_array()) {
+        for (const auto& v : *a) {
+          if (!(v.is_integer() || v.is_floating_point() || v.is_string())) {
+            r.fail(value, "quantity." + k + ": arrays may hold numbers or strings only");
+          }
+          if (!text.empty()) text += ",";
+          text += v.is_string() ? *v.value<std::string>() : number_text(*v.value<double>());
+        }
+        if (a->empty()) r.fail(value, "quantity." + k + " is empty");
+      } else if (value.is_string()) {
+        text = *value.value<std::string>();
+      } else if (value.is_integer() || value.is_floating_point()) {
+        text = number_text(*value.value<double>());
+      } else if (value.is_boolean()) {
+        text = *value.value<bool>() ? "true" : "false";
+      } else {
+        r.fail(value, "quantity." + k + " must be a number, string, boolean or array");
+      }
+      q.options[k] = text;
+    }
+    spec.quantities.push_back(std::move(q));
+  }
+  // Default names: the kind, numbered when a kind appears more than once.
+  for (std::size_t i = 0; i < spec.quantities.size(); ++i) {
+    auto& q = spec.quantities[i];
+    if (!q.name.empty()) continue;
+    std::string name = q.kind;
+    for (int k = 2; names.count(name) != 0; ++k) name = q.kind + "_" + std::to_string(k);
+    names.insert(name);
+    q.name = name;
+  }
+}
+
+}  // namespace
+
+const char* to_string(DesignType d) {
+  switch (d) {
+    case DesignType::factorial: return "factorial";
+    case DesignType::latin_hypercube: return "latin-hypercube";
+    case DesignType::one_at_a_time: return "one-at-a-time";
+  }
+  return "?";
+}
+
+std::string axis_unit(const std::string& param) {
+  if (param == kOmegaKey) return "rad/s";
+  const ParamInfo* info = find_param(param);
+  return info ? info->unit : "";
+}
+
+SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name) {
+  Reader r(source_name);
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source_name + ":" + std::to_string(e.source().begin.line) +
+                     ": TOML syntax error: " + std::string(e.description()));
+  }
+  r.check_keys(root, "the sweep file", {"base", "model", "design", "axis", "frequency", "quantity"});
+  SweepSpec spec;
+  spec.source_name = source_name;
+  spec.text = std::string(text);
+  parse_base(r, root, spec);
+  parse_model(r, root, spec);
+  parse_design(r, root, spec);
+  parse_axes(r, root, spec);
+  parse_frequency(r, root, spec);
+  parse_quantities(r, root, spec);
+  if (spec.design == DesignType::latin_hypercube) {
+    const bool any_free = std::any_of(spec.axes.begin(), spec.axes.end(),
+                                      [](const Axis& a) { return a.kind != AxisKind::coupled; });
+    if (!any_free) throw InputError(source_name + ": latin-hypercube needs at least one [[axis]] range");
+  }
+  return spec;
+}
+
+}  // namespace ringtire::sweeps

@@ -1,0 +1,94 @@
+#pragma once
+// Sweep specifications: which parameter points, which frequency grid, which quantities.
+//
+// A sweep file is TOML (docs/sweeps.md lists every key):
+//
+//   [base]        preset = "bohm", params = "tire.toml" (relative to the sweep file), [base.set]
+//   [model]       ring, wheel, pressure, frame, Omega [rad/s], modes (number of ring modes N)
+//   [design]      type = "factorial" | "latin-hypercube" | "one-at-a-time", samples, seed,
+//                 chunk_points
+//   [[axis]]      param = KEY and one of values = [...], lin = {from, to, count},
+//                 log = {from, to, count}, or coupled = {param = OTHER, factor, offset}
+//   [frequency]   unit = "Hz" | "rad/s" and values / lin / log (the grid of every point)
+//   [[quantity]]  kind = "natural_frequencies" | "lowest_high_set" | ... (see quantity.h)
+//
+// parse_sweep_spec() validates everything (keys, ranges, quantities, every point's parameters)
+// before any work starts; each error names the key and the file line.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "solver/params.h"
+
+namespace ringtire::sweeps {
+
+/// The speed is swept like a parameter but is not a TireParams field.
+inline constexpr const char* kOmegaKey = "Omega";
+
+/// How an axis' values are given.
+enum class AxisKind { list, lin, log, coupled };
+
+struct Axis {
+  std::string param;            ///< a param_table() key or "Omega"
+  AxisKind kind = AxisKind::list;
+  std::vector<double> values;   ///< list: the values; lin/log: the grid (count points) [SI unit]
+  double from = 0.0;            ///< lin/log: first value [SI unit]
+  double to = 0.0;              ///< lin/log: last value [SI unit]
+  std::size_t count = 0;        ///< lin/log: number of grid values (factorial, one-at-a-time)
+  std::string coupled_to;       ///< coupled: value = factor * coupled_to + offset
+  double factor = 1.0;
+  double offset = 0.0;
+  int line = 0;                 ///< line of the [[axis]] table in the spec file
+};
+
+enum class DesignType { factorial, latin_hypercube, one_at_a_time };
+const char* to_string(DesignType d);
+
+/// One requested output, as written in the spec (validated; built into a Quantity by the engine).
+struct QuantitySpec {
+  std::string kind;                   ///< e.g. "natural_frequencies"
+  std::string name;                   ///< dataset name (default: kind, made unique)
+  std::map<std::string, std::string> options;  ///< the remaining keys, as text
+  int line = 0;
+};
+
+struct ModelSpec {
+  RingType ring = RingType::inextensible;
+  WheelType wheel = WheelType::free;
+  PressureTerm pressure = PressureTerm::follower;
+  Frame frame = Frame::rotating;
+  double Omega_rad_s = 0.0;  ///< speed of every point unless Omega is an axis [rad/s]
+  int modes = 100;           ///< number of ring modes N in the transfer sums
+};
+
+struct SweepSpec {
+  std::string source_name;     ///< the file path, for messages
+  std::string text;            ///< the spec text as read (provenance)
+  std::string preset_name = kDefaultPreset;
+  std::string params_file;     ///< as resolved (empty: none)
+  TireParams base;             ///< preset + params file + [base.set]
+  ModelSpec model;
+  DesignType design = DesignType::factorial;
+  std::size_t samples = 0;     ///< latin-hypercube: number of points
+  std::uint64_t seed = 1;      ///< latin-hypercube: random seed
+  std::size_t chunk_points = 0;  ///< points per checkpoint chunk; 0: chosen from the work size
+  std::vector<Axis> axes;      ///< free axes first, then coupled axes (in file order)
+  std::vector<double> frequencies_rad_s;  ///< the frequency grid (may be empty) [rad/s]
+  std::string frequency_unit = "rad/s";   ///< the unit the grid was given in
+  std::vector<QuantitySpec> quantities;
+};
+
+/// Parses and validates a sweep file. A params file named in [base] is read from disk (a relative
+/// path is resolved against the folder of source_name). Throws InputError "FILE:LINE: ..." for
+/// every problem. The quantities are checked by the engine (build_quantities), the points by
+/// Design::validate_points.
+SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name);
+
+/// The unit of a parameter key or "Omega" ("rad/s").
+std::string axis_unit(const std::string& param);
+
+}  // namespace ringtire::sweeps
