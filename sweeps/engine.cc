@@ -216,7 +216,7 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
     }
     if (s == Status::failed) {
       std::fill(dest.begin(), dest.end(), std::numeric_limits<double>::quiet_NaN());
-    } else if (s == Status::ok &&
+    } else if (s == Status::ok && !q.nan_is_missing &&
                !std::all_of(dest.begin(), dest.end(), [](double v) { return std::isfinite(v); })) {
       s = Status::singular;
     }

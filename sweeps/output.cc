@@ -95,8 +95,11 @@ std::string help_of(const std::string& param) {
 
 std::string temp_path(const std::string& path) {
   const std::filesystem::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(::getpid())))
-      .string();
+  std::string name = ".";
+  name += p.filename().string();
+  name += ".tmp.";
+  name += std::to_string(::getpid());
+  return (p.parent_path() / name).string();
 }
 
 void commit_file(const std::string& tmp, const std::string& path) {
@@ -104,6 +107,29 @@ void commit_file(const std::string& tmp, const std::string& path) {
     std::remove(tmp.c_str());
     throw std::runtime_error("renaming '" + tmp + "' to '" + path + "' failed");
   }
+}
+
+/// One output dataset: a quantity, or one part of a quantity with parts (interleaved entries).
+struct View {
+  std::size_t q;
+  std::string name, unit, description;
+  std::size_t stride = 1, offset = 0;  ///< entry e of the dataset is entry e * stride + offset
+  std::size_t entries = 0;             ///< per point
+};
+std::vector<View> views(const QuantityList& qs) {
+  std::vector<View> out;
+  for (std::size_t q = 0; q < qs.size(); ++q) {
+    const Quantity& Q = *qs[q];
+    if (Q.parts.empty()) {
+      out.push_back({q, Q.name, Q.unit, Q.description, 1, 0, Q.size()});
+    } else {
+      for (std::size_t k = 0; k < Q.parts.size(); ++k) {
+        out.push_back({q, Q.parts[k].name, Q.parts[k].unit, Q.parts[k].description,
+                       Q.parts.size(), k, Q.size() / Q.parts.size()});
+      }
+    }
+  }
+  return out;
 }
 
 /// Removes the temporary file unless committed.
@@ -220,19 +246,21 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
     }
     H5::Group quantities = file.createGroup("quantities");
     H5::Group status = file.createGroup("status");
+    const std::vector<View> vs = views(qs);
     std::vector<H5::DataSet> q_sets, s_sets;
     const H5::CompType ctype = complex_type();
-    for (const auto& q : qs) {
+    for (const View& v : vs) {
+      const Quantity& q = *qs[v.q];
       const H5::DataType& type =
-          q->is_complex ? static_cast<const H5::DataType&>(ctype) : H5::PredType::NATIVE_DOUBLE;
-      q_sets.push_back(point_dataset(quantities, q->name, type, rows, q->size(), chunk_rows, true));
+          q.is_complex ? static_cast<const H5::DataType&>(ctype) : H5::PredType::NATIVE_DOUBLE;
+      q_sets.push_back(point_dataset(quantities, v.name, type, rows, v.entries, chunk_rows, true));
       H5::DataSet& ds = q_sets.back();
-      attr(ds, "unit", q->unit);
-      attr(ds, "quantity", q->description);
-      attr(ds, "kind", q->kind);
-      attr(ds, "dims", q->on_frequency_grid ? "point, frequency" : "point, column");
-      if (!q->columns.empty()) attr(ds, "columns", q->columns);
-      s_sets.push_back(point_dataset(status, q->name, H5::PredType::NATIVE_UINT8, rows, 1,
+      attr(ds, "unit", v.unit);
+      attr(ds, "quantity", v.description);
+      attr(ds, "kind", q.kind);
+      attr(ds, "dims", q.on_frequency_grid ? "point, frequency" : "point, column");
+      if (!q.columns.empty()) attr(ds, "columns", q.columns);
+      s_sets.push_back(point_dataset(status, v.name, H5::PredType::NATIVE_UINT8, rows, 1,
                                      chunk_rows, false));
       attr(s_sets.back(), "legend", status_legend());
     }
@@ -240,6 +268,7 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
     ChunkData data;
     std::vector<double> values(spec.axes.size());
     std::vector<std::vector<double>> columns(spec.axes.size());
+    std::vector<double> gathered;
     for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
       journal.read(c, data);
       const hsize_t row0 = data.point_begin - plan.point_begin();
@@ -252,12 +281,29 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
         write_rows(point_sets[a], columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0,
                    data.points, 1, false);
       }
-      for (std::size_t q = 0; q < qs.size(); ++q) {
-        const H5::DataType& type = qs[q]->is_complex ? static_cast<const H5::DataType&>(ctype)
-                                                     : H5::PredType::NATIVE_DOUBLE;
-        write_rows(q_sets[q], data.values[q].data(), type, row0, data.points, qs[q]->size(), true);
-        write_rows(s_sets[q], data.status[q].data(), H5::PredType::NATIVE_UINT8, row0, data.points,
-                   1, false);
+      for (std::size_t k = 0; k < vs.size(); ++k) {
+        const View& v = vs[k];
+        const Quantity& q = *qs[v.q];
+        const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(ctype)
+                                                : H5::PredType::NATIVE_DOUBLE;
+        const double* src = data.values[v.q].data();
+        if (v.stride != 1) {
+          // De-interleave one part of the quantity's entries.
+          const std::size_t w = q.is_complex ? 2 : 1;
+          gathered.resize(data.points * v.entries * w);
+          for (std::size_t p = 0; p < data.points; ++p) {
+            const double* row = src + p * q.stored_size();
+            for (std::size_t e = 0; e < v.entries; ++e) {
+              for (std::size_t j = 0; j < w; ++j) {
+                gathered[(p * v.entries + e) * w + j] = row[(e * v.stride + v.offset) * w + j];
+              }
+            }
+          }
+          src = gathered.data();
+        }
+        write_rows(q_sets[k], src, type, row0, data.points, v.entries, true);
+        write_rows(s_sets[k], data.status[v.q].data(), H5::PredType::NATIVE_UINT8, row0,
+                   data.points, 1, false);
       }
     }
     // The completion marker, written last.
@@ -336,21 +382,23 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
     os << "point";
     for (const Axis& a : spec.axes) os << "," << a.param << unit_suffix(axis_unit(a.param));
     if (grid) os << ",omega_rad_s,f_hz";
-    for (const auto& q : qs) {
-      const std::string u = unit_suffix(q->unit);
-      if (q->on_frequency_grid) {
-        if (q->is_complex) {
-          os << "," << q->name << "_re" << u << "," << q->name << "_im" << u;
+    const std::vector<View> vs = views(qs);
+    for (const View& v : vs) {
+      const Quantity& q = *qs[v.q];
+      const std::string u = unit_suffix(v.unit);
+      if (q.on_frequency_grid) {
+        if (q.is_complex) {
+          os << "," << v.name << "_re" << u << "," << v.name << "_im" << u;
         } else {
-          os << "," << q->name << u;
+          os << "," << v.name << u;
         }
       } else {
-        for (const auto& label : q->columns) {
-          os << "," << column_name(q->name, label) << u;
-          if (q->unit == "rad/s") os << "," << column_name(q->name, label) << "_hz";
+        for (const auto& label : q.columns) {
+          os << "," << column_name(v.name, label) << u;
+          if (v.unit == "rad/s") os << "," << column_name(v.name, label) << "_hz";
         }
       }
-      os << "," << q->name << "_status";
+      os << "," << v.name << "_status";
     }
     os << "\n";
     ChunkData data;
@@ -372,25 +420,29 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
             os << ",";
             put(os, spec.frequencies_rad_s[r] / (2.0 * std::numbers::pi));
           }
-          for (std::size_t q = 0; q < qs.size(); ++q) {
-            const double* row = data.values[q].data() + p * qs[q]->stored_size();
-            if (qs[q]->on_frequency_grid) {
-              const std::size_t w = qs[q]->is_complex ? 2 : 1;
+          for (const View& v : vs) {
+            const Quantity& q = *qs[v.q];
+            const double* row = data.values[v.q].data() + p * q.stored_size();
+            const std::size_t w = q.is_complex ? 2 : 1;
+            if (q.on_frequency_grid) {
               for (std::size_t k = 0; k < w; ++k) {
                 os << ",";
-                put(os, row[r * w + k]);
+                put(os, row[(r * v.stride + v.offset) * w + k]);
               }
             } else {
-              for (std::size_t k = 0; k < qs[q]->size(); ++k) {
-                os << ",";
-                put(os, row[k]);
-                if (qs[q]->unit == "rad/s") {
+              for (std::size_t e = 0; e < v.entries; ++e) {
+                for (std::size_t k = 0; k < w; ++k) {
+                  const double x = row[(e * v.stride + v.offset) * w + k];
                   os << ",";
-                  put(os, row[k] / (2.0 * std::numbers::pi));
+                  put(os, x);
+                  if (v.unit == "rad/s") {
+                    os << ",";
+                    put(os, x / (2.0 * std::numbers::pi));
+                  }
                 }
               }
             }
-            os << "," << static_cast<int>(data.status[q][p]);
+            os << "," << static_cast<int>(data.status[v.q][p]);
           }
           os << "\n";
         }

@@ -35,7 +35,10 @@ std::string QuantityOptions::choice(const std::string& key, const std::string& f
   const std::string v = text(key, fallback);
   if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
     std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    for (const auto& a : allowed) {
+      if (!list.empty()) list += ", ";
+      list += a;
+    }
     fail(key + " = '" + v + "' is not one of: " + list);
   }
   return v;
@@ -80,16 +83,27 @@ void QuantityOptions::check_all_used() const {
   for (const auto& [key, value] : q_.options) {
     if (std::find(used_.begin(), used_.end(), key) == used_.end()) {
       std::string list;
-      for (const auto& u : used_) list += (list.empty() ? "" : ", ") + u;
-      fail("unknown key '" + key + "'; valid keys: kind, name" + (list.empty() ? "" : ", ") + list);
+      for (const auto& u : used_) {
+        list += ", ";
+        list += u;
+      }
+      fail("unknown key '" + key + "'; valid keys: kind, name" + list);
     }
   }
+}
+
+std::vector<std::string> dataset_names(const Quantity& q) {
+  if (q.parts.empty()) return {q.name};
+  std::vector<std::string> out;
+  for (const auto& p : q.parts) out.push_back(p.name);
+  return out;
 }
 
 const std::vector<QuantityKind>& quantity_registry() {
   static const std::vector<QuantityKind> registry = [] {
     std::vector<QuantityKind> r;
     add_mode_quantities(r);
+    add_frf_quantities(r);
     return r;
   }();
   return registry;
@@ -97,7 +111,10 @@ const std::vector<QuantityKind>& quantity_registry() {
 
 std::string quantity_kinds_list() {
   std::string list;
-  for (const auto& k : quantity_registry()) list += (list.empty() ? "" : ", ") + std::string(k.kind);
+  for (const auto& k : quantity_registry()) {
+    if (!list.empty()) list += ", ";
+    list += k.kind;
+  }
   return list;
 }
 
@@ -117,6 +134,18 @@ QuantityList build_quantities(const SweepSpec& spec) {
       opts.fail("needs a frequency grid: add a [frequency] table");
     }
     out.push_back(std::move(quantity));
+  }
+  // Every dataset name once.
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (const auto& d : dataset_names(*out[i])) {
+      if (std::find(names.begin(), names.end(), d) != names.end()) {
+        QuantityOptions(spec.quantities[i], spec).fail("dataset '" + d +
+                                                       "' is produced twice; give the quantity a "
+                                                       "distinct name");
+      }
+      names.push_back(d);
+    }
   }
   return out;
 }

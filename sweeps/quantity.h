@@ -60,6 +60,18 @@ class Quantity {
   bool is_complex = false;  ///< complex values are stored as (re, im) pairs
   bool on_frequency_grid = false;  ///< entries are the spec's frequency grid
   std::vector<std::string> columns;  ///< labels of the entries when not on the frequency grid
+                                     ///< (of one part when there are parts)
+  /// One evaluation may fill several datasets (e.g. all FRF functions of one model at once):
+  /// then the entries are interleaved, entry e belongs to part e % parts.size(), and each part is
+  /// written as its own dataset. Empty: the quantity is one dataset (name, unit, description).
+  struct Part {
+    std::string name;
+    std::string unit;
+    std::string description;
+  };
+  std::vector<Part> parts;
+  /// NaN marks a missing value (e.g. fewer peaks than asked for), not a numeric failure.
+  bool nan_is_missing = false;
 
   /// Entries per point.
   virtual std::size_t size() const = 0;
@@ -75,9 +87,13 @@ class Quantity {
 
   /// Doubles per point in storage.
   std::size_t stored_size() const { return size() * (is_complex ? 2 : 1); }
+  /// Number of datasets (1, or the number of parts).
+  std::size_t datasets() const { return parts.empty() ? 1 : parts.size(); }
 };
 
 using QuantityList = std::vector<std::unique_ptr<Quantity>>;
+/// The datasets a quantity writes (its name, or its parts' names).
+std::vector<std::string> dataset_names(const Quantity& q);
 
 // ---- the registry of quantity kinds -------------------------------------------------------------
 
@@ -115,6 +131,7 @@ struct QuantityKind {
 const std::vector<QuantityKind>& quantity_registry();
 /// The adapters (one per solver).
 void add_mode_quantities(std::vector<QuantityKind>& registry);
+void add_frf_quantities(std::vector<QuantityKind>& registry);
 /// "natural_frequencies, lowest_high_set, ..." for messages.
 std::string quantity_kinds_list();
 

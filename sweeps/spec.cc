@@ -248,7 +248,7 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
 void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
   const toml::table* model = r.table(root, "model", "");
   if (model == nullptr) return;
-  r.check_keys(*model, "[model]", {"ring", "wheel", "pressure", "frame", "Omega", "modes"});
+  r.check_keys(*model, "[model]", {"ring", "wheel", "pressure", "frame", "Omega", "modes", "damping", "tail"});
   auto parse_enum = [&](const char* key, auto parse, auto& field) {
     if (const auto s = r.string(*model, key, "model")) {
       try {
@@ -268,6 +268,16 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
   }
   if (const auto n = r.integer(*model, "modes", "model", 1, kMaxModes)) {
     spec.model.modes = static_cast<int>(*n);
+  }
+  if (const auto d = r.string(*model, "damping", "model")) {
+    if (*d != "thesis" && *d != "relative") {
+      r.fail(*model->get("damping"), "model.damping '" + *d + "' is not one of: thesis, relative");
+    }
+    spec.model.damping = *d;
+  }
+  if (const toml::node* t = model->get("tail")) {
+    if (!t->is_boolean()) r.fail(*t, "model.tail must be true or false");
+    spec.model.tail = *t->value<bool>();
   }
 }
 
@@ -430,6 +440,7 @@ void parse_quantities(const Reader& r, const toml::table& root, SweepSpec& spec)
         r.fail(*t.get("name"), "quantity.name '" + *name + "' is used twice");
       }
       q.name = *name;
+      q.named = true;
     }
     for (const auto& [key, value] : t) {
       const std::string k(key.str());

@@ -52,6 +52,7 @@ const char* to_string(DesignType d);
 struct QuantitySpec {
   std::string kind;                   ///< e.g. "natural_frequencies"
   std::string name;                   ///< dataset name (default: kind, made unique)
+  bool named = false;                 ///< the name was given in the file
   std::map<std::string, std::string> options;  ///< the remaining keys, as text
   int line = 0;
 };
@@ -63,6 +64,8 @@ struct ModelSpec {
   Frame frame = Frame::rotating;
   double Omega_rad_s = 0.0;  ///< speed of every point unless Omega is an axis [rad/s]
   int modes = 100;           ///< number of ring modes N in the transfer sums
+  std::string damping = "thesis";  ///< transfer functions: "thesis" (Eq. 4.9) or "relative"
+  bool tail = true;          ///< transfer functions: add the residual of the orders n > N
 };
 
 struct SweepSpec {
