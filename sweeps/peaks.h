@@ -1,8 +1,8 @@
 #pragma once
 // Resonances and antiresonances of a sampled frequency response: the local maxima (minima) of
 // |H| over the grid, refined beyond the grid spacing by fitting a parabola through log|H| at the
-// extreme sample and its two neighbours (exact for a Gaussian-shaped peak, and for any smooth peak
-// the error falls as the cube of the grid spacing relative to the peak width).
+// extreme sample and its two neighbours (exact for a Gaussian-shaped peak; for a resonance the
+// error falls at least as the square of the grid spacing relative to the peak width).
 
 #include <span>
 #include <vector>
