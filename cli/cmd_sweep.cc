@@ -182,8 +182,11 @@ int run_sweep(const std::vector<std::string>& args) {
       std::cout << (q ? ", " : "") << qu.name << " " << qu.size();
     }
     std::cout << ")\n"
-              << "  evaluations           " << static_cast<double>(points) * plan.entries_per_point()
-              << " frequency-parameter points\n"
+              << "  frequency-parameter   "
+              << static_cast<double>(points) * std::max<std::size_t>(1, spec.frequencies_rad_s.size())
+              << " points\n"
+              << "  values                " << static_cast<double>(points) * plan.entries_per_point()
+              << "\n"
               << "  estimated work        " << plan.flops_per_point() * points << " flop\n"
               << "  measured              " << spp * 1e3 << " ms per point (1 thread)\n"
               << "  estimated time        " << human_seconds(spp * points / threads) << " on "

@@ -14,6 +14,7 @@ packages=(
   libhdf5-dev                # sweep output
   libgnuplot-iostream-dev gnuplot-nox
   libkainjow-mustache-dev    # HTML report templates
+  python3-h5py               # the test that h5py reads sweep output (the users' reader)
 )
 
 missing=()

@@ -110,8 +110,16 @@ Plan::Plan(const SweepSpec& spec, Shard shard, const std::string& code_version)
     : spec_(&spec), design_(spec), quantities_(build_quantities(spec)), shard_(shard) {
   design_.validate_points();
   const std::size_t per_point = std::max<std::size_t>(1, doubles_per_point());
-  chunk_points_ = spec.chunk_points != 0 ? spec.chunk_points
-                                          : std::max<std::size_t>(1, kTargetChunkDoubles / per_point);
+  if (spec.chunk_points != 0) {
+    chunk_points_ = spec.chunk_points;
+  } else {
+    chunk_points_ = std::max<std::size_t>(1, kTargetChunkDoubles / per_point);
+    const double flops = flops_per_point();
+    if (flops > 0.0) {
+      chunk_points_ = std::min(chunk_points_, std::max<std::size_t>(
+                                                  1, static_cast<std::size_t>(kTargetChunkFlops / flops)));
+    }
+  }
   total_chunks_ = (design_.size() + chunk_points_ - 1) / chunk_points_;
   if (shard.count > total_chunks_ && total_chunks_ > 0) {
     throw InputError("--shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +

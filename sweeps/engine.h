@@ -29,8 +29,10 @@ struct Shard {
 /// Parses "K/N" (0 <= K < N); InputError naming --shard otherwise.
 Shard parse_shard(const std::string& text);
 
-/// Default checkpoint chunk: about this many stored doubles (~2 MB), at least one point.
+/// Default checkpoint chunk: at most about this many stored doubles (~2 MB) and this much
+/// estimated work (~1 s on one core), at least one point.
 inline constexpr std::size_t kTargetChunkDoubles = 1 << 18;
+inline constexpr double kTargetChunkFlops = 2e9;
 
 class Plan {
  public:
