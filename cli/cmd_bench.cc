@@ -88,17 +88,31 @@ std::string bench_spec(std::size_t params, std::size_t freqs) {
   return os.str();
 }
 
-/// Frequency-parameter points per second of the engine over all chunks (compute only).
-double engine_rate(const Plan& plan, int threads, double& checksum) {
+double cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+/// Throughput of the engine over all chunks (compute only), per wall-clock second and per
+/// CPU second actually obtained (the machine may be shared).
+struct Rate {
+  double wall = 0.0;  ///< frequency-parameter points per second
+  double cpu = 0.0;   ///< frequency-parameter points per CPU second (all threads)
+};
+Rate engine_rate(const Plan& plan, int threads, double& checksum) {
   ChunkEvaluator eval(plan, threads);
   ChunkData data;
+  const double c0 = cpu_seconds();
   const auto t0 = Clock::now();
   for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
     eval.compute(c, data);
     checksum += data.values[0][0];
   }
   const double s = seconds_since(t0);
-  return static_cast<double>(plan.design().size()) * plan.spec().frequencies_rad_s.size() / s;
+  const double cpu = cpu_seconds() - c0;
+  const double n = static_cast<double>(plan.design().size()) * plan.spec().frequencies_rad_s.size();
+  return {n / s, n / cpu};
 }
 
 int run_bench(const std::vector<std::string>& args) {
@@ -137,21 +151,51 @@ int run_bench(const std::vector<std::string>& args) {
   }
   const double base_rate = static_cast<double>(n_base) / seconds_since(t0);
 
+  // The kernel alone: one model, all functions at every frequency, no engine around it.
+  double kernel_cpu_rate = 0.0;
+  {
+    FrfOptions ko;
+    ko.modes = 100;
+    const FrfModel model(spec.base, ko);
+    FrfWorkspace ws(model);
+    const auto& q = *plan.quantities().front();
+    std::vector<std::string> names;
+    for (const auto& part : q.parts) names.push_back(part.name);
+    const auto fns = resolve_functions(names, ko);
+    std::vector<std::complex<double>> out(fns.size());
+    for (int rep = 0; rep < 3; ++rep) {
+      const double c0 = cpu_seconds();
+      for (double w : spec.frequencies_rad_s) {
+        evaluate_named(model, ws, w, fns, ringtire::Quantity::receptance, out);
+        sink += out[5].real();
+      }
+      kernel_cpu_rate = std::max(kernel_cpu_rate, spec.frequencies_rad_s.size() / (cpu_seconds() - c0));
+    }
+  }
+
   // Best of three runs each: the machine may be shared, and the best run is the least disturbed.
   double checksum = 0.0;
-  double rate1 = 0.0, rateN = 0.0;
+  double rate1 = 0.0, rateN = 0.0, cpu1 = 0.0, cpuN = 0.0;
   for (int rep = 0; rep < 3; ++rep) {
-    rate1 = std::max(rate1, engine_rate(plan, 1, checksum));
-    rateN = std::max(rateN, engine_rate(plan, threads, checksum));
+    const Rate r1 = engine_rate(plan, 1, checksum);
+    const Rate rN = engine_rate(plan, threads, checksum);
+    rate1 = std::max(rate1, r1.wall);
+    cpu1 = std::max(cpu1, r1.cpu);
+    rateN = std::max(rateN, rN.wall);
+    cpuN = std::max(cpuN, rN.cpu);
   }
   const long rss_small = peak_rss_kb();
   const double efficiency = rateN / (threads * rate1);
 
-  // The same sweep with four times the parameter points: the peak memory must not grow.
+  // The same sweep with 4 and 16 times the parameter points: the peak memory must not grow.
   const SweepSpec big_spec = parse_sweep_spec(bench_spec(4 * kParams, freqs), "bench");
   const Plan big(big_spec, Shard{}, "bench");
   engine_rate(big, threads, checksum);
   const long rss_big = peak_rss_kb();
+  const SweepSpec huge_spec = parse_sweep_spec(bench_spec(16 * kParams, freqs), "bench");
+  const Plan huge(huge_spec, Shard{}, "bench");
+  engine_rate(huge, threads, checksum);
+  const long rss_huge = peak_rss_kb();
 
   const Machine m = detect_machine();
   const double peak = threads * m.ghz * 1e9 * m.flops_per_cycle;
@@ -165,14 +209,25 @@ int run_bench(const std::vector<std::string>& args) {
               threads, rateN, rateN / base_rate);
   std::printf("  parallel efficiency on %d threads                    %11.1f %%\n", threads,
               100.0 * efficiency);
+  std::printf("  CPU-time efficiency on %d threads (CPU s per point, 1 vs %d) %5.1f %%\n",
+              threads, threads, 100.0 * cpuN / cpu1);
+  std::printf("  engine, 1 thread, per CPU second obtained           %12.4g points/s  (CPU share "
+              "%.0f %% of a core)\n", cpu1, 100.0 * rate1 / cpu1);
+  std::printf("  kernel alone (evaluate_named), per CPU second       %12.4g points/s  (engine "
+              "overhead %.1f %%)\n", kernel_cpu_rate, 100.0 * (kernel_cpu_rate / cpu1 - 1.0));
   std::printf("  kernel arithmetic: %.0f flop per mode and point (1 division), %.3g per point\n",
               kFlopsPerMode, flops_per_point);
   std::printf("  achieved %.3g GFLOP/s of a peak %.3g GFLOP/s (%d threads x %.2f GHz x %.0f "
               "flop/cycle, %s): %.1f %% of peak\n",
               achieved / 1e9, peak / 1e9, threads, m.ghz, m.flops_per_cycle, m.isa.c_str(),
               100.0 * achieved / peak);
-  std::printf("  peak memory (RSS): %.1f MB after %.3g points, %.1f MB after %.3g points\n",
-              rss_small / 1024.0, points, rss_big / 1024.0, 4 * points);
+  const double core_peak = m.ghz * 1e9 * m.flops_per_cycle;
+  std::printf("  per CPU second obtained: %.3g GFLOP/s of a core's %.3g GFLOP/s: %.1f %% of peak\n",
+              cpu1 * flops_per_point / 1e9, core_peak / 1e9,
+              100.0 * cpu1 * flops_per_point / core_peak);
+  std::printf("  peak memory (RSS): %.1f MB after %.3g points, %.1f MB after %.3g, %.1f MB after "
+              "%.3g\n", rss_small / 1024.0, points, rss_big / 1024.0, 4 * points,
+              rss_huge / 1024.0, 16 * points);
   double load[1] = {0.0};
   if (getloadavg(load, 1) == 1 && load[0] > threads) {
     std::printf("  note: load average %.1f on %d threads: the machine is shared, rates and "
