@@ -137,7 +137,9 @@ std::string cell_text(const Cell& c, int decimals, bool csv) {
     if (!std::isfinite(*d)) return std::isnan(*d) ? "nan" : (*d > 0 ? "inf" : "-inf");
     char buf[64];
     if (!csv && decimals >= 0) {
-      std::snprintf(buf, sizeof buf, "%.*f", decimals, *d);
+      // no "-0.00" for a value that rounds to zero
+      const double v = std::abs(*d) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *d;
+      std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     } else {
       std::snprintf(buf, sizeof buf, "%.12g", *d);
     }
@@ -164,8 +166,11 @@ void write_csv(std::ostream& os, const ResultTable& table, const nlohmann::json&
   os << "# ringtire " << provenance.value("version", "") << " (" << provenance.value("commit", "")
      << "): " << provenance.value("command", "") << "\n";
   os << "# parameters:";
-  for (const auto& [k, v] : provenance["parameters"].items()) {
-    os << " " << k << "=" << v.dump() << provenance["parameter_units"].value(k, "");
+  for (const auto& info : param_table()) {
+    const auto& v = provenance["parameters"][info.key];
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.12g", v.get<double>());
+    os << " " << info.key << "=" << buf << " [" << info.unit << "]";
   }
   os << "\n";
   if (!provenance["settings"].empty()) {
