@@ -104,6 +104,7 @@ const std::vector<QuantityKind>& quantity_registry() {
     std::vector<QuantityKind> r;
     add_mode_quantities(r);
     add_frf_quantities(r);
+    add_contact_quantities(r);
     return r;
   }();
   return registry;

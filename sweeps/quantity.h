@@ -132,6 +132,7 @@ const std::vector<QuantityKind>& quantity_registry();
 /// The adapters (one per solver).
 void add_mode_quantities(std::vector<QuantityKind>& registry);
 void add_frf_quantities(std::vector<QuantityKind>& registry);
+void add_contact_quantities(std::vector<QuantityKind>& registry);
 /// "natural_frequencies, lowest_high_set, ..." for messages.
 std::string quantity_kinds_list();
 

@@ -16,6 +16,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "solver/contact.h"
 #include "solver/modes.h"
 #include "sweeps/engine.h"
 #include "sweeps/output.h"
@@ -371,6 +372,39 @@ count = 6
     const double resonance = data.values[0][(n - 1) * 2];  // parts: omega, peak
     EXPECT_NEAR(resonance / omega_n, 1.0, kTolRelative) << "n = " << n;
   }
+}
+
+TEST_F(SweepEngine, ContactQuantityEqualsTheContactSolverCalledDirectly) {
+  const std::string s = spec(R"(
+[base.set]
+lambda = 0.1
+[[axis]]
+param = "Omega"
+values = [0.0, 100.0]
+[[quantity]]
+kind = "contact"
+d0 = [0.01, 0.02]
+modes = 40
+)");
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("c.h5") + " -q").exit_code, 0);
+  const DatasetValues phi_f = read_dataset(path("c.h5"), "quantities/phi_f");
+  const DatasetValues fz = read_dataset(path("c.h5"), "quantities/Fz");
+  ASSERT_EQ(phi_f.dims, (std::vector<unsigned long long>{2, 2}));
+  EXPECT_EQ(read_string_attribute(path("c.h5"), "quantities/Fz", "unit"), "N");
+  TireParams p = preset("bohm");
+  p.lambda = 0.1;
+  const double omegas[] = {0.0, 100.0}, d0s[] = {0.01, 0.02};
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < 2; ++k) {
+      ContactOptions o;
+      o.n_modes = 40;
+      o.Omega_rad_s = omegas[i];
+      const ContactSolution sol = solve_contact_deflection(p, o, d0s[k]);
+      EXPECT_EQ(phi_f.values[i * 2 + k], sol.phi_f_rad);
+      EXPECT_EQ(fz.values[i * 2 + k], sol.Fz_N);
+    }
+  }
+  EXPECT_EQ(read_status(path("c.h5"), "Fz"), (std::vector<std::uint8_t>{0, 0}));
 }
 
 }  // namespace
