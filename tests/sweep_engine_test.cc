@@ -203,9 +203,11 @@ n = [1, 2, 3, 4]
 set = "both"
 )";
 
-/// Starts `ringtire sweep` as a child and SIGKILLs it once its checkpoint has grown past
-/// min_bytes (or lets it finish). Returns true when it was killed.
-bool run_and_kill(const std::string& spec_path, const std::string& out, std::uintmax_t min_bytes) {
+/// Starts `ringtire sweep` as a child and sends it `sig` once its checkpoint has grown past
+/// min_bytes (or lets it finish). Returns true when the signal was sent; `exit_status` is the
+/// child's exit code (or -1 when it died from the signal).
+bool run_and_kill(const std::string& spec_path, const std::string& out, std::uintmax_t min_bytes,
+                  int sig = SIGKILL, int* exit_status = nullptr) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int devnull = ::open("/dev/null", O_WRONLY);
@@ -219,11 +221,15 @@ bool run_and_kill(const std::string& spec_path, const std::string& out, std::uin
   bool killed = false;
   while (true) {
     int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) break;  // finished before the kill
+    if (::waitpid(pid, &status, WNOHANG) == pid) {  // finished before the signal
+      if (exit_status) *exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      break;
+    }
     std::error_code ec;
     if (fs::exists(journal, ec) && fs::file_size(journal, ec) >= min_bytes) {
-      ::kill(pid, SIGKILL);
+      ::kill(pid, sig);
       ::waitpid(pid, &status, 0);
+      if (exit_status) *exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
       killed = true;
       break;
     }
@@ -250,6 +256,20 @@ TEST_F(SweepEngine, ResumeAfterSigkillAtSeveralPointsEqualsAnUninterruptedRun) {
     expect_same_datasets(path("ref.h5"), out, {"quantities/natural_frequencies", "points/EA"});
   }
   EXPECT_GE(killed, 1) << "every run finished before it could be killed";
+}
+
+TEST_F(SweepEngine, SigintExitsCleanlyWithAResumableCheckpoint) {
+  const std::string s = spec(kLongSpec);
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " --threads 1 -q").exit_code, 0);
+  const std::string out = path("int.h5");
+  int status = 0;
+  if (run_and_kill(s, out, 64 + 10 * (3 * 16 * 8 + 3 + 32), SIGINT, &status)) {
+    EXPECT_EQ(status, 130);  // a clean exit, not death by the signal
+    EXPECT_FALSE(fs::exists(out));
+    const auto r = test::run_cli("sweep " + s + " -o " + out + " --resume");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  expect_same_datasets(path("ref.h5"), out, {"quantities/natural_frequencies"});
 }
 
 TEST_F(SweepEngine, Hdf5FileCarriesValuesUnitsAndProvenance) {
