@@ -218,7 +218,7 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
       if (range_only) attr(ds, "role", "range [from, to] of the latin hypercube");
     }
     const auto& shape = plan.design().factorial_shape();
-    if (spec.design == DesignType::factorial) {
+    if (spec.design == DesignType::factorial && !shape.empty()) {
       std::vector<std::string> order;
       for (const Axis& a : spec.axes) {
         if (a.kind != AxisKind::coupled) order.push_back(a.param);

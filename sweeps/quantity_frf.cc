@@ -35,10 +35,14 @@ FrfOptions frf_options(QuantityOptions& o) {
 /// The model of the last point a thread evaluated, rebuilt when the point changes.
 class FrfCache final : public QuantityWorkspace {
  public:
-  const FrfModel& model(const PointContext& pt, const FrfOptions& base) {
+  /// tolerance > 0: N from choose_modes over the whole grid (so every block of the point gets
+  /// the same N, whichever thread evaluates it).
+  const FrfModel& model(const PointContext& pt, const FrfOptions& base, double tolerance,
+                        std::span<const double> grid) {
     if (!model_ || point_ != pt.index) {
       FrfOptions o = base;
       o.Omega_rad_s = pt.point->Omega_rad_s;
+      if (tolerance > 0.0) o.modes = choose_modes(pt.point->params, o, grid, tolerance);
       ws_.reset();
       model_ = std::make_unique<FrfModel>(pt.point->params, o);
       ws_ = std::make_unique<FrfWorkspace>(*model_);
@@ -106,7 +110,7 @@ class FrfQuantity final : public Quantity {
   Status evaluate(const PointContext& pt, QuantityWorkspace& w, std::size_t begin,
                   std::size_t end, std::span<double> out) const override {
     auto& cache = static_cast<FrfCache&>(w);
-    const FrfModel& model = cache.model(pt, opt_);
+    const FrfModel& model = cache.model(pt, opt_, tolerance_, grid_);
     const std::size_t nf = fns_.size();
     // std::complex<double> is layout-compatible with double[2] ([complex.numbers]).
     auto* values = reinterpret_cast<std::complex<double>*>(out.data());
@@ -123,6 +127,9 @@ class FrfQuantity final : public Quantity {
   std::vector<const FunctionInfo*> fns_;
   Motion motion_;
   std::vector<double> grid_;
+
+ public:
+  double tolerance_ = 0.0;
 };
 
 std::unique_ptr<Quantity> build_frf(QuantityOptions& o) {
@@ -137,8 +144,10 @@ std::unique_ptr<Quantity> build_frf(QuantityOptions& o) {
   auto fns = resolve(o, names, f);
   // Dataset names: the function names, prefixed with the quantity's own name when one is given.
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
-  return std::make_unique<FrfQuantity>(f, std::move(fns), motion, o.spec().frequencies_rad_s,
-                                       prefix);
+  auto q = std::make_unique<FrfQuantity>(f, std::move(fns), motion, o.spec().frequencies_rad_s,
+                                         prefix);
+  q->tolerance_ = o.spec().model.modes_tolerance;
+  return q;
 }
 
 class FrfPeaks final : public Quantity {
@@ -175,7 +184,7 @@ class FrfPeaks final : public Quantity {
   Status evaluate(const PointContext& pt, QuantityWorkspace& w, std::size_t, std::size_t,
                   std::span<double> out) const override {
     auto& cache = static_cast<FrfCache&>(w);
-    const FrfModel& model = cache.model(pt, opt_);
+    const FrfModel& model = cache.model(pt, opt_, tolerance_, grid_);
     cache.magnitude.resize(grid_.size());
     std::complex<double> v;
     const FunctionInfo* const fns[1] = {fn_};
@@ -206,6 +215,9 @@ class FrfPeaks final : public Quantity {
   std::size_t count_;
   bool res_ = true, anti_ = true;
   std::vector<double> grid_;
+
+ public:
+  double tolerance_ = 0.0;
 };
 
 std::unique_ptr<Quantity> build_frf_peaks(QuantityOptions& o) {
@@ -219,9 +231,11 @@ std::unique_ptr<Quantity> build_frf_peaks(QuantityOptions& o) {
   const std::string which = o.choice("which", "both", {"both", "resonance", "antiresonance"});
   if (o.spec().frequencies_rad_s.size() < 3) o.fail("needs a frequency grid of at least 3 points");
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
-  return std::make_unique<FrfPeaks>(f, fns.front(), motion, static_cast<std::size_t>(count),
-                                    which != "antiresonance", which != "resonance",
-                                    o.spec().frequencies_rad_s, prefix);
+  auto q = std::make_unique<FrfPeaks>(f, fns.front(), motion, static_cast<std::size_t>(count),
+                                      which != "antiresonance", which != "resonance",
+                                      o.spec().frequencies_rad_s, prefix);
+  q->tolerance_ = o.spec().model.modes_tolerance;
+  return q;
 }
 
 }  // namespace

@@ -248,7 +248,8 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
 void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
   const toml::table* model = r.table(root, "model", "");
   if (model == nullptr) return;
-  r.check_keys(*model, "[model]", {"ring", "wheel", "pressure", "frame", "Omega", "modes", "damping", "tail"});
+  r.check_keys(*model, "[model]", {"ring", "wheel", "pressure", "frame", "Omega", "modes", "damping", "tail",
+                               "modes_tolerance"});
   auto parse_enum = [&](const char* key, auto parse, auto& field) {
     if (const auto s = r.string(*model, key, "model")) {
       try {
@@ -274,6 +275,13 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
       r.fail(*model->get("damping"), "model.damping '" + *d + "' is not one of: thesis, relative");
     }
     spec.model.damping = *d;
+  }
+  if (const auto tol = r.number(*model, "modes_tolerance", "model", "-")) {
+    if (!(*tol > 0.0) || *tol > 0.1) {
+      r.fail(*model->get("modes_tolerance"), "model.modes_tolerance = " + number_text(*tol) +
+                                                 " is out of range: allowed (0, 0.1]");
+    }
+    spec.model.modes_tolerance = *tol;
   }
   if (const toml::node* t = model->get("tail")) {
     if (!t->is_boolean()) r.fail(*t, "model.tail must be true or false");

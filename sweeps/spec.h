@@ -66,6 +66,9 @@ struct ModelSpec {
   int modes = 100;           ///< number of ring modes N in the transfer sums
   std::string damping = "thesis";  ///< transfer functions: "thesis" (Eq. 4.9) or "relative"
   bool tail = true;          ///< transfer functions: add the residual of the orders n > N
+  /// transfer functions: when > 0, N is chosen per point (doubling from 8) until the functions
+  /// change by at most this fraction of their maximum over the grid (overrides modes) [-]
+  double modes_tolerance = 0.0;
 };
 
 struct SweepSpec {

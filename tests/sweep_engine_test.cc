@@ -18,6 +18,7 @@
 
 #include "solver/contact.h"
 #include "solver/modes.h"
+#include "solver/transfer.h"
 #include "sweeps/engine.h"
 #include "sweeps/output.h"
 #include "sweeps/spec.h"
@@ -425,6 +426,38 @@ modes = 40
     }
   }
   EXPECT_EQ(read_status(path("c.h5"), "Fz"), (std::vector<std::uint8_t>{0, 0}));
+}
+
+TEST_F(SweepEngine, ModesToleranceChoosesTheNumberOfModesPerPointAsChooseModesDoes) {
+  // No axes: a single point (the base); N from the tolerance, not from `modes`.
+  const std::string s = spec(R"(
+[model]
+modes = 5
+modes_tolerance = 1e-4
+[frequency]
+unit = "Hz"
+lin = { from = 5, to = 300, count = 200 }
+[[quantity]]
+kind = "frf"
+function = "H22"
+)");
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("t.h5") + " -q").exit_code, 0);
+  const DatasetValues v = read_dataset(path("t.h5"), "quantities/H22");
+  ASSERT_EQ(v.dims, (std::vector<unsigned long long>{1, 200}));
+  const SweepSpec sp = parse_sweep_spec(slurp(s), s);
+  FrfOptions o;
+  o.modes = choose_modes(sp.base, o, sp.frequencies_rad_s, 1e-4);
+  EXPECT_GT(o.modes, 5);
+  const FrfModel model(sp.base, o);
+  FrfWorkspace ws(model);
+  const auto fns = resolve_functions({"H22"}, o);
+  for (std::size_t i : {std::size_t{0}, std::size_t{99}, std::size_t{199}}) {
+    std::complex<double> h;
+    evaluate_named(model, ws, sp.frequencies_rad_s[i], fns, ringtire::Quantity::receptance,
+                   std::span(&h, 1));
+    EXPECT_EQ(v.values[2 * i], h.real());
+    EXPECT_EQ(v.values[2 * i + 1], h.imag());
+  }
 }
 
 }  // namespace
