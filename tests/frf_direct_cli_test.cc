@@ -1,0 +1,85 @@
+// `ringtire frf --solver direct`: the CLI path of the finite-difference solver against the modal
+// extensible-ring functions (a second formulation), and its option checks.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tests/test_support.h"
+
+namespace ringtire {
+namespace {
+
+using ::testing::HasSubstr;
+using test::run_cli;
+
+// Second-order scheme on 1440 points against the modal sum, undamped, away from resonances:
+// docs/direct-solver.md measures agreement within 5e-4 below 500 rad/s.
+constexpr double kDirectVsModalRelTol = 2e-3;
+
+TEST(FrfDirectCli, DirectSolverAgreesWithTheModalExtensibleRing) {
+  const std::string common =
+      " --damping 0 --freq-unit rad/s --freq 20:200:4:lin --functions H11,H22,H33,H44,Ha1,Hb1,Hg1"
+      " --format csv";
+  const auto direct = run_cli("frf --solver direct --grid 1440" + common);
+  const auto modal = run_cli("frf --ring extensible" + common);
+  ASSERT_EQ(direct.exit_code, 0) << direct.err;
+  ASSERT_EQ(modal.exit_code, 0) << modal.err;
+  const auto d = test::parse_csv(direct.out);
+  const auto m = test::parse_csv(modal.out);
+  ASSERT_EQ(d.header, m.header);
+  ASSERT_EQ(d.rows.size(), 4u);
+  for (std::size_t c = 2; c < d.header.size(); c += 2) {
+    double scale = 0.0;
+    for (std::size_t i = 0; i < m.rows.size(); ++i) {
+      scale = std::max(scale, std::hypot(m.num(i, m.header[c]), m.num(i, m.header[c + 1])));
+    }
+    for (std::size_t i = 0; i < d.rows.size(); ++i) {
+      const double dr = d.num(i, d.header[c]) - m.num(i, m.header[c]);
+      const double di = d.num(i, d.header[c + 1]) - m.num(i, m.header[c + 1]);
+      EXPECT_LT(std::hypot(dr, di), kDirectVsModalRelTol * scale) << d.header[c] << " row " << i;
+    }
+  }
+  EXPECT_THAT(direct.out, HasSubstr("solver=direct"));
+}
+
+TEST(FrfDirectCli, FinitePatchFunctionsAreFiniteAndTheStaticStiffnessPositive) {
+  const auto r = run_cli(
+      "frf --solver direct --grid 360 --contact-patch -12,12 --freq 0.5:0.5:1 --format csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto t = test::parse_csv(r.out);
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_GT(t.num(0, "patch_Fz_re"), 0.0);  // the road pushes the fixed axle up
+  EXPECT_NEAR(t.num(0, "patch_Z_re"), -1.0, 0.05);  // free axle follows the road (W is down)
+}
+
+struct BadDirect {
+  std::string args;
+  std::string message;
+};
+class FrfDirectCliBadInput : public ::testing::TestWithParam<BadDirect> {};
+
+TEST_P(FrfDirectCliBadInput, ExitsWithCode2AndSaysWhy) {
+  const auto r = run_cli(GetParam().args);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr(GetParam().message));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Options, FrfDirectCliBadInput,
+    ::testing::Values(
+        BadDirect{"frf --solver fem", "--solver 'fem' is not one of: modal, direct"},
+        BadDirect{"frf --solver direct --ring inextensible", "extensible ring"},
+        BadDirect{"frf --solver direct --damping-model thesis", "thesis damping"},
+        BadDirect{"frf --solver direct --modes 50", "--modes applies to --solver modal only"},
+        BadDirect{"frf --solver direct --points 0,-90", "--points applies to --solver modal"},
+        BadDirect{"frf --solver direct --contact-patch auto", "needs --deflection"},
+        BadDirect{"frf --solver direct --contact-patch 5", "PHI_F,PHI_R"},
+        BadDirect{"frf --solver direct --contact-patch -5,5 --functions H22",
+                  "not a finite-patch function"},
+        BadDirect{"frf --solver direct --functions T11", "not available with --solver direct"},
+        BadDirect{"frf --contact-patch -5,5", "--contact-patch applies to --solver direct only"}));
+
+}  // namespace
+}  // namespace ringtire
