@@ -2,6 +2,8 @@
 // assembly sum, the identities of Section 6.5, the poles against Table 3.2, the truncation and its
 // tail correction against long sums, the extensible ring against its in-extensible limit, the two
 // damping models against the rigid-body limit.
+#include "solver/transfer.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -9,7 +11,7 @@
 #include <functional>
 #include <numbers>
 
-#include "solver/transfer.h"
+#include "solver/modes.h"
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -63,16 +65,25 @@ TEST(TransferMatrix, ContactPointMatrixIsTheGeneralMatrixAtMinus90Degrees) {
   o.tail = false;
   const auto ref = transfer_by_assembly(p, o, 900.0);
   // Eq. (6.12): the zero pattern of H
-  for (const auto& [i, j] : std::vector<std::pair<int, int>>{
-           {0, 4}, {1, 2}, {1, 3}, {2, 1}, {2, 3}, {2, 4}, {3, 1}, {3, 2}, {3, 4}, {4, 0}, {4, 2},
-           {4, 3}}) {
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{{0, 4},
+                                                             {1, 2},
+                                                             {1, 3},
+                                                             {2, 1},
+                                                             {2, 3},
+                                                             {2, 4},
+                                                             {3, 1},
+                                                             {3, 2},
+                                                             {3, 4},
+                                                             {4, 0},
+                                                             {4, 2},
+                                                             {4, 3}}) {
     // zero up to cos(-pi/2) = 6e-17 in double precision
     EXPECT_LT(std::abs(h.T(i, j)), 1e-15 * h.T.norm()) << i << "," << j;
     EXPECT_LT(std::abs(ref.T(i, j)), 1e-15 * h.T.norm()) << i << "," << j;
   }
 }
 
-// ---- Section 6.5 identities ----------------------------------------------------------------------
+// ---- Section 6.5 identities ---------------------------------------------------------------------
 
 // The identities are exact in the model; both sides come from the same sums, so only rounding.
 constexpr double kTolIdentity = 1e-14;
@@ -105,23 +116,27 @@ TEST(FreeSystem, H12VanishesWithoutRotation) {
 
 TEST(FreeSystem, TIsReciprocalAtRestAndTransposesWithReversedSpeed) {
   const TireParams p = preset("bohm");
-  for (const double Omega : {0.0, 80.0}) {
-    FrfOptions a, b;
-    a.phi_rad = 35.0 * kDeg;
-    a.phi0_rad = -70.0 * kDeg;
-    b.phi_rad = a.phi0_rad;
-    b.phi0_rad = a.phi_rad;
-    a.Omega_rad_s = Omega;
-    b.Omega_rad_s = -Omega;  // T(phi, phi0; Omega) = T(phi0, phi; -Omega)^T
-    for (const double w : {50.0, 800.0, 2200.0}) {
-      const Matrix5c Ta = eval(p, a, w).T;
-      const Matrix5c Tb = eval(p, b, w).T;
-      EXPECT_LT(rel(Ta, Tb.transpose()), kTolIdentity * 10) << "Omega " << Omega << " w " << w;
+  for (const auto ring : {RingType::inextensible, RingType::extensible}) {
+    for (const double Omega : {0.0, 80.0}) {
+      FrfOptions a, b;
+      a.ring = b.ring = ring;
+      a.phi_rad = 35.0 * kDeg;
+      a.phi0_rad = -70.0 * kDeg;
+      b.phi_rad = a.phi0_rad;
+      b.phi0_rad = a.phi_rad;
+      a.Omega_rad_s = Omega;
+      b.Omega_rad_s = -Omega;  // T(phi, phi0; Omega) = T(phi0, phi; -Omega)^T
+      for (const double w : {50.0, 800.0, 2200.0}) {
+        const Matrix5c Ta = eval(p, a, w).T;
+        const Matrix5c Tb = eval(p, b, w).T;
+        EXPECT_LT(rel(Ta, Tb.transpose()), kTolIdentity * 10)
+            << to_string(ring) << " Omega " << Omega << " w " << w;
+      }
     }
   }
 }
 
-// ---- poles ---------------------------------------------------------------------------------------
+// ---- poles --------------------------------------------------------------------------------------
 
 // Golden-section search for the maximum of f on [a, b].
 double arg_max(const std::function<double(double)>& f, double a, double b) {
@@ -159,9 +174,10 @@ double peak_near(const TireParams& p, const FrfOptions& o, int row, int col, dou
     evaluate_transfer(model, ws, w, t);
     return std::abs(t.T(row, col));
   };
-  // coarse scan (the peak half-width is lambda omega ~ 0.01 rad/s), then refine
+  // coarse scan (the peak half-width is lambda omega ~ 0.01 rad/s), then refine; +-0.3 rad/s
+  // keeps the n = 4 forward peak (597.25 rad/s at Omega = 100) apart from the n = 1 (597.83)
   double best = guess, best_v = 0.0;
-  for (double w = guess - 1.0; w <= guess + 1.0; w += 0.002) {
+  for (double w = guess - 0.3; w <= guess + 0.3; w += 0.002) {
     const double v = mag(w);
     if (v > best_v) {
       best_v = v;
@@ -188,8 +204,9 @@ TEST(FreeSystemPoles, H33AndH44PeakAtTheFreeWheelFrequenciesOfTable32) {
 }
 
 TEST(FreeSystemPoles, H22PeaksAtTheNonRotatingFrequenciesOfOrdersTwoToFour) {
-  // Table 3.2 rows n >= 2 are the model without the pressure follower term (ERRATA 1); they are
-  // rotating-frame frequencies, the non-rotating ones are omega' = omega - n Omega (Eq. 3.24).
+  // Table 3.2 rows n >= 2 are the model without the pressure follower term (docs/errata.md entry
+  // 1); they are rotating-frame frequencies, the non-rotating ones are omega' = omega - n Omega
+  // (Eq. 3.24).
   const auto ref = test::read_reference_csv("table_3_2_natural_frequencies.csv");
   TireParams p = preset("bohm");
   p.lambda = kLambdaSmall;
@@ -211,7 +228,80 @@ TEST(FreeSystemPoles, H22PeaksAtTheNonRotatingFrequenciesOfOrdersTwoToFour) {
   EXPECT_EQ(checked, 12);
 }
 
-// ---- truncation and the tail correction ----------------------------------------------------------
+// The modes code (Ch. 3, an eigen-solver of Eq. 3.11) and these receptances share only the
+// coefficients of ring_coefficients.h; with lambda -> 0 the peaks sit at its eigenvalues.
+constexpr double kTolModes = 0.005;  // rad/s, a fraction of the peak width at lambda = 1e-5
+
+TEST(FreeSystemPoles, PeaksAgreeWithTheModesSolverInTheNonRotatingDefinition) {
+  TireParams p = preset("bohm");
+  p.lambda = kLambdaSmall;
+  for (const auto ring : {RingType::inextensible, RingType::extensible}) {
+    for (const double Omega : {0.0, 100.0}) {
+      FrfOptions o;
+      o.ring = ring;
+      o.Omega_rad_s = Omega;
+      ModeOptions mo;
+      mo.ring = ring;
+      mo.frame = Frame::nonrotating;  // Eq. (3.24)
+      for (int n = 0; n <= 4; ++n) {
+        // n = 0 enters theta_r (H33), n = 1 the wheel (H44), n >= 2 the treadband (H22)
+        const int k = n == 0 ? 2 : (n == 1 ? 3 : 1);
+        for (const auto& f : natural_frequencies(p, mo, n, Omega)) {
+          if (f.set != FrequencySet::low) continue;
+          if (n <= 1 && f.branch == Branch::backward) continue;  // same magnitude at Omega = 0
+          if (n <= 1 && Omega != 0.0 && ring == RingType::extensible) continue;
+          const double w = std::abs(f.omega_rad_s);
+          EXPECT_NEAR(peak_near(p, o, k, k, w), w, kTolModes)
+              << to_string(ring) << " n " << n << " Omega " << Omega << " " << to_string(f.branch);
+        }
+      }
+    }
+  }
+}
+
+TEST(ExtensibleRing, MatricesAreThoseOfTheModesSolver) {
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.ring = RingType::extensible;
+  o.Omega_rad_s = 70.0;
+  o.modes = 4;
+  o.tail = false;
+  const FrfModel m(p, o);
+  ModeOptions mo;
+  mo.ring = RingType::extensible;
+  for (const auto& e : m.ext_) {
+    if (e.n < 0) continue;  // modal_block covers n >= 0
+    const auto b = modal_block(p, mo, e.n, o.Omega_rad_s);
+    const int s = e.size;
+    const double scale = b.K.norm();
+    EXPECT_LT((b.M - e.M.topLeftCorner(s, s)).norm(), 1e-15 * scale) << e.n;
+    EXPECT_LT((b.C - cdouble(0.0, 1.0) * e.G.topLeftCorner(s, s)).norm(), 1e-15 * scale) << e.n;
+    EXPECT_LT((b.K - e.K.topLeftCorner(s, s)).norm(), 1e-15 * scale) << e.n;
+  }
+}
+
+TEST(ModalMatrices, RotatingFrameFormHasTheNaturalFrequenciesOfTheModesSolver) {
+  // Section 4.1 (the form Chapter 5 uses): the undamped P(w) = -w^2 M + j w G + K of Eq. (4.3) is
+  // singular at the rotating-frame natural frequencies of the in-extensible ring with a free wheel.
+  TireParams p = preset("bohm");
+  p.lambda = 0.0;
+  const double Omega = 100.0;
+  ModeOptions mo;  // in-extensible, free wheel, follower term, rotating frame
+  for (int n = 0; n <= 4; ++n) {
+    const auto mm =
+        modal_matrices(p, PressureTerm::follower, Frame::rotating, DampingModel::thesis, n, Omega);
+    for (const auto& f : natural_frequencies(p, mo, n, Omega)) {
+      if (f.set != FrequencySet::low) continue;
+      const double w = f.omega_rad_s;
+      const Eigen::MatrixXcd P = -w * w * mm.M.cast<cdouble>() +
+                                 cdouble(0.0, w) * mm.G.cast<cdouble>() + mm.K.cast<cdouble>();
+      const double smin = Eigen::JacobiSVD<Eigen::MatrixXcd>(P).singularValues().minCoeff();
+      EXPECT_LT(smin, 1e-9 * mm.K.norm()) << "n " << n << " w " << w;
+    }
+  }
+}
+
+// ---- truncation and the tail correction ---------------------------------------------------------
 
 FrfOptions long_sum(FrfOptions o) {
   o.modes = 20000;
@@ -271,14 +361,28 @@ TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGr
   const TireParams p = preset("bohm");
   std::vector<double> grid;
   for (int i = 0; i < 1000; ++i) grid.push_back(2.0 * kPi * std::pow(500.0, i / 999.0));
-  for (const double Omega : {0.0, 100.0}) {
+  struct Setting {
+    RingType ring;
+    double Omega;
+  };
+  for (const auto& [ring, Omega] :
+       {Setting{RingType::inextensible, 0.0}, Setting{RingType::inextensible, 100.0},
+        Setting{RingType::extensible, 100.0}}) {
     FrfOptions o;
+    o.ring = ring;
     o.Omega_rad_s = Omega;
     std::vector<const FunctionInfo*> fns;
     for (const auto& f : function_table()) {
       if (f.kind != FunctionKind::free_t) fns.push_back(&f);
     }
-    const FrfModel fast(p, o), ref(p, long_sum(o));
+    // the extensible reference: 4000 orders with its own tail (the plain extensible H11 converges
+    // only as 1/N, so a plain sum would be a poor reference)
+    FrfOptions r = long_sum(o);
+    if (ring == RingType::extensible) {
+      r.modes = 4000;
+      r.tail = true;
+    }
+    const FrfModel fast(p, o), ref(p, r);
     FrfWorkspace wf(fast), wr(ref);
     std::vector<double> peak(fns.size()), err(fns.size());
     std::vector<cdouble> a(fns.size()), b(fns.size());
@@ -292,7 +396,8 @@ TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGr
     }
     for (std::size_t j = 0; j < fns.size(); ++j) {
       if (peak[j] == 0.0) continue;  // identically zero at Omega = 0 (H12, Ha2, ...)
-      EXPECT_LT(err[j], kTolDefault * peak[j]) << fns[j]->name << " Omega " << Omega;
+      EXPECT_LT(err[j], kTolDefault * peak[j])
+          << fns[j]->name << " " << to_string(ring) << " Omega " << Omega;
     }
   }
 }
@@ -321,7 +426,36 @@ TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
   EXPECT_THROW(choose_modes(p, o, grid, 0.0), InputError);
 }
 
-// ---- extensible ring -----------------------------------------------------------------------------
+TEST(Parallel, ThreadsWithTheirOwnWorkspacesGiveTheSerialBits) {
+  // The sweep engine's use: one immutable model, one workspace per thread, one slot per point.
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.Omega_rad_s = 100.0;
+  const FrfModel model(p, o);
+  const auto fns = resolve_functions({"H11", "H22", "Hb1", "Hg1"}, o);
+  const int n_points = 400;
+  const std::size_t nf = fns.size();
+  std::vector<cdouble> serial(n_points * nf), parallel(serial.size());
+  {
+    FrfWorkspace ws(model);
+    for (int k = 0; k < n_points; ++k) {
+      evaluate_named(model, ws, 10.0 + 7.5 * k, fns, Quantity::receptance,
+                     std::span<cdouble>(serial.data() + k * nf, nf));
+    }
+  }
+#pragma omp parallel num_threads(2)
+  {
+    FrfWorkspace ws(model);
+#pragma omp for schedule(static)
+    for (int k = 0; k < n_points; ++k) {
+      evaluate_named(model, ws, 10.0 + 7.5 * k, fns, Quantity::receptance,
+                     std::span<cdouble>(parallel.data() + k * nf, nf));
+    }
+  }
+  EXPECT_EQ(serial, parallel);
+}
+
+// ---- extensible ring ----------------------------------------------------------------------------
 
 TEST(ExtensibleRing, ConvergesToTheInextensibleRingAsOneOverEA) {
   TireParams p = preset("bohm");
@@ -362,7 +496,7 @@ TEST(ExtensibleRing, KeepsTheIsotropyIdentitiesAtFiniteEA) {
   }
 }
 
-// ---- damping models ------------------------------------------------------------------------------
+// ---- damping models -----------------------------------------------------------------------------
 
 // At 1 rad/s the free wheel's flexible modes (>= 385 rad/s) add ~1e-5 of the rigid-body term.
 constexpr double kTolRigidBody = 1e-3;
@@ -376,7 +510,8 @@ TEST(DampingModels, RelativeDampingGivesTheRigidBodyReceptanceOfTheFreeWheel) {
   const cdouble h44 = eval(p, o, w).T(3, 3);
   const double rigid = -1.0 / (M * w * w);
   EXPECT_LT(std::abs(h44 - rigid) / std::abs(rigid), kTolRigidBody);
-  // the thesis's dampers to ground: damping-dominated, about -7e-5 - 2.4e-3 j m/N (ERRATA remark)
+  // the thesis's dampers to ground: damping-dominated, about -7e-5 - 2.4e-3 j m/N (docs/errata.md
+  // entry T6)
   o.damping = DampingModel::thesis;
   const cdouble t44 = eval(p, o, w).T(3, 3);
   EXPECT_GT(std::abs(t44 - rigid), 0.9 * std::abs(rigid));
@@ -398,7 +533,7 @@ TEST(DampingModels, AgreeForTheRingOrdersAboveOne) {
   }
 }
 
-// ---- status and quantities -----------------------------------------------------------------------
+// ---- status and quantities ----------------------------------------------------------------------
 
 TEST(Status, AnExactRigidBodyPoleIsReportedNotThrown) {
   const TireParams p = preset("bohm");
