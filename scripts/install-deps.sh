@@ -24,9 +24,11 @@ for p in "${packages[@]}"; do
   fi
 done
 
+here="$(cd "$(dirname "$0")" && pwd)"
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+  # the headless browser and xmllint for the check of the HTML report
+  exec "$here/install-browser.sh"
 fi
 
 echo "install-deps: installing ${missing[*]}"
@@ -37,3 +39,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 apt-get install -y -q --no-install-recommends "${missing[@]}"
+"$here/install-browser.sh"
