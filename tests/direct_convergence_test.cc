@@ -114,18 +114,7 @@ TEST(DirectConvergence, NonRotatingBohmTireConvergesAtSecondOrder) {
 }
 
 TEST(DirectConvergence, RandomParameterSetConvergesAtSecondOrder) {
-  std::mt19937 rng(20261213);
-  std::uniform_real_distribution<double> f(0.7, 1.4);
-  TireParams p = preset("bohm");
-  p.R *= f(rng);
-  p.rhoA *= f(rng);
-  p.m *= f(rng);
-  p.Ir *= f(rng);
-  p.EI *= f(rng);
-  p.EA *= f(rng);
-  p.kw *= f(rng);
-  p.kv *= f(rng);
-  p.p0 *= f(rng);
+  TireParams p = test::random_tire(20261213);
   p.lambda = 0.03;
   check_convergence({"random Omega=60", p, 60.0, {200.0, 600.0}}, kAll);
 }

@@ -21,6 +21,7 @@
 #include "solver/direct.h"
 #include "solver/synthesis.h"
 #include "solver/transfer.h"
+#include "tests/direct_reference.h"
 
 namespace ringtire {
 namespace {
@@ -105,18 +106,7 @@ TEST(DirectModal, BothSolversAgreeOnTheRotatingBohmTire) {
 }
 
 TEST(DirectModal, BothSolversAgreeOnARandomParameterSet) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> f(0.7, 1.4);
-  TireParams p = preset("bohm");
-  p.R *= f(rng);
-  p.rhoA *= f(rng);
-  p.m *= f(rng);
-  p.Ir *= f(rng);
-  p.EI *= f(rng);
-  p.EA *= f(rng);
-  p.kw *= f(rng);
-  p.kv *= f(rng);
-  p.p0 *= f(rng);
+  TireParams p = test::random_tire(7);
   p.lambda = 0.0;
   compare("random Omega=70", p, 70.0, {60.0, 150.0, 420.0, 650.0});
 }

@@ -9,6 +9,7 @@
 #include <array>
 #include <complex>
 #include <numbers>
+#include <random>
 
 #include <Eigen/Dense>
 
@@ -22,6 +23,16 @@ using H5 = std::array<std::array<cd, 5>, 5>;
 
 /// The ring's 2x2 operator of harmonic n at space-fixed frequency omega, without the foundation
 /// (which couples to the wheel and is added separately).
+/// The bohm tire with R, rhoA, m, Ir, EI, EA, kw, kv, p0 each scaled by a factor drawn uniformly
+/// from [0.7, 1.4] with the given seed: a reproducible "random parameter set".
+inline TireParams random_tire(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> f(0.7, 1.4);
+  TireParams p = preset("bohm");
+  for (double* v : {&p.R, &p.rhoA, &p.m, &p.Ir, &p.EI, &p.EA, &p.kw, &p.kv, &p.p0}) *v *= f(rng);
+  return p;
+}
+
 inline Eigen::Matrix2cd ring_operator(const TireParams& p, PressureTerm pressure, double Omega,
                                       const DirectDamping& dmp, int n, double omega) {
   const ExtensibleStiffness k = extensible_stiffness(p, pressure, n, Omega);  // Eq. (3.3)
