@@ -1,5 +1,6 @@
 // Transfer-function quantities (thesis Ch. 6 and 7) from solver/transfer.h and synthesis.h:
-//   frf        any named function of `ringtire frf` (free H.., Case I/II/III Ha1 .. Hg3) on the
+//   frf        any named function of `ringtire frf` (free H.., Case I/II/III Ha1 .. Hg3, and
+//              T11 .. T55 between two treadband points with points = "PHI,PHI0" [deg]) on the
 //              frequency grid, complex; several functions of one model are evaluated together
 //              (one n-series sum per frequency) and written as one dataset each
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
@@ -8,6 +9,8 @@
 #include <complex>
 #include <limits>
 #include <memory>
+#include <numbers>
+#include <string>
 
 #include "solver/transfer.h"
 #include "sweeps/peaks.h"
@@ -29,6 +32,31 @@ FrfOptions frf_options(QuantityOptions& o) {
   f.damping = parse_damping_model(m.damping);
   f.modes = m.modes;
   f.tail = m.tail;
+  if (o.has("points")) {
+    // points = "PHI,PHI0" [deg]: T(phi, phi0) of Eq. (6.11) instead of the contact point, as
+    // `ringtire frf --points`; the T11 .. T55 names then apply.
+    const std::string text = o.text("points", "");
+    const auto comma = text.find(',');
+    double phi = NAN;
+    double phi0 = NAN;
+    try {
+      std::size_t used = 0;
+      if (comma != std::string::npos) {
+        phi = std::stod(text.substr(0, comma), &used);
+        if (used != comma) phi = NAN;
+        const std::string second = text.substr(comma + 1);
+        phi0 = std::stod(second, &used);
+        if (used != second.size()) phi0 = NAN;
+      }
+    } catch (const std::exception&) {
+      phi = NAN;
+    }
+    if (!std::isfinite(phi) || !std::isfinite(phi0)) {
+      o.fail("points = \"" + text + "\" must be two angles \"PHI,PHI0\" in degrees");
+    }
+    f.phi_rad = phi * std::numbers::pi / 180.0;
+    f.phi0_rad = phi0 * std::numbers::pi / 180.0;
+  }
   return f;
 }
 

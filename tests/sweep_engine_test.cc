@@ -9,7 +9,9 @@
 #include <csignal>
 #include <fcntl.h>
 #include <cstring>
+#include <complex>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
@@ -458,6 +460,63 @@ function = "H22"
     EXPECT_EQ(v.values[2 * i], h.real());
     EXPECT_EQ(v.values[2 * i + 1], h.imag());
   }
+}
+
+}  // namespace
+}  // namespace ringtire::sweeps
+
+namespace ringtire::sweeps {
+namespace {
+
+TEST_F(SweepEngine, TreadbandTransferFunctionsAtGivenPointsEqualTheSolverCalledDirectly) {
+  // points = "PHI,PHI0" selects T(phi, phi0) of Eq. (6.11), as `ringtire frf --points`.
+  const std::string s = spec(R"(
+[model]
+modes = 30
+[[axis]]
+param = "Omega"
+values = [0.0, 80.0]
+[frequency]
+unit = "rad/s"
+lin = { from = 100, to = 900, count = 5 }
+[[quantity]]
+kind = "frf"
+functions = ["T22", "T21"]
+points = "0,-90"
+)");
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("t.h5") + " -q").exit_code, 0);
+  const DatasetValues t22 = read_dataset(path("t.h5"), "quantities/T22");
+  ASSERT_TRUE(t22.is_complex);
+  ASSERT_EQ(t22.values.size(), 2u * 5u * 2u);
+  const double omegas[] = {0.0, 80.0};
+  for (int i = 0; i < 2; ++i) {
+    FrfOptions o;
+    o.modes = 30;
+    o.Omega_rad_s = omegas[i];
+    o.phi_rad = 0.0;
+    o.phi0_rad = -0.5 * std::numbers::pi;
+    const FrfModel model(preset("bohm"), o);
+    FrfWorkspace ws(model);
+    const auto fns = resolve_functions({"T22"}, o);
+    for (int k = 0; k < 5; ++k) {
+      std::complex<double> v;
+      evaluate_named(model, ws, 100.0 + 200.0 * k, fns, ringtire::Quantity::receptance, {&v, 1});
+      EXPECT_EQ(t22.values[(i * 5 + k) * 2], v.real()) << i << " " << k;
+      EXPECT_EQ(t22.values[(i * 5 + k) * 2 + 1], v.imag()) << i << " " << k;
+    }
+  }
+  const std::string bad = spec(R"(
+[frequency]
+unit = "rad/s"
+lin = { from = 100, to = 900, count = 5 }
+[[quantity]]
+kind = "frf"
+function = "T22"
+points = "zero"
+)", "bad.toml");
+  const auto r = test::run_cli("sweep " + bad + " -o " + path("b.h5") + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("PHI,PHI0"));
 }
 
 }  // namespace
