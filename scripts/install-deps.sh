@@ -14,6 +14,7 @@ packages=(
   libhdf5-dev                # sweep output
   libgnuplot-iostream-dev gnuplot-nox
   libkainjow-mustache-dev    # HTML report templates
+  chromium libxml2-utils     # headless browser and xmllint for the check of the HTML report
   python3-h5py               # the test that h5py reads sweep output (the users' reader)
 )
 
@@ -24,11 +25,9 @@ for p in "${packages[@]}"; do
   fi
 done
 
-here="$(cd "$(dirname "$0")" && pwd)"
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  # the headless browser and xmllint for the check of the HTML report
-  exec "$here/install-browser.sh"
+  exit 0
 fi
 
 echo "install-deps: installing ${missing[*]}"
@@ -39,4 +38,3 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 apt-get install -y -q --no-install-recommends "${missing[@]}"
-"$here/install-browser.sh"

@@ -4,7 +4,7 @@
 #
 #   tests/browser/check_report.sh REPORT_DIR [SCREENSHOT.png]
 #
-# Needs Debian's chromium (scripts/install-browser.sh) and xmllint (libxml2-utils).
+# Needs Debian's chromium (scripts/install-deps.sh) and xmllint (libxml2-utils).
 set -euo pipefail
 
 dir=${1:?usage: check_report.sh REPORT_DIR [SCREENSHOT.png]}
@@ -13,7 +13,7 @@ page="$dir/index.html"
 fail() { echo "check_report: FAIL: $*" >&2; exit 1; }
 
 [ -f "$page" ] || fail "$page does not exist"
-command -v chromium >/dev/null || fail "chromium is not installed (scripts/install-browser.sh)"
+command -v chromium >/dev/null || fail "chromium is not installed (scripts/install-deps.sh)"
 
 # Every image the page names exists and is not empty.
 images=$(grep -o '<img src="[^"]*"' "$page" | sed 's/<img src="//; s/"$//' || true)
@@ -34,7 +34,7 @@ done
 
 # Well-formed markup: the report is written as polyglot HTML5 (void elements closed), so an
 # XML parser finds any unclosed or misnested tag. (xmllint's HTML parser predates HTML5.)
-command -v xmllint >/dev/null || fail "xmllint is not installed (scripts/install-browser.sh)"
+command -v xmllint >/dev/null || fail "xmllint is not installed (scripts/install-deps.sh)"
 if ! errors=$(xmllint --noout "$page" 2>&1) || [ -n "$errors" ]; then
   fail "malformed HTML: $(echo "$errors" | head -5)"
 fi
