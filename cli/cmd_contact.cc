@@ -54,6 +54,7 @@ std::vector<Quantity> quantities(const ContactSolution& s) {
 int run_contact(const std::vector<std::string>& args) {
   po::options_description desc("options");
   add_common_options(desc);
+  add_pressure_term_option(desc);
   desc.add_options()
       ("deflection", po::value<double>(), "tire deflection d0 [m], 0 < d0 < R + tau")
       ("load", po::value<double>(), "vertical axle load Fz [N], > 0 (instead of --deflection)")
@@ -61,8 +62,6 @@ int run_contact(const std::vector<std::string>& args) {
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("modes", po::value<int>()->default_value(ContactOptions{}.n_modes),
        "number of ring modes N [-], 2..500")
-      ("pressure-term", po::value<std::string>()->default_value("follower"),
-       "inflation-pressure term in k_n: follower or omitted")
       ("profile", po::value<std::string>(),
        "write q, w, v around the ring to this CSV file (phi_rad,q_N_per_m,w_m,v_m)")
       ("profile-points", po::value<int>()->default_value(1440),
@@ -86,7 +85,7 @@ int run_contact(const std::vector<std::string>& args) {
   ContactOptions opt;
   opt.Omega_rad_s = vm["speed"].as<double>();
   opt.n_modes = vm["modes"].as<int>();
-  opt.pressure = parse_pressure_term(vm["pressure-term"].as<std::string>());
+  opt.pressure = read_pressure_term(vm);
   const int profile_points = vm["profile-points"].as<int>();
   if (profile_points < 2 || profile_points > 1000000) {
     throw InputError("--profile-points " + std::to_string(profile_points) +

@@ -99,14 +99,13 @@ std::string fmt(double v, const char* spec) {
 int run_estimate(const std::vector<std::string>& args) {
   po::options_description desc("ringtire estimate options");
   add_common_options(desc);
+  add_pressure_term_option(desc);
   desc.add_options()
       ("measured", po::value<std::string>()->required(),
        "measured fixed-wheel natural frequencies at Omega = 0: n:f_hz pairs (\"0:69,5:186,6:216\") "
        "or a CSV file with columns n,f_hz [Hz]")
       ("use", po::value<std::string>(),
        "orders used in the fit, e.g. 0,5,6 (default: all measured); the others are compared only")
-      ("pressure-term", po::value<std::string>()->default_value("follower"),
-       "inflation-pressure term of Eq. (8.3): follower or omitted")
       ("max-condition", po::value<double>()->default_value(EstimateOptions{}.max_condition),
        "largest accepted condition number of the (column-equilibrated) estimation matrix");
   po::variables_map vm;
@@ -136,7 +135,7 @@ int run_estimate(const std::vector<std::string>& args) {
     if (use.empty() || use.count(m.n)) fit.push_back(m);
   }
   EstimateOptions opt;
-  opt.pressure = parse_pressure_term(vm["pressure-term"].as<std::string>());
+  opt.pressure = read_pressure_term(vm);
   opt.max_condition = vm["max-condition"].as<double>();
   if (!(opt.max_condition >= 1.0)) {
     throw InputError("--max-condition must be >= 1 (got " + fmt(opt.max_condition, "%g") + ")");

@@ -207,7 +207,7 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   DirectOptions dopt;
   dopt.grid = vm["grid"].as<int>();
   dopt.Omega_rad_s = vm["speed"].as<double>();
-  dopt.pressure = parse_pressure_term(vm["pressure-term"].as<std::string>());
+  dopt.pressure = read_pressure_term(vm);
   if (damping == DampingModel::relative) dopt.damping = relative_damping(common.params);
   dopt.validate();
 
@@ -367,6 +367,7 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
 int run_frf(const std::vector<std::string>& args) {
   po::options_description desc("frf options");
   add_common_options(desc);
+  add_pressure_term_option(desc);
   desc.add_options()("speed", po::value<double>()->default_value(0.0),
                      "rotating speed Omega [rad/s]")(
       "damping", po::value<double>(),
@@ -383,8 +384,6 @@ int run_frf(const std::vector<std::string>& args) {
       "no-tail", "switch off the residual correction of the orders n > N")(
       "ring", po::value<std::string>()->default_value("inextensible"),
       "inextensible (the thesis's, EA -> inf) or extensible (finite EA)")(
-      "pressure-term", po::value<std::string>()->default_value("follower"),
-      "the inflation-pressure follower term in k_n: follower or omitted")(
       "functions", po::value<std::string>(),
       "comma-separated names (default: the 13 H functions, or T11,T12,T21,T22 with --points)")(
       "points", po::value<std::string>(),
@@ -423,7 +422,7 @@ int run_frf(const std::vector<std::string>& args) {
   opt.Omega_rad_s = vm["speed"].as<double>();
   opt.damping = parse_damping_model(vm["damping-model"].as<std::string>());
   opt.ring = parse_ring_type(vm["ring"].as<std::string>());
-  opt.pressure = parse_pressure_term(vm["pressure-term"].as<std::string>());
+  opt.pressure = read_pressure_term(vm);
   opt.tail = vm.count("no-tail") == 0;
   if (vm.count("points")) {
     const auto pts = parse_number_list(vm["points"].as<std::string>(), "--points");

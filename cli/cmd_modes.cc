@@ -168,6 +168,7 @@ int run_table_32(const CommonOptions& common) {
 int run_modes(const std::vector<std::string>& args) {
   po::options_description desc("ringtire modes options");
   add_common_options(desc);
+  add_pressure_term_option(desc);
   desc.add_options()
       ("speed", po::value<std::string>()->default_value("0"),
        "rotating speed Omega [rad/s], comma-separated list (e.g. 0,50,100)")
@@ -176,8 +177,6 @@ int run_modes(const std::vector<std::string>& args) {
        "ring model: inextensible (EA -> infinity, Eq. 3.28) or extensible (finite EA, Eq. 3.11)")
       ("wheel", po::value<std::string>()->default_value("free"),
        "wheel: free (x, z, theta_r DOFs) or fixed")
-      ("pressure-term", po::value<std::string>()->default_value("follower"),
-       "inflation-pressure follower term -p0 b/R (1 - n^2) in k_n: follower or omitted")
       ("frame", po::value<std::string>()->default_value("rotating"),
        "definition of the natural frequency: rotating (thesis) or nonrotating, "
        "omega' = omega - n Omega (Eq. 3.24)")
@@ -209,7 +208,7 @@ int run_modes(const std::vector<std::string>& args) {
   ModesSettings s;
   s.opt.ring = parse_ring_type(vm["ring"].as<std::string>());
   s.opt.wheel = parse_wheel_type(vm["wheel"].as<std::string>());
-  s.opt.pressure = parse_pressure_term(vm["pressure-term"].as<std::string>());
+  s.opt.pressure = read_pressure_term(vm);
   s.opt.frame = parse_frame(vm["frame"].as<std::string>());
   s.n_max = vm["n-max"].as<int>();
   if (s.n_max < 0 || s.n_max > kMaxOrder) {

@@ -31,6 +31,16 @@ void add_common_options(po::options_description& desc) {
       ("output,o", po::value<std::string>(), "output file (default: standard output)");
 }
 
+void add_pressure_term_option(po::options_description& desc) {
+  desc.add_options()("pressure-term", po::value<std::string>()->default_value("follower"),
+                     "inflation-pressure follower term -p0 b/R (1 - n^2) in k_n: follower or "
+                     "omitted (docs/errata.md, entry 1)");
+}
+
+PressureTerm read_pressure_term(const po::variables_map& vm) {
+  return parse_pressure_term(vm["pressure-term"].as<std::string>());
+}
+
 bool parse_command_line(const std::vector<std::string>& args, const po::options_description& desc,
                         po::variables_map& vm, const std::string& usage,
                         const std::string& details,

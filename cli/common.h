@@ -40,6 +40,10 @@ bool parse_command_line(const std::vector<std::string>& args, const po::options_
                         po::variables_map& vm, const std::string& usage,
                         const std::string& details = "",
                         const po::positional_options_description* positional = nullptr);
+/// Adds --pressure-term follower|omitted (the follower term -p0 b/R (1 - n^2) of k_n).
+void add_pressure_term_option(po::options_description& desc);
+/// The value of --pressure-term.
+PressureTerm read_pressure_term(const po::variables_map& vm);
 /// Builds the parameters (preset, file, --set) and the output settings; validates everything.
 CommonOptions read_common_options(const po::variables_map& vm);
 
