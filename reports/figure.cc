@@ -23,7 +23,21 @@ const FigureSpec* find_figure(const std::string& id) {
   return nullptr;
 }
 
+std::string figure_sweep_file(const FigureSpec& f, std::size_t k) {
+  return "fig-" + f.id + ".sweep" + (k == 0 ? std::string() : "-" + std::to_string(k + 1)) +
+         ".toml";
+}
+
+sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
+                                    const std::vector<Assignment>& extra) {
+  sweeps::SweepSpec s = sweeps::parse_sweep_spec(f.engine_sweeps.at(k), figure_sweep_file(f, k));
+  for (const auto& [key, v] : extra) set_param(s.base, key, v);
+  s.base.validate();
+  return s;
+}
+
 TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& extra) {
+  if (!f.engine_sweeps.empty()) return figure_sweep_spec(f, 0, extra).base;
   if (f.sweep) return sweep_base(*f.sweep, extra);
   TireParams p = preset(f.preset);
   for (const auto& [k, v] : extra) set_param(p, k, v);
@@ -32,6 +46,16 @@ TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& ext
 }
 
 FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads) {
+  if (!f.engine_sweeps.empty()) {
+    std::vector<sweeps::SweepResult> results;
+    TireParams base;
+    for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
+      const sweeps::SweepSpec spec = figure_sweep_spec(f, k, extra);
+      if (k == 0) base = spec.base;
+      results.push_back(sweeps::run_in_memory(spec, threads));
+    }
+    return f.from_sweeps(results, base);
+  }
   if (f.custom) return f.custom(extra);
   FigureData d;
   d.table = run_sweep(*f.sweep, extra, threads);

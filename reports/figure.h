@@ -14,6 +14,7 @@
 
 #include "reports/data_table.h"
 #include "reports/sweep_spec.h"
+#include "sweeps/memory.h"
 
 namespace ringtire::report {
 
@@ -82,9 +83,17 @@ struct FigureSpec {
   std::vector<std::pair<std::string, std::string>> settings;  ///< model settings shown
   std::vector<std::string> swept;  ///< parameter keys that are axes (marked in the table)
 
-  /// Data source, exactly one of: a sweep (plot curves derived from its columns), a custom
-  /// computation, or a reason why it is not yet computed.
+  /// Data source, exactly one of: engine sweeps (below), a natural-frequency sweep (plot curves
+  /// derived from its columns), a custom computation, or a reason why it is not yet computed.
   std::optional<SweepSpec> sweep;
+  /// Engine sweeps: specs in the TOML of `ringtire sweep` (docs/sweeps.md), run by the sweep
+  /// engine with the report's --set applied to their [base], and written beside the figure as
+  /// fig-ID.sweep.toml (fig-ID.sweep-2.toml, ...) so that `ringtire sweep` reruns them. from_sweeps
+  /// turns the results (in spec order) into the figure's table and plots; `base` is the first
+  /// spec's base point.
+  std::vector<std::string> engine_sweeps;
+  std::function<FigureData(const std::vector<sweeps::SweepResult>& results, const TireParams& base)>
+      from_sweeps;
   std::function<FigureData(const std::vector<Assignment>& extra)> custom;
   std::string pending;
 
@@ -104,6 +113,13 @@ FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& ex
 
 /// The parameters a figure is computed with (its preset, overrides and --set).
 TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& extra);
+
+/// Engine sweep k of a figure as run: its TOML parsed (source name fig-ID.sweep.toml), with
+/// `extra` applied to the base point. InputError for a bad spec or override.
+sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
+                                    const std::vector<Assignment>& extra);
+/// The file name of engine sweep k: "fig-3.1a.sweep.toml", "fig-3.1a.sweep-2.toml", ...
+std::string figure_sweep_file(const FigureSpec& f, std::size_t k);
 
 // Registration of the chapters (figures_ch*.cc).
 void add_chapter3_figures(std::vector<FigureSpec>& out);

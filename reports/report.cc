@@ -316,6 +316,23 @@ ReportResult run_report(const ReportOptions& o) {
                to_csv(r.data.table, provenance(o, "figure " + f.id + ": " + f.caption +
                                                       (f.panel.empty() ? "" : "; " + f.panel),
                                                f.preset, &p, s)));
+    // The engine sweeps behind the figure, so that `ringtire sweep` reruns them.
+    for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
+      std::string text = "# The sweep behind figure " + f.id + " of ringtire report ";
+      text += kVersion;
+      text += ": ringtire sweep " + figure_sweep_file(f, k) + " -o data.h5\n";
+      if (!o.extra.empty()) {
+        text += "# The report ran it with --set";
+        for (const auto& [key, v] : o.extra) {
+          char buf[40];
+          std::snprintf(buf, sizeof buf, "%.17g", v);
+          text += " " + key + "=" + buf;
+        }
+        text += " applied to [base].\n";
+      }
+      text += f.engine_sweeps[k];
+      write_file(work / figure_sweep_file(f, k), text);
+    }
   }
   for (const auto& t : res.tables) {
     write_file(work / ("table-" + t.id + ".csv"),
@@ -408,6 +425,11 @@ ReportResult run_report(const ReportOptions& o) {
       fd.set("svg", stem + ".svg");
       fd.set("png", stem + ".png");
       fd.set("csv", stem + ".csv");
+      mu::data specs{mu::data::type::list};
+      for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
+        specs.push_back(mu::data{"file", figure_sweep_file(f, k)});
+      }
+      fd.set("sweeps", specs);
     } else if (r.status == "not yet computed") {
       ++n_pending;
       fd.set("pending", r.message);
