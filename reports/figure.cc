@@ -24,8 +24,13 @@ const FigureSpec* find_figure(const std::string& id) {
 }
 
 std::string figure_sweep_file(const FigureSpec& f, std::size_t k) {
-  return "fig-" + f.id + ".sweep" + (k == 0 ? std::string() : "-" + std::to_string(k + 1)) +
-         ".toml";
+  std::string name = "fig-" + f.id + ".sweep";
+  if (k > 0) {
+    name += '-';
+    name += std::to_string(k + 1);
+  }
+  name += ".toml";
+  return name;
 }
 
 sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
