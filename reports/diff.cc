@@ -1,6 +1,9 @@
 #include "reports/diff.h"
 
 #include <algorithm>
+#include <boost/iostreams/copy.hpp>
+#include <boost/iostreams/filter/gzip.hpp>
+#include <boost/iostreams/filtering_stream.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,10 +26,25 @@ namespace mu = kainjow::mustache;
 
 namespace {
 
+bool is_gzip(const fs::path& p) { return p.extension() == ".gz"; }
+
+/// The text of a data file; a .csv.gz file is decompressed.
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + p.string() + "'");
   std::ostringstream ss;
-  ss << in.rdbuf();
+  if (is_gzip(p)) {
+    try {
+      boost::iostreams::filtering_istream z;
+      z.push(boost::iostreams::gzip_decompressor());
+      z.push(in);
+      boost::iostreams::copy(z, ss);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("'" + p.string() + "' is not a valid gzip file: " + e.what());
+    }
+  } else {
+    ss << in.rdbuf();
+  }
   return ss.str();
 }
 
@@ -82,10 +100,20 @@ bool has_manifest_complete(const fs::path& dir) {
   }
 }
 
-std::set<std::string> csv_files(const fs::path& dir) {
-  std::set<std::string> out;
+/// The data files of a folder by their CSV name: NAME.csv, or NAME.csv.gz (a compressed
+/// baseline). InputError when both exist for one name.
+std::map<std::string, fs::path> csv_files(const fs::path& dir) {
+  std::map<std::string, fs::path> out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.is_regular_file() && e.path().extension() == ".csv") out.insert(e.path().filename());
+    if (!e.is_regular_file()) continue;
+    std::string name = e.path().filename().string();
+    const bool gz = name.size() > 7 && name.compare(name.size() - 7, 7, ".csv.gz") == 0;
+    if (gz) name.resize(name.size() - 3);
+    if (!gz && e.path().extension() != ".csv") continue;
+    if (!out.emplace(name, e.path()).second) {
+      throw InputError("'" + dir.string() + "' holds both " + name + " and " + name +
+                       ".gz: keep one");
+    }
   }
   return out;
 }
@@ -196,7 +224,7 @@ DiffResult diff_reports(const std::string& baseline_dir, const std::string& new_
   }
   const bool complete = has_manifest_complete(new_dir);
   DiffResult res;
-  for (const auto& f : base_files) {
+  for (const auto& [f, base_path] : base_files) {
     if (!new_files.count(f)) {
       FileDiff d;
       d.file = f;
@@ -206,10 +234,9 @@ DiffResult diff_reports(const std::string& baseline_dir, const std::string& new_
       res.files.push_back(d);
       continue;
     }
-    res.files.push_back(diff_csv(f, slurp(fs::path(baseline_dir) / f),
-                                 slurp(fs::path(new_dir) / f), o));
+    res.files.push_back(diff_csv(f, slurp(base_path), slurp(new_files.at(f)), o));
   }
-  for (const auto& f : new_files) {
+  for (const auto& [f, new_path] : new_files) {
     if (base_files.count(f)) continue;
     FileDiff d;
     d.file = f;
@@ -228,6 +255,8 @@ std::string write_diff_html(const DiffResult& result, const std::string& baselin
   std::string problems;
   mu::data rows{mu::data::type::list};
   mu::data overlays{mu::data::type::list};
+  const auto base_files = csv_files(baseline_dir);
+  const auto new_files = csv_files(new_dir);
   for (const auto& f : result.files) {
     mu::data r;
     r.set("file", f.file);
@@ -245,10 +274,19 @@ std::string write_diff_html(const DiffResult& result, const std::string& baselin
     const bool changed = f.status == "REGRESSION" || f.status == "within tolerance";
     if (!changed || f.file.rfind("fig-", 0) != 0) continue;
     // Overlay: every data column over the first (or the row number when that is not monotone).
-    const fs::path bpath = fs::absolute(fs::path(baseline_dir) / f.file);
-    const fs::path npath = fs::absolute(fs::path(new_dir) / f.file);
+    if (!base_files.count(f.file) || !new_files.count(f.file)) continue;
+    // gnuplot reads plain CSV: a compressed file is plotted from a copy beside the page.
+    auto plain = [&](const fs::path& p, const std::string& tag) {
+      if (!is_gzip(p)) return fs::absolute(p);
+      const fs::path copy = out / (tag + "-" + f.file);
+      std::ofstream(copy, std::ios::binary) << slurp(p);
+      return copy;
+    };
     DataTable t;
+    fs::path bpath, npath;
     try {
+      bpath = plain(base_files.at(f.file), "baseline");
+      npath = plain(new_files.at(f.file), "new");
       t = parse_data_csv(slurp(npath), f.file);
     } catch (const std::exception& e) {
       problems += f.file + ": " + e.what() + "\n";

@@ -2,10 +2,12 @@
 // comparison rules on small hand-made series.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "reports/diff.h"
+#include "solver/params.h"
 #include "tests/test_support.h"
 
 namespace ringtire::report {
@@ -50,6 +52,26 @@ TEST(ReportDiff, CountsAFigureMissingFromACompleteReportAsARegression) {
   std::ofstream(fresh + "/fig-1.csv") << "x,y\n1,2\n";
   const auto r = diff_reports(base, fresh, {});
   EXPECT_EQ(r.regressions, 1);
+}
+
+TEST(ReportDiff, ReadsACompressedBaselineLikeThePlainFile) {
+  const std::string base = temp_dir("report-diff-gz-base");
+  const std::string fresh = temp_dir("report-diff-gz-new");
+  std::ofstream(base + "/fig-1.csv") << "x,y\n1,2\n2,5\n";
+  std::ofstream(fresh + "/fig-1.csv") << "x,y\n1,2\n2,5\n";
+  std::ofstream(fresh + "/fig-2.csv") << "x,y\n1,2\n";
+  ASSERT_EQ(std::system(("gzip -9n " + base + "/fig-1.csv").c_str()), 0);
+  std::ofstream(base + "/fig-2.csv.gz") << "x,y\n1,2\n";  // not gzip data
+  EXPECT_THROW(diff_reports(base, fresh, {}), std::runtime_error);
+  fs::remove(base + "/fig-2.csv.gz");
+  std::ofstream(base + "/fig-2.csv") << "x,y\n1,3\n";
+  const auto r = diff_reports(base, fresh, {});
+  ASSERT_EQ(r.files.size(), 2u);
+  EXPECT_EQ(r.files[0].file, "fig-1.csv");
+  EXPECT_EQ(r.files[0].status, "same");
+  EXPECT_EQ(r.files[1].status, "REGRESSION");  // a plain file beside compressed ones still counts
+  std::ofstream(base + "/fig-1.csv") << "x,y\n1,2\n";  // now both fig-1.csv and fig-1.csv.gz
+  EXPECT_THROW(diff_reports(base, fresh, {}), InputError);
 }
 
 TEST(ReportDiff, RejectsAFolderThatDoesNotExist) {
