@@ -2,8 +2,13 @@
 //   natural_frequencies  omega_n of the chosen orders, sets and branches          [rad/s]
 //   lowest_high_set      the lowest high-set (extensional) natural frequency,
 //                        min over n = 0..n_max of |omega| (Section 3.4.2, docs/errata.md) [rad/s]
+//   mode_shape           the radial and tangential displacement w, v of one natural mode at
+//                        `points` angles around the ring, Eqs. (3.22)/(3.23), normalized as
+//                        natural_mode() (largest ring amplitude 1) [-]
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include "solver/modes.h"
 #include "sweeps/quantity.h"
@@ -164,6 +169,99 @@ std::unique_ptr<Quantity> build_lowest_high_set(QuantityOptions& o) {
   return std::make_unique<LowestHighSet>(opt, n_max);
 }
 
+class ModeShape final : public Quantity {
+ public:
+  ModeShape(ModeOptions opt, int n, FrequencySet set, Branch branch, int points,
+            const std::string& name)
+      : opt_(opt), n_(n), set_(set), branch_(branch), points_(points) {
+    const std::string what = std::string(" of the mode n = ") + std::to_string(n) + ", " +
+                             to_string(set) + " set, " + to_string(branch) + " (" +
+                             to_string(opt_.ring) + " ring, " + to_string(opt_.wheel) +
+                             " wheel, t = 0, largest ring amplitude 1)";
+    parts.push_back({name + "_w", "1", "radial displacement w" + what});
+    parts.push_back({name + "_v", "1", "tangential displacement v" + what});
+    unit = parts.front().unit;
+    description = parts.front().description;
+    // The angles of sample_mode_shape(): theta_i = 2 pi i / (points - 1), i = 0..points-1.
+    for (int i = 0; i < points; ++i) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "theta_rad=%.17g", 2.0 * std::numbers::pi * i / (points - 1));
+      columns.push_back(buf);
+    }
+  }
+  std::size_t size() const override { return 2 * static_cast<std::size_t>(points_); }
+  double flops_per_entry() const override { return 2e4 / points_ + 50; }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<NoWorkspace>();
+  }
+
+  Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
+                  std::span<double> out) const override {
+    const auto fail = [&] {
+      for (std::size_t e = begin; e < end; ++e) out[e - begin] = std::numeric_limits<double>::quiet_NaN();
+      return Status::failed;
+    };
+    SampledShape shape;
+    try {
+      // The root must exist exactly once, as for natural_frequencies.
+      int found = 0;
+      NaturalFrequency root;
+      for (const auto& r :
+           natural_frequencies(pt.point->params, opt_, n_, pt.point->Omega_rad_s)) {
+        if (r.set == set_ && r.branch == branch_) {
+          root = r;
+          ++found;
+        }
+      }
+      if (found != 1) return fail();
+      const NaturalMode mode =
+          natural_mode(pt.point->params, opt_, n_, pt.point->Omega_rad_s, root);
+      shape = sample_mode_shape(mode, points_);
+    } catch (const std::exception&) {
+      return fail();
+    }
+    // Entry e belongs to part e % 2 (w, v) at angle e / 2.
+    for (std::size_t e = begin; e < end; ++e) {
+      const std::size_t i = e / 2;
+      out[e - begin] = e % 2 == 0 ? shape.w[i] : shape.v[i];
+    }
+    for (std::size_t e = begin; e < end; ++e) {
+      if (!std::isfinite(out[e - begin])) return Status::singular;
+    }
+    return Status::ok;
+  }
+
+ private:
+  ModeOptions opt_;
+  int n_;
+  FrequencySet set_;
+  Branch branch_;
+  int points_;
+};
+
+std::unique_ptr<Quantity> build_mode_shape(QuantityOptions& o) {
+  const ModeOptions opt = mode_options(o);
+  const int n = o.integer("n", 2, 0, 1000);
+  const std::string set = o.choice("set", "low", {"low", "high"});
+  const std::string branch = o.choice("branch", "forward", {"forward", "backward"});
+  const int points = o.integer("points", 181, 2, 100000);
+  if (set != "low" && opt.ring != RingType::extensible) {
+    o.fail("set = '" + set + "' needs ring = \"extensible\" (the in-extensible ring has no "
+           "high set)");
+  }
+  const FrequencySet s = set == "low" ? FrequencySet::low : FrequencySet::high;
+  const Branch b = branch == "forward" ? Branch::forward : Branch::backward;
+  // The requested root must exist at the base point (a wrong request is an input error).
+  bool found = false;
+  for (const auto& r : natural_frequencies(o.spec().base, opt, n, o.spec().model.Omega_rad_s)) {
+    found = found || (r.set == s && r.branch == b);
+  }
+  if (!found) {
+    o.fail("the model has no " + set + " " + branch + " root for n = " + std::to_string(n));
+  }
+  return std::make_unique<ModeShape>(opt, n, s, b, points, o.quantity().name);
+}
+
 }  // namespace
 
 void add_mode_quantities(std::vector<QuantityKind>& registry) {
@@ -172,6 +270,9 @@ void add_mode_quantities(std::vector<QuantityKind>& registry) {
                       &build_natural_frequencies});
   registry.push_back({"lowest_high_set", "the lowest high-set natural frequency over n = 0..n_max",
                       &build_lowest_high_set});
+  registry.push_back({"mode_shape",
+                      "w and v of one natural mode at `points` angles around the ring",
+                      &build_mode_shape});
 }
 
 }  // namespace ringtire::sweeps
