@@ -1,7 +1,5 @@
 #include "reports/figure.h"
 
-#include <cmath>
-
 namespace ringtire::report {
 
 const std::vector<FigureSpec>& figure_registry() {
@@ -43,7 +41,6 @@ sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
 
 TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& extra) {
   if (!f.engine_sweeps.empty()) return figure_sweep_spec(f, 0, extra).base;
-  if (f.sweep) return sweep_base(*f.sweep, extra);
   TireParams p = preset(f.preset);
   for (const auto& [k, v] : extra) set_param(p, k, v);
   p.validate();
@@ -61,27 +58,7 @@ FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& ex
     }
     return f.from_sweeps(results, base);
   }
-  if (f.custom) return f.custom(extra);
-  FigureData d;
-  d.table = run_sweep(*f.sweep, extra, threads);
-  Plot p = f.plot;
-  const bool surface = !f.sweep->y_key.empty();
-  p.surface = surface;
-  for (const auto& c : sweep_columns(*f.sweep)) {
-    Curve curve;
-    // Surfaces keep the sign (the negative branch on one side, as Fig. 3.3); curves show the
-    // backward branch as a magnitude, dashed, as Fig. 3.6.
-    const std::string y = surface ? "(column('" + c.name + "'))"
-                                  : "(abs(column('" + c.name + "')))";
-    curve.using_expr = surface ? "1:2:" + y : "1:" + y;
-    curve.title = c.title + (c.backward ? " (−)" : " (+)");
-    curve.style = c.style;
-    curve.dashed = c.backward;
-    curve.thin = c.reference;
-    p.curves.push_back(curve);
-  }
-  d.plots.push_back(p);
-  return d;
+  return f.custom(extra);
 }
 
 }  // namespace ringtire::report

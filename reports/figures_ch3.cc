@@ -67,6 +67,35 @@ double saturation_x(const std::vector<double>& x, const std::vector<double>& y) 
   return x.back();
 }
 
+/// Makes the figure's data come from the sweep engine: the specs of engine_toml(s), their
+/// results assembled by sweep_table(s), and one curve per column (call after f.plot is set).
+void through_engine(FigureSpec& f, const SweepSpec& s) {
+  f.engine_sweeps = engine_toml(s);
+  f.from_sweeps = [s, plot = f.plot](const std::vector<sweeps::SweepResult>& results,
+                                     const TireParams&) {
+    FigureData d;
+    d.table = sweep_table(s, results);
+    Plot p = plot;
+    const bool surface = !s.y_key.empty();
+    p.surface = surface;
+    for (const auto& c : sweep_columns(s)) {
+      Curve curve;
+      // Surfaces keep the sign (the negative branch on one side, as Fig. 3.3); curves show the
+      // backward branch as a magnitude, dashed, as Fig. 3.6.
+      const std::string y = surface ? "(column('" + c.name + "'))"
+                                    : "(abs(column('" + c.name + "')))";
+      curve.using_expr = surface ? "1:2:" + y : "1:" + y;
+      curve.title = c.title + (c.backward ? " (−)" : " (+)");
+      curve.style = c.style;
+      curve.dashed = c.backward;
+      curve.thin = c.reference;
+      p.curves.push_back(curve);
+    }
+    d.plots.push_back(p);
+    return d;
+  };
+}
+
 // ---- Fig. 3.1 -----------------------------------------------------------------------------------
 
 void add_fig_3_1(std::vector<FigureSpec>& out) {
@@ -94,7 +123,6 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
         s.quantities.push_back({"n" + std::to_string(n) + "_inext", "in-extensible limit", n,
                                 FrequencySet::low, inextensible_free(), true, 8, true});
       }
-      f.sweep = s;
       f.plot.xlabel = "extensional stiffness EA [N]";
       f.plot.ylabel = kOmegaLabel;
       f.plot.logx = true;
@@ -159,7 +187,8 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
                  if (t == nullptr) return CheckResult{false, "panel data missing"};
                  const std::string lab = "n" + std::to_string(k) + (low ? "_low" : "_high");
                  infl.push_back(checks::relative_rise(checks::abs_column(*t, fwd(lab))));
-                 detail += " " + num(infl.back());
+                 detail += ' ';
+                 detail += num(infl.back());
                }
                bool ok = true;
                for (std::size_t i = 1; i < infl.size(); ++i) {
@@ -190,6 +219,7 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
           return notes;
         };
       }
+      through_engine(f, s);
       out.push_back(std::move(f));
     }
   }
@@ -208,7 +238,9 @@ CheckResult saturation_widens(const DataTable& t, const std::string& label,
   std::string detail = "EA where the (+) root reaches 99 % of its EA = 1e8 N value:";
   for (const auto& tag : tags) {
     sat.push_back(saturation_x(x, t.column("omega_" + label + "_" + tag + "_fwd_rad_s")));
-    detail += " " + num(sat.back()) + " N";
+    detail += ' ';
+    detail += num(sat.back());
+    detail += " N";
   }
   bool ok = true;
   for (std::size_t i = 1; i < sat.size(); ++i) ok = ok && sat[i] > sat[i - 1];
@@ -241,7 +273,6 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
     s.couplings = {{"kv", "kw", 0.6}};
     const std::string label = low ? "n2_low" : "n2_high";
     s.quantities.push_back({label, "n = 2", 2, set, extensible_free(), true, 0, false});
-    f.sweep = s;
     f.plot.xlabel = "extensional stiffness EA [N]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.logx = true;
@@ -264,11 +295,13 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
                const auto y = checks::abs_column(t, "omega_" + label + "_" + tag + "_fwd_rad_s");
                const double slope = checks::loglog_slope(x, y, x.size() - 21, x.size() - 1);
                ok = ok && std::abs(slope - 0.5) < kTolSlope;
-               detail += " " + num(slope);
+               detail += ' ';
+               detail += num(slope);
              }
              return CheckResult{ok, detail};
            }});
     }
+    through_engine(f, s);
     out.push_back(std::move(f));
   }
 
@@ -291,7 +324,6 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
   s.couplings = {{"kv", "kw", 0.6}};
   s.quantities.push_back({"n3_low", "n = 3", 3, FrequencySet::low, extensible_free(), true, 0,
                           false});
-  f.sweep = s;
   f.plot.xlabel = "EA [N]";
   f.plot.ylabel = "k_w [N/m^2]";
   f.plot.zlabel = "ω_{3i} [rad/s]";
@@ -309,7 +341,8 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
            std::vector<double> xb(x.begin() + b, x.begin() + b + t.block_rows);
            std::vector<double> yb(y.begin() + b, y.begin() + b + t.block_rows);
            sat.push_back(saturation_x(xb, yb));
-           detail += " " + num(sat.back());
+           detail += ' ';
+           detail += num(sat.back());
          }
          bool ok = true;
          for (std::size_t i = 1; i < sat.size(); ++i) ok = ok && sat[i] >= sat[i - 1];
@@ -326,6 +359,7 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
                         return CheckResult{ok, ok ? "all (+) roots > 0, all (−) roots < 0"
                                                   : "a root has the wrong sign"};
                       }});
+  through_engine(f, s);
   out.push_back(std::move(f));
 }
 
@@ -333,9 +367,11 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
 
 void add_fig_3_4(std::vector<FigureSpec>& out) {
   constexpr double kOmega = 50.0;
-  const char letters[] = "abcdef";
-  const int orders[] = {2, 4, 6};
-  for (int k = 0; k < 3; ++k) {
+  const char letters[] = "abcdefghij";
+  // a-f as printed (n = 2, 4, 6); g-j (n = 8, 10) stand for the continuation page, whose panels
+  // the text does not name (docs/report.md).
+  const int orders[] = {2, 4, 6, 8, 10};
+  for (int k = 0; k < 5; ++k) {
     const int n = orders[k];
     for (const FrequencySet set : {FrequencySet::low, FrequencySet::high}) {
       const int panel = 2 * k + (set == FrequencySet::high ? 1 : 0);
@@ -355,7 +391,6 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
       const std::string label = "n" + std::to_string(n) + "_" + set_name(set);
       s.quantities.push_back({label, "n = " + std::to_string(n), n, set, extensible_free(), true,
                               1, false});
-      f.sweep = s;
       f.plot.xlabel = "bending stiffness EI [N m^2]";
       f.plot.ylabel = kOmegaLabel;
       f.plot.logx = true;
@@ -381,12 +416,73 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
              },
              {"3.4a"}});
       }
+      if (n == 10) {
+        // Across all panels of the set: the influence of EI over the plotted range, as the ratio
+        // (last - first) / first of the (+) root, for n = 2, 4, ..., 10.
+        const bool low = set == FrequencySet::low;
+        std::vector<std::string> ids;
+        for (int i = 0; i < 5; ++i) ids.push_back(std::string("3.4") + letters[2 * i + (low ? 0 : 1)]);
+        f.checks.push_back(
+            {low ? "the influence of EI on the low set grows with n: barely for n = 2, a change "
+                   "for n >= 6"
+                 : "for every n the high set changes less with EI than the low set",
+             [ids, low](const DataTable&, const DataLookup& lookup, const TireParams&) {
+               // Same bounds as the check of panel e: "barely" below 10 % over the four decades,
+               // "a change" more than doubling.
+               constexpr double kBarely = 0.10;
+               constexpr double kChanges = 1.0;
+               const auto change = [&](const std::string& id, int order, bool low_set) {
+                 const DataTable* t = lookup(id);
+                 if (t == nullptr) return std::nan("");
+                 const auto y = checks::abs_column(
+                     *t, fwd("n" + std::to_string(order) + (low_set ? "_low" : "_high")));
+                 return (y.back() - y.front()) / y.front();
+               };
+               std::vector<double> r_low;
+               std::vector<double> r_high;
+               std::string detail = std::string("relative change over EI = 0.01..100 N m^2, ") +
+                                    (low ? "low" : "high") + " set, n = 2, 4, 6, 8, 10:";
+               for (int i = 0; i < 5; ++i) {
+                 const int order = 2 * (i + 1);
+                 const std::string low_id = std::string("3.4") + "acegi"[i];
+                 r_low.push_back(change(low_id, order, true));
+                 if (!low) r_high.push_back(change(ids[static_cast<std::size_t>(i)], order, false));
+                 detail += ' ';
+                 detail += num(low ? r_low.back() : r_high.back());
+               }
+               bool ok = true;
+               for (std::size_t i = 0; i < r_low.size(); ++i) {
+                 if (std::isnan(r_low[i]) || (!low && std::isnan(r_high[i]))) {
+                   return CheckResult{false, "panel data missing"};
+                 }
+                 if (low) {
+                   ok = ok && (i == 0 || r_low[i] > r_low[i - 1]);
+                   ok = ok && (i > 0 || r_low[i] < kBarely);
+                   ok = ok && (i < 2 || r_low[i] > kChanges);
+                 } else {
+                   ok = ok && r_high[i] < r_low[i];
+                 }
+               }
+               if (!low) {
+                 detail += "; low set:";
+                 for (double r : r_low) {
+                   detail += ' ';
+                   detail += num(r);
+                 }
+               }
+               return CheckResult{ok, detail};
+             },
+             low ? std::vector<std::string>(ids.begin(), ids.end() - 1)
+                 : std::vector<std::string>{"3.4a", "3.4b", "3.4c", "3.4d", "3.4e", "3.4f",
+                                            "3.4g", "3.4h", "3.4i"}});
+      }
       f.checks.push_back({"the frequencies do not decrease with EI",
                           [label](const DataTable& t, const DataLookup&, const TireParams&) {
                             const auto y = checks::abs_column(t, fwd(label));
                             const bool ok = checks::non_decreasing(y, kTolMonotone);
                             return CheckResult{ok, ok ? "monotone" : "NOT monotone"};
                           }});
+      through_engine(f, s);
       out.push_back(std::move(f));
     }
   }
@@ -415,7 +511,6 @@ void add_fig_3_5(std::vector<FigureSpec>& out) {
     const std::string label = "n" + std::to_string(n) + "_low";
     s.quantities.push_back({label, "n = " + std::to_string(n), n, FrequencySet::low,
                             extensible_free(), true, 0, false});
-    f.sweep = s;
     f.plot.xlabel = "foundation stiffness k_w or k_v [N/m^2]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.logx = true;
@@ -440,6 +535,7 @@ void add_fig_3_5(std::vector<FigureSpec>& out) {
                                   "; rise of (+) over 1e5..2e6 N/m^2: kw " + num(dw) +
                                   " rad/s, kv " + num(dv) + " rad/s"};
          }});
+    through_engine(f, s);
     out.push_back(std::move(f));
   }
 }
@@ -464,7 +560,6 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     const std::string label = "n" + std::to_string(n) + "_low";
     s.quantities.push_back({label, "n = " + std::to_string(n), n, FrequencySet::low,
                             inextensible_free(), true, 1, false});
-    f.sweep = s;
     f.plot.xlabel = "rotating speed Ω [rad/s]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.extra = "set key left top";
@@ -528,6 +623,7 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
                                              : "NOT monotone")};
            }});
     }
+    through_engine(f, s);
     out.push_back(std::move(f));
   }
 }
@@ -544,19 +640,18 @@ void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
     f.panel = "orders n = 1..4, forward (top) and backward (bottom) modes of the low set, "
               "Ω = 50 rad/s, t = 0";
     f.settings = settings(extensible_free(), kOmega);
-    f.custom = [](const std::vector<Assignment>& extra) {
-      SweepSpec base;
-      const TireParams p = sweep_base(base, extra);
-      std::vector<ShapeRequest> req;
-      for (const Branch b : {Branch::forward, Branch::backward}) {
-        for (int n = 1; n <= 4; ++n) {
-          req.push_back({n, FrequencySet::low, b,
-                         "n" + std::to_string(n) + (b == Branch::forward ? "_fwd" : "_bwd"),
-                         "n = " + std::to_string(n) +
-                             (b == Branch::forward ? ", forward" : ", backward")});
-        }
+    std::vector<ShapeRequest> req;
+    for (const Branch b : {Branch::forward, Branch::backward}) {
+      for (int n = 1; n <= 4; ++n) {
+        req.push_back({n, FrequencySet::low, b,
+                       "n" + std::to_string(n) + (b == Branch::forward ? "_fwd" : "_bwd"),
+                       "n = " + std::to_string(n) +
+                           (b == Branch::forward ? ", forward" : ", backward")});
       }
-      return mode_shape_figure(p, extensible_free(), kOmega, req, 2, 4, kPoints);
+    }
+    f.engine_sweeps = {mode_shape_toml(f.preset, {}, extensible_free(), kOmega, req, kPoints)};
+    f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams&) {
+      return mode_shape_data(results.front(), req, 2, 4);
     };
     f.checks.push_back({"shapes of order n = 1..4 have n waves; forward and backward pairs",
                         [](const DataTable& t, const DataLookup&, const TireParams&) {
@@ -583,13 +678,12 @@ void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
     f.panel = "breathing mode (ω_01, high set) and rotational mode (ω_02, low set), n = 0, "
               "Ω = 0";
     f.settings = settings(extensible_free(), 0.0);
-    f.custom = [](const std::vector<Assignment>& extra) {
-      SweepSpec base;
-      const TireParams p = sweep_base(base, extra);
-      const std::vector<ShapeRequest> req = {
-          {0, FrequencySet::high, Branch::forward, "breathing", "breathing mode"},
-          {0, FrequencySet::low, Branch::forward, "rotational", "rotational mode"}};
-      FigureData d = mode_shape_figure(p, extensible_free(), 0.0, req, 1, 2, kPoints);
+    const std::vector<ShapeRequest> req = {
+        {0, FrequencySet::high, Branch::forward, "breathing", "breathing mode"},
+        {0, FrequencySet::low, Branch::forward, "rotational", "rotational mode"}};
+    f.engine_sweeps = {mode_shape_toml(f.preset, {}, extensible_free(), 0.0, req, kPoints)};
+    f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams& p) {
+      FigureData d = mode_shape_data(results.front(), req, 1, 2);
       // Eq. (3.33): the closed forms at Omega = 0, shown for comparison
       const double w01 = std::sqrt((p.EA / (p.R * p.R) - p.p0 * p.b / p.R + p.kw) / p.rhoA);
       const double w02 = std::sqrt((p.Ir + 2 * std::numbers::pi * p.rhoA * std::pow(p.R, 3)) /

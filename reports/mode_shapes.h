@@ -1,13 +1,17 @@
 #pragma once
 // Mode-shape figures (Figs. 3.7, 3.8, 8.3): the ring's radial and tangential displacement of a
 // natural mode sampled around the circumference, Eqs. (3.22)/(3.23), drawn as the deformed ring
-// R (1 + s w) e_r + R s v e_theta over the undeformed one (dimensionless, R = 1).
+// R (1 + s w) e_r + R s v e_theta over the undeformed one (dimensionless, R = 1). The data come
+// from the sweep engine: one `mode_shape` and one `natural_frequencies` quantity per request
+// (docs/sweeps.md), so `ringtire sweep` reproduces them.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "reports/figure.h"
 #include "solver/modes.h"
+#include "sweeps/memory.h"
 
 namespace ringtire::report {
 
@@ -15,12 +19,26 @@ struct ShapeRequest {
   int n = 1;
   FrequencySet set = FrequencySet::low;
   Branch branch = Branch::forward;
-  std::string tag;    ///< column tag: w_<tag>, v_<tag>
+  std::string tag;    ///< column tag: w_<tag>, v_<tag> (letters, digits and _)
   std::string title;  ///< cell title prefix, e.g. "n = 2, forward"
 };
 
-/// Columns theta_rad, then w_<tag>, v_<tag> per request; one multiplot cell per request. A
-/// request whose root does not exist is an InputError (the figure definitions are fixed).
+/// The engine spec of a mode-shape figure: [base] preset and [base.set] `set`, [model] ring,
+/// wheel, pressure, frame and Omega from opt and Omega_rad_s, no axes (one point), and per
+/// request a quantity mode_shape (name = tag; n, set, branch, points) and natural_frequencies
+/// (name = tag_omega) for the cell title.
+std::string mode_shape_toml(const std::string& preset, const std::vector<Assignment>& set,
+                            const ModeOptions& opt, double Omega_rad_s,
+                            const std::vector<ShapeRequest>& requests, int points);
+
+/// The figure from the result of mode_shape_toml(): columns theta_rad, then w_<tag>, v_<tag> per
+/// request; one multiplot cell per request. A missing root is NaN in the table.
+FigureData mode_shape_data(const sweeps::SweepResult& result,
+                           const std::vector<ShapeRequest>& requests, int rows, int cols);
+
+/// The figure for a given parameter set (every parameter of p written to [base.set]), evaluated
+/// by the sweep engine on one thread. A request whose root does not exist is an InputError (the
+/// figure definitions are fixed).
 FigureData mode_shape_figure(const TireParams& p, const ModeOptions& opt, double Omega_rad_s,
                              const std::vector<ShapeRequest>& requests, int rows, int cols,
                              int points);

@@ -1,41 +1,66 @@
 #include "reports/sweep_spec.h"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
-#include <optional>
+#include <stdexcept>
 
 namespace ringtire::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void assign(TireParams& p, double& Omega_rad_s, const std::string& key, double value) {
-  if (key == "Omega") {
-    Omega_rad_s = value;
-  } else {
-    set_param(p, key, value);
-  }
-}
-
-double read(const TireParams& p, double Omega_rad_s, const std::string& key) {
-  return key == "Omega" ? Omega_rad_s : get_param(p, key);
-}
-
 std::string group_tag(const SweepGroup& g) { return g.label.empty() ? "" : "_" + g.label; }
 
-/// The forward and backward roots of one set, NaN where absent.
-std::pair<double, double> pick(const std::vector<NaturalFrequency>& roots, FrequencySet set) {
-  double fwd = kNaN;
-  double bwd = kNaN;
-  for (const auto& r : roots) {
-    if (r.set != set) continue;
-    if (r.branch == Branch::forward && std::isnan(fwd)) fwd = r.omega_rad_s;
-    if (r.branch == Branch::backward && std::isnan(bwd)) bwd = r.omega_rad_s;
+/// One engine spec: a group and the quantities of one pressure term, in the spec's order.
+struct EngineSpec {
+  std::size_t group = 0;
+  PressureTerm pressure = PressureTerm::follower;
+  std::vector<std::size_t> quantities;
+};
+
+/// The engine specs of a sweep, in the order engine_toml() writes them.
+std::vector<EngineSpec> engine_specs(const SweepSpec& spec) {
+  std::vector<EngineSpec> out;
+  for (std::size_t g = 0; g < spec.groups.size(); ++g) {
+    const std::size_t first = out.size();
+    for (std::size_t q = 0; q < spec.quantities.size(); ++q) {
+      const PressureTerm pt = spec.quantities[q].options.pressure;
+      std::size_t k = first;
+      while (k < out.size() && out[k].pressure != pt) ++k;
+      if (k == out.size()) out.push_back({g, pt, {}});
+      out[k].quantities.push_back(q);
+    }
   }
-  return {fwd, bwd};
+  return out;
+}
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+void list_axis(std::string& t, const std::string& param, const std::vector<double>& values) {
+  t += "\n[[axis]]\nparam = " + quoted(param) + "\nvalues = [";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    // Five values a line keeps the file readable.
+    t += (i == 0 ? "" : (i % 5 == 0 ? ",\n  " : ", ")) + toml_number(values[i]);
+  }
+  t += "]\n";
+}
+
+/// The engine's entry label of a root (sweeps/quantity_modes.cc).
+std::string entry_label(int n, FrequencySet set, Branch branch) {
+  return "n=" + std::to_string(n) + " " + to_string(set) + " " + to_string(branch);
 }
 
 }  // namespace
+
+std::string toml_number(double v) {
+  if (!std::isfinite(v)) throw std::invalid_argument("toml_number: not a finite number");
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  std::string s(buf, res.ptr);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
 
 std::vector<double> logspace(double lo, double hi, int n) {
   std::vector<double> v;
@@ -81,62 +106,83 @@ TireParams sweep_base(const SweepSpec& spec, const std::vector<Assignment>& extr
   return p;
 }
 
-DataTable run_sweep(const SweepSpec& spec, const std::vector<Assignment>& extra, int threads) {
-  const TireParams base = sweep_base(spec, extra);
-  const bool surface = !spec.y_key.empty();
-  const std::size_t ny = surface ? spec.y_values.size() : 1;
-  const std::size_t nx = spec.x_values.size();
+std::vector<std::string> engine_toml(const SweepSpec& spec) {
+  std::vector<std::string> out;
+  for (const EngineSpec& e : engine_specs(spec)) {
+    const SweepGroup& g = spec.groups[e.group];
+    const FrequencyQuantity& q0 = spec.quantities[e.quantities.front()];
+    std::string t;
+    if (!g.label.empty()) t += "# group " + g.label + (g.title.empty() ? "" : ": " + g.title) + "\n";
+    t += "[base]\npreset = " + quoted(spec.preset) + "\n";
+    if (!spec.overrides.empty()) {
+      t += "\n[base.set]\n";
+      for (const auto& [k, v] : spec.overrides) t += k + " = " + toml_number(v) + "\n";
+    }
+    t += "\n[model]\nring = " + quoted(to_string(q0.options.ring)) +
+         "\nwheel = " + quoted(to_string(q0.options.wheel)) +
+         "\npressure = " + quoted(to_string(e.pressure)) +
+         "\nframe = " + quoted(to_string(q0.options.frame)) +
+         "\nOmega = " + toml_number(spec.Omega_rad_s) + "\n";
+    // Factorial order is last axis fastest: y (the blocks of a surface) before x.
+    if (!spec.y_key.empty()) list_axis(t, spec.y_key, spec.y_values);
+    for (const auto& [k, v] : g.set) list_axis(t, k, {v});
+    list_axis(t, g.x_key.empty() ? spec.x_key : g.x_key, spec.x_values);
+    for (const auto& c : spec.couplings) {
+      t += "\n[[axis]]\nparam = " + quoted(c.target) + "\ncoupled = { param = " +
+           quoted(c.source) + ", factor = " + toml_number(c.factor) + " }\n";
+    }
+    for (const std::size_t qi : e.quantities) {
+      const FrequencyQuantity& q = spec.quantities[qi];
+      t += "\n[[quantity]]\nkind = \"natural_frequencies\"\nname = " + quoted(q.label) +
+           "\nn = [" + std::to_string(q.n) + "]\nset = " + quoted(to_string(q.set)) +
+           "\nbranch = " + quoted(q.backward ? "both" : "forward") +
+           "\nring = " + quoted(to_string(q.options.ring)) +
+           "\nwheel = " + quoted(to_string(q.options.wheel)) +
+           "\nframe = " + quoted(to_string(q.options.frame)) + "\n";
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
 
+DataTable sweep_table(const SweepSpec& spec, const std::vector<sweeps::SweepResult>& results) {
+  const std::vector<EngineSpec> specs = engine_specs(spec);
+  if (results.size() != specs.size()) {
+    throw std::out_of_range("sweep_table: " + std::to_string(results.size()) +
+                            " results for " + std::to_string(specs.size()) + " specs");
+  }
+  const bool surface = !spec.y_key.empty();
+  const std::size_t rows = spec.x_values.size() * (surface ? spec.y_values.size() : 1);
   DataTable t;
   t.columns.push_back(spec.x_column);
   if (surface) t.columns.push_back(spec.y_column);
   for (const auto& c : sweep_columns(spec)) t.columns.push_back(c.name);
-  t.rows.assign(nx * ny, std::vector<double>(t.columns.size(), kNaN));
-  if (surface) t.block_rows = nx;
+  t.rows.assign(rows, std::vector<double>(t.columns.size(), kNaN));
+  if (surface) t.block_rows = spec.x_values.size();
 
-  auto point = [&](const SweepGroup& g, std::size_t ix, std::size_t iy, TireParams& p,
-                   double& Om) {
-    p = base;
-    Om = spec.Omega_rad_s;
-    for (const auto& [k, v] : g.set) assign(p, Om, k, v);
-    assign(p, Om, g.x_key.empty() ? spec.x_key : g.x_key, spec.x_values[ix]);
-    if (surface) assign(p, Om, spec.y_key, spec.y_values[iy]);
-    for (const auto& cp : spec.couplings) {
-      assign(p, Om, cp.target, cp.factor * read(p, Om, cp.source));
-    }
-  };
-  // Validate every point before the parallel region: set_param throws for a value out of range,
-  // and an exception must not leave an OpenMP loop.
-  for (const auto& g : spec.groups) {
-    for (std::size_t iy = 0; iy < ny; ++iy) {
-      for (std::size_t ix = 0; ix < nx; ++ix) {
-        TireParams p;
-        double Om = 0.0;
-        point(g, ix, iy, p, Om);
-        p.validate();
-      }
-    }
+  const sweeps::SweepResult& r0 = results.front();
+  const std::string x_key = spec.groups.front().x_key.empty() ? spec.x_key
+                                                               : spec.groups.front().x_key;
+  if (r0.points != rows) throw std::out_of_range("sweep_table: point count differs from the spec");
+  const std::size_t ax = r0.axis_index(x_key);
+  for (std::size_t p = 0; p < rows; ++p) {
+    t.rows[p][0] = r0.axis(p, ax);
+    if (surface) t.rows[p][1] = r0.axis(p, r0.axis_index(spec.y_key));
   }
-
-  const long total = static_cast<long>(nx * ny);
-  // Rows are independent and of similar cost; a static schedule keeps the assignment of rows to
-  // threads fixed, and each row is written by exactly one thread.
-#pragma omp parallel for schedule(static) num_threads(threads > 0 ? threads : 1)
-  for (long idx = 0; idx < total; ++idx) {
-    const std::size_t iy = static_cast<std::size_t>(idx) / nx;
-    const std::size_t ix = static_cast<std::size_t>(idx) % nx;
-    auto& row = t.rows[static_cast<std::size_t>(idx)];
-    row[0] = spec.x_values[ix];
-    std::size_t c = 1;
-    if (surface) row[c++] = spec.y_values[iy];
-    for (const auto& g : spec.groups) {
-      TireParams p;
-      double Om = 0.0;
-      point(g, ix, iy, p, Om);
-      for (const auto& q : spec.quantities) {
-        const auto [fwd, bwd] = pick(natural_frequencies(p, q.options, q.n, Om), q.set);
-        row[c++] = fwd;
-        if (q.backward) row[c++] = bwd;
+  // The columns in sweep_columns() order: groups, then quantities, (+) then (-).
+  std::size_t c = surface ? 2 : 1;
+  for (std::size_t g = 0; g < spec.groups.size(); ++g) {
+    for (std::size_t qi = 0; qi < spec.quantities.size(); ++qi) {
+      const FrequencyQuantity& q = spec.quantities[qi];
+      std::size_t k = 0;
+      while (!(specs[k].group == g && specs[k].pressure == q.options.pressure)) ++k;
+      const sweeps::ResultDataset& d = results[k].dataset(q.label);
+      std::vector<Branch> branches = {Branch::forward};
+      if (q.backward) branches.push_back(Branch::backward);
+      for (const Branch b : branches) {
+        const std::size_t e = d.column(entry_label(q.n, q.set, b));
+        for (std::size_t p = 0; p < rows; ++p) t.rows[p][c] = d.at(p, e);
+        ++c;
       }
     }
   }

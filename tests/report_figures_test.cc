@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -12,40 +13,55 @@
 namespace ringtire::report {
 namespace {
 
-/// The figure ids of FIGURES.md: "3.1a-j" -> 3.1a .. 3.1j, "3.4a-f+" -> 3.4a .. 3.4f.
-std::set<std::string> catalog_ids() {
+/// The figure ids of FIGURES.md: "3.1a-j" -> 3.1a .. 3.1j, "3.4a-f+" -> 3.4a .. 3.4f; a "+"
+/// (further panels) records the figure and its last listed panel in `open`.
+struct Catalog {
+  std::set<std::string> ids;
+  std::map<std::string, char> open;
+};
+Catalog read_catalog() {
   std::ifstream in(std::string(RINGTIRE_SHARED_DIR) + "/FIGURES.md");
   EXPECT_TRUE(in.good()) << "FIGURES.md not found";
-  std::set<std::string> ids;
-  const std::regex row(R"(^\| (\d\.\d+)([a-z])?(?:-([a-z]))?\+? \|)");
+  Catalog cat;
+  const std::regex row(R"(^\| (\d\.\d+)([a-z])?(?:-([a-z]))?(\+)? \|)");
   std::string line;
   while (std::getline(in, line)) {
     std::smatch m;
     if (!std::regex_search(line, m, row)) continue;
     if (!m[2].matched) {
-      ids.insert(m[1]);
+      cat.ids.insert(m[1]);
       continue;
     }
     const char last = m[3].matched ? m[3].str()[0] : m[2].str()[0];
-    for (char c = m[2].str()[0]; c <= last; ++c) ids.insert(m[1].str() + c);
+    for (char c = m[2].str()[0]; c <= last; ++c) cat.ids.insert(m[1].str() + c);
+    if (m[4].matched) cat.open[m[1]] = last;
   }
-  ids.insert("5.7");  // named in the catalog's text: "handled as FIGURES.md says"
-  return ids;
+  cat.ids.insert("5.7");  // named in the catalog's text: "handled as FIGURES.md says"
+  return cat;
 }
 
 TEST(ReportRegistry, HoldsEveryFigureOfTheCatalogAndNoOther) {
-  const auto want = catalog_ids();
-  ASSERT_GT(want.size(), 50u);
+  const Catalog cat = read_catalog();
+  ASSERT_GT(cat.ids.size(), 50u);
   std::set<std::string> have;
   for (const auto& f : figure_registry()) {
     EXPECT_TRUE(have.insert(f.id).second) << "duplicate id " << f.id;
+  }
+  // Panels beyond the listed ones only for a "+" figure, continuing its letters without a gap.
+  std::set<std::string> want = cat.ids;
+  for (const auto& [fig, last] : cat.open) {
+    for (char c = static_cast<char>(last + 1); c <= 'z' && have.count(fig + c); ++c) {
+      want.insert(fig + c);
+    }
   }
   EXPECT_EQ(have, want);
 }
 
 TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
   for (const auto& f : figure_registry()) {
-    const int sources = (f.sweep ? 1 : 0) + (f.custom ? 1 : 0) + (f.pending.empty() ? 0 : 1);
+    const int sources = (f.engine_sweeps.empty() ? 0 : 1) + (f.custom ? 1 : 0) +
+                        (f.pending.empty() ? 0 : 1);
+    EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_EQ(sources, 1) << f.id;
     EXPECT_FALSE(f.caption.empty()) << f.id;
   }
