@@ -259,11 +259,13 @@ std::vector<FigureResult> compute_figures(const std::vector<const FigureSpec*>& 
   };
   for (auto& r : results) {
     if (r.status != "computed") continue;
+    // Once per figure: for engine figures it parses the spec (validated above, so no throw).
+    const TireParams params = figure_params(*r.spec, extra);
     for (const auto& c : r.spec->checks) {
       CheckOutcome o;
       o.claim = c.claim;
       try {
-        const CheckResult cr = c.run(r.data.table, lookup, figure_params(*r.spec, extra));
+        const CheckResult cr = c.run(r.data.table, lookup, params);
         o.pass = cr.pass;
         o.detail = cr.detail;
       } catch (const std::exception& e) {

@@ -73,7 +73,8 @@ struct SweepColumn {
   bool reference = false;
 };
 
-/// The columns run_sweep() produces, in order (after the axis columns).
+/// The data columns of the figure, in order (after the axis columns): per group, per quantity,
+/// (+) then (-).
 std::vector<SweepColumn> sweep_columns(const SweepSpec& spec);
 
 /// The base parameters of a sweep: the preset, then the spec's overrides, then `extra` (the
