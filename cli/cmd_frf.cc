@@ -7,6 +7,7 @@
 //   ringtire frf --ring extensible --set EA=6e5 --functions H22 --quantity mobility
 //   ringtire frf --solver direct --grid 720 --functions H22,Hb1 --freq 10:200:20   (cross-check)
 //   ringtire frf --solver direct --contact-patch auto --deflection 0.02           (finite patch)
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -405,7 +406,7 @@ int run_frf(const std::vector<std::string>& args) {
   for (const auto& f : function_table()) {
     if (f.kind == FunctionKind::free_t) continue;
     std::string name = f.name;
-    name.resize(6, ' ');
+    name.resize(std::max<std::size_t>(6, name.size() + 2), ' ');
     details += "  " + name + f.meaning + "  [" + f.unit + "]\n";
   }
   details +=

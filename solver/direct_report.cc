@@ -23,7 +23,7 @@ std::vector<cd> modal_values(const FrfModel& model, FrfWorkspace& ws, double w,
   out.reserve(names.size());
   for (const auto& n : names) {
     const FunctionInfo* f = find_function(n);
-    if (f == nullptr || f->kind == FunctionKind::free_t) {
+    if (f == nullptr || f->kind == FunctionKind::free_t || f->kind == FunctionKind::determinant) {
       throw InputError("function '" + n + "' is not a point-contact function (H.., Ha1 ... Hg3)");
     }
     out.push_back(f->kind == FunctionKind::free_h ? T.T(f->row, f->col)

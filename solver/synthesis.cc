@@ -1,6 +1,7 @@
 #include "solver/synthesis.h"
 
 #include <cmath>
+#include <limits>
 
 namespace ringtire {
 namespace {
@@ -159,6 +160,42 @@ CaseValues case_functions_generic(const Matrix5c& H) {
   c.Hg3 = r4.u[kX];
   c.finite = r1.finite && r2.finite && r3.finite && r4.finite;
   return c;
+}
+
+AlphaMatrix alpha_matrix(const Matrix5c& H) {
+  // Eq. (7.10) with b = (v, w), r = (theta_r, x, z): the DOF order of Eq. (6.12) already puts
+  // the boundary DOFs first.
+  const Eigen::Matrix<cdouble, 2, 2> Hbb = H.topLeftCorner<2, 2>();
+  const Eigen::Matrix<cdouble, 2, 3> Hbr = H.topRightCorner<2, 3>();
+  const Eigen::Matrix<cdouble, 3, 2> Hrb = H.bottomLeftCorner<3, 2>();
+  const Eigen::Matrix<cdouble, 3, 3> Hrr = H.bottomRightCorner<3, 3>();
+  const cdouble det = contact_determinant(H);
+  // H_bb^-1 by its adjugate (a 2x2 block)
+  Eigen::Matrix<cdouble, 2, 2> inv;
+  inv << Hbb(1, 1) / det, -Hbb(0, 1) / det, -Hbb(1, 0) / det, Hbb(0, 0) / det;
+  AlphaMatrix out;
+  // Eq. (7.13): [H_bb^-1, -H_bb^-1 H_br; H_rb H_bb^-1, H_rr - H_rb H_bb^-1 H_br]
+  out.a.topLeftCorner<2, 2>() = inv;
+  out.a.topRightCorner<2, 3>() = -inv * Hbr;
+  out.a.bottomLeftCorner<3, 2>() = Hrb * inv;
+  out.a.bottomRightCorner<3, 3>() = Hrr - Hrb * inv * Hbr;
+  out.finite = det != cdouble{0.0};
+  for (int i = 0; i < 5 && out.finite; ++i) {
+    for (int j = 0; j < 5; ++j) out.finite = out.finite && finite(out.a(i, j));
+  }
+  return out;
+}
+
+cdouble contact_determinant(const Matrix5c& H) {
+  // Section 7.5: H11 H22 - H12 H21
+  return H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0);
+}
+
+cdouble case2_determinant(const Matrix5c& H) {
+  const AlphaMatrix al = alpha_matrix(H);
+  if (!al.finite) return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  // Eqs. (7.17)/(7.18), denominator: alpha44 alpha55 - alpha45 alpha54
+  return al(4, 4) * al(5, 5) - al(4, 5) * al(5, 4);
 }
 
 }  // namespace ringtire

@@ -623,7 +623,7 @@ struct NameStore {
         {"Hg2", CaseFunction::Hg2, "m/N", "Case III: X / F_z (V = W = 0), Eq. (7.21)", true},
         {"Hg3", CaseFunction::Hg3, "m/N", "Case III: X / F_x (V = W = 0), Eq. (7.22)", true},
     }};
-    const std::size_t total = h.size() + cases.size() + 25;
+    const std::size_t total = h.size() + cases.size() + 25 + 2;
     names.reserve(total);
     units.reserve(total);
     meanings.reserve(total);
@@ -683,6 +683,16 @@ struct NameStore {
             {nullptr, FunctionKind::free_t, i - 1, j - 1, nullptr, nullptr, true, false});
       }
     }
+    // Section 7.5: the determinants whose zeros are the constrained resonances at speed
+    names.emplace_back("det");
+    units.emplace_back("m^2/N^2");
+    meanings.emplace_back("H11 H22 - H12 H21 (zeros: Case I/III resonances), Section 7.5");
+    table.push_back({nullptr, FunctionKind::determinant, 0, 0, nullptr, nullptr, true, false});
+    names.emplace_back("det_alpha");
+    units.emplace_back("m^2/N^2");
+    meanings.emplace_back(
+        "alpha44 alpha55 - alpha45 alpha54, Eq. (7.14) (zeros: Case II resonances), Section 7.5");
+    table.push_back({nullptr, FunctionKind::determinant, 1, 0, nullptr, nullptr, true, false});
     for (std::size_t k = 0; k < table.size(); ++k) {
       table[k].name = names[k].c_str();
       table[k].unit = units[k].c_str();
@@ -710,6 +720,10 @@ const FunctionInfo* find_function(std::string_view name) {
 std::string function_unit(const FunctionInfo& f, Quantity q) {
   const std::string u = f.unit;
   if (q == Quantity::receptance) return u;
+  // a product of two motion-per-force ratios: the rate enters squared
+  if (f.kind == FunctionKind::determinant) {
+    return q == Quantity::mobility ? "m^2/(N^2 s^2)" : "m^2/(N^2 s^4)";
+  }
   const bool out = f.output_motion, in = f.input_motion;
   if (out && in) return u;  // motion/motion: the same ratio for displacement, velocity, accel.
   const std::size_t slash = u.find('/');
@@ -749,6 +763,14 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double w,
   bool need_case = false;
   for (const auto* f : fns) need_case = need_case || f->kind == FunctionKind::case_fn;
   CaseValues cv{};
+  cdouble dets[2] = {};
+  for (const auto* f : fns) {
+    if (f->kind == FunctionKind::determinant) {
+      dets[0] = contact_determinant(ws.free.T);
+      dets[1] = case2_determinant(ws.free.T);  // from the full H: any ring (errata D1)
+      break;
+    }
+  }
   if (need_case) {
     // The closed forms (7.15)-(7.22) assume the zero pattern of Eq. (6.12); the rotating extensible
     // ring has non-zero H15, H23, H24, H45 (docs/errata.md, D1), so it takes the general synthesis.
@@ -758,8 +780,9 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double w,
   bool ok = true;
   for (std::size_t i = 0; i < fns.size() && i < out.size(); ++i) {
     const FunctionInfo& f = *fns[i];
-    const cdouble v = f.kind == FunctionKind::case_fn ? cv.get(static_cast<CaseFunction>(f.row))
-                                                      : ws.free.T(f.row, f.col);
+    const cdouble v = f.kind == FunctionKind::case_fn       ? cv.get(static_cast<CaseFunction>(f.row))
+                      : f.kind == FunctionKind::determinant ? dets[f.row]
+                                                            : ws.free.T(f.row, f.col);
     out[i] = apply_quantity(f, quantity, w, v);
     ok = ok && finite(out[i]);
   }
@@ -773,7 +796,9 @@ cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_ra
                          : quantity == Quantity::mobility ? jw
                                                           : jw * jw;
   // A motion per force is multiplied by j omega (mobility) or -omega^2 (accelerance); a force per
-  // prescribed motion is divided; a motion per motion is unchanged.
+  // prescribed motion is divided; a motion per motion is unchanged; a determinant (a product of
+  // two motions per force) is multiplied twice.
+  if (f.kind == FunctionKind::determinant) return receptance * factor * factor;
   if (f.output_motion && !f.input_motion) return receptance * factor;
   if (!f.output_motion && f.input_motion) return receptance / factor;
   return receptance;

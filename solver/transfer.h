@@ -173,8 +173,10 @@ ModalMatrices modal_matrices(const TireParams& params, PressureTerm pressure, Fr
 // ---- named functions ----------------------------------------------------------------------------
 
 /// free_h: an element of H (contact point); free_t: an element of T(phi, phi0); case_fn: a
-/// Case I/II/III function of Chapter 7 (contact point).
-enum class FunctionKind { free_h, free_t, case_fn };
+/// Case I/II/III function of Chapter 7 (contact point); determinant: a constraint determinant of
+/// Section 7.5 whose zeros are the constrained resonances (row 0: H11 H22 - H12 H21 of Cases I and
+/// III, row 1: alpha44 alpha55 - alpha45 alpha54 of Case II), a product of two receptances.
+enum class FunctionKind { free_h, free_t, case_fn, determinant };
 enum class CaseFunction { Ha1, Ha2, Hb1, Hb2, Hb3, Hg1, Hg2, Hg3 };
 
 struct FunctionInfo {
@@ -187,7 +189,7 @@ struct FunctionInfo {
   bool input_motion;    ///< the denominator is a displacement (W of Cases I, II)
 };
 /// All names: H11 H12 H13 H14 H21 H22 H25 H31 H33 H41 H44 H52 H55, Ha1 Ha2 Hb1 Hb2 Hb3 Hg1 Hg2
-/// Hg3, T11 ... T55.
+/// Hg3, T11 ... T55, det (H11 H22 - H12 H21), det_alpha (alpha44 alpha55 - alpha45 alpha54).
 std::span<const FunctionInfo> function_table();
 /// The entry for a name, or nullptr.
 const FunctionInfo* find_function(std::string_view name);

@@ -9,6 +9,8 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "solver/transfer.h"
 
@@ -96,6 +98,109 @@ TEST(Synthesis, NamedCaseFunctionsOfTheRotatingExtensibleRingUseTheFullMatrix) {
   EXPECT_LT(std::abs(v[0] - g.Hb3), kTolForms * std::abs(g.Hb3));
   EXPECT_LT(std::abs(v[1] - g.Hg1), kTolForms * std::abs(g.Hg1));
   EXPECT_GT(std::abs(case_functions_closed_form(H).Hb3 - g.Hb3), 0.1 * std::abs(g.Hb3));
+}
+
+// ---- the alpha_ij of Eq. (7.14) -----------------------------------------------------------------
+
+// The free-system H of the in-extensible ring at speed and of the rotating extensible ring, whose
+// H15, H23, H24, H45 are not zero (docs/errata.md, D1).
+std::vector<Matrix5c> alpha_test_matrices() {
+  const TireParams p = preset("bohm");
+  std::vector<Matrix5c> out;
+  for (const auto ring : {RingType::inextensible, RingType::extensible}) {
+    FrfOptions o;
+    o.ring = ring;
+    o.Omega_rad_s = 100.0;
+    const FrfModel m(p, o);
+    for (const double w : {40.0, 300.0, 777.0, 2100.0}) out.push_back(free_h(m, w));
+  }
+  return out;
+}
+
+TEST(Alpha, EachColumnIsTheGenericSynthesisOfAUnitInput) {
+  // Eq. (7.14) column j: the response to V, W, T, F_x, F_z = e_j with v, w prescribed; the
+  // generic synthesis solves the partition by an LU factorization instead of the block formula.
+  constexpr auto D = Prescribed::displacement;
+  constexpr auto F = Prescribed::force;
+  for (const Matrix5c& H : alpha_test_matrices()) {
+    const AlphaMatrix al = alpha_matrix(H);
+    ASSERT_TRUE(al.finite);
+    for (int j = 0; j < 5; ++j) {
+      Vector5c in = Vector5c::Zero();
+      in[j] = 1.0;
+      const auto r = synthesize(H, {D, D, F, F, F}, in);
+      const Vector5c ref(r.f[0], r.f[1], r.u[2], r.u[3], r.u[4]);
+      for (int i = 0; i < 5; ++i) {
+        EXPECT_LT(std::abs(al.a(i, j) - ref[i]), kTolForms * std::abs(ref[i]) + 1e-300)
+            << "alpha_" << i + 1 << j + 1;
+      }
+    }
+  }
+}
+
+TEST(Alpha, GivesTheCaseFunctionsOfEquations715To722) {
+  // Eqs. (7.15), (7.16): H_alpha1 = alpha52, H_alpha2 = alpha42; Eqs. (7.17)-(7.19) from the
+  // alpha_ij; and with V = W = 0, Eq. (7.14) gives Case III directly: H_gamma1 = alpha55,
+  // H_gamma2 = alpha45, H_gamma3 = alpha44 (Eqs. 7.20-7.22). Reference: the generic synthesis.
+  for (const Matrix5c& H : alpha_test_matrices()) {
+    const AlphaMatrix a = alpha_matrix(H);
+    const auto g = case_functions_generic(H);
+    const cdouble d2 = case2_determinant(H);
+    const cdouble hb1 = (a(5, 4) * a(4, 2) - a(4, 4) * a(5, 2)) / d2;
+    const cdouble hb2 = (a(4, 5) * a(5, 2) - a(5, 5) * a(4, 2)) / d2;
+    const std::pair<cdouble, cdouble> pairs[] = {
+        {a(5, 2), g.Ha1}, {a(4, 2), g.Ha2}, {hb1, g.Hb1},       {hb2, g.Hb2},
+        {a(3, 2) + a(3, 4) * hb2 + a(3, 5) * hb1, g.Hb3},      {a(5, 5), g.Hg1},
+        {a(4, 5), g.Hg2}, {a(4, 4), g.Hg3}};
+    // the cross functions vanish at Omega = 0 only; here they are all non-zero
+    for (const auto& [v, ref] : pairs) EXPECT_LT(std::abs(v - ref), kTolForms * std::abs(ref));
+  }
+}
+
+TEST(Alpha, CaseTwoDeterminantIsTheRatioOfTheConstraintDeterminants) {
+  // Schur complement: det H_{(v,w,x,z)} = det H_bb det(alpha_{(x,z)}), so the Case II determinant
+  // is the 4x4 determinant of the constrained DOFs divided by H11 H22 - H12 H21. The 4x4
+  // determinant comes from Eigen's LU, independent of the block formula.
+  for (const Matrix5c& H : alpha_test_matrices()) {
+    const int idx[4] = {0, 1, 3, 4};
+    Eigen::Matrix4cd H4;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) H4(i, j) = H(idx[i], idx[j]);
+    }
+    const cdouble ref = H4.determinant() / contact_determinant(H);
+    EXPECT_LT(std::abs(case2_determinant(H) - ref), kTolForms * std::abs(ref));
+  }
+}
+
+TEST(Alpha, SingularContactBlockIsAStatusNotAThrow) {
+  Matrix5c H = Matrix5c::Identity();
+  H(0, 0) = 0.0;
+  H(1, 1) = 0.0;  // H11 H22 - H12 H21 = 0
+  EXPECT_FALSE(alpha_matrix(H).finite);
+  EXPECT_TRUE(std::isnan(case2_determinant(H).real()));
+}
+
+TEST(Alpha, NamedDeterminantsAreTheSynthesisDeterminants) {
+  const TireParams p = preset("bohm");
+  for (const auto ring : {RingType::inextensible, RingType::extensible}) {
+    FrfOptions o;
+    o.ring = ring;
+    o.Omega_rad_s = 100.0;
+    const FrfModel m(p, o);
+    FrfWorkspace ws(m);
+    const auto fns = resolve_functions({"det", "det_alpha", "H22"}, o);
+    const double w = 333.0;
+    std::vector<cdouble> v(3), mob(3);
+    ASSERT_TRUE(evaluate_named(m, ws, w, fns, Quantity::receptance, v));
+    ASSERT_TRUE(evaluate_named(m, ws, w, fns, Quantity::mobility, mob));
+    const Matrix5c H = free_h(m, w);
+    EXPECT_LT(std::abs(v[0] - contact_determinant(H)), kTolForms * std::abs(v[0]));
+    EXPECT_LT(std::abs(v[1] - case2_determinant(H)), kTolForms * std::abs(v[1]));
+    // a product of two receptances: the mobility carries (j omega)^2 = -omega^2
+    EXPECT_LT(std::abs(mob[0] + w * w * v[0]), kTolForms * std::abs(mob[0]));
+    EXPECT_EQ(function_unit(*fns[0], Quantity::receptance), "m^2/N^2");
+    EXPECT_EQ(function_unit(*fns[1], Quantity::mobility), "m^2/(N^2 s^2)");
+  }
 }
 
 // ---- Section 7.5 --------------------------------------------------------------------------------

@@ -571,7 +571,7 @@ TEST(Names, UnknownOrMisplacedNamesAreInputErrors) {
   o.phi_rad = 0.0;
   EXPECT_THROW(resolve_functions({"H22"}, o), InputError);
   EXPECT_EQ(resolve_functions({"T22"}, o).front()->row, 1);
-  EXPECT_EQ(function_table().size(), 13u + 8u + 25u);
+  EXPECT_EQ(function_table().size(), 13u + 8u + 25u + 2u);
 }
 
 }  // namespace
