@@ -28,6 +28,7 @@ struct Curve {
   bool thin = false;      ///< reference lines (limits, undeformed ring)
   bool points = false;    ///< markers instead of lines (measurements)
   std::string data;       ///< CSV file to read; "" = the figure's own CSV
+  bool y2 = false;        ///< against the right-hand axis (a secondary series of another unit)
 };
 
 /// One plot (a panel, or one cell of a multiplot).

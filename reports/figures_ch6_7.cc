@@ -3,10 +3,16 @@
 // the thesis's damping (Eq. 4.9) with lambda = 0.05, N = 100 orders with the tail correction,
 // frequencies 1 .. 3000 rad/s on a log grid.
 #include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
 
 #include "reports/checks.h"
 #include "reports/figure.h"
 #include "reports/frf_data.h"
+#include "sweeps/memory.h"
 
 namespace ringtire::report {
 namespace {
@@ -42,38 +48,106 @@ std::vector<std::pair<std::string, std::string>> frf_settings(double Omega) {
           {"points", "contact point φ = φ0 = -90°"}};
 }
 
+// A number in TOML that reads back to the same double (and is a float, not an integer).
+std::string toml_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string t = buf;
+  if (t.find_first_of(".en") == std::string::npos) t += ".0";
+  return t;
+}
+
+// The `ringtire sweep` spec of a figure's data: the frf quantity of the named functions at the
+// contact point on the log grid kLo .. kHi, in-extensible ring, thesis damping, N = 100 with the
+// tail correction (the defaults of `ringtire frf`). light: the companion at lambda = kLightLambda,
+// given as a one-value axis so that it stays light when the report's --set changes lambda.
+std::string frf_sweep_text(const std::string& id, double Omega, const std::vector<std::string>& fns,
+                           bool light) {
+  std::string t = "# Fig. " + id;
+  t += light ? ": the light-damping companion (lambda = " + toml_number(kLightLambda) +
+                   ") on which the resonance checks run (docs/errata.md, R4)\n"
+             : ": the plotted transfer functions, damping of Eq. (4.9) with the preset's lambda\n";
+  t += "\n[base]\npreset = \"bohm\"\n\n[model]\nring = \"inextensible\"\nOmega = ";
+  t += toml_number(Omega);
+  t += "   # rad/s\nmodes = 100\ntail = true\ndamping = \"thesis\"   # Eq. (4.9)\n";
+  if (light) {
+    t += "\n[[axis]]\nparam = \"lambda\"\nvalues = [" + toml_number(kLightLambda) + "]\n";
+  }
+  t += "\n[frequency]\nunit = \"rad/s\"\nlog = { from = " + toml_number(kLo) +
+       ", to = " + toml_number(kHi) + ", count = " + std::to_string(kPoints) + " }\n";
+  t += "\n[[quantity]]\nkind = \"frf\"\nfunctions = [";
+  for (std::size_t i = 0; i < fns.size(); ++i) {
+    if (i > 0) t += ", ";
+    t += "\"" + fns[i] + "\"";
+  }
+  t += "]\n";
+  return t;
+}
+
+// |F| over the grid of the sweep's single point; NaN where the value is not finite (a singular
+// frequency).
+std::vector<double> magnitudes(const sweeps::SweepResult& r, const std::string& fn) {
+  const sweeps::ResultDataset& d = r.dataset(fn);
+  std::vector<double> out(d.entries);
+  for (std::size_t e = 0; e < d.entries; ++e) {
+    const double v = std::abs(std::complex<double>(d.re(0, e), d.im(0, e)));
+    out[e] = std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
+  }
+  return out;
+}
+
+// Columns omega_rad_s, f_hz, <fn>_abs per function of `fns`, then <fn>_light_abs per function
+// of `light_fns`.
+DataTable frf_table(const sweeps::SweepResult& main, const std::vector<std::string>& fns,
+                    const sweeps::SweepResult& light, const std::vector<std::string>& light_fns) {
+  DataTable t;
+  t.columns = {"omega_rad_s", "f_hz"};
+  std::vector<std::vector<double>> cols;
+  for (const auto& f : fns) {
+    t.columns.push_back(f + "_abs");
+    cols.push_back(magnitudes(main, f));
+  }
+  for (const auto& f : light_fns) {
+    t.columns.push_back(f + "_light_abs");
+    cols.push_back(magnitudes(light, f));
+  }
+  const auto& w = main.frequencies_rad_s;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    std::vector<double> row = {w[i], w[i] / (2.0 * std::numbers::pi)};
+    for (const auto& c : cols) row.push_back(c[i]);
+    t.add_row(std::move(row));
+  }
+  return t;
+}
+
+/// One transfer-function figure: `series` plotted, `hidden` computed for the checks only, and
+/// `secondary` (plotted on the right-hand axis from the light companion, a determinant of
+/// another unit). Companions at light damping: the plotted series, the references H11, H22, Ha1
+/// and the determinants.
 FigureSpec frf_figure(const std::string& id, int chapter, const std::string& caption,
                       const std::string& panel, double Omega, const std::vector<Series>& series,
-                      std::vector<std::string> hidden, bool with_det) {
+                      const std::vector<std::string>& hidden, const std::vector<Series>& secondary) {
   FigureSpec f;
   f.id = id;
   f.chapter = chapter;
   f.caption = caption;
   f.panel = panel;
   f.settings = frf_settings(Omega);
-  f.custom = [Omega, series, hidden, with_det](const std::vector<Assignment>& extra) {
-    SweepSpec base;
-    const TireParams p = sweep_base(base, extra);
-    std::vector<std::string> fns;
-    for (const auto& s : series) fns.push_back(s.fn);
-    for (const auto& h : hidden) fns.push_back(h);
+  std::vector<std::string> fns;
+  for (const auto& s : series) fns.push_back(s.fn);
+  for (const auto& h : hidden) fns.push_back(h);
+  std::vector<std::string> light_fns;
+  for (const auto& s : series) light_fns.push_back(s.fn);
+  for (const auto& h : hidden) {
+    if (h == "H11" || h == "H22" || h == "Ha1" || h.starts_with("det")) light_fns.push_back(h);
+  }
+  f.engine_sweeps = {frf_sweep_text(id, Omega, fns, false),
+                     frf_sweep_text(id, Omega, light_fns, true)};
+  f.from_sweeps = [series, secondary, fns, light_fns](
+                      const std::vector<sweeps::SweepResult>& r, const TireParams&) {
     FigureData d;
-    d.table = frf_magnitudes(p, Omega, fns, kLo, kHi, kPoints, with_det);
-    TireParams light = p;
-    light.lambda = kLightLambda;
-    // light-damping companions of the plotted series and of the references of the checks only
-    std::vector<std::string> light_fns;
-    for (const auto& s : series) light_fns.push_back(s.fn);
-    for (const auto& h : hidden) {
-      if (h == "H11" || h == "H22" || h == "Ha1") light_fns.push_back(h);
-    }
-    const DataTable t2 = frf_magnitudes(light, Omega, light_fns, kLo, kHi, kPoints, with_det);
-    for (std::size_t c = 2; c < t2.columns.size(); ++c) {
-      std::string name = t2.columns[c];
-      name.insert(name.size() - 4, "_light");  // H22_abs -> H22_light_abs
-      d.table.columns.push_back(name);
-      for (std::size_t r = 0; r < t2.rows.size(); ++r) d.table.rows[r].push_back(t2.rows[r][c]);
-    }
+    d.table = frf_table(r.at(0), fns, r.at(1), light_fns);
     Plot plot;
     plot.xlabel = "frequency ω [rad/s]";
     plot.ylabel = "receptance magnitude |H|";
@@ -83,6 +157,13 @@ FigureSpec frf_figure(const std::string& id, int chapter, const std::string& cap
     for (const auto& s : series) {
       plot.curves.push_back({"1:(column('" + s.fn + "_abs'))", s.title, s.style, false, s.thin,
                              false, ""});
+    }
+    for (const auto& s : secondary) {
+      plot.extra += "\nset y2tics\nset logscale y2\nset format y2 '10^{%T}'\nset y2label '" +
+                    s.title + "'";
+      Curve c{"1:(column('" + s.fn + "_light_abs'))", s.title, s.style, false, s.thin, false, ""};
+      c.y2 = true;
+      plot.curves.push_back(c);
     }
     d.plots.push_back(plot);
     return d;
@@ -121,6 +202,38 @@ CheckResult peaks_at_minima(const DataTable& t, const std::string& fn, const std
   return {!res.empty() && w < kTolMatch, detail};
 }
 
+// A Case II resonance stands at least this factor above the valleys on either side; lower local
+// maxima of the light companions are humps of the background or pole-zero pairs that nearly
+// cancel (a mode that W hardly excites), e.g. |H_β1| at 186.9 rad/s, 1.04 times its valleys.
+constexpr double kProminence = 2.0;
+
+// Section 7.5: the Case II resonances are the zeros of d2 = α44 α55 - α45 α54 (Eq. 7.17). d2 has
+// poles at the zeros of det = H11 H22 - H12 H21 (every α_ij carries 1/det), and above about
+// 700 rad/s each zero of d2 sits within 0.1 % of such a pole (undamped: 777.69 / 778.25,
+// 1081.56 / 1081.61 rad/s), far inside one grid step, so |d2| shows no minimum there. The product
+// |d2| |det| = |det H(v, w, x, z)| (the Schur complement, Alpha.CaseTwoDeterminantIsTheRatioOf...
+// in tests/synthesis_test.cc) has the same zeros without those poles: its minima are compared.
+CheckResult case2_resonances_at_zeros(const DataTable& t) {
+  const auto x = col(t, "omega_rad_s");
+  const auto d2 = col(t, "det_alpha_light_abs");
+  const auto det = col(t, "det_light_abs");
+  std::vector<double> d4(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) d4[i] = d2[i] * det[i];
+  const auto zeros = local_minima(x, d4);
+  bool ok = !zeros.empty();
+  std::string detail = "zeros (minima of |d2| |det|) [rad/s]:";
+  for (std::size_t i = 0; i < zeros.size() && i < 8; ++i) detail += " " + num(zeros[i]);
+  detail += zeros.size() > 8 ? " ..." : "";
+  for (const char* fn : {"Hb1", "Hb2", "Hb3"}) {
+    const auto res = prominent_maxima(x, col(t, std::string(fn) + "_light_abs"), kProminence);
+    const double w = res.empty() ? 1.0 : worst_match(res, zeros);
+    ok = ok && !res.empty() && w < kTolMatch;
+    detail += std::string("; ") + fn + ": " + std::to_string(res.size()) +
+              " resonances, worst relative distance " + num(w);
+  }
+  return {ok, detail};
+}
+
 }  // namespace
 
 void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
@@ -144,7 +257,7 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
                                   : contact,
                               rot ? std::vector<std::string>{"H21"}
                                   : std::vector<std::string>{"H12", "H21"},
-                              false);
+                              {});
     a.checks.push_back({"the driving-point functions at the contact point have many peaks",
                         [](const DataTable& t, const DataLookup&, const TireParams&) {
                           const auto r11 = peak_count(t, "H11", 3, 1000, "at least 3");
@@ -193,7 +306,7 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
     FigureSpec b = frf_figure(rot ? "6.3b" : "6.2b", 6, rot ? c63 : c62,
                               rot ? "(b) wheel and cross functions, Ω = 100 rad/s"
                                   : "(b) wheel and cross functions",
-                              Omega, wheel, {"H31", "H41", "H52", "H55"}, false);
+                              Omega, wheel, {"H31", "H41", "H52", "H55"}, {});
     b.checks.push_back(
         {rot ? "the wheel and cross functions keep one main resonance each"
              : "the wheel functions and the cross functions have one resonance each",
@@ -240,7 +353,7 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
                                   {"Ha2", "|H_{α2}| = |X/W|", 2, false},
                                   {"H22", ref_title, 8, true}}
             : std::vector<Series>{{"Ha1", "|H_{α1}| = |Z/W|", 1, false}, {"H22", ref_title, 8, true}},
-        rot ? std::vector<std::string>{} : std::vector<std::string>{"Ha2"}, rot);
+        rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Ha2"}, {});
     // Case II
     FigureSpec b = frf_figure(
         pre + "b", 7, cap, "(b) Case II: H_β1 = F_z/W", Omega,
@@ -248,10 +361,12 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
                                   {"Hb2", "|H_{β2}| = |F_x/W| [N/m]", 2, false},
                                   {"Hb3", "|H_{β3}| = |Θ_r/W| [rad/m]", 3, false}}
             : std::vector<Series>{{"Hb1", "|H_{β1}| = |F_z/W| [N/m]", 1, false}},
-        rot ? std::vector<std::string>{"H22"} : std::vector<std::string>{"Hb2", "Hb3", "H22", "Ha1"},
-        false);
-    // Fig. 7.2b's claim (resonances where alpha44 alpha55 - alpha45 alpha54 = 0) needs the
-    // alpha_ij of Eq. (7.14), which solver/synthesis.h does not expose; it is not checked here.
+        rot ? std::vector<std::string>{"H22", "det", "det_alpha"}
+            : std::vector<std::string>{"Hb2", "Hb3", "H22", "Ha1"},
+        rot ? std::vector<Series>{{"det_alpha",
+                                   "|α_{44}α_{55} − α_{45}α_{54}| [m^2/N^2], λ = 0.002 (right axis)",
+                                   8, true}}
+            : std::vector<Series>{});
     // Case III
     FigureSpec c = frf_figure(
         pre + "c", 7, cap, "(c) Case III: H_γ1 = Z/F_z, H_γ3 = X/F_x", Omega,
@@ -260,7 +375,7 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
                                   {"Hg3", "|H_{γ3}| = |X/F_x| [m/N]", 3, false}}
             : std::vector<Series>{{"Hg1", "|H_{γ1}| = |Z/F_z| [m/N]", 1, false},
                                   {"Hg3", "|H_{γ3}| = |X/F_x| [m/N]", 3, false}},
-        rot ? std::vector<std::string>{} : std::vector<std::string>{"Hg2", "H22", "H11"}, rot);
+        rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Hg2", "H22", "H11"}, {});
     if (!rot) {
       a.checks.push_back({"H_α2 vanishes", [](const DataTable& t, const DataLookup&,
                                               const TireParams&) { return vanishes(t, "Ha2", "Ha1"); }});
@@ -313,6 +428,10 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
       c.checks.push_back({"the resonances of Case III sit where H11 H22 - H12 H21 = 0",
                           [](const DataTable& t, const DataLookup&, const TireParams&) {
                             return peaks_at_minima(t, "Hg1", "det_light_abs", "minima of |det|");
+                          }});
+      b.checks.push_back({"the resonances of Case II sit where α44 α55 - α45 α54 = 0",
+                          [](const DataTable& t, const DataLookup&, const TireParams&) {
+                            return case2_resonances_at_zeros(t);
                           }});
     }
     out.push_back(std::move(a));

@@ -1,49 +1,10 @@
 #include "reports/frf_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
-
-#include "reports/sweep_spec.h"
-#include "solver/transfer.h"
 
 namespace ringtire::report {
-
-DataTable frf_magnitudes(const TireParams& p, double Omega_rad_s,
-                         const std::vector<std::string>& functions, double omega_lo_rad_s,
-                         double omega_hi_rad_s, int points, bool with_det) {
-  FrfOptions opt;  // in-extensible ring, thesis damping, N = 100 with the tail correction
-  opt.Omega_rad_s = Omega_rad_s;
-  std::vector<std::string> names = functions;
-  const auto fns = resolve_functions(names, opt);
-  const FrfModel model(p, opt);
-  FrfWorkspace ws(model);
-  DataTable t;
-  t.columns = {"omega_rad_s", "f_hz"};
-  for (const auto& f : functions) t.columns.push_back(f + "_abs");
-  if (with_det) {
-    t.columns.push_back("det_abs");
-  }
-  TransferMatrix full;
-  std::vector<cdouble> out(fns.size());
-  for (double w : logspace(omega_lo_rad_s, omega_hi_rad_s, points)) {
-    std::vector<double> row = {w, w / (2.0 * std::numbers::pi)};
-    const bool ok = evaluate_named(model, ws, w, fns, Quantity::receptance, out);
-    for (std::size_t i = 0; i < functions.size(); ++i) {
-      row.push_back(ok ? std::abs(out[i]) : std::numeric_limits<double>::quiet_NaN());
-    }
-    if (with_det) {
-      evaluate_transfer(model, ws, w, full);
-      const Matrix5c& H = full.T;  // DOFs (v, w, theta_r, x, z)
-      // H11 H22 - H12 H21, whose zeros are the Case I/III resonances (Section 7.5)
-      const cdouble det = H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0);
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      row.push_back(ok && full.finite ? std::abs(det) : nan);
-    }
-    t.add_row(std::move(row));
-  }
-  return t;
-}
 
 namespace {
 std::vector<double> extrema(const std::vector<double>& x, const std::vector<double>& y, bool max) {
@@ -71,6 +32,24 @@ std::vector<double> local_maxima(const std::vector<double>& x, const std::vector
 }
 std::vector<double> local_minima(const std::vector<double>& x, const std::vector<double>& y) {
   return extrema(x, y, false);
+}
+
+std::vector<double> prominent_maxima(const std::vector<double>& x, const std::vector<double>& y,
+                                     double factor) {
+  std::vector<double> out;
+  for (std::size_t i = 1; i + 1 < y.size(); ++i) {
+    if (!(y[i] > y[i - 1] && y[i] >= y[i + 1])) continue;
+    // the valleys on either side: walk down to the next local minimum
+    std::size_t lo = i, hi = i;
+    while (lo > 0 && y[lo - 1] <= y[lo]) --lo;
+    while (hi + 1 < y.size() && y[hi + 1] <= y[hi]) ++hi;
+    if (!(y[i] >= factor * std::max(y[lo], y[hi]))) continue;
+    const std::vector<double> xs = {x[i - 1], x[i], x[i + 1]};
+    const std::vector<double> ys = {y[i - 1], y[i], y[i + 1]};
+    const auto refined = extrema(xs, ys, true);
+    out.push_back(refined.empty() ? x[i] : refined.front());
+  }
+  return out;
 }
 
 double worst_match(const std::vector<double>& a, const std::vector<double>& b) {

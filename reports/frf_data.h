@@ -1,27 +1,22 @@
 #pragma once
-// Transfer-function data for the Chapter 6 and 7 figures: |H| of named functions of
-// solver/transfer.h (free system H.., Case functions Ha1 ..Hg3) over a log frequency grid, and
-// the resonance / antiresonance positions the checks compare.
+// Peak analysis of the transfer-function data of the Chapter 6 and 7 figures (whose |H| come from
+// the `frf` sweep quantity, reports/figures_ch6_7.cc): resonance / antiresonance positions and
+// their comparison.
 
-#include <string>
 #include <vector>
 
-#include "reports/data_table.h"
-#include "solver/params.h"
-
 namespace ringtire::report {
-
-/// Columns omega_rad_s, f_hz, then <name>_abs per function (receptance magnitude in the
-/// function's unit); NaN at a singular point. With with_det also det_abs = |H11 H22 - H12 H21|
-/// (whose zeros are the Case I and III resonances).
-DataTable frf_magnitudes(const TireParams& p, double Omega_rad_s,
-                         const std::vector<std::string>& functions, double omega_lo_rad_s,
-                         double omega_hi_rad_s, int points, bool with_det);
 
 /// Positions of local maxima (resonances) and minima (antiresonances) of a series over x,
 /// refined by a parabola in (x, log y) through the three points around each.
 std::vector<double> local_maxima(const std::vector<double>& x, const std::vector<double>& y);
 std::vector<double> local_minima(const std::vector<double>& x, const std::vector<double>& y);
+
+/// The local maxima of y (as local_maxima) that stand at least `factor` above the higher of the
+/// two local minima around them (or the end values): resonances rather than humps of the
+/// background or nearly cancelled pole-zero pairs.
+std::vector<double> prominent_maxima(const std::vector<double>& x, const std::vector<double>& y,
+                                     double factor);
 
 /// Largest relative distance from each value of `a` to the nearest value of `b`.
 double worst_match(const std::vector<double>& a, const std::vector<double>& b);

@@ -73,6 +73,7 @@ std::string gnuplot_script(const std::string& id, const std::string& title, cons
       mu::data cd;
       cd.set("data", gp_quote(c.data.empty() ? csv_path : c.data));
       cd.set("using", c.using_expr);
+      cd.set("y2", c.y2);
       cd.set("with", c.points ? "points" : "lines");
       const int base = c.thin ? 8 : ((c.style - 1) % 7 + 1);
       cd.set("ls", std::to_string(base + (c.dashed ? 10 : 0)));

@@ -45,8 +45,10 @@ TEST(ReportRegistry, HoldsEveryFigureOfTheCatalogAndNoOther) {
 
 TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
   for (const auto& f : figure_registry()) {
-    const int sources = (f.sweep ? 1 : 0) + (f.custom ? 1 : 0) + (f.pending.empty() ? 0 : 1);
+    const int sources = (f.sweep ? 1 : 0) + (f.custom ? 1 : 0) + (f.pending.empty() ? 0 : 1) +
+                        (f.engine_sweeps.empty() ? 0 : 1);
     EXPECT_EQ(sources, 1) << f.id;
+    EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_FALSE(f.caption.empty()) << f.id;
   }
 }
@@ -63,9 +65,8 @@ TEST(ReportRegistry, LeavesOnlyFigure57UncomputedAndSaysWhy) {
 
 TEST(ReportRegistry, GivesEveryComputedFigureOfTheCatalogAtLeastOneCheck) {
   for (const auto& f : figure_registry()) {
-    // 8.3: the catalog lists no claim; 7.2b: its claim needs the alpha_ij of Eq. (7.14), which
-    // the synthesis does not expose (docs/report.md)
-    if (!f.pending.empty() || f.id == "8.3" || f.id == "7.2b") continue;
+    // 8.3: the catalog lists no claim
+    if (!f.pending.empty() || f.id == "8.3") continue;
     EXPECT_FALSE(f.checks.empty()) << f.id;
   }
 }
