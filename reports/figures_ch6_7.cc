@@ -159,8 +159,9 @@ FigureSpec frf_figure(const std::string& id, int chapter, const std::string& cap
                              false, ""});
     }
     for (const auto& s : secondary) {
+      // the axis label is the legend up to its first comma (the quantity and its unit)
       plot.extra += "\nset y2tics\nset logscale y2\nset format y2 '10^{%T}'\nset y2label '" +
-                    s.title + "'";
+                    s.title.substr(0, s.title.find(", ")) + "'";
       Curve c{"1:(column('" + s.fn + "_light_abs'))", s.title, s.style, false, s.thin, false, ""};
       c.y2 = true;
       plot.curves.push_back(c);
@@ -364,7 +365,7 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
         rot ? std::vector<std::string>{"H22", "det", "det_alpha"}
             : std::vector<std::string>{"Hb2", "Hb3", "H22", "Ha1"},
         rot ? std::vector<Series>{{"det_alpha",
-                                   "|α_{44}α_{55} − α_{45}α_{54}| [m^2/N^2], λ = 0.002 (right axis)",
+                                   "|α_{44}α_{55} − α_{45}α_{54}| [m^2/N^2], λ = 0.002, right axis",
                                    8, true}}
             : std::vector<Series>{});
     // Case III

@@ -1,13 +1,18 @@
 // Chapter 8 figures: the Pirelli P4 175/70R13 tire with the stiffnesses estimated from Table 8.1
-// (Section 8.2.3). In-extensible ring, fixed wheel, Omega = 0, follower pressure term.
+// (Section 8.2.3). In-extensible ring, fixed wheel, Omega = 0, follower pressure term. Fig. 8.2 is
+// a natural_frequencies sweep of the engine; Fig. 8.3 (mode shapes) is drawn by
+// reports/mode_shapes.cc.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "reports/checks.h"
 #include "reports/figure.h"
 #include "reports/mode_shapes.h"
 #include "reports/tables.h"
 #include "reports/thesis_tables.h"
+#include "sweeps/memory.h"
 
 namespace ringtire::report {
 namespace {
@@ -36,6 +41,36 @@ std::string with_number(const char* prefix, int n) {
   return s;
 }
 
+// A parameter value that reads back to the same double.
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Fig. 8.2: the fixed-wheel natural frequencies n = 0..6 of Table 8.1's orders, for the Pirelli
+// tire with the estimated stiffnesses p.EI, p.kw, p.kv (Section 8.2.3, Eq. 8.3).
+std::string fig_8_2_sweep_text(const TireParams& p) {
+  std::string n_list;
+  for (const auto& row : thesis::table_8_1()) {
+    if (!n_list.empty()) n_list += ", ";
+    n_list += std::to_string(row.n);
+  }
+  std::string t =
+      "# Fig. 8.2: natural frequencies of the Pirelli P4 175/70R13 tire with a fixed wheel,\n"
+      "# in-extensible ring, Omega = 0, with EI, kw, kv estimated from the measured fixed-wheel\n"
+      "# frequencies n = 0, 5, 6 of Table 8.1 (Section 8.2.3), unrounded.\n"
+      "\n[base]\npreset = \"pirelli-heavy\"\n\n[base.set]\n";
+  t += "EI = " + exact(p.EI) + "   # N m^2, estimated\n";
+  t += "kw = " + exact(p.kw) + "   # N/m^2, estimated\n";
+  t += "kv = " + exact(p.kv) + "   # N/m^2, estimated\n";
+  t += "\n[model]\nring = \"inextensible\"\nwheel = \"fixed\"\npressure = \"follower\"\n"
+       "Omega = 0.0   # rad/s\n"
+       "\n[[quantity]]\nkind = \"natural_frequencies\"\nn = [" +
+       n_list + "]\nset = \"low\"\nbranch = \"forward\"\n";
+  return t;
+}
+
 }  // namespace
 
 void add_chapter8_figures(std::vector<FigureSpec>& out) {
@@ -47,15 +82,17 @@ void add_chapter8_figures(std::vector<FigureSpec>& out) {
     f.caption = "The comparison of theoretical and experimental natural frequencies of the "
                 "Pirelli tire with a fixed wheel";
     f.settings = ch8_settings();
-    f.custom = [](const std::vector<Assignment>& extra) {
-      const TireParams p = pirelli_estimated("pirelli-heavy", extra);
+    // The estimate is computed once, here, and written into the spec, so the spec file beside the
+    // figure reruns it exactly with `ringtire sweep` (docs/report.md, "Chapter 8").
+    f.engine_sweeps = {fig_8_2_sweep_text(pirelli_estimated("pirelli-heavy", {}))};
+    f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
+      const sweeps::ResultDataset& w = r.at(0).dataset("natural_frequencies");
       FigureData d;
       d.table.columns = {"n", "measured_hz", "calculated_hz"};
       for (const auto& row : thesis::table_8_1()) {
-        const auto r =
-            find_root(p, fixed_inextensible(), row.n, 0.0, FrequencySet::low, Branch::forward);
+        const double omega = w.at(0, w.column(with_number("n=", row.n) + " low forward"));
         d.table.add_row({static_cast<double>(row.n), row.fixed_hz,
-                         r ? std::abs(r->omega_rad_s) / (2 * std::numbers::pi) : NAN});
+                         std::abs(omega) / (2 * std::numbers::pi)});
       }
       Plot plot;
       plot.xlabel = "order n";
