@@ -80,7 +80,7 @@ int main() {
     grid.push_back(2.0 * std::numbers::pi * std::pow(500.0, i / 999.0));
   std::vector<const FunctionInfo*> fns;
   for (const auto& f : function_table()) {
-    if (f.kind != FunctionKind::free_t) fns.push_back(&f);
+    if (f.kind == FunctionKind::free_h || f.kind == FunctionKind::case_fn) fns.push_back(&f);
   }
   std::vector<cdouble> out(fns.size());
   double sink = 0.0;

@@ -124,6 +124,14 @@ TEST(Fig72b, CaseTwoCheckPassesOnTheDataAndFailsWhenTheZerosMove) {
   EXPECT_FALSE(bad.pass) << bad.detail;
 }
 
+TEST(FrfFigures, GiveTheSameDataForOneAndTwoThreads) {
+  for (const char* id : {"7.2b", "8.2"}) {
+    const FigureData a = compute_figure(figure(id), {}, 1);
+    const FigureData b = compute_figure(figure(id), {}, 2);
+    EXPECT_EQ(to_csv(a.table, {}), to_csv(b.table, {})) << id;
+  }
+}
+
 // Eq. (8.3) is solved for the three stiffnesses from three frequencies: the model reproduces
 // n = 0, 5, 6 of Table 8.1 to the solver's accuracy (Fig. 8.2 prints 12 digits).
 constexpr double kTolEstimatedOrders = 1e-6;  // relative
