@@ -1,7 +1,9 @@
 // Chapters 6 and 7 figures: transfer functions of the free tire-wheel system (Figs. 6.2, 6.3) and
 // of the boundary-condition Cases I, II, III (Figs. 7.1, 7.2). Table 3.1 tire, in-extensible ring,
 // the thesis's damping (Eq. 4.9) with lambda = 0.05, N = 100 orders with the tail correction,
-// frequencies 1 .. 3000 rad/s on a log grid.
+// frequencies 1 .. 3000 rad/s on a log grid. The data of every figure are two `frf` sweeps of the
+// engine (the plotted functions, and their light-damping companions for the checks), written
+// beside the figure as fig-ID.sweep.toml and fig-ID.sweep-2.toml (docs/report.md).
 #include <cmath>
 #include <complex>
 #include <cstdio>
