@@ -79,9 +79,8 @@ TEST(ReportRegistry, LeavesOnlyFigure57UncomputedAndSaysWhy) {
 
 TEST(ReportRegistry, GivesEveryComputedFigureOfTheCatalogAtLeastOneCheck) {
   for (const auto& f : figure_registry()) {
-    // 8.3: the catalog lists no claim; 7.2b: its claim needs the alpha_ij of Eq. (7.14), which
-    // the synthesis does not expose (docs/report.md)
-    if (!f.pending.empty() || f.id == "8.3" || f.id == "7.2b") continue;
+    // 8.3: the catalog lists no claim
+    if (!f.pending.empty() || f.id == "8.3") continue;
     EXPECT_FALSE(f.checks.empty()) << f.id;
   }
 }
