@@ -2,8 +2,16 @@
 //   contact  for each given deflection d0 (Eq. 5.13) or vertical load Fz (Eq. 5.16a): the contact
 //            angles phi_f, phi_r, the axle forces Fz, Fx (Eqs. 5.16a,b), the deflection d0 and the
 //            contact length; one dataset per result, one column per d0 or Fz value
+//   contact_profile     for one d0 or Fz and a list of mode counts N: q(phi) [N/m], w(phi),
+//            v(phi) [m] (Eqs. 5.2, 5.10, 5.7) on a grid of angles phi, and the grid itself in
+//            degrees; one column per (N, phi), N slowest
+//   contact_amplitudes  the concentrated-load response per order n = 0..N (Eqs. 5.7-5.9):
+//            |A_n|, A'_n [m^2/N] and the phase lag gamma_n [rad]; one column per n
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include "solver/contact.h"
 #include "sweeps/quantity.h"
@@ -35,6 +43,26 @@ std::vector<double> parse_values(QuantityOptions& o, const std::string& key, dou
     start = c + 1;
   }
   return out;
+}
+
+/// One number of a quantity option in [lo, hi] (unit for the message).
+double parse_number(QuantityOptions& o, const std::string& key, double fallback, double lo,
+                    double hi, const std::string& unit) {
+  if (!o.has(key)) {
+    o.text(key, "");
+    return fallback;
+  }
+  const std::string item = o.text(key, "");
+  char* end = nullptr;
+  const double v = std::strtod(item.c_str(), &end);
+  if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v)) {
+    o.fail(key + ": '" + item + "' is not a single number in " + unit);
+  }
+  if (v < lo || v > hi) {
+    o.fail(key + " = " + item + " " + unit + " is out of range: allowed [" + std::to_string(lo) +
+           ", " + std::to_string(hi) + "] " + unit);
+  }
+  return v;
 }
 
 class Contact final : public Quantity {
@@ -109,12 +137,213 @@ std::unique_ptr<Quantity> build_contact(QuantityOptions& o) {
   return std::make_unique<Contact>(opt, inputs, by_load, prefix);
 }
 
+constexpr double kDeg = 180.0 / std::numbers::pi;  // degrees per radian
+
+ContactSolution solve_given(const TireParams& p, const ContactOptions& o, bool by_load,
+                            double input) {
+  return by_load ? solve_contact_load(p, o, input) : solve_contact_deflection(p, o, input);
+}
+
+/// The angle grid of a profile: `points` equally spaced angles [deg], both ends included, from
+/// `from` to `to`, or (span = patch) over the union of the contact patches of all N at the point,
+/// widened by `margin` on both sides.
+struct ProfileGrid {
+  bool patch = false;
+  double from_deg = -180.0;  ///< [deg]
+  double to_deg = 180.0;     ///< [deg]
+  double margin_deg = 1.0;   ///< [deg]
+  int points = 361;
+};
+
+class ContactProfileQuantity final : public Quantity {
+ public:
+  ContactProfileQuantity(ContactOptions opt, std::vector<int> modes, bool by_load, double input,
+                         ProfileGrid grid, const std::string& prefix)
+      : opt_(opt), modes_(std::move(modes)), by_load_(by_load), input_(input), grid_(grid) {
+    char given[48];
+    std::snprintf(given, sizeof given, by_load_ ? "given Fz = %g N" : "given d0 = %g m", input_);
+    parts = {{prefix + "q", "N/m", std::string("contact pressure q(phi), Eq. (5.2) (") + given + ")"},
+             {prefix + "w", "m", std::string("radial ring displacement w(phi), Eq. (5.10) (") + given + ")"},
+             {prefix + "v", "m", std::string("tangential ring displacement v(phi), Eq. (5.7) (") + given + ")"},
+             {prefix + "phi", "deg", "angle phi of the entry, front < 0 < rear"}};
+    unit = "N/m";
+    description = "contact pressure and ring displacements around the ring (Ch. 5)";
+    for (int N : modes_) {
+      for (int i = 0; i < grid_.points; ++i) {
+        char buf[64];
+        if (grid_.patch) {
+          std::snprintf(buf, sizeof buf, "N=%d i=%d", N, i);
+        } else {
+          std::snprintf(buf, sizeof buf, "N=%d phi=%.6g deg", N, fixed_angle_deg(i));
+        }
+        columns.push_back(buf);
+      }
+    }
+  }
+  std::size_t size() const override { return modes_.size() * per_order(); }
+  // One block per N on a fixed grid; the patch grid needs every N's solution, so one block.
+  std::size_t block_size() const override { return grid_.patch ? size() : per_order(); }
+  double flops_per_entry() const override {
+    double total = 0.0;
+    for (int N : modes_) {
+      const double n2 = 2.0 * N;
+      total += 100.0 * (2.0 / 3.0) * n2 * n2 * n2 + 3.0 * 30.0 * N * grid_.points;
+    }
+    return total / static_cast<double>(size());
+  }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<NoWorkspace>();
+  }
+  Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
+                  std::span<double> out) const override {
+    ContactOptions o = opt_;
+    o.Omega_rad_s = pt.point->Omega_rad_s;
+    const std::size_t first = begin / per_order();
+    const std::size_t last = (end - 1) / per_order();
+    // The solutions this block needs (all of them for the patch grid).
+    std::vector<ContactSolution> sols(modes_.size());
+    for (std::size_t k = 0; k < modes_.size(); ++k) {
+      if (!grid_.patch && (k < first || k > last)) continue;
+      o.n_modes = modes_[k];
+      sols[k] = solve_given(pt.point->params, o, by_load_, input_);
+      if (sols[k].status != ContactStatus::converged) return Status::failed;
+    }
+    double lo = grid_.from_deg, hi = grid_.to_deg;
+    if (grid_.patch) {
+      lo = hi = 0.0;
+      for (const auto& s : sols) {
+        lo = std::min(lo, s.phi_f_rad * kDeg);
+        hi = std::max(hi, s.phi_r_rad * kDeg);
+      }
+      lo -= grid_.margin_deg;
+      hi += grid_.margin_deg;
+    }
+    for (std::size_t e = begin; e < end; ++e) {
+      const std::size_t k = e / per_order();
+      const int i = static_cast<int>((e % per_order()) / parts.size());
+      const double phi_deg = lo + (hi - lo) * i / (grid_.points - 1);
+      const double phi = phi_deg / kDeg;
+      const ContactSolution& s = sols[k];
+      double v = 0.0;
+      switch (e % parts.size()) {
+        case 0: v = contact_pressure_N_per_m(s, phi); break;
+        case 1: v = radial_displacement_m(s.modal, s.coefficients, phi); break;
+        case 2: v = tangential_displacement_m(s.modal, s.coefficients, phi); break;
+        default: v = phi_deg; break;
+      }
+      out[e - begin] = v;
+    }
+    return Status::ok;
+  }
+
+ private:
+  std::size_t per_order() const { return static_cast<std::size_t>(grid_.points) * parts.size(); }
+  double fixed_angle_deg(int i) const {
+    return grid_.from_deg + (grid_.to_deg - grid_.from_deg) * i / (grid_.points - 1);
+  }
+
+  ContactOptions opt_;
+  std::vector<int> modes_;
+  bool by_load_;
+  double input_;
+  ProfileGrid grid_;
+};
+
+class ContactAmplitudes final : public Quantity {
+ public:
+  ContactAmplitudes(ContactOptions opt, const std::string& prefix) : opt_(opt) {
+    parts = {{prefix + "A_abs", "m^2/N", "|A_n| per unit concentrated radial load, Eq. (5.7)"},
+             {prefix + "A_prime", "m^2/N", "A'_n: radial response per unit load, Eq. (5.9)"},
+             {prefix + "gamma", "rad", "phase lag gamma_n, Eq. (5.7) (0 for n = 0)"}};
+    unit = "m^2/N";
+    description = "concentrated-load response amplitudes per order n (Ch. 5)";
+    for (int n = 0; n <= opt_.n_modes; ++n) columns.push_back("n=" + std::to_string(n));
+  }
+  std::size_t size() const override { return columns.size() * parts.size(); }
+  double flops_per_entry() const override { return 100.0; }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<NoWorkspace>();
+  }
+  Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
+                  std::span<double> out) const override {
+    ContactOptions o = opt_;
+    o.Omega_rad_s = pt.point->Omega_rad_s;
+    const ModalResponse m = concentrated_load_response(pt.point->params, o);
+    for (std::size_t e = begin; e < end; ++e) {
+      const int n = static_cast<int>(e / parts.size());
+      double v = 0.0;
+      switch (e % parts.size()) {
+        case 0: v = m.A_abs_m2_per_N(n); break;  // Eq. (5.7): |A_n| = |A'_n| / n
+        case 1: v = m.A_prime_m2_per_N[static_cast<std::size_t>(n)]; break;  // Eq. (5.9)
+        default: v = n == 0 ? 0.0 : m.gamma_rad(n); break;  // Eq. (5.7): n gamma_n = arg D_n
+      }
+      out[e - begin] = v;
+    }
+    return Status::ok;
+  }
+
+ private:
+  ContactOptions opt_;
+};
+
+std::string prefix_of(QuantityOptions& o) {
+  return o.quantity().named ? o.quantity().name + "_" : "";
+}
+
+std::unique_ptr<Quantity> build_contact_profile(QuantityOptions& o) {
+  ContactOptions opt;
+  opt.pressure = o.spec().model.pressure;
+  const auto modes = o.integer_list("modes", {std::min(o.spec().model.modes, 500)}, 2, 500);
+  if (o.has("d0") == o.has("Fz")) o.fail("give either d0 = DEFLECTION (m) or Fz = LOAD (N)");
+  const bool by_load = o.has("Fz");
+  const auto inputs = by_load ? parse_values(o, "Fz", 0.0, 1e7, "N")
+                              : parse_values(o, "d0", 0.0, 1.0, "m");
+  if (inputs.size() != 1) {
+    o.fail(std::string(by_load ? "Fz" : "d0") +
+           " must be a single value (one [[quantity]] per deflection or load)");
+  }
+  ProfileGrid g;
+  g.points = o.integer("points", 361, 2, 100000);
+  const std::string span = o.choice("span", "range", {"range", "patch"});
+  g.patch = span == "patch";
+  if (g.patch) {
+    if (o.has("from") || o.has("to")) o.fail("from/to are for span = \"range\", not \"patch\"");
+    g.margin_deg = parse_number(o, "margin", 1.0, 0.0, 90.0, "deg");
+  } else {
+    if (o.has("margin")) o.fail("margin is for span = \"patch\", not \"range\"");
+    g.from_deg = parse_number(o, "from", -180.0, -180.0, 180.0, "deg");
+    g.to_deg = parse_number(o, "to", 180.0, -180.0, 180.0, "deg");
+    if (!(g.from_deg < g.to_deg)) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "from = %g deg must be below to = %g deg", g.from_deg,
+                    g.to_deg);
+      o.fail(buf);
+    }
+  }
+  return std::make_unique<ContactProfileQuantity>(opt, modes, by_load, inputs.front(), g,
+                                                  prefix_of(o));
+}
+
+std::unique_ptr<Quantity> build_contact_amplitudes(QuantityOptions& o) {
+  ContactOptions opt;
+  opt.pressure = o.spec().model.pressure;
+  opt.n_modes = o.integer("modes", std::min(o.spec().model.modes, 500), 2, 500);
+  return std::make_unique<ContactAmplitudes>(opt, prefix_of(o));
+}
+
 }  // namespace
 
 void add_contact_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"contact",
                       "contact angles, axle forces, deflection and length for given d0 or Fz",
                       &build_contact});
+  registry.push_back({"contact_profile",
+                      "contact pressure q and ring displacements w, v on an angle grid, for one "
+                      "d0 or Fz and several N",
+                      &build_contact_profile});
+  registry.push_back({"contact_amplitudes",
+                      "concentrated-load response |A_n|, A'_n and phase lag gamma_n, n = 0..N",
+                      &build_contact_amplitudes});
 }
 
 }  // namespace ringtire::sweeps
