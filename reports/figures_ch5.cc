@@ -1,13 +1,17 @@
-// Chapter 5 figures: rolling contact with a flat road (solver/contact.h). Table 3.1 tire with the
-// tread defaults k2 = 5e7 N/m^2, tau = 0.01 m (docs/contact.md explains the choice; the thesis
-// prints none), Fig. 5.8 with the preset fig-5-8. Angles are plotted in degrees, negative towards
-// the front of the patch.
+// Chapter 5 figures: rolling contact with a flat road. Every figure takes its data from the sweep
+// engine (the quantities contact, contact_profile and contact_amplitudes of
+// sweeps/quantity_contact.cc, docs/sweeps.md); the TOML specs below are written beside each figure
+// as fig-ID.sweep.toml. Table 3.1 tire with the tread defaults k2 = 5e7 N/m^2, tau = 0.01 m
+// (docs/contact.md explains the choice; the thesis prints none), Fig. 5.8 with the preset
+// fig-5-8. Angles are plotted in degrees, negative towards the front of the patch.
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "reports/checks.h"
 #include "reports/figure.h"
-#include "solver/contact.h"
 
 namespace ringtire::report {
 namespace {
@@ -22,16 +26,32 @@ std::vector<std::pair<std::string, std::string>> contact_settings(const std::str
           {"conditions", extra}};
 }
 
-ContactSolution solve(const TireParams& p, double Omega, int N, double d0) {
-  ContactOptions o;
-  o.Omega_rad_s = Omega;
-  o.n_modes = N;
-  ContactSolution s = solve_contact_deflection(p, o, d0);
-  if (s.status != ContactStatus::converged) {
-    throw std::runtime_error("contact at d0 = " + num(d0) + " m, Omega = " + num(Omega) +
-                             " rad/s, N = " + std::to_string(N) + ": " + s.message);
+/// A number for a TOML spec: the shortest text that reads back as the same double.
+std::string toml_number(double v) {
+  char buf[40];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  std::string t(buf, res.ptr);
+  if (t.find_first_of(".e") == std::string::npos) t += ".0";  // a TOML float
+  return t;
+}
+
+std::string toml_list(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + toml_number(v[i]);
+  return s + "]";
+}
+
+/// The dataset of a result, failing the figure (with the dataset and point) where the engine
+/// reported a numeric failure.
+const sweeps::ResultDataset& checked(const sweeps::SweepResult& r, const std::string& name) {
+  const sweeps::ResultDataset& d = r.dataset(name);
+  for (std::size_t p = 0; p < d.status.size(); ++p) {
+    if (d.status[p] != 0) {
+      throw std::runtime_error("sweep dataset " + name + ", point " + std::to_string(p) + ": " +
+                               sweeps::to_string(static_cast<sweeps::Status>(d.status[p])));
+    }
   }
-  return s;
+  return d;
 }
 
 Plot profile_plot(const std::string& ylabel) {
@@ -43,12 +63,24 @@ Plot profile_plot(const std::string& ylabel) {
   return p;
 }
 
-/// The base tire of a contact figure (preset, --set) with the given overrides.
-TireParams base_params(const std::string& preset_name, const std::vector<Assignment>& extra) {
-  TireParams p = preset(preset_name);
-  for (const auto& [k, v] : extra) set_param(p, k, v);
-  p.validate();
-  return p;
+/// A contact_profile quantity of one deflection on `points` angles, either from..to [deg] or
+/// (from == to) over the union of the patches widened by 1 deg.
+std::string profile_quantity(double d0, const std::vector<int>& modes, int points, double from,
+                             double to) {
+  std::string m;
+  for (int N : modes) m += (m.empty() ? "" : ", ") + std::to_string(N);
+  std::string s = "[[quantity]]\nkind = \"contact_profile\"\nd0 = " + toml_number(d0) +
+                  "\nmodes = [" + m + "]\npoints = " + std::to_string(points) + "\n";
+  if (from == to) return s + "span = \"patch\"\nmargin = 1.0\n";
+  return s + "from = " + toml_number(from) + "\nto = " + toml_number(to) + "\n";
+}
+
+/// Figs. 5.11 and 5.12: d0 = 2.5, 5.0, ..., 40 mm (each the double nearest to the decimal, as
+/// the spec file states it) [m].
+std::vector<double> deflections_m() {
+  std::vector<double> v;
+  for (int k = 1; k <= 16; ++k) v.push_back(25.0 * k / 1e4);
+  return v;
 }
 
 // ---- Figs. 5.5 / 5.6: convergence in N --------------------------------------------------------
@@ -57,13 +89,22 @@ const int kOrders[] = {10, 20, 30, 50};
 // Reference solution for the convergence checks: at N = 120 the errors are about 1e-5 (w) and
 // 1e-4 (q) (docs/contact.md), far below those of N <= 50 that the checks compare.
 constexpr int kReferenceN = 120;
+constexpr int kConvergencePoints = 361;
 
-FigureData convergence_data(const std::vector<Assignment>& extra, double d0, bool pressure) {
-  const TireParams p = base_params("bohm", extra);
-  constexpr double kOmega = 100.0;
-  std::vector<ContactSolution> sols;
-  for (int N : kOrders) sols.push_back(solve(p, kOmega, N, d0));
-  sols.push_back(solve(p, kOmega, kReferenceN, d0));
+std::string convergence_sweep(double d0, bool pressure) {
+  std::vector<int> modes(std::begin(kOrders), std::end(kOrders));
+  modes.push_back(kReferenceN);
+  // w around the whole ring; q over the widest patch of all N plus a margin of 1 deg
+  return "# Fig. " + std::string(pressure ? "5.6" : "5.5") +
+         ": convergence of the contact solution in the number of modes N\n"
+         "[base]\npreset = \"bohm\"\n\n[model]\nOmega = 100.0\n\n" +
+         profile_quantity(d0, modes, kConvergencePoints, pressure ? 0.0 : -180.0,
+                          pressure ? 0.0 : 180.0);
+}
+
+FigureData convergence_data(const sweeps::SweepResult& r, bool pressure) {
+  const auto& phi = checked(r, "phi");
+  const auto& y = checked(r, pressure ? "q" : "w");
   FigureData d;
   d.table.columns = {"phi_deg"};
   for (int N : kOrders) {
@@ -71,25 +112,10 @@ FigureData convergence_data(const std::vector<Assignment>& extra, double d0, boo
                               (pressure ? "_N_per_m" : "_m"));
   }
   d.table.columns.push_back(pressure ? "q_ref_N_per_m" : "w_ref_m");
-  // w around the whole ring; q over the widest patch plus a margin
-  double lo = -180.0, hi = 180.0;
-  if (pressure) {
-    lo = hi = 0.0;
-    for (const auto& s : sols) {
-      lo = std::min(lo, s.phi_f_rad * kDeg);
-      hi = std::max(hi, s.phi_r_rad * kDeg);
-    }
-    lo -= 1.0;
-    hi += 1.0;
-  }
-  constexpr int kPoints = 361;
-  for (int i = 0; i < kPoints; ++i) {
-    const double phi_deg = lo + (hi - lo) * i / (kPoints - 1);
-    std::vector<double> row = {phi_deg};
-    for (const auto& s : sols) {
-      row.push_back(pressure ? contact_pressure_N_per_m(s, phi_deg / kDeg)
-                             : radial_displacement_m(s.modal, s.coefficients, phi_deg / kDeg));
-    }
+  const std::size_t orders = std::size(kOrders) + 1;
+  for (std::size_t i = 0; i < kConvergencePoints; ++i) {
+    std::vector<double> row = {phi.at(0, i)};
+    for (std::size_t k = 0; k < orders; ++k) row.push_back(y.at(0, k * kConvergencePoints + i));
     d.table.add_row(std::move(row));
   }
   Plot plot = profile_plot(pressure ? "contact pressure q [N/m]" : "radial displacement w [m]");
@@ -164,20 +190,32 @@ double asymmetry(const DataTable& t, const std::string& c) {
   return m / checks::max_abs(q);
 }
 
-/// Pressure profiles q(phi) of several solutions on one symmetric grid covering all patches.
-DataTable pressure_table(const std::vector<ContactSolution>& sols,
+/// Pressure profiles of several sweep points on one grid: the phi_deg column of the first and a q
+/// column per (result, point) in order.
+constexpr int kPressurePoints = 301;
+
+DataTable pressure_table(const std::vector<sweeps::SweepResult>& results,
                          const std::vector<std::string>& names) {
-  double half = 0.0;
-  for (const auto& s : sols) half = std::max({half, -s.phi_f_rad * kDeg, s.phi_r_rad * kDeg});
-  half += 1.0;
   DataTable t;
   t.columns = {"phi_deg"};
   for (const auto& n : names) t.columns.push_back(n);
-  constexpr int kPoints = 301;
-  for (int i = 0; i < kPoints; ++i) {
-    const double phi = -half + 2.0 * half * i / (kPoints - 1);
-    std::vector<double> row = {phi};
-    for (const auto& s : sols) row.push_back(contact_pressure_N_per_m(s, phi / kDeg));
+  const auto& phi = checked(results.front(), "phi");
+  for (std::size_t i = 0; i < kPressurePoints; ++i) {
+    std::vector<double> row = {phi.at(0, i)};
+    for (const auto& r : results) {
+      const auto& q = checked(r, "q");
+      for (std::size_t p = 0; p < r.points; ++p) row.push_back(q.at(p, i));
+    }
+    if (row.size() != t.columns.size()) throw std::logic_error("pressure_table: column count");
+    // The grid is fixed in the spec: a patch wider than it (e.g. under --set) would be cut off.
+    if (i == 0 || i + 1 == kPressurePoints) {
+      for (std::size_t c = 1; c < row.size(); ++c) {
+        if (row[c] != 0.0) {
+          throw std::runtime_error(t.columns[c] + ": the contact patch reaches the end of the "
+                                   "spec's angle grid, phi = " + num(row[0]) + " deg; widen it");
+        }
+      }
+    }
     t.add_row(std::move(row));
   }
   return t;
@@ -193,15 +231,15 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     f.chapter = 5;
     f.caption = "Amplitude-mode number relation";
     f.settings = contact_settings("Ω = 100 rad/s, unit concentrated radial load, N = 60");
-    f.custom = [](const std::vector<Assignment>& extra) {
-      const TireParams p = base_params("bohm", extra);
-      ContactOptions o;
-      o.Omega_rad_s = 100.0;
-      o.n_modes = 60;
-      const ModalResponse m = concentrated_load_response(p, o);
+    f.engine_sweeps = {
+        "# Fig. 5.3: amplitudes |A_n| of the response to a unit concentrated radial load\n"
+        "[base]\npreset = \"bohm\"\n\n[model]\nOmega = 100.0\n\n"
+        "[[quantity]]\nkind = \"contact_amplitudes\"\nmodes = 60\n"};
+    f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
+      const auto& a = checked(r.at(0), "A_abs");
       FigureData d;
       d.table.columns = {"n", "A_abs_m2_per_N"};
-      for (int n = 1; n <= o.n_modes; ++n) d.table.add_row({double(n), m.A_abs_m2_per_N(n)});
+      for (std::size_t n = 1; n < a.entries; ++n) d.table.add_row({double(n), a.at(0, n)});
       Plot plot;
       plot.xlabel = "mode number n";
       plot.ylabel = "|A_n| per unit load [m^2/N]";
@@ -238,9 +276,11 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
                              "λ = 0.05)";
       f.panel = std::string(a ? "(a)" : "(b)") + " d0 = " + num(d0) + " m";
       f.settings = contact_settings("Ω = 100 rad/s, λ = 0.05, d0 = " + num(d0) +
-                                    " m; N = 10, 20, 30, 50 and the reference N = 200");
-      f.custom = [d0, pressure](const std::vector<Assignment>& extra) {
-        return convergence_data(extra, d0, pressure);
+                                    " m; N = 10, 20, 30, 50 and the reference N = " +
+                                    std::to_string(kReferenceN));
+      f.engine_sweeps = {convergence_sweep(d0, pressure)};
+      f.from_sweeps = [pressure](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
+        return convergence_data(r.at(0), pressure);
       };
       if (!pressure) {
         f.checks.push_back(
@@ -296,22 +336,27 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     f.settings = contact_settings("Ω = 0, d0 = " + num(d0) +
                                   " m, N = 80; p0 = 1.5, 2.0, 2.5 bar with kw = 4 p0");
     f.swept = {"p0", "kw"};
-    f.custom = [d0](const std::vector<Assignment>& extra) {
-      std::vector<ContactSolution> sols;
+    // A fixed symmetric grid that covers the widest patch (1.5 bar) with a margin of ~1 deg.
+    const double half_deg = a ? 20.0 : 12.0;
+    f.engine_sweeps = {
+        "# Fig. 5.8: contact pressure for three inflation pressures, kw = 4 p0\n"
+        "[base]\npreset = \"fig-5-8\"\n\n[model]\nOmega = 0.0\n\n"
+        "[[axis]]\nparam = \"p0\"\nvalues = [1.5e5, 2.0e5, 2.5e5]\n\n"
+        "# docs/contact.md: the sidewall stiffness is mostly pneumatic\n"
+        "[[axis]]\nparam = \"kw\"\ncoupled = { param = \"p0\", factor = 4.0 }\n\n" +
+        profile_quantity(d0, {80}, kPressurePoints, -half_deg, half_deg)};
+    f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       std::vector<std::string> names;
-      for (const double p0 : {1.5e5, 2.0e5, 2.5e5}) {
-        TireParams p = base_params("fig-5-8", extra);
-        p.p0 = p0;
-        p.kw = 4.0 * p0;  // docs/contact.md: the sidewall stiffness is mostly pneumatic
-        sols.push_back(solve(p, 0.0, 80, d0));
-        names.push_back("q_p0_" + num(p0 / 1e5) + "bar_N_per_m");
+      const std::size_t p0_axis = r.at(0).axis_index("p0");
+      for (std::size_t p = 0; p < r.at(0).points; ++p) {
+        names.push_back("q_p0_" + num(r.at(0).axis(p, p0_axis) / 1e5) + "bar_N_per_m");
       }
       FigureData d;
-      d.table = pressure_table(sols, names);
+      d.table = pressure_table(r, names);
       Plot plot = profile_plot("contact pressure q [N/m]");
       const char* titles[] = {"p_0 = 1.5 bar", "p_0 = 2.0 bar", "p_0 = 2.5 bar"};
       for (int i = 0; i < 3; ++i) {
-        plot.curves.push_back({"1:(column('" + names[static_cast<std::size_t>(i)] + "'))",
+        plot.curves.push_back({"1:(column('" + names.at(static_cast<std::size_t>(i)) + "'))",
                                titles[i], i + 1, false, false, false, ""});
       }
       d.plots.push_back(plot);
@@ -355,24 +400,29 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     f.settings = contact_settings("d0 = 0.02 m, N = 100, Ω = 0, 100, 200 rad/s; the λ = 0 "
                                   "series at 200 rad/s as a thin line");
     f.swept = {"lambda"};
-    f.custom = [lam, speeds](const std::vector<Assignment>& extra) {
-      std::vector<ContactSolution> sols;
+    // One grid for the three panels, covering the widest patch (λ = 0.15) with ~1 deg margin.
+    const std::string quantity = profile_quantity(0.02, {100}, kPressurePoints, -18.0, 18.0);
+    f.engine_sweeps = {
+        "# Fig. 5.9: contact pressure at three rotating speeds, lambda = " + toml_number(lam) +
+            "\n[base]\npreset = \"bohm\"\n\n[base.set]\nlambda = " + toml_number(lam) +
+            "\n\n[[axis]]\nparam = \"Omega\"\nvalues = " +
+            toml_list(std::vector<double>(std::begin(speeds), std::end(speeds))) + "\n\n" +
+            quantity,
+        "# Fig. 5.9: the undamped tire at 200 rad/s (the thin line)\n"
+        "[base]\npreset = \"bohm\"\n\n[base.set]\nlambda = 0.0\n\n[model]\nOmega = 200.0\n\n" +
+            quantity};
+    f.from_sweeps = [speeds](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       std::vector<std::string> names;
-      TireParams p = base_params("bohm", extra);
-      p.lambda = lam;
-      for (double Om : speeds) {
-        sols.push_back(solve(p, Om, 100, 0.02));
-        names.push_back("q_Omega" + num(Om) + "_N_per_m");
+      const std::size_t om = r.at(0).axis_index("Omega");
+      for (std::size_t p = 0; p < r.at(0).points; ++p) {
+        names.push_back("q_Omega" + num(r.at(0).axis(p, om)) + "_N_per_m");
       }
-      TireParams p0 = p;
-      p0.lambda = 0.0;
-      sols.push_back(solve(p0, 200.0, 100, 0.02));
       names.push_back("q_undamped_Omega200_N_per_m");
       FigureData d;
-      d.table = pressure_table(sols, names);
+      d.table = pressure_table(r, names);
       Plot plot = profile_plot("contact pressure q [N/m]");
       for (int i = 0; i < 3; ++i) {
-        plot.curves.push_back({"1:(column('" + names[static_cast<std::size_t>(i)] + "'))",
+        plot.curves.push_back({"1:(column('" + names.at(static_cast<std::size_t>(i)) + "'))",
                                "Ω = " + num(speeds[i]) + " rad/s", i + 1, false, false, false,
                                ""});
       }
@@ -422,22 +472,34 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     f.caption = "Influence of rotating speed on the contact angles (d0 = 0.02 m)";
     f.settings = contact_settings("d0 = 0.02 m, N = 60, λ = 0, 0.05, 0.10, 0.15");
     f.swept = {"Omega", "lambda"};
-    f.custom = [](const std::vector<Assignment>& extra) {
+    f.engine_sweeps = {
+        "# Fig. 5.10: contact angles vs rotating speed for four damping ratios, d0 = 0.02 m\n"
+        "[base]\npreset = \"bohm\"\n\n"
+        "[[axis]]\nparam = \"Omega\"\nlin = { from = 0.0, to = 200.0, count = 11 }\n\n"
+        "[[axis]]\nparam = \"lambda\"\nvalues = [0.0, 0.05, 0.1, 0.15]\n\n"
+        "[[quantity]]\nkind = \"contact\"\nd0 = [0.02]\nmodes = 60\n"};
+    f.from_sweeps = [](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {
+      const sweeps::SweepResult& r = rs.at(0);
+      const auto& front = checked(r, "phi_f");
+      const auto& rear = checked(r, "phi_r");
+      const std::size_t om = r.axis_index("Omega");
+      const std::size_t la = r.axis_index("lambda");
+      // factorial design, the last axis (lambda) fastest: point = i_Omega * n_lambda + i_lambda
+      std::vector<double> lams;
+      for (std::size_t p = 0; p < r.points && (p == 0 || r.axis(p, om) == r.axis(0, om)); ++p) {
+        lams.push_back(r.axis(p, la));
+      }
       FigureData d;
       d.table.columns = {"Omega_rad_s"};
-      const double lams[] = {0.0, 0.05, 0.10, 0.15};
       for (double l : lams) {
         d.table.columns.push_back("phi_f_lambda" + num(l) + "_deg");
         d.table.columns.push_back("phi_r_lambda" + num(l) + "_deg");
       }
-      for (double Om : linspace(0.0, 200.0, 11)) {
-        std::vector<double> row = {Om};
-        for (double l : lams) {
-          TireParams p = base_params("bohm", extra);
-          p.lambda = l;
-          const auto s = solve(p, Om, 60, 0.02);
-          row.push_back(s.phi_f_rad * kDeg);
-          row.push_back(s.phi_r_rad * kDeg);
+      for (std::size_t p0 = 0; p0 < r.points; p0 += lams.size()) {
+        std::vector<double> row = {r.axis(p0, om)};
+        for (std::size_t k = 0; k < lams.size(); ++k) {
+          row.push_back(front.at(p0 + k, 0) * kDeg);
+          row.push_back(rear.at(p0 + k, 0) * kDeg);
         }
         d.table.add_row(std::move(row));
       }
@@ -489,14 +551,23 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
                        : "Vertical axle force vs tire deflection (λ = 0.10)";
     f.settings = contact_settings("λ = 0.10, Ω = 100 rad/s, N = 60");
     f.swept = {"lambda"};
-    f.custom = [angles](const std::vector<Assignment>& extra) {
-      TireParams p = base_params("bohm", extra);
-      p.lambda = 0.10;
+    f.engine_sweeps = {
+        "# Fig. " + std::string(angles ? "5.12" : "5.11") +
+        ": contact solution vs tire deflection, lambda = 0.1, Omega = 100 rad/s\n"
+        "[base]\npreset = \"bohm\"\n\n[base.set]\nlambda = 0.1\n\n[model]\nOmega = 100.0\n\n"
+        "[[quantity]]\nkind = \"contact\"\nd0 = " + toml_list(deflections_m()) +
+        "\nmodes = 60\n"};
+    f.from_sweeps = [angles](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {
+      const sweeps::SweepResult& r = rs.at(0);
+      const std::vector<double> d0 = deflections_m();  // as the spec gives them
+      const auto& fz = checked(r, "Fz");
+      const auto& front = checked(r, "phi_f");
+      const auto& rear = checked(r, "phi_r");
       FigureData d;
       d.table.columns = {"d0_m", "Fz_N", "phi_f_deg", "phi_r_deg"};
-      for (double d0 : linspace(0.0025, 0.04, 16)) {
-        const auto s = solve(p, 100.0, 60, d0);
-        d.table.add_row({d0, s.Fz_N, s.phi_f_rad * kDeg, s.phi_r_rad * kDeg});
+      if (fz.entries != d0.size()) throw std::logic_error("Fig. 5.11: one column per d0");
+      for (std::size_t j = 0; j < d0.size(); ++j) {
+        d.table.add_row({d0[j], fz.at(0, j), front.at(0, j) * kDeg, rear.at(0, j) * kDeg});
       }
       Plot plot;
       plot.xlabel = "tire deflection d_0 [m]";
