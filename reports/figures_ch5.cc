@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "reports/checks.h"
@@ -63,16 +64,22 @@ Plot profile_plot(const std::string& ylabel) {
   return p;
 }
 
-/// A contact_profile quantity of one deflection on `points` angles, either from..to [deg] or
-/// (from == to) over the union of the patches widened by 1 deg.
-std::string profile_quantity(double d0, const std::vector<int>& modes, int points, double from,
-                             double to) {
+/// The angle range of a profile [deg]; none: the union of the patches widened by 1 deg.
+struct AngleRange {
+  double from_deg;
+  double to_deg;
+};
+
+/// A contact_profile quantity of one deflection on `points` angles.
+std::string profile_quantity(double d0, const std::vector<int>& modes, int points,
+                             std::optional<AngleRange> range) {
   std::string m;
   for (int N : modes) m += (m.empty() ? "" : ", ") + std::to_string(N);
   std::string s = "[[quantity]]\nkind = \"contact_profile\"\nd0 = " + toml_number(d0) +
                   "\nmodes = [" + m + "]\npoints = " + std::to_string(points) + "\n";
-  if (from == to) return s + "span = \"patch\"\nmargin = 1.0\n";
-  return s + "from = " + toml_number(from) + "\nto = " + toml_number(to) + "\n";
+  if (!range) return s + "span = \"patch\"\nmargin = 1.0\n";
+  return s + "from = " + toml_number(range->from_deg) + "\nto = " + toml_number(range->to_deg) +
+         "\n";
 }
 
 /// Figs. 5.11 and 5.12: d0 = 2.5, 5.0, ..., 40 mm (each the double nearest to the decimal, as
@@ -98,8 +105,8 @@ std::string convergence_sweep(double d0, bool pressure) {
   return "# Fig. " + std::string(pressure ? "5.6" : "5.5") +
          ": convergence of the contact solution in the number of modes N\n"
          "[base]\npreset = \"bohm\"\n\n[model]\nOmega = 100.0\n\n" +
-         profile_quantity(d0, modes, kConvergencePoints, pressure ? 0.0 : -180.0,
-                          pressure ? 0.0 : 180.0);
+         profile_quantity(d0, modes, kConvergencePoints,
+                          pressure ? std::nullopt : std::optional(AngleRange{-180.0, 180.0}));
 }
 
 FigureData convergence_data(const sweeps::SweepResult& r, bool pressure) {
@@ -336,7 +343,8 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     f.settings = contact_settings("Ω = 0, d0 = " + num(d0) +
                                   " m, N = 80; p0 = 1.5, 2.0, 2.5 bar with kw = 4 p0");
     f.swept = {"p0", "kw"};
-    // A fixed symmetric grid that covers the widest patch (1.5 bar) with a margin of ~1 deg.
+    // A fixed symmetric grid that covers the widest patch of the three pressures with a margin
+    // of about 1 deg (17.95 and 10.24 deg).
     const double half_deg = a ? 20.0 : 12.0;
     f.engine_sweeps = {
         "# Fig. 5.8: contact pressure for three inflation pressures, kw = 4 p0\n"
@@ -344,7 +352,7 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
         "[[axis]]\nparam = \"p0\"\nvalues = [1.5e5, 2.0e5, 2.5e5]\n\n"
         "# docs/contact.md: the sidewall stiffness is mostly pneumatic\n"
         "[[axis]]\nparam = \"kw\"\ncoupled = { param = \"p0\", factor = 4.0 }\n\n" +
-        profile_quantity(d0, {80}, kPressurePoints, -half_deg, half_deg)};
+        profile_quantity(d0, {80}, kPressurePoints, AngleRange{-half_deg, half_deg})};
     f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       std::vector<std::string> names;
       const std::size_t p0_axis = r.at(0).axis_index("p0");
@@ -401,7 +409,8 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
                                   "series at 200 rad/s as a thin line");
     f.swept = {"lambda"};
     // One grid for the three panels, covering the widest patch (λ = 0.15) with ~1 deg margin.
-    const std::string quantity = profile_quantity(0.02, {100}, kPressurePoints, -18.0, 18.0);
+    const std::string quantity =
+        profile_quantity(0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
     f.engine_sweeps = {
         "# Fig. 5.9: contact pressure at three rotating speeds, lambda = " + toml_number(lam) +
             "\n[base]\npreset = \"bohm\"\n\n[base.set]\nlambda = " + toml_number(lam) +

@@ -160,11 +160,12 @@ class ContactProfileQuantity final : public Quantity {
   ContactProfileQuantity(ContactOptions opt, std::vector<int> modes, bool by_load, double input,
                          ProfileGrid grid, const std::string& prefix)
       : opt_(opt), modes_(std::move(modes)), by_load_(by_load), input_(input), grid_(grid) {
-    char given[48];
-    std::snprintf(given, sizeof given, by_load_ ? "given Fz = %g N" : "given d0 = %g m", input_);
-    parts = {{prefix + "q", "N/m", std::string("contact pressure q(phi), Eq. (5.2) (") + given + ")"},
-             {prefix + "w", "m", std::string("radial ring displacement w(phi), Eq. (5.10) (") + given + ")"},
-             {prefix + "v", "m", std::string("tangential ring displacement v(phi), Eq. (5.7) (") + given + ")"},
+    char buf[48];
+    std::snprintf(buf, sizeof buf, by_load_ ? " (given Fz = %g N)" : " (given d0 = %g m)", input_);
+    const std::string given = buf;
+    parts = {{prefix + "q", "N/m", "contact pressure q(phi), Eq. (5.2)" + given},
+             {prefix + "w", "m", "radial ring displacement w(phi), Eq. (5.10)" + given},
+             {prefix + "v", "m", "tangential ring displacement v(phi), Eq. (5.7)" + given},
              {prefix + "phi", "deg", "angle phi of the entry, front < 0 < rear"}};
     unit = "N/m";
     description = "contact pressure and ring displacements around the ring (Ch. 5)";
@@ -174,7 +175,8 @@ class ContactProfileQuantity final : public Quantity {
         if (grid_.patch) {
           std::snprintf(buf, sizeof buf, "N=%d i=%d", N, i);
         } else {
-          std::snprintf(buf, sizeof buf, "N=%d phi=%.6g deg", N, fixed_angle_deg(i));
+          // the index keeps labels distinct where a CSV header drops the sign
+          std::snprintf(buf, sizeof buf, "N=%d i=%d phi=%.6g deg", N, i, fixed_angle_deg(i));
         }
         columns.push_back(buf);
       }

@@ -65,8 +65,8 @@ to = 30.0
   EXPECT_EQ(q.unit, "N/m");
   EXPECT_EQ(w.unit, "m");
   EXPECT_EQ(phi.unit, "deg");
-  EXPECT_EQ(q.columns.front(), "N=10 phi=-30 deg");
-  EXPECT_EQ(q.columns.back(), "N=24 phi=30 deg");
+  EXPECT_EQ(q.columns.front(), "N=10 i=0 phi=-30 deg");
+  EXPECT_EQ(q.columns.back(), "N=24 i=8 phi=30 deg");
   TireParams p = preset("bohm");
   p.lambda = 0.1;
   const int orders[] = {10, 24};
