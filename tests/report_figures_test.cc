@@ -63,6 +63,7 @@ TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
                         (f.pending.empty() ? 0 : 1);
     EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_EQ(sources, 1) << f.id;
+    EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_FALSE(f.caption.empty()) << f.id;
   }
 }
