@@ -11,6 +11,7 @@
 #include <Eigen/SparseCore>
 
 #include "solver/contact.h"
+#include "solver/transfer.h"
 
 namespace ringtire {
 namespace {
@@ -110,9 +111,11 @@ Eigen::SparseMatrix<cd> from_triplets(int n, const std::vector<Trip>& t) {
 // ---- options ------------------------------------------------------------------------------------
 
 DirectDamping relative_damping(const TireParams& p) {
+  // the dashpots of the modal local model, one definition for both solvers
+  const LocalDampers l = local_dampers(p);
   DirectDamping d;
-  d.c_w = 2.0 * p.lambda * std::sqrt(p.rhoA * p.kw);
-  d.c_v = 2.0 * p.lambda * std::sqrt(p.rhoA * p.kv);
+  d.c_w = l.c_w;
+  d.c_v = l.c_v;
   d.beta = 0.0;
   return d;
 }

@@ -16,7 +16,8 @@
 //     the wheel rows/columns make it arrow-shaped;
 //   * damping: sidewall dampers c_w, c_v in parallel with kw, kv acting on the relative
 //     (sidewall) deformation, and Kelvin-Voigt damping beta of the ring's bending and extension,
-//     both with the material rate D (DirectDamping).
+//     both with the material rate D (DirectDamping): the spatial form of the modal solver's
+//     local damping model (solver/transfer.h, DampingModel::local).
 // Constraints are imposed directly by eliminating fixed DOFs (Table 7.1 cases); a finite contact
 // patch adds tread springs k2 (Chapter 5) between the ring and a moving road.
 
@@ -42,9 +43,12 @@ struct DirectDamping {
   double beta = 0.0;  ///< Kelvin-Voigt time constant of the ring's bending and extension [s]
 };
 
-/// The relative damping model for a dimensionless lambda: each sidewall damper is 2 lambda times
-/// the critical damping of the ring's n = 1 translation on that spring, c_w = 2 lambda
-/// sqrt(rhoA kw), c_v = 2 lambda sqrt(rhoA kv); no ring-internal damping (beta = 0).
+/// The damping of a dimensionless lambda: each sidewall damper is 2 lambda times the critical
+/// damping of the ring's n = 1 translation on that spring, c_w = 2 lambda sqrt(rhoA kw),
+/// c_v = 2 lambda sqrt(rhoA kv) (local_dampers of solver/transfer.h); no ring-internal damping
+/// (beta = 0). With the same beta it is the spatial form of the modal solver's local damping
+/// model (DampingModel::local, FrfOptions::ring_damping_s), which it converges to at order 2
+/// (tests/direct_damped_test.cc).
 DirectDamping relative_damping(const TireParams& p);
 
 struct DirectOptions {

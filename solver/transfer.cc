@@ -33,7 +33,21 @@ double relative_ratio(double lambda, double m, double k) {
 
 }  // namespace
 
-const char* to_string(DampingModel v) { return v == DampingModel::thesis ? "thesis" : "relative"; }
+const char* to_string(DampingModel v) {
+  switch (v) {
+    case DampingModel::thesis:
+      return "thesis";
+    case DampingModel::relative:
+      return "relative";
+    case DampingModel::local:
+      return "local";
+  }
+  return "?";
+}
+
+LocalDampers local_dampers(const TireParams& p) {
+  return {2.0 * p.lambda * std::sqrt(p.rhoA * p.kw), 2.0 * p.lambda * std::sqrt(p.rhoA * p.kv)};
+}
 const char* to_string(Quantity v) {
   switch (v) {
     case Quantity::receptance:
@@ -48,7 +62,9 @@ const char* to_string(Quantity v) {
 DampingModel parse_damping_model(std::string_view s) {
   if (s == "thesis") return DampingModel::thesis;
   if (s == "relative") return DampingModel::relative;
-  throw InputError("--damping-model '" + std::string(s) + "' is not one of: thesis, relative");
+  if (s == "local") return DampingModel::local;
+  throw InputError("--damping-model '" + std::string(s) +
+                   "' is not one of: thesis, relative, local");
 }
 Quantity parse_quantity(std::string_view s) {
   if (s == "receptance") return Quantity::receptance;
@@ -69,6 +85,18 @@ void FrfOptions::validate() const {
   }
   if (!std::isfinite(phi_rad) || !std::isfinite(phi0_rad)) {
     throw InputError("--points: the angles phi, phi0 must be finite (degrees)");
+  }
+  if (damping == DampingModel::local && ring != RingType::extensible) {
+    throw InputError("--damping-model local (dashpots local in space) applies to the extensible "
+                     "ring only: use --ring extensible");
+  }
+  if (!std::isfinite(ring_damping_s) || ring_damping_s < 0.0 || ring_damping_s > 1.0) {
+    throw InputError("ring damping beta (Kelvin-Voigt time constant) = " + num(ring_damping_s) +
+                     " s is out of range: allowed [0, 1] s");
+  }
+  if (ring_damping_s > 0.0 && damping != DampingModel::local) {
+    throw InputError("ring damping beta = " + num(ring_damping_s) +
+                     " s applies to --damping-model local only");
   }
 }
 
@@ -206,6 +234,9 @@ void FrfModel::build_extensible() {
   const double O = options_.Omega_rad_s;
   const double lam = p.lambda;
   const bool rel = options_.damping == DampingModel::relative;
+  const bool local = options_.damping == DampingModel::local;
+  const LocalDampers ld = local_dampers(p);
+  const double beta = options_.ring_damping_s;
   const double piR = kPi * p.R;
   const auto wm = wheel_modal(p, Frame::nonrotating, O);
   const double cr_thesis = modal_damper(lam, wm.m_r, wm.k_r);
@@ -256,6 +287,33 @@ void FrfModel::build_extensible() {
       Eigen::Matrix3cd M0, G0, K0;
       matrices(n, 0.0, M0, G0, K0);
       o.D = relative_ratio(lam, a.m, a.k) * K0;
+    } else if (local) {
+      // local: the damping force of harmonic n acts on its material rate j (omega + n Omega), the
+      // rate of the P_n terms in j w_n G, so C_n goes into G (docs/transfer-functions.md):
+      // sidewall dashpots, the kw/kv part of Eqs. (3.3)-(3.5) with kw -> c_w, kv -> c_v
+      const double nn = n;
+      o.G(0, 0) += ld.c_w;  // Eq. (3.3): k11 contains kw
+      o.G(1, 1) += ld.c_v;  // k22 contains kv
+      if (n == 0) {
+        o.G(1, 2) += -ld.c_v * p.R;  // Eq. (3.5): k23 = k32 = -kv R, k33 = kv R^2
+        o.G(2, 1) += -ld.c_v * p.R;
+        o.G(2, 2) += ld.c_v * p.R * p.R;
+      } else if (n == 1 || n == -1) {
+        o.G(0, 2) += -0.5 * ld.c_w;  // Eq. (3.4): k13 = k31 = -kw/2
+        o.G(2, 0) += -0.5 * ld.c_w;
+        o.G(1, 2) += kJ * (-0.5 * ld.c_v * nn);  // j k23, k23 = -kv n/2
+        o.G(2, 1) += kJ * (0.5 * ld.c_v * nn);
+        o.G(2, 2) += 0.25 * (ld.c_w + ld.c_v);  // sidewall part of k33
+      }
+      // Kelvin-Voigt ring damping: beta times the EI/EA part of Eq. (3.3),
+      //   [[EI n^4/R^4 + EA/R^2, j n (EI n^2/R^4 + EA/R^2)], [-j n (..), (EI/R^4 + EA/R^2) n^2]]
+      if (beta > 0.0) {
+        const double ei = p.EI / (p.R * p.R * p.R * p.R), ea = p.EA / (p.R * p.R);
+        o.G(0, 0) += beta * (ei * nn * nn * nn * nn + ea);
+        o.G(0, 1) += beta * kJ * nn * (ei * nn * nn + ea);
+        o.G(1, 0) += -beta * kJ * nn * (ei * nn * nn + ea);
+        o.G(1, 1) += beta * (ei + ea) * nn * nn;
+      }
     } else {
       // thesis-like: c'_|n| spread as c/(1+n^2) on w and v, so that tangential + d/dtheta of the
       // radial equation gives the in-extensible c'_n; the wheel as Eq. (4.9)
@@ -511,6 +569,10 @@ ModalMatrices modal_matrices(const TireParams& p, PressureTerm pressure, Frame f
   }
   stiffness(mm.K, c, w);
   const double lam = p.lambda;
+  if (damping == DampingModel::local) {
+    throw InputError("--damping-model local applies to the extensible ring only (the modal "
+                     "matrices of Eq. 4.3 are the in-extensible ring's)");
+  }
   if (damping == DampingModel::thesis) {
     // Eq. (4.9): c_n on the ring diagonal, c_r, c_a on the wheel's
     const double cn = modal_damper(lam, c.m, c.k);

@@ -40,7 +40,15 @@ using Vector5c = Eigen::Matrix<cdouble, 5, 1>;
 ///             damping matrix is eta_n K'_n (the elastic stiffness at Omega = 0), with
 ///             eta_n = 2 lambda sqrt(m'_n / k'_n). For n >= 2 this equals the thesis's c'_n; for
 ///             n = 0, 1 it leaves the rigid-body motions undamped (docs/transfer-functions.md).
-enum class DampingModel { thesis, relative };
+///   local:    (extensible ring only) dashpots local in space: c_w = 2 lambda sqrt(rhoA kw),
+///             c_v = 2 lambda sqrt(rhoA kv) [N s/m^2] in parallel with the sidewall springs kw, kv
+///             along the whole circumference, and optionally a Kelvin-Voigt time constant beta
+///             [s] of the ring's bending and extension, all acting on the material rate of the
+///             deformation. Uniform local dashpots are diagonal in the order n: per order the
+///             damping force is j (omega + n Omega) C_n u_n, C_n = the sidewall part of K_n with
+///             kw, kv replaced by c_w, c_v plus beta times the EI/EA part of K_n. The exact modal
+///             counterpart of the direct solver's DirectDamping (docs/transfer-functions.md).
+enum class DampingModel { thesis, relative, local };
 /// The response motion as displacement (receptance), velocity (mobility, x j omega) or
 /// acceleration (accelerance, x -omega^2).
 enum class Quantity { receptance, mobility, accelerance };
@@ -49,6 +57,14 @@ const char* to_string(Quantity v);
 DampingModel parse_damping_model(std::string_view s);
 Quantity parse_quantity(std::string_view s);
 
+/// The sidewall dashpots of the local damping model for the parameter set's lambda:
+/// 2 lambda times the critical damping of the ring's n = 1 translation on each spring.
+struct LocalDampers {
+  double c_w = 0.0;  ///< radial: 2 lambda sqrt(rhoA kw) [N s/m^2]
+  double c_v = 0.0;  ///< tangential: 2 lambda sqrt(rhoA kv) [N s/m^2]
+};
+LocalDampers local_dampers(const TireParams& params);
+
 /// The contact point G of Figure 6.1, phi = phi0 = -90 degrees [rad].
 inline constexpr double kContactPointRad = -0.5 * std::numbers::pi;
 
@@ -56,6 +72,9 @@ struct FrfOptions {
   RingType ring = RingType::inextensible;
   PressureTerm pressure = PressureTerm::follower;
   DampingModel damping = DampingModel::thesis;
+  /// Kelvin-Voigt time constant beta of the ring's bending and extension, local damping model
+  /// only (the direct solver's DirectDamping::beta) [s], >= 0.
+  double ring_damping_s = 0.0;
   double Omega_rad_s = 0.0;            ///< rotating speed [rad/s]
   int modes = 100;                     ///< N: the orders n = 0..N (|n| <= N) are summed explicitly
   bool tail = true;                    ///< add the residual of the orders n > N
