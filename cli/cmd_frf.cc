@@ -195,20 +195,28 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
     throw InputError("--solver direct discretizes the extensible ring (finite EA): use --ring "
                      "extensible or leave --ring out");
   }
-  // The thesis's modal damping (Eq. 4.9) is not local in space; the direct solver has the
-  // relative (sidewall and ring) damping, and the default damping model follows the solver.
+  // The thesis's modal damping (Eq. 4.9) and the relative model (eta_n K'_n per order) are not
+  // local in space; the direct solver has the local model (its dashpots in space), which is the
+  // default for this solver.
   const DampingModel damping = vm["damping-model"].defaulted()
-                                   ? DampingModel::relative
+                                   ? DampingModel::local
                                    : parse_damping_model(vm["damping-model"].as<std::string>());
-  if (damping == DampingModel::thesis && common.params.lambda > 0.0) {
-    throw InputError("--solver direct has no model of the thesis damping (Eq. 4.9, not local in "
-                     "space): use --damping-model relative, or --damping 0");
+  if (damping != DampingModel::local && common.params.lambda > 0.0) {
+    throw InputError(std::string("--solver direct has no model of the ") +
+                     (damping == DampingModel::thesis ? "thesis damping (Eq. 4.9"
+                                                      : "relative damping (eta_n K'_n per order") +
+                     ", not local in space): use --damping-model local, or --damping 0");
   }
   DirectOptions dopt;
   dopt.grid = vm["grid"].as<int>();
   dopt.Omega_rad_s = vm["speed"].as<double>();
   dopt.pressure = read_pressure_term(vm);
-  if (damping == DampingModel::relative) dopt.damping = relative_damping(common.params);
+  if (damping == DampingModel::local) {
+    dopt.damping = relative_damping(common.params);
+    dopt.damping.beta = vm["ring-damping"].as<double>();
+  } else if (vm["ring-damping"].as<double>() != 0.0) {
+    throw InputError("--ring-damping applies to --damping-model local only");
+  }
   dopt.validate();
 
   std::optional<ContactPatch> patch;
@@ -373,8 +381,13 @@ int run_frf(const std::vector<std::string>& args) {
       "damping", po::value<double>(),
       "dimensionless damping coefficient lambda [-] (default: the parameter set's, 0.05)")(
       "damping-model", po::value<std::string>()->default_value("thesis"),
-      "thesis (Eq. 4.9, dampers to ground) or relative (dampers in parallel with the sidewall "
-      "springs and within the ring)")("freq",
+      "thesis (Eq. 4.9, dampers to ground), relative (eta_n K'_n per order n: dampers in "
+      "parallel with the sidewall springs and within the ring) or local (extensible ring: "
+      "dashpots 2 lambda sqrt(rhoA kw), 2 lambda sqrt(rhoA kv) along the sidewall, the exact "
+      "counterpart of --solver direct; the direct solver's default)")(
+      "ring-damping", po::value<double>()->default_value(0.0),
+      "--damping-model local: Kelvin-Voigt time constant beta of the ring's bending and "
+      "extension [s]")("freq",
                                       po::value<std::string>()->default_value("1:500:1000:log"),
                                       "frequency grid START:STOP:COUNT[:log|lin] in --freq-unit")(
       "freq-unit", po::value<std::string>()->default_value("hz"), "unit of --freq: hz or rad/s")(
@@ -421,6 +434,7 @@ int run_frf(const std::vector<std::string>& args) {
   FrfOptions opt;
   opt.Omega_rad_s = vm["speed"].as<double>();
   opt.damping = parse_damping_model(vm["damping-model"].as<std::string>());
+  opt.ring_damping_s = vm["ring-damping"].as<double>();
   opt.ring = parse_ring_type(vm["ring"].as<std::string>());
   opt.pressure = read_pressure_term(vm);
   opt.tail = vm.count("no-tail") == 0;

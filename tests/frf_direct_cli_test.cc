@@ -18,9 +18,9 @@ using test::run_cli;
 // docs/direct-solver.md measures agreement within 5e-4 below 500 rad/s.
 constexpr double kDirectVsModalRelTol = 2e-3;
 
-TEST(FrfDirectCli, DirectSolverAgreesWithTheModalExtensibleRing) {
-  const std::string common =
-      " --damping 0 --freq-unit rad/s --freq 20:200:4:lin --functions H11,H22,H33,H44,Ha1,Hb1,Hg1"
+void expect_direct_matches_modal(const std::string& damping) {
+  const std::string common = damping +
+      " --freq-unit rad/s --freq 20:200:4:lin --functions H11,H22,H33,H44,Ha1,Hb1,Hg1"
       " --format csv";
   const auto direct = run_cli("frf --solver direct --grid 1440" + common);
   const auto modal = run_cli("frf --ring extensible" + common);
@@ -38,10 +38,26 @@ TEST(FrfDirectCli, DirectSolverAgreesWithTheModalExtensibleRing) {
     for (std::size_t i = 0; i < d.rows.size(); ++i) {
       const double dr = d.num(i, d.header[c]) - m.num(i, m.header[c]);
       const double di = d.num(i, d.header[c + 1]) - m.num(i, m.header[c + 1]);
-      EXPECT_LT(std::hypot(dr, di), kDirectVsModalRelTol * scale) << d.header[c] << " row " << i;
+      EXPECT_LT(std::hypot(dr, di), kDirectVsModalRelTol * scale)
+          << damping << " " << d.header[c] << " row " << i;
     }
   }
   EXPECT_THAT(direct.out, HasSubstr("solver=direct"));
+}
+
+TEST(FrfDirectCli, DirectSolverAgreesWithTheModalExtensibleRing) {
+  expect_direct_matches_modal(" --damping 0");
+}
+
+TEST(FrfDirectCli, DampedDirectSolverAgreesWithTheModalLocalDampingModel) {
+  // the direct solver's default damping model is local, the modal's must be asked for
+  const std::string common = " --freq-unit rad/s --freq 20:200:4:lin --functions H22 --format csv";
+  const auto direct_default = run_cli("frf --solver direct --grid 64 --damping 0.05" + common);
+  const auto direct_local =
+      run_cli("frf --solver direct --grid 64 --damping 0.05 --damping-model local" + common);
+  ASSERT_EQ(direct_default.exit_code, 0) << direct_default.err;
+  EXPECT_EQ(test::parse_csv(direct_default.out).rows, test::parse_csv(direct_local.out).rows);
+  expect_direct_matches_modal(" --damping 0.05 --damping-model local --ring-damping 2e-6");
 }
 
 TEST(FrfDirectCli, FinitePatchFunctionsAreFiniteAndTheStaticStiffnessPositive) {
@@ -72,6 +88,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadDirect{"frf --solver fem", "--solver 'fem' is not one of: modal, direct"},
         BadDirect{"frf --solver direct --ring inextensible", "extensible ring"},
         BadDirect{"frf --solver direct --damping-model thesis", "thesis damping"},
+        BadDirect{"frf --solver direct --damping-model relative", "use --damping-model local"},
+        BadDirect{"frf --damping-model local", "extensible ring only"},
+        BadDirect{"frf --ring extensible --ring-damping 1e-5", "applies to --damping-model local"},
+        BadDirect{"frf --solver direct --damping-model thesis --damping 0 --ring-damping 1e-5",
+                  "--ring-damping applies to --damping-model local only"},
         BadDirect{"frf --solver direct --modes 50", "--modes applies to --solver modal only"},
         BadDirect{"frf --solver direct --points 0,-90", "--points applies to --solver modal"},
         BadDirect{"frf --solver direct --contact-patch auto", "needs --deflection"},
