@@ -3,8 +3,12 @@
 //              T11 .. T55 between two treadband points with points = "PHI,PHI0" [deg]) on the
 //              frequency grid, complex; several functions of one model are evaluated together
 //              (one n-series sum per frequency) and written as one dataset each
+//              solver = "direct" (with grid = M) evaluates the same point-contact functions by
+//              the finite-difference solver of solver/direct.h instead (extensible ring, local
+//              damping): the independent check, at a far higher cost per frequency
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
 //              interpolation of log|H| (peaks.h): frequency and magnitude of the first `count`
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -12,6 +16,7 @@
 #include <numbers>
 #include <string>
 
+#include "solver/direct.h"
 #include "solver/transfer.h"
 #include "sweeps/peaks.h"
 #include "sweeps/quantity.h"
@@ -56,6 +61,11 @@ FrfOptions frf_options(QuantityOptions& o) {
     }
     f.phi_rad = phi * std::numbers::pi / 180.0;
     f.phi0_rad = phi0 * std::numbers::pi / 180.0;
+  }
+  try {
+    f.validate();  // e.g. damping = "local" with the in-extensible ring
+  } catch (const InputError& e) {
+    o.fail(e.what());
   }
   return f;
 }
@@ -160,8 +170,138 @@ class FrfQuantity final : public Quantity {
   double tolerance_ = 0.0;
 };
 
+// ---- solver = "direct": the finite-difference solver of solver/direct.h --------------------------
+
+/// Frequencies of one direct work item: each costs three sparse factorizations, so blocks are
+/// small enough to spread one point over the threads.
+constexpr std::size_t kDirectFrequencyBlock = 8;
+/// Grid range for sweeps: below 16 the stencils are meaningless; above 20000 one point costs
+/// minutes per frequency (docs/direct-solver.md, cost table).
+constexpr int kDirectGridMin = 16;
+constexpr int kDirectGridMax = 20000;
+
+/// The direct model and workspace of the last point a thread evaluated.
+class DirectCache final : public QuantityWorkspace {
+ public:
+  DirectWorkspace& ws(const PointContext& pt, const DirectOptions& base) {
+    if (!ws_ || point_ != pt.index) {
+      DirectOptions o = base;
+      o.Omega_rad_s = pt.point->Omega_rad_s;
+      o.damping = relative_damping(pt.point->params);  // the local dashpots of the point's lambda
+      ws_.reset();
+      ws_ = std::make_unique<DirectWorkspace>(
+          std::make_shared<const DirectModel>(pt.point->params, o));
+      point_ = pt.index;
+    }
+    return *ws_;
+  }
+
+ private:
+  std::size_t point_ = 0;
+  std::unique_ptr<DirectWorkspace> ws_;
+};
+
+class DirectFrfQuantity final : public Quantity {
+ public:
+  DirectFrfQuantity(DirectOptions opt, std::vector<const FunctionInfo*> fns, Motion motion,
+                    const std::vector<double>& grid, const std::string& prefix)
+      : opt_(opt), fns_(std::move(fns)), motion_(motion), grid_(grid) {
+    is_complex = true;
+    on_frequency_grid = true;
+    for (const auto* f : fns_) {
+      if (f->kind == FunctionKind::free_h) sel_.free = true;
+      const auto c = static_cast<CaseFunction>(f->row);
+      if (f->kind == FunctionKind::case_fn) {
+        if (c == CaseFunction::Hb1 || c == CaseFunction::Hb2 || c == CaseFunction::Hb3) {
+          sel_.case2 = true;
+        } else {
+          sel_.contact = true;
+        }
+      }
+      parts.push_back({prefix + f->name, function_unit(*f, motion_),
+                       std::string(f->meaning) + " (" + ringtire::to_string(motion_) +
+                           ", extensible ring, direct solver M = " + std::to_string(opt_.grid) +
+                           ")"});
+    }
+    unit = parts.front().unit;
+    description = parts.front().description;
+  }
+  std::size_t size() const override { return grid_.size() * fns_.size(); }
+  std::size_t block_size() const override { return kDirectFrequencyBlock * fns_.size(); }
+  // Per frequency about 100 M^2 flops for the factorizations (bench/direct_bench: 13 ms at
+  // M = 360, 0.24 s at M = 1440), shared by the functions.
+  double flops_per_entry() const override {
+    const double M = opt_.grid;
+    return 100.0 * M * M / static_cast<double>(fns_.size());
+  }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<DirectCache>();
+  }
+  Status evaluate(const PointContext& pt, QuantityWorkspace& w, std::size_t begin,
+                  std::size_t end, std::span<double> out) const override {
+    auto& cache = static_cast<DirectCache&>(w);
+    DirectWorkspace& ws = cache.ws(pt, opt_);
+    const std::size_t nf = fns_.size();
+    bool ok = true;
+    for (std::size_t e = begin; e < end; e += nf) {
+      const double omega = grid_[e / nf];
+      const DirectPoint p = evaluate_point_contact(ws, omega, sel_);
+      // a singular group (an undamped pole on the grid) leaves its functions NaN
+      ok = ok && (!sel_.free || p.free_status.ok()) && (!sel_.contact || p.contact_status.ok()) &&
+           (!sel_.case2 || p.case2_status.ok());
+      for (std::size_t k = 0; k < nf && e + k < end; ++k) {
+        const auto v = apply_quantity(*fns_[k], motion_, omega, direct_function(p, fns_[k]->name));
+        const std::size_t at = 2 * (e - begin + k);
+        out[at] = v.real();
+        out[at + 1] = v.imag();
+        ok = ok && std::isfinite(v.real()) && std::isfinite(v.imag());
+      }
+    }
+    return ok ? Status::ok : Status::singular;
+  }
+
+ private:
+  DirectOptions opt_;
+  DirectSelection sel_{false, false, false};
+  std::vector<const FunctionInfo*> fns_;
+  Motion motion_;
+  std::vector<double> grid_;
+};
+
+std::unique_ptr<Quantity> build_frf_direct(QuantityOptions& o, const std::vector<std::string>& names,
+                                           Motion motion) {
+  const ModelSpec& m = o.spec().model;
+  if (o.choice("ring", to_string(m.ring), {"inextensible", "extensible"}) != "extensible") {
+    o.fail("solver = \"direct\" discretizes the extensible ring (finite EA): set ring = "
+           "\"extensible\" (in [model] or in the quantity)");
+  }
+  if (m.damping != "local") {
+    o.fail("solver = \"direct\" needs [model] damping = \"local\" (dashpots local in space; the "
+           "thesis and relative models act per order n and have no spatial counterpart), "
+           "got '" + m.damping + "'; lambda = 0 gives the undamped system");
+  }
+  if (o.has("points")) o.fail("points applies to solver = \"modal\" only");
+  const std::vector<std::string> valid = direct_function_names();
+  std::vector<const FunctionInfo*> fns;
+  for (const auto& n : names) {
+    if (std::find(valid.begin(), valid.end(), n) == valid.end()) {
+      std::string list;
+      for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+      o.fail("function '" + n + "' is not available with solver = \"direct\"; valid: " + list);
+    }
+    fns.push_back(find_function(n));
+  }
+  DirectOptions d;
+  d.grid = o.integer("grid", DirectOptions{}.grid, kDirectGridMin, kDirectGridMax);
+  d.pressure = m.pressure;
+  const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
+  return std::make_unique<DirectFrfQuantity>(d, std::move(fns), motion, o.spec().frequencies_rad_s,
+                                             prefix);
+}
+
 std::unique_ptr<Quantity> build_frf(QuantityOptions& o) {
-  const FrfOptions f = frf_options(o);
+  const std::string solver = o.choice("solver", "modal", {"modal", "direct"});
+  const FrfOptions f = solver == "direct" ? FrfOptions{} : frf_options(o);
   std::vector<std::string> names;
   if (o.has("function") == o.has("functions")) {
     o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
@@ -169,6 +309,8 @@ std::unique_ptr<Quantity> build_frf(QuantityOptions& o) {
   names = split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
   const Motion motion = parse_quantity(o.choice("motion", "receptance",
                                                 {"receptance", "mobility", "accelerance"}));
+  if (solver == "direct") return build_frf_direct(o, names, motion);
+  if (o.has("grid")) o.fail("grid (number of grid points M) applies to solver = \"direct\" only");
   auto fns = resolve(o, names, f);
   // Dataset names: the function names, prefixed with the quantity's own name when one is given.
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";

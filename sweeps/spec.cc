@@ -271,8 +271,9 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
     spec.model.modes = static_cast<int>(*n);
   }
   if (const auto d = r.string(*model, "damping", "model")) {
-    if (*d != "thesis" && *d != "relative") {
-      r.fail(*model->get("damping"), "model.damping '" + *d + "' is not one of: thesis, relative");
+    if (*d != "thesis" && *d != "relative" && *d != "local") {
+      r.fail(*model->get("damping"),
+             "model.damping '" + *d + "' is not one of: thesis, relative, local");
     }
     spec.model.damping = *d;
   }

@@ -64,7 +64,9 @@ struct ModelSpec {
   Frame frame = Frame::rotating;
   double Omega_rad_s = 0.0;  ///< speed of every point unless Omega is an axis [rad/s]
   int modes = 100;           ///< number of ring modes N in the transfer sums
-  std::string damping = "thesis";  ///< transfer functions: "thesis" (Eq. 4.9) or "relative"
+  /// transfer functions: "thesis" (Eq. 4.9), "relative" or "local" (extensible ring; the one
+  /// model of solver = "direct")
+  std::string damping = "thesis";
   bool tail = true;          ///< transfer functions: add the residual of the orders n > N
   /// transfer functions: when > 0, N is chosen per point (doubling from 8) until the functions
   /// change by at most this fraction of their maximum over the grid (overrides modes) [-]
