@@ -11,6 +11,7 @@ const std::vector<FigureSpec>& figure_registry() {
     add_chapter5_figures(v);
     add_chapter6_7_figures(v);
     add_chapter8_figures(v);
+    add_independent_check_figures(v);
     return v;
   }();
   return all;

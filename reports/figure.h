@@ -126,5 +126,7 @@ void add_chapter3_figures(std::vector<FigureSpec>& out);
 void add_chapter5_figures(std::vector<FigureSpec>& out);
 void add_chapter6_7_figures(std::vector<FigureSpec>& out);
 void add_chapter8_figures(std::vector<FigureSpec>& out);
+/// The section "Independent check" (chapter id 10, figure ids X.1, X.2): figures_check.cc.
+void add_independent_check_figures(std::vector<FigureSpec>& out);
 
 }  // namespace ringtire::report

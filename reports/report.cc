@@ -53,11 +53,21 @@ std::string chapter_title(int ch) {
     case 6: return "The free tire-wheel system";
     case 7: return "Boundary conditions (Cases I, II, III)";
     case 8: return "Parameter estimation and validation (Pirelli P4 175/70R13)";
+    case 10: return "Independent check";
     default: return "";
   }
 }
 
-int table_chapter(const std::string& id) { return id.rfind("3.", 0) == 0 ? 3 : 8; }
+int table_chapter(const std::string& id) {
+  if (id.rfind("X.", 0) == 0) return 10;  // the section "Independent check"
+  return id.rfind("3.", 0) == 0 ? 3 : 8;
+}
+
+/// Section heading: "Chapter 3: ..." for the thesis chapters, the title alone for the sections
+/// beyond the thesis (chapter id 10: "Independent check").
+std::string chapter_heading(int ch) {
+  return ch == 10 ? chapter_title(ch) : "Chapter " + std::to_string(ch) + ": " + chapter_title(ch);
+}
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -517,11 +527,12 @@ ReportResult run_report(const ReportOptions& o) {
     chapter_tabs[ch].push_back(td);
   }
   mu::data chapters{mu::data::type::list};
-  for (int ch : {3, 5, 6, 7, 8}) {
+  for (int ch : {3, 5, 6, 7, 8, 10}) {
     if (!chapter_figs.count(ch) && !chapter_tabs.count(ch)) continue;
     mu::data cd;
     cd.set("number", std::to_string(ch));
     cd.set("title", chapter_title(ch));
+    cd.set("heading", chapter_heading(ch));
     cd.set("figures", chapter_figs.count(ch) ? chapter_figs[ch] : mu::data{mu::data::type::list});
     cd.set("tables", chapter_tabs.count(ch) ? chapter_tabs[ch] : mu::data{mu::data::type::list});
     chapters.push_back(cd);

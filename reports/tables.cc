@@ -199,8 +199,12 @@ TireParams pirelli_estimated(const std::string& preset_name,
 }
 
 std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra) {
-  return {table_3_2(extra), table_8_3(extra), table_8_4(extra), table_8_5_8_6(extra, false),
-          table_8_5_8_6(extra, true)};
+  return {table_3_2(extra),
+          table_8_3(extra),
+          table_8_4(extra),
+          table_8_5_8_6(extra, false),
+          table_8_5_8_6(extra, true),
+          independent_check_table(extra)};
 }
 
 }  // namespace ringtire::report

@@ -28,7 +28,10 @@ struct ReportTable {
 TireParams pirelli_estimated(const std::string& preset_name, const std::vector<Assignment>& extra);
 EstimateResult pirelli_estimate(const std::vector<Assignment>& extra);
 
-/// Tables 3.2, 8.3, 8.4, 8.5, 8.6 in that order.
+/// Tables 3.2, 8.3, 8.4, 8.5, 8.6 in that order, then X.1.
 std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra);
+/// Table X.1 of the section "Independent check": convergence of the direct solver with the grid
+/// (reports/figures_check.cc).
+ReportTable independent_check_table(const std::vector<Assignment>& extra);
 
 }  // namespace ringtire::report

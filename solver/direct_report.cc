@@ -3,7 +3,11 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 
+#include <Eigen/Dense>
+
+#include "solver/ring_coefficients.h"
 #include "solver/synthesis.h"
 #include "solver/transfer.h"
 
@@ -32,30 +36,116 @@ std::vector<cd> modal_values(const FrfModel& model, FrfWorkspace& ws, double w,
   return out;
 }
 
-FrfModel modal_model(const TireParams& p, double Omega, bool relative) {
+FrfModel modal_model(const TireParams& p, double Omega, bool damped) {
   FrfOptions fo;
   fo.ring = RingType::extensible;
   fo.Omega_rad_s = Omega;
   fo.modes = 400;
-  fo.damping = relative ? DampingModel::relative : DampingModel::thesis;
+  // damped: the local model, the modal counterpart of the direct solver's dashpots in space
+  fo.damping = damped ? DampingModel::local : DampingModel::thesis;
   return FrfModel(p, fo);
+}
+
+/// Gauss-Legendre nodes and weights on [a, b] (Newton on the Legendre recurrence).
+void gauss_legendre(int q, double a, double b, std::vector<double>& x, std::vector<double>& w) {
+  constexpr double kPi = 3.14159265358979323846;
+  x.assign(static_cast<std::size_t>(q), 0.0);
+  w.assign(static_cast<std::size_t>(q), 0.0);
+  for (int i = 0; i < q; ++i) {
+    double z = std::cos(kPi * (i + 0.75) / (q + 0.5));
+    double dp = 0.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = z;
+      for (int k = 2; k <= q; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = q * (z * p1 - p0) / (z * z - 1.0);
+      const double dz = p1 / dp;
+      z -= dz;
+      if (std::abs(dz) < 1e-15) break;
+    }
+    x[static_cast<std::size_t>(i)] = 0.5 * (a + b) + 0.5 * (b - a) * z;
+    w[static_cast<std::size_t>(i)] = (b - a) / ((1.0 - z * z) * dp * dp);
+  }
 }
 
 }  // namespace
 
+double patch_static_fz_fourier(const TireParams& p, const ContactPatch& pt, int Q, int N) {
+  pt.validate();
+  if (Q < 2 || Q > 256 || N < 2 || N > 200000) {
+    throw InputError("patch_static_fz_fourier: gauss_points = " + std::to_string(Q) +
+                     " (allowed [2, 256]) or orders = " + std::to_string(N) +
+                     " (allowed [2, 200000]) out of range");
+  }
+  std::vector<double> psi, wq;
+  gauss_legendre(Q, pt.phi_f_rad, pt.phi_r_rad, psi, wq);
+  const cd j{0.0, 1.0};
+  const auto q = static_cast<std::size_t>(Q);
+  // G[(a, ka), (b, kb)]: displacement ka (0 = w, 1 = v) at psi_a per unit point force kb at psi_b
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(2 * Q, 2 * Q);
+  std::vector<cd> e(q), step(q);
+  for (std::size_t a = 0; a < q; ++a) {
+    e[a] = std::exp(-j * (N * psi[a]));
+    step[a] = std::exp(j * psi[a]);
+  }
+  for (int n = -N; n <= N; ++n) {
+    const ExtensibleStiffness k = extensible_stiffness(p, PressureTerm::follower, n, 0.0);
+    Eigen::Matrix2cd K;
+    K << k.k11, j * k.k12, -j * k.k12, k.k22;  // Eq. (3.3), w = sum w_n e^{j n phi}
+    const Eigen::Matrix2cd F = K.inverse() / (2.0 * std::numbers::pi * p.R);
+    for (std::size_t a = 0; a < q; ++a) {
+      for (std::size_t b = 0; b < q; ++b) {
+        const cd ee = e[a] * std::conj(e[b]);
+        for (int ka = 0; ka < 2; ++ka) {
+          for (int kb = 0; kb < 2; ++kb) {
+            G(2 * static_cast<int>(a) + ka, 2 * static_cast<int>(b) + kb) += (F(ka, kb) * ee).real();
+          }
+        }
+      }
+    }
+    for (std::size_t a = 0; a < q; ++a) e[a] *= step[a];
+  }
+  // (I + S G W) q = S r: S the tread stiffnesses, W the point-force weights R w_b
+  Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2 * Q, 2 * Q);
+  Eigen::VectorXd rhs(2 * Q);
+  const double ka = pt.k2, kv = pt.tangential_tied ? pt.kt : 0.0;
+  for (int a = 0; a < Q; ++a) {
+    for (int b = 0; b < 2 * Q; ++b) {
+      const double wb = p.R * wq[static_cast<std::size_t>(b / 2)];
+      A(2 * a, b) += ka * G(2 * a, b) * wb;
+      A(2 * a + 1, b) += kv * G(2 * a + 1, b) * wb;
+    }
+    rhs(2 * a) = ka * std::cos(psi[static_cast<std::size_t>(a)]);
+    rhs(2 * a + 1) = -kv * std::sin(psi[static_cast<std::size_t>(a)]);
+  }
+  const Eigen::VectorXd sol = A.partialPivLu().solve(rhs);
+  // F_z = -(vertical tread force on the ring) = R int (cos psi q_w - sin psi q_v) dpsi
+  double fz = 0.0;
+  for (int a = 0; a < Q; ++a) {
+    const double s = psi[static_cast<std::size_t>(a)];
+    fz += p.R * wq[static_cast<std::size_t>(a)] * (std::cos(s) * sol(2 * a) - std::sin(s) * sol(2 * a + 1));
+  }
+  return fz;
+}
+
 std::vector<ConvergenceRow> direct_convergence_table(const TireParams& p_in, double Omega,
                                                      const std::vector<double>& omegas,
                                                      const std::vector<int>& grids,
-                                                     const std::vector<std::string>& names) {
+                                                     const std::vector<std::string>& names,
+                                                     bool damped) {
   TireParams p = p_in;
-  p.lambda = 0.0;
-  const FrfModel modal = modal_model(p, Omega, false);
+  if (!damped) p.lambda = 0.0;
+  const FrfModel modal = modal_model(p, Omega, damped);
   FrfWorkspace mws(modal);
   std::vector<std::unique_ptr<DirectWorkspace>> ws;
   for (int M : grids) {
     DirectOptions opt;
     opt.grid = M;
     opt.Omega_rad_s = Omega;
+    if (damped) opt.damping = relative_damping(p);
     ws.push_back(std::make_unique<DirectWorkspace>(std::make_shared<const DirectModel>(p, opt)));
   }
   std::vector<ConvergenceRow> rows;

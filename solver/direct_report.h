@@ -22,11 +22,22 @@ struct ConvergenceRow {
   double rel_error;       ///< |direct - modal| / |modal| [-]
   double observed_order;  ///< [-]
 };
-/// grids must double (e.g. 360, 720, 1440); order-2 stencils; lambda is ignored (undamped).
+/// grids must double (e.g. 360, 720, 1440); order-2 stencils. Undamped (lambda ignored) unless
+/// `damped`: then both solvers carry the local dashpots of p.lambda (modal DampingModel::local,
+/// direct relative_damping(p)).
 std::vector<ConvergenceRow> direct_convergence_table(const TireParams& p, double Omega_rad_s,
                                                      const std::vector<double>& omegas_rad_s,
                                                      const std::vector<int>& grids,
-                                                     const std::vector<std::string>& functions);
+                                                     const std::vector<std::string>& functions,
+                                                     bool damped = false);
+
+/// Static vertical force on the fixed axle per unit road displacement of a finite patch (Omega =
+/// 0, wheel fixed) by a second formulation, independent of the finite differences: the Fourier
+/// flexibility of the extensible ring, Eq. (3.3) summed over |n| <= orders, with the tread forces
+/// q_w = -k2 (w - W cos psi), q_v = -kt (v + W sin psi) collocated at gauss_points Gauss-Legendre
+/// points of the patch [N/m].
+double patch_static_fz_fourier(const TireParams& p, const ContactPatch& patch, int gauss_points,
+                               int orders);
 
 /// The overlay: for each frequency the named functions by both solvers.
 struct OverlayPoint {
@@ -35,9 +46,8 @@ struct OverlayPoint {
   std::vector<std::complex<double>> direct;  ///< Richardson value of grids M/2 and M
   bool direct_ok = true;                     ///< false at a singular point (values NaN)
 };
-/// Undamped when `undamped` (the one setting in which both model the same tire); otherwise the
-/// modal solver's relative damping (per order) against the direct solver's local relative_damping(p)
-/// (they differ slightly by construction).
+/// Undamped when `undamped`; otherwise the modal solver's local damping model against the direct
+/// solver's relative_damping(p): the same dashpots, diagonal in n, so both model the same tire.
 std::vector<OverlayPoint> direct_modal_overlay(const TireParams& p, double Omega_rad_s,
                                                const std::vector<double>& omegas_rad_s, int grid,
                                                const std::vector<std::string>& functions,

@@ -1,6 +1,7 @@
 // The finite contact patch of the direct solver (tread springs k2 over [phi_f, phi_r], Ch. 5):
 // its static vertical stiffness against an independent static solve (Fourier flexibility of the
-// fixed-wheel extensible ring with the tread springs collocated at Gauss points), and its limit
+// fixed-wheel extensible ring with the tread springs collocated at Gauss points,
+// patch_static_fz_fourier of solver/direct_report.h), and its limit
 // to the point-contact Case I/II functions as the patch shrinks with a stiff tread.
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "solver/direct.h"
+#include "solver/direct_report.h"
 #include "solver/ring_coefficients.h"
 
 namespace ringtire {
@@ -22,82 +24,6 @@ namespace {
 using cd = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
-
-/// Gauss-Legendre nodes and weights on [a, b].
-void gauss_legendre(int q, double a, double b, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(static_cast<std::size_t>(q), 0.0);
-  w.assign(static_cast<std::size_t>(q), 0.0);
-  for (int i = 0; i < q; ++i) {
-    double z = std::cos(kPi * (i + 0.75) / (q + 0.5));
-    double dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = z;
-      for (int k = 2; k <= q; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = q * (z * p1 - p0) / (z * z - 1.0);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-15) break;
-    }
-    x[static_cast<std::size_t>(i)] = 0.5 * (a + b) + 0.5 * (b - a) * z;
-    w[static_cast<std::size_t>(i)] = (b - a) / ((1.0 - z * z) * dp * dp);
-  }
-}
-
-/// Static vertical force on the fixed axle per unit road displacement, Omega = 0, wheel fixed:
-/// tread forces q_w = -k2 (w - W cos psi), q_v = -kt (v + W sin psi) at Q Gauss points, ring
-/// displacements from the Fourier flexibility of Eq. (3.3) summed over |n| <= N.
-double static_fz_per_w(const TireParams& p, const ContactPatch& pt, int Q, int N) {
-  std::vector<double> psi, wq;
-  gauss_legendre(Q, pt.phi_f_rad, pt.phi_r_rad, psi, wq);
-  const cd j{0.0, 1.0};
-  // G[(a, ka), (b, kb)]: displacement ka (0 = w, 1 = v) at psi_a per unit point force kb at psi_b
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(2 * Q, 2 * Q);
-  std::vector<cd> e(static_cast<std::size_t>(Q)), step(static_cast<std::size_t>(Q));
-  for (int a = 0; a < Q; ++a) {
-    e[static_cast<std::size_t>(a)] = std::exp(-j * (N * psi[static_cast<std::size_t>(a)]));
-    step[static_cast<std::size_t>(a)] = std::exp(j * psi[static_cast<std::size_t>(a)]);
-  }
-  for (int n = -N; n <= N; ++n) {
-    const ExtensibleStiffness k = extensible_stiffness(p, PressureTerm::follower, n, 0.0);
-    Eigen::Matrix2cd K;
-    K << k.k11, j * k.k12, -j * k.k12, k.k22;  // Eq. (3.3), w = sum w_n e^{j n phi}
-    const Eigen::Matrix2cd F = K.inverse() / (2.0 * kPi * p.R);
-    for (int a = 0; a < Q; ++a) {
-      for (int b = 0; b < Q; ++b) {
-        const cd ee = e[static_cast<std::size_t>(a)] * std::conj(e[static_cast<std::size_t>(b)]);
-        for (int ka = 0; ka < 2; ++ka) {
-          for (int kb = 0; kb < 2; ++kb) G(2 * a + ka, 2 * b + kb) += (F(ka, kb) * ee).real();
-        }
-      }
-    }
-    for (int a = 0; a < Q; ++a) e[static_cast<std::size_t>(a)] *= step[static_cast<std::size_t>(a)];
-  }
-  // (I + S G W) q = S r: S the tread stiffnesses, W the point-force weights R w_b
-  Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2 * Q, 2 * Q);
-  Eigen::VectorXd rhs(2 * Q);
-  for (int a = 0; a < Q; ++a) {
-    const double ka = pt.k2, kv = pt.tangential_tied ? pt.kt : 0.0;
-    for (int b = 0; b < 2 * Q; ++b) {
-      const double wb = p.R * wq[static_cast<std::size_t>(b / 2)];
-      A(2 * a, b) += ka * G(2 * a, b) * wb;
-      A(2 * a + 1, b) += kv * G(2 * a + 1, b) * wb;
-    }
-    rhs(2 * a) = ka * std::cos(psi[static_cast<std::size_t>(a)]);
-    rhs(2 * a + 1) = -kv * std::sin(psi[static_cast<std::size_t>(a)]);
-  }
-  const Eigen::VectorXd q = A.partialPivLu().solve(rhs);
-  // F_z = -(vertical tread force on the ring) = R int (cos psi q_w - sin psi q_v) dpsi
-  double fz = 0.0;
-  for (int a = 0; a < Q; ++a) {
-    const double s = psi[static_cast<std::size_t>(a)];
-    fz += p.R * wq[static_cast<std::size_t>(a)] * (std::cos(s) * q(2 * a) - std::sin(s) * q(2 * a + 1));
-  }
-  return fz;
-}
 
 TEST(DirectPatch, LowFrequencyVerticalForceOnTheFixedAxleIsTheStaticStiffness) {
   // Patch edges on grid nodes (trapezoidal shares): the grid error is O(h^2), 6e-4 at M = 720 and
@@ -129,7 +55,7 @@ TEST(DirectPatch, LowFrequencyVerticalForceOnTheFixedAxleIsTheStaticStiffness) {
       EXPECT_LT(std::abs(lo.Fz - st.back().Fz), kTolLowFrequency * std::abs(st.back().Fz));
     }
   }
-  const double ref = static_fz_per_w(p, patch, 32, 20000);
+  const double ref = patch_static_fz_fourier(p, patch, 32, 20000);
   EXPECT_NEAR(st[1].Fz.real(), ref, kTolStaticFine * std::abs(ref));
   const double extrapolated = (4.0 * st[1].Fz.real() - st[0].Fz.real()) / 3.0;
   EXPECT_NEAR(extrapolated, ref, kTolStaticExtrapolated * std::abs(ref));

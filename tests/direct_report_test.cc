@@ -37,10 +37,11 @@ TEST(DirectReport, OverlayAndPatchComparisonCoverEveryFrequency) {
     EXPECT_TRUE(o.direct_ok);
     ASSERT_EQ(o.direct.size(), 3u);
     ASSERT_EQ(o.modal.size(), 3u);
-    // damped: the two relative damping models differ by construction (per order vs local), so
-    // only completeness is checked here; agreement is asserted undamped in direct_modal_test.cc
+    // damped: both solvers carry the same local dashpots (modal DampingModel::local); the
+    // Richardson value of M = 180/360 is within 1e-3 of the modal sum below 300 rad/s
+    constexpr double kTolOverlay = 1e-3;
     for (std::size_t i = 0; i < 3; ++i) {
-      EXPECT_TRUE(std::isfinite(std::abs(o.direct[i])) && std::isfinite(std::abs(o.modal[i])));
+      EXPECT_LT(std::abs(o.direct[i] - o.modal[i]), kTolOverlay * std::abs(o.modal[i])) << i;
     }
   }
   ContactPatch patch;

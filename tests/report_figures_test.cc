@@ -30,6 +30,9 @@ std::set<std::string> catalog_ids() {
     for (char c = m[2].str()[0]; c <= last; ++c) ids.insert(m[1].str() + c);
   }
   ids.insert("5.7");  // named in the catalog's text: "handled as FIGURES.md says"
+  // the report's own section "Independent check" (beyond the thesis, docs/report.md)
+  ids.insert("X.1");
+  ids.insert("X.2");
   return ids;
 }
 
@@ -45,7 +48,8 @@ TEST(ReportRegistry, HoldsEveryFigureOfTheCatalogAndNoOther) {
 
 TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
   for (const auto& f : figure_registry()) {
-    const int sources = (f.sweep ? 1 : 0) + (f.custom ? 1 : 0) + (f.pending.empty() ? 0 : 1);
+    const int sources = (f.sweep ? 1 : 0) + (f.custom ? 1 : 0) + (f.pending.empty() ? 0 : 1) +
+                        (f.engine_sweeps.empty() ? 0 : 1);
     EXPECT_EQ(sources, 1) << f.id;
     EXPECT_FALSE(f.caption.empty()) << f.id;
   }

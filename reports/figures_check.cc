@@ -1,0 +1,436 @@
+// The report section "Independent check" (beyond the thesis): the modal n-series against the
+// direct finite-difference solver of solver/direct.h (docs/direct-solver.md).
+//   X.1  overlay of the Case I/II/III functions by both solvers, from two engine sweeps (a modal
+//        one and a direct one, `ringtire sweep` specs written beside the figure)
+//   X.2  a finite contact patch against the point contact (direct solver; the sweep engine has
+//        no finite-patch quantity, so this one is a custom computation)
+//   table X.1  convergence of the direct solver with the grid: error and observed order
+// Both solvers carry the same damping: the local dashpots of lambda (modal DampingModel::local,
+// direct relative_damping), the exact counterparts of each other.
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+
+#include "reports/checks.h"
+#include "reports/figure.h"
+#include "reports/frf_data.h"
+#include "reports/tables.h"
+#include "solver/direct.h"
+#include "solver/direct_report.h"
+
+namespace ringtire::report {
+namespace {
+
+using checks::num;
+using cd = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+
+// ---- X.1: modal vs direct overlay ---------------------------------------------------------------
+
+constexpr double kOverlayOmega = 100.0;  // [rad/s]
+// Grids of the direct sweep: M = 360 and 720, and their Richardson value (4 fine - coarse) / 3.
+constexpr int kCoarseGrid = 360;
+constexpr int kFineGrid = 720;
+// Away from resonances (more than 10 % in frequency from every extremum of the modal |H|) the
+// Richardson value of M = 360/720 is within 5e-4 of the modal sum up to 600 rad/s (measured: at
+// most 1.6e-4) and within 1e-2 above (measured: 4.5e-3 at 860 rad/s): its error is O(h^4 n^4) for
+// the dominant order n, which grows with frequency (n ~ 10 near 900 rad/s); at resonances the
+// discrete poles are shifted by O(h^2) relative to the damping width.
+constexpr double kTolOverlay = 5e-4;
+constexpr double kTolOverlayHigh = 1e-2;
+constexpr double kOverlayBand = 600.0;  // [rad/s]
+constexpr double kResonanceMargin = 0.10;
+// The extrapolation gains at least this factor over M = 720 alone in the median over the
+// frequencies away from resonances (measured: 70 to 100).
+constexpr double kRichardsonGain = 10.0;
+
+const char* const kOverlayFunctions[] = {"Ha1", "Hb1", "Hg1"};
+
+std::string overlay_spec(bool direct) {
+  std::string s =
+      "# Independent check, Fig. X.1: the Case I/II/III functions by the " +
+      std::string(direct ? "direct finite-difference solver (M = 360 and 720)"
+                         : "modal n-series (N = 400 + tail)") +
+      "\n"
+      "[base]\n"
+      "preset = \"bohm\"\n"
+      "[model]\n"
+      "ring = \"extensible\"\n"
+      "damping = \"local\"\n"
+      "modes = 400\n"
+      "Omega = 100.0\n"
+      "[frequency]\n"
+      "unit = \"rad/s\"\n"
+      "log = { from = 10, to = 1000, count = 61 }\n";
+  const std::string fns = "functions = [\"Ha1\", \"Hb1\", \"Hg1\"]\n";
+  if (!direct) return s + "[[quantity]]\nkind = \"frf\"\n" + fns;
+  for (const auto& [name, grid] : {std::pair{"coarse", kCoarseGrid}, std::pair{"fine", kFineGrid}}) {
+    s += std::string("[[quantity]]\nkind = \"frf\"\nname = \"") + name +
+         "\"\nsolver = \"direct\"\ngrid = " + std::to_string(grid) + "\n" + fns;
+  }
+  return s;
+}
+
+cd value(const sweeps::ResultDataset& d, std::size_t k) {
+  if (d.status.at(0) != 0) return {NAN, NAN};
+  return {d.re(0, k), d.im(0, k)};
+}
+
+FigureData overlay_data(const std::vector<sweeps::SweepResult>& r, const TireParams&) {
+  const sweeps::SweepResult& modal = r.at(0);
+  const sweeps::SweepResult& direct = r.at(1);
+  FigureData d;
+  d.table.columns = {"omega_rad_s", "f_hz"};
+  for (const char* fn : kOverlayFunctions) {
+    for (const char* c : {"_modal_abs", "_direct_abs", "_direct_M720_abs", "_rel_err",
+                          "_M720_rel_err"}) {
+      d.table.columns.push_back(std::string(fn) + c);
+    }
+  }
+  for (std::size_t k = 0; k < modal.frequencies_rad_s.size(); ++k) {
+    const double w = modal.frequencies_rad_s[k];
+    std::vector<double> row{w, w / (2.0 * kPi)};
+    for (const char* fn : kOverlayFunctions) {
+      const cd m = value(modal.dataset(fn), k);
+      const cd c = value(direct.dataset(std::string("coarse_") + fn), k);
+      const cd f = value(direct.dataset(std::string("fine_") + fn), k);
+      const cd x = (4.0 * f - c) / 3.0;  // Richardson, second-order scheme
+      row.insert(row.end(), {std::abs(m), std::abs(x), std::abs(f), std::abs(x - m) / std::abs(m),
+                             std::abs(f - m) / std::abs(m)});
+    }
+    d.table.add_row(row);
+  }
+  Plot p;
+  p.xlabel = "frequency ω [rad/s]";
+  p.ylabel = "|H| (Ha1 [-], Hb1 [N/m] / 10^5, Hg1 [m/N] x 10^5)";
+  p.logx = true;
+  p.logy = true;
+  p.extra = "set key outside right top width 2\nset xrange [10:1000]";
+  const char* scale[] = {"", "/1e5", "*1e5"};
+  int style = 1;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string fn = kOverlayFunctions[i];
+    p.curves.push_back({"1:(column('" + fn + "_modal_abs')" + scale[i] + ")",
+                        "|" + fn + "| modal", style, false, false, false, ""});
+    p.curves.push_back({"1:(column('" + fn + "_direct_abs')" + scale[i] + ")",
+                        "|" + fn + "| direct", style, false, false, true, ""});
+    ++style;
+  }
+  d.plots.push_back(p);
+  d.notes.push_back("Direct: Richardson value (4 H(M=720) − H(M=360)) / 3 of the second-order "
+                    "scheme; modal: N = 400 orders plus the tail; both with the local dashpots of "
+                    "λ = 0.05.");
+  return d;
+}
+
+/// The values of column `err` on the rows with lo <= omega <= hi that are more than
+/// kResonanceMargin away from every local extremum of column `mag` (NaN as +inf).
+std::vector<double> away_from_resonances(const DataTable& t, const std::string& mag,
+                                         const std::string& err, double lo, double hi) {
+  const auto x = t.column("omega_rad_s");
+  const auto y = t.column(mag);
+  auto ext = local_maxima(x, y);
+  const auto mins = local_minima(x, y);
+  ext.insert(ext.end(), mins.begin(), mins.end());
+  const auto e = t.column(err);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] < lo || x[i] > hi) continue;
+    bool near = false;
+    for (double r : ext) near = near || std::abs(x[i] - r) <= kResonanceMargin * r;
+    if (!near) out.push_back(std::isnan(e[i]) ? INFINITY : e[i]);
+  }
+  return out;
+}
+
+double largest(const std::vector<double>& v) {
+  return v.empty() ? INFINITY : *std::max_element(v.begin(), v.end());
+}
+
+FigureSpec overlay_figure() {
+  FigureSpec f;
+  f.id = "X.1";
+  f.chapter = 10;
+  f.caption = "Modal n-series against the direct finite-difference solver: Case I, II, III "
+              "functions of the rotating tire (beyond the thesis)";
+  f.panel = "Ω = 100 rad/s, |Ha1| = |Z/W|, |Hb1| = |Fz/W|, |Hg1| = |Z/Fz|";
+  f.settings = {{"ring", "extensible (EA of Table 3.1)"},
+                {"damping", "local: dashpots 2λ√(ρA kw), 2λ√(ρA kv) along the sidewall, λ = 0.05"},
+                {"modal", "N = 400 orders plus the tail, Cases by the generic synthesis (7.13)"},
+                {"direct", "M = 360 and 720, order 2, Richardson extrapolation; constraints of "
+                           "Table 7.1 imposed directly"},
+                {"Omega", num(kOverlayOmega) + " rad/s"},
+                {"data", "two sweeps of the sweep engine (solver = modal, solver = direct)"}};
+  f.engine_sweeps = {overlay_spec(false), overlay_spec(true)};
+  f.from_sweeps = overlay_data;
+  for (const char* fn_c : kOverlayFunctions) {
+    const std::string fn = fn_c;
+    f.checks.emplace_back(
+        "the direct solver agrees with the modal sum for " + fn + " away from resonances: within " +
+            num(kTolOverlay) + " up to " + num(kOverlayBand) + " rad/s, " + num(kTolOverlayHigh) +
+            " above",
+        [fn](const DataTable& t, const DataLookup&, const TireParams&) -> CheckResult {
+          const auto lo = away_from_resonances(t, fn + "_modal_abs", fn + "_rel_err", 0.0,
+                                               kOverlayBand);
+          const auto hi = away_from_resonances(t, fn + "_modal_abs", fn + "_rel_err",
+                                               kOverlayBand, INFINITY);
+          return {lo.size() > 10 && !hi.empty() && largest(lo) < kTolOverlay &&
+                      largest(hi) < kTolOverlayHigh,
+                  "largest relative difference " + num(largest(lo)) + " over " +
+                      std::to_string(lo.size()) + " frequencies below, " + num(largest(hi)) +
+                      " over " + std::to_string(hi.size()) + " above"};
+        });
+  }
+  f.checks.emplace_back(
+      "refining the grid approaches the modal sum: away from resonances the Richardson value is "
+      "closer than M = 720 alone at every frequency, and " + num(kRichardsonGain) +
+          " times closer in the median",
+      [](const DataTable& t, const DataLookup&, const TireParams&) -> CheckResult {
+        bool pass = true;
+        std::string detail = "median gain";
+        for (const char* fn_c : kOverlayFunctions) {
+          const std::string fn = fn_c;
+          const auto x = away_from_resonances(t, fn + "_modal_abs", fn + "_rel_err", 0.0, INFINITY);
+          const auto f =
+              away_from_resonances(t, fn + "_modal_abs", fn + "_M720_rel_err", 0.0, INFINITY);
+          std::vector<double> gain;
+          for (std::size_t i = 0; i < x.size(); ++i) {
+            gain.push_back(x[i] > 0.0 ? f[i] / x[i] : INFINITY);
+            pass = pass && x[i] < f[i];
+          }
+          std::sort(gain.begin(), gain.end());
+          const double median = gain.empty() ? 0.0 : gain[gain.size() / 2];
+          pass = pass && median >= kRichardsonGain;
+          detail += " " + fn + " " + num(median);
+        }
+        return {pass, detail};
+      });
+  return f;
+}
+
+// ---- X.2: finite patch against the point contact ----------------------------------------------
+
+constexpr int kPatchGrid = 360;  // h = 1 degree
+constexpr double kPatchHalfWidthDeg = 5.0;
+// The shrinking patches: total tread stiffness k2 R L = 1e10 N/m radially and tangentially, 5e4
+// times the ring's local radial stiffness, over 9, 3 and 1 grid cells.
+constexpr double kStiffTotal = 1e10;  // [N/m]
+const int kStiffCells[] = {9, 3, 1};
+// One cell: a penalty form of the point constraint V = 0, W prescribed; tests/direct_patch_test.cc
+// asserts 2e-3 at M = 720 for Cases I and II.
+constexpr double kTolOneCell = 2e-3;
+// Static Fz/W of the Bohm patch at 1 rad/s (Richardson value of M = 360 and 720, the curve plotted)
+// against the Gauss-Fourier static solve: the remaining grid error O(h^4) plus
+// (omega/omega_1)^2 ~ 4e-6; M = 360 alone is 7.5e-3 off.
+constexpr double kTolStatic = 5e-4;
+constexpr double kPatchLo = 1.0, kPatchHi = 1000.0;  // [rad/s]
+constexpr int kPatchPoints = 37;
+
+ContactPatch bohm_patch(const TireParams& p) {
+  ContactPatch c;
+  c.phi_f_rad = -kPatchHalfWidthDeg * kDeg;
+  c.phi_r_rad = kPatchHalfWidthDeg * kDeg;
+  c.k2 = p.k2;
+  c.kt = p.k2;
+  c.tangential_tied = true;
+  return c;
+}
+
+ContactPatch stiff_patch(const TireParams& p, int cells) {
+  const double h = 2.0 * kPi / kPatchGrid;
+  ContactPatch c;
+  c.phi_f_rad = -0.5 * cells * h;
+  c.phi_r_rad = 0.5 * cells * h;
+  c.k2 = kStiffTotal / (p.R * cells * h);
+  c.kt = c.k2;
+  c.tangential_tied = true;
+  return c;
+}
+
+FigureData patch_data(const std::vector<Assignment>& extra) {
+  TireParams p = preset("bohm");
+  for (const auto& [k, v] : extra) set_param(p, k, v);
+  p.validate();
+  DirectOptions opt;
+  opt.grid = kPatchGrid;
+  opt.damping = relative_damping(p);
+  DirectWorkspace point(std::make_shared<const DirectModel>(p, opt));
+  std::vector<std::unique_ptr<PatchWorkspace>> patches;
+  patches.push_back(std::make_unique<PatchWorkspace>(
+      std::make_shared<const DirectModel>(p, opt, bohm_patch(p))));
+  DirectOptions fine_opt = opt;
+  fine_opt.grid = 2 * kPatchGrid;
+  PatchWorkspace bohm_fine(std::make_shared<const DirectModel>(p, fine_opt, bohm_patch(p)));
+  for (int cells : kStiffCells) {
+    patches.push_back(std::make_unique<PatchWorkspace>(
+        std::make_shared<const DirectModel>(p, opt, stiff_patch(p, cells))));
+  }
+  FigureData d;
+  d.table.columns = {"omega_rad_s", "f_hz", "point_Hb1_abs", "point_Ha1_abs", "bohm_Fz_re",
+                     "bohm_Fz_abs", "bohm_Z_abs"};
+  for (int cells : kStiffCells) {
+    const std::string s = "stiff" + std::to_string(cells);
+    for (const char* c : {"_Fz_abs", "_Z_abs", "_Fz_rel_diff", "_Z_rel_diff"}) {
+      d.table.columns.push_back(s + c);
+    }
+  }
+  DirectSelection sel;
+  sel.free = false;
+  for (int i = 0; i < kPatchPoints; ++i) {
+    const double w = kPatchLo * std::pow(kPatchHi / kPatchLo, i / (kPatchPoints - 1.0));
+    const DirectPoint pt = evaluate_point_contact(point, w, sel);
+    std::vector<double> row{w, w / (2.0 * kPi), std::abs(pt.Hb1), std::abs(pt.Ha1)};
+    // Bohm patch: Richardson value of M = 360 and 720 (second-order scheme)
+    const PatchPoint bc = evaluate_patch(*patches[0], w);
+    const PatchPoint bf = evaluate_patch(bohm_fine, w);
+    const cd bFz = (4.0 * bf.Fz - bc.Fz) / 3.0, bZ = (4.0 * bf.Z - bc.Z) / 3.0;
+    row.insert(row.end(), {bFz.real(), std::abs(bFz), std::abs(bZ)});
+    for (std::size_t k = 1; k < patches.size(); ++k) {
+      const PatchPoint s = evaluate_patch(*patches[k], w);
+      // the road moves along W (down, as W of Table 7.1): Z/W -> Ha1, Fz/W -> Hb1
+      row.insert(row.end(), {std::abs(s.Fz), std::abs(s.Z), std::abs(s.Fz - pt.Hb1) / std::abs(pt.Hb1),
+                             std::abs(s.Z - pt.Ha1) / std::abs(pt.Ha1)});
+    }
+    d.table.add_row(row);
+  }
+  Plot a;
+  a.title = "fixed axle: |Fz/W| [N/m]";
+  a.xlabel = "frequency ω [rad/s]";
+  a.ylabel = "|Fz/W| [N/m]";
+  a.logx = true;
+  a.logy = true;
+  a.extra = "set key left top\nset xrange [1:1000]";
+  a.curves = {{"1:(column('point_Hb1_abs'))", "point contact |Hb1|", 1, false, false, false, ""},
+              {"1:(column('bohm_Fz_abs'))", "patch ±5°, Bohm tread k_2", 2, false, false, false, ""},
+              {"1:(column('stiff9_Fz_abs'))", "stiff patch, 9 cells", 3, true, false, false, ""},
+              {"1:(column('stiff1_Fz_abs'))", "stiff patch, 1 cell", 4, false, false, true, ""}};
+  Plot b = a;
+  b.title = "free axle: |Z/W| [-]";
+  b.ylabel = "|Z/W| [-]";
+  b.extra = "set key left bottom\nset xrange [1:1000]";
+  b.curves = {{"1:(column('point_Ha1_abs'))", "point contact |Ha1|", 1, false, false, false, ""},
+              {"1:(column('bohm_Z_abs'))", "patch ±5°, Bohm tread k_2", 2, false, false, false, ""},
+              {"1:(column('stiff9_Z_abs'))", "stiff patch, 9 cells", 3, true, false, false, ""},
+              {"1:(column('stiff1_Z_abs'))", "stiff patch, 1 cell", 4, false, false, true, ""}};
+  d.plots = {a, b};
+  d.rows = 1;
+  d.cols = 2;
+  const double pf = std::abs(d.table.rows.front()[d.table.col("point_Hb1_abs")]);
+  const double bf = std::abs(d.table.rows.front()[d.table.col("bohm_Fz_abs")]);
+  d.notes.push_back("At 1 rad/s the ±5° patch with Bohm's tread (k_2 R L = " +
+                    num(p.k2 * p.R * 10.0 * kDeg) + " N/m in series with the ring) is " +
+                    num(100.0 * (bf - pf) / pf) + " % stiffer in Fz/W than the point contact.");
+  return d;
+}
+
+FigureSpec patch_figure() {
+  FigureSpec f;
+  f.id = "X.2";
+  f.chapter = 10;
+  f.caption = "A finite contact patch of tread springs against the point contact (Cases I and "
+              "II), direct solver (beyond the thesis, Sections 7.6 and 9.2)";
+  f.panel = "Ω = 0, road displacement W under the patch";
+  f.settings = {{"ring", "extensible, direct solver M = 360 (order 2)"},
+                {"damping", "local dashpots of λ = 0.05"},
+                {"patch", "±5° with the tread k_2 of Table 3.1 (radial and tangential, tied); "
+                          "Richardson value of M = 360 and 720"},
+                {"stiff patches", "k_2 R L = 1e10 N/m over 9, 3, 1 grid cells"},
+                {"data", "custom (the sweep engine has no finite-patch quantity)"}};
+  f.custom = patch_data;
+  f.checks.emplace_back(
+      "a stiff patch tends to the point contact as it shrinks (9 → 3 → 1 cells)",
+      [](const DataTable& t, const DataLookup&, const TireParams&) -> CheckResult {
+        std::vector<double> worst;
+        std::string detail = "largest relative difference to Hb1 / Ha1:";
+        for (int cells : kStiffCells) {
+          const std::string s = "stiff" + std::to_string(cells);
+          double m = 0.0;
+          for (const char* c : {"_Fz_rel_diff", "_Z_rel_diff"}) {
+            for (double v : t.column(s + c)) m = std::max(m, std::isnan(v) ? INFINITY : v);
+          }
+          worst.push_back(m);
+          detail += " " + std::to_string(cells) + " cells " + num(m);
+        }
+        return {worst[0] > worst[1] && worst[1] > worst[2] && worst[2] < kTolOneCell, detail};
+      });
+  f.checks.emplace_back(
+      "the static Fz/W of the patch equals an independent static solve (Gauss-Fourier)",
+      [](const DataTable& t, const DataLookup&, const TireParams& p) -> CheckResult {
+        const double direct = t.rows.front()[t.col("bohm_Fz_re")];
+        const double ref = patch_static_fz_fourier(p, bohm_patch(p), 24, 4000);
+        const double rel = std::abs(direct - ref) / std::abs(ref);
+        return {rel < kTolStatic, "direct at " + num(t.rows.front()[0]) + " rad/s " + num(direct) +
+                                      " N/m, static solve " + num(ref) + " N/m, relative " +
+                                      num(rel)};
+      });
+  return f;
+}
+
+}  // namespace
+
+void add_independent_check_figures(std::vector<FigureSpec>& out) {
+  out.push_back(overlay_figure());
+  out.push_back(patch_figure());
+}
+
+// ---- table X.1: convergence of the direct solver -------------------------------------------------
+
+ReportTable independent_check_table(const std::vector<Assignment>& extra) {
+  TireParams p = preset("bohm");
+  for (const auto& [k, v] : extra) set_param(p, k, v);
+  p.validate();
+  const std::vector<int> grids{180, 360, 720};
+  const std::vector<double> omegas{150.0, 420.0};
+  const std::vector<std::string> fns{"H11", "H12", "H22", "Ha1", "Ha2", "Hb1", "Hb2", "Hb3",
+                                     "Hg1", "Hg3"};
+  const auto rows = direct_convergence_table(p, kOverlayOmega, omegas, grids, fns, true);
+  ReportTable t;
+  t.id = "X.1";
+  t.title = "Convergence of the direct solver to the modal n-series with the grid: relative error "
+            "and observed order (beyond the thesis)";
+  t.settings = {{"tire", "Table 3.1 (bohm), extensible ring, Ω = 100 rad/s"},
+                {"damping", "local dashpots of λ = " + num(p.lambda) + " in both solvers"},
+                {"modal", "N = 400 orders plus the tail (reference)"},
+                {"direct", "second-order central differences on M points"}};
+  t.header = {"function", "ω [rad/s]"};
+  for (int M : grids) t.header.push_back("error M=" + std::to_string(M));
+  for (std::size_t g = 1; g < grids.size(); ++g) {
+    t.header.push_back("order " + std::to_string(grids[g - 1]) + "→" + std::to_string(grids[g]));
+  }
+  t.data.columns = {"function_index", "omega_rad_s", "grid", "rel_error", "observed_order"};
+  const auto fmt = [](const char* f, double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < rows.size(); i += grids.size()) {
+    std::vector<std::string> cells{rows[i].function, fmt("%.0f", rows[i].omega_rad_s)};
+    for (std::size_t g = 0; g < grids.size(); ++g) cells.push_back(fmt("%.2e", rows[i + g].rel_error));
+    for (std::size_t g = 1; g < grids.size(); ++g) {
+      cells.push_back(fmt("%.2f", rows[i + g].observed_order));
+      lo = std::min(lo, rows[i + g].observed_order);
+      hi = std::max(hi, rows[i + g].observed_order);
+    }
+    t.cells.push_back(cells);
+    const auto idx = static_cast<double>(
+        std::find(fns.begin(), fns.end(), rows[i].function) - fns.begin());
+    for (std::size_t g = 0; g < grids.size(); ++g) {
+      const auto& r = rows[i + g];
+      t.data.add_row({idx, r.omega_rad_s, static_cast<double>(r.grid), r.rel_error,
+                      r.observed_order});
+    }
+  }
+  t.notes = {"Observed order log2(e(M/2)/e(M)) between " + fmt("%.2f", lo) + " and " +
+                 fmt("%.2f", hi) + ": the scheme's second order. function_index in the CSV "
+                 "counts from 0 in the order of the rows.",
+             "The functions of the orders n ≤ 1 only (H13, H33, H14, H44, H25, H52) are exact on "
+             "every grid (the stencils are exact on the first harmonic) and left out."};
+  return t;
+}
+
+}  // namespace ringtire::report
