@@ -175,9 +175,11 @@ std::vector<const FigureSpec*> select_figures(const std::vector<std::string>& on
     if (want == "tables" || want.rfind("table-", 0) == 0) {
       if (want != "tables") {
         const std::string tid = want.substr(6);
-        if (tid != "3.2" && tid != "8.3" && tid != "8.4" && tid != "8.5" && tid != "8.6") {
+        if (tid != "3.2" && tid != "8.3" && tid != "8.4" && tid != "8.5" && tid != "8.6" &&
+            tid != "X.1") {
           throw InputError("--only: unknown table '" + want +
-                           "'; tables: table-3.2, table-8.3, table-8.4, table-8.5, table-8.6");
+                           "'; tables: table-3.2, table-8.3, table-8.4, table-8.5, table-8.6, "
+                           "table-X.1");
         }
       }
       any_table = true;
@@ -196,7 +198,7 @@ std::vector<const FigureSpec*> select_figures(const std::vector<std::string>& on
       std::string ids;
       for (const auto& f : all) ids += (ids.empty() ? "" : ", ") + f.id;
       throw InputError("--only: no figure '" + want + "'; figures: " + ids +
-                       "; tables: table-3.2, table-8.3 .. table-8.6, or 'tables'");
+                       "; tables: table-3.2, table-8.3 .. table-8.6, table-X.1, or 'tables'");
     }
   }
   (void)any_table;
