@@ -3,7 +3,9 @@
 // the accuracy each reaches, measured against the exact Fourier solution in the same run. Prints
 // the time per point and the ratio direct / modal.
 //
-//   direct_bench [OMEGA_RAD_S]      (default 100 rad/s rotating speed, bohm preset, lambda = 0.05)
+//   direct_bench [OMEGA_RAD_S [LAMBDA]]   (default 100 rad/s rotating speed, bohm preset,
+//                                          lambda = 0.05; both solvers with the local damping
+//                                          model, lambda = 0: undamped)
 
 #include <algorithm>
 #include <chrono>
@@ -29,26 +31,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 int main(int argc, char** argv) {
   const double Omega = argc > 1 ? std::atof(argv[1]) : 100.0;
   TireParams p = preset("bohm");
-  p.lambda = 0.0;  // undamped: the one setting in which both solvers model the same tire
+  // the same local dashpots in both solvers (modal DampingModel::local, direct relative_damping)
+  p.lambda = argc > 2 ? std::atof(argv[2]) : 0.05;
   std::vector<double> omegas;
   for (int k = 0; k < 200; ++k) omegas.push_back(50.0 + 4.5 * k + 0.123);  // 50 .. 950 rad/s
 
   // modal: extensible ring, N = 100 orders + tail (the frf default), free T and generic synthesis
   FrfOptions fo;
   fo.ring = RingType::extensible;
+  fo.damping = DampingModel::local;
   fo.Omega_rad_s = Omega;
   const FrfModel modal(p, fo);
   FrfWorkspace mws(modal);
   std::vector<Matrix5c> modal_T(omegas.size());
   std::vector<CaseValues> modal_c(omegas.size());
+  // the modal pass takes milliseconds: the fastest of 20 passes, so that a shared machine's
+  // scheduling does not dominate the baseline of the ratio
   auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < omegas.size(); ++i) {
-    TransferMatrix T;
-    evaluate_transfer(modal, mws, omegas[i], T);
-    modal_T[i] = T.T;
-    modal_c[i] = case_functions_generic(T.T);
+  double t_modal = 1e30;
+  for (int rep = 0; rep < 20; ++rep) {
+    t0 = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      TransferMatrix T;
+      evaluate_transfer(modal, mws, omegas[i], T);
+      modal_T[i] = T.T;
+      modal_c[i] = case_functions_generic(T.T);
+    }
+    t_modal = std::min(t_modal, seconds_since(t0) / static_cast<double>(omegas.size()));
   }
-  const double t_modal = seconds_since(t0) / static_cast<double>(omegas.size());
 
   // reference for the accuracy: modal with N = 4000 orders + tail
   FrfOptions fr = fo;
@@ -72,8 +82,8 @@ int main(int argc, char** argv) {
     e_modal.push_back(std::abs(std::abs(modal_T[i](1, 1)) - h22_ref[i]) / h22_ref[i]);
   }
 
-  std::printf("bohm, Omega = %g rad/s, undamped, %zu frequencies 50..950 rad/s\n", Omega,
-              omegas.size());
+  std::printf("bohm, Omega = %g rad/s, local damping lambda = %g, %zu frequencies 50..950 rad/s\n",
+              Omega, p.lambda, omegas.size());
   std::printf("%-34s %14s %12s %18s\n", "solver", "us/point", "ratio", "median |H22| err");
   std::printf("%-34s %14.1f %12s %18.2e\n", "modal extensible N=100 + tail", 1e6 * t_modal, "1",
               median_error(e_modal));
@@ -82,6 +92,7 @@ int main(int argc, char** argv) {
     DirectOptions opt;
     opt.Omega_rad_s = Omega;
     opt.grid = M;
+    opt.damping = relative_damping(p);
     DirectWorkspace ws(std::make_shared<const DirectModel>(p, opt));
     std::vector<DirectPoint> pts(omegas.size());
     t0 = std::chrono::steady_clock::now();
