@@ -30,17 +30,18 @@ TEST(DirectReport, ConvergenceTableShowsSecondOrderAgainstTheModalSums) {
 
 TEST(DirectReport, OverlayAndPatchComparisonCoverEveryFrequency) {
   const TireParams p = preset("bohm");
-  const std::vector<double> w{100.0, 300.0};
+  const std::vector<double> w{60.0, 300.0};  // away from the wheel hop at ~100 rad/s
   const auto ov = direct_modal_overlay(p, 0.0, w, 360, {"Ha1", "Hb1", "Hg1"}, false);
   ASSERT_EQ(ov.size(), 2u);
   for (const auto& o : ov) {
     EXPECT_TRUE(o.direct_ok);
     ASSERT_EQ(o.direct.size(), 3u);
     ASSERT_EQ(o.modal.size(), 3u);
-    // damped: the two relative damping models differ by construction (per order vs local), so
-    // only completeness is checked here; agreement is asserted undamped in direct_modal_test.cc
+    // damped: both solvers carry the same local dashpots (modal DampingModel::local); the
+    // Richardson value of M = 180/360 is within 1e-3 of the modal sum away from resonances
+    constexpr double kTolOverlay = 1e-3;
     for (std::size_t i = 0; i < 3; ++i) {
-      EXPECT_TRUE(std::isfinite(std::abs(o.direct[i])) && std::isfinite(std::abs(o.modal[i])));
+      EXPECT_LT(std::abs(o.direct[i] - o.modal[i]), kTolOverlay * std::abs(o.modal[i])) << i;
     }
   }
   ContactPatch patch;

@@ -37,6 +37,9 @@ Catalog read_catalog() {
     if (m[4].matched) cat.open[m[1]] = last;
   }
   cat.ids.insert("5.7");  // named in the catalog's text: "handled as FIGURES.md says"
+  // the report's own section "Independent check" (beyond the thesis, docs/report.md)
+  cat.ids.insert("X.1");
+  cat.ids.insert("X.2");
   return cat;
 }
 
@@ -63,7 +66,6 @@ TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
                         (f.pending.empty() ? 0 : 1);
     EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_EQ(sources, 1) << f.id;
-    EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_FALSE(f.caption.empty()) << f.id;
   }
 }
