@@ -27,14 +27,6 @@ std::vector<std::pair<std::string, std::string>> contact_settings(const std::str
           {"conditions", extra}};
 }
 
-/// A number for a TOML spec: the shortest text that reads back as the same double.
-std::string toml_number(double v) {
-  char buf[40];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  std::string t(buf, res.ptr);
-  if (t.find_first_of(".e") == std::string::npos) t += ".0";  // a TOML float
-  return t;
-}
 
 std::string toml_list(const std::vector<double>& v) {
   std::string s = "[";

@@ -50,15 +50,6 @@ std::vector<std::pair<std::string, std::string>> frf_settings(double Omega) {
           {"points", "contact point φ = φ0 = -90°"}};
 }
 
-// A number in TOML that reads back to the same double (and is a float, not an integer).
-std::string toml_number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.15g", v);
-  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
-  std::string t = buf;
-  if (t.find_first_of(".en") == std::string::npos) t += ".0";
-  return t;
-}
 
 // The `ringtire sweep` spec of a figure's data: the frf quantity of the named functions at the
 // contact point on the log grid kLo .. kHi, in-extensible ring, thesis damping, N = 100 with the
