@@ -405,12 +405,13 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
         profile_quantity(0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
     f.engine_sweeps = {
         "# Fig. 5.9: contact pressure at three rotating speeds, lambda = " + toml_number(lam) +
-            "\n[base]\npreset = \"bohm\"\n\n[base.set]\nlambda = " + toml_number(lam) +
-            "\n\n[[axis]]\nparam = \"Omega\"\nvalues = " +
+            "\n[base]\npreset = \"bohm\"\n\n[[axis]]\nparam = \"lambda\"\nvalues = [" +
+            toml_number(lam) + "]\n\n[[axis]]\nparam = \"Omega\"\nvalues = " +
             toml_list(std::vector<double>(std::begin(speeds), std::end(speeds))) + "\n\n" +
             quantity,
         "# Fig. 5.9: the undamped tire at 200 rad/s (the thin line)\n"
-        "[base]\npreset = \"bohm\"\n\n[base.set]\nlambda = 0.0\n\n[model]\nOmega = 200.0\n\n" +
+        "[base]\npreset = \"bohm\"\n\n[[axis]]\nparam = \"lambda\"\nvalues = [0.0]\n\n"
+        "[model]\nOmega = 200.0\n\n" +
             quantity};
     f.from_sweeps = [speeds](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       std::vector<std::string> names;
@@ -555,7 +556,8 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     f.engine_sweeps = {
         "# Fig. " + std::string(angles ? "5.12" : "5.11") +
         ": contact solution vs tire deflection, lambda = 0.1, Omega = 100 rad/s\n"
-        "[base]\npreset = \"bohm\"\n\n[base.set]\nlambda = 0.1\n\n[model]\nOmega = 100.0\n\n"
+        "[base]\npreset = \"bohm\"\n\n[[axis]]\nparam = \"lambda\"\nvalues = [0.1]\n\n"
+        "[model]\nOmega = 100.0\n\n"
         "[[quantity]]\nkind = \"contact\"\nd0 = " + toml_list(deflections_m()) +
         "\nmodes = 60\n"};
     f.from_sweeps = [angles](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {

@@ -1,7 +1,7 @@
 // Chapter 8 figures: the Pirelli P4 175/70R13 tire with the stiffnesses estimated from Table 8.1
 // (Section 8.2.3). In-extensible ring, fixed wheel, Omega = 0, follower pressure term. Fig. 8.2 is
-// a natural_frequencies sweep of the engine; Fig. 8.3 (mode shapes) is drawn by
-// reports/mode_shapes.cc.
+// a natural_frequencies sweep of the engine, Fig. 8.3 (mode shapes) mode_shape sweeps
+// (reports/mode_shapes.h); both carry the estimate in their spec's [base.set].
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -129,14 +129,18 @@ void add_chapter8_figures(std::vector<FigureSpec>& out) {
     f.panel = "the thesis prints no numbers for the measured shapes: shown are the model's mode "
               "shapes of the Pirelli tire, n = 0..6";
     f.settings = ch8_settings();
-    f.custom = [](const std::vector<Assignment>& extra) {
-      const TireParams p = pirelli_estimated("pirelli-heavy", extra);
-      std::vector<ShapeRequest> req;
-      for (int n = 0; n <= 6; ++n) {
-        req.push_back({n, FrequencySet::low, Branch::forward, with_number("n", n),
-                       with_number("n = ", n)});
-      }
-      FigureData d = mode_shape_figure(p, fixed_inextensible(), 0.0, req, 2, 4, 181);
+    std::vector<ShapeRequest> req;
+    for (int n = 0; n <= 6; ++n) {
+      req.push_back({n, FrequencySet::low, Branch::forward, with_number("n", n),
+                     with_number("n = ", n)});
+    }
+    // The same tire as Fig. 8.2: the estimate, unrounded, in the spec's [base.set].
+    const TireParams est = pirelli_estimated("pirelli-heavy", {});
+    f.engine_sweeps = {mode_shape_toml("pirelli-heavy",
+                                       {{"EI", est.EI}, {"kw", est.kw}, {"kv", est.kv}},
+                                       fixed_inextensible(), 0.0, req, 181)};
+    f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
+      FigureData d = mode_shape_data(r.at(0), req, 2, 4);
       d.notes.push_back("Model mode shapes, not measurements: the thesis shows the measured "
                         "shapes only as pictures.");
       return d;

@@ -96,14 +96,4 @@ FigureData mode_shape_data(const sweeps::SweepResult& result,
   return d;
 }
 
-FigureData mode_shape_figure(const TireParams& p, const ModeOptions& opt, double Omega_rad_s,
-                             const std::vector<ShapeRequest>& requests, int rows, int cols,
-                             int points) {
-  std::vector<Assignment> all;
-  for (const auto& info : param_table()) all.emplace_back(info.key, p.*(info.field));
-  const std::string text = mode_shape_toml(kDefaultPreset, all, opt, Omega_rad_s, requests, points);
-  const sweeps::SweepSpec spec = sweeps::parse_sweep_spec(text, "mode shapes");
-  return mode_shape_data(sweeps::run_in_memory(spec, 1), requests, rows, cols);
-}
-
 }  // namespace ringtire::report

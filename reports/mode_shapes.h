@@ -36,13 +36,6 @@ std::string mode_shape_toml(const std::string& preset, const std::vector<Assignm
 FigureData mode_shape_data(const sweeps::SweepResult& result,
                            const std::vector<ShapeRequest>& requests, int rows, int cols);
 
-/// The figure for a given parameter set (every parameter of p written to [base.set]), evaluated
-/// by the sweep engine on one thread. A request whose root does not exist is an InputError (the
-/// figure definitions are fixed).
-FigureData mode_shape_figure(const TireParams& p, const ModeOptions& opt, double Omega_rad_s,
-                             const std::vector<ShapeRequest>& requests, int rows, int cols,
-                             int points);
-
 /// The natural frequency of a request, or nullopt.
 std::optional<NaturalFrequency> find_root(const TireParams& p, const ModeOptions& opt, int n,
                                           double Omega_rad_s, FrequencySet set, Branch branch);

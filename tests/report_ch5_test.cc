@@ -78,10 +78,16 @@ TEST(Chapter5Figures, AnglesOfFig510EqualTheContactSolverCalledDirectly) {
   EXPECT_EQ(d.table.column("phi_r_lambda0.15_deg").back(), s.phi_r_rad * kDeg);
 }
 
-TEST(Chapter5Figures, ReportSetOverridesReachTheEngineSweeps) {
-  const sweeps::SweepSpec s = figure_sweep_spec(figure("5.11"), 0, {{"k2", 7e7}});
+TEST(Chapter5Figures, ReportSetOverridesReachTheEngineSweepsButNotTheCaptionsLambda) {
+  const sweeps::SweepSpec s = figure_sweep_spec(figure("5.11"), 0, {{"k2", 7e7}, {"lambda", 0.3}});
   EXPECT_EQ(s.base.k2, 7e7);
-  EXPECT_EQ(s.base.lambda, 0.1);  // from the spec's [base.set]
+  // lambda = 0.10 of the caption is a one-value axis: it wins over --set, as the panel values
+  // of Fig. 5.9 do
+  ASSERT_EQ(s.axes.size(), 1u);
+  EXPECT_EQ(s.axes[0].param, "lambda");
+  EXPECT_EQ(s.axes[0].values, std::vector<double>{0.1});
+  const auto r = sweeps::run_in_memory(s, 1);
+  EXPECT_EQ(r.axis(0, r.axis_index("lambda")), 0.1);
 }
 
 TEST(Chapter5Figures, APatchWiderThanTheSpecsGridFailsTheFigureInsteadOfCuttingIt) {
