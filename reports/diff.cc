@@ -292,6 +292,12 @@ std::string write_diff_html(const DiffResult& result, const std::string& baselin
       problems += f.file + ": " + e.what() + "\n";
       continue;
     }
+    DataTable base_table;
+    try {
+      base_table = parse_data_csv(slurp(bpath), f.file);
+    } catch (const std::exception&) {
+      // a malformed baseline: the new series are drawn alone
+    }
     const bool mono = strictly_increasing(t.column(t.columns[0]));
     FigureData fd;
     Plot plot;
@@ -305,7 +311,9 @@ std::string write_diff_html(const DiffResult& result, const std::string& baselin
     for (std::size_t c = 1; c < t.columns.size(); ++c) {
       const std::string x = mono ? "1" : "0";
       const std::string y = "(column('" + t.columns[c] + "'))";
-      plot.curves.push_back({x + ":" + y, "", 8, false, true, false, bpath.string()});
+      if (base_table.has(t.columns[c]) && base_table.has(t.columns[0])) {
+        plot.curves.push_back({x + ":" + y, "", 8, false, true, false, bpath.string()});
+      }
       plot.curves.push_back({x + ":" + y, t.columns[c], style, false, false, false,
                              npath.string()});
       style = style % 7 + 1;
