@@ -44,8 +44,11 @@ int run_report(const std::vector<std::string>& args) {
   if (!parse_command_line(args, desc, vm,
                           "usage: ringtire report [--out DIR] [--only IDS] [--threads N] "
                           "[--set KEY=VALUE]...",
-                          "Writes DIR/index.html, DIR/fig-<id>.{csv,svg,png}, "
-                          "DIR/table-<id>.csv and DIR/report.json.")) {
+                          "Writes DIR/index.html, DIR/fig-<id>.{csv,svg,png}, the sweep "
+                          "specs behind each figure DIR/fig-<id>.sweep*.toml (rerun them with "
+                          "ringtire sweep), DIR/table-<id>.csv and DIR/report.json. Figures "
+                          "mirror the thesis (Chapters 3, 5-8) plus the section Independent "
+                          "check (X.1, X.2, table X.1).")) {
     return 0;
   }
   report::ReportOptions o;
