@@ -105,6 +105,7 @@ const std::vector<QuantityKind>& quantity_registry() {
     add_mode_quantities(r);
     add_frf_quantities(r);
     add_contact_quantities(r);
+    add_patch_quantities(r);
     return r;
   }();
   return registry;

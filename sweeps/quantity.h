@@ -133,6 +133,7 @@ const std::vector<QuantityKind>& quantity_registry();
 void add_mode_quantities(std::vector<QuantityKind>& registry);
 void add_frf_quantities(std::vector<QuantityKind>& registry);
 void add_contact_quantities(std::vector<QuantityKind>& registry);
+void add_patch_quantities(std::vector<QuantityKind>& registry);  ///< quantity_patch.cc
 /// "natural_frequencies, lowest_high_set, ..." for messages.
 std::string quantity_kinds_list();
 
