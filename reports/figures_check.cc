@@ -2,8 +2,8 @@
 // direct finite-difference solver of solver/direct.h (docs/direct-solver.md).
 //   X.1  overlay of the Case I/II/III functions by both solvers, from two engine sweeps (a modal
 //        one and a direct one, `ringtire sweep` specs written beside the figure)
-//   X.2  a finite contact patch against the point contact (direct solver; the sweep engine has
-//        no finite-patch quantity, so this one is a custom computation)
+//   X.2  a finite contact patch against the point contact (direct solver), from one engine sweep
+//        (the frf quantity with solver = "direct" and the frf_patch quantity)
 //   table X.1  convergence of the direct solver with the grid: error and observed order
 // Both solvers carry the same damping: the local dashpots of lambda (modal DampingModel::local,
 // direct relative_damping), the exact counterparts of each other.
@@ -11,7 +11,6 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <memory>
 #include <numbers>
 
 #include "reports/checks.h"
@@ -240,60 +239,87 @@ ContactPatch bohm_patch(const TireParams& p) {
   return c;
 }
 
-ContactPatch stiff_patch(const TireParams& p, int cells) {
-  const double h = 2.0 * kPi / kPatchGrid;
-  ContactPatch c;
-  c.phi_f_rad = -0.5 * cells * h;
-  c.phi_r_rad = 0.5 * cells * h;
-  c.k2 = kStiffTotal / (p.R * cells * h);
-  c.kt = c.k2;
-  c.tangential_tied = true;
-  return c;
+// The frequency grid of Fig. X.2, logarithmic from kPatchLo to kPatchHi, as explicit values in
+// the pow() form of the figure's former direct computation (the data of tests/baseline): the
+// engine's log = {...} grid (exp of log) differs from it in the last bit at 26 of the 37
+// frequencies, and the round-off of the stiff-patch solves (~1e-12 relative) then moves
+// stiff1_Z_rel_diff, itself ~1e-8 (a difference of two nearly equal solves), by up to 2e-4 of
+// its value. Every other column agrees to print precision either way.
+std::string patch_frequencies() {
+  std::string s;
+  for (int i = 0; i < kPatchPoints; ++i) {
+    const double w = kPatchLo * std::pow(kPatchHi / kPatchLo, i / (kPatchPoints - 1.0));
+    s += (i == 0 ? "" : ", ") + toml_number(w);
+  }
+  return s;
 }
 
-FigureData patch_data(const std::vector<Assignment>& extra) {
-  TireParams p = preset("bohm");
-  for (const auto& [k, v] : extra) set_param(p, k, v);
-  p.validate();
-  DirectOptions opt;
-  opt.grid = kPatchGrid;
-  opt.damping = relative_damping(p);
-  DirectWorkspace point(std::make_shared<const DirectModel>(p, opt));
-  std::vector<std::unique_ptr<PatchWorkspace>> patches;
-  patches.push_back(std::make_unique<PatchWorkspace>(
-      std::make_shared<const DirectModel>(p, opt, bohm_patch(p))));
-  DirectOptions fine_opt = opt;
-  fine_opt.grid = 2 * kPatchGrid;
-  PatchWorkspace bohm_fine(std::make_shared<const DirectModel>(p, fine_opt, bohm_patch(p)));
-  for (int cells : kStiffCells) {
-    patches.push_back(std::make_unique<PatchWorkspace>(
-        std::make_shared<const DirectModel>(p, opt, stiff_patch(p, cells))));
+// The sweep of Fig. X.2: the point contact (frf, solver = "direct") and the patches (frf_patch)
+// on one frequency grid; the Bohm patch on M and 2M for its Richardson value.
+std::string patch_spec() {
+  const std::string grid = std::to_string(kPatchGrid);
+  std::string s =
+      "# Independent check, Fig. X.2: a finite contact patch of tread springs against the point "
+      "contact,\n# direct finite-difference solver (M = " + grid + ", the Bohm patch also M = " +
+      std::to_string(2 * kPatchGrid) + ")\n"
+      "[base]\n"
+      "preset = \"bohm\"\n"
+      "[model]\n"
+      "ring = \"extensible\"\n"
+      "damping = \"local\"\n"
+      "[frequency]\n"
+      "unit = \"rad/s\"\n"
+      "values = [" + patch_frequencies() + "]\n"
+      "[[quantity]]\n"
+      "kind = \"frf\"\n"
+      "name = \"point\"\n"
+      "solver = \"direct\"\n"
+      "grid = " + grid + "\n"
+      "functions = [\"Hb1\", \"Ha1\"]\n";
+  const std::string half = toml_number(kPatchHalfWidthDeg);
+  for (const auto& [name, M] :
+       {std::pair{"bohm", kPatchGrid}, std::pair{"bohm_fine", 2 * kPatchGrid}}) {
+    s += std::string("[[quantity]]\nkind = \"frf_patch\"\nname = \"") + name +
+         "\"\npatch = \"-" + half + "," + half + "\"\ntangential_tread = \"tied\"\ngrid = " +
+         std::to_string(M) + "\nfunctions = [\"Fz\", \"Z\"]\n";
   }
+  for (int cells : kStiffCells) {
+    s += "[[quantity]]\nkind = \"frf_patch\"\nname = \"stiff" + std::to_string(cells) +
+         "\"\npatch_cells = " + std::to_string(cells) + "\ntotal_tread_stiffness = " +
+         toml_number(kStiffTotal) + "\ntangential_tread = \"tied\"\ngrid = " + grid +
+         "\nfunctions = [\"Fz\", \"Z\"]\n";
+  }
+  return s;
+}
+
+FigureData patch_data(const std::vector<sweeps::SweepResult>& r, const TireParams& p) {
+  const sweeps::SweepResult& s = r.at(0);
   FigureData d;
   d.table.columns = {"omega_rad_s", "f_hz", "point_Hb1_abs", "point_Ha1_abs", "bohm_Fz_re",
                      "bohm_Fz_abs", "bohm_Z_abs"};
   for (int cells : kStiffCells) {
-    const std::string s = "stiff" + std::to_string(cells);
-    for (const char* c : {"_Fz_abs", "_Z_abs", "_Fz_rel_diff", "_Z_rel_diff"}) {
-      d.table.columns.push_back(s + c);
+    const std::string c = "stiff" + std::to_string(cells);
+    for (const char* suffix : {"_Fz_abs", "_Z_abs", "_Fz_rel_diff", "_Z_rel_diff"}) {
+      d.table.columns.push_back(c + suffix);
     }
   }
-  DirectSelection sel;
-  sel.free = false;
-  for (int i = 0; i < kPatchPoints; ++i) {
-    const double w = kPatchLo * std::pow(kPatchHi / kPatchLo, i / (kPatchPoints - 1.0));
-    const DirectPoint pt = evaluate_point_contact(point, w, sel);
-    std::vector<double> row{w, w / (2.0 * kPi), std::abs(pt.Hb1), std::abs(pt.Ha1)};
+  for (std::size_t k = 0; k < s.frequencies_rad_s.size(); ++k) {
+    const double w = s.frequencies_rad_s[k];
+    const cd Hb1 = value(s.dataset("point_Hb1"), k);
+    const cd Ha1 = value(s.dataset("point_Ha1"), k);
+    std::vector<double> row{w, w / (2.0 * kPi), std::abs(Hb1), std::abs(Ha1)};
     // Bohm patch: Richardson value of M = 360 and 720 (second-order scheme)
-    const PatchPoint bc = evaluate_patch(*patches[0], w);
-    const PatchPoint bf = evaluate_patch(bohm_fine, w);
-    const cd bFz = (4.0 * bf.Fz - bc.Fz) / 3.0, bZ = (4.0 * bf.Z - bc.Z) / 3.0;
+    const cd bFz =
+        (4.0 * value(s.dataset("bohm_fine_Fz"), k) - value(s.dataset("bohm_Fz"), k)) / 3.0;
+    const cd bZ = (4.0 * value(s.dataset("bohm_fine_Z"), k) - value(s.dataset("bohm_Z"), k)) / 3.0;
     row.insert(row.end(), {bFz.real(), std::abs(bFz), std::abs(bZ)});
-    for (std::size_t k = 1; k < patches.size(); ++k) {
-      const PatchPoint s = evaluate_patch(*patches[k], w);
+    for (int cells : kStiffCells) {
+      const std::string c = "stiff" + std::to_string(cells);
+      const cd Fz = value(s.dataset(c + "_Fz"), k);
+      const cd Z = value(s.dataset(c + "_Z"), k);
       // the road moves along W (down, as W of Table 7.1): Z/W -> Ha1, Fz/W -> Hb1
-      row.insert(row.end(), {std::abs(s.Fz), std::abs(s.Z), std::abs(s.Fz - pt.Hb1) / std::abs(pt.Hb1),
-                             std::abs(s.Z - pt.Ha1) / std::abs(pt.Ha1)});
+      row.insert(row.end(), {std::abs(Fz), std::abs(Z), std::abs(Fz - Hb1) / std::abs(Hb1),
+                             std::abs(Z - Ha1) / std::abs(Ha1)});
     }
     d.table.add_row(row);
   }
@@ -339,8 +365,9 @@ FigureSpec patch_figure() {
                 {"patch", "±5° with the tread k_2 of Table 3.1 (radial and tangential, tied); "
                           "Richardson value of M = 360 and 720"},
                 {"stiff patches", "k_2 R L = 1e10 N/m over 9, 3, 1 grid cells"},
-                {"data", "custom (the sweep engine has no finite-patch quantity)"}};
-  f.custom = patch_data;
+                {"data", "one sweep of the sweep engine (frf with solver = direct, frf_patch)"}};
+  f.engine_sweeps = {patch_spec()};
+  f.from_sweeps = patch_data;
   f.checks.emplace_back(
       "a stiff patch tends to the point contact as it shrinks (9 → 3 → 1 cells)",
       [](const DataTable& t, const DataLookup&, const TireParams&) -> CheckResult {

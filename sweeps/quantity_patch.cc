@@ -120,7 +120,8 @@ struct PatchRecipe {
       length_rad = phi_r_rad - phi_f_rad;
     }
     if (!std::isnan(total)) {
-      c.k2 = total / (p.R * length_rad);  // total tread stiffness spread over the arc R L
+      // the total tread stiffness spread over the arc R L
+      c.k2 = cells > 0 ? total / (p.R * cells * (2.0 * kPi / grid)) : total / (p.R * length_rad);
       c.kt = c.k2;
     } else {
       c.k2 = std::isnan(k2) ? p.k2 : k2;
