@@ -193,7 +193,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadSpec{kOk, "patch = \"-5\"", "must be two angles \"PHI_F,PHI_R\" in degrees"},
         BadSpec{kOk, "patch = \"a,5\"", "must be two angles"},
         BadSpec{kOk, "patch_cells = 0", "patch_cells = 0 is out of range: allowed [1, 720]"},
-        BadSpec{kOk, "patch = \"-5,5\"\nk2 = -1", "k2 = -1 N/m^2 is out of range: allowed (0, inf)"},
+        BadSpec{kOk, "patch = \"-5,5\"\nk2 = -1",
+                "k2 = -1 N/m^2 is out of range: allowed (0, inf)"},
         BadSpec{kOk, "patch = \"-5,5\"\nkt = \"stiff\"", "kt: 'stiff' is not a single number"},
         BadSpec{kOk, "patch = \"-5,5\"\nk2 = 1e7\ntotal_tread_stiffness = 1e9",
                 "give either total_tread_stiffness"},
@@ -205,7 +206,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "function 'Fy' is not a finite-patch function; valid: Z, X, Theta_r, Fz, Fx, "
                 "Theta_fixed"},
         BadSpec{kOk, "patch = \"-5,5\"\nsolver = \"direct\"", "unknown key 'solver'"},
-        BadSpec{kOk, "patch = \"-5,5\"\ngrid = 8", "grid = 8 is out of range: allowed [16, 20000]"}));
+        BadSpec{kOk, "patch = \"-5,5\"\ngrid = 8",
+                "grid = 8 is out of range: allowed [16, 20000]"}));
 
 }  // namespace
 }  // namespace ringtire::sweeps
