@@ -25,6 +25,9 @@ int run_report_diff(const std::vector<std::string>& args) {
        "absolute tolerance of values [the column's unit]")
       ("freq-shift-tol", po::value<double>(&d.freq_shift_tol)->default_value(d.freq_shift_tol),
        "relative tolerance of frequencies (columns in rad/s or Hz) and resonance positions [-]")
+      ("error-atol", po::value<double>(&d.error_atol)->default_value(d.error_atol),
+       "absolute tolerance of error columns (names ending in _rel_err, _rel_diff, rel_error: "
+       "relative errors between two computations, whose round-off is absolute) [-]")
       ("html", po::value<std::string>(), "folder of the HTML diff page (default: NEW_DIR/diff)");
   po::positional_options_description pos;
   pos.add("baseline", 1).add("new", 1);

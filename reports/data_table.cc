@@ -38,6 +38,13 @@ bool is_frequency_column(const std::string& name) {
   return ends_with("_rad_s") || ends_with("_hz");
 }
 
+bool is_error_column(const std::string& name) {
+  auto ends_with = [&](const std::string& s) {
+    return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
+  };
+  return ends_with("_rel_err") || ends_with("_rel_diff") || ends_with("rel_error");
+}
+
 std::string to_csv(const DataTable& t, const std::vector<std::string>& provenance) {
   std::string out;
   for (const auto& p : provenance) out += "# " + p + "\n";

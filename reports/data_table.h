@@ -27,6 +27,11 @@ struct DataTable {
 
 /// Column unit classes for comparisons: frequencies are compared with a frequency tolerance.
 [[nodiscard]] bool is_frequency_column(const std::string& name);
+/// Error columns (a relative error or difference between two computations, names ending in
+/// "_rel_err", "_rel_diff" or "rel_error"): small differences of nearly equal values, whose
+/// round-off is absolute (about 1e-12 of the values compared), so they are compared with an
+/// absolute tolerance and carry no resonances.
+[[nodiscard]] bool is_error_column(const std::string& name);
 
 /// CSV text: each provenance line prefixed by "# ", then the header, then the rows (12 significant
 /// digits: far below any comparison tolerance, and a baseline stays small).

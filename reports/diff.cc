@@ -154,7 +154,9 @@ FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
   }
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
     const bool freq = is_frequency_column(a.columns[c]);
-    const double rtol = freq ? o.freq_shift_tol : o.rtol;
+    const bool error = is_error_column(a.columns[c]);
+    const double rtol = error ? 0.0 : freq ? o.freq_shift_tol : o.rtol;
+    const double atol = error ? std::max(o.atol, o.error_atol) : o.atol;
     for (std::size_t r = 0; r < a.rows.size(); ++r) {
       const double x = a.rows[r][c];
       const double y = b.rows[r][c];
@@ -168,14 +170,16 @@ FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
       }
       const double diff = std::abs(x - y);
       const double rel = diff / std::max(std::abs(x), 1e-300);
-      if (rel > d.max_rel && diff > o.atol) {
+      if (rel > d.max_rel && diff > atol) {
         d.max_rel = rel;
         d.worst_column = a.columns[c];
       }
-      if (diff > o.atol + rtol * std::abs(x)) {
+      if (diff > atol + rtol * std::abs(x)) {
         problem(a.columns[c] + " row " + std::to_string(r + 1) + ": " + g(x) + " -> " + g(y) +
-                " (relative " + g(rel) + (freq ? ", frequency tolerance " : ", tolerance ") +
-                g(rtol) + ")");
+                (error ? " (absolute " + g(diff) + ", error-column tolerance " + g(atol)
+                       : " (relative " + g(rel) + (freq ? ", frequency tolerance " : ", tolerance ") +
+                             g(rtol)) +
+                ")");
       }
     }
   }
@@ -184,7 +188,7 @@ FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
     const auto xa = a.column(a.columns[0]);
     if (strictly_increasing(xa)) {
       for (std::size_t c = 1; c < a.columns.size(); ++c) {
-        if (is_frequency_column(a.columns[c])) continue;
+        if (is_frequency_column(a.columns[c]) || is_error_column(a.columns[c])) continue;
         const auto pa = peaks(xa, a.column(a.columns[c]));
         const auto pb = peaks(b.column(b.columns[0]), b.column(b.columns[c]));
         if (pa.size() != pb.size()) {
@@ -213,9 +217,10 @@ DiffResult diff_reports(const std::string& baseline_dir, const std::string& new_
       throw InputError(std::string(what) + " '" + dir + "' is not a folder");
     }
   }
-  if (!(o.rtol >= 0) || !(o.atol >= 0) || !(o.freq_shift_tol >= 0)) {
-    throw InputError("--rtol, --atol and --freq-shift-tol must be >= 0 (got " + g(o.rtol) + ", " +
-                     g(o.atol) + ", " + g(o.freq_shift_tol) + ")");
+  if (!(o.rtol >= 0) || !(o.atol >= 0) || !(o.freq_shift_tol >= 0) || !(o.error_atol >= 0)) {
+    throw InputError("--rtol, --atol, --freq-shift-tol and --error-atol must be >= 0 (got " +
+                     g(o.rtol) + ", " + g(o.atol) + ", " + g(o.freq_shift_tol) + ", " +
+                     g(o.error_atol) + ")");
   }
   const auto base_files = csv_files(baseline_dir);
   const auto new_files = csv_files(new_dir);

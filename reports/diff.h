@@ -13,6 +13,9 @@ struct DiffOptions {
   double rtol = 1e-6;            ///< relative tolerance of values [-]
   double atol = 1e-12;           ///< absolute tolerance of values [unit of the column]
   double freq_shift_tol = 1e-6;  ///< relative tolerance of frequencies and resonance positions [-]
+  /// Absolute tolerance of error columns (is_error_column: relative errors between two
+  /// computations) [-]: far above their round-off, far below any change of a verdict.
+  double error_atol = 1e-9;
 };
 
 /// The verdict for one file.

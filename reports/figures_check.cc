@@ -239,21 +239,6 @@ ContactPatch bohm_patch(const TireParams& p) {
   return c;
 }
 
-// The frequency grid of Fig. X.2, logarithmic from kPatchLo to kPatchHi, as explicit values in
-// the pow() form of the figure's former direct computation (the data of tests/baseline): the
-// engine's log = {...} grid (exp of log) differs from it in the last bit at 26 of the 37
-// frequencies, and the round-off of the stiff-patch solves (~1e-12 relative) then moves
-// stiff1_Z_rel_diff, itself ~1e-8 (a difference of two nearly equal solves), by up to 2e-4 of
-// its value. Every other column agrees to print precision either way.
-std::string patch_frequencies() {
-  std::string s;
-  for (int i = 0; i < kPatchPoints; ++i) {
-    const double w = kPatchLo * std::pow(kPatchHi / kPatchLo, i / (kPatchPoints - 1.0));
-    s += (i == 0 ? "" : ", ") + toml_number(w);
-  }
-  return s;
-}
-
 // The sweep of Fig. X.2: the point contact (frf, solver = "direct") and the patches (frf_patch)
 // on one frequency grid; the Bohm patch on M and 2M for its Richardson value.
 std::string patch_spec() {
@@ -269,7 +254,8 @@ std::string patch_spec() {
       "damping = \"local\"\n"
       "[frequency]\n"
       "unit = \"rad/s\"\n"
-      "values = [" + patch_frequencies() + "]\n"
+      "log = { from = " + toml_number(kPatchLo) + ", to = " + toml_number(kPatchHi) +
+      ", count = " + std::to_string(kPatchPoints) + " }\n"
       "[[quantity]]\n"
       "kind = \"frf\"\n"
       "name = \"point\"\n"

@@ -85,6 +85,23 @@ TEST(ReportDiff, RejectsAFolderThatDoesNotExist) {
 const std::string kBase = "# provenance\nomega_rad_s,H_abs,omega_root_rad_s\n"
                           "1,1,100\n2,3,100\n3,10,100\n4,3,100\n5,1,100\n";
 
+TEST(DiffCsv, ComparesErrorColumnsWithAnAbsoluteToleranceAndFindsNoResonancesInThem) {
+  // an error column of about 1e-8 whose round-off moves it by 5e-10 (5 % of its value) is the
+  // same result; a change of 1e-8 is not
+  const std::string base = "omega_rad_s,H_abs,H_rel_err\n1,1,1e-8\n2,3,3e-8\n3,10,1e-8\n4,3,2e-8\n5,1,1e-8\n";
+  const std::string noisy = "omega_rad_s,H_abs,H_rel_err\n1,1,1.05e-8\n2,3,2.95e-8\n3,10,1.04e-8\n4,3,2e-8\n5,1,1e-8\n";
+  const std::string moved = "omega_rad_s,H_abs,H_rel_err\n1,1,1e-8\n2,3,4e-8\n3,10,1e-8\n4,3,2e-8\n5,1,1e-8\n";
+  EXPECT_EQ(diff_csv("f.csv", base, noisy, {}).status, "within tolerance");
+  const auto d = diff_csv("f.csv", base, moved, {});
+  EXPECT_EQ(d.status, "REGRESSION");
+  ASSERT_FALSE(d.problems.empty());
+  EXPECT_NE(d.problems[0].find("error-column tolerance"), std::string::npos) << d.problems[0];
+  // the same change in a value column is a regression at the default rtol
+  std::string value_base = base, value_noisy = noisy;
+  for (auto* t : {&value_base, &value_noisy}) t->replace(t->find("H_rel_err"), 9, "G_abs");
+  EXPECT_EQ(diff_csv("f.csv", value_base, value_noisy, {}).status, "REGRESSION");
+}
+
 TEST(DiffCsv, IgnoresProvenanceLines) {
   const auto d = diff_csv("f.csv", kBase, "# another commit\n" + kBase.substr(kBase.find('\n') + 1), {});
   EXPECT_EQ(d.status, "same");
