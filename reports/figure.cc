@@ -1,5 +1,7 @@
 #include "reports/figure.h"
 
+#include <stdexcept>
+
 namespace ringtire::report {
 
 const std::vector<FigureSpec>& figure_registry() {
@@ -49,17 +51,17 @@ TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& ext
 }
 
 FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads) {
-  if (!f.engine_sweeps.empty()) {
-    std::vector<sweeps::SweepResult> results;
-    TireParams base;
-    for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
-      const sweeps::SweepSpec spec = figure_sweep_spec(f, k, extra);
-      if (k == 0) base = spec.base;
-      results.push_back(sweeps::run_in_memory(spec, threads));
-    }
-    return f.from_sweeps(results, base);
+  if (f.engine_sweeps.empty() || !f.from_sweeps) {
+    throw std::logic_error("figure " + f.id + " declares no engine sweeps");
   }
-  return f.custom(extra);
+  std::vector<sweeps::SweepResult> results;
+  TireParams base;
+  for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
+    const sweeps::SweepSpec spec = figure_sweep_spec(f, k, extra);
+    if (k == 0) base = spec.base;
+    results.push_back(sweeps::run_in_memory(spec, threads));
+  }
+  return f.from_sweeps(results, base);
 }
 
 }  // namespace ringtire::report

@@ -84,9 +84,9 @@ struct FigureSpec {
   std::vector<std::pair<std::string, std::string>> settings;  ///< model settings shown
   std::vector<std::string> swept;  ///< parameter keys that are axes (marked in the table)
 
-  /// Data source, exactly one of: engine sweeps (below), a custom computation, or a reason why
-  /// it is not yet computed. (A natural-frequency SweepSpec becomes engine sweeps through
-  /// engine_toml() and sweep_table(), reports/sweep_spec.h.)
+  /// Data source, exactly one of: engine sweeps (below) or a reason why it is not computed.
+  /// (A natural-frequency SweepSpec becomes engine sweeps through engine_toml() and
+  /// sweep_table(), reports/sweep_spec.h.)
   /// Engine sweeps: specs in the TOML of `ringtire sweep` (docs/sweeps.md), run by the sweep
   /// engine with the report's --set applied to their [base], and written beside the figure as
   /// fig-ID.sweep.toml (fig-ID.sweep-2.toml, ...) so that `ringtire sweep` reruns them. from_sweeps
@@ -95,7 +95,6 @@ struct FigureSpec {
   std::vector<std::string> engine_sweeps;
   std::function<FigureData(const std::vector<sweeps::SweepResult>& results, const TireParams& base)>
       from_sweeps;
-  std::function<FigureData(const std::vector<Assignment>& extra)> custom;
   std::string pending;
 
   Plot plot;                   ///< labels and axes (natural-frequency sweeps: curves are added)

@@ -26,7 +26,6 @@ TEST(Chapter5Figures, TakeTheirDataFromEngineSweepsThatRingtireSweepAccepts) {
   for (const auto& f : figure_registry()) {
     if (f.chapter != 5 || !f.pending.empty()) continue;
     ++computed;
-    EXPECT_FALSE(f.custom) << f.id;
     ASSERT_FALSE(f.engine_sweeps.empty()) << f.id;
     for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
       const sweeps::SweepSpec s = figure_sweep_spec(f, k, {});

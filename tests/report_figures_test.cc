@@ -62,8 +62,7 @@ TEST(ReportRegistry, HoldsEveryFigureOfTheCatalogAndNoOther) {
 
 TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
   for (const auto& f : figure_registry()) {
-    const int sources = (f.engine_sweeps.empty() ? 0 : 1) + (f.custom ? 1 : 0) +
-                        (f.pending.empty() ? 0 : 1);
+    const int sources = (f.engine_sweeps.empty() ? 0 : 1) + (f.pending.empty() ? 0 : 1);
     EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_EQ(sources, 1) << f.id;
     EXPECT_FALSE(f.caption.empty()) << f.id;

@@ -31,7 +31,6 @@ TEST(FrfFigures, AreTwoFrfSweepsOnTheThesisGrid) {
   for (const auto& id : kFrfFigures) {
     const FigureSpec& f = figure(id);
     ASSERT_EQ(f.engine_sweeps.size(), 2u) << id;
-    EXPECT_FALSE(f.custom) << id;
     for (std::size_t k = 0; k < 2; ++k) {
       const sweeps::SweepSpec s = figure_sweep_spec(f, k, {});
       ASSERT_EQ(s.quantities.size(), 1u);

@@ -29,7 +29,6 @@ const FigureSpec& figure_x2() {
 
 TEST(PatchFigure, TakesItsDataFromOneEngineSweepOfThePointContactAndThePatches) {
   const FigureSpec& f = figure_x2();
-  EXPECT_FALSE(f.custom);
   ASSERT_EQ(f.engine_sweeps.size(), 1u);
   const sweeps::SweepSpec s = figure_sweep_spec(f, 0, {});
   int point = 0, patches = 0;
