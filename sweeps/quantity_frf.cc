@@ -19,6 +19,7 @@
 #include "solver/direct.h"
 #include "solver/transfer.h"
 #include "sweeps/peaks.h"
+#include "sweeps/direct_options.h"
 #include "sweeps/quantity.h"
 
 namespace ringtire::sweeps {
@@ -175,10 +176,6 @@ class FrfQuantity final : public Quantity {
 /// Frequencies of one direct work item: each costs three sparse factorizations, so blocks are
 /// small enough to spread one point over the threads.
 constexpr std::size_t kDirectFrequencyBlock = 8;
-/// Grid range for sweeps: below 16 the stencils are meaningless; above 20000 one point costs
-/// minutes per frequency (docs/direct-solver.md, cost table).
-constexpr int kDirectGridMin = 16;
-constexpr int kDirectGridMax = 20000;
 
 /// The direct model and workspace of the last point a thread evaluated.
 class DirectCache final : public QuantityWorkspace {
@@ -270,16 +267,7 @@ class DirectFrfQuantity final : public Quantity {
 
 std::unique_ptr<Quantity> build_frf_direct(QuantityOptions& o, const std::vector<std::string>& names,
                                            Motion motion) {
-  const ModelSpec& m = o.spec().model;
-  if (o.choice("ring", to_string(m.ring), {"inextensible", "extensible"}) != "extensible") {
-    o.fail("solver = \"direct\" discretizes the extensible ring (finite EA): set ring = "
-           "\"extensible\" (in [model] or in the quantity)");
-  }
-  if (m.damping != "local") {
-    o.fail("solver = \"direct\" needs [model] damping = \"local\" (dashpots local in space; the "
-           "thesis and relative models act per order n and have no spatial counterpart), "
-           "got '" + m.damping + "'; lambda = 0 gives the undamped system");
-  }
+  const DirectOptions d = direct_options(o, "solver = \"direct\"");
   if (o.has("points")) o.fail("points applies to solver = \"modal\" only");
   const std::vector<std::string> valid = direct_function_names();
   std::vector<const FunctionInfo*> fns;
@@ -291,9 +279,6 @@ std::unique_ptr<Quantity> build_frf_direct(QuantityOptions& o, const std::vector
     }
     fns.push_back(find_function(n));
   }
-  DirectOptions d;
-  d.grid = o.integer("grid", DirectOptions{}.grid, kDirectGridMin, kDirectGridMax);
-  d.pressure = m.pressure;
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
   return std::make_unique<DirectFrfQuantity>(d, std::move(fns), motion, o.spec().frequencies_rad_s,
                                              prefix);
@@ -409,6 +394,23 @@ std::unique_ptr<Quantity> build_frf_peaks(QuantityOptions& o) {
 }
 
 }  // namespace
+
+DirectOptions direct_options(QuantityOptions& o, const std::string& what) {
+  const ModelSpec& m = o.spec().model;
+  if (o.choice("ring", to_string(m.ring), {"inextensible", "extensible"}) != "extensible") {
+    o.fail(what + " discretizes the extensible ring (finite EA): set ring = \"extensible\" (in "
+           "[model] or in the quantity)");
+  }
+  if (m.damping != "local") {
+    o.fail(what + " needs [model] damping = \"local\" (dashpots local in space; the thesis and "
+           "relative models act per order n and have no spatial counterpart), got '" +
+           m.damping + "'; lambda = 0 gives the undamped system");
+  }
+  DirectOptions d;
+  d.grid = o.integer("grid", DirectOptions{}.grid, kDirectGridMin, kDirectGridMax);
+  d.pressure = m.pressure;
+  return d;
+}
 
 void add_frf_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"frf", "transfer functions of ringtire frf on the frequency grid (complex)",

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "solver/direct.h"
+#include "sweeps/direct_options.h"
 #include "sweeps/quantity.h"
 
 namespace ringtire::sweeps {
@@ -27,9 +28,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;  // radians per degree
 /// Frequencies of one work item: each costs two sparse factorizations (free and fixed axle).
 constexpr std::size_t kPatchFrequencyBlock = 8;
-/// Grid range as the frf quantity with solver = "direct" (quantity_frf.cc).
-constexpr int kPatchGridMin = 16;
-constexpr int kPatchGridMax = 20000;
 
 /// The functions of PatchPoint, in its order.
 enum class PatchFn { Z, X, Theta_r, Fz, Fx, Theta_fixed };
@@ -220,18 +218,7 @@ std::string valid_names() {
 }
 
 std::unique_ptr<Quantity> build_frf_patch(QuantityOptions& o) {
-  const ModelSpec& m = o.spec().model;
-  if (o.choice("ring", to_string(m.ring), {"inextensible", "extensible"}) != "extensible") {
-    o.fail("the finite patch is a model of the direct solver, which discretizes the extensible "
-           "ring (finite EA): set ring = \"extensible\" (in [model] or in the quantity)");
-  }
-  if (m.damping != "local") {
-    o.fail("the finite patch (direct solver) needs [model] damping = \"local\" (dashpots local "
-           "in space), got '" + m.damping + "'; lambda = 0 gives the undamped system");
-  }
-  DirectOptions d;
-  d.grid = o.integer("grid", DirectOptions{}.grid, kPatchGridMin, kPatchGridMax);
-  d.pressure = m.pressure;
+  const DirectOptions d = direct_options(o, "the finite patch (a model of the direct solver)");
 
   PatchRecipe r;
   std::string patch_text;
