@@ -17,21 +17,9 @@ namespace {
 
 using test::cd;
 
-// The scheme is second order: the observed order from grids M, 2M, 4M lies in [1.8, 2.5] for every
-// function that the grid resolves (H11 converges faster than h^2 at some frequencies, hence the
-// wider upper bound for it).
-constexpr double kOrderLow = 1.8;
-constexpr double kOrderHigh = 2.5;
-constexpr double kOrderHighH11 = 3.6;
-// On the finest grid (M = 1440) away from resonances the relative error of every function is below
-// 1 % (the largest, H22-type functions at 600-1500 rad/s, are 5e-3 to 8e-3: h^2 times the square of
-// the order n ~ 10 that dominates there), and the Richardson value from M = 720 and 1440 below
-// 0.1 %.
-constexpr double kTolFinest = 1e-2;
+// The order and finest-grid tolerances are those of tests/direct_reference.h (kOrderLow ...
+// kTolExact). The Richardson value from M = 720 and 1440 is within 0.1 % of the reference.
 constexpr double kTolExtrapolated = 1e-3;
-// The functions of the orders n = 0, 1 only (H13, H33; H14, H44, H25, H52) are exact: the
-// difference stencils are scaled to be exact on the first harmonic. Round-off level.
-constexpr double kTolExact = 1e-8;
 
 struct Case {
   std::string name;
@@ -63,34 +51,15 @@ void check_convergence(const Case& cs, const std::vector<std::string>& names) {
   // rate j (omega + n Omega) is resolved only for n << M by the central D1, which makes H11's error
   // irregular (docs/direct-solver.md).
   if (cs.Omega_rad_s == 0.0) opt.damping.beta = 1e-5;
-  const std::vector<int> grids{360, 720, 1440};
-  std::vector<std::unique_ptr<DirectWorkspace>> ws;
-  for (int M : grids) {
-    opt.grid = M;
-    ws.push_back(std::make_unique<DirectWorkspace>(std::make_shared<const DirectModel>(cs.p, opt)));
-  }
   for (double w : cs.omegas_rad_s) {
     const test::H5 H = test::fourier_H(cs.p, opt.pressure, cs.Omega_rad_s, opt.damping, w, 20000);
     const test::CaseValues cv = test::cases_from_H(H);
-    std::vector<DirectPoint> pts;
-    for (auto& s : ws) {
-      pts.push_back(evaluate_point_contact(*s, w));
-      ASSERT_TRUE(pts.back().free_status.ok() && pts.back().contact_status.ok() &&
-                  pts.back().case2_status.ok());
-    }
+    const std::vector<DirectPoint> pts = test::direct_on_refinement_grids(cs.p, opt, w);
     for (const auto& n : names) {
       const cd ref = reference_value(H, cv, n);
-      std::vector<double> err;
-      for (const auto& pt : pts) err.push_back(std::abs(direct_function(pt, n) - ref) / std::abs(ref));
       const std::string where = cs.name + " omega " + std::to_string(w) + " " + n;
-      if (n == "H13" || n == "H33" || n == "H14" || n == "H44" || n == "H25" || n == "H52") {
-        EXPECT_LT(err[2], kTolExact) << where;
-        continue;
-      }
-      const double order = std::log2(err[1] / err[2]);
-      EXPECT_GE(order, kOrderLow) << where << " errors " << err[0] << " " << err[1] << " " << err[2];
-      EXPECT_LE(order, n == "H11" ? kOrderHighH11 : kOrderHigh) << where;
-      EXPECT_LT(err[2], kTolFinest) << where;
+      test::expect_second_order(pts, n, ref, where);
+      if (test::only_orders_0_1(n)) continue;
       const DirectPoint ex = richardson(pts[1], pts[2]);
       EXPECT_LT(std::abs(direct_function(ex, n) - ref), kTolExtrapolated * std::abs(ref)) << where;
     }

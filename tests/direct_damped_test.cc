@@ -21,18 +21,9 @@
 namespace ringtire {
 namespace {
 
-// The scheme is second order: the observed order log2(e(2M)/e(4M)) from M = 360, 720, 1440 lies in
-// [1.8, 2.5]; H11 converges faster than h^2 at some frequencies (its error changes sign between
-// the orders that dominate it), hence its wider upper bound.
-constexpr double kOrderLow = 1.8;
-constexpr double kOrderHigh = 2.5;
-constexpr double kOrderHighH11 = 3.6;
-// Finest grid (M = 1440) against the modal sum, away from resonances: below 1 % (the largest,
-// H22-type functions at high frequency, are h^2 n^2 with n ~ 10 the dominant order).
-constexpr double kTolFinest = 1e-2;
-// The functions of the orders n = 0, 1 only (H13, H33, H14, H44, H25, H52): both solvers are exact
-// there (the direct stencils are scaled to be exact on the first harmonic); round-off level.
-constexpr double kTolExact = 1e-8;
+// The order, finest-grid and exactness tolerances of the refinement are those of
+// tests/direct_reference.h (kOrderLow ... kTolExact): the modal sum stands in for the exact
+// solution as N = 400 and the tail leave it far below the grid error.
 // Modal local model against the exact Fourier solution with the same dashpots, each element on the
 // scale sqrt(|H_ii H_kk|) of its row and column (elements that vanish at Omega = 0 are round-off):
 // the two differ by their tails, the Fourier reference's n^-2 Euler-Maclaurin tail beyond
@@ -69,46 +60,21 @@ cdouble modal_value(const TransferMatrix& T, const CaseValues& cv, const std::st
   return cv.get(static_cast<CaseFunction>(find_function(n)->row));
 }
 
-bool only_orders_0_1(const std::string& n) {
-  return n == "H13" || n == "H33" || n == "H14" || n == "H44" || n == "H25" || n == "H52";
-}
-
 void check_damped_convergence(const DampedCase& s, const std::vector<std::string>& names) {
   const FrfModel modal(s.p, modal_options(s));
   FrfWorkspace mws(modal);
   DirectOptions opt;
   opt.Omega_rad_s = s.Omega_rad_s;
   opt.damping = direct_damping(s);
-  const std::vector<int> grids{360, 720, 1440};
-  std::vector<std::unique_ptr<DirectWorkspace>> ws;
-  for (int M : grids) {
-    opt.grid = M;
-    ws.push_back(std::make_unique<DirectWorkspace>(std::make_shared<const DirectModel>(s.p, opt)));
-  }
   for (double w : s.omegas_rad_s) {
     TransferMatrix T;
     evaluate_transfer(modal, mws, w, T);
     ASSERT_TRUE(T.finite);
     const CaseValues cv = case_functions_generic(T.T);
-    std::vector<DirectPoint> pts;
-    for (auto& x : ws) {
-      pts.push_back(evaluate_point_contact(*x, w));
-      ASSERT_TRUE(pts.back().free_status.ok() && pts.back().contact_status.ok() &&
-                  pts.back().case2_status.ok());
-    }
+    const std::vector<DirectPoint> pts = test::direct_on_refinement_grids(s.p, opt, w);
     for (const auto& n : names) {
-      const cdouble ref = modal_value(T, cv, n);
-      std::vector<double> err;
-      for (const auto& pt : pts) err.push_back(std::abs(direct_function(pt, n) - ref) / std::abs(ref));
-      const std::string where = s.name + " omega " + std::to_string(w) + " " + n;
-      if (only_orders_0_1(n)) {
-        EXPECT_LT(err[2], kTolExact) << where;
-        continue;
-      }
-      const double order = std::log2(err[1] / err[2]);
-      EXPECT_GE(order, kOrderLow) << where << " errors " << err[0] << " " << err[1] << " " << err[2];
-      EXPECT_LE(order, n == "H11" ? kOrderHighH11 : kOrderHigh) << where;
-      EXPECT_LT(err[2], kTolFinest) << where;
+      test::expect_second_order(pts, n, modal_value(T, cv, n),
+                                s.name + " omega " + std::to_string(w) + " " + n);
     }
   }
 }

@@ -6,10 +6,16 @@
 // per-order stiffness of Eq. (3.3) (solver/ring_coefficients.h). The constrained functions are
 // obtained from its free H by the receptance synthesis of Section 7.4 (Eqs. 7.13-7.19).
 
+#include <gtest/gtest.h>
+
 #include <array>
+#include <cmath>
 #include <complex>
+#include <memory>
 #include <numbers>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -193,6 +199,62 @@ inline CaseValues cases_from_H(const H5& H) {
   cv.Hg2 = a(4, 5);  // Eq. (7.21)
   cv.Hg3 = a(4, 4);  // Eq. (7.22)
   return cv;
+}
+
+// ---- grid refinement: the observed order of the direct solver ---------------------------------
+
+/// The grids of the refinement tests: M, 2M, 4M.
+inline const std::vector<int> kRefinementGrids{360, 720, 1440};
+// The scheme is second order: the observed order log2(e(2M)/e(4M)) from M = 360, 720, 1440 lies in
+// [1.8, 2.5] for every function the grid resolves; H11 converges faster than h^2 at some
+// frequencies (its error changes sign between the orders that dominate it), hence its wider
+// upper bound.
+inline constexpr double kOrderLow = 1.8;
+inline constexpr double kOrderHigh = 2.5;
+inline constexpr double kOrderHighH11 = 3.6;
+// On the finest grid (M = 1440) away from resonances the relative error of every function is
+// below 1 % (the largest, H22-type functions at 600-1500 rad/s, are h^2 times the square of the
+// order n ~ 10 that dominates there).
+inline constexpr double kTolFinest = 1e-2;
+// The functions of the orders n = 0, 1 only (H13, H33, H14, H44, H25, H52) are exact: the
+// difference stencils are scaled to be exact on the first harmonic. Round-off level.
+inline constexpr double kTolExact = 1e-8;
+
+inline bool only_orders_0_1(const std::string& n) {
+  return n == "H13" || n == "H33" || n == "H14" || n == "H44" || n == "H25" || n == "H52";
+}
+
+/// The direct solver at omega on each grid of kRefinementGrids (opt.grid is set per grid); every
+/// constraint group must be regular there.
+inline std::vector<DirectPoint> direct_on_refinement_grids(const TireParams& p, DirectOptions opt,
+                                                           double omega_rad_s) {
+  std::vector<DirectPoint> pts;
+  for (int M : kRefinementGrids) {
+    opt.grid = M;
+    DirectWorkspace ws(std::make_shared<const DirectModel>(p, opt));
+    pts.push_back(evaluate_point_contact(ws, omega_rad_s));
+    EXPECT_TRUE(pts.back().free_status.ok() && pts.back().contact_status.ok() &&
+                pts.back().case2_status.ok())
+        << "M = " << M << ", omega " << omega_rad_s;
+  }
+  return pts;
+}
+
+/// Asserts the convergence of function n on the refinement grids to `ref`: exact for the orders
+/// n = 0, 1 only, otherwise the observed order in [kOrderLow, kOrderHigh(H11)] and the finest grid
+/// within kTolFinest.
+inline void expect_second_order(const std::vector<DirectPoint>& pts, const std::string& n,
+                                std::complex<double> ref, const std::string& where) {
+  std::vector<double> err;
+  for (const auto& pt : pts) err.push_back(std::abs(direct_function(pt, n) - ref) / std::abs(ref));
+  if (only_orders_0_1(n)) {
+    EXPECT_LT(err[2], kTolExact) << where;
+    return;
+  }
+  const double order = std::log2(err[1] / err[2]);
+  EXPECT_GE(order, kOrderLow) << where << " errors " << err[0] << " " << err[1] << " " << err[2];
+  EXPECT_LE(order, n == "H11" ? kOrderHighH11 : kOrderHigh) << where;
+  EXPECT_LT(err[2], kTolFinest) << where;
 }
 
 }  // namespace ringtire::test
