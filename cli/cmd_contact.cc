@@ -116,7 +116,7 @@ int run_contact(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < pr.phi_rad.size(); ++i) {
       t.add_row({pr.phi_rad[i], pr.q_N_per_m[i], pr.w_m[i], pr.v_m[i]});
     }
-    OutputFile f(vm["profile"].as<std::string>());
+    OutputFile f(vm["profile"].as<std::string>(), "--profile");
     write_csv(f.stream(), t, prov);
     f.commit();
   }

@@ -84,7 +84,7 @@ void write_shapes(const std::string& path, const TireParams& p, const ModesSetti
       }
     }
   }
-  OutputFile out(path);
+  OutputFile out(path, "--shapes");
   write_csv(out.stream(), t, provenance_json(common, settings_list(s)));
   out.commit();
 }

@@ -3,10 +3,14 @@
 
 #include "cli/command.h"
 #include "ringtire/version.h"
+#include "solver/params.h"
 
 namespace ringtire::cli {
 namespace {
-int run_version(const std::vector<std::string>&) {
+int run_version(const std::vector<std::string>& args) {
+  if (!args.empty()) {
+    throw InputError("unexpected argument '" + args.front() + "' (version takes no arguments)");
+  }
   std::cout << "ringtire " << kVersion << " (" << kGitCommit << ")\n";
   return 0;
 }

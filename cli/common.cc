@@ -6,12 +6,13 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
-#include <unistd.h>
 
 #include "cli/command.h"
 #include "ringtire/version.h"
 #include "solver/params_toml.h"
+#include "sweeps/files.h"
 
 namespace ringtire::cli {
 
@@ -45,10 +46,34 @@ bool parse_command_line(const std::vector<std::string>& args, const po::options_
                         po::variables_map& vm, const std::string& usage,
                         const std::string& details,
                         const po::positional_options_description* positional) {
+  // Every positional token the command does not take lands in a hidden option and is refused by
+  // name, so that a stray word (`ringtire modes junk`) is never silently ignored.
+  constexpr const char* kStray = "stray-argument";
+  po::options_description all;
+  all.add(desc);
+  all.add_options()(kStray, po::value<std::vector<std::string>>());
+  po::positional_options_description pos;
+  const bool unlimited =
+      positional != nullptr &&
+      positional->max_total_count() == std::numeric_limits<unsigned>::max();
+  if (unlimited) {
+    pos = *positional;  // takes every positional token itself
+  } else {
+    for (unsigned i = 0; positional != nullptr && i < positional->max_total_count(); ++i) {
+      pos.add(positional->name_for_position(i).c_str(), 1);
+    }
+    pos.add(kStray, -1);
+  }
   po::command_line_parser parser(args);
-  parser.options(desc);
-  if (positional != nullptr) parser.positional(*positional);
+  parser.options(all);
+  parser.positional(pos);
   po::store(parser.run(), vm);
+  if (vm.count(kStray)) {
+    const auto& stray = vm[kStray].as<std::vector<std::string>>();
+    throw InputError("unexpected argument '" + stray.front() + "'" +
+                     (positional == nullptr ? " (this command takes options only)" : "") +
+                     "; see --help");
+  }
   if (vm.count("help")) {
     std::cout << usage << "\n\n" << desc << "\n";
     if (!details.empty()) std::cout << details << "\n";
@@ -64,12 +89,18 @@ bool parse_command_line(const std::vector<std::string>& args, const po::options_
   return true;
 }
 
+namespace {
+/// Every file this run has read, so that no output is written over one of them.
+std::vector<std::pair<std::string, std::string>>& inputs_read() {
+  static std::vector<std::pair<std::string, std::string>> inputs;
+  return inputs;
+}
+}  // namespace
+
 std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(what + " '" + path + "' cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::string text = files::read_regular_file(path, what);
+  inputs_read().emplace_back(what, path);
+  return text;
 }
 
 CommonOptions read_common_options(const po::variables_map& vm) {
@@ -227,42 +258,19 @@ void write_text_table(std::ostream& os, const ResultTable& table, const std::str
 
 // ---- atomic output ------------------------------------------------------------------------------
 
-OutputFile::OutputFile(const std::string& path) : path_(path) {
-  if (path_.empty() || path_ == "-") return;
-  const std::filesystem::path p(path_);
-  std::string tmp_name = ".";
-  tmp_name += p.filename().string();
-  tmp_name += ".tmp.";
-  tmp_name += std::to_string(::getpid());
-  tmp_path_ = (p.parent_path() / tmp_name).string();
-  file_ = std::make_unique<std::ofstream>(tmp_path_, std::ios::binary | std::ios::trunc);
-  if (!*file_) {
-    throw InputError("--output '" + path_ + "' cannot be written (folder missing or read-only)");
-  }
+namespace {
+files::OutputTarget checked_output(const std::string& path, const std::string& option) {
+  files::OutputTarget t = files::resolve_output(path, option, /*allow_passthrough=*/true);
+  if (t.kind == files::OutputKind::regular) files::require_not_an_input(t.path, option, inputs_read());
+  return t;
 }
+}  // namespace
 
-OutputFile::~OutputFile() {
-  if (file_ && !committed_) {
-    file_->close();
-    std::remove(tmp_path_.c_str());
-  }
-}
+OutputFile::OutputFile(const std::string& path, const std::string& option)
+    : file_(checked_output(path, option), option) {}
 
-std::ostream& OutputFile::stream() { return file_ ? *file_ : std::cout; }
+std::ostream& OutputFile::stream() { return file_.stream(); }
 
-void OutputFile::commit() {
-  if (!file_) {
-    std::cout.flush();
-    return;
-  }
-  file_->flush();
-  const bool ok = static_cast<bool>(*file_);
-  file_->close();
-  if (!ok || std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
-    std::remove(tmp_path_.c_str());
-    throw std::runtime_error("writing '" + path_ + "' failed");
-  }
-  committed_ = true;
-}
+void OutputFile::commit() { file_.commit(); }
 
 }  // namespace ringtire::cli

@@ -5,9 +5,7 @@
 // Parameters are applied in that order: preset, then the file, then each --set.
 
 #include <boost/program_options.hpp>
-#include <fstream>
 #include <iosfwd>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -16,6 +14,7 @@
 #include <vector>
 
 #include "solver/params.h"
+#include "sweeps/files.h"
 
 namespace ringtire::cli {
 
@@ -81,21 +80,17 @@ void write_csv(std::ostream& os, const ResultTable& table, const nlohmann::json&
 void write_text_table(std::ostream& os, const ResultTable& table, const std::string& title = "");
 
 /// An output destination: stdout, or a file written under a temporary name and renamed into place
-/// only by commit(), so an interrupted or failed run never leaves a file that looks complete.
+/// only by commit(), so an interrupted or failed run never leaves a file that looks complete. An
+/// existing character device or FIFO (/dev/null, a named pipe) is written through, a folder is
+/// refused; write errors (a full disk) are reported by commit() with their reason.
 class OutputFile {
  public:
-  explicit OutputFile(const std::string& path);
-  ~OutputFile();
-  OutputFile(const OutputFile&) = delete;
-  OutputFile& operator=(const OutputFile&) = delete;
+  explicit OutputFile(const std::string& path, const std::string& option = "--output");
   std::ostream& stream();
   void commit();
 
  private:
-  std::string path_;
-  std::string tmp_path_;
-  std::unique_ptr<std::ofstream> file_;
-  bool committed_ = false;
+  files::AtomicFile file_;
 };
 
 }  // namespace ringtire::cli

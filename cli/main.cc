@@ -5,6 +5,8 @@
 //   ringtire COMMAND --help                       options of one command, with units
 
 #include <algorithm>
+#include <csignal>
+#include <cstdio>
 #include <boost/program_options/errors.hpp>
 #include <exception>
 #include <iostream>
@@ -14,6 +16,7 @@
 #include "cli/command.h"
 #include "ringtire/version.h"
 #include "solver/params.h"
+#include "sweeps/files.h"
 
 namespace ringtire::cli {
 
@@ -58,6 +61,9 @@ int main(int argc, char** argv) {
     line += argv[i];
   }
   set_invocation(line);
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
+  // instead of killing the process with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
       std::string(argv[1]) == "help") {
@@ -67,7 +73,7 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   if (name == "--version") {
     std::cout << "ringtire " << ringtire::kVersion << " (" << ringtire::kGitCommit << ")\n";
-    return 0;
+    return std::fflush(stdout) == 0 ? 0 : 1;
   }
   const auto& cmds = command_registry();
   const auto it = std::find_if(cmds.begin(), cmds.end(),
@@ -79,7 +85,9 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> args(argv + 2, argv + argc);
   try {
-    return it->run(args);
+    const int code = it->run(args);
+    ringtire::files::flush_stdout();  // a full disk or a closed pipe is a failure, not exit 0
+    return code;
   } catch (const ringtire::InputError& e) {
     std::cerr << "ringtire " << name << ": error: " << e.what() << "\n";
     return 2;

@@ -19,6 +19,7 @@
 #include "reports/render.h"
 #include "ringtire/version.h"
 #include "solver/params.h"
+#include "sweeps/files.h"
 
 namespace ringtire::report {
 namespace fs = std::filesystem;
@@ -349,17 +350,9 @@ std::string write_diff_html(const DiffResult& result, const std::string& baselin
   page.set("overlays", overlays);
   mu::mustache tmpl{std::string(embedded_file("templates/diff.html.mustache"))};
   if (!tmpl.is_valid()) throw std::runtime_error("diff.html.mustache: " + tmpl.error_message());
-  const fs::path html = out / "index.html";
-  {
-    std::ofstream os(html.string() + ".tmp", std::ios::binary);
-    os << tmpl.render(page);
-  }
-  fs::rename(html.string() + ".tmp", html);
-  {
-    std::ofstream os((out / "report.css").string() + ".tmp", std::ios::binary);
-    os << embedded_file("templates/report.css");
-  }
-  fs::rename((out / "report.css").string() + ".tmp", out / "report.css");
+  files::write_file_atomically((out / "index.html").string(), tmpl.render(page), "--html page");
+  files::write_file_atomically((out / "report.css").string(),
+                               std::string(embedded_file("templates/report.css")), "--html page");
   return problems;
 }
 
