@@ -3,6 +3,8 @@
 #include <string>
 #include <toml++/toml.h>
 
+#include "solver/toml_number.h"
+
 namespace ringtire {
 
 TireParams parse_params_toml(std::string_view text, std::string_view source_name,
@@ -37,10 +39,11 @@ TireParams parse_params_toml(std::string_view text, std::string_view source_name
       throw InputError(where(node) + "unknown parameter '" + k + "'; valid keys: preset, " +
                        param_keys_list());
     }
-    const auto value = node.value<double>();  // accepts integers and floats
-    if (!value || node.is_boolean() || node.is_string()) {
+    std::string problem;
+    const auto value = toml_double(node, problem);  // integers (exact) and floats
+    if (!value) {
       throw InputError(where(node) + "parameter '" + k + "' must be a number in " + info->unit +
-                       " (allowed " + param_range_text(*info) + ")");
+                       " (allowed " + param_range_text(*info) + "): " + problem);
     }
     try {
       set_param(p, k, *value);

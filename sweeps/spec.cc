@@ -1,14 +1,16 @@
 #include "sweeps/spec.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "solver/params_toml.h"
+#include "solver/toml_number.h"
+#include "sweeps/files.h"
 
 namespace ringtire::sweeps {
 namespace {
@@ -17,6 +19,7 @@ namespace {
 constexpr double kMaxAbsOmega_rad_s = 1e4;     // 1e4 rad/s is 2700 m/s at R = 0.273 m
 constexpr double kMaxFrequency_rad_s = 1e7;    // far above any ring mode that the model resolves
 constexpr int kMaxModes = 100000;
+constexpr std::size_t kMaxListValues = 10000000;  // values = [...] of one axis or grid
 
 std::string number_text(double v) {
   std::ostringstream os;
@@ -69,12 +72,7 @@ class Reader {
                                const std::string& context, const std::string& unit) const {
     const toml::node* node = t.get(key);
     if (node == nullptr) return std::nullopt;
-    if (!(node->is_floating_point() || node->is_integer())) {
-      fail(*node, context + "." + key + " must be a number in " + unit);
-    }
-    const double v = *node->value<double>();
-    if (!std::isfinite(v)) fail(*node, context + "." + key + " must be finite");
-    return v;
+    return checked_number(*node, context + "." + key, unit);
   }
 
   std::optional<long long> integer(const toml::table& t, const std::string& key,
@@ -92,9 +90,30 @@ class Reader {
 
   const std::string& source() const { return src_; }
 
+  /// A float or an exactly representable integer; fails naming `what`, the unit and the reason.
+  double checked_number(const toml::node& node, const std::string& what,
+                        const std::string& unit) const {
+    std::string problem;
+    const auto v = toml_double(node, problem);
+    if (!v) fail(node, what + " must be a finite number in " + unit + ": " + problem);
+    return *v;
+  }
+
  private:
   std::string src_;
 };
+
+/// A quantity option's number as text that reads back to the same double (integers as integers).
+std::string option_number_text(const Reader& r, const toml::node& node, const std::string& what) {
+  if (const auto* i = node.as_integer()) {
+    r.checked_number(node, what, "its unit");  // fails beyond 2^53
+    return std::to_string(i->get());
+  }
+  const double v = r.checked_number(node, what, "its unit");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 /// Range check of one axis value: the parameter's own range, or the bounds of Omega/frequency.
 void check_axis_value(const Reader& r, const toml::node& node, const std::string& param,
@@ -142,11 +161,12 @@ GridText read_grid(const Reader& r, const toml::table& t, const std::string& con
     const toml::array* arr = node->as_array();
     if (arr == nullptr) r.fail(*node, context + ".values must be an array of numbers in " + unit);
     if (arr->empty()) r.fail(*node, context + ".values is empty");
+    if (arr->size() > kMaxListValues) {
+      r.fail(*node, context + ".values holds " + std::to_string(arr->size()) +
+                        " values, more than the limit of " + std::to_string(kMaxListValues));
+    }
     for (const auto& el : *arr) {
-      if (!(el.is_floating_point() || el.is_integer()) || !std::isfinite(*el.value<double>())) {
-        r.fail(*node, context + ".values must hold only finite numbers in " + unit);
-      }
-      g.values.push_back(*el.value<double>());
+      g.values.push_back(r.checked_number(el, context + ".values", unit));
     }
     return g;
   }
@@ -172,7 +192,7 @@ GridText read_grid(const Reader& r, const toml::table& t, const std::string& con
     if (g.kind == AxisKind::log && !(g.from > 0.0)) {
       r.fail(*node, ctx + " needs from > 0 for a logarithmic range, got " + number_text(g.from));
     }
-    const auto count = r.integer(range, "count", ctx, 1, 100000000);
+    const auto count = r.integer(range, "count", ctx, 1, static_cast<long long>(kMaxListValues));
     if (count_required && !count) r.fail(*node, ctx + " needs 'count' (number of values)");
     g.count = count ? static_cast<std::size_t>(*count) : 0;
     if (g.from == g.to && (!count_required || g.count > 1)) {
@@ -213,12 +233,14 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
   if (const auto file = r.string(*base, "params", "base")) {
     std::filesystem::path path(*file);
     if (path.is_relative()) path = std::filesystem::path(r.source()).parent_path() / path;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) r.fail(*base->get("params"), "base.params: file '" + path.string() + "' cannot be read");
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    std::string text;
+    try {
+      text = files::read_regular_file(path.string(), "base.params: the parameter file");
+    } catch (const InputError& e) {
+      r.fail(*base->get("params"), e.what());
+    }
     spec.params_file = path.string();
-    spec.base = parse_params_toml(ss.str(), spec.params_file, spec.base);
+    spec.base = parse_params_toml(text, spec.params_file, spec.base);
   }
   if (const toml::table* set = r.table(*base, "set", "base")) {
     for (const auto& [key, node] : *set) {
@@ -227,12 +249,10 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
       if (info == nullptr) {
         r.fail(node, "base.set: unknown parameter '" + k + "'; valid keys: " + param_keys_list());
       }
-      if (!(node.is_floating_point() || node.is_integer())) {
-        r.fail(node, "base.set." + k + " must be a number in " + info->unit + " (allowed " +
-                         param_range_text(*info) + ")");
-      }
+      const double v = r.checked_number(
+          node, "base.set." + k, std::string(info->unit) + " (allowed " + param_range_text(*info) + ")");
       try {
-        set_param(spec.base, k, *node.value<double>());
+        set_param(spec.base, k, v);
       } catch (const InputError& e) {
         r.fail(node, std::string("base.set: ") + e.what());
       }
@@ -461,13 +481,13 @@ void parse_quantities(const Reader& r, const toml::table& root, SweepSpec& spec)
             r.fail(value, "quantity." + k + ": arrays may hold numbers or strings only");
           }
           if (!text.empty()) text += ",";
-          text += v.is_string() ? *v.value<std::string>() : number_text(*v.value<double>());
+          text += v.is_string() ? *v.value<std::string>() : option_number_text(r, v, "quantity." + k);
         }
         if (a->empty()) r.fail(value, "quantity." + k + " is empty");
       } else if (value.is_string()) {
         text = *value.value<std::string>();
       } else if (value.is_integer() || value.is_floating_point()) {
-        text = number_text(*value.value<double>());
+        text = option_number_text(r, value, "quantity." + k);
       } else if (value.is_boolean()) {
         text = *value.value<bool>() ? "true" : "false";
       } else {

@@ -29,6 +29,12 @@ namespace ringtire::sweeps {
 /// The speed is swept like a parameter but is not a TireParams field.
 inline constexpr const char* kOmegaKey = "Omega";
 
+/// Designs above this many points are refused unless the user raises the limit
+/// (`ringtire sweep --max-points`): 1e7 points is an overnight DOE of the costliest quantities.
+inline constexpr std::size_t kDefaultMaxDesignPoints = 10000000;
+/// The limit can be raised up to this (the hypercube's strata are 32-bit indices).
+inline constexpr std::size_t kMaxDesignPoints = 4294967295u;
+
 /// How an axis' values are given.
 enum class AxisKind { list, lin, log, coupled };
 
@@ -88,12 +94,15 @@ struct SweepSpec {
   std::vector<double> frequencies_rad_s;  ///< the frequency grid (may be empty) [rad/s]
   std::string frequency_unit = "rad/s";   ///< the unit the grid was given in
   std::vector<QuantitySpec> quantities;
+  /// Largest design accepted (a run setting, not part of the spec text or its fingerprint):
+  /// a larger design is refused before any memory or work is spent on it [points].
+  std::size_t max_points = kDefaultMaxDesignPoints;
 };
 
 /// Parses and validates a sweep file. A params file named in [base] is read from disk (a relative
 /// path is resolved against the folder of source_name). Throws InputError "FILE:LINE: ..." for
-/// every problem. The quantities are checked by the engine (build_quantities), the points by
-/// Design::validate_points.
+/// every problem. The quantities are checked by the engine (build_quantities), the design's
+/// size and points by the Design (Design::validate).
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name);
 
 /// The unit of a parameter key or "Omega" ("rad/s").
