@@ -515,14 +515,28 @@ ContactSolution solve_contact_rear_angle(const TireParams& p, const ContactOptio
   return s;
 }
 
+void validate_contact_input(const TireParams& p, const ContactOptions& options, bool by_load,
+                            double value) {
+  options.validate(p);
+  if (by_load) {
+    if (!std::isfinite(value) || !(value > 0.0)) {
+      throw InputError("vertical load Fz = " + num(value) +
+                       " N is out of range: allowed (0, inf) N");
+    }
+    return;
+  }
+  const double Rbar = p.R + p.tau;
+  if (!std::isfinite(value) || !(value > 0.0) || !(value < Rbar)) {
+    throw InputError("tire deflection d0 = " + num(value) + " m is out of range: allowed (0, " +
+                     num(Rbar) + ") m, i.e. 0 < d0 < Rbar = R + tau = " + num(p.R) + " m + " +
+                     num(p.tau) + " m");
+  }
+}
+
 ContactSolution solve_contact_deflection(const TireParams& p, const ContactOptions& options,
                                          double d0) {
-  options.validate(p);
+  validate_contact_input(p, options, /*by_load=*/false, d0);
   const double Rbar = p.R + p.tau;
-  if (!std::isfinite(d0) || !(d0 > 0.0) || !(d0 < Rbar)) {
-    throw InputError("tire deflection d0 = " + num(d0) + " m is out of range: allowed (0, " +
-                     num(Rbar) + ") m, i.e. 0 < d0 < Rbar = R + tau");
-  }
   // Eq. (5.17): phi_r = atan(sqrt((2 Rbar - d0) d0) / (Rbar - d0))
   const double phi0 = std::atan2(std::sqrt((2.0 * Rbar - d0) * d0), Rbar - d0);
   return solve_rear(p, options, d0, phi0, "d0", "m", &quantity_d0);
@@ -530,10 +544,7 @@ ContactSolution solve_contact_deflection(const TireParams& p, const ContactOptio
 
 ContactSolution solve_contact_load(const TireParams& p, const ContactOptions& options,
                                    double Fz) {
-  options.validate(p);
-  if (!std::isfinite(Fz) || !(Fz > 0.0)) {
-    throw InputError("vertical load Fz = " + num(Fz) + " N is out of range: allowed (0, inf) N");
-  }
+  validate_contact_input(p, options, /*by_load=*/true, Fz);
   const double Rbar = p.R + p.tau;
   // Eq. (5.18): phi_r = asin(Fz / (p0 b Rbar)); its argument exceeds 1 for most loads, so it is
   // clamped at 0.95 (also for p0 = 0), and the angle is kept above 0.02 rad, below which the

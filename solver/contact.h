@@ -57,6 +57,13 @@ struct ModalResponse {
   [[nodiscard]] double A_abs_m2_per_N(int n) const;
 };
 
+/// The one check of a contact problem's input, for `ringtire contact` and the sweep quantities
+/// alike: options.validate(p), then the given tire deflection 0 < d0 < R + tau [m]
+/// (by_load = false) or vertical load Fz > 0 [N] (by_load = true). InputError naming the value,
+/// its unit and the allowed range.
+void validate_contact_input(const TireParams& p, const ContactOptions& options, bool by_load,
+                            double value);
+
 /// Eqs. (5.7)-(5.9) for n = 0..options.n_modes (validates options against p).
 ModalResponse concentrated_load_response(const TireParams& p, const ContactOptions& options);
 

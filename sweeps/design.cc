@@ -1,5 +1,6 @@
 #include "sweeps/design.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -36,21 +37,67 @@ double Design::unit_random(std::uint64_t seed, std::uint64_t stream, std::uint64
   return static_cast<double>(mix3(seed, stream, index) >> 11) * 0x1.0p-53;
 }
 
+namespace {
+
+/// "100000 x 100000 x 3" for the message of a design that is too large.
+std::string shape_text(const SweepSpec& spec, const std::vector<std::size_t>& free_axes) {
+  std::string out;
+  for (std::size_t a : free_axes) {
+    out += (out.empty() ? "" : " x ") + std::to_string(spec.axes[a].values.size()) + " (" +
+           spec.axes[a].param + ")";
+  }
+  return out;
+}
+
+std::string count_text(long double n) {
+  std::ostringstream os;
+  os.precision(4);
+  os << static_cast<double>(n);
+  return os.str();
+}
+
+}  // namespace
+
 Design::Design(const SweepSpec& spec) : spec_(&spec) {
   for (std::size_t a = 0; a < spec.axes.size(); ++a) {
     if (spec.axes[a].kind != AxisKind::coupled) free_axes_.push_back(a);
   }
+  // The size in O(axes), in long double so that no product can overflow before the check.
+  long double n = 1.0L;
+  std::string how;
+  switch (spec.design) {
+    case DesignType::factorial:
+      for (std::size_t a : free_axes_) n *= static_cast<long double>(spec.axes[a].values.size());
+      how = free_axes_.empty() ? "the base point" : "factorial " + shape_text(spec, free_axes_);
+      break;
+    case DesignType::latin_hypercube:
+      n = static_cast<long double>(spec.samples);
+      how = "latin-hypercube, design.samples";
+      break;
+    case DesignType::one_at_a_time:
+      for (std::size_t a : free_axes_) n += static_cast<long double>(spec.axes[a].values.size());
+      how = "one-at-a-time, the base point + " + shape_text(spec, free_axes_);
+      break;
+  }
+  const std::size_t limit = std::min(spec.max_points, kMaxDesignPoints);
+  if (n > static_cast<long double>(limit)) {
+    const std::string line =
+        spec.axes.empty() ? "" : ":" + std::to_string(spec.axes.front().line);
+    throw InputError(
+        spec.source_name + line + ": the design has " + count_text(n) + " points (" + how +
+        "), more than the limit of " + std::to_string(limit) + " points" +
+        (limit < kMaxDesignPoints
+             ? "; check the counts, or raise the limit with --max-points N (at most " +
+                   std::to_string(kMaxDesignPoints) + ")"
+             : " (the largest design ringtire runs; split it into several sweeps)"));
+  }
+  size_ = static_cast<std::size_t>(n);
   switch (spec.design) {
     case DesignType::factorial: {
-      size_ = 1;
-      for (std::size_t a : free_axes_) {
-        shape_.push_back(spec.axes[a].values.size());
-        size_ *= spec.axes[a].values.size();
-      }
+      for (std::size_t a : free_axes_) shape_.push_back(spec.axes[a].values.size());
       break;
     }
     case DesignType::latin_hypercube: {
-      size_ = spec.samples;
       // One Fisher-Yates permutation of the strata per axis, driven by the own generator so the
       // design is the same on every platform and standard library.
       for (std::size_t k = 0; k < free_axes_.size(); ++k) {
@@ -67,10 +114,10 @@ Design::Design(const SweepSpec& spec) : spec_(&spec) {
       break;
     }
     case DesignType::one_at_a_time: {
-      size_ = 1;
+      std::size_t first = 1;
       for (std::size_t a : free_axes_) {
-        oat_offset_.push_back(size_);
-        size_ += spec.axes[a].values.size();
+        oat_offset_.push_back(first);
+        first += spec.axes[a].values.size();
       }
       break;
     }
@@ -122,28 +169,77 @@ PointParams Design::point(std::size_t i) const {
   return pt;
 }
 
-void Design::validate_points() const {
-  std::vector<double> values(spec_->axes.size());
-  for (std::size_t i = 0; i < size_; ++i) {
-    const PointParams pt = point(i);
+std::vector<PointParams> Design::extreme_points() const {
+  const SweepSpec& spec = *spec_;
+  // Smallest and largest value of each free axis.
+  std::vector<std::pair<double, double>> ends;
+  for (std::size_t a : free_axes_) {
+    const Axis& axis = spec.axes[a];
+    if (spec.design == DesignType::latin_hypercube) {
+      ends.emplace_back(axis.from, axis.to);
+    } else {
+      const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
+      ends.emplace_back(*lo, *hi);
+    }
+  }
+  auto finish = [&](PointParams pt) {
+    for (const Axis& a : spec.axes) {
+      if (a.kind == AxisKind::coupled) apply(pt, a.param, a.factor * read(pt, a.coupled_to) + a.offset);
+    }
+    return pt;
+  };
+  const PointParams base{spec.base, spec.model.Omega_rad_s};
+  std::vector<PointParams> out;
+  if (spec.design == DesignType::one_at_a_time) {
+    out.push_back(finish(base));
+    for (std::size_t k = 0; k < free_axes_.size(); ++k) {
+      for (double v : {ends[k].first, ends[k].second}) {
+        PointParams pt = base;
+        apply(pt, spec.axes[free_axes_[k]].param, v);
+        out.push_back(finish(pt));
+      }
+    }
+    return out;
+  }
+  // Every corner: bit k of the mask picks the lower or upper end of free axis k (a design has at
+  // most one axis per parameter, so at most 2^16 corners).
+  const std::size_t corners = std::size_t{1} << free_axes_.size();
+  for (std::size_t mask = 0; mask < corners; ++mask) {
+    PointParams pt = base;
+    for (std::size_t k = 0; k < free_axes_.size(); ++k) {
+      apply(pt, spec.axes[free_axes_[k]].param, (mask >> k) & 1 ? ends[k].second : ends[k].first);
+    }
+    out.push_back(finish(pt));
+  }
+  return out;
+}
+
+void Design::validate(const std::function<void(const PointParams&)>& check) const {
+  if (size_ == 0) return;
+  for (const PointParams& pt : extreme_points()) {
     try {
       pt.params.validate();
       if (!std::isfinite(pt.Omega_rad_s) || std::abs(pt.Omega_rad_s) > 1e4) {
         throw InputError("Omega = " + std::to_string(pt.Omega_rad_s) +
                          " rad/s is out of range: allowed [-1e4, 1e4] rad/s");
       }
+      if (check) check(pt);
     } catch (const InputError& e) {
-      axis_values(i, values);
       std::ostringstream os;
       os.precision(10);
       os << spec_->source_name << ":"
-         << (spec_->axes.empty() ? 0 : spec_->axes.front().line) << ": design point " << i
-         << " (";
-      for (std::size_t a = 0; a < values.size(); ++a) {
-        os << (a ? ", " : "") << spec_->axes[a].param << " = " << values[a] << " "
-           << axis_unit(spec_->axes[a].param);
+         << (spec_->axes.empty() ? 0 : spec_->axes.front().line) << ": the design reaches ";
+      if (spec_->axes.empty()) {
+        os << "the base point";
+      } else {
+        os << "the point (";
+        for (std::size_t a = 0; a < spec_->axes.size(); ++a) {
+          os << (a ? ", " : "") << spec_->axes[a].param << " = " << read(pt, spec_->axes[a].param)
+             << " " << axis_unit(spec_->axes[a].param);
+        }
+        os << ")";
       }
-      os << ") is not physical: " << e.what();
+      os << ", which is not valid: " << e.what();
       throw InputError(os.str());
     }
   }

@@ -10,6 +10,7 @@
 // demand, so a design of 1e7 points costs no memory beyond the permutations of the hypercube.
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct PointParams {
 
 class Design {
  public:
+  /// Counts the design's points in O(axes) and refuses (InputError) a design larger than
+  /// spec.max_points before anything is allocated.
   explicit Design(const SweepSpec& spec);
 
   std::size_t size() const { return size_; }
@@ -36,9 +39,16 @@ class Design {
   /// the other designs.
   const std::vector<std::size_t>& factorial_shape() const { return shape_; }
 
-  /// Checks every point's parameters (ranges and cross-field rules); InputError naming the point,
-  /// its axis values and the line of the first axis.
-  void validate_points() const;
+  /// The extreme points of the design: every combination of each free axis at its smallest and
+  /// largest value (factorial, latin-hypercube: the corners of the box; one-at-a-time: each axis
+  /// at both ends with the others at the base), coupled axes following. Every rule on the
+  /// parameters is monotone in each parameter (ranges, tau < R, d0 < R + tau), so checking these
+  /// points checks the whole design, at a cost of O(2^free axes), independent of its size.
+  std::vector<PointParams> extreme_points() const;
+  /// Checks the extreme points (ranges and cross-field rules) and, for each, `check` (a
+  /// quantity's own rules, may throw InputError); InputError naming the point's axis values and
+  /// the line of the first axis.
+  void validate(const std::function<void(const PointParams&)>& check = {}) const;
 
   /// The generator of the hypercube, exposed for its tests: SplitMix64 of (seed, stream, index)
   /// mapped to [0, 1) with 53 bits.

@@ -108,7 +108,16 @@ Shard parse_shard(const std::string& text) {
 
 Plan::Plan(const SweepSpec& spec, Shard shard, const std::string& code_version)
     : spec_(&spec), design_(spec), quantities_(build_quantities(spec)), shard_(shard) {
-  design_.validate_points();
+  design_.validate([this, &spec](const PointParams& pt) {
+    for (std::size_t k = 0; k < quantities_.size(); ++k) {
+      try {
+        quantities_[k]->validate(pt);
+      } catch (const InputError& e) {
+        throw InputError("quantity '" + quantities_[k]->name + "' (" + spec.source_name + ":" +
+                         std::to_string(spec.quantities[k].line) + "): " + e.what());
+      }
+    }
+  });
   const std::size_t per_point = std::max<std::size_t>(1, doubles_per_point());
   if (spec.chunk_points != 0) {
     chunk_points_ = spec.chunk_points;
@@ -119,6 +128,14 @@ Plan::Plan(const SweepSpec& spec, Shard shard, const std::string& code_version)
       chunk_points_ = std::min(chunk_points_, std::max<std::size_t>(
                                                   1, static_cast<std::size_t>(kTargetChunkFlops / flops)));
     }
+  }
+  // A chunk is held in memory (and written as one checkpoint record): bound it.
+  const double chunk_bytes = static_cast<double>(chunk_points_) * static_cast<double>(per_point) * 8.0;
+  if (chunk_bytes > kMaxChunkBytes) {
+    throw InputError(spec.source_name + ": design.chunk_points = " + std::to_string(chunk_points_) +
+                     " makes a checkpoint chunk of " + std::to_string(chunk_bytes / 1e9) +
+                     " GB (" + std::to_string(per_point) + " values per point); at most " +
+                     std::to_string(kMaxChunkBytes / 1e9) + " GB: use a smaller chunk_points");
   }
   total_chunks_ = (design_.size() + chunk_points_ - 1) / chunk_points_;
   if (shard.count > total_chunks_ && total_chunks_ > 0) {
@@ -238,14 +255,57 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
 
 // ---- journal ------------------------------------------------------------------------------------
 
+namespace {
+
+/// Takes the advisory write lock of the whole checkpoint (fcntl, released when the process ends,
+/// however it ends). InputError naming the running process when another run holds it.
+void lock_checkpoint(int fd, const std::string& path) {
+  struct flock lk {};
+  lk.l_type = F_WRLCK;
+  lk.l_whence = SEEK_SET;
+  if (::fcntl(fd, F_SETLK, &lk) == 0) return;
+  const int err = errno;
+  struct flock probe {};
+  probe.l_type = F_WRLCK;
+  probe.l_whence = SEEK_SET;
+  if ((err == EACCES || err == EAGAIN) && ::fcntl(fd, F_GETLK, &probe) == 0 &&
+      probe.l_type != F_UNLCK) {
+    ::close(fd);
+    throw InputError("the checkpoint '" + path + "' is in use by another ringtire run (pid " +
+                     std::to_string(probe.l_pid) +
+                     "): wait for it to finish, or stop it, before starting or resuming this "
+                     "output");
+  }
+  ::close(fd);
+  errno = err;
+  io_fail("cannot lock the checkpoint", path);
+}
+
+}  // namespace
+
+long Journal::lock_holder(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  struct flock probe {};
+  probe.l_type = F_WRLCK;
+  probe.l_whence = SEEK_SET;
+  const bool held = ::fcntl(fd, F_GETLK, &probe) == 0 && probe.l_type != F_UNLCK;
+  ::close(fd);
+  return held ? static_cast<long>(probe.l_pid) : 0;
+}
+
 Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t start_time_s) {
   Journal j;
   j.path_ = path;
   j.plan_ = &plan;
   j.start_time_s_ = start_time_s;
   j.offset_.assign(plan.chunk_end() - plan.chunk_begin(), -1);
-  j.fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // Opened once, locked, then emptied: a second run started at the same instant finds the lock
+  // and is refused before it can truncate the first run's records.
+  j.fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (j.fd_ < 0) io_fail("cannot create the checkpoint", path);
+  lock_checkpoint(j.fd_, path);
+  if (::ftruncate(j.fd_, 0) != 0) io_fail("cannot create the checkpoint", path);
   unsigned char header[kHeaderBytes] = {};
   std::memcpy(header, kJournalMagic, 8);
   const std::uint64_t fields[5] = {plan.fingerprint(), plan.total_chunks(), plan.shard().index,
@@ -253,10 +313,7 @@ Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t 
   std::memcpy(header + 8, fields, sizeof fields);
   write_all(j.fd_, header, sizeof header, path);
   if (::fdatasync(j.fd_) != 0) io_fail("cannot flush the checkpoint", path);
-  // Reopen for reading and appending.
-  ::close(j.fd_);
-  j.fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
-  if (j.fd_ < 0) io_fail("cannot open the checkpoint", path);
+  j.remember_identity();
   return j;
 }
 
@@ -270,6 +327,8 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
     throw InputError("--resume: no checkpoint '" + path + "' to resume (" + std::strerror(errno) +
                      ")");
   }
+  lock_checkpoint(j.fd_, path);
+  j.remember_identity();
   unsigned char header[kHeaderBytes];
   std::uint64_t fields[5];
   if (!read_at(j.fd_, header, sizeof header, 0) || std::memcmp(header, kJournalMagic, 8) != 0) {
@@ -323,7 +382,7 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
 
 Journal::Journal(Journal&& o) noexcept
     : path_(std::move(o.path_)), fd_(o.fd_), plan_(o.plan_), start_time_s_(o.start_time_s_),
-      offset_(std::move(o.offset_)) {
+      offset_(std::move(o.offset_)), dev_(o.dev_), ino_(o.ino_) {
   o.fd_ = -1;
 }
 Journal& Journal::operator=(Journal&& o) noexcept {
@@ -334,12 +393,34 @@ Journal& Journal::operator=(Journal&& o) noexcept {
     plan_ = o.plan_;
     start_time_s_ = o.start_time_s_;
     offset_ = std::move(o.offset_);
+    dev_ = o.dev_;
+    ino_ = o.ino_;
     o.fd_ = -1;
   }
   return *this;
 }
 Journal::~Journal() {
   if (fd_ >= 0) ::close(fd_);
+}
+
+void Journal::remember_identity() {
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) io_fail("cannot inspect the checkpoint", path_);
+  dev_ = static_cast<std::uint64_t>(st.st_dev);
+  ino_ = static_cast<std::uint64_t>(st.st_ino);
+}
+
+void Journal::check_identity() const {
+  struct stat st {};
+  const bool same = ::stat(path_.c_str(), &st) == 0 &&
+                    static_cast<std::uint64_t>(st.st_dev) == dev_ &&
+                    static_cast<std::uint64_t>(st.st_ino) == ino_;
+  if (!same) {
+    throw std::runtime_error(
+        "the checkpoint '" + path_ +
+        "' was deleted or replaced while this run was writing it, so the run can no longer be "
+        "resumed or protected from a second run; stopped without writing the output");
+  }
 }
 
 bool Journal::has(std::size_t chunk) const {
@@ -365,6 +446,7 @@ void Journal::append(const ChunkData& data) {
   }
   const std::uint64_t sum = payload_checksum(rec.data() + 24, length, data.chunk);
   std::memcpy(rec.data() + pos, &sum, 8);
+  check_identity();
   struct stat st {};
   if (::fstat(fd_, &st) != 0) io_fail("cannot inspect the checkpoint", path_);
   write_all(fd_, rec.data(), rec.size(), path_);

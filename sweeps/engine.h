@@ -33,6 +33,8 @@ Shard parse_shard(const std::string& text);
 /// estimated work (~1 s on one core), at least one point.
 inline constexpr std::size_t kTargetChunkDoubles = 1 << 18;
 inline constexpr double kTargetChunkFlops = 2e9;
+/// Largest checkpoint chunk held in memory [bytes].
+inline constexpr double kMaxChunkBytes = 2e9;
 
 class Plan {
  public:
@@ -110,13 +112,17 @@ class ChunkEvaluator {
 /// The checkpoint of a run: an append-only file of finished chunks, each record
 /// [magic, chunk, length, payload, checksum] made durable (fdatasync) before the next chunk
 /// starts. After a kill at any moment the file holds a prefix of complete records, possibly
-/// followed by a torn one that open_for_resume() cuts off.
+/// followed by a torn one that open_for_resume() cuts off. A run holds an advisory lock on it
+/// (fcntl) for its whole life: a second run on the same output is refused with the first one's
+/// pid. A checkpoint deleted or replaced during the run stops the run at the next chunk.
 class Journal {
  public:
-  /// Creates (truncates) the journal for this plan.
+  /// The pid of the process holding the lock of the checkpoint at `path`, 0 when none.
+  static long lock_holder(const std::string& path);
+  /// Creates (truncates) the journal for this plan, after taking its lock.
   static Journal create(const std::string& path, const Plan& plan, std::int64_t start_time_s);
-  /// Opens an existing journal; InputError when it belongs to another plan, code version or
-  /// shard. A torn last record is removed.
+  /// Opens and locks an existing journal; InputError when another run holds it or it belongs to
+  /// another plan, code version or shard. A torn last record is removed.
   static Journal open_for_resume(const std::string& path, const Plan& plan);
 
   Journal(Journal&&) noexcept;
@@ -140,6 +146,10 @@ class Journal {
   const Plan* plan_ = nullptr;
   std::int64_t start_time_s_ = 0;
   std::vector<std::int64_t> offset_;  ///< payload offset per shard chunk, -1: not done
+  std::uint64_t dev_ = 0, ino_ = 0;   ///< the file the path named when it was opened
+  void remember_identity();
+  /// runtime_error when the path no longer names the file this run writes.
+  void check_identity() const;
 };
 
 // ---- running ------------------------------------------------------------------------------------

@@ -85,6 +85,11 @@ class Quantity {
   virtual Status evaluate(const PointContext& pt, QuantityWorkspace& ws, std::size_t begin,
                           std::size_t end, std::span<double> out) const = 0;
 
+  /// The quantity's own rules on a point (e.g. a contact deflection below R + tau), checked on the
+  /// design's extreme points before any work (Design::validate); InputError naming the option,
+  /// value, unit and range. Default: none.
+  virtual void validate(const PointParams& /*point*/) const {}
+
   /// Doubles per point in storage.
   std::size_t stored_size() const { return size() * (is_complex ? 2 : 1); }
   /// Number of datasets (1, or the number of parts).

@@ -94,6 +94,11 @@ class Contact final : public Quantity {
   std::unique_ptr<QuantityWorkspace> make_workspace() const override {
     return std::make_unique<NoWorkspace>();
   }
+  void validate(const PointParams& pt) const override {
+    ContactOptions o = opt_;
+    o.Omega_rad_s = pt.Omega_rad_s;
+    for (double input : inputs_) validate_contact_input(pt.params, o, by_load_, input);
+  }
   Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
                   std::span<double> out) const override {
     ContactOptions o = opt_;
@@ -196,6 +201,14 @@ class ContactProfileQuantity final : public Quantity {
   std::unique_ptr<QuantityWorkspace> make_workspace() const override {
     return std::make_unique<NoWorkspace>();
   }
+  void validate(const PointParams& pt) const override {
+    ContactOptions o = opt_;
+    o.Omega_rad_s = pt.Omega_rad_s;
+    for (int N : modes_) {
+      o.n_modes = N;
+      validate_contact_input(pt.params, o, by_load_, input_);
+    }
+  }
   Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
                   std::span<double> out) const override {
     ContactOptions o = opt_;
@@ -265,6 +278,11 @@ class ContactAmplitudes final : public Quantity {
   double flops_per_entry() const override { return 100.0; }
   std::unique_ptr<QuantityWorkspace> make_workspace() const override {
     return std::make_unique<NoWorkspace>();
+  }
+  void validate(const PointParams& pt) const override {
+    ContactOptions o = opt_;
+    o.Omega_rad_s = pt.Omega_rad_s;
+    o.validate(pt.params);
   }
   Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
                   std::span<double> out) const override {
