@@ -20,6 +20,7 @@
 #include "cli/common.h"
 #include "ringtire/version.h"
 #include "sweeps/engine.h"
+#include "sweeps/files.h"
 #include "sweeps/output.h"
 #include "sweeps/spec.h"
 
@@ -125,8 +126,13 @@ int run_sweep(const std::vector<std::string>& args) {
       ("shard", po::value<std::string>(), "compute only shard K/N of the chunks (0 <= K < N)")
       ("dry-run", "print the number of points, the estimated work and output size; compute nothing")
       ("quiet,q", "no progress output")
-      ("stop-after-chunks", po::value<std::size_t>(),
-       "testing aid: stop (resumably) after computing this many chunks");
+      ("max-points", po::value<long long>(),
+       ("largest design accepted, in parameter points (default " +
+        std::to_string(kDefaultMaxDesignPoints) + ", at most " + std::to_string(kMaxDesignPoints) +
+        "); a larger design is refused before any work")
+           .c_str())
+      ("stop-after-chunks", po::value<long long>(),
+       "testing aid: stop (resumably) after computing this many chunks (>= 1)");
   po::positional_options_description pos;
   pos.add("spec", 1);
   po::variables_map vm;
@@ -142,8 +148,10 @@ int run_sweep(const std::vector<std::string>& args) {
   if (!vm.count("spec")) throw InputError("the sweep specification SPEC.toml is missing");
   if (!vm.count("output")) throw InputError("--output OUT.h5 (or OUT.csv) is required");
   const std::string spec_path = vm["spec"].as<std::string>();
-  const std::string out_path = vm["output"].as<std::string>();
-  const OutKind kind = output_kind(out_path);
+  const std::string out_arg = vm["output"].as<std::string>();
+  const OutKind kind = output_kind(out_arg);
+  // The file that is written (a symbolic link is followed); a folder, device or FIFO is refused.
+  const std::string out_path = files::resolve_output(out_arg, "--output", false).path;
   int threads = omp_get_max_threads();
   if (vm.count("threads")) {
     threads = vm["threads"].as<int>();
@@ -156,8 +164,33 @@ int run_sweep(const std::vector<std::string>& args) {
     throw InputError("--shard needs HDF5 output (sweep-merge combines HDF5 shards)");
   }
   const bool quiet = vm.count("quiet") != 0;
+  std::size_t max_points = kDefaultMaxDesignPoints;
+  if (vm.count("max-points")) {
+    const long long m = vm["max-points"].as<long long>();
+    if (m < 1 || static_cast<unsigned long long>(m) > kMaxDesignPoints) {
+      throw InputError("--max-points " + std::to_string(m) + " is out of range: allowed [1, " +
+                       std::to_string(kMaxDesignPoints) + "] points");
+    }
+    max_points = static_cast<std::size_t>(m);
+  }
+  std::size_t stop_after_chunks = 0;
+  if (vm.count("stop-after-chunks")) {
+    const long long c = vm["stop-after-chunks"].as<long long>();
+    if (c < 1) {
+      throw InputError("--stop-after-chunks " + std::to_string(c) +
+                       " is out of range: allowed [1, inf) chunks");
+    }
+    stop_after_chunks = static_cast<std::size_t>(c);
+  }
 
-  const SweepSpec spec = parse_sweep_spec(read_text_file(spec_path, "sweep specification"), spec_path);
+  SweepSpec spec = parse_sweep_spec(read_text_file(spec_path, "sweep specification"), spec_path);
+  spec.max_points = max_points;
+  const std::string journal_path = out_path + ".partial";
+  const std::vector<std::pair<std::string, std::string>> inputs = {
+      {"sweep specification", spec_path}, {"parameter file of [base]", spec.params_file}};
+  files::require_not_an_input(out_path, "--output", inputs);
+  files::require_not_an_input(journal_path, "the checkpoint of --output", inputs);
+  files::resolve_output(journal_path, "the checkpoint of --output", false);
   const Plan plan(spec, shard, std::string(kVersion) + " " + kGitCommit);
   const std::size_t points = plan.point_end() - plan.point_begin();
   if (kind == OutKind::csv && csv_rows(plan) > kMaxCsvRows) {
@@ -197,7 +230,8 @@ int run_sweep(const std::vector<std::string>& args) {
     return 0;
   }
 
-  const std::string journal_path = out_path + ".partial";
+  // Before any work: the output's folder must take a new file (read-only, missing, no permission).
+  files::check_writable_location(out_path, "--output");
   std::optional<Journal> journal;
   if (vm.count("resume")) {
     if (!std::filesystem::exists(journal_path) && std::filesystem::exists(out_path)) {
@@ -207,11 +241,20 @@ int run_sweep(const std::vector<std::string>& args) {
     journal.emplace(Journal::open_for_resume(journal_path, plan));
   } else {
     if (std::filesystem::exists(journal_path)) {
+      if (const long pid = Journal::lock_holder(journal_path)) {
+        throw InputError("the checkpoint '" + journal_path +
+                         "' is in use by another ringtire run (pid " + std::to_string(pid) +
+                         "): wait for it to finish, or stop it, before starting this output");
+      }
       throw InputError("an unfinished run of '" + out_path + "' exists (checkpoint '" +
                        journal_path + "'): add --resume to continue it, or delete it");
     }
     journal.emplace(Journal::create(journal_path, plan, static_cast<std::int64_t>(std::time(nullptr))));
   }
+
+  // This run holds the checkpoint's lock: temporary outputs of earlier runs that were killed while
+  // writing are stale.
+  files::remove_stale_temps(out_path);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -219,7 +262,7 @@ int run_sweep(const std::vector<std::string>& args) {
   RunOptions options;
   options.threads = threads;
   options.stop = &g_stop;
-  if (vm.count("stop-after-chunks")) options.stop_after_chunks = vm["stop-after-chunks"].as<std::size_t>();
+  options.stop_after_chunks = stop_after_chunks;
   options.progress = [&](const Progress& p) { printer(p); };
   const auto t0 = std::chrono::steady_clock::now();
   const RunOutcome outcome = run_chunks(plan, *journal, options);
@@ -237,10 +280,16 @@ int run_sweep(const std::vector<std::string>& args) {
 
   Provenance prov{kVersion, kGitCommit, invocation(), iso_time_utc(journal->start_time_s()),
                   iso_time_utc(static_cast<std::int64_t>(std::time(nullptr)))};
-  if (kind == OutKind::hdf5) {
-    write_hdf5(plan, *journal, out_path, prov);
-  } else {
-    write_csv(plan, *journal, out_path, prov);
+  try {
+    if (kind == OutKind::hdf5) {
+      write_hdf5(plan, *journal, out_path, prov);
+    } else {
+      write_csv(plan, *journal, out_path, prov);
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(e.what()) + "; every computed chunk is kept in the "
+                             "checkpoint '" + journal_path + "': fix the cause and run the same "
+                             "command with --resume to write the output without recomputing");
   }
   std::filesystem::remove(journal_path);
   if (!quiet) {

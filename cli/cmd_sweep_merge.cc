@@ -1,9 +1,11 @@
 // `ringtire sweep-merge --output OUT.h5 SHARD0.h5 SHARD1.h5 ...`: combines the HDF5 files of
 // `ringtire sweep --shard K/N` into one file with the same datasets as an unsharded run.
+#include <filesystem>
 #include <iostream>
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "sweeps/files.h"
 #include "sweeps/output.h"
 
 namespace ringtire::cli {
@@ -25,7 +27,16 @@ int run_sweep_merge(const std::vector<std::string>& args) {
   if (!vm.count("output")) throw InputError("--output OUT.h5 is required");
   if (!vm.count("shards")) throw InputError("no shard files given");
   const auto shards = vm["shards"].as<std::vector<std::string>>();
-  const std::string out = vm["output"].as<std::string>();
+  const std::string out_arg = vm["output"].as<std::string>();
+  const std::string ext = std::filesystem::path(out_arg).extension().string();
+  if (ext != ".h5" && ext != ".hdf5") {
+    throw InputError("--output '" + out_arg + "' must end in .h5 or .hdf5: sweep-merge writes HDF5");
+  }
+  const std::string out = files::resolve_output(out_arg, "--output", false).path;
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const auto& s : shards) inputs.emplace_back("shard file", s);
+  files::require_not_an_input(out, "--output", inputs);
+  files::check_writable_location(out, "--output");
   sweeps::merge_hdf5(shards, out, invocation());
   std::cerr << "ringtire sweep-merge: " << shards.size() << " shards -> " << out << "\n";
   return 0;

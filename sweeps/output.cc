@@ -13,6 +13,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "sweeps/files.h"
+
 namespace ringtire::sweeps {
 namespace {
 
@@ -93,20 +95,12 @@ std::string help_of(const std::string& param) {
   return info ? info->help : param;
 }
 
-std::string temp_path(const std::string& path) {
-  const std::filesystem::path p(path);
-  std::string name = ".";
-  name += p.filename().string();
-  name += ".tmp.";
-  name += std::to_string(::getpid());
-  return (p.parent_path() / name).string();
-}
-
-void commit_file(const std::string& tmp, const std::string& path) {
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("renaming '" + tmp + "' to '" + path + "' failed");
-  }
+/// "writing 'PATH' failed: DETAIL (REASON)" for an HDF5 failure; errno, when HDF5 left one, is the
+/// operating system's reason (a full disk, a file-size limit).
+[[noreturn]] void hdf5_fail(const std::string& path, const H5::Exception& e) {
+  const int err = errno;
+  throw std::runtime_error("writing '" + path + "' failed: " + e.getDetailMsg() +
+                           (err != 0 ? " (" + files::errno_text(err) + ")" : ""));
 }
 
 /// One output dataset: a quantity, or one part of a quantity with parts (interleaved entries).
@@ -158,7 +152,8 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
   const SweepSpec& spec = plan.spec();
   const auto& qs = plan.quantities();
   const hsize_t rows = plan.point_end() - plan.point_begin();
-  TempGuard guard{temp_path(path)};
+  TempGuard guard{files::temp_path(path)};
+  errno = 0;
   try {
     H5::H5File file(guard.path, H5F_ACC_TRUNC);
     attr(file, "format", "ringtire-sweep");
@@ -310,9 +305,10 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
     attr_int(file, "complete", 1);
     file.close();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error("writing '" + path + "' failed: " + e.getDetailMsg());
+    hdf5_fail(path, e);
   }
-  commit_file(guard.path, path);
+  files::sync_file(guard.path, path);
+  files::commit_temp(guard.path, path);
   guard.committed = true;
 }
 
@@ -359,10 +355,9 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
                const Provenance& prov) {
   const SweepSpec& spec = plan.spec();
   const auto& qs = plan.quantities();
-  TempGuard guard{temp_path(path)};
+  files::AtomicFile file(files::OutputTarget{files::OutputKind::regular, path}, "--output");
   {
-    std::ofstream os(guard.path, std::ios::binary | std::ios::trunc);
-    if (!os) throw InputError("--output '" + path + "' cannot be written");
+    std::ostream& os = file.stream();
     os << "# ringtire " << prov.version << " (" << prov.commit << "): " << prov.command << "\n";
     os << "# sweep " << spec.source_name << ", design " << to_string(spec.design) << ", "
        << plan.design().size() << " points, started " << prov.start_time << ", finished "
@@ -448,11 +443,8 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
         }
       }
     }
-    os.flush();
-    if (!os) throw std::runtime_error("writing '" + path + "' failed");
   }
-  commit_file(guard.path, path);
-  guard.committed = true;
+  file.commit();
 }
 
 // ---- merge --------------------------------------------------------------------------------------
@@ -519,6 +511,7 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
   for (const auto& p : shard_paths) {
     ShardFile s;
     s.path = p;
+    files::require_regular_file(p, "shard file");
     try {
       s.file.openFile(p, H5F_ACC_RDONLY);
     } catch (const H5::Exception&) {
@@ -559,7 +552,8 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
   }
   if (expect != n_points) throw InputError("sweep-merge: shards do not cover all points");
 
-  TempGuard guard{temp_path(path)};
+  TempGuard guard{files::temp_path(path)};
+  errno = 0;
   try {
     H5::H5File out(guard.path, H5F_ACC_TRUNC);
     const H5::H5File& first = shards.front().file;
@@ -627,9 +621,10 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
     attr_int(out, "complete", 1);
     out.close();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error("writing '" + path + "' failed: " + e.getDetailMsg());
+    hdf5_fail(path, e);
   }
-  commit_file(guard.path, path);
+  files::sync_file(guard.path, path);
+  files::commit_temp(guard.path, path);
   guard.committed = true;
 }
 
