@@ -31,7 +31,9 @@ int run_report(const std::vector<std::string>& args) {
   po::options_description desc("options");
   desc.add_options()
       ("help,h", "show this help")
-      ("out", po::value<std::string>()->default_value("report"), "report folder (created or replaced)")
+      ("out", po::value<std::string>()->default_value("report"),
+       "report folder: created, or replaced when ringtire wrote it (it holds .ringtire-report)")
+      ("force", "replace --out even when it is a file or a folder of other files")
       ("only", po::value<std::string>(),
        "comma-separated figure ids (3.1a; 3.1 = all panels of Fig. 3.1), table ids (table-3.2) "
        "or 'tables'; default: everything")
@@ -56,6 +58,7 @@ int run_report(const std::vector<std::string>& args) {
   if (vm.count("only")) o.only = split_ids(vm["only"].as<std::string>());
   o.threads = vm["threads"].as<int>();
   o.plots = vm.count("no-plots") == 0;
+  o.force = vm.count("force") != 0;
   o.command_line = invocation();
   if (vm.count("set")) {
     for (const auto& s : vm["set"].as<std::vector<std::string>>()) {

@@ -16,6 +16,7 @@
 #include "reports/embedded.h"
 #include "reports/render.h"
 #include "ringtire/version.h"
+#include "sweeps/files.h"
 
 namespace ringtire::report {
 namespace fs = std::filesystem;
@@ -36,14 +37,43 @@ std::string fmt(double v, const char* f = "%.4g") {
 }
 
 void write_file(const fs::path& p, const std::string& content) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error("writing '" + tmp.string() + "' failed");
+  files::write_file_atomically(p.string(), content, "report file");
+}
+
+/// The file that marks a folder as a report written by ringtire: only such a folder (or a missing
+/// or empty one) is ever replaced or deleted, so that --out never destroys a user's files.
+constexpr const char* kReportMarker = ".ringtire-report";
+
+/// A report folder written before the marker existed: its report.json names ringtire's version.
+bool older_report(const fs::path& dir) {
+  try {
+    const std::string json = files::read_regular_file((dir / "report.json").string(), "report.json");
+    return json.find("\"ringtire_version\"") != std::string::npos;
+  } catch (const InputError&) {
+    return false;
   }
-  fs::rename(tmp, p);
+}
+
+/// InputError unless ringtire may replace or delete `dir` (missing, an empty folder, or a folder
+/// with the marker); with `force`, anything but the file system root is replaced.
+void check_replaceable(const fs::path& dir, const std::string& what, bool force) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (!fs::exists(st)) return;
+  if (force) {
+    if (dir == dir.root_path()) throw InputError(what + " '" + dir.string() + "' is the root folder");
+    return;
+  }
+  if (fs::is_directory(st)) {
+    if (fs::exists(dir / kReportMarker) || fs::is_empty(dir, ec) || older_report(dir)) return;
+    throw InputError(what + " '" + dir.string() +
+                     "' is a folder that ringtire did not write (it has no " + kReportMarker +
+                     " file) and is not empty: choose another --out folder, or give --force to "
+                     "replace it with all its files");
+  }
+  throw InputError(what + " '" + dir.string() + "' exists and is not a folder (" +
+                   (fs::is_regular_file(st) ? "a regular file" : "not a regular file") +
+                   "): choose another --out folder, or give --force to replace it");
 }
 
 std::string chapter_title(int ch) {
@@ -306,11 +336,22 @@ ReportResult run_report(const ReportOptions& o) {
     set_param(probe, k, v);  // InputError for an unknown key or a value out of range
   }
 
-  const fs::path out = fs::absolute(fs::path(o.out_dir));
+  fs::path out = fs::absolute(fs::path(o.out_dir)).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();  // "report/" names the folder report
   const fs::path work = out.string() + ".partial";
+  const fs::path old = out.string() + ".old";
+  // Before any work: every folder this run will replace or delete must be one of ours.
+  check_replaceable(out, "--out", o.force);
+  check_replaceable(work, "the report's temporary folder", false);
+  check_replaceable(old, "the report's previous-version folder", false);
+  if (out.has_parent_path() && !fs::is_directory(out.parent_path())) {
+    throw InputError("--out '" + o.out_dir + "': the folder '" + out.parent_path().string() +
+                     "' does not exist");
+  }
   std::error_code ec;
   fs::remove_all(work, ec);
   fs::create_directories(work);
+  write_file(work / kReportMarker, "ringtire report folder: `ringtire report` replaces it\n");
 
   res.figures = compute_figures(selected, o.extra, o.threads);
   for (auto& t : compute_tables(o.extra)) {
@@ -561,14 +602,12 @@ ReportResult run_report(const ReportOptions& o) {
   write_file(work / "report.json", manifest.dump(2) + "\n");
 
   // Move the finished report into place.
-  if (fs::exists(out)) {
-    const fs::path old = out.string() + ".old";
+  if (fs::exists(fs::symlink_status(out))) {
     fs::remove_all(old, ec);
     fs::rename(out, old);
     fs::rename(work, out);
     fs::remove_all(old, ec);
   } else {
-    if (out.has_parent_path()) fs::create_directories(out.parent_path());
     fs::rename(work, out);
   }
   return res;

@@ -23,6 +23,9 @@ struct ReportOptions {
   std::vector<Assignment> extra;   ///< --set overrides applied to every figure's tire
   std::string command_line;        ///< for provenance
   bool plots = true;               ///< false: data and HTML only (no gnuplot)
+  /// Replace out_dir even when it is not a folder that ringtire wrote (a file, or a folder of
+  /// other files); without it such an out_dir is an error and nothing is touched.
+  bool force = false;
 };
 
 struct CheckOutcome {
