@@ -1,8 +1,24 @@
 # The ringtire executable: a thin layer over the libraries. Each subcommand lives in its own
-# cmd_*.cc and registers itself (see command.h), so adding a command touches no shared file.
-file(GLOB RINGTIRE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_executable(ringtire ${RINGTIRE_CLI_SOURCES})
+# cmd_*.cc and registers itself (see command.h), so adding a command touches only this list.
+# The value parsers (parsers.cc) are a library of their own: the fuzz harnesses link them.
+add_library(ringtire_cli_parsers STATIC parsers.cc)
+target_include_directories(ringtire_cli_parsers PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ringtire_cli_parsers PUBLIC ringtire_solver)
+
+add_executable(ringtire
+  main.cc
+  common.cc
+  cmd_bench.cc
+  cmd_contact.cc
+  cmd_estimate.cc
+  cmd_frf.cc
+  cmd_modes.cc
+  cmd_report.cc
+  cmd_report_diff.cc
+  cmd_sweep.cc
+  cmd_sweep_merge.cc
+  cmd_version.cc)
 add_dependencies(ringtire ringtire_version)
 target_include_directories(ringtire PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(ringtire PRIVATE ringtire_reports ringtire_sweeps ringtire_solver
-  Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_link_libraries(ringtire PRIVATE ringtire_cli_parsers ringtire_reports ringtire_sweeps
+  ringtire_solver Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

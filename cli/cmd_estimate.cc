@@ -12,82 +12,22 @@
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "cli/parsers.h"
 #include "solver/estimate.h"
 
 namespace ringtire::cli {
 namespace {
 
-int parse_order(const std::string& text, const std::string& where) {
-  int n = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-    throw InputError(where + ": mode order '" + text + "' is not an integer n >= 0");
-  }
-  return n;
-}
-
-double parse_hz(const std::string& text, const std::string& where) {
-  double f = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), f);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-    throw InputError(where + ": frequency '" + text + "' is not a number of Hz");
-  }
-  return f;
+/// "0:69,5:186" or a CSV file with columns n,f_hz.
+std::vector<MeasuredFrequency> read_measured(const std::string& arg) {
+  if (arg.find(':') != std::string::npos) return parse_measured_pairs(arg);
+  return parse_measured_csv(read_text_file(arg, "--measured file"), arg);
 }
 
 std::string trim(std::string s) {
   const auto b = s.find_first_not_of(" \t\r");
   const auto e = s.find_last_not_of(" \t\r");
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
-
-/// "0:69,5:186" or a CSV file with columns n,f_hz.
-std::vector<MeasuredFrequency> read_measured(const std::string& arg) {
-  std::vector<MeasuredFrequency> out;
-  if (arg.find(':') != std::string::npos) {
-    std::istringstream ss(arg);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      const auto colon = item.find(':');
-      if (colon == std::string::npos) {
-        throw InputError("--measured: '" + item + "' is not an n:f_hz pair (e.g. 0:69,5:186,6:216)");
-      }
-      out.push_back({parse_order(trim(item.substr(0, colon)), "--measured"),
-                     parse_hz(trim(item.substr(colon + 1)), "--measured")});
-    }
-    return out;
-  }
-  std::istringstream ss(read_text_file(arg, "--measured file"));
-  std::string line;
-  int line_no = 0;
-  int n_col = -1;
-  int f_col = -1;
-  while (std::getline(ss, line)) {
-    ++line_no;
-    line = trim(line);
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::istringstream ls(line);
-    std::string c;
-    while (std::getline(ls, c, ',')) cells.push_back(trim(c));
-    const std::string where = arg + ":" + std::to_string(line_no);
-    if (n_col < 0) {
-      for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
-        if (cells[i] == "n") n_col = i;
-        if (cells[i] == "f_hz") f_col = i;
-      }
-      if (n_col < 0 || f_col < 0) {
-        throw InputError(where + ": the header must name the columns 'n' and 'f_hz'");
-      }
-      continue;
-    }
-    if (static_cast<int>(cells.size()) <= std::max(n_col, f_col)) {
-      throw InputError(where + ": expected columns n and f_hz");
-    }
-    out.push_back({parse_order(cells[n_col], where), parse_hz(cells[f_col], where)});
-  }
-  if (n_col < 0) throw InputError("--measured file '" + arg + "' has no header line n,f_hz");
-  return out;
 }
 
 std::string fmt(double v, const char* spec) {

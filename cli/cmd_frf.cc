@@ -17,6 +17,7 @@
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "cli/parsers.h"
 #include "solver/direct.h"
 #include "solver/transfer.h"
 
@@ -25,71 +26,13 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-struct Grid {
-  std::vector<double> f_hz, omega_rad_s;
-};
+using Grid = FrequencyGrid;
 
 std::string text(double v) {
   std::ostringstream os;
   os.precision(12);
   os << v;
   return os.str();
-}
-
-// START:STOP:COUNT[:log|lin] in the given unit -> both units.
-Grid parse_grid(const std::string& spec, const std::string& unit) {
-  const bool hz = unit == "hz" || unit == "Hz";
-  if (!hz && unit != "rad/s") {
-    throw InputError("--freq-unit '" + unit + "' is not one of: hz, rad/s");
-  }
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t c = spec.find(':', start);
-    parts.push_back(spec.substr(start, c == std::string::npos ? std::string::npos : c - start));
-    if (c == std::string::npos) break;
-    start = c + 1;
-  }
-  const std::string form = "expected START:STOP:COUNT[:log|lin], e.g. 1:500:1000:log";
-  if (parts.size() < 3 || parts.size() > 4) {
-    throw InputError("--freq '" + spec + "': " + form);
-  }
-  auto number = [&](const std::string& s, const char* what) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(s, &used);
-      if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
-      return v;
-    } catch (const std::exception&) {
-      throw InputError("--freq '" + spec + "': " + what + " '" + s + "' is not a number; " + form);
-    }
-  };
-  const double lo = number(parts[0], "START");
-  const double hi = number(parts[1], "STOP");
-  const double count_d = number(parts[2], "COUNT");
-  const std::string spacing = parts.size() == 4 ? parts[3] : "log";
-  if (spacing != "log" && spacing != "lin") {
-    throw InputError("--freq '" + spec + "': spacing '" + spacing + "' is not one of: log, lin");
-  }
-  const char* u = hz ? "Hz" : "rad/s";
-  if (!(lo > 0.0) || hi < lo || hi > 1e6) {
-    throw InputError("--freq '" + spec + "': need 0 < START <= STOP <= 1e6 " + u +
-                     " (START = " + text(lo) + " " + u + ", STOP = " + text(hi) + " " + u + ")");
-  }
-  if (count_d < 1 || count_d > 1e6 || count_d != std::floor(count_d)) {
-    throw InputError("--freq '" + spec + "': COUNT = " + text(count_d) +
-                     " must be an integer in [1, 1000000]");
-  }
-  const auto count = static_cast<std::size_t>(count_d);
-  Grid g;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double t = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
-    const double v = spacing == "log" ? lo * std::pow(hi / lo, t) : lo + (hi - lo) * t;
-    const double f = hz ? v : v / kTwoPi;
-    g.f_hz.push_back(f);
-    g.omega_rad_s.push_back(hz ? kTwoPi * v : v);
-  }
-  return g;
 }
 
 std::vector<std::string> split_names(const std::string& list) {
@@ -449,13 +392,15 @@ int run_frf(const std::vector<std::string>& args) {
     opt.phi0_rad = pts[1] * std::numbers::pi / 180.0;
   }
   const Quantity quantity = parse_quantity(vm["quantity"].as<std::string>());
-  const Grid grid = parse_grid(vm["freq"].as<std::string>(), vm["freq-unit"].as<std::string>());
+  const Grid grid = parse_frequency_grid(vm["freq"].as<std::string>(), vm["freq-unit"].as<std::string>());
   const std::string solver = vm["solver"].as<std::string>();
   if (solver == "direct") return run_direct(vm, common, grid, quantity);
   if (solver != "modal") throw InputError("--solver '" + solver + "' is not one of: modal, direct");
-  for (const char* direct_only : {"contact-patch", "deflection"}) {
-    if (vm.count(direct_only)) {
-      throw InputError(std::string("--") + direct_only + " applies to --solver direct only");
+  // Options of the direct solver that have defaults count as given only when typed.
+  for (const char* direct_only : {"contact-patch", "deflection", "grid", "tangential-tread"}) {
+    if (vm.count(direct_only) && !vm[direct_only].defaulted()) {
+      throw InputError(std::string("--") + direct_only +
+                       " applies to --solver direct only (the modal solver has no ring grid)");
     }
   }
 

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace ringtire {
 namespace {
@@ -96,6 +97,17 @@ EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredF
     throw InputError("the measured frequencies give non-physical stiffnesses (EI = " + num(r.EI) +
                      " N m^2, kw = " + num(r.kw) + " N/m^2, kv = " + num(r.kv) +
                      " N/m^2); check the orders n and the units (Hz)");
+  }
+  // A fit outside the parameters' own ranges is no tire either (e.g. EI = 1.5e17 N m^2 from
+  // frequencies that the ring model cannot produce): refuse it with the range.
+  for (const auto& [key, value] : {std::pair{"EI", r.EI}, {"kw", r.kw}, {"kv", r.kv}}) {
+    const ParamInfo& info = *find_param(key);
+    if (value > info.hi) {
+      throw InputError("the measured frequencies give " + std::string(key) + " = " + num(value) +
+                       " " + info.unit + ", outside the parameter's range " +
+                       param_range_text(info) +
+                       ": they do not fit the ring model; check the orders n and the units (Hz)");
+    }
   }
   TireParams fitted = p;
   fitted.EI = r.EI;
