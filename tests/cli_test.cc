@@ -141,10 +141,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"estimate", {"--measured"}},
         BadInput{"estimate --measured 0:69,5:186", {"at least 3 distinct"}},
         BadInput{"estimate --measured 0:69,5:186,5:190", {"n = 5 is given twice"}},
-        BadInput{"estimate --measured 0:69,5:-186,6:216", {"positive number of Hz"}},
+        BadInput{"estimate --measured 0:69,5:-186,6:216", {"-186 Hz is out of range: allowed (0, 1e5] Hz"}},
         BadInput{"estimate --measured 0:69,5:x,6:216", {"'x'", "Hz"}},
         BadInput{"estimate --measured 0:69,5:186,6:216 --use 0,5,7", {"n = 7 is not measured"}},
-        BadInput{"modes --output /nonexistent/dir/out.csv", {"--output", "cannot be written"}},
+        BadInput{"modes --output /nonexistent/dir/out.csv", {"--output", "does not exist"}},
         BadInput{"nosuchcommand", {"unknown command 'nosuchcommand'"}}));
 
 TEST(Cli, ParameterFileErrorsNameTheFileAndLine) {

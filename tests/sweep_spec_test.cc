@@ -100,7 +100,7 @@ TEST(SweepSpec, CoupledValueOutOfRangeIsFoundBeforeAnyWork) {
                                         "[[axis]]\nparam = \"kv\"\n"
                                         "coupled = { param = \"kw\", factor = 2e4 }\n") +
                             kQuantity);
-  EXPECT_THAT(msg, HasSubstr("design point"));
+  EXPECT_THAT(msg, HasSubstr("the design reaches the point (kw = 1000000 N/m^2, kv = 2e+10 N/m^2)"));
   EXPECT_THAT(msg, HasSubstr("'kv'"));
 }
 

@@ -74,18 +74,35 @@ std::string temp_dir(const std::string& tag) {
   return base.string();
 }
 
-RunResult run_cli(const std::string& args) {
+std::string ringtire_exe() {
+  const char* other = std::getenv("RINGTIRE_TEST_EXE");
+  return other != nullptr && *other != '\0' ? other : RINGTIRE_EXE;
+}
+
+RunResult run_cli(const std::string& args) { return run_cli_shell("", args); }
+
+RunResult run_cli_shell(const std::string& before, const std::string& args,
+                        const std::string& stdout_path, const std::string& wrapper) {
   const std::string dir = temp_dir("cli");
-  const std::string out = dir + "/out.txt";
+  const std::string out = stdout_path.empty() ? dir + "/out.txt" : stdout_path;
   const std::string err = dir + "/err.txt";
-  const std::string cmd =
-      std::string(RINGTIRE_EXE) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+  const std::string cmd = before + " exec " + wrapper + " " + ringtire_exe() + " " + args +
+                          " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
+  r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  r.out = stdout_path.empty() ? slurp(out) : "";
   r.err = slurp(err);
   std::filesystem::remove_all(dir);
+  // In a sanitizer build (RINGTIRE_SANITIZE) a report aborts the child, which a test that expects
+  // a failing exit code would otherwise accept.
+  for (const char* tool : {"AddressSanitizer", "LeakSanitizer", "UndefinedBehaviorSanitizer"}) {
+    if (r.err.find(std::string("SUMMARY: ") + tool) != std::string::npos) {
+      ADD_FAILURE() << "ringtire " << args << ": " << tool << " report\n" << r.err;
+      break;
+    }
+  }
   return r;
 }
 
