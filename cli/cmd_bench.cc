@@ -118,14 +118,16 @@ Rate engine_rate(const Plan& plan, int threads, double& checksum) {
 int run_bench(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")(
-      "frequencies", po::value<std::size_t>()->default_value(12500),
+      "frequencies", po::value<long long>()->default_value(12500),
       "frequencies per parameter point (8 parameter points)");
   po::variables_map vm;
   if (!parse_command_line(args, desc, vm, "usage: ringtire bench [--frequencies F]")) return 0;
-  const std::size_t freqs = vm["frequencies"].as<std::size_t>();
-  if (freqs < 100 || freqs > 10000000) {
-    throw InputError("--frequencies " + std::to_string(freqs) + " is out of range: allowed [100, 1e7]");
+  const long long freqs_given = vm["frequencies"].as<long long>();
+  if (freqs_given < 100 || freqs_given > 10000000) {
+    throw InputError("--frequencies " + std::to_string(freqs_given) +
+                     " is out of range: allowed [100, 1e7]");
   }
+  const auto freqs = static_cast<std::size_t>(freqs_given);
   constexpr std::size_t kParams = 8;
   const int threads = std::max(1, omp_get_max_threads());
   const SweepSpec spec = parse_sweep_spec(bench_spec(kParams, freqs), "bench");

@@ -3,6 +3,7 @@
 //
 //   ringtire report --out new && ringtire report-diff tests/baseline new
 //   ringtire report-diff old new --rtol 1e-4 --freq-shift-tol 1e-3 --html diff-page
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -40,6 +41,17 @@ int run_report_diff(const std::vector<std::string>& args) {
   }
   const std::string base = vm["baseline"].as<std::string>();
   const std::string fresh = vm["new"].as<std::string>();
+  const std::string html = vm.count("html") ? vm["html"].as<std::string>() : fresh + "/diff";
+  if (std::filesystem::is_directory(base) && std::filesystem::is_directory(fresh)) {
+    // The page's folder is made before the comparison, so that a bad --html is bad input
+    // (exit 2), never mistaken for a regression (exit 1).
+    std::error_code ec;
+    std::filesystem::create_directories(html, ec);
+    if (ec || !std::filesystem::is_directory(html)) {
+      throw InputError("--html '" + html + "' cannot be used as a folder: " +
+                       (ec ? ec.message() : std::string("it exists and is not a folder")));
+    }
+  }
   const report::DiffResult r = report::diff_reports(base, fresh, d);
   std::size_t w = 4;
   for (const auto& f : r.files) w = std::max(w, f.file.size());
@@ -60,7 +72,6 @@ int run_report_diff(const std::vector<std::string>& args) {
     std::cout << std::left << std::setw(static_cast<int>(w) + 2) << f.file << std::setw(20)
               << f.status << std::setw(14) << rel << detail << "\n";
   }
-  const std::string html = vm.count("html") ? vm["html"].as<std::string>() : fresh + "/diff";
   const std::string problems = report::write_diff_html(r, base, fresh, html, d, invocation());
   if (!problems.empty()) std::cerr << "ringtire report-diff: plotting: " << problems;
   std::cout << "report-diff: " << r.files.size() << " files, " << same << " identical, " << within

@@ -67,7 +67,9 @@ int main(int argc, char** argv) {
 
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
       std::string(argv[1]) == "help") {
-    print_usage(std::cout);
+    // Without a command the usage is an error message (standard error, exit 2); asked for, it is
+    // the output (standard output, exit 0).
+    print_usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
   }
   const std::string name = argv[1];

@@ -32,7 +32,7 @@ bool is_gzip(const fs::path& p) { return p.extension() == ".gz"; }
 /// The text of a data file; a .csv.gz file is decompressed.
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + p.string() + "'");
+  if (!in) throw InputError("cannot read '" + p.string() + "'");
   std::ostringstream ss;
   if (is_gzip(p)) {
     try {
@@ -41,7 +41,7 @@ std::string slurp(const fs::path& p) {
       z.push(in);
       boost::iostreams::copy(z, ss);
     } catch (const std::exception& e) {
-      throw std::runtime_error("'" + p.string() + "' is not a valid gzip file: " + e.what());
+      throw InputError("'" + p.string() + "' is not a valid gzip file: " + e.what());
     }
   } else {
     ss << in.rdbuf();

@@ -227,8 +227,9 @@ void Design::validate(const std::function<void(const PointParams&)>& check) cons
     } catch (const InputError& e) {
       std::ostringstream os;
       os.precision(10);
-      os << spec_->source_name << ":"
-         << (spec_->axes.empty() ? 0 : spec_->axes.front().line) << ": the design reaches ";
+      os << spec_->source_name;
+      if (!spec_->axes.empty()) os << ":" << spec_->axes.front().line;
+      os << ": the design reaches ";
       if (spec_->axes.empty()) {
         os << "the base point";
       } else {

@@ -79,15 +79,11 @@ int QuantityOptions::integer(const std::string& key, int fallback, int lo, int h
   return v.front();
 }
 
-void QuantityOptions::check_all_used() const {
+void QuantityOptions::check_all_used(const std::string& valid) const {
   for (const auto& [key, value] : q_.options) {
     if (std::find(used_.begin(), used_.end(), key) == used_.end()) {
-      std::string list;
-      for (const auto& u : used_) {
-        list += ", ";
-        list += u;
-      }
-      fail("unknown key '" + key + "'; valid keys: kind, name" + list);
+      fail("unknown key '" + key + "'; valid keys: kind, name" + (valid.empty() ? "" : ", ") +
+           valid);
     }
   }
 }
@@ -129,7 +125,7 @@ QuantityList build_quantities(const SweepSpec& spec) {
     QuantityOptions opts(q, spec);
     if (it == reg.end()) opts.fail("unknown kind; valid kinds: " + quantity_kinds_list());
     auto quantity = it->build(opts);
-    opts.check_all_used();
+    opts.check_all_used(it->options);
     quantity->name = q.name;
     quantity->kind = q.kind;
     if (quantity->on_frequency_grid && spec.frequencies_rad_s.empty()) {

@@ -119,8 +119,8 @@ class QuantityOptions {
                                 int hi);
   /// InputError "FILE:LINE: quantity 'NAME' (kind K): MESSAGE".
   [[noreturn]] void fail(const std::string& message) const;
-  /// Fails for an option that no reader consumed.
-  void check_all_used() const;
+  /// Fails for an option that no reader consumed, listing `valid` (every key of the kind).
+  void check_all_used(const std::string& valid) const;
 
  private:
   const QuantitySpec& q_;
@@ -132,6 +132,8 @@ struct QuantityKind {
   const char* kind;     ///< e.g. "natural_frequencies"
   const char* summary;  ///< one line for the docs and error messages
   std::function<std::unique_ptr<Quantity>(QuantityOptions&)> build;
+  /// Every option key of the kind besides kind and name, for the message of an unknown key.
+  const char* options = "";
 };
 const std::vector<QuantityKind>& quantity_registry();
 /// The adapters (one per solver).

@@ -21,6 +21,10 @@ namespace {
 
 class NoWorkspace final : public QuantityWorkspace {};
 
+/// d0 has no bound of its own here: 0 < d0 < R + tau is checked on the design's extreme points
+/// (validate_contact_input), with the tire of each point.
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 std::vector<double> parse_values(QuantityOptions& o, const std::string& key, double lo, double hi,
                                  const std::string& unit) {
   const std::string text = o.text(key, "");
@@ -35,8 +39,9 @@ std::vector<double> parse_values(QuantityOptions& o, const std::string& key, dou
       o.fail(key + ": '" + item + "' is not a number in " + unit);
     }
     if (!(v > lo) || v > hi) {
-      o.fail(key + " = " + item + " " + unit + " is out of range: allowed (" + std::to_string(lo) +
-             ", " + std::to_string(hi) + "] " + unit);
+      char range[96];
+      std::snprintf(range, sizeof range, "(%g, %g] %s", lo, hi, unit.c_str());
+      o.fail(key + " = " + item + " " + unit + " is out of range: allowed " + range);
     }
     out.push_back(v);
     if (c == std::string::npos) break;
@@ -137,7 +142,7 @@ std::unique_ptr<Quantity> build_contact(QuantityOptions& o) {
   if (o.has("d0") == o.has("Fz")) o.fail("give either d0 = [...] (deflections, m) or Fz = [...] (loads, N)");
   const bool by_load = o.has("Fz");
   const auto inputs = by_load ? parse_values(o, "Fz", 0.0, 1e7, "N")
-                              : parse_values(o, "d0", 0.0, 1.0, "m");
+                              : parse_values(o, "d0", 0.0, kInf, "m");
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
   return std::make_unique<Contact>(opt, inputs, by_load, prefix);
 }
@@ -317,7 +322,7 @@ std::unique_ptr<Quantity> build_contact_profile(QuantityOptions& o) {
   if (o.has("d0") == o.has("Fz")) o.fail("give either d0 = DEFLECTION (m) or Fz = LOAD (N)");
   const bool by_load = o.has("Fz");
   const auto inputs = by_load ? parse_values(o, "Fz", 0.0, 1e7, "N")
-                              : parse_values(o, "d0", 0.0, 1.0, "m");
+                              : parse_values(o, "d0", 0.0, kInf, "m");
   if (inputs.size() != 1) {
     o.fail(std::string(by_load ? "Fz" : "d0") +
            " must be a single value (one [[quantity]] per deflection or load)");
@@ -356,14 +361,14 @@ std::unique_ptr<Quantity> build_contact_amplitudes(QuantityOptions& o) {
 void add_contact_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"contact",
                       "contact angles, axle forces, deflection and length for given d0 or Fz",
-                      &build_contact});
+                      &build_contact, "d0, Fz, modes"});
   registry.push_back({"contact_profile",
                       "contact pressure q and ring displacements w, v on an angle grid, for one "
                       "d0 or Fz and several N",
-                      &build_contact_profile});
+                      &build_contact_profile, "d0, Fz, modes, points, span, from, to, margin"});
   registry.push_back({"contact_amplitudes",
                       "concentrated-load response |A_n|, A'_n and phase lag gamma_n, n = 0..N",
-                      &build_contact_amplitudes});
+                      &build_contact_amplitudes, "modes"});
 }
 
 }  // namespace ringtire::sweeps

@@ -414,10 +414,10 @@ DirectOptions direct_options(QuantityOptions& o, const std::string& what) {
 
 void add_frf_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"frf", "transfer functions of ringtire frf on the frequency grid (complex)",
-                      &build_frf});
+                      &build_frf, "solver, ring, points, function, functions, motion, grid"});
   registry.push_back({"frf_peaks",
                       "resonance/antiresonance frequencies and magnitudes of one function",
-                      &build_frf_peaks});
+                      &build_frf_peaks, "ring, points, function, motion, count, which"});
 }
 
 }  // namespace ringtire::sweeps

@@ -267,12 +267,12 @@ std::unique_ptr<Quantity> build_mode_shape(QuantityOptions& o) {
 void add_mode_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"natural_frequencies",
                       "natural frequencies per order n, low/high set, forward/backward branch",
-                      &build_natural_frequencies});
+                      &build_natural_frequencies, "ring, wheel, frame, n, set, branch"});
   registry.push_back({"lowest_high_set", "the lowest high-set natural frequency over n = 0..n_max",
-                      &build_lowest_high_set});
+                      &build_lowest_high_set, "ring, wheel, frame, n_max"});
   registry.push_back({"mode_shape",
                       "w and v of one natural mode at `points` angles around the ring",
-                      &build_mode_shape});
+                      &build_mode_shape, "ring, wheel, frame, n, set, branch, points"});
 }
 
 }  // namespace ringtire::sweeps

@@ -286,7 +286,9 @@ void add_patch_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"frf_patch",
                       "finite contact patch of the direct solver: Z, X, Theta_r (free axle), Fz, "
                       "Fx, Theta_fixed (fixed axle) per road displacement W (complex)",
-                      &build_frf_patch});
+                      &build_frf_patch,
+                      "ring, grid, patch, patch_cells, k2, kt, total_tread_stiffness, "
+                      "tangential_tread, function, functions"});
 }
 
 }  // namespace ringtire::sweeps

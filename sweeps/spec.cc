@@ -190,7 +190,8 @@ GridText read_grid(const Reader& r, const toml::table& t, const std::string& con
                         number_text(g.to) + " " + unit);
     }
     if (g.kind == AxisKind::log && !(g.from > 0.0)) {
-      r.fail(*node, ctx + " needs from > 0 for a logarithmic range, got " + number_text(g.from));
+      r.fail(*node, ctx + " needs from > 0 for a logarithmic range, got " + number_text(g.from) +
+                        " " + unit);
     }
     const auto count = r.integer(range, "count", ctx, 1, static_cast<long long>(kMaxListValues));
     if (count_required && !count) r.fail(*node, ctx + " needs 'count' (number of values)");
@@ -283,7 +284,7 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
   parse_enum("wheel", parse_wheel_type, spec.model.wheel);
   parse_enum("pressure", parse_pressure_term, spec.model.pressure);
   parse_enum("frame", parse_frame, spec.model.frame);
-  if (const auto w = r.number(*model, "Omega", "model", "rad/s")) {
+  if (const auto w = r.number(*model, "Omega", "model", "rad/s (allowed [-1e4, 1e4] rad/s)")) {
     check_axis_value(r, *model->get("Omega"), kOmegaKey, *w, "model.Omega");
     spec.model.Omega_rad_s = *w;
   }
@@ -297,7 +298,7 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
     }
     spec.model.damping = *d;
   }
-  if (const auto tol = r.number(*model, "modes_tolerance", "model", "-")) {
+  if (const auto tol = r.number(*model, "modes_tolerance", "model", "- (allowed (0, 0.1])")) {
     if (!(*tol > 0.0) || *tol > 0.1) {
       r.fail(*model->get("modes_tolerance"), "model.modes_tolerance = " + number_text(*tol) +
                                                  " is out of range: allowed (0, 0.1]");
@@ -384,7 +385,8 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
       if (!target) r.fail(*cn, ctx + ".coupled needs 'param' (the parameter it follows)");
       if (*target == *param) r.fail(*cn, ctx + ".coupled cannot follow itself");
       if (*target != kOmegaKey && find_param(*target) == nullptr) {
-        r.fail(*cn, ctx + ".coupled.param: unknown parameter '" + *target + "'");
+        r.fail(*cn, ctx + ".coupled.param: unknown parameter '" + *target + "'; valid keys: " +
+                        param_keys_list() + ", Omega");
       }
       a.coupled_to = *target;
       a.factor = r.number(c, "factor", ctx + ".coupled", "-").value_or(1.0);
