@@ -1,8 +1,13 @@
 # One GoogleTest executable per tests/*_test.cc; ctest discovers the individual tests.
 include(GoogleTest)
 file(GLOB RINGTIRE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# Tests with a main() of their own, built below instead.
+set(RINGTIRE_OWN_MAIN_TESTS bad_input_catalog_test)
 foreach(src ${RINGTIRE_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
+  if(name IN_LIST RINGTIRE_OWN_MAIN_TESTS)
+    continue()
+  endif()
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cc)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${name} PRIVATE ringtire_reports ringtire_sweeps ringtire_solver
@@ -14,3 +19,15 @@ foreach(src ${RINGTIRE_TEST_SOURCES})
   add_dependencies(${name} ringtire)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+
+# The bad-input catalog: its main() registers one test per case of tests/data/bad_inputs.json,
+# and ctest lists the cases afresh at every run (PRE_TEST), so an edited catalog needs no rebuild.
+add_executable(bad_input_catalog_test bad_input_catalog_test.cc)
+target_include_directories(bad_input_catalog_test PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(bad_input_catalog_test PRIVATE GTest::gtest nlohmann_json::nlohmann_json)
+target_compile_definitions(bad_input_catalog_test PRIVATE
+  RINGTIRE_EXE="$<TARGET_FILE:ringtire>"
+  RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(bad_input_catalog_test ringtire)
+gtest_discover_tests(bad_input_catalog_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120)
