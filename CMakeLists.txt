@@ -16,6 +16,31 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Sanitizers for every target, compile and link (CMakePresets.json: preset `asan`). Empty, the
+# default, adds nothing. Any report aborts the process: no finding is recovered from.
+set(RINGTIRE_SANITIZE "" CACHE STRING
+  "Sanitizers for every target, a list such as address;undefined;float-cast-overflow (empty: none)")
+if(RINGTIRE_SANITIZE)
+  list(JOIN RINGTIRE_SANITIZE "," ringtire_sanitizers)
+  add_compile_options(-fsanitize=${ringtire_sanitizers} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${ringtire_sanitizers} -fno-sanitize-recover=all)
+endif()
+
+# libFuzzer harnesses of the input parsers (tests/fuzz, scripts/fuzz.sh): Clang only. Every target
+# gets the coverage instrumentation and ASan + UBSan; the harnesses link libFuzzer. The UBSan
+# checks keep clang from vectorizing the `#pragma omp simd` loops, which it would report as
+# -Wpass-failed: a property of the instrumented build, not of the code.
+option(RINGTIRE_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang)" OFF)
+if(RINGTIRE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RINGTIRE_FUZZ needs Clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g -Wno-pass-failed)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -46,3 +71,4 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+add_subdirectory(tests/fuzz)  # fuzz harnesses (RINGTIRE_FUZZ) or their replay tests

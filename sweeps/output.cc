@@ -455,17 +455,33 @@ long long int_attr(const H5::H5Object& obj, const std::string& name, const std::
   if (!obj.attrExists(name)) {
     throw InputError("'" + file + "' is not a shard of a sweep (attribute '" + name + "' missing)");
   }
+  H5::Attribute a = obj.openAttribute(name);
+  if (a.getTypeClass() != H5T_INTEGER || a.getSpace().getSimpleExtentNpoints() != 1) {
+    throw InputError("'" + file + "' is not a shard of a sweep (attribute '" + name +
+                     "' is not one integer)");
+  }
   long long v = 0;
-  obj.openAttribute(name).read(H5::PredType::NATIVE_LLONG, &v);
+  a.read(H5::PredType::NATIVE_LLONG, &v);
   return v;
 }
 
 std::string str_attr(const H5::H5Object& obj, const std::string& name) {
   if (!obj.attrExists(name)) return "";
-  std::string v;
   H5::Attribute a = obj.openAttribute(name);
+  if (a.getTypeClass() != H5T_STRING || a.getSpace().getSimpleExtentNpoints() != 1) return "";
+  std::string v;
   a.read(a.getStrType(), v);
   return v;
+}
+
+/// Rows and columns of a point dataset (rank 1 or 2); InputError for anything else.
+std::pair<hsize_t, hsize_t> point_shape(const H5::DataSet& ds, const std::string& what) {
+  const H5::DataSpace sp = ds.getSpace();
+  const int rank = sp.getSimpleExtentNdims();
+  if (rank < 1 || rank > 2) throw InputError(what + " is not a table of points");
+  hsize_t dims[2] = {0, 1};
+  sp.getSimpleExtentDims(dims);
+  return {dims[0], rank == 2 ? dims[1] : 1};
 }
 
 /// Copies every root attribute of src to dst except those in `skip` (generic over type).
@@ -508,6 +524,10 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
   std::vector<ShardFile> shards;
   std::string fingerprint;
   long long n_points = 0;
+  // Every shard is checked before anything is written: attributes of the right type, a point
+  // range inside the design, and point datasets of the same names, types and widths in every
+  // shard with one row per point of the shard. An HDF5 error while reading is bad input too.
+  try {
   for (const auto& p : shard_paths) {
     ShardFile s;
     s.path = p;
@@ -524,6 +544,11 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
     s.count = int_attr(s.file, "shard_count", p);
     s.begin = int_attr(s.file, "point_begin", p);
     s.end = int_attr(s.file, "point_end", p);
+    if (s.begin < 0 || s.end < s.begin || s.count < 1 || s.index < 0 || s.index >= s.count) {
+      throw InputError("'" + p + "' has an impossible shard " + std::to_string(s.index) + "/" +
+                       std::to_string(s.count) + " of points [" + std::to_string(s.begin) + ", " +
+                       std::to_string(s.end) + ")");
+    }
     const std::string fp = str_attr(s.file, "fingerprint");
     if (shards.empty()) {
       fingerprint = fp;
@@ -551,6 +576,69 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
     expect = shards[k].end;
   }
   if (expect != n_points) throw InputError("sweep-merge: shards do not cover all points");
+  if (n_points < 0 || static_cast<unsigned long long>(n_points) > kMaxDesignPoints) {
+    throw InputError("sweep-merge: n_points = " + std::to_string(n_points) +
+                     " is outside [0, " + std::to_string(kMaxDesignPoints) + "]");
+  }
+  for (const char* g : {"base_parameters", "axes"}) {
+    if (!shards.front().file.nameExists(g)) {
+      throw InputError("'" + shards.front().path + "' has no group /" + g);
+    }
+  }
+  for (const char* g : {"points", "quantities", "status"}) {
+    for (const auto& sh : shards) {
+      if (!sh.file.nameExists(g)) throw InputError("'" + sh.path + "' has no group /" + g);
+    }
+    const H5::Group g0 = shards.front().file.openGroup(g);
+    const hsize_t n = g0.getNumObjs();
+    for (const auto& sh : shards) {  // one dataset per name: no object linked under two names
+      const H5::Group gk = sh.file.openGroup(g);
+      std::vector<haddr_t> seen;
+      for (hsize_t i = 0; i < gk.getNumObjs(); ++i) {
+        H5O_info_t info;
+        if (H5Oget_info_by_idx2(gk.getId(), ".", H5_INDEX_NAME, H5_ITER_INC, i, &info,
+                                H5O_INFO_BASIC, H5P_DEFAULT) < 0 ||
+            std::find(seen.begin(), seen.end(), info.addr) != seen.end()) {
+          throw InputError("'" + sh.path + "': /" + g + " links one object under two names");
+        }
+        seen.push_back(info.addr);
+      }
+    }
+    for (hsize_t i = 0; i < n; ++i) {
+      const std::string name = g0.getObjnameByIdx(i);
+      const std::string where = std::string("/") + g + "/" + name;
+      if (g0.getObjTypeByIdx(i) != H5G_DATASET) throw InputError(where + " is not a dataset");
+      const H5::DataSet d0 = g0.openDataSet(name);
+      const auto [rows0, cols0] = point_shape(d0, where);
+      const H5::DataType t0 = d0.getDataType();
+      if (static_cast<double>(cols0) * static_cast<double>(t0.getSize()) > kMaxChunkBytes) {
+        throw InputError(where + ": a row of " + std::to_string(cols0) +
+                         " values is larger than any sweep point");
+      }
+      for (const auto& sh : shards) {
+        const H5::Group gk = sh.file.openGroup(g);
+        if (gk.getNumObjs() != n || !gk.nameExists(name)) {
+          throw InputError("'" + sh.path + "': the datasets of /" + g + " differ from those of '" +
+                           shards.front().path + "'");
+        }
+        const H5::DataSet dk = gk.openDataSet(name);
+        const auto [rows, cols] = point_shape(dk, where);
+        if (!(dk.getDataType() == t0) || cols != cols0 ||
+            rows != static_cast<hsize_t>(sh.end - sh.begin)) {
+          throw InputError("'" + sh.path + "': " + where + " has " + std::to_string(rows) + " x " +
+                           std::to_string(cols) + " values of its own type, expected " +
+                           std::to_string(sh.end - sh.begin) + " x " + std::to_string(cols0) +
+                           " like '" + shards.front().path + "'");
+        }
+      }
+      (void)rows0;
+    }
+  }
+  } catch (const H5::Exception& e) {
+    throw InputError("sweep-merge: a shard file is not a valid ringtire sweep file: " +
+                     e.getDetailMsg());
+  }
+  const long long count = static_cast<long long>(shards.size());
 
   TempGuard guard{files::temp_path(path)};
   errno = 0;
