@@ -21,7 +21,10 @@
 //
 // Each run has a wall-clock limit (kTimeout) and an address-space limit (kAddressSpaceBytes): a
 // missing bound that makes ringtire compute or allocate without end fails the case instead of
-// stalling or exhausting the shared machine.
+// stalling or exhausting the shared machine. Under AddressSanitizer, which reserves terabytes of
+// address space for its shadow memory at start-up, the sanitizer's resident-memory limit
+// (ASAN_OPTIONS hard_rss_limit_mb, appended to the inherited options) takes the place of the
+// address-space limit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,6 +57,38 @@ constexpr rlim_t kAddressSpaceBytes = rlim_t{1} << 30;  // 1 GiB
 constexpr int kExitTimedOut = -1000;                    // RunOutcome::exit_code after a kill
 
 const char* const kCatalog = RINGTIRE_SOURCE_DIR "/tests/data/bad_inputs.json";
+
+// Whether this build is instrumented by AddressSanitizer (RINGTIRE_SANITIZE instruments the tests
+// and ringtire alike).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+/// The environment of a run: this process's, with the memory limit for AddressSanitizer.
+std::vector<std::string> child_environment() {
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e) env.emplace_back(*e);
+  if (kAddressSanitizer) {
+    const std::string limit = "hard_rss_limit_mb=" + std::to_string(kAddressSpaceBytes >> 20);
+    const auto it = std::find_if(env.begin(), env.end(), [](const std::string& v) {
+      return v.rfind("ASAN_OPTIONS=", 0) == 0;
+    });
+    if (it == env.end()) {
+      env.push_back("ASAN_OPTIONS=" + limit);
+    } else {
+      *it += ":" + limit;
+    }
+  }
+  return env;
+}
 
 struct Case {
   std::string name;
@@ -125,6 +160,10 @@ RunOutcome run(const std::vector<std::string>& args, const fs::path& cwd, const 
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env_text = child_environment();
+  std::vector<char*> envp;
+  for (auto& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const std::string cwd_text = cwd.string();
   const std::string stdin_text = stdin_path.string();
 
@@ -134,8 +173,10 @@ RunOutcome run(const std::vector<std::string>& args, const fs::path& cwd, const 
   if (pid == 0) {
     // The child: only async-signal-safe calls until exec.
     ::setpgid(0, 0);
-    const rlimit as{kAddressSpaceBytes, kAddressSpaceBytes};
-    ::setrlimit(RLIMIT_AS, &as);
+    if (!kAddressSanitizer) {
+      const rlimit as{kAddressSpaceBytes, kAddressSpaceBytes};
+      ::setrlimit(RLIMIT_AS, &as);
+    }
     const int in = ::open(stdin_text.c_str(), O_RDONLY);
     const int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -143,7 +184,7 @@ RunOutcome run(const std::vector<std::string>& args, const fs::path& cwd, const 
         ::dup2(err, 2) < 0 || ::chdir(cwd_text.c_str()) != 0) {
       ::_exit(127);
     }
-    ::execv(argv[0], argv.data());
+    ::execve(argv[0], argv.data(), envp.data());
     ::_exit(127);
   }
   ::setpgid(pid, pid);  // also from the parent: no race with the kill below
