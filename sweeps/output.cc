@@ -611,6 +611,14 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
       const H5::DataSet d0 = g0.openDataSet(name);
       const auto [rows0, cols0] = point_shape(d0, where);
       const H5::DataType t0 = d0.getDataType();
+      // Point data are numbers (float64, uint8, the complex compound): no strings or
+      // variable-length data, whose rows are pointers that a raw row copy would not own.
+      const H5T_class_t c0 = t0.getClass();
+      if ((c0 != H5T_FLOAT && c0 != H5T_INTEGER && c0 != H5T_COMPOUND) ||
+          H5Tdetect_class(t0.getId(), H5T_VLEN) != 0 ||
+          H5Tdetect_class(t0.getId(), H5T_STRING) != 0) {
+        throw InputError(where + " does not hold numbers");
+      }
       if (static_cast<double>(cols0) * static_cast<double>(t0.getSize()) > kMaxChunkBytes) {
         throw InputError(where + ": a row of " + std::to_string(cols0) +
                          " values is larger than any sweep point");
