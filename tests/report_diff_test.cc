@@ -62,7 +62,7 @@ TEST(ReportDiff, ReadsACompressedBaselineLikeThePlainFile) {
   std::ofstream(fresh + "/fig-2.csv") << "x,y\n1,2\n";
   ASSERT_EQ(std::system(("gzip -9n " + base + "/fig-1.csv").c_str()), 0);
   std::ofstream(base + "/fig-2.csv.gz") << "x,y\n1,2\n";  // not gzip data
-  EXPECT_THROW(diff_reports(base, fresh, {}), std::runtime_error);
+  EXPECT_THROW(diff_reports(base, fresh, {}), InputError);  // bad input: exit 2, not 1
   fs::remove(base + "/fig-2.csv.gz");
   std::ofstream(base + "/fig-2.csv") << "x,y\n1,3\n";
   const auto r = diff_reports(base, fresh, {});
