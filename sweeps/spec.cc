@@ -20,6 +20,11 @@ constexpr double kMaxAbsOmega_rad_s = 1e4;     // 1e4 rad/s is 2700 m/s at R = 0
 constexpr double kMaxFrequency_rad_s = 1e7;    // far above any ring mode that the model resolves
 constexpr int kMaxModes = 100000;
 constexpr std::size_t kMaxListValues = 10000000;  // values = [...] of one axis or grid
+constexpr std::size_t kMaxAxisValues = 50000000;  // all axes together
+/// The limits behind a refused grid, for the message.
+constexpr const char* kLimitsText =
+    " (limits: 1e7 values per axis or grid, 5e7 over all axes, and a factorial or one-at-a-time "
+    "design of at most 4294967295 points; the axes are counted before any value is built)";
 
 std::string number_text(double v) {
   std::ostringstream os;
@@ -144,7 +149,8 @@ struct GridText {
 
 GridText read_grid(const Reader& r, const toml::table& t, const std::string& context,
                    const std::string& unit, bool count_required, bool allow_coupled,
-                   const toml::node& anchor) {
+                   const toml::node& anchor, std::size_t max_values = kMaxListValues,
+                   const std::string& why = kLimitsText) {
   const char* forms[] = {"values", "lin", "log", "coupled"};
   int given = 0;
   for (const char* f : forms) {
@@ -161,9 +167,10 @@ GridText read_grid(const Reader& r, const toml::table& t, const std::string& con
     const toml::array* arr = node->as_array();
     if (arr == nullptr) r.fail(*node, context + ".values must be an array of numbers in " + unit);
     if (arr->empty()) r.fail(*node, context + ".values is empty");
-    if (arr->size() > kMaxListValues) {
+    if (arr->size() > max_values) {
       r.fail(*node, context + ".values holds " + std::to_string(arr->size()) +
-                        " values, more than the limit of " + std::to_string(kMaxListValues));
+                        " values, more than the " + std::to_string(max_values) +
+                        " this grid may hold" + why);
     }
     for (const auto& el : *arr) {
       g.values.push_back(r.checked_number(el, context + ".values", unit));
@@ -198,6 +205,10 @@ GridText read_grid(const Reader& r, const toml::table& t, const std::string& con
     g.count = count ? static_cast<std::size_t>(*count) : 0;
     if (g.from == g.to && (!count_required || g.count > 1)) {
       r.fail(*node, ctx + " is empty: from = to = " + number_text(g.from) + " " + unit);
+    }
+    if (g.count > max_values) {
+      r.fail(*node, ctx + ".count = " + std::to_string(g.count) + " is more than the " +
+                        std::to_string(max_values) + " values this grid may hold" + why);
     }
     if (count_required && g.count < 2 && g.from != g.to) {
       r.fail(*node, ctx + ".count must be at least 2 for a range from " + number_text(g.from) +
@@ -356,6 +367,11 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
   std::vector<Axis> coupled;
   std::vector<const toml::node*> coupled_nodes;
   std::set<std::string> seen;
+  // What the axes read so far hold, so that no axis builds values that the design could never use
+  // (8 axes of 1e7 values would otherwise take seconds and gigabytes before the design's size is
+  // refused).
+  std::size_t values_built = 0;
+  long double design_points = 1.0L;
   for (const auto& el : *arr) {
     const toml::table& t = *el.as_table();
     r.check_keys(t, "[[axis]]", {"param", "values", "lin", "log", "coupled"});
@@ -371,7 +387,31 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
     const std::string unit = axis_unit(*param);
     const std::string ctx = "axis '" + *param + "'";
     const bool lhs = spec.design == DesignType::latin_hypercube;
-    GridText g = read_grid(r, t, ctx, unit, !lhs, true, el);
+    long double room = static_cast<long double>(std::min(kMaxListValues, kMaxAxisValues - values_built));
+    long double design_room = room;
+    if (spec.design == DesignType::factorial) {
+      design_room = static_cast<long double>(kMaxDesignPoints) / design_points;
+    } else if (spec.design == DesignType::one_at_a_time) {
+      design_room = static_cast<long double>(kMaxDesignPoints) - design_points;
+    }
+    std::string why = kLimitsText;
+    if (design_room < room) {
+      room = design_room;
+      std::ostringstream os;
+      os << ": with the axes before it the design already has "
+         << static_cast<unsigned long long>(design_points) << " points, and more than "
+         << kMaxDesignPoints
+         << " points is beyond what ringtire runs even with --max-points; check the counts";
+      why = os.str();
+    }
+    GridText g = read_grid(r, t, ctx, unit, !lhs, true, el,
+                           static_cast<std::size_t>(std::max(room, 0.0L)), why);
+    if (g.kind != AxisKind::coupled) {
+      values_built += g.values.size();
+      const auto n = static_cast<long double>(g.values.size());
+      design_points = spec.design == DesignType::one_at_a_time ? design_points + n
+                                                               : design_points * n;
+    }
     Axis a;
     a.param = *param;
     a.kind = g.kind;
@@ -401,10 +441,10 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
     if (lhs && g.count != 0) {
       r.fail(el, ctx + ": 'count' does not apply to latin-hypercube (design.samples sets it)");
     }
-    a.values = g.values;
+    a.values = std::move(g.values);
     a.from = g.kind == AxisKind::list ? 0.0 : g.from;
     a.to = g.kind == AxisKind::list ? 0.0 : g.to;
-    a.count = g.values.size();
+    a.count = a.values.size();
     if (g.kind == AxisKind::list) {
       for (double v : a.values) check_axis_value(r, el, a.param, v, ctx);
     } else {

@@ -319,7 +319,8 @@ TEST(Hardening, AHugeFactorialIsRefusedBeforeItIsBuiltEvenInADryRun) {
   for (const char* extra : {"", " --dry-run"}) {
     const auto r = run_cli("sweep " + dir + "/s.toml --output " + dir + "/o.h5" + extra);
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_THAT(r.err, HasSubstr("1e+30 points"));
+    EXPECT_THAT(r.err, HasSubstr("s.toml:6: axis 'kv'"));  // refused at the second axis
+    EXPECT_THAT(r.err, HasSubstr("100000 points"));
     EXPECT_THAT(r.err, HasSubstr("--max-points"));
   }
 }
@@ -332,6 +333,30 @@ TEST(Hardening, ABillionSampleHypercubeIsRefusedBeforeItsPermutationsAreBuilt) {
   const auto r = run_cli("sweep " + dir + "/s.toml --output " + dir + "/o.h5");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("1e+09 points"));
+}
+
+TEST(Hardening, AxesAreCountedBeforeTheirValuesAreBuilt) {
+  // Eight axes of 1e7 values: the second axis already makes 1e14 points, so the parser stops
+  // there instead of building 8e7 values (seconds and 700 MB) before the design is refused.
+  std::string text;
+  for (const char* p : {"kw", "kv", "EI", "EA", "p0", "rhoA", "m", "Ir"}) {
+    text += std::string("[[axis]]\nparam = \"") + p +
+            "\"\nlin = {from = 1, to = 2, count = 10000000}\n";
+  }
+  text += "[[quantity]]\nkind = \"natural_frequencies\"\n";
+  try {
+    sweeps::parse_sweep_spec(text, "s.toml");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("s.toml:6: axis 'kv'.lin.count = 10000000 is more than"));
+  }
+  // One axis of 1e7 values is fine for the parser (the design limit is the Design's).
+  const auto spec = sweeps::parse_sweep_spec(
+      "[[axis]]\nparam = \"kw\"\nlin = {from = 1, to = 2, count = 10000000}\n"
+      "[[quantity]]\nkind = \"natural_frequencies\"\n",
+      "s.toml");
+  EXPECT_EQ(spec.axes.at(0).count, 10000000u);
+  EXPECT_EQ(spec.axes.at(0).values.size(), 10000000u);
 }
 
 TEST(Hardening, MaxPointsRaisesOrLowersTheLimitAndIsRangeChecked) {
