@@ -15,6 +15,8 @@ add_custom_command(OUTPUT ${RINGTIRE_EMBEDDED_CC}
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
 
 add_library(ringtire_reports STATIC ${RINGTIRE_REPORTS_SOURCES} ${RINGTIRE_EMBEDDED_CC})
+# diff.cc and report.cc include the generated ringtire/version.h.
+add_dependencies(ringtire_reports ringtire_version)
 target_include_directories(ringtire_reports PUBLIC ${CMAKE_SOURCE_DIR}
   PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ringtire_reports PUBLIC ringtire_solver ringtire_sweeps
