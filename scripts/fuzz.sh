@@ -8,6 +8,7 @@
 #   scripts/fuzz.sh              60 s per target: about 3 minutes of fuzzing after the build
 #   scripts/fuzz.sh 600          10 minutes per target
 #   FUZZ_TARGETS="fuzz_sweep_spec fuzz_params_toml" scripts/fuzz.sh 300
+#   FUZZ_PARALLEL=1 scripts/fuzz.sh                 one target at a time (default 2)
 #
 # The working corpus of each target is build-fuzz/corpus/TARGET (the committed seeds of
 # tests/fuzz/corpus/TARGET plus the seeds made here; it grows from run to run), the findings go to
@@ -66,9 +67,9 @@ for t in "${targets[@]}"; do
       for f in sweeps/examples/*.toml; do cp "$f" "$build/corpus/$t/example-$(basename "$f")"; done
       ;;
     fuzz_report_diff_csv)  # real report CSVs (their first 40 lines: small inputs run fast), each
-      # against itself and against one changed value
+      # against itself and against one changed value (awk reads to the end: no SIGPIPE for zcat)
       for name in fig-3.6a fig-5.3 fig-6.2a fig-X.1 table-3.2 table-X.1; do
-        zcat "tests/baseline/$name.csv.gz" | head -n 40 >"$build/tmp/a.csv"
+        zcat "tests/baseline/$name.csv.gz" | awk 'NR <= 40' >"$build/tmp/a.csv"
         awk '/^#/ { print; next } { if (++n == 3) sub(/[0-9]$/, $0 ~ /9$/ ? "1" : "9"); print }' \
           "$build/tmp/a.csv" >"$build/tmp/b.csv"
         { cat "$build/tmp/a.csv"; printf '\0'; cat "$build/tmp/a.csv"; } >"$build/corpus/$t/$name-same"
@@ -84,7 +85,7 @@ run_target() {
   local args=(-max_total_time="$seconds" -print_final_stats=1 -timeout="$timeout_s"
               -rss_limit_mb="$rss_limit_mb" -artifact_prefix="$build/artifacts/$t/")
   [ -f "tests/fuzz/$t.dict" ] && args+=(-dict="tests/fuzz/$t.dict")
-  rm -rf "$build/artifacts/$t"
+  rm -rf "$build/artifacts/$t" "$build/logs/$t.rc"
   mkdir -p "$build/artifacts/$t"
   local rc=0
   TMPDIR="$tmp" UBSAN_OPTIONS=print_stacktrace=1 \
@@ -112,7 +113,7 @@ failed=0
 printf '\n%-22s %12s %9s %7s %8s %8s  %s\n' target executions exec/s cov ft rss_mb result
 for t in "${targets[@]}"; do
   log=$build/logs/$t.log
-  rc=$(cat "$build/logs/$t.rc")
+  rc=$(cat "$build/logs/$t.rc" 2>/dev/null || echo killed)
   last=$(grep -E '^#[0-9]+.*cov: ' "$log" | tail -n 1 || true)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
@@ -126,7 +127,7 @@ for t in "${targets[@]}"; do
     "$(stat average_exec_per_sec "$log")" "${cov:-?}" "${ft:-?}" "$(stat peak_rss_mb "$log")" "$result"
 done
 for t in "${targets[@]}"; do
-  rc=$(cat "$build/logs/$t.rc")
+  rc=$(cat "$build/logs/$t.rc" 2>/dev/null || echo killed)
   findings=$(find "$build/artifacts/$t" -type f ! -name 'slow-unit-*' | sort)
   [ "$rc" = 0 ] && [ -z "$findings" ] && continue
   echo
