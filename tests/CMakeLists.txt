@@ -1,6 +1,13 @@
 # One GoogleTest executable per tests/*_test.cc; ctest discovers the individual tests.
 include(GoogleTest)
 file(GLOB RINGTIRE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# The helpers of tests/test_support.h, compiled once for all the test executables.
+add_library(ringtire_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cc)
+target_include_directories(ringtire_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ringtire_test_support PUBLIC GTest::gtest)
+target_compile_definitions(ringtire_test_support PRIVATE
+  RINGTIRE_EXE="$<TARGET_FILE:ringtire>"
+  RINGTIRE_SHARED_DIR="${RINGTIRE_SHARED_DIR}")
 # Tests with a main() of their own, built below instead.
 set(RINGTIRE_OWN_MAIN_TESTS bad_input_catalog_test)
 foreach(src ${RINGTIRE_TEST_SOURCES})
@@ -8,10 +15,10 @@ foreach(src ${RINGTIRE_TEST_SOURCES})
   if(name IN_LIST RINGTIRE_OWN_MAIN_TESTS)
     continue()
   endif()
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cc)
+  add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(${name} PRIVATE ringtire_reports ringtire_sweeps ringtire_solver
-    GTest::gtest GTest::gtest_main GTest::gmock OpenMP::OpenMP_CXX)
+  target_link_libraries(${name} PRIVATE ringtire_test_support ringtire_reports ringtire_sweeps
+    ringtire_solver GTest::gtest GTest::gtest_main GTest::gmock OpenMP::OpenMP_CXX)
   target_compile_definitions(${name} PRIVATE
     RINGTIRE_EXE="$<TARGET_FILE:ringtire>"
     RINGTIRE_SHARED_DIR="${RINGTIRE_SHARED_DIR}"
