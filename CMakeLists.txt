@@ -58,9 +58,6 @@ add_custom_target(ringtire_version
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/ringtire/version.h
   COMMENT "ringtire version header")
 
-# The thesis reference tables (../shared/reference) are the independent references of the tests.
-set(RINGTIRE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with thesis/ and reference/")
-
 add_subdirectory(solver)
 add_subdirectory(sweeps)
 add_subdirectory(reports)

@@ -1,6 +1,6 @@
 #pragma once
 // The values printed in the thesis tables, for side-by-side comparison in the CLI and the report.
-// (The tests compare against ../shared/reference/ instead, an independent copy.)
+// (The tests compare against tests/data/thesis/ instead, an independent copy.)
 // Rows whose printed values are withheld from this project's sources appear without them.
 
 #include <array>

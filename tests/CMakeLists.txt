@@ -7,7 +7,7 @@ target_include_directories(ringtire_test_support PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ringtire_test_support PUBLIC GTest::gtest)
 target_compile_definitions(ringtire_test_support PRIVATE
   RINGTIRE_EXE="$<TARGET_FILE:ringtire>"
-  RINGTIRE_SHARED_DIR="${RINGTIRE_SHARED_DIR}")
+  RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Tests with a main() of their own, built below instead.
 set(RINGTIRE_OWN_MAIN_TESTS bad_input_catalog_test)
 foreach(src ${RINGTIRE_TEST_SOURCES})
@@ -21,7 +21,6 @@ foreach(src ${RINGTIRE_TEST_SOURCES})
     ringtire_solver GTest::gtest GTest::gtest_main GTest::gmock OpenMP::OpenMP_CXX)
   target_compile_definitions(${name} PRIVATE
     RINGTIRE_EXE="$<TARGET_FILE:ringtire>"
-    RINGTIRE_SHARED_DIR="${RINGTIRE_SHARED_DIR}"
     RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(${name} ringtire)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -1,4 +1,4 @@
-// The figures of the report: every figure of the catalog (../shared/FIGURES.md) is registered,
+// The figures of the report: every figure of the thesis (tests/data/thesis/figures.md) is registered,
 // and every "must show" claim of the catalog holds on the figure's data.
 #include <gtest/gtest.h>
 
@@ -20,8 +20,8 @@ struct Catalog {
   std::map<std::string, char> open;
 };
 Catalog read_catalog() {
-  std::ifstream in(std::string(RINGTIRE_SHARED_DIR) + "/FIGURES.md");
-  EXPECT_TRUE(in.good()) << "FIGURES.md not found";
+  std::ifstream in(std::string(RINGTIRE_SOURCE_DIR) + "/tests/data/thesis/figures.md");
+  EXPECT_TRUE(in.good()) << "tests/data/thesis/figures.md not found";
   Catalog cat;
   const std::regex row(R"(^\| (\d\.\d+)([a-z])?(?:-([a-z]))?(\+)? \|)");
   std::string line;
@@ -36,7 +36,7 @@ Catalog read_catalog() {
     for (char c = m[2].str()[0]; c <= last; ++c) cat.ids.insert(m[1].str() + c);
     if (m[4].matched) cat.open[m[1]] = last;
   }
-  cat.ids.insert("5.7");  // named in the catalog's text: "handled as FIGURES.md says"
+  cat.ids.insert("5.7");  // measured (Yamagishi): registered as "not reproducible"
   // the report's own section "Independent check" (beyond the thesis, docs/report.md)
   cat.ids.insert("X.1");
   cat.ids.insert("X.2");

@@ -1,4 +1,4 @@
-// The thesis tables of the report against the printed values (../shared/reference, an
+// The thesis tables of the report against the printed values (tests/data/thesis/, an
 // independent copy) and against closed forms where the printed values are withheld.
 #include <gtest/gtest.h>
 

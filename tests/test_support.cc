@@ -60,7 +60,7 @@ CsvTable parse_csv(const std::string& text) {
 }
 
 CsvTable read_reference_csv(const std::string& file_name) {
-  const std::string path = std::string(RINGTIRE_SHARED_DIR) + "/reference/" + file_name;
+  const std::string path = std::string(RINGTIRE_SOURCE_DIR) + "/tests/data/thesis/" + file_name;
   const std::string text = slurp(path);
   EXPECT_FALSE(text.empty()) << "reference table " << path << " missing";
   return parse_csv(text);

@@ -7,7 +7,7 @@
 
 namespace ringtire::test {
 
-/// A CSV file of ../shared/reference: '#' comment lines skipped, first line the header.
+/// A thesis table of tests/data/thesis/: '#' comment lines skipped, first line the header.
 struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
