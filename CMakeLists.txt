@@ -51,15 +51,18 @@ find_package(GTest REQUIRED)
 # Version and commit for the provenance of every output file, refreshed on every build.
 add_custom_target(ringtire_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-          -DINPUT=${CMAKE_SOURCE_DIR}/cli/version.h.in
+          -DINPUT=${CMAKE_SOURCE_DIR}/cmake/version.h.in
           -DOUTPUT=${CMAKE_BINARY_DIR}/generated/ringtire/version.h
           -DPROJECT_VERSION=${PROJECT_VERSION}
           -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/ringtire/version.h
   COMMENT "ringtire version header")
 
+# Static archives (position independent: the shared library and the Python module are made of them).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(solver)
 add_subdirectory(sweeps)
+include(cmake/library.cmake)  # libringtire.so, <ringtire/*.h>, find_package(ringtire)
 add_subdirectory(reports)
 add_subdirectory(cli)
 add_subdirectory(bench)  # benchmarks: built, never run by ctest

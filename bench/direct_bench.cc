@@ -14,9 +14,9 @@
 #include <memory>
 #include <vector>
 
-#include "solver/direct.h"
-#include "solver/synthesis.h"
-#include "solver/transfer.h"
+#include <ringtire/direct.h>
+#include <ringtire/synthesis.h>
+#include <ringtire/transfer.h>
 
 using namespace ringtire;
 

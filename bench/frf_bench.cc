@@ -14,8 +14,9 @@
 #include <vector>
 
 #include "solver/ring_coefficients.h"
-#include "solver/synthesis.h"
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/synthesis.h>
+#include <ringtire/transfer.h>
 
 namespace {
 

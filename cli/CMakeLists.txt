@@ -22,3 +22,4 @@ add_dependencies(ringtire ringtire_version)
 target_include_directories(ringtire PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ringtire PRIVATE ringtire_cli_parsers ringtire_reports ringtire_sweeps
   ringtire_solver Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+install(TARGETS ringtire RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,7 @@
 // `ringtire bench`: throughput of the sweep engine on a representative transfer-function sweep
 // (bohm preset, N = 100 modes, all H and Case I/II/III functions), compared in the same run with
 // a straightforward single-threaded implementation (the literal assembly sum of Eq. 6.10 with
-// dense inverses, solver/transfer.h transfer_by_assembly), with the parallel efficiency on the
+// dense inverses, solver/include/ringtire/transfer.h transfer_by_assembly), with the parallel efficiency on the
 // available threads, the fraction of the machine's double-precision peak and the peak memory.
 #include <algorithm>
 #include <cstdlib>
@@ -16,10 +16,11 @@
 
 #include "cli/command.h"
 #include "cli/common.h"
-#include "solver/synthesis.h"
-#include "solver/transfer.h"
-#include "sweeps/engine.h"
-#include "sweeps/spec.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/synthesis.h>
+#include <ringtire/transfer.h>
+#include <ringtire/sweep/engine.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::cli {
 namespace {

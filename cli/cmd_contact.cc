@@ -11,7 +11,7 @@
 
 #include "cli/command.h"
 #include "cli/common.h"
-#include "solver/contact.h"
+#include <ringtire/contact.h>
 
 namespace ringtire::cli {
 namespace {

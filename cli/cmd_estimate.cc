@@ -13,7 +13,7 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include "cli/parsers.h"
-#include "solver/estimate.h"
+#include <ringtire/estimate.h>
 
 namespace ringtire::cli {
 namespace {

@@ -18,8 +18,9 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include "cli/parsers.h"
-#include "solver/direct.h"
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/direct.h>
+#include <ringtire/transfer.h>
 
 namespace ringtire::cli {
 namespace {
@@ -101,7 +102,7 @@ ResultTable frf_table_header(const std::vector<FnMeta>& metas) {
   return table;
 }
 
-// ---- the direct solver (solver/direct.h): an independent check of the modal sums -----------------
+// ---- the direct solver (solver/include/ringtire/direct.h): an independent check of the modal sums -----------------
 
 /// The finite-patch functions per unit road displacement W (down), docs/direct-solver.md.
 struct PatchFn {

@@ -14,7 +14,7 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include "reports/thesis_tables.h"
-#include "solver/modes.h"
+#include <ringtire/modes.h>
 
 namespace ringtire::cli {
 namespace {

@@ -19,10 +19,10 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include "ringtire/version.h"
-#include "sweeps/engine.h"
+#include <ringtire/sweep/engine.h>
 #include "sweeps/files.h"
-#include "sweeps/output.h"
-#include "sweeps/spec.h"
+#include <ringtire/sweep/output.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::cli {
 namespace {

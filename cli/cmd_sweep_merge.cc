@@ -6,7 +6,7 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include "sweeps/files.h"
-#include "sweeps/output.h"
+#include <ringtire/sweep/output.h>
 
 namespace ringtire::cli {
 namespace {

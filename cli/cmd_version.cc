@@ -3,7 +3,7 @@
 
 #include "cli/command.h"
 #include "ringtire/version.h"
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire::cli {
 namespace {

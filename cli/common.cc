@@ -11,7 +11,7 @@
 
 #include "cli/command.h"
 #include "ringtire/version.h"
-#include "solver/params_toml.h"
+#include <ringtire/params.h>
 #include "sweeps/files.h"
 
 namespace ringtire::cli {

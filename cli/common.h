@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 #include "sweeps/files.h"
 
 namespace ringtire::cli {

@@ -15,7 +15,7 @@
 
 #include "cli/command.h"
 #include "ringtire/version.h"
-#include "solver/params.h"
+#include <ringtire/params.h>
 #include "sweeps/files.h"
 
 namespace ringtire::cli {

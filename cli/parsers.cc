@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/estimate.h"
+#include <ringtire/estimate.h>
 
 namespace ringtire::cli {
 

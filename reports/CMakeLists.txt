@@ -1,5 +1,22 @@
 # Thesis tables, figures and the HTML report.
-file(GLOB RINGTIRE_REPORTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+set(RINGTIRE_REPORTS_SOURCES
+  checks.cc
+  data_table.cc
+  diff.cc
+  direct_report.cc
+  figure.cc
+  figures_ch3.cc
+  figures_ch5.cc
+  figures_ch6_7.cc
+  figures_ch8.cc
+  figures_check.cc
+  frf_data.cc
+  mode_shapes.cc
+  render.cc
+  report.cc
+  sweep_spec.cc
+  tables.cc
+  thesis_tables.cc)
 
 # The templates and docs/errata.md are compiled in (reports/embed.cmake).
 file(GLOB_RECURSE RINGTIRE_EMBEDDED_INPUTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*
@@ -17,7 +34,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
 add_library(ringtire_reports STATIC ${RINGTIRE_REPORTS_SOURCES} ${RINGTIRE_EMBEDDED_CC})
 # diff.cc and report.cc include the generated ringtire/version.h.
 add_dependencies(ringtire_reports ringtire_version)
-target_include_directories(ringtire_reports PUBLIC ${CMAKE_SOURCE_DIR}
+target_include_directories(ringtire_reports PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
   PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ringtire_reports PUBLIC ringtire_solver ringtire_sweeps
   PRIVATE Boost::iostreams Boost::filesystem nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

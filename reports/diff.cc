@@ -18,7 +18,7 @@
 #include "reports/embedded.h"
 #include "reports/render.h"
 #include "ringtire/version.h"
-#include "solver/params.h"
+#include <ringtire/params.h>
 #include "sweeps/files.h"
 
 namespace ringtire::report {

@@ -14,7 +14,7 @@
 
 #include "reports/data_table.h"
 #include "reports/sweep_spec.h"
-#include "sweeps/memory.h"
+#include <ringtire/sweep/memory.h>
 
 namespace ringtire::report {
 

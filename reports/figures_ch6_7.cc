@@ -14,7 +14,7 @@
 #include "reports/checks.h"
 #include "reports/figure.h"
 #include "reports/frf_data.h"
-#include "sweeps/memory.h"
+#include <ringtire/sweep/memory.h>
 
 namespace ringtire::report {
 namespace {

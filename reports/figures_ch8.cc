@@ -12,7 +12,7 @@
 #include "reports/mode_shapes.h"
 #include "reports/tables.h"
 #include "reports/thesis_tables.h"
-#include "sweeps/memory.h"
+#include <ringtire/sweep/memory.h>
 
 namespace ringtire::report {
 namespace {

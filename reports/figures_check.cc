@@ -1,5 +1,5 @@
 // The report section "Independent check" (beyond the thesis): the modal n-series against the
-// direct finite-difference solver of solver/direct.h (docs/direct-solver.md).
+// direct finite-difference solver of solver/include/ringtire/direct.h (docs/direct-solver.md).
 //   X.1  overlay of the Case I/II/III functions by both solvers, from two engine sweeps (a modal
 //        one and a direct one, `ringtire sweep` specs written beside the figure)
 //   X.2  a finite contact patch against the point contact (direct solver), from one engine sweep
@@ -17,8 +17,8 @@
 #include "reports/figure.h"
 #include "reports/frf_data.h"
 #include "reports/tables.h"
-#include "solver/direct.h"
-#include "solver/direct_report.h"
+#include <ringtire/direct.h>
+#include "reports/direct_report.h"
 
 namespace ringtire::report {
 namespace {

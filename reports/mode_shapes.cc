@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "reports/checks.h"
-#include "sweeps/spec.h"
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::report {
 namespace {

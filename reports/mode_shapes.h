@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "reports/figure.h"
-#include "solver/modes.h"
-#include "sweeps/memory.h"
+#include <ringtire/modes.h>
+#include <ringtire/sweep/memory.h>
 
 namespace ringtire::report {
 

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "reports/data_table.h"
-#include "sweeps/memory.h"
-#include "solver/modes.h"
-#include "solver/params.h"
+#include <ringtire/sweep/memory.h>
+#include <ringtire/modes.h>
+#include <ringtire/params.h>
 
 namespace ringtire::report {
 

@@ -7,7 +7,7 @@
 
 #include "reports/mode_shapes.h"
 #include "reports/thesis_tables.h"
-#include "solver/modes.h"
+#include <ringtire/modes.h>
 
 namespace ringtire::report {
 namespace {

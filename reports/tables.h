@@ -8,7 +8,7 @@
 
 #include "reports/data_table.h"
 #include "reports/sweep_spec.h"
-#include "solver/estimate.h"
+#include <ringtire/estimate.h>
 
 namespace ringtire::report {
 

@@ -1,8 +1,24 @@
-# The physics and numerics of the ring model: no I/O, no printing.
-file(GLOB RINGTIRE_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(ringtire_solver STATIC ${RINGTIRE_SOLVER_SOURCES})
-target_include_directories(ringtire_solver PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ringtire_solver PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+# The physics and numerics of the ring model: no I/O, no printing. The public headers are
+# include/ringtire/*.h (installed as <ringtire/NAME.h>); the .cc files and the headers beside them
+# are internal.
+add_library(ringtire_solver STATIC
+  contact.cc
+  direct.cc
+  estimate.cc
+  frf_functions.cc
+  modes.cc
+  params.cc
+  params_toml.cc
+  presets.cc
+  ring_coefficients.cc
+  sparse_lu.cc
+  synthesis.cc
+  transfer.cc)
+target_include_directories(ringtire_solver
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  # the internal headers (solver/ring_coefficients.h, ...) of the other layers and the tests
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>)
+target_link_libraries(ringtire_solver PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
 # `#pragma omp simd` reductions in the n-series loops (no OpenMP runtime needed)
 target_compile_options(ringtire_solver PRIVATE -fopenmp-simd)
 

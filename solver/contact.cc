@@ -1,6 +1,6 @@
 // Rolling contact with a flat road, Gong (1993) Chapter 5. See contact.h for the method and
 // docs/contact.md for the derivation, the parameter choices and the convergence study.
-#include "solver/contact.h"
+#include <ringtire/contact.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "solver/direct.h"
+#include <ringtire/direct.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,8 @@
 
 #include <Eigen/SparseCore>
 
-#include "solver/contact.h"
-#include "solver/transfer.h"
+#include <ringtire/contact.h>
+#include <ringtire/transfer.h>
 
 namespace ringtire {
 namespace {

@@ -1,4 +1,4 @@
-#include "solver/estimate.h"
+#include <ringtire/estimate.h>
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "solver/modes.h"
+#include <ringtire/modes.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 #include <array>
 #include <charconv>

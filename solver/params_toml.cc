@@ -1,4 +1,4 @@
-#include "solver/params_toml.h"
+#include <ringtire/params.h>
 
 #include <string>
 #include <toml++/toml.h>

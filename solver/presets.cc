@@ -1,5 +1,5 @@
 // Concrete tires of the thesis. Each preset states where its numbers come from.
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire {
 namespace {

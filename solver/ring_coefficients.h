@@ -5,7 +5,7 @@
 // Every solver (natural frequencies, transfer functions, rolling contact) takes its coefficients
 // from here, so a change of the pressure-term switch or a correction of a misprint is made once.
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire {
 

@@ -1,4 +1,4 @@
-#include "solver/synthesis.h"
+#include <ringtire/synthesis.h>
 
 #include <cmath>
 #include <limits>

@@ -1,9 +1,22 @@
-# Parallel evaluation of solver quantities over grids and designs, HDF5/CSV output.
-file(GLOB RINGTIRE_SWEEPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+# Parallel evaluation of solver quantities over grids and designs, HDF5/CSV output. The public
+# headers are include/ringtire/sweep.h and include/ringtire/sweep/*.h.
 find_package(HDF5 REQUIRED COMPONENTS CXX)
-add_library(ringtire_sweeps STATIC ${RINGTIRE_SWEEPS_SOURCES})
-target_include_directories(ringtire_sweeps PUBLIC ${CMAKE_SOURCE_DIR})
+add_library(ringtire_sweeps STATIC
+  design.cc
+  engine.cc
+  files.cc
+  memory.cc
+  output.cc
+  peaks.cc
+  quantity.cc
+  quantity_contact.cc
+  quantity_frf.cc
+  quantity_modes.cc
+  quantity_patch.cc
+  spec.cc)
+target_include_directories(ringtire_sweeps PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # HDF5 is an implementation detail of sweeps/output.cc: no public header includes it.
 target_include_directories(ringtire_sweeps SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(ringtire_sweeps PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(ringtire_sweeps PUBLIC ringtire_solver OpenMP::OpenMP_CXX ${HDF5_LIBRARIES})
+target_link_libraries(ringtire_sweeps PUBLIC ringtire_solver OpenMP::OpenMP_CXX
+  PRIVATE ${HDF5_LIBRARIES} tomlplusplus::tomlplusplus)

@@ -1,4 +1,4 @@
-#include "sweeps/design.h"
+#include <ringtire/sweep/design.h>
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "solver/direct.h"
-#include "sweeps/quantity.h"
+#include <ringtire/direct.h>
+#include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
 

@@ -1,4 +1,4 @@
-#include "sweeps/engine.h"
+#include <ringtire/sweep/engine.h>
 
 #include <algorithm>
 #include <cerrno>

@@ -13,7 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire::files {
 namespace fs = std::filesystem;

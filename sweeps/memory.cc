@@ -1,4 +1,4 @@
-#include "sweeps/memory.h"
+#include <ringtire/sweep/memory.h>
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "sweeps/output.h"
+#include <ringtire/sweep/output.h>
 
 #include <H5Cpp.h>
 

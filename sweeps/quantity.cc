@@ -1,4 +1,4 @@
-#include "sweeps/quantity.h"
+#include <ringtire/sweep/quantity.h>
 
 #include <algorithm>
 #include <charconv>

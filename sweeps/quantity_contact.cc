@@ -1,4 +1,4 @@
-// Rolling-contact quantities (thesis Ch. 5) from solver/contact.h:
+// Rolling-contact quantities (thesis Ch. 5) from solver/include/ringtire/contact.h:
 //   contact  for each given deflection d0 (Eq. 5.13) or vertical load Fz (Eq. 5.16a): the contact
 //            angles phi_f, phi_r, the axle forces Fz, Fx (Eqs. 5.16a,b), the deflection d0 and the
 //            contact length; one dataset per result, one column per d0 or Fz value
@@ -13,8 +13,8 @@
 #include <limits>
 #include <numbers>
 
-#include "solver/contact.h"
-#include "sweeps/quantity.h"
+#include <ringtire/contact.h>
+#include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
 namespace {

@@ -1,10 +1,10 @@
-// Transfer-function quantities (thesis Ch. 6 and 7) from solver/transfer.h and synthesis.h:
+// Transfer-function quantities (thesis Ch. 6 and 7) from solver/include/ringtire/transfer.h and synthesis.h:
 //   frf        any named function of `ringtire frf` (free H.., Case I/II/III Ha1 .. Hg3, and
 //              T11 .. T55 between two treadband points with points = "PHI,PHI0" [deg]) on the
 //              frequency grid, complex; several functions of one model are evaluated together
 //              (one n-series sum per frequency) and written as one dataset each
 //              solver = "direct" (with grid = M) evaluates the same point-contact functions by
-//              the finite-difference solver of solver/direct.h instead (extensible ring, local
+//              the finite-difference solver of solver/include/ringtire/direct.h instead (extensible ring, local
 //              damping): the independent check, at a far higher cost per frequency
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
 //              interpolation of log|H| (peaks.h): frequency and magnitude of the first `count`
@@ -16,11 +16,12 @@
 #include <numbers>
 #include <string>
 
-#include "solver/direct.h"
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/direct.h>
+#include <ringtire/transfer.h>
 #include "sweeps/peaks.h"
 #include "sweeps/direct_options.h"
-#include "sweeps/quantity.h"
+#include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
 namespace {
@@ -171,7 +172,7 @@ class FrfQuantity final : public Quantity {
   double tolerance_ = 0.0;
 };
 
-// ---- solver = "direct": the finite-difference solver of solver/direct.h --------------------------
+// ---- solver = "direct": the finite-difference solver of solver/include/ringtire/direct.h --------------------------
 
 /// Frequencies of one direct work item: each costs three sparse factorizations, so blocks are
 /// small enough to spread one point over the threads.

@@ -1,4 +1,4 @@
-// Natural-frequency quantities (thesis Ch. 3) from solver/modes.h:
+// Natural-frequency quantities (thesis Ch. 3) from solver/include/ringtire/modes.h:
 //   natural_frequencies  omega_n of the chosen orders, sets and branches          [rad/s]
 //   lowest_high_set      the lowest high-set (extensional) natural frequency,
 //                        min over n = 0..n_max of |omega| (Section 3.4.2, docs/errata.md) [rad/s]
@@ -10,8 +10,8 @@
 #include <limits>
 #include <numbers>
 
-#include "solver/modes.h"
-#include "sweeps/quantity.h"
+#include <ringtire/modes.h>
+#include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
 namespace {

@@ -1,4 +1,4 @@
-// The finite contact patch of the direct solver (solver/direct.h, docs/direct-solver.md) as a
+// The finite contact patch of the direct solver (solver/include/ringtire/direct.h, docs/direct-solver.md) as a
 // sweep quantity:
 //   frf_patch  the patch functions per unit road displacement W (down, the sign of W in
 //              Table 7.1) on the frequency grid, complex: free axle Z, X [m/m], Theta_r [rad/m];
@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "solver/direct.h"
+#include <ringtire/direct.h>
 #include "sweeps/direct_options.h"
-#include "sweeps/quantity.h"
+#include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
 namespace {

@@ -1,4 +1,4 @@
-#include "sweeps/spec.h"
+#include <ringtire/sweep/spec.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "solver/params_toml.h"
+#include <ringtire/params.h>
 #include "solver/toml_number.h"
 #include "sweeps/files.h"
 

@@ -1,6 +1,42 @@
-# One GoogleTest executable per tests/*_test.cc; ctest discovers the individual tests.
+# One GoogleTest executable per tests/NAME.cc of this list; ctest discovers the individual tests.
 include(GoogleTest)
-file(GLOB RINGTIRE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+set(RINGTIRE_TESTS
+  bad_input_catalog_test
+  cli_test
+  contact_cli_test
+  contact_test
+  direct_convergence_test
+  direct_damped_test
+  direct_modal_test
+  direct_modes_test
+  direct_patch_test
+  direct_report_test
+  direct_solver_test
+  estimate_test
+  frf_direct_cli_test
+  hardening_test
+  install_test
+  modes_test
+  params_test
+  report_ch5_test
+  report_cli_test
+  report_diff_test
+  report_figures_test
+  report_frf_figures_test
+  report_patch_figure_test
+  report_tables_test
+  sweep_contact_test
+  sweep_direct_test
+  sweep_engine_test
+  sweep_h5py_test
+  sweep_memory_test
+  sweep_mode_shape_test
+  sweep_patch_test
+  sweep_spec_test
+  synthesis_test
+  transfer_cli_test
+  transfer_test
+)
 # The helpers of tests/test_support.h, compiled once for all the test executables.
 add_library(ringtire_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cc)
 target_include_directories(ringtire_test_support PUBLIC ${CMAKE_SOURCE_DIR})
@@ -10,18 +46,24 @@ target_compile_definitions(ringtire_test_support PRIVATE
   RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Tests with a main() of their own, built below instead.
 set(RINGTIRE_OWN_MAIN_TESTS bad_input_catalog_test)
-foreach(src ${RINGTIRE_TEST_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
+foreach(name ${RINGTIRE_TESTS})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
   if(name IN_LIST RINGTIRE_OWN_MAIN_TESTS)
+    continue()
+  endif()
+  # The consumer of the installed package is an ordinary build: it cannot link an instrumented one.
+  if(name STREQUAL "install_test" AND (RINGTIRE_SANITIZE OR RINGTIRE_FUZZ))
     continue()
   endif()
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${name} PRIVATE ringtire_test_support ringtire_reports ringtire_sweeps
-    ringtire_solver GTest::gtest GTest::gtest_main GTest::gmock OpenMP::OpenMP_CXX)
+    ringtire_solver GTest::gtest GTest::gtest_main GTest::gmock OpenMP::OpenMP_CXX
+    tomlplusplus::tomlplusplus)
   target_compile_definitions(${name} PRIVATE
     RINGTIRE_EXE="$<TARGET_FILE:ringtire>"
-    RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    RINGTIRE_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} ringtire)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "solver/contact.h"
+#include <ringtire/contact.h>
 #include "tests/test_support.h"
 
 namespace ringtire {

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "solver/contact.h"
+#include <ringtire/contact.h>
 #include "solver/ring_coefficients.h"
 
 namespace ringtire {

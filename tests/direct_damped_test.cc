@@ -1,5 +1,5 @@
 // The damped direct solver converges to the damped modal sums: the modal extensible ring with the
-// local damping model (solver/transfer.h, DampingModel::local: sidewall dashpots c_w, c_v and the
+// local damping model (solver/include/ringtire/transfer.h, DampingModel::local: sidewall dashpots c_w, c_v and the
 // ring's Kelvin-Voigt beta, diagonal in the order n) against the direct finite-difference solver
 // with the same dashpots in space (DirectDamping), free system and Cases I/II/III (the modal Cases
 // by the generic receptance synthesis of Section 7.4), with the observed order measured from three
@@ -13,9 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "solver/direct.h"
-#include "solver/synthesis.h"
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/direct.h>
+#include <ringtire/synthesis.h>
+#include <ringtire/transfer.h>
 #include "tests/direct_reference.h"
 
 namespace ringtire {

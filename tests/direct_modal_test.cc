@@ -1,6 +1,6 @@
 // The two solvers agree: the direct (finite-difference, UMFPACK) functions against the modal
-// n-series of the extensible ring (solver/transfer.h, tail-corrected), free system and Cases
-// I/II/III by the generic receptance synthesis (solver/synthesis.h), on the bohm preset and a random
+// n-series of the extensible ring (solver/include/ringtire/transfer.h, tail-corrected), free system and Cases
+// I/II/III by the generic receptance synthesis (solver/include/ringtire/synthesis.h), on the bohm preset and a random
 // parameter set. Undamped (lambda = 0): the modal solver's damping models act per order n, which no
 // spatially local damping reproduces.
 //
@@ -18,9 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "solver/direct.h"
-#include "solver/synthesis.h"
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/direct.h>
+#include <ringtire/synthesis.h>
+#include <ringtire/transfer.h>
 #include "tests/direct_reference.h"
 
 namespace ringtire {

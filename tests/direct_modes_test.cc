@@ -1,5 +1,5 @@
 // The direct solver's undamped resonances (the zeros of its determinant) are the natural
-// frequencies of `ringtire modes` (solver/modes.h, Ch. 3) for the extensible ring, fixed and free
+// frequencies of `ringtire modes` (solver/include/ringtire/modes.h, Ch. 3) for the extensible ring, fixed and free
 // wheel, in the non-rotating definition (Eq. 3.24).
 
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "solver/direct.h"
-#include "solver/modes.h"
+#include <ringtire/direct.h>
+#include <ringtire/modes.h>
 
 namespace ringtire {
 namespace {

@@ -1,7 +1,7 @@
 // The finite contact patch of the direct solver (tread springs k2 over [phi_f, phi_r], Ch. 5):
 // its static vertical stiffness against an independent static solve (Fourier flexibility of the
 // fixed-wheel extensible ring with the tread springs collocated at Gauss points,
-// patch_static_fz_fourier of solver/direct_report.h), and its limit
+// patch_static_fz_fourier of reports/direct_report.h), and its limit
 // to the point-contact Case I/II functions as the patch shrinks with a stiff tread.
 
 #include <gtest/gtest.h>
@@ -14,8 +14,8 @@
 
 #include <Eigen/Dense>
 
-#include "solver/direct.h"
-#include "solver/direct_report.h"
+#include <ringtire/direct.h>
+#include "reports/direct_report.h"
 #include "solver/ring_coefficients.h"
 
 namespace ringtire {

@@ -19,7 +19,7 @@
 
 #include <Eigen/Dense>
 
-#include "solver/direct.h"
+#include <ringtire/direct.h>
 #include "solver/ring_coefficients.h"
 
 namespace ringtire::test {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/direct_report.h"
+#include "reports/direct_report.h"
 
 namespace ringtire {
 namespace {

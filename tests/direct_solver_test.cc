@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "solver/direct.h"
+#include <ringtire/direct.h>
 
 namespace ringtire {
 namespace {

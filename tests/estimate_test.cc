@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "solver/estimate.h"
-#include "solver/modes.h"
+#include <ringtire/estimate.h>
+#include <ringtire/modes.h>
 #include "tests/test_support.h"
 
 namespace ringtire {

@@ -20,9 +20,9 @@
 #include <unistd.h>
 
 #include "solver/toml_number.h"
-#include "sweeps/design.h"
-#include "sweeps/output.h"
-#include "sweeps/spec.h"
+#include <ringtire/sweep/design.h>
+#include <ringtire/sweep/output.h>
+#include <ringtire/sweep/spec.h>
 #include "tests/test_support.h"
 
 extern char** environ;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/modes.h"
+#include <ringtire/modes.h>
 #include "solver/ring_coefficients.h"
 #include "tests/test_support.h"
 

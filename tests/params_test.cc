@@ -5,8 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "solver/params.h"
-#include "solver/params_toml.h"
+#include <ringtire/params.h>
 #include "tests/test_support.h"
 
 namespace ringtire {

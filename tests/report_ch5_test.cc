@@ -1,14 +1,14 @@
 // The Chapter 5 figures take their data from the sweep engine: every computed figure of the
 // chapter declares engine sweeps that parse and build as `ringtire sweep` specs, and the figure
-// tables equal solver/contact.h called directly (a second path to the same numbers).
+// tables equal solver/include/ringtire/contact.h called directly (a second path to the same numbers).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "reports/figure.h"
-#include "solver/contact.h"
-#include "sweeps/quantity.h"
+#include <ringtire/contact.h>
+#include <ringtire/sweep/quantity.h>
 
 namespace ringtire::report {
 namespace {

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "reports/diff.h"
-#include "solver/params.h"
+#include <ringtire/params.h>
 #include "tests/test_support.h"
 
 namespace ringtire::report {

@@ -12,8 +12,8 @@
 #include "reports/report.h"
 #include "reports/tables.h"
 #include "reports/thesis_tables.h"
-#include "solver/synthesis.h"
-#include "solver/transfer.h"
+#include <ringtire/synthesis.h>
+#include <ringtire/transfer.h>
 
 namespace ringtire::report {
 namespace {

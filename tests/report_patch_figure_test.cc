@@ -10,7 +10,7 @@
 #include <string>
 
 #include "reports/figure.h"
-#include "solver/direct.h"
+#include <ringtire/direct.h>
 
 namespace ringtire::report {
 namespace {

@@ -1,5 +1,5 @@
 // The contact sweep quantities (sweeps/quantity_contact.cc): contact_profile and
-// contact_amplitudes reproduce solver/contact.h called directly, bitwise, at every sweep point;
+// contact_amplitudes reproduce solver/include/ringtire/contact.h called directly, bitwise, at every sweep point;
 // their grids, layouts and failures behave as docs/sweeps.md says; the example specs run.
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <numbers>
 #include <sstream>
 
-#include "solver/contact.h"
-#include "sweeps/memory.h"
-#include "sweeps/quantity.h"
-#include "sweeps/spec.h"
+#include <ringtire/contact.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/quantity.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::sweeps {
 namespace {

@@ -1,4 +1,4 @@
-// The sweep engine's frf quantity with solver = "direct": the values of solver/direct.h called
+// The sweep engine's frf quantity with solver = "direct": the values of solver/include/ringtire/direct.h called
 // directly (same model, same grid), a singular point as a status, and clear errors for the
 // options that the direct solver does not take.
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "solver/direct.h"
-#include "sweeps/memory.h"
-#include "sweeps/spec.h"
+#include <ringtire/direct.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::sweeps {
 namespace {

@@ -18,12 +18,13 @@
 #include <thread>
 #include <unistd.h>
 
-#include "solver/contact.h"
-#include "solver/modes.h"
-#include "solver/transfer.h"
-#include "sweeps/engine.h"
-#include "sweeps/output.h"
-#include "sweeps/spec.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/contact.h>
+#include <ringtire/modes.h>
+#include <ringtire/transfer.h>
+#include <ringtire/sweep/engine.h>
+#include <ringtire/sweep/output.h>
+#include <ringtire/sweep/spec.h>
 #include "tests/test_support.h"
 
 namespace ringtire::sweeps {

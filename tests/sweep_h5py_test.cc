@@ -9,7 +9,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "sweeps/output.h"
+#include <ringtire/sweep/output.h>
 #include "tests/test_support.h"
 
 namespace ringtire::sweeps {

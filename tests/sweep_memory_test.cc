@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver/modes.h"
-#include "sweeps/memory.h"
-#include "sweeps/output.h"
-#include "sweeps/spec.h"
+#include <ringtire/modes.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/output.h>
+#include <ringtire/sweep/spec.h>
 #include "tests/test_support.h"
 
 namespace ringtire::sweeps {

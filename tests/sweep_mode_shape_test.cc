@@ -1,4 +1,4 @@
-// The mode_shape sweep quantity against solver/modes.h called directly, and the Ch. 3 report
+// The mode_shape sweep quantity against solver/include/ringtire/modes.h called directly, and the Ch. 3 report
 // figures against `ringtire sweep` runs of the same specs.
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 
 #include "reports/figure.h"
 #include "reports/report.h"
-#include "solver/modes.h"
-#include "sweeps/memory.h"
-#include "sweeps/output.h"
-#include "sweeps/spec.h"
+#include <ringtire/modes.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/output.h>
+#include <ringtire/sweep/spec.h>
 #include "tests/test_support.h"
 
 namespace ringtire {

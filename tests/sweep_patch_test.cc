@@ -1,4 +1,4 @@
-// The sweep engine's frf_patch quantity: the finite-patch functions of solver/direct.h called
+// The sweep engine's frf_patch quantity: the finite-patch functions of solver/include/ringtire/direct.h called
 // directly (same model, same patch, same grid), a singular system as a status, and clear errors
 // naming key and line for bad options.
 #include <gtest/gtest.h>
@@ -12,9 +12,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/direct.h"
-#include "sweeps/memory.h"
-#include "sweeps/spec.h"
+#include <ringtire/direct.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::sweeps {
 namespace {

@@ -8,11 +8,11 @@
 #include <numbers>
 #include <set>
 
-#include "sweeps/design.h"
-#include "sweeps/engine.h"
+#include <ringtire/sweep/design.h>
+#include <ringtire/sweep/engine.h>
 #include "sweeps/peaks.h"
-#include "sweeps/quantity.h"
-#include "sweeps/spec.h"
+#include <ringtire/sweep/quantity.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::sweeps {
 namespace {

@@ -1,6 +1,7 @@
 // Receptance synthesis of Ch. 7: the generic partitioned solve against the closed forms
 // (7.15)-(7.22), and the resonance/antiresonance statements of Section 7.5.
-#include "solver/synthesis.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/synthesis.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "solver/transfer.h"
+#include <ringtire/transfer.h>
 
 namespace ringtire {
 namespace {

@@ -6,7 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/transfer.h>
 #include "tests/test_support.h"
 
 namespace ringtire {

@@ -2,7 +2,8 @@
 // assembly sum, the identities of Section 6.5, the poles against Table 3.2, the truncation and its
 // tail correction against long sums, the extensible ring against its in-extensible limit, the two
 // damping models against the rigid-body limit.
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/transfer.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 #include <functional>
 #include <numbers>
 
-#include "solver/modes.h"
+#include <ringtire/modes.h>
 #include "tests/test_support.h"
 
 namespace ringtire {

@@ -1,4 +1,4 @@
-# Fuzz harnesses of the input parsers: one tests/fuzz/fuzz_NAME.cc per target, each defining
+# Fuzz harnesses of the input parsers: one tests/fuzz/NAME.cc per target of the list below, each defining
 # LLVMFuzzerTestOneInput. Two ways to build them:
 #
 #   RINGTIRE_FUZZ=ON (Clang; scripts/fuzz.sh): the libFuzzer executables fuzz_NAME, every library
@@ -6,7 +6,14 @@
 #   any other build with testing: fuzz_NAME_replay, the harness with replay_main.cc, which ctest
 #     (label fuzz-replay) runs over the seeds corpus/fuzz_NAME/ and the kept findings
 #     regressions/fuzz_NAME/, so that every found input stays a regression test.
-file(GLOB RINGTIRE_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cc)
+set(RINGTIRE_FUZZ_TARGETS
+  fuzz_freq_grid
+  fuzz_measured
+  fuzz_params_toml
+  fuzz_report_diff_csv
+  fuzz_sweep_merge
+  fuzz_sweep_spec
+)
 # A folder of found inputs appears with the first finding of a target: globbed so that ctest
 # picks it up without an edit here.
 file(GLOB RINGTIRE_FUZZ_REGRESSION_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS
@@ -17,8 +24,8 @@ set(RINGTIRE_FUZZ_EXTRA_SEEDS_fuzz_sweep_spec ${CMAKE_SOURCE_DIR}/sweeps/example
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 
 set(RINGTIRE_FUZZ_HARNESSES "")
-foreach(src ${RINGTIRE_FUZZ_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
+foreach(name ${RINGTIRE_FUZZ_TARGETS})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
   if(RINGTIRE_FUZZ)
     set(exe ${name})
     add_executable(${exe} ${src})
@@ -40,7 +47,7 @@ foreach(src ${RINGTIRE_FUZZ_SOURCES})
   target_include_directories(${exe} SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   target_compile_definitions(${exe} PRIVATE ${HDF5_DEFINITIONS})
   target_link_libraries(${exe} PRIVATE ringtire_cli_parsers ringtire_reports ringtire_sweeps
-    ringtire_solver ${HDF5_LIBRARIES})
+    ringtire_solver ${HDF5_LIBRARIES} tomlplusplus::tomlplusplus)
 endforeach()
 
 if(RINGTIRE_FUZZ)

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cli/parsers.h"
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli/parsers.h"
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace {
 void check(const std::vector<ringtire::MeasuredFrequency>& modes) {

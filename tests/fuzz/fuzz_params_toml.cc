@@ -1,10 +1,9 @@
-// Fuzz target: parameter files (solver/params_toml.h) on top of the preset "bohm". The one
+// Fuzz target: parameter files (solver/include/ringtire/params.h) on top of the preset "bohm". The one
 // accepted way to refuse an input is InputError; anything else is a finding.
 #include <cstdint>
 #include <string_view>
 
-#include "solver/params.h"
-#include "solver/params_toml.h"
+#include <ringtire/params.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const ringtire::TireParams base = ringtire::preset("bohm");

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "reports/diff.h"
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);

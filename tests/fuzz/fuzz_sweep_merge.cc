@@ -1,7 +1,7 @@
 // Fuzz target: the shard validation of `ringtire sweep-merge` (sweeps::merge_hdf5).
 //
 // Structure-aware: the input does not hold HDF5 bytes but drives a builder that writes 1-3 valid
-// HDF5 files with the layout of sweeps/output.h through the HDF5 C++ API, each attribute, group
+// HDF5 files with the layout of sweeps/include/ringtire/sweep/output.h through the HDF5 C++ API, each attribute, group
 // and dataset either as `ringtire sweep --shard K/N` writes it or changed (missing, another type,
 // shape, rank, layout or name, a fuzzed value, an extra object). Every file is a valid HDF5 file,
 // so what is tested is our validation of shard files, not libhdf5's decoder of corrupt bytes (it
@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "solver/params.h"
-#include "sweeps/output.h"
+#include <ringtire/params.h>
+#include <ringtire/sweep/output.h>
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Fuzz target: sweep specifications (sweeps/spec.h) and the plan built from them (sweeps/engine.h:
+// Fuzz target: sweep specifications (sweeps/include/ringtire/sweep/spec.h) and the plan built from them (sweeps/include/ringtire/sweep/engine.h:
 // the design counted against its size limit, every quantity built, the design's extreme points
 // validated). The one accepted way to refuse an input is InputError; anything else (another
 // exception, a sanitizer report, a timeout, running out of memory) is a finding. Seeds:
@@ -15,9 +15,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "solver/params.h"
-#include "sweeps/engine.h"
-#include "sweeps/spec.h"
+#include <ringtire/params.h>
+#include <ringtire/sweep/engine.h>
+#include <ringtire/sweep/spec.h>
 
 namespace {
 

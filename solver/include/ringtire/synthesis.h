@@ -13,9 +13,12 @@
 
 #include <array>
 
-#include "solver/transfer.h"
+#include <ringtire/transfer.h>
 
 namespace ringtire {
+
+/// The eight functions of the constrained cases, Eqs. (7.15)-(7.22).
+enum class CaseFunction { Ha1, Ha2, Hb1, Hb2, Hb3, Hg1, Hg2, Hg3 };
 
 /// What is prescribed at a DOF: its displacement (a boundary DOF: constraint or displacement
 /// input) or its force (a remainder DOF: free, or a force input).

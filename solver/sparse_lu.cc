@@ -1,4 +1,4 @@
-#include "solver/direct_umfpack.h"
+#include <ringtire/detail/sparse_lu.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sweeps/engine.h"
+#include <ringtire/sweep/engine.h>
 
 namespace ringtire::sweeps {
 

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "sweeps/engine.h"
+#include <ringtire/sweep/engine.h>
 
 namespace ringtire::sweeps {
 

@@ -17,7 +17,7 @@
 //   * damping: sidewall dampers c_w, c_v in parallel with kw, kv acting on the relative
 //     (sidewall) deformation, and Kelvin-Voigt damping beta of the ring's bending and extension,
 //     both with the material rate D (DirectDamping): the spatial form of the modal solver's
-//     local damping model (solver/transfer.h, DampingModel::local).
+//     local damping model (solver/include/ringtire/transfer.h, DampingModel::local).
 // Constraints are imposed directly by eliminating fixed DOFs (Table 7.1 cases); a finite contact
 // patch adds tread springs k2 (Chapter 5) between the ring and a moving road.
 
@@ -30,8 +30,8 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/direct_umfpack.h"
-#include "solver/params.h"
+#include <ringtire/detail/sparse_lu.h>
+#include <ringtire/params.h>
 
 namespace ringtire {
 
@@ -45,7 +45,7 @@ struct DirectDamping {
 
 /// The damping of a dimensionless lambda: each sidewall damper is 2 lambda times the critical
 /// damping of the ring's n = 1 translation on that spring, c_w = 2 lambda sqrt(rhoA kw),
-/// c_v = 2 lambda sqrt(rhoA kv) (local_dampers of solver/transfer.h); no ring-internal damping
+/// c_v = 2 lambda sqrt(rhoA kv) (local_dampers of solver/include/ringtire/transfer.h); no ring-internal damping
 /// (beta = 0). With the same beta it is the spatial form of the modal solver's local damping
 /// model (DampingModel::local, FrfOptions::ring_damping_s), which it converges to at order 2
 /// (tests/direct_damped_test.cc).
@@ -87,7 +87,7 @@ struct ContactPatch {
   void validate() const;
 };
 
-/// `--contact-patch auto`: the edges of the rolling-contact solution (Chapter 5, solver/contact.h)
+/// `--contact-patch auto`: the edges of the rolling-contact solution (Chapter 5, solver/include/ringtire/contact.h)
 /// at deflection d0 and speed Omega, with the tread k2 = kt = p.k2, tangential tread tied. Throws
 /// InputError naming d0 when the contact iterations do not converge.
 ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad_s, double d0_m);

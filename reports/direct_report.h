@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/direct.h"
+#include <ringtire/direct.h>
 
 namespace ringtire {
 

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "sweeps/design.h"
-#include "sweeps/spec.h"
+#include <ringtire/sweep/design.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::sweeps {
 

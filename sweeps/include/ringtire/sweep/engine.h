@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "sweeps/design.h"
-#include "sweeps/quantity.h"
-#include "sweeps/spec.h"
+#include <ringtire/sweep/design.h>
+#include <ringtire/sweep/quantity.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::sweeps {
 

@@ -18,7 +18,7 @@
 
 #include <Eigen/Dense>
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire {
 

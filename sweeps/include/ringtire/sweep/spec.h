@@ -22,7 +22,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire::sweeps {
 

@@ -25,7 +25,7 @@
 
 #include <Eigen/Dense>
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire {
 

@@ -14,7 +14,7 @@
 #include <span>
 #include <vector>
 
-#include "sweeps/spec.h"
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::sweeps {
 

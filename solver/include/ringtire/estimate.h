@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "solver/params.h"
+#include <ringtire/params.h>
 
 namespace ringtire {
 

@@ -3,7 +3,7 @@
 // model switches shared by all solvers. SI units throughout; field names are the thesis symbols.
 //
 // Layers (as in Chrono's tire models): this header holds the parameter type and its validation,
-// presets.cc the concrete tires, params_toml.cc the loader. Every key that a parameter file, a
+// presets.cc the concrete tires, params_toml.cc the loader of parameter files. Every key that a parameter file, a
 // --set override or a sweep axis may name is listed once in param_table().
 
 #include <span>
@@ -111,5 +111,21 @@ RingType parse_ring_type(std::string_view s);
 WheelType parse_wheel_type(std::string_view s);
 PressureTerm parse_pressure_term(std::string_view s);
 Frame parse_frame(std::string_view s);
+
+// ---- parameter files ----------------------------------------------------------------------------
+
+/// Parses a parameter file's TOML text: flat `KEY = VALUE` pairs with the keys of param_table(),
+/// optionally `preset = "NAME"` as the starting point instead of `base`.
+///
+///   # pirelli-light with a softer sidewall
+///   preset = "pirelli-light"
+///   kw = 1.0e6      # N/m^2
+///   lambda = 0.03
+///
+/// Parsing only: the caller reads the file. `source_name` (a file path) prefixes every error with
+/// "FILE:LINE:". Unknown keys, non-numeric values and out-of-range values throw InputError naming
+/// key, value, unit and range.
+TireParams parse_params_toml(std::string_view text, std::string_view source_name,
+                             const TireParams& base);
 
 }  // namespace ringtire

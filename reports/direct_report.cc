@@ -1,4 +1,4 @@
-#include "solver/direct_report.h"
+#include "reports/direct_report.h"
 
 #include <cmath>
 #include <limits>
@@ -8,8 +8,9 @@
 #include <Eigen/Dense>
 
 #include "solver/ring_coefficients.h"
-#include "solver/synthesis.h"
-#include "solver/transfer.h"
+#include <ringtire/frf_functions.h>
+#include <ringtire/synthesis.h>
+#include <ringtire/transfer.h>
 
 namespace ringtire {
 namespace {
