@@ -68,6 +68,11 @@ add_subdirectory(cli)
 add_subdirectory(bench)  # benchmarks: built, never run by ctest
 
 include(CTest)
+# import ringtire. Not in the instrumented builds: a sanitizer runtime cannot be loaded into the
+# Python interpreter after its start.
+if(NOT RINGTIRE_SANITIZE AND NOT RINGTIRE_FUZZ)
+  add_subdirectory(python)
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

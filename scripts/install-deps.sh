@@ -16,6 +16,9 @@ packages=(
   libkainjow-mustache-dev    # HTML report templates
   chromium libxml2-utils     # headless browser and xmllint for the check of the HTML report
   python3-h5py               # the test that h5py reads sweep output (the users' reader)
+  pybind11-dev python3-dev   # the Python module (import ringtire)
+  python3-numpy python3-pytest  # its arrays and its tests
+  python3-matplotlib         # the plotting example of docs/python.md
   clang                      # the fuzz build (scripts/fuzz.sh): Clang 14 with libFuzzer
   libclang-rt-14-dev         # its runtimes: libFuzzer, AddressSanitizer, UBSan
   libomp-14-dev              # OpenMP for Clang (OpenMP::OpenMP_CXX in the fuzz build)
