@@ -20,7 +20,6 @@ namespace ringtire::cli {
 namespace {
 
 constexpr int kMaxOrder = 2000;
-constexpr double kMaxSpeedRadS = 1e4;
 
 struct ModesSettings {
   ModeOptions opt;
@@ -216,13 +215,7 @@ int run_modes(const std::vector<std::string>& args) {
                      std::to_string(kMaxOrder));
   }
   s.speeds = parse_number_list(vm["speed"].as<std::string>(), "--speed");
-  for (double v : s.speeds) {
-    if (std::abs(v) > kMaxSpeedRadS) {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "--speed %g rad/s is out of range: allowed -1e4..1e4 rad/s", v);
-      throw InputError(buf);
-    }
-  }
+  for (double v : s.speeds) check_Omega(v);
   s.sidewall = vm["sidewall-correction"].as<bool>();
   TireParams p = s.sidewall ? with_sidewall_correction(common.params) : common.params;
 

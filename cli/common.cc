@@ -103,20 +103,35 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   return text;
 }
 
+std::string cli_error_text(const InputError& e) {
+  // parameter key of the library -> the flag that sets it
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"Omega", "--speed"},      {"modes", "--modes"},
+      {"points", "--points"},    {"damping_model", "--damping-model"},
+      {"ring_damping", "--ring-damping"}, {"quantity", "--quantity"},
+      {"functions", "--functions"}, {"tol", "--tol"},
+      {"set", "--set"}};
+  for (const auto& [key, flag] : kFlags) {
+    if (e.parameter() == key) return std::string(flag) + ": " + e.what();
+  }
+  return e.what();
+}
+
 CommonOptions read_common_options(const po::variables_map& vm) {
   CommonOptions c;
   c.preset_name = vm["preset"].as<std::string>();
-  c.params = preset(c.preset_name);
+  ParamSource source;
+  source.preset = c.preset_name;
   if (vm.count("params")) {
     c.params_file = vm["params"].as<std::string>();
-    c.params = parse_params_toml(read_text_file(c.params_file, "parameter file"), c.params_file,
-                                 c.params);
+    source.file_text = read_text_file(c.params_file, "parameter file");
+    source.file_name = c.params_file;
   }
   if (vm.count("set")) {
     c.overrides = vm["set"].as<std::vector<std::string>>();
-    for (const auto& s : c.overrides) set_param_assignment(c.params, s);
+    for (const auto& s : c.overrides) source.overrides.push_back(parse_param_assignment(s));
   }
-  c.params.validate();
+  c.params = build_params(source);
   const std::string fmt = vm["format"].as<std::string>();
   if (fmt == "table") {
     c.format = Format::table;

@@ -46,6 +46,10 @@ PressureTerm read_pressure_term(const po::variables_map& vm);
 /// Builds the parameters (preset, file, --set) and the output settings; validates everything.
 CommonOptions read_common_options(const po::variables_map& vm);
 
+/// An input error as the command line says it: the library names its parameters ("Omega", "modes"),
+/// the CLI's user typed a flag, so "--speed: " goes before the message of parameter Omega.
+std::string cli_error_text(const InputError& e);
+
 /// Reads a whole file; InputError naming the file when it cannot be read.
 std::string read_text_file(const std::string& path, const std::string& what);
 

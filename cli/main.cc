@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/common.h"
 #include "ringtire/version.h"
 #include <ringtire/params.h>
 #include "sweeps/files.h"
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
     ringtire::files::flush_stdout();  // a full disk or a closed pipe is a failure, not exit 0
     return code;
   } catch (const ringtire::InputError& e) {
-    std::cerr << "ringtire " << name << ": error: " << e.what() << "\n";
+    std::cerr << "ringtire " << name << ": error: " << cli_error_text(e) << "\n";
     return 2;
   } catch (const boost::program_options::error& e) {
     std::cerr << "ringtire " << name << ": error: " << e.what() << " (see ringtire " << name

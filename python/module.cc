@@ -256,10 +256,13 @@ PYBIND11_MODULE(_ringtire, m) {
   m.def("preset", [](const std::string& name) { return preset(name); }, py::arg("name"),
         "A named tire: 'bohm' (Table 3.1), 'pirelli-heavy', 'pirelli-light' (Tables 8.2/8.3), ...");
   m.def("preset_names", &preset_names, "The names preset() accepts.");
-  m.def("_parse_params_toml",
-        [](const std::string& text, const std::string& source, const TireParams& base) {
-          return parse_params_toml(text, source, base);
-        });
+  m.def(
+      "_build_params",
+      [](const std::string& preset_name, const std::string& file_text,
+         const std::string& file_name, const std::vector<ParamOverride>& overrides) {
+        return build_params(ParamSource{preset_name, file_text, file_name, overrides});
+      },
+      py::arg("preset"), py::arg("file_text"), py::arg("file_name"), py::arg("overrides"));
   m.def("param_info", [] {
     py::list l;
     for (const ParamInfo& info : param_table()) {

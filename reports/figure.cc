@@ -44,10 +44,10 @@ sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
 
 TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& extra) {
   if (!f.engine_sweeps.empty()) return figure_sweep_spec(f, 0, extra).base;
-  TireParams p = preset(f.preset);
-  for (const auto& [k, v] : extra) set_param(p, k, v);
-  p.validate();
-  return p;
+  ParamSource source;
+  source.preset = f.preset;
+  source.overrides = extra;
+  return build_params(source);
 }
 
 FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads) {

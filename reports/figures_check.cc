@@ -393,9 +393,9 @@ void add_independent_check_figures(std::vector<FigureSpec>& out) {
 // ---- table X.1: convergence of the direct solver -------------------------------------------------
 
 ReportTable independent_check_table(const std::vector<Assignment>& extra) {
-  TireParams p = preset("bohm");
-  for (const auto& [k, v] : extra) set_param(p, k, v);
-  p.validate();
+  ParamSource source;  // the default tire, preset bohm
+  source.overrides = extra;
+  const TireParams p = build_params(source);
   const std::vector<int> grids{180, 360, 720};
   const std::vector<double> omegas{150.0, 420.0};
   const std::vector<std::string> fns{"H11", "H12", "H22", "Ha1", "Ha2", "Hb1", "Hb2", "Hb3",

@@ -99,11 +99,11 @@ std::vector<SweepColumn> sweep_columns(const SweepSpec& spec) {
 }
 
 TireParams sweep_base(const SweepSpec& spec, const std::vector<Assignment>& extra) {
-  TireParams p = preset(spec.preset);
-  for (const auto& [k, v] : spec.overrides) set_param(p, k, v);
-  for (const auto& [k, v] : extra) set_param(p, k, v);
-  p.validate();
-  return p;
+  ParamSource source;
+  source.preset = spec.preset;
+  source.overrides = spec.overrides;
+  source.overrides.insert(source.overrides.end(), extra.begin(), extra.end());
+  return build_params(source);
 }
 
 std::vector<std::string> engine_toml(const SweepSpec& spec) {

@@ -177,8 +177,7 @@ ReportTable table_8_5_8_6(const std::vector<Assignment>& extra, bool corrected) 
 }  // namespace
 
 EstimateResult pirelli_estimate(const std::vector<Assignment>& extra) {
-  TireParams p = preset("pirelli-heavy");
-  for (const auto& [k, v] : extra) set_param(p, k, v);
+  const TireParams p = build_params({"pirelli-heavy", "", "", extra});
   const auto& m = thesis::table_8_1();
   // Section 8.2.3: the zeroth, fifth and sixth fixed-wheel frequencies
   const std::vector<MeasuredFrequency> measured = {
@@ -188,8 +187,7 @@ EstimateResult pirelli_estimate(const std::vector<Assignment>& extra) {
 
 TireParams pirelli_estimated(const std::string& preset_name,
                              const std::vector<Assignment>& extra) {
-  TireParams p = preset(preset_name);
-  for (const auto& [k, v] : extra) set_param(p, k, v);
+  TireParams p = build_params({preset_name, "", "", extra});
   const EstimateResult e = pirelli_estimate(extra);
   p.EI = e.EI;
   p.kw = e.kw;

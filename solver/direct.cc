@@ -129,10 +129,7 @@ void DirectOptions::validate() const {
     throw InputError("option 'order' (finite-difference order) = " + std::to_string(order) +
                      " is invalid: allowed 2 or 4");
   }
-  if (!std::isfinite(Omega_rad_s) || std::abs(Omega_rad_s) > 1e4) {
-    throw InputError("option 'speed' (Omega) = " + num(Omega_rad_s) +
-                     " rad/s is out of range: allowed [-1e4, 1e4] rad/s");
-  }
+  check_Omega(Omega_rad_s);
   const auto check_damping = [](const char* key, double v, const char* unit) {
     if (!std::isfinite(v) || v < 0.0) {
       throw InputError(std::string("damping '") + key + "' = " + num(v) + " " + unit +

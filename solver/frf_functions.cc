@@ -183,12 +183,12 @@ std::vector<const FunctionInfo*> resolve_functions(const std::vector<std::string
         if (!valid.empty()) valid += ' ';
         valid += g.name;
       }
-      throw InputError("--functions: unknown function '" + name + "'; valid names: " + valid);
+      throw InputError("functions", "unknown function '" + name + "'; valid names: " + valid);
     }
     if (f->kind != FunctionKind::free_t && !options.at_contact_point()) {
-      throw InputError("--functions: '" + name +
-                       "' is defined at the contact point (phi = phi0 = -90 deg); with --points "
-                       "use the T names (T11 ... T55)");
+      throw InputError("functions", "'" + name +
+                                        "' is defined at the contact point (phi = phi0 = -90 "
+                                        "deg); at other points use the T names (T11 ... T55)");
     }
     out.push_back(f);
   }
@@ -246,8 +246,8 @@ cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_ra
 int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omegas,
                  double rel_tol) {
   if (!(rel_tol > 0.0) || rel_tol > 0.1) {
-    throw InputError("--tol (relative accuracy) = " + num(rel_tol) +
-                     " is out of range: allowed (0, 0.1]");
+    throw InputError("tol", "tol (relative accuracy) = " + num(rel_tol) +
+                                " is out of range: allowed (0, 0.1]");
   }
   std::vector<const FunctionInfo*> fns;
   for (const auto& f : function_table()) {
@@ -285,8 +285,8 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
     if (ok) return N;
     prev = next;
   }
-  throw InputError("--tol " + num(rel_tol) +
-                   " is not reached with N <= " + std::to_string(kMaxModes) + " modes");
+  throw InputError("tol", "tol (relative accuracy) = " + num(rel_tol) +
+                              " is not reached with N <= " + std::to_string(kMaxModes) + " modes");
 }
 
 }  // namespace ringtire

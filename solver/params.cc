@@ -80,11 +80,11 @@ void set_param(TireParams& p, std::string_view key, double value) {
   p.*(info->field) = value;
 }
 
-void set_param_assignment(TireParams& p, std::string_view assignment) {
+ParamOverride parse_param_assignment(std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0) {
-    throw InputError("--set expects KEY=VALUE, got '" + std::string(assignment) +
-                     "'; valid keys: " + param_keys_list());
+    throw InputError("set", "a parameter override expects KEY=VALUE, got '" +
+                                std::string(assignment) + "'; valid keys: " + param_keys_list());
   }
   const std::string key(assignment.substr(0, eq));
   const std::string text(assignment.substr(eq + 1));
@@ -100,7 +100,33 @@ void set_param_assignment(TireParams& p, std::string_view assignment) {
     throw InputError("parameter '" + key + "': '" + text + "' is not a number (unit " +
                      info->unit + ", allowed " + param_range_text(*info) + ")");
   }
+  return {key, value};
+}
+
+void set_param_assignment(TireParams& p, std::string_view assignment) {
+  const auto [key, value] = parse_param_assignment(assignment);
   set_param(p, key, value);
+}
+
+void check_Omega(double Omega_rad_s) {
+  if (!std::isfinite(Omega_rad_s) || std::abs(Omega_rad_s) > kMaxAbsOmega_rad_s) {
+    std::ostringstream os;
+    os.precision(12);
+    static_assert(kMaxAbsOmega_rad_s == 1e4, "the message below states the bound");
+    os << "Omega (rotating speed) = " << Omega_rad_s
+       << " rad/s is out of range: allowed [-1e4, 1e4] rad/s";
+    throw InputError("Omega", os.str());
+  }
+}
+
+TireParams build_params(const ParamSource& source) {
+  TireParams p = preset(source.preset);
+  if (!source.file_text.empty() || !source.file_name.empty()) {
+    p = parse_params_toml(source.file_text, source.file_name, p);
+  }
+  for (const auto& [key, value] : source.overrides) set_param(p, key, value);
+  p.validate();
+  return p;
 }
 
 double get_param(const TireParams& p, std::string_view key) {

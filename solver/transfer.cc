@@ -62,40 +62,39 @@ DampingModel parse_damping_model(std::string_view s) {
   if (s == "thesis") return DampingModel::thesis;
   if (s == "relative") return DampingModel::relative;
   if (s == "local") return DampingModel::local;
-  throw InputError("--damping-model '" + std::string(s) +
-                   "' is not one of: thesis, relative, local");
+  throw InputError("damping_model", "damping model '" + std::string(s) +
+                                        "' is not one of: thesis, relative, local");
 }
 Quantity parse_quantity(std::string_view s) {
   if (s == "receptance") return Quantity::receptance;
   if (s == "mobility") return Quantity::mobility;
   if (s == "accelerance") return Quantity::accelerance;
-  throw InputError("--quantity '" + std::string(s) +
-                   "' is not one of: receptance, mobility, accelerance");
+  throw InputError("quantity", "quantity '" + std::string(s) +
+                                   "' is not one of: receptance, mobility, accelerance");
 }
 
 void FrfOptions::validate() const {
-  if (!std::isfinite(Omega_rad_s) || std::abs(Omega_rad_s) > 1e4) {
-    throw InputError("--speed (rotating speed Omega) = " + num(Omega_rad_s) +
-                     " rad/s is out of range: allowed [-10000, 10000] rad/s");
-  }
+  check_Omega(Omega_rad_s);
   if (modes < 1 || modes > kMaxModes) {
-    throw InputError("--modes (highest order N) = " + std::to_string(modes) +
-                     " is out of range: allowed [1, " + std::to_string(kMaxModes) + "]");
+    throw InputError("modes", "modes (highest order N) = " + std::to_string(modes) +
+                                  " is out of range: allowed [1, " + std::to_string(kMaxModes) + "]");
   }
   if (!std::isfinite(phi_rad) || !std::isfinite(phi0_rad)) {
-    throw InputError("--points: the angles phi, phi0 must be finite (degrees)");
+    throw InputError("points", "points: the angles phi, phi0 must be finite (degrees)");
   }
   if (damping == DampingModel::local && ring != RingType::extensible) {
-    throw InputError("--damping-model local (dashpots local in space) applies to the extensible "
-                     "ring only: use --ring extensible");
+    throw InputError("damping_model",
+                     "damping model local (dashpots local in space) applies to the extensible "
+                     "ring only (ring = extensible)");
   }
   if (!std::isfinite(ring_damping_s) || ring_damping_s < 0.0 || ring_damping_s > 1.0) {
-    throw InputError("ring damping beta (Kelvin-Voigt time constant) = " + num(ring_damping_s) +
-                     " s is out of range: allowed [0, 1] s");
+    throw InputError("ring_damping", "ring damping beta (Kelvin-Voigt time constant) = " +
+                                         num(ring_damping_s) +
+                                         " s is out of range: allowed [0, 1] s");
   }
   if (ring_damping_s > 0.0 && damping != DampingModel::local) {
-    throw InputError("ring damping beta = " + num(ring_damping_s) +
-                     " s applies to --damping-model local only");
+    throw InputError("ring_damping", "ring damping beta = " + num(ring_damping_s) +
+                                         " s applies to damping model local only");
   }
 }
 
@@ -569,7 +568,8 @@ ModalMatrices modal_matrices(const TireParams& p, PressureTerm pressure, Frame f
   stiffness(mm.K, c, w);
   const double lam = p.lambda;
   if (damping == DampingModel::local) {
-    throw InputError("--damping-model local applies to the extensible ring only (the modal "
+    throw InputError("damping_model",
+                     "damping model local applies to the extensible ring only (the modal "
                      "matrices of Eq. 4.3 are the in-extensible ring's)");
   }
   if (damping == DampingModel::thesis) {

@@ -219,10 +219,7 @@ void Design::validate(const std::function<void(const PointParams&)>& check) cons
   for (const PointParams& pt : extreme_points()) {
     try {
       pt.params.validate();
-      if (!std::isfinite(pt.Omega_rad_s) || std::abs(pt.Omega_rad_s) > 1e4) {
-        throw InputError("Omega = " + std::to_string(pt.Omega_rad_s) +
-                         " rad/s is out of range: allowed [-1e4, 1e4] rad/s");
-      }
+      check_Omega(pt.Omega_rad_s);
       if (check) check(pt);
     } catch (const InputError& e) {
       std::ostringstream os;

@@ -16,7 +16,6 @@ namespace ringtire::sweeps {
 namespace {
 
 // Physical bounds of the two quantities that are not TireParams fields.
-constexpr double kMaxAbsOmega_rad_s = 1e4;     // 1e4 rad/s is 2700 m/s at R = 0.273 m
 constexpr double kMaxFrequency_rad_s = 1e7;    // far above any ring mode that the model resolves
 constexpr int kMaxModes = 100000;
 constexpr std::size_t kMaxListValues = 10000000;  // values = [...] of one axis or grid
@@ -124,9 +123,10 @@ std::string option_number_text(const Reader& r, const toml::node& node, const st
 void check_axis_value(const Reader& r, const toml::node& node, const std::string& param,
                       double v, const std::string& what) {
   if (param == kOmegaKey) {
-    if (!std::isfinite(v) || std::abs(v) > kMaxAbsOmega_rad_s) {
-      r.fail(node, what + ": Omega = " + number_text(v) +
-                       " rad/s is out of range: allowed [-1e4, 1e4] rad/s");
+    try {
+      check_Omega(v);
+    } catch (const InputError& e) {
+      r.fail(node, what + ": " + e.what());
     }
     return;
   }
@@ -234,25 +234,25 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
   spec.base = preset(kDefaultPreset);
   if (base == nullptr) return;
   r.check_keys(*base, "[base]", {"preset", "params", "set"});
+  // Each entry is checked here, where its line is known; build_params() composes them.
+  ParamSource source;
   if (const auto name = r.string(*base, "preset", "base")) {
     try {
-      spec.base = preset(*name);
+      preset(*name);
     } catch (const InputError& e) {
       r.fail(*base->get("preset"), std::string("base.preset: ") + e.what());
     }
-    spec.preset_name = *name;
+    spec.preset_name = source.preset = *name;
   }
   if (const auto file = r.string(*base, "params", "base")) {
     std::filesystem::path path(*file);
     if (path.is_relative()) path = std::filesystem::path(r.source()).parent_path() / path;
-    std::string text;
     try {
-      text = files::read_regular_file(path.string(), "base.params: the parameter file");
+      source.file_text = files::read_regular_file(path.string(), "base.params: the parameter file");
     } catch (const InputError& e) {
       r.fail(*base->get("params"), e.what());
     }
-    spec.params_file = path.string();
-    spec.base = parse_params_toml(text, spec.params_file, spec.base);
+    spec.params_file = source.file_name = path.string();
   }
   if (const toml::table* set = r.table(*base, "set", "base")) {
     for (const auto& [key, node] : *set) {
@@ -264,15 +264,21 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
       const double v = r.checked_number(
           node, "base.set." + k, std::string(info->unit) + " (allowed " + param_range_text(*info) + ")");
       try {
-        set_param(spec.base, k, v);
+        TireParams scratch;
+        set_param(scratch, k, v);
       } catch (const InputError& e) {
         r.fail(node, std::string("base.set: ") + e.what());
       }
+      source.overrides.emplace_back(k, v);
     }
   }
   try {
-    spec.base.validate();
+    spec.base = build_params(source);
   } catch (const InputError& e) {
+    // An error of the parameter file names its own FILE:LINE; the rest is the [base] table's.
+    if (!source.file_name.empty() && std::string_view(e.what()).starts_with(source.file_name + ":")) {
+      throw;
+    }
     r.fail(*base, std::string("[base]: ") + e.what());
   }
 }

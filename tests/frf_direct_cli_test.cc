@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadDirect{"frf --solver direct --damping-model thesis", "thesis damping"},
         BadDirect{"frf --solver direct --damping-model relative", "use --damping-model local"},
         BadDirect{"frf --damping-model local", "extensible ring only"},
-        BadDirect{"frf --ring extensible --ring-damping 1e-5", "applies to --damping-model local"},
+        BadDirect{"frf --ring extensible --ring-damping 1e-5", "applies to damping model local"},
         BadDirect{"frf --solver direct --damping-model thesis --damping 0 --ring-damping 1e-5",
                   "--ring-damping applies to --damping-model local only"},
         BadDirect{"frf --solver direct --modes 50", "--modes applies to --solver modal only"},

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <ringtire/params.h>
+#include <ringtire/transfer.h>
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -134,6 +135,64 @@ TEST(ParamsToml, ErrorsNameFileLineKeyAndRange) {
               HasSubstr("TOML syntax error"));
   EXPECT_THAT(error_of([&] { parse_params_toml("preset = \"michelin\"\n", "t.toml", base); }),
               HasSubstr("valid presets: bohm, pirelli-heavy, pirelli-light"));
+}
+
+TEST(ParamBuilder, AppliesThePresetThenTheFileThenTheOverrides) {
+  // Expected values from the presets (Tables 3.1, 8.2/8.3), not from the builder.
+  const TireParams light = preset("pirelli-light");
+  ParamSource s;
+  s.preset = "bohm";
+  s.file_text = "preset = \"pirelli-light\"\nkw = 1.0e6\nkv = 3e5\n";
+  s.file_name = "t.toml";
+  s.overrides = {{"kv", 4e5}, {"kv", 4.5e5}, {"EI", 2.0}};
+  const TireParams p = build_params(s);
+  EXPECT_EQ(p.R, light.R);   // the file's preset replaced bohm
+  EXPECT_EQ(p.kw, 1.0e6);    // the file
+  EXPECT_EQ(p.kv, 4.5e5);    // the last override wins
+  EXPECT_EQ(p.EI, 2.0);
+  EXPECT_EQ(build_params({}).kw, preset("bohm").kw);  // the default source is the default tire
+}
+
+TEST(ParamBuilder, ErrorsNameThePresetTheFileLineOrTheOverride) {
+  EXPECT_THAT(error_of([] { build_params({"michelin", "", "", {}}); }), HasSubstr("michelin"));
+  EXPECT_THAT(error_of([] { build_params({"bohm", "kw = -1\n", "t.toml", {}}); }),
+              HasSubstr("t.toml:1:"));
+  EXPECT_THAT(error_of([] { build_params({"bohm", "", "", {{"kw", -1.0}}}); }),
+              HasSubstr("'kw' (radial foundation stiffness) = -1 N/m^2 is out of range"));
+  // validated as a whole: m = 0 is outside the open range (0, 1e4] kg
+  EXPECT_THAT(error_of([] { build_params({"bohm", "", "", {{"m", 0.0}}}); }), HasSubstr("'m'"));
+}
+
+TEST(ParamBuilder, AssignmentsParseKeyAndValueAndNameTheOption) {
+  EXPECT_EQ(parse_param_assignment("kw=8e5"), (ParamOverride{"kw", 8e5}));
+  try {
+    parse_param_assignment("kw");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "set");
+    EXPECT_THAT(e.what(), HasSubstr("expects KEY=VALUE, got 'kw'"));
+  }
+}
+
+TEST(RotatingSpeed, OneBoundNamedAsTheParameter) {
+  EXPECT_NO_THROW(check_Omega(kMaxAbsOmega_rad_s));
+  EXPECT_NO_THROW(check_Omega(-kMaxAbsOmega_rad_s));
+  for (double bad : {1.0001e4, -2e4, std::numeric_limits<double>::quiet_NaN(),
+                     std::numeric_limits<double>::infinity()}) {
+    try {
+      check_Omega(bad);
+      FAIL() << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.parameter(), "Omega");
+      EXPECT_THAT(e.what(), HasSubstr("Omega (rotating speed) = "));
+      EXPECT_THAT(e.what(), HasSubstr("rad/s is out of range: allowed [-1e4, 1e4] rad/s"));
+      EXPECT_THAT(e.what(), ::testing::Not(HasSubstr("--")));  // no front end's spelling
+    }
+  }
+  // Every solver takes the same bound: the transfer functions' options
+  FrfOptions o;
+  o.Omega_rad_s = 2e4;
+  EXPECT_THROW(o.validate(), InputError);
 }
 
 }  // namespace

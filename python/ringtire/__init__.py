@@ -49,20 +49,13 @@ def params(preset: str = "bohm", file: str | os.PathLike | None = None,
     """A parameter set: the preset, then a parameter file (TOML, ``KEY = VALUE`` in SI units,
     optionally its own ``preset = "NAME"``), then the keyword overrides (``kw=8e5``), validated.
     The same order as the ``ringtire`` command's ``--preset``, ``--params`` and ``--set``."""
-    p = _ringtire.preset(preset)
+    text, name = "", ""
     if file is not None:
-        path = os.fspath(file)
-        with open(path, encoding="utf-8") as f:
-            p = _ringtire._parse_params_toml(f.read(), path, p)
-    for key, value in overrides.items():
-        if key not in _KEYS:
-            raise InputError(f"unknown parameter '{key}'; valid keys: {', '.join(_KEYS)}")
-        setattr(p, key, float(value))
-    p.validate()
-    return p
-
-
-_KEYS = [info["key"] for info in param_info()]
+        name = os.fspath(file)
+        with open(name, encoding="utf-8") as f:
+            text = f.read()
+    return _ringtire._build_params(preset, text, name,
+                                   [(k, float(v)) for k, v in overrides.items()])
 
 
 def modes(params: Params, n: int, Omega_rad_s: float = 0.0, *, ring: str = "inextensible",

@@ -10,15 +10,40 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace ringtire {
 
-/// Thrown for misuse: an invalid parameter value, an unknown key, an impossible option.
-class InputError : public std::invalid_argument {
+/// The base of every error that ringtire throws on purpose.
+class Error : public std::runtime_error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using std::runtime_error::runtime_error;
 };
+
+/// Misuse: an invalid parameter value, an unknown key, an impossible option. The message names the
+/// parameter in the library's terms (`Omega (rotating speed) = 20000 rad/s is out of range:
+/// allowed [-1e4, 1e4] rad/s`);
+/// parameter() names it as a key ("Omega", "modes"), so that a front end can say which of its own
+/// inputs set it (the CLI: "--speed"). Empty when the message is about no single parameter.
+class InputError : public Error {
+ public:
+  explicit InputError(const std::string& what) : Error(what) {}
+  InputError(std::string parameter, const std::string& what)
+      : Error(what), parameter_(std::move(parameter)) {}
+  [[nodiscard]] const std::string& parameter() const noexcept { return parameter_; }
+
+ private:
+  std::string parameter_;
+};
+
+// ---- the rotating speed -------------------------------------------------------------------------
+
+/// The largest |Omega| any solver accepts [rad/s]: 1e4 rad/s is 2700 m/s at R = 0.273 m, far
+/// beyond any tire, and keeps the prestress rhoA R^2 Omega^2 of Eq. (2.9) finite in every sum.
+inline constexpr double kMaxAbsOmega_rad_s = 1e4;
+/// Throws InputError (parameter "Omega") for a non-finite or too large rotating speed.
+void check_Omega(double Omega_rad_s);
 
 /// Tire-wheel parameters. Defaults are Table 3.1 (Bohm's tire, preset `bohm`).
 struct TireParams {
@@ -73,7 +98,12 @@ std::string param_range_text(const ParamInfo& info);
 /// Sets one parameter by key. Throws InputError for an unknown key (listing the valid ones) or a
 /// value outside the key's range. Cross-field checks happen in TireParams::validate().
 void set_param(TireParams& p, std::string_view key, double value);
-/// Parses "KEY=VALUE" (VALUE a number in the key's SI unit) and sets it.
+/// One override of a parameter: its key and its value in the key's SI unit.
+using ParamOverride = std::pair<std::string, double>;
+/// Parses "KEY=VALUE" (VALUE a number in the key's SI unit); InputError (parameter "set") for a
+/// malformed text, an unknown key or a value that is not a number.
+ParamOverride parse_param_assignment(std::string_view assignment);
+/// Parses "KEY=VALUE" and sets it.
 void set_param_assignment(TireParams& p, std::string_view assignment);
 /// Reads one parameter by key (InputError for an unknown key).
 double get_param(const TireParams& p, std::string_view key);
@@ -89,6 +119,22 @@ inline constexpr const char* kDefaultPreset = "bohm";
 /// The sidewall-mass correction of the wheel, Eqs. (8.4)/(8.5): the part of the tire that is not
 /// the ring, mt - 2 pi R rhoA, moves with the wheel at the rim radius Rr. Needs mt > 2 pi R rhoA.
 TireParams with_sidewall_correction(const TireParams& p);
+
+// ---- the parameter builder ----------------------------------------------------------------------
+
+/// Where a parameter set comes from, applied in this order by build_params(): a preset, then a
+/// parameter file (its own `preset = "NAME"` replaces the first), then the overrides, one by one.
+/// Every front end builds its tires with it: the CLI (--preset, --params, --set), sweep specs
+/// ([base] preset, params, set), the report's figures and the Python module.
+struct ParamSource {
+  std::string preset = kDefaultPreset;
+  std::string file_text;  ///< the parameter file's TOML text; empty: no file
+  std::string file_name;  ///< its name, the "FILE" of "FILE:LINE:" in errors
+  std::vector<ParamOverride> overrides;
+};
+/// The tire of a source, validated (TireParams::validate()); InputError naming the preset, the
+/// file's line or the override that is wrong.
+TireParams build_params(const ParamSource& source);
 
 // ---- model switches -----------------------------------------------------------------------------
 
