@@ -220,49 +220,48 @@ DataTable pressure_table(const std::vector<sweeps::SweepResult>& results,
   return t;
 }
 
-}  // namespace
+// Fig. 5.3
+void add_fig_5_3(std::vector<FigureSpec>& out) {
+  FigureSpec f;
+  f.id = "5.3";
+  f.chapter = 5;
+  f.caption = "Amplitude-mode number relation";
+  f.settings = contact_settings("Ω = 100 rad/s, unit concentrated radial load, N = 60");
+  f.engine_sweeps = {
+      "# Fig. 5.3: amplitudes |A_n| of the response to a unit concentrated radial load\n"
+      "[base]\npreset = \"bohm\"\n\n[model]\nOmega = 100.0\n\n"
+      "[[quantity]]\nkind = \"contact_amplitudes\"\nmodes = 60\n"};
+  f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
+    const auto& a = checked(r.at(0), "A_abs");
+    FigureData d;
+    d.table.columns = {"n", "A_abs_m2_per_N"};
+    for (std::size_t n = 1; n < a.entries; ++n) d.table.add_row({double(n), a.at(0, n)});
+    Plot plot;
+    plot.xlabel = "mode number n";
+    plot.ylabel = "|A_n| per unit load [m^2/N]";
+    plot.logy = true;
+    plot.extra = "unset key";
+    plot.curves.push_back({"1:(column('A_abs_m2_per_N'))", "|A_n|", 1, false, false, true, ""});
+    d.plots.push_back(plot);
+    return d;
+  };
+  f.checks.push_back({"A_n decreases very quickly with n",
+                      [](const DataTable& t, const DataLookup&, const TireParams&) {
+                        // "very quickly": faster than n^-3 beyond n = 10, and by more than
+                        // three decades from n = 1 to n = 30
+                        const auto n = t.column("n");
+                        const auto a = t.column("A_abs_m2_per_N");
+                        const double slope = checks::loglog_slope(n, a, 9, 39);
+                        const double drop = a[29] / a[0];
+                        return CheckResult{slope < -3.0 && drop < 1e-3,
+                                           "d log|A_n| / d log n over n = 10..40: " + num(slope) +
+                                               "; |A_30| / |A_1| = " + num(drop)};
+                      }});
+  out.push_back(std::move(f));
+}
 
-void add_chapter5_figures(std::vector<FigureSpec>& out) {
-  // ---- Fig. 5.3 -----------------------------------------------------------------------------
-  {
-    FigureSpec f;
-    f.id = "5.3";
-    f.chapter = 5;
-    f.caption = "Amplitude-mode number relation";
-    f.settings = contact_settings("Ω = 100 rad/s, unit concentrated radial load, N = 60");
-    f.engine_sweeps = {
-        "# Fig. 5.3: amplitudes |A_n| of the response to a unit concentrated radial load\n"
-        "[base]\npreset = \"bohm\"\n\n[model]\nOmega = 100.0\n\n"
-        "[[quantity]]\nkind = \"contact_amplitudes\"\nmodes = 60\n"};
-    f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
-      const auto& a = checked(r.at(0), "A_abs");
-      FigureData d;
-      d.table.columns = {"n", "A_abs_m2_per_N"};
-      for (std::size_t n = 1; n < a.entries; ++n) d.table.add_row({double(n), a.at(0, n)});
-      Plot plot;
-      plot.xlabel = "mode number n";
-      plot.ylabel = "|A_n| per unit load [m^2/N]";
-      plot.logy = true;
-      plot.extra = "unset key";
-      plot.curves.push_back({"1:(column('A_abs_m2_per_N'))", "|A_n|", 1, false, false, true, ""});
-      d.plots.push_back(plot);
-      return d;
-    };
-    f.checks.push_back({"A_n decreases very quickly with n",
-                        [](const DataTable& t, const DataLookup&, const TireParams&) {
-                          // "very quickly": faster than n^-3 beyond n = 10, and by more than
-                          // three decades from n = 1 to n = 30
-                          const auto n = t.column("n");
-                          const auto a = t.column("A_abs_m2_per_N");
-                          const double slope = checks::loglog_slope(n, a, 9, 39);
-                          const double drop = a[29] / a[0];
-                          return CheckResult{slope < -3.0 && drop < 1e-3,
-                                             "d log|A_n| / d log n over n = 10..40: " + num(slope) +
-                                                 "; |A_30| / |A_1| = " + num(drop)};
-                        }});
-    out.push_back(std::move(f));
-  }
-  // ---- Figs. 5.5, 5.6 -------------------------------------------------------------------------
+// Figs. 5.5, 5.6
+void add_fig_5_5_5_6(std::vector<FigureSpec>& out) {
   for (const bool pressure : {false, true}) {
     for (const double d0 : {0.015, 0.03}) {
       const bool a = d0 < 0.02;
@@ -313,17 +312,21 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
       out.push_back(std::move(f));
     }
   }
-  // ---- Fig. 5.7 ---------------------------------------------------------------------------------
-  {
-    FigureSpec f;
-    f.id = "5.7";
-    f.chapter = 5;
-    f.caption = "Comparison with measured contact pressure (Yamagishi)";
-    f.pending = "not reproduced: the thesis compares with measurements and tire parameters of "
-                "Yamagishi that it does not print, and the report does not invent them";
-    out.push_back(std::move(f));
-  }
-  // ---- Fig. 5.8 ---------------------------------------------------------------------------------
+}
+
+// Fig. 5.7
+void add_fig_5_7(std::vector<FigureSpec>& out) {
+  FigureSpec f;
+  f.id = "5.7";
+  f.chapter = 5;
+  f.caption = "Comparison with measured contact pressure (Yamagishi)";
+  f.pending = "not reproduced: the thesis compares with measurements and tire parameters of "
+              "Yamagishi that it does not print, and the report does not invent them";
+  out.push_back(std::move(f));
+}
+
+// Fig. 5.8
+void add_fig_5_8(std::vector<FigureSpec>& out) {
   for (const double d0 : {0.04, 0.02}) {
     const bool a = d0 > 0.03;
     FigureSpec f;
@@ -387,7 +390,10 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     }
     out.push_back(std::move(f));
   }
-  // ---- Fig. 5.9 ---------------------------------------------------------------------------------
+}
+
+// Fig. 5.9
+void add_fig_5_9(std::vector<FigureSpec>& out) {
   const double speeds[] = {0.0, 100.0, 200.0};
   const double lambdas[] = {0.05, 0.10, 0.15};
   for (int k = 0; k < 3; ++k) {
@@ -466,85 +472,89 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     }
     out.push_back(std::move(f));
   }
-  // ---- Fig. 5.10 --------------------------------------------------------------------------------
-  {
-    FigureSpec f;
-    f.id = "5.10";
-    f.chapter = 5;
-    f.caption = "Influence of rotating speed on the contact angles (d0 = 0.02 m)";
-    f.settings = contact_settings("d0 = 0.02 m, N = 60, λ = 0, 0.05, 0.10, 0.15");
-    f.swept = {"Omega", "lambda"};
-    f.engine_sweeps = {
-        "# Fig. 5.10: contact angles vs rotating speed for four damping ratios, d0 = 0.02 m\n"
-        "[base]\npreset = \"bohm\"\n\n"
-        "[[axis]]\nparam = \"Omega\"\nlin = { from = 0.0, to = 200.0, count = 11 }\n\n"
-        "[[axis]]\nparam = \"lambda\"\nvalues = [0.0, 0.05, 0.1, 0.15]\n\n"
-        "[[quantity]]\nkind = \"contact\"\nd0 = [0.02]\nmodes = 60\n"};
-    f.from_sweeps = [](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {
-      const sweeps::SweepResult& r = rs.at(0);
-      const auto& front = checked(r, "phi_f");
-      const auto& rear = checked(r, "phi_r");
-      const std::size_t om = r.axis_index("Omega");
-      const std::size_t la = r.axis_index("lambda");
-      // factorial design, the last axis (lambda) fastest: point = i_Omega * n_lambda + i_lambda
-      std::vector<double> lams;
-      for (std::size_t p = 0; p < r.points && (p == 0 || r.axis(p, om) == r.axis(0, om)); ++p) {
-        lams.push_back(r.axis(p, la));
+}
+
+// Fig. 5.10
+void add_fig_5_10(std::vector<FigureSpec>& out) {
+  FigureSpec f;
+  f.id = "5.10";
+  f.chapter = 5;
+  f.caption = "Influence of rotating speed on the contact angles (d0 = 0.02 m)";
+  f.settings = contact_settings("d0 = 0.02 m, N = 60, λ = 0, 0.05, 0.10, 0.15");
+  f.swept = {"Omega", "lambda"};
+  f.engine_sweeps = {
+      "# Fig. 5.10: contact angles vs rotating speed for four damping ratios, d0 = 0.02 m\n"
+      "[base]\npreset = \"bohm\"\n\n"
+      "[[axis]]\nparam = \"Omega\"\nlin = { from = 0.0, to = 200.0, count = 11 }\n\n"
+      "[[axis]]\nparam = \"lambda\"\nvalues = [0.0, 0.05, 0.1, 0.15]\n\n"
+      "[[quantity]]\nkind = \"contact\"\nd0 = [0.02]\nmodes = 60\n"};
+  f.from_sweeps = [](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {
+    const sweeps::SweepResult& r = rs.at(0);
+    const auto& front = checked(r, "phi_f");
+    const auto& rear = checked(r, "phi_r");
+    const std::size_t om = r.axis_index("Omega");
+    const std::size_t la = r.axis_index("lambda");
+    // factorial design, the last axis (lambda) fastest: point = i_Omega * n_lambda + i_lambda
+    std::vector<double> lams;
+    for (std::size_t p = 0; p < r.points && (p == 0 || r.axis(p, om) == r.axis(0, om)); ++p) {
+      lams.push_back(r.axis(p, la));
+    }
+    FigureData d;
+    d.table.columns = {"Omega_rad_s"};
+    for (double l : lams) {
+      d.table.columns.push_back("phi_f_lambda" + num(l) + "_deg");
+      d.table.columns.push_back("phi_r_lambda" + num(l) + "_deg");
+    }
+    for (std::size_t p0 = 0; p0 < r.points; p0 += lams.size()) {
+      std::vector<double> row = {r.axis(p0, om)};
+      for (std::size_t k = 0; k < lams.size(); ++k) {
+        row.push_back(front.at(p0 + k, 0) * kDeg);
+        row.push_back(rear.at(p0 + k, 0) * kDeg);
       }
-      FigureData d;
-      d.table.columns = {"Omega_rad_s"};
-      for (double l : lams) {
-        d.table.columns.push_back("phi_f_lambda" + num(l) + "_deg");
-        d.table.columns.push_back("phi_r_lambda" + num(l) + "_deg");
-      }
-      for (std::size_t p0 = 0; p0 < r.points; p0 += lams.size()) {
-        std::vector<double> row = {r.axis(p0, om)};
-        for (std::size_t k = 0; k < lams.size(); ++k) {
-          row.push_back(front.at(p0 + k, 0) * kDeg);
-          row.push_back(rear.at(p0 + k, 0) * kDeg);
-        }
-        d.table.add_row(std::move(row));
-      }
-      Plot plot;
-      plot.xlabel = "rotating speed Ω [rad/s]";
-      plot.ylabel = "contact angle [deg]";
-      plot.extra = "set key outside right top";
-      int style = 1;
-      for (double l : lams) {
-        plot.curves.push_back({"1:(column('phi_f_lambda" + num(l) + "_deg'))",
-                               "φ_f, λ = " + num(l), style, true, false, false, ""});
-        plot.curves.push_back({"1:(column('phi_r_lambda" + num(l) + "_deg'))",
-                               "φ_r, λ = " + num(l), style, false, false, false, ""});
-        ++style;
-      }
-      d.plots.push_back(plot);
-      return d;
-    };
-    f.checks.push_back(
-        {"the contact length stays nearly constant; the patch shifts forward with speed, more "
-         "with damping",
-         [](const DataTable& t, const DataLookup&, const TireParams&) {
-           constexpr double kNearlyConstant = 0.03;  // span phi_r - phi_f within 3 %
-           double span_dev = 0.0;
-           std::vector<double> shift;
-           for (const char* l : {"0", "0.05", "0.1", "0.15"}) {
-             const auto f = t.column(std::string("phi_f_lambda") + l + "_deg");
-             const auto r = t.column(std::string("phi_r_lambda") + l + "_deg");
-             const double span0 = r[0] - f[0];
-             for (std::size_t i = 0; i < f.size(); ++i) {
-               span_dev = std::max(span_dev, std::abs((r[i] - f[i]) - span0) / span0);
-             }
-             shift.push_back(0.5 * (f.back() + r.back()));  // patch centre at 200 rad/s
+      d.table.add_row(std::move(row));
+    }
+    Plot plot;
+    plot.xlabel = "rotating speed Ω [rad/s]";
+    plot.ylabel = "contact angle [deg]";
+    plot.extra = "set key outside right top";
+    int style = 1;
+    for (double l : lams) {
+      plot.curves.push_back({"1:(column('phi_f_lambda" + num(l) + "_deg'))",
+                             "φ_f, λ = " + num(l), style, true, false, false, ""});
+      plot.curves.push_back({"1:(column('phi_r_lambda" + num(l) + "_deg'))",
+                             "φ_r, λ = " + num(l), style, false, false, false, ""});
+      ++style;
+    }
+    d.plots.push_back(plot);
+    return d;
+  };
+  f.checks.push_back(
+      {"the contact length stays nearly constant; the patch shifts forward with speed, more "
+       "with damping",
+       [](const DataTable& t, const DataLookup&, const TireParams&) {
+         constexpr double kNearlyConstant = 0.03;  // span phi_r - phi_f within 3 %
+         double span_dev = 0.0;
+         std::vector<double> shift;
+         for (const char* l : {"0", "0.05", "0.1", "0.15"}) {
+           const auto f = t.column(std::string("phi_f_lambda") + l + "_deg");
+           const auto r = t.column(std::string("phi_r_lambda") + l + "_deg");
+           const double span0 = r[0] - f[0];
+           for (std::size_t i = 0; i < f.size(); ++i) {
+             span_dev = std::max(span_dev, std::abs((r[i] - f[i]) - span0) / span0);
            }
-           const bool ok = span_dev < kNearlyConstant && std::abs(shift[0]) < 1e-6 &&
-                           shift[1] < 0 && shift[2] < shift[1] && shift[3] < shift[2];
-           return CheckResult{ok, "largest change of φ_r - φ_f: " + num(100 * span_dev) +
-                                      " %; patch centre at 200 rad/s for λ = 0, 0.05, 0.10, "
-                                      "0.15: " + list(shift) + " deg"};
-         }});
-    out.push_back(std::move(f));
-  }
-  // ---- Figs. 5.11, 5.12 --------------------------------------------------------------------------
+           shift.push_back(0.5 * (f.back() + r.back()));  // patch centre at 200 rad/s
+         }
+         const bool ok = span_dev < kNearlyConstant && std::abs(shift[0]) < 1e-6 &&
+                         shift[1] < 0 && shift[2] < shift[1] && shift[3] < shift[2];
+         return CheckResult{ok, "largest change of φ_r - φ_f: " + num(100 * span_dev) +
+                                    " %; patch centre at 200 rad/s for λ = 0, 0.05, 0.10, "
+                                    "0.15: " + list(shift) + " deg"};
+       }});
+  out.push_back(std::move(f));
+}
+
+// Figs. 5.11, 5.12
+void add_fig_5_11_5_12(std::vector<FigureSpec>& out) {
   for (const bool angles : {false, true}) {
     FigureSpec f;
     f.id = angles ? "5.12" : "5.11";
@@ -629,6 +639,18 @@ void add_chapter5_figures(std::vector<FigureSpec>& out) {
     }
     out.push_back(std::move(f));
   }
+}
+
+}  // namespace
+
+void add_chapter5_figures(std::vector<FigureSpec>& out) {
+  add_fig_5_3(out);
+  add_fig_5_5_5_6(out);
+  add_fig_5_7(out);
+  add_fig_5_8(out);
+  add_fig_5_9(out);
+  add_fig_5_10(out);
+  add_fig_5_11_5_12(out);
 }
 
 }  // namespace ringtire::report

@@ -228,209 +228,235 @@ CheckResult case2_resonances_at_zeros(const DataTable& t) {
   return {ok, detail};
 }
 
-}  // namespace
-
-void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
-  const std::string c62 = "Transfer functions of a free, non-rotating tire-wheel system";
-  const std::string c63 = "Transfer functions of a free, rotating tire-wheel system";
+const std::string kCaption62 = "Transfer functions of a free, non-rotating tire-wheel system";
+const std::string kCaption63 = "Transfer functions of a free, rotating tire-wheel system";
+// Figs. 6.2a / 6.3a: the functions of the contact point
+void add_free_contact_figure(std::vector<FigureSpec>& out, double Omega) {
   const std::vector<Series> contact = {{"H11", "|H_{11}| [m/N]", 1, false},
                                        {"H22", "|H_{22}| [m/N]", 2, false}};
+  const bool rot = Omega > 0;
+  FigureSpec a = frf_figure(rot ? "6.3a" : "6.2a", 6, rot ? kCaption63 : kCaption62,
+                            rot ? "(a) contact point, Ω = 100 rad/s" : "(a) contact point",
+                            Omega,
+                            rot ? std::vector<Series>{contact[0], contact[1],
+                                                      {"H12", "|H_{12}| = |H_{21}| [m/N]", 3,
+                                                       false}}
+                                : contact,
+                            rot ? std::vector<std::string>{"H21"}
+                                : std::vector<std::string>{"H12", "H21"},
+                            {});
+  a.checks.push_back({"the driving-point functions at the contact point have many peaks",
+                      [](const DataTable& t, const DataLookup&, const TireParams&) {
+                        const auto r11 = peak_count(t, "H11", 3, 1000, "at least 3");
+                        const auto r22 = peak_count(t, "H22", 5, 1000, "at least 5");
+                        return CheckResult{r11.pass && r22.pass, r11.detail + "; " + r22.detail};
+                      }});
+  if (!rot) {
+    a.checks.push_back({"H12 = 0 at Ω = 0",
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
+                          return vanishes(t, "H12", "H11");
+                        }});
+  } else {
+    a.checks.push_back(
+        {"many more resonances than without rotation (Fig. 6.2a)",
+         [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
+           const DataTable* t0 = lookup("6.2a");
+           if (t0 == nullptr) return CheckResult{false, "Fig. 6.2a data missing"};
+           const auto x = col(t, "omega_rad_s");
+           const auto n1 = local_maxima(x, col(t, "H22_light_abs")).size();
+           const auto n0 =
+               local_maxima(col(*t0, "omega_rad_s"), col(*t0, "H22_light_abs")).size();
+           return CheckResult{n1 > n0, "H22 resonances: " + std::to_string(n1) +
+                                           " at 100 rad/s, " + std::to_string(n0) + " at 0"};
+         },
+         {"6.2a"}});
+    a.checks.push_back(
+        {"H12 is nonzero (Coriolis) and H12 = -H21",
+         [](const DataTable& t, const DataLookup&, const TireParams&) {
+           // magnitudes: |H12| = |H21| to rounding
+           constexpr double kTolSym = 1e-10;
+           const auto h12 = col(t, "H12_abs");
+           const auto h21 = col(t, "H21_abs");
+           double dev = 0.0;
+           for (std::size_t i = 0; i < h12.size(); ++i) {
+             dev = std::max(dev, std::abs(h12[i] - h21[i]) / std::max(h12[i], 1e-300));
+           }
+           const double m = checks::max_abs(h12);
+           const double ref = checks::max_abs(col(t, "H11_abs"));
+           return CheckResult{m > 1e-6 * ref && dev < kTolSym,
+                              "max |H12| / max |H11| = " + num(m / ref) +
+                                  "; largest relative difference |H12| vs |H21|: " + num(dev)};
+         }});
+  }
+  out.push_back(std::move(a));
+}
+
+// Figs. 6.2b / 6.3b: the functions of the wheel centre and the cross functions
+void add_free_wheel_figure(std::vector<FigureSpec>& out, double Omega) {
   const std::vector<Series> wheel = {{"H13", "|H_{13}| = |H_{31}| [m/(N m)]", 1, false},
                                      {"H14", "|H_{14}| [m/N]", 2, false},
                                      {"H25", "|H_{25}| [m/N]", 3, false},
                                      {"H33", "|H_{33}| [rad/(N m)]", 4, false},
                                      {"H44", "|H_{44}| = |H_{55}| [m/N]", 5, false}};
-  for (const double Omega : {0.0, 100.0}) {
-    const bool rot = Omega > 0;
-    FigureSpec a = frf_figure(rot ? "6.3a" : "6.2a", 6, rot ? c63 : c62,
-                              rot ? "(a) contact point, Ω = 100 rad/s" : "(a) contact point",
-                              Omega,
-                              rot ? std::vector<Series>{contact[0], contact[1],
-                                                        {"H12", "|H_{12}| = |H_{21}| [m/N]", 3,
-                                                         false}}
-                                  : contact,
-                              rot ? std::vector<std::string>{"H21"}
-                                  : std::vector<std::string>{"H12", "H21"},
-                              {});
-    a.checks.push_back({"the driving-point functions at the contact point have many peaks",
-                        [](const DataTable& t, const DataLookup&, const TireParams&) {
-                          const auto r11 = peak_count(t, "H11", 3, 1000, "at least 3");
-                          const auto r22 = peak_count(t, "H22", 5, 1000, "at least 5");
-                          return CheckResult{r11.pass && r22.pass, r11.detail + "; " + r22.detail};
-                        }});
-    if (!rot) {
-      a.checks.push_back({"H12 = 0 at Ω = 0",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            return vanishes(t, "H12", "H11");
-                          }});
-    } else {
-      a.checks.push_back(
-          {"many more resonances than without rotation (Fig. 6.2a)",
-           [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
-             const DataTable* t0 = lookup("6.2a");
-             if (t0 == nullptr) return CheckResult{false, "Fig. 6.2a data missing"};
-             const auto x = col(t, "omega_rad_s");
-             const auto n1 = local_maxima(x, col(t, "H22_light_abs")).size();
-             const auto n0 =
-                 local_maxima(col(*t0, "omega_rad_s"), col(*t0, "H22_light_abs")).size();
-             return CheckResult{n1 > n0, "H22 resonances: " + std::to_string(n1) +
-                                             " at 100 rad/s, " + std::to_string(n0) + " at 0"};
-           },
-           {"6.2a"}});
-      a.checks.push_back(
-          {"H12 is nonzero (Coriolis) and H12 = -H21",
-           [](const DataTable& t, const DataLookup&, const TireParams&) {
-             // magnitudes: |H12| = |H21| to rounding
-             constexpr double kTolSym = 1e-10;
-             const auto h12 = col(t, "H12_abs");
-             const auto h21 = col(t, "H21_abs");
-             double dev = 0.0;
-             for (std::size_t i = 0; i < h12.size(); ++i) {
-               dev = std::max(dev, std::abs(h12[i] - h21[i]) / std::max(h12[i], 1e-300));
-             }
-             const double m = checks::max_abs(h12);
-             const double ref = checks::max_abs(col(t, "H11_abs"));
-             return CheckResult{m > 1e-6 * ref && dev < kTolSym,
-                                "max |H12| / max |H11| = " + num(m / ref) +
-                                    "; largest relative difference |H12| vs |H21|: " + num(dev)};
-           }});
-    }
-    out.push_back(std::move(a));
+  const bool rot = Omega > 0;
+  FigureSpec b = frf_figure(rot ? "6.3b" : "6.2b", 6, rot ? kCaption63 : kCaption62,
+                            rot ? "(b) wheel and cross functions, Ω = 100 rad/s"
+                                : "(b) wheel and cross functions",
+                            Omega, wheel, {"H31", "H41", "H52", "H55"}, {});
+  b.checks.push_back(
+      {rot ? "the wheel and cross functions keep one main resonance each"
+           : "the wheel functions and the cross functions have one resonance each",
+       [rot](const DataTable& t, const DataLookup&, const TireParams&) {
+         bool ok = true;
+         std::string detail;
+         for (const char* fn : {"H13", "H14", "H25", "H33", "H44"}) {
+           const auto r = peak_count(t, fn, 1, rot ? 3 : 1, rot ? "1 to 3" : "exactly 1");
+           ok = ok && r.pass;
+           detail += (detail.empty() ? "" : "; ") + r.detail;
+         }
+         return CheckResult{ok, detail};
+       }});
+  b.checks.push_back({"H44 = H55 and |H41| = |H52|",
+                      [](const DataTable& t, const DataLookup&, const TireParams&) {
+                        constexpr double kTolSym = 1e-10;
+                        double dev = 0.0;
+                        const auto a44 = col(t, "H44_abs"), a55 = col(t, "H55_abs");
+                        const auto a41 = col(t, "H41_abs"), a52 = col(t, "H52_abs");
+                        for (std::size_t i = 0; i < a44.size(); ++i) {
+                          dev = std::max(dev, std::abs(a44[i] - a55[i]) / a44[i]);
+                          dev = std::max(dev, std::abs(a41[i] - a52[i]) / a41[i]);
+                        }
+                        return CheckResult{dev < kTolSym, "largest relative difference " +
+                                                              num(dev)};
+                      }});
+  out.push_back(std::move(b));
+}
 
-    FigureSpec b = frf_figure(rot ? "6.3b" : "6.2b", 6, rot ? c63 : c62,
-                              rot ? "(b) wheel and cross functions, Ω = 100 rad/s"
-                                  : "(b) wheel and cross functions",
-                              Omega, wheel, {"H31", "H41", "H52", "H55"}, {});
-    b.checks.push_back(
-        {rot ? "the wheel and cross functions keep one main resonance each"
-             : "the wheel functions and the cross functions have one resonance each",
-         [rot](const DataTable& t, const DataLookup&, const TireParams&) {
-           bool ok = true;
-           std::string detail;
-           for (const char* fn : {"H13", "H14", "H25", "H33", "H44"}) {
-             const auto r = peak_count(t, fn, 1, rot ? 3 : 1, rot ? "1 to 3" : "exactly 1");
-             ok = ok && r.pass;
-             detail += (detail.empty() ? "" : "; ") + r.detail;
-           }
-           return CheckResult{ok, detail};
-         }});
-    b.checks.push_back({"H44 = H55 and |H41| = |H52|",
+const std::string kCaption71 =
+    "Transfer functions of the non-rotating tire-wheel system under various boundary "
+    "conditions (Ω = 0)";
+const std::string kCaption72 =
+    "Transfer functions of the rotating tire-wheel system under various boundary conditions "
+    "(Ω = 100 rad/s)";
+
+// Fig. 7.1a / 7.2a: Case I
+void add_case_figure_a(std::vector<FigureSpec>& out, double Omega) {
+  const bool rot = Omega > 0;
+  std::vector<Series> shown{{"Ha1", "|H_{α1}| = |Z/W|", 1, false}};
+  if (rot) shown.push_back({"Ha2", "|H_{α2}| = |X/W|", 2, false});
+  shown.push_back({"H22", "free |H_{22}| (reference)", 8, true});
+  const std::vector<std::string> hidden{rot ? "det" : "Ha2"};
+  FigureSpec a = frf_figure(rot ? "7.2a" : "7.1a", 7, rot ? kCaption72 : kCaption71,
+                            "(a) Case I: H_α1 = Z/W", Omega, shown, hidden, {});
+  if (!rot) {
+    a.checks.push_back({"H_α2 vanishes", [](const DataTable& t, const DataLookup&,
+                                            const TireParams&) { return vanishes(t, "Ha2", "Ha1"); }});
+    a.checks.push_back({"the resonances of H_α1 sit at the antiresonances of the free H22",
                         [](const DataTable& t, const DataLookup&, const TireParams&) {
-                          constexpr double kTolSym = 1e-10;
-                          double dev = 0.0;
-                          const auto a44 = col(t, "H44_abs"), a55 = col(t, "H55_abs");
-                          const auto a41 = col(t, "H41_abs"), a52 = col(t, "H52_abs");
-                          for (std::size_t i = 0; i < a44.size(); ++i) {
-                            dev = std::max(dev, std::abs(a44[i] - a55[i]) / a44[i]);
-                            dev = std::max(dev, std::abs(a41[i] - a52[i]) / a41[i]);
-                          }
-                          return CheckResult{dev < kTolSym, "largest relative difference " +
-                                                                num(dev)};
+                          return peaks_at_minima(t, "Ha1", "H22_light_abs", "H22 antiresonances");
                         }});
-    out.push_back(std::move(b));
+  } else {
+    a.checks.push_back({"the resonances of Case I sit where H11 H22 - H12 H21 = 0",
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
+                          return peaks_at_minima(t, "Ha1", "det_light_abs", "minima of |det|");
+                        }});
   }
+  out.push_back(std::move(a));
+}
 
-  // ---- Chapter 7 ---------------------------------------------------------------------------------
-  const std::string c71 = "Transfer functions of the non-rotating tire-wheel system under "
-                          "various boundary conditions (Ω = 0)";
-  const std::string c72 = "Transfer functions of the rotating tire-wheel system under various "
-                          "boundary conditions (Ω = 100 rad/s)";
+// Fig. 7.1b / 7.2b: Case II
+void add_case_figure_b(std::vector<FigureSpec>& out, double Omega) {
+  const bool rot = Omega > 0;
+  std::vector<Series> shown{{"Hb1", "|H_{β1}| = |F_z/W| [N/m]", 1, false}};
+  std::vector<std::string> hidden{"Hb2", "Hb3", "H22", "Ha1"};
+  std::vector<Series> secondary;
+  if (rot) {
+    shown.push_back({"Hb2", "|H_{β2}| = |F_x/W| [N/m]", 2, false});
+    shown.push_back({"Hb3", "|H_{β3}| = |Θ_r/W| [rad/m]", 3, false});
+    hidden = {"H22", "det", "det_alpha"};
+    secondary.push_back(
+        {"det_alpha", "|α_{44}α_{55} − α_{45}α_{54}| [m^2/N^2], λ = 0.002, right axis", 8, true});
+  }
+  FigureSpec b = frf_figure(rot ? "7.2b" : "7.1b", 7, rot ? kCaption72 : kCaption71,
+                            "(b) Case II: H_β1 = F_z/W", Omega, shown, hidden, secondary);
+  if (!rot) {
+    b.checks.push_back({"H_β2 and H_β3 vanish",
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
+                          const auto r2 = vanishes(t, "Hb2", "Hb1");
+                          const auto r3 = vanishes(t, "Hb3", "Hb1");
+                          return CheckResult{r2.pass && r3.pass, r2.detail + "; " + r3.detail};
+                        }});
+    b.checks.push_back(
+        {"H_β1 lacks the lowest peak; its higher peaks approach the H22 antiresonances",
+         [](const DataTable& t, const DataLookup&, const TireParams&) {
+           const auto x = col(t, "omega_rad_s");
+           const auto pb = local_maxima(x, col(t, "Hb1_light_abs"));
+           const auto pa = local_maxima(x, col(t, "Ha1_light_abs"));
+           const auto anti = local_minima(x, col(t, "H22_light_abs"));
+           if (pb.size() < 2 || pa.empty()) return CheckResult{false, "too few peaks"};
+           // below the lowest Case I resonance H_beta1 has no peak
+           const bool lacks = pb.front() > pa.front() * (1 + kTolMatch);
+           // the relative distance of the k-th peak to its nearest H22 antiresonance falls
+           const double d_first = worst_match({pb[1]}, anti);
+           const double d_last = worst_match({pb.back()}, anti);
+           return CheckResult{lacks && d_last < d_first && d_last < kTolMatch,
+                              "lowest H_α1 peak " + num(pa.front()) + " rad/s, lowest H_β1 peak " +
+                                  num(pb.front()) + " rad/s; distance of the 2nd / last H_β1 "
+                                  "peak to an H22 antiresonance: " + num(d_first) + " / " +
+                                  num(d_last)};
+         }});
+  } else {
+    b.checks.push_back({"the resonances of Case II sit where α44 α55 - α45 α54 = 0",
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
+                          return case2_resonances_at_zeros(t);
+                        }});
+  }
+  out.push_back(std::move(b));
+}
+
+// Fig. 7.1c / 7.2c: Case III
+void add_case_figure_c(std::vector<FigureSpec>& out, double Omega) {
+  const bool rot = Omega > 0;
+  std::vector<Series> shown{{"Hg1", "|H_{γ1}| = |Z/F_z| [m/N]", 1, false}};
+  if (rot) shown.push_back({"Hg2", "|H_{γ2}| = |X/F_z| [m/N]", 2, false});
+  shown.push_back({"Hg3", "|H_{γ3}| = |X/F_x| [m/N]", 3, false});
+  const std::vector<std::string> hidden =
+      rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Hg2", "H22", "H11"};
+  FigureSpec c = frf_figure(rot ? "7.2c" : "7.1c", 7, rot ? kCaption72 : kCaption71,
+                            "(c) Case III: H_γ1 = Z/F_z, H_γ3 = X/F_x", Omega, shown, hidden, {});
+  if (!rot) {
+    c.checks.push_back({"H_γ2 vanishes", [](const DataTable& t, const DataLookup&,
+                                            const TireParams&) { return vanishes(t, "Hg2", "Hg1"); }});
+    c.checks.push_back(
+        {"the resonances of H_γ1 sit at the antiresonances of the free H22 (all of them: "
+         "errata 17)",
+         [](const DataTable& t, const DataLookup&, const TireParams&) {
+           return peaks_at_minima(t, "Hg1", "H22_light_abs", "H22 antiresonances");
+         }});
+    c.checks.push_back({"H_γ3 peaks at the antiresonances of H11",
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
+                          return peaks_at_minima(t, "Hg3", "H11_light_abs", "H11 antiresonances");
+                        }});
+  } else {
+    c.checks.push_back({"the resonances of Case III sit where H11 H22 - H12 H21 = 0",
+                        [](const DataTable& t, const DataLookup&, const TireParams&) {
+                          return peaks_at_minima(t, "Hg1", "det_light_abs", "minima of |det|");
+                        }});
+  }
+  out.push_back(std::move(c));
+}
+
+}  // namespace
+
+void add_chapter6_7_figures(std::vector<FigureSpec>& out) {
   for (const double Omega : {0.0, 100.0}) {
-    const bool rot = Omega > 0;
-    const std::string pre = rot ? "7.2" : "7.1";
-    const std::string cap = rot ? c72 : c71;
-    const std::string ref_title = "free |H_{22}| (reference)";
-    // Case I
-    FigureSpec a = frf_figure(
-        pre + "a", 7, cap, "(a) Case I: H_α1 = Z/W", Omega,
-        rot ? std::vector<Series>{{"Ha1", "|H_{α1}| = |Z/W|", 1, false},
-                                  {"Ha2", "|H_{α2}| = |X/W|", 2, false},
-                                  {"H22", ref_title, 8, true}}
-            : std::vector<Series>{{"Ha1", "|H_{α1}| = |Z/W|", 1, false}, {"H22", ref_title, 8, true}},
-        rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Ha2"}, {});
-    // Case II
-    FigureSpec b = frf_figure(
-        pre + "b", 7, cap, "(b) Case II: H_β1 = F_z/W", Omega,
-        rot ? std::vector<Series>{{"Hb1", "|H_{β1}| = |F_z/W| [N/m]", 1, false},
-                                  {"Hb2", "|H_{β2}| = |F_x/W| [N/m]", 2, false},
-                                  {"Hb3", "|H_{β3}| = |Θ_r/W| [rad/m]", 3, false}}
-            : std::vector<Series>{{"Hb1", "|H_{β1}| = |F_z/W| [N/m]", 1, false}},
-        rot ? std::vector<std::string>{"H22", "det", "det_alpha"}
-            : std::vector<std::string>{"Hb2", "Hb3", "H22", "Ha1"},
-        rot ? std::vector<Series>{{"det_alpha",
-                                   "|α_{44}α_{55} − α_{45}α_{54}| [m^2/N^2], λ = 0.002, right axis",
-                                   8, true}}
-            : std::vector<Series>{});
-    // Case III
-    FigureSpec c = frf_figure(
-        pre + "c", 7, cap, "(c) Case III: H_γ1 = Z/F_z, H_γ3 = X/F_x", Omega,
-        rot ? std::vector<Series>{{"Hg1", "|H_{γ1}| = |Z/F_z| [m/N]", 1, false},
-                                  {"Hg2", "|H_{γ2}| = |X/F_z| [m/N]", 2, false},
-                                  {"Hg3", "|H_{γ3}| = |X/F_x| [m/N]", 3, false}}
-            : std::vector<Series>{{"Hg1", "|H_{γ1}| = |Z/F_z| [m/N]", 1, false},
-                                  {"Hg3", "|H_{γ3}| = |X/F_x| [m/N]", 3, false}},
-        rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Hg2", "H22", "H11"}, {});
-    if (!rot) {
-      a.checks.push_back({"H_α2 vanishes", [](const DataTable& t, const DataLookup&,
-                                              const TireParams&) { return vanishes(t, "Ha2", "Ha1"); }});
-      a.checks.push_back({"the resonances of H_α1 sit at the antiresonances of the free H22",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            return peaks_at_minima(t, "Ha1", "H22_light_abs", "H22 antiresonances");
-                          }});
-      b.checks.push_back({"H_β2 and H_β3 vanish",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            const auto r2 = vanishes(t, "Hb2", "Hb1");
-                            const auto r3 = vanishes(t, "Hb3", "Hb1");
-                            return CheckResult{r2.pass && r3.pass, r2.detail + "; " + r3.detail};
-                          }});
-      b.checks.push_back(
-          {"H_β1 lacks the lowest peak; its higher peaks approach the H22 antiresonances",
-           [](const DataTable& t, const DataLookup&, const TireParams&) {
-             const auto x = col(t, "omega_rad_s");
-             const auto pb = local_maxima(x, col(t, "Hb1_light_abs"));
-             const auto pa = local_maxima(x, col(t, "Ha1_light_abs"));
-             const auto anti = local_minima(x, col(t, "H22_light_abs"));
-             if (pb.size() < 2 || pa.empty()) return CheckResult{false, "too few peaks"};
-             // below the lowest Case I resonance H_beta1 has no peak
-             const bool lacks = pb.front() > pa.front() * (1 + kTolMatch);
-             // the relative distance of the k-th peak to its nearest H22 antiresonance falls
-             const double d_first = worst_match({pb[1]}, anti);
-             const double d_last = worst_match({pb.back()}, anti);
-             return CheckResult{lacks && d_last < d_first && d_last < kTolMatch,
-                                "lowest H_α1 peak " + num(pa.front()) + " rad/s, lowest H_β1 peak " +
-                                    num(pb.front()) + " rad/s; distance of the 2nd / last H_β1 "
-                                    "peak to an H22 antiresonance: " + num(d_first) + " / " +
-                                    num(d_last)};
-           }});
-      c.checks.push_back({"H_γ2 vanishes", [](const DataTable& t, const DataLookup&,
-                                              const TireParams&) { return vanishes(t, "Hg2", "Hg1"); }});
-      c.checks.push_back(
-          {"the resonances of H_γ1 sit at the antiresonances of the free H22 (all of them: "
-           "errata 17)",
-           [](const DataTable& t, const DataLookup&, const TireParams&) {
-             return peaks_at_minima(t, "Hg1", "H22_light_abs", "H22 antiresonances");
-           }});
-      c.checks.push_back({"H_γ3 peaks at the antiresonances of H11",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            return peaks_at_minima(t, "Hg3", "H11_light_abs", "H11 antiresonances");
-                          }});
-    } else {
-      a.checks.push_back({"the resonances of Case I sit where H11 H22 - H12 H21 = 0",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            return peaks_at_minima(t, "Ha1", "det_light_abs", "minima of |det|");
-                          }});
-      c.checks.push_back({"the resonances of Case III sit where H11 H22 - H12 H21 = 0",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            return peaks_at_minima(t, "Hg1", "det_light_abs", "minima of |det|");
-                          }});
-      b.checks.push_back({"the resonances of Case II sit where α44 α55 - α45 α54 = 0",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            return case2_resonances_at_zeros(t);
-                          }});
-    }
-    out.push_back(std::move(a));
-    out.push_back(std::move(b));
-    out.push_back(std::move(c));
+    add_free_contact_figure(out, Omega);
+    add_free_wheel_figure(out, Omega);
+  }
+  for (const double Omega : {0.0, 100.0}) {
+    add_case_figure_a(out, Omega);
+    add_case_figure_b(out, Omega);
+    add_case_figure_c(out, Omega);
   }
 }
 
