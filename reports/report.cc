@@ -320,8 +320,10 @@ std::vector<FigureResult> compute_figures(const std::vector<const FigureSpec*>& 
   return results;
 }
 
-ReportResult run_report(const ReportOptions& o) {
-  const auto t_start = Clock::now();
+namespace {
+
+/// Checks the options before any work; InputError naming the option.
+void check_report_options(const ReportOptions& o) {
   if (o.out_dir.empty()) throw InputError("--out: the report folder must not be empty");
   if (o.out_dir.find('\'') != std::string::npos) {
     throw InputError("--out '" + o.out_dir + "': the folder name must not contain a quote");
@@ -329,13 +331,22 @@ ReportResult run_report(const ReportOptions& o) {
   if (o.threads < 1 || o.threads > 256) {
     throw InputError("--threads " + std::to_string(o.threads) + ": must be in [1, 256]");
   }
-  ReportResult res;
-  const auto selected = select_figures(o.only);
   for (const auto& [k, v] : o.extra) {
     TireParams probe;
     set_param(probe, k, v);  // InputError for an unknown key or a value out of range
   }
 
+}
+
+/// The report's folders: the final one, the one it is written in, and the previous report's
+/// while it is being replaced.
+struct ReportFolders {
+  fs::path out, work, old;
+};
+
+/// Checks that every folder the run will replace is one of ours, then creates the empty work
+/// folder with its marker.
+ReportFolders prepare_folders(const ReportOptions& o) {
   fs::path out = fs::absolute(fs::path(o.out_dir)).lexically_normal();
   if (!out.has_filename()) out = out.parent_path();  // "report/" names the folder report
   const fs::path work = out.string() + ".partial";
@@ -352,14 +363,14 @@ ReportResult run_report(const ReportOptions& o) {
   fs::remove_all(work, ec);
   fs::create_directories(work);
   write_file(work / kReportMarker, "ringtire report folder: `ringtire report` replaces it\n");
+  return {out, work, old};
+}
 
-  res.figures = compute_figures(selected, o.extra, o.threads);
-  for (auto& t : compute_tables(o.extra)) {
-    if (tables_selected(o.only, t.id)) res.tables.push_back(std::move(t));
-  }
-
+/// The data of every computed figure (CSV with provenance) and the engine sweeps behind it, and
+/// the tables' CSV files.
+void write_data_files(const fs::path& work, const ReportOptions& o, const ReportResult& res) {
   // Data files, then plots (one gnuplot process per figure, in parallel).
-  for (auto& r : res.figures) {
+  for (const auto& r : res.figures) {
     if (r.status != "computed") continue;
     const FigureSpec& f = *r.spec;
     const TireParams p = figure_params(f, o.extra);
@@ -394,23 +405,28 @@ ReportResult run_report(const ReportOptions& o) {
                to_csv(t.data, provenance(o, "Table " + t.id + ": " + t.title, "", nullptr,
                                          t.settings)));
   }
-  if (o.plots) {
-    const long n = static_cast<long>(res.figures.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(o.threads)
-    for (long i = 0; i < n; ++i) {
-      FigureResult& r = res.figures[static_cast<std::size_t>(i)];
-      if (r.status != "computed") continue;
-      const auto t0 = Clock::now();
-      const bool multi = r.data.plots.size() > 1;
-      const std::string title =
-          "Fig. " + r.spec->id + (multi || r.spec->panel.empty() ? "" : " " + r.spec->panel);
-      const std::string problems =
-          render_figure(work.string(), figure_stem(r.spec->id), r.spec->id, title, r.data);
-      if (!problems.empty()) r.message = "gnuplot: " + problems;
-      r.render_s = seconds_since(t0);
-    }
-  }
+}
 
+/// One gnuplot process per figure, in parallel.
+void render_plots(const fs::path& work, const ReportOptions& o, ReportResult& res) {
+  const long n = static_cast<long>(res.figures.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(o.threads)
+  for (long i = 0; i < n; ++i) {
+    FigureResult& r = res.figures[static_cast<std::size_t>(i)];
+    if (r.status != "computed") continue;
+    const auto t0 = Clock::now();
+    const bool multi = r.data.plots.size() > 1;
+    const std::string title =
+        "Fig. " + r.spec->id + (multi || r.spec->panel.empty() ? "" : " " + r.spec->panel);
+    const std::string problems =
+        render_figure(work.string(), figure_stem(r.spec->id), r.spec->id, title, r.data);
+    if (!problems.empty()) r.message = "gnuplot: " + problems;
+    r.render_s = seconds_since(t0);
+  }
+}
+
+/// Failed figures (a computation, or a plot file missing) and failed checks.
+void count_failures(const fs::path& work, const ReportOptions& o, ReportResult& res) {
   for (const auto& r : res.figures) {
     if (r.status == "failed") ++res.failed_figures;
     if (o.plots && r.status == "computed" &&
@@ -421,7 +437,9 @@ ReportResult run_report(const ReportOptions& o) {
     for (const auto& c : r.checks) res.failed_checks += c.pass ? 0 : 1;
   }
 
-  // ---- manifest --------------------------------------------------------------------------------
+}
+
+nlohmann::json report_manifest(const ReportOptions& o, const ReportResult& res) {
   nlohmann::json manifest;
   manifest["ringtire_version"] = kVersion;
   manifest["commit"] = kGitCommit;
@@ -450,8 +468,110 @@ ReportResult run_report(const ReportOptions& o) {
   }
   manifest["tables"] = nlohmann::json::array();
   for (const auto& t : res.tables) manifest["tables"].push_back("table-" + t.id);
+  manifest["seconds"] = res.seconds;
+  return manifest;
 
-  // ---- HTML --------------------------------------------------------------------------------------
+}
+
+/// The template data of one figure: its files, checks, notes, parameters and settings.
+mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
+  const FigureSpec& f = *r.spec;
+  mu::data fd;
+  fd.set("id", f.id);
+  fd.set("caption", f.caption);
+  if (!f.panel.empty()) fd.set("panel", f.panel);
+  const bool computed = r.status == "computed";
+  const std::string stem = figure_stem(f.id);
+  if (computed) {
+    fd.set("computed", true);
+    fd.set("svg", stem + ".svg");
+    fd.set("png", stem + ".png");
+    fd.set("csv", stem + ".csv");
+    mu::data specs{mu::data::type::list};
+    for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
+      specs.push_back(mu::data{"file", figure_sweep_file(f, k)});
+    }
+    fd.set("sweeps", specs);
+  } else if (r.status == "not yet computed") {
+    fd.set("pending", r.message);
+  } else {
+    fd.set("failed", r.message);
+  }
+  if (computed && !r.message.empty()) fd.set("problem", r.message);
+  mu::data notes{mu::data::type::list};
+  for (const auto& nt : r.data.notes) notes.push_back(mu::data{"text", nt});
+  fd.set("notes", notes);
+  mu::data checks{mu::data::type::list};
+  for (const auto& c : r.checks) {
+    mu::data cd;
+    cd.set("claim", c.claim);
+    cd.set("detail", c.detail);
+    cd.set("cls", c.pass ? "pass" : "fail");
+    cd.set("mark", c.pass ? "✓" : "✗");
+    checks.push_back(cd);
+  }
+  fd.set("checks", checks);
+  fd.set("has_checks", !r.checks.empty());
+  if (f.pending.empty()) {
+    const TireParams p = figure_params(f, o.extra);
+    mu::data params{mu::data::type::list};
+    for (const auto& info : param_table()) {
+      mu::data pd;
+      pd.set("key", std::string(info.key));
+      bool swept = false;
+      for (const auto& k : f.swept) swept = swept || k == info.key;
+      pd.set("value", swept ? std::string("axis") : fmt(p.*info.field, "%.6g"));
+      pd.set("unit", std::string(info.unit));
+      pd.set("help", std::string(info.help));
+      params.push_back(pd);
+    }
+    fd.set("params", params);
+    fd.set("has_params", true);
+    fd.set("preset", f.preset);
+    mu::data settings{mu::data::type::list};
+    for (const auto& [k, v] : f.settings) {
+      mu::data sd;
+      sd.set("name", k);
+      sd.set("value", v);
+      settings.push_back(sd);
+    }
+    fd.set("settings", settings);
+  }
+  return fd;
+}
+
+/// The template data of one table.
+mu::data table_page_data(const ReportTable& t) {
+  mu::data td;
+  td.set("id", t.id);
+  td.set("title", t.title);
+  td.set("csv", "table-" + t.id + ".csv");
+  mu::data header{mu::data::type::list};
+  for (const auto& h : t.header) header.push_back(mu::data{"text", h});
+  td.set("header", header);
+  mu::data rows{mu::data::type::list};
+  for (const auto& row : t.cells) {
+    mu::data cells{mu::data::type::list};
+    for (const auto& c : row) cells.push_back(mu::data{"text", c});
+    rows.push_back(mu::data{"cells", cells});
+  }
+  td.set("rows", rows);
+  mu::data settings{mu::data::type::list};
+  for (const auto& [k, v] : t.settings) {
+    mu::data sd;
+    sd.set("name", k);
+    sd.set("value", v);
+    settings.push_back(sd);
+  }
+  td.set("settings", settings);
+  mu::data notes{mu::data::type::list};
+  for (const auto& nt : t.notes) notes.push_back(mu::data{"text", nt});
+  td.set("notes", notes);
+  return td;
+}
+
+/// The template data of the whole page.
+mu::data report_page(const ReportOptions& o, const ReportResult& res) {
   mu::data page;
   page.set("version", std::string(kVersion));
   page.set("commit", std::string(kGitCommit));
@@ -468,72 +588,11 @@ ReportResult run_report(const ReportOptions& o) {
   mu::data timing{mu::data::type::list};
   for (const auto& r : res.figures) {
     const FigureSpec& f = *r.spec;
-    mu::data fd;
-    fd.set("id", f.id);
-    fd.set("caption", f.caption);
-    if (!f.panel.empty()) fd.set("panel", f.panel);
-    const bool computed = r.status == "computed";
-    const std::string stem = figure_stem(f.id);
-    if (computed) {
-      ++n_computed;
-      fd.set("computed", true);
-      fd.set("svg", stem + ".svg");
-      fd.set("png", stem + ".png");
-      fd.set("csv", stem + ".csv");
-      mu::data specs{mu::data::type::list};
-      for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
-        specs.push_back(mu::data{"file", figure_sweep_file(f, k)});
-      }
-      fd.set("sweeps", specs);
-    } else if (r.status == "not yet computed") {
-      ++n_pending;
-      fd.set("pending", r.message);
-    } else {
-      fd.set("failed", r.message);
-    }
-    if (computed && !r.message.empty()) fd.set("problem", r.message);
-    mu::data notes{mu::data::type::list};
-    for (const auto& nt : r.data.notes) notes.push_back(mu::data{"text", nt});
-    fd.set("notes", notes);
-    mu::data checks{mu::data::type::list};
-    for (const auto& c : r.checks) {
-      ++n_checks;
-      mu::data cd;
-      cd.set("claim", c.claim);
-      cd.set("detail", c.detail);
-      cd.set("cls", c.pass ? "pass" : "fail");
-      cd.set("mark", c.pass ? "✓" : "✗");
-      checks.push_back(cd);
-    }
-    fd.set("checks", checks);
-    fd.set("has_checks", !r.checks.empty());
-    if (f.pending.empty()) {
-      const TireParams p = figure_params(f, o.extra);
-      mu::data params{mu::data::type::list};
-      for (const auto& info : param_table()) {
-        mu::data pd;
-        pd.set("key", std::string(info.key));
-        bool swept = false;
-        for (const auto& k : f.swept) swept = swept || k == info.key;
-        pd.set("value", swept ? std::string("axis") : fmt(p.*info.field, "%.6g"));
-        pd.set("unit", std::string(info.unit));
-        pd.set("help", std::string(info.help));
-        params.push_back(pd);
-      }
-      fd.set("params", params);
-      fd.set("has_params", true);
-      fd.set("preset", f.preset);
-      mu::data settings{mu::data::type::list};
-      for (const auto& [k, v] : f.settings) {
-        mu::data sd;
-        sd.set("name", k);
-        sd.set("value", v);
-        settings.push_back(sd);
-      }
-      fd.set("settings", settings);
-    }
+    n_computed += r.status == "computed" ? 1 : 0;
+    n_pending += r.status == "not yet computed" ? 1 : 0;
+    n_checks += static_cast<int>(r.checks.size());
     if (!chapter_figs.count(f.chapter)) chapter_figs[f.chapter] = mu::data{mu::data::type::list};
-    chapter_figs[f.chapter].push_back(fd);
+    chapter_figs[f.chapter].push_back(figure_page_data(r, o));
     mu::data td;
     td.set("id", f.id);
     td.set("status", r.status);
@@ -542,34 +601,9 @@ ReportResult run_report(const ReportOptions& o) {
     timing.push_back(td);
   }
   for (const auto& t : res.tables) {
-    mu::data td;
-    td.set("id", t.id);
-    td.set("title", t.title);
-    td.set("csv", "table-" + t.id + ".csv");
-    mu::data header{mu::data::type::list};
-    for (const auto& h : t.header) header.push_back(mu::data{"text", h});
-    td.set("header", header);
-    mu::data rows{mu::data::type::list};
-    for (const auto& row : t.cells) {
-      mu::data cells{mu::data::type::list};
-      for (const auto& c : row) cells.push_back(mu::data{"text", c});
-      rows.push_back(mu::data{"cells", cells});
-    }
-    td.set("rows", rows);
-    mu::data settings{mu::data::type::list};
-    for (const auto& [k, v] : t.settings) {
-      mu::data sd;
-      sd.set("name", k);
-      sd.set("value", v);
-      settings.push_back(sd);
-    }
-    td.set("settings", settings);
-    mu::data notes{mu::data::type::list};
-    for (const auto& nt : t.notes) notes.push_back(mu::data{"text", nt});
-    td.set("notes", notes);
     const int ch = table_chapter(t.id);
     if (!chapter_tabs.count(ch)) chapter_tabs[ch] = mu::data{mu::data::type::list};
-    chapter_tabs[ch].push_back(td);
+    chapter_tabs[ch].push_back(table_page_data(t));
   }
   mu::data chapters{mu::data::type::list};
   for (int ch : {3, 5, 6, 7, 8, 10}) {
@@ -591,25 +625,47 @@ ReportResult run_report(const ReportOptions& o) {
   page.set("n_checks", std::to_string(n_checks));
   page.set("n_failed_checks", std::to_string(res.failed_checks));
   page.set("all_checks_pass", res.failed_checks == 0);
-  res.seconds = seconds_since(t_start);
   page.set("total_s", fmt(res.seconds, "%.2f"));
-  manifest["seconds"] = res.seconds;
+
+  return page;
+}
+
+/// Moves the finished report into place, replacing the previous one.
+void publish(const ReportFolders& d) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(d.out))) {
+    fs::remove_all(d.old, ec);
+    fs::rename(d.out, d.old);
+    fs::rename(d.work, d.out);
+    fs::remove_all(d.old, ec);
+  } else {
+    fs::rename(d.work, d.out);
+  }
+}
+
+}  // namespace
+
+ReportResult run_report(const ReportOptions& o) {
+  const auto t_start = Clock::now();
+  check_report_options(o);
+  const auto selected = select_figures(o.only);
+  const ReportFolders folders = prepare_folders(o);
+  ReportResult res;
+  res.figures = compute_figures(selected, o.extra, o.threads);
+  for (auto& t : compute_tables(o.extra)) {
+    if (tables_selected(o.only, t.id)) res.tables.push_back(std::move(t));
+  }
+  write_data_files(folders.work, o, res);
+  if (o.plots) render_plots(folders.work, o, res);
+  count_failures(folders.work, o, res);
+  res.seconds = seconds_since(t_start);
 
   mu::mustache tmpl{std::string(embedded_file("templates/report.html.mustache"))};
   if (!tmpl.is_valid()) throw std::runtime_error("report.html.mustache: " + tmpl.error_message());
-  write_file(work / "index.html", tmpl.render(page));
-  write_file(work / "report.css", std::string(embedded_file("templates/report.css")));
-  write_file(work / "report.json", manifest.dump(2) + "\n");
-
-  // Move the finished report into place.
-  if (fs::exists(fs::symlink_status(out))) {
-    fs::remove_all(old, ec);
-    fs::rename(out, old);
-    fs::rename(work, out);
-    fs::remove_all(old, ec);
-  } else {
-    fs::rename(work, out);
-  }
+  write_file(folders.work / "index.html", tmpl.render(report_page(o, res)));
+  write_file(folders.work / "report.css", std::string(embedded_file("templates/report.css")));
+  write_file(folders.work / "report.json", report_manifest(o, res).dump(2) + "\n");
+  publish(folders);
   return res;
 }
 
