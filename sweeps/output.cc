@@ -146,161 +146,196 @@ std::string iso_time_utc(std::int64_t unix_seconds) {
   return buf;
 }
 
+namespace {
+
+/// The root attributes: format, spec, provenance, fingerprint and shard.
+void write_root_attributes(H5::H5File& file, const Plan& plan, const Provenance& prov) {
+  const SweepSpec& spec = plan.spec();
+  attr(file, "format", "ringtire-sweep");
+  attr_int(file, "format_version", 1);
+  attr(file, "spec", spec.text);
+  attr(file, "spec_file", spec.source_name);
+  attr(file, "design", to_string(spec.design));
+  attr_int(file, "n_points", static_cast<long long>(plan.design().size()));
+  attr(file, "ringtire_version", prov.version);
+  attr(file, "ringtire_commit", prov.commit);
+  attr(file, "command_line", prov.command);
+  attr(file, "start_time", prov.start_time);
+  attr(file, "end_time", prov.end_time);
+  char fp[32];
+  std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(plan.fingerprint()));
+  attr(file, "fingerprint", std::string(fp));
+  if (plan.shard().count > 1) {
+    attr_int(file, "shard_index", static_cast<long long>(plan.shard().index));
+    attr_int(file, "shard_count", static_cast<long long>(plan.shard().count));
+    attr_int(file, "point_begin", static_cast<long long>(plan.point_begin()));
+    attr_int(file, "point_end", static_cast<long long>(plan.point_end()));
+  }
+}
+
+/// /base_parameters: the base point with units, the model switches as attributes.
+void write_base_parameters(H5::H5File& file, const SweepSpec& spec) {
+  H5::Group base = file.createGroup("base_parameters");
+  for (const auto& info : param_table()) {
+    H5::DataSet ds = base.createDataSet(info.key, H5::PredType::NATIVE_DOUBLE,
+                                        H5::DataSpace(H5S_SCALAR));
+    const double v = spec.base.*(info.field);
+    ds.write(&v, H5::PredType::NATIVE_DOUBLE);
+    attr(ds, "unit", info.unit);
+    attr(ds, "quantity", info.help);
+  }
+  attr(base, "preset", spec.preset_name);
+  attr(base, "params_file", spec.params_file);
+  attr(base, "ring", to_string(spec.model.ring));
+  attr(base, "wheel", to_string(spec.model.wheel));
+  attr(base, "pressure", to_string(spec.model.pressure));
+  attr(base, "frame", to_string(spec.model.frame));
+  attr(base, "Omega", spec.model.Omega_rad_s);
+  attr(base, "Omega_unit", "rad/s");
+  attr_int(base, "modes", spec.model.modes);
+}
+
+/// /axes: the frequency grid and each free axis; the factorial layout as root attributes.
+void write_axes(H5::H5File& file, const Plan& plan) {
+  const SweepSpec& spec = plan.spec();
+  H5::Group axes = file.createGroup("axes");
+  if (!spec.frequencies_rad_s.empty()) {
+    write_vector(axes, "frequency", spec.frequencies_rad_s, "rad/s", "angular frequency");
+    std::vector<double> hz;
+    for (double w : spec.frequencies_rad_s) hz.push_back(w / (2.0 * std::numbers::pi));
+    write_vector(axes, "frequency_hz", hz, "Hz", "frequency");
+  }
+  for (const Axis& a : spec.axes) {
+    if (a.kind == AxisKind::coupled) continue;
+    const bool range_only = spec.design == DesignType::latin_hypercube;
+    write_vector(axes, a.param, range_only ? std::vector<double>{a.from, a.to} : a.values,
+                 axis_unit(a.param), help_of(a.param));
+    H5::DataSet ds = axes.openDataSet(a.param);
+    attr(ds, "spacing", a.kind == AxisKind::log ? "log" : a.kind == AxisKind::lin ? "lin" : "list");
+    if (range_only) attr(ds, "role", "range [from, to] of the latin hypercube");
+  }
+  const auto& shape = plan.design().factorial_shape();
+  if (spec.design == DesignType::factorial && !shape.empty()) {
+    std::vector<std::string> order;
+    for (const Axis& a : spec.axes) {
+      if (a.kind != AxisKind::coupled) order.push_back(a.param);
+    }
+    attr(file, "factorial_axes", order);
+    std::vector<std::string> dims;
+    for (auto s : shape) dims.push_back(std::to_string(s));
+    attr(file, "factorial_shape", dims);
+  }
+}
+
+/// The datasets that the chunks fill: /points/PARAM, /quantities/NAME and /status/NAME.
+struct PointDatasets {
+  std::vector<H5::DataSet> points, quantities, status;
+  std::vector<View> views;
+  H5::CompType complex_type;
+};
+
+PointDatasets create_point_datasets(H5::H5File& file, const Plan& plan, hsize_t rows) {
+  const SweepSpec& spec = plan.spec();
+  const auto& qs = plan.quantities();
+  PointDatasets d;
+  const hsize_t chunk_rows = plan.chunk_points();
+  H5::Group points = file.createGroup("points");
+  for (const Axis& a : spec.axes) {
+    d.points.push_back(point_dataset(points, a.param, H5::PredType::NATIVE_DOUBLE, rows, 1,
+                                       chunk_rows, false));
+    attr(d.points.back(), "unit", axis_unit(a.param));
+    attr(d.points.back(), "quantity", help_of(a.param));
+    if (a.kind == AxisKind::coupled) {
+      std::ostringstream os;
+      os.precision(12);
+      os << a.param << " = " << a.factor << " * " << a.coupled_to << " + " << a.offset;
+      attr(d.points.back(), "coupled", os.str());
+    }
+  }
+  H5::Group quantities = file.createGroup("quantities");
+  H5::Group status = file.createGroup("status");
+  d.views = views(qs);
+  d.complex_type = complex_type();
+  for (const View& v : d.views) {
+    const Quantity& q = *qs[v.q];
+    const H5::DataType& type =
+        q.is_complex ? static_cast<const H5::DataType&>(d.complex_type) : H5::PredType::NATIVE_DOUBLE;
+    d.quantities.push_back(point_dataset(quantities, v.name, type, rows, v.entries, chunk_rows, true));
+    H5::DataSet& ds = d.quantities.back();
+    attr(ds, "unit", v.unit);
+    attr(ds, "quantity", v.description);
+    attr(ds, "kind", q.kind);
+    attr(ds, "dims", q.on_frequency_grid ? "point, frequency" : "point, column");
+    if (!q.columns.empty()) attr(ds, "columns", q.columns);
+    d.status.push_back(point_dataset(status, v.name, H5::PredType::NATIVE_UINT8, rows, 1,
+                                   chunk_rows, false));
+    attr(d.status.back(), "legend", status_legend());
+  }
+  return d;
+}
+
+/// Copies every chunk of the journal into the point datasets.
+void write_chunks(const Plan& plan, const Journal& journal, PointDatasets& d) {
+  const SweepSpec& spec = plan.spec();
+  const auto& qs = plan.quantities();
+  ChunkData data;
+  std::vector<double> values(spec.axes.size());
+  std::vector<std::vector<double>> columns(spec.axes.size());
+  std::vector<double> gathered;
+  for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+    journal.read(c, data);
+    const hsize_t row0 = data.point_begin - plan.point_begin();
+    for (auto& col : columns) col.assign(data.points, 0.0);
+    for (std::size_t p = 0; p < data.points; ++p) {
+      plan.design().axis_values(data.point_begin + p, values);
+      for (std::size_t a = 0; a < values.size(); ++a) columns[a][p] = values[a];
+    }
+    for (std::size_t a = 0; a < columns.size(); ++a) {
+      write_rows(d.points[a], columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0,
+                 data.points, 1, false);
+    }
+    for (std::size_t k = 0; k < d.views.size(); ++k) {
+      const View& v = d.views[k];
+      const Quantity& q = *qs[v.q];
+      const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(d.complex_type)
+                                              : H5::PredType::NATIVE_DOUBLE;
+      const double* src = data.values[v.q].data();
+      if (v.stride != 1) {
+        // De-interleave one part of the quantity's entries.
+        const std::size_t w = q.is_complex ? 2 : 1;
+        gathered.resize(data.points * v.entries * w);
+        for (std::size_t p = 0; p < data.points; ++p) {
+          const double* row = src + p * q.stored_size();
+          for (std::size_t e = 0; e < v.entries; ++e) {
+            for (std::size_t j = 0; j < w; ++j) {
+              gathered[(p * v.entries + e) * w + j] = row[(e * v.stride + v.offset) * w + j];
+            }
+          }
+        }
+        src = gathered.data();
+      }
+      write_rows(d.quantities[k], src, type, row0, data.points, v.entries, true);
+      write_rows(d.status[k], data.status[v.q].data(), H5::PredType::NATIVE_UINT8, row0,
+                 data.points, 1, false);
+    }
+  }
+}
+
+}  // namespace
+
 void write_hdf5(const Plan& plan, const Journal& journal, const std::string& path,
                 const Provenance& prov) {
   H5::Exception::dontPrint();
-  const SweepSpec& spec = plan.spec();
-  const auto& qs = plan.quantities();
   const hsize_t rows = plan.point_end() - plan.point_begin();
   TempGuard guard{files::temp_path(path)};
   errno = 0;
   try {
     H5::H5File file(guard.path, H5F_ACC_TRUNC);
-    attr(file, "format", "ringtire-sweep");
-    attr_int(file, "format_version", 1);
-    attr(file, "spec", spec.text);
-    attr(file, "spec_file", spec.source_name);
-    attr(file, "design", to_string(spec.design));
-    attr_int(file, "n_points", static_cast<long long>(plan.design().size()));
-    attr(file, "ringtire_version", prov.version);
-    attr(file, "ringtire_commit", prov.commit);
-    attr(file, "command_line", prov.command);
-    attr(file, "start_time", prov.start_time);
-    attr(file, "end_time", prov.end_time);
-    char fp[32];
-    std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(plan.fingerprint()));
-    attr(file, "fingerprint", std::string(fp));
-    if (plan.shard().count > 1) {
-      attr_int(file, "shard_index", static_cast<long long>(plan.shard().index));
-      attr_int(file, "shard_count", static_cast<long long>(plan.shard().count));
-      attr_int(file, "point_begin", static_cast<long long>(plan.point_begin()));
-      attr_int(file, "point_end", static_cast<long long>(plan.point_end()));
-    }
-
-    H5::Group base = file.createGroup("base_parameters");
-    for (const auto& info : param_table()) {
-      H5::DataSet ds = base.createDataSet(info.key, H5::PredType::NATIVE_DOUBLE,
-                                          H5::DataSpace(H5S_SCALAR));
-      const double v = spec.base.*(info.field);
-      ds.write(&v, H5::PredType::NATIVE_DOUBLE);
-      attr(ds, "unit", info.unit);
-      attr(ds, "quantity", info.help);
-    }
-    attr(base, "preset", spec.preset_name);
-    attr(base, "params_file", spec.params_file);
-    attr(base, "ring", to_string(spec.model.ring));
-    attr(base, "wheel", to_string(spec.model.wheel));
-    attr(base, "pressure", to_string(spec.model.pressure));
-    attr(base, "frame", to_string(spec.model.frame));
-    attr(base, "Omega", spec.model.Omega_rad_s);
-    attr(base, "Omega_unit", "rad/s");
-    attr_int(base, "modes", spec.model.modes);
-
-    H5::Group axes = file.createGroup("axes");
-    if (!spec.frequencies_rad_s.empty()) {
-      write_vector(axes, "frequency", spec.frequencies_rad_s, "rad/s", "angular frequency");
-      std::vector<double> hz;
-      for (double w : spec.frequencies_rad_s) hz.push_back(w / (2.0 * std::numbers::pi));
-      write_vector(axes, "frequency_hz", hz, "Hz", "frequency");
-    }
-    for (const Axis& a : spec.axes) {
-      if (a.kind == AxisKind::coupled) continue;
-      const bool range_only = spec.design == DesignType::latin_hypercube;
-      write_vector(axes, a.param, range_only ? std::vector<double>{a.from, a.to} : a.values,
-                   axis_unit(a.param), help_of(a.param));
-      H5::DataSet ds = axes.openDataSet(a.param);
-      attr(ds, "spacing", a.kind == AxisKind::log ? "log" : a.kind == AxisKind::lin ? "lin" : "list");
-      if (range_only) attr(ds, "role", "range [from, to] of the latin hypercube");
-    }
-    const auto& shape = plan.design().factorial_shape();
-    if (spec.design == DesignType::factorial && !shape.empty()) {
-      std::vector<std::string> order;
-      for (const Axis& a : spec.axes) {
-        if (a.kind != AxisKind::coupled) order.push_back(a.param);
-      }
-      attr(file, "factorial_axes", order);
-      std::vector<std::string> dims;
-      for (auto s : shape) dims.push_back(std::to_string(s));
-      attr(file, "factorial_shape", dims);
-    }
-
-    const hsize_t chunk_rows = plan.chunk_points();
-    H5::Group points = file.createGroup("points");
-    std::vector<H5::DataSet> point_sets;
-    for (const Axis& a : spec.axes) {
-      point_sets.push_back(point_dataset(points, a.param, H5::PredType::NATIVE_DOUBLE, rows, 1,
-                                         chunk_rows, false));
-      attr(point_sets.back(), "unit", axis_unit(a.param));
-      attr(point_sets.back(), "quantity", help_of(a.param));
-      if (a.kind == AxisKind::coupled) {
-        std::ostringstream os;
-        os.precision(12);
-        os << a.param << " = " << a.factor << " * " << a.coupled_to << " + " << a.offset;
-        attr(point_sets.back(), "coupled", os.str());
-      }
-    }
-    H5::Group quantities = file.createGroup("quantities");
-    H5::Group status = file.createGroup("status");
-    const std::vector<View> vs = views(qs);
-    std::vector<H5::DataSet> q_sets, s_sets;
-    const H5::CompType ctype = complex_type();
-    for (const View& v : vs) {
-      const Quantity& q = *qs[v.q];
-      const H5::DataType& type =
-          q.is_complex ? static_cast<const H5::DataType&>(ctype) : H5::PredType::NATIVE_DOUBLE;
-      q_sets.push_back(point_dataset(quantities, v.name, type, rows, v.entries, chunk_rows, true));
-      H5::DataSet& ds = q_sets.back();
-      attr(ds, "unit", v.unit);
-      attr(ds, "quantity", v.description);
-      attr(ds, "kind", q.kind);
-      attr(ds, "dims", q.on_frequency_grid ? "point, frequency" : "point, column");
-      if (!q.columns.empty()) attr(ds, "columns", q.columns);
-      s_sets.push_back(point_dataset(status, v.name, H5::PredType::NATIVE_UINT8, rows, 1,
-                                     chunk_rows, false));
-      attr(s_sets.back(), "legend", status_legend());
-    }
-
-    ChunkData data;
-    std::vector<double> values(spec.axes.size());
-    std::vector<std::vector<double>> columns(spec.axes.size());
-    std::vector<double> gathered;
-    for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
-      journal.read(c, data);
-      const hsize_t row0 = data.point_begin - plan.point_begin();
-      for (auto& col : columns) col.assign(data.points, 0.0);
-      for (std::size_t p = 0; p < data.points; ++p) {
-        plan.design().axis_values(data.point_begin + p, values);
-        for (std::size_t a = 0; a < values.size(); ++a) columns[a][p] = values[a];
-      }
-      for (std::size_t a = 0; a < columns.size(); ++a) {
-        write_rows(point_sets[a], columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0,
-                   data.points, 1, false);
-      }
-      for (std::size_t k = 0; k < vs.size(); ++k) {
-        const View& v = vs[k];
-        const Quantity& q = *qs[v.q];
-        const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(ctype)
-                                                : H5::PredType::NATIVE_DOUBLE;
-        const double* src = data.values[v.q].data();
-        if (v.stride != 1) {
-          // De-interleave one part of the quantity's entries.
-          const std::size_t w = q.is_complex ? 2 : 1;
-          gathered.resize(data.points * v.entries * w);
-          for (std::size_t p = 0; p < data.points; ++p) {
-            const double* row = src + p * q.stored_size();
-            for (std::size_t e = 0; e < v.entries; ++e) {
-              for (std::size_t j = 0; j < w; ++j) {
-                gathered[(p * v.entries + e) * w + j] = row[(e * v.stride + v.offset) * w + j];
-              }
-            }
-          }
-          src = gathered.data();
-        }
-        write_rows(q_sets[k], src, type, row0, data.points, v.entries, true);
-        write_rows(s_sets[k], data.status[v.q].data(), H5::PredType::NATIVE_UINT8, row0,
-                   data.points, 1, false);
-      }
-    }
+    write_root_attributes(file, plan, prov);
+    write_base_parameters(file, plan.spec());
+    write_axes(file, plan);
+    PointDatasets sets = create_point_datasets(file, plan, rows);
+    write_chunks(plan, journal, sets);
     // The completion marker, written last.
     attr_int(file, "complete", 1);
     file.close();
