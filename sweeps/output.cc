@@ -547,53 +547,43 @@ void copy_attributes(hid_t src, hid_t dst, const std::vector<std::string>& skip)
 
 }  // namespace
 
-void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& path,
-                const std::string& command) {
-  H5::Exception::dontPrint();
-  if (shard_paths.empty()) throw InputError("sweep-merge needs the shard files");
-  struct ShardFile {
-    std::string path;
-    H5::H5File file;
-    long long index, count, begin, end;
-  };
-  std::vector<ShardFile> shards;
-  std::string fingerprint;
-  long long n_points = 0;
-  // Every shard is checked before anything is written: attributes of the right type, a point
-  // range inside the design, and point datasets of the same names, types and widths in every
-  // shard with one row per point of the shard. An HDF5 error while reading is bad input too.
+namespace {
+
+/// One shard of a sharded sweep, opened for reading.
+struct ShardFile {
+  std::string path;
+  H5::H5File file;
+  long long index, count, begin, end;
+};
+
+/// Opens a shard and reads its shard attributes; InputError for anything but a complete
+/// ringtire sweep file with a possible shard range.
+ShardFile open_shard(const std::string& p) {
+  ShardFile s;
+  s.path = p;
+  files::require_regular_file(p, "shard file");
   try {
-  for (const auto& p : shard_paths) {
-    ShardFile s;
-    s.path = p;
-    files::require_regular_file(p, "shard file");
-    try {
-      s.file.openFile(p, H5F_ACC_RDONLY);
-    } catch (const H5::Exception&) {
-      throw InputError("shard file '" + p + "' cannot be opened as HDF5");
-    }
-    if (str_attr(s.file, "format") != "ringtire-sweep" || int_attr(s.file, "complete", p) != 1) {
-      throw InputError("'" + p + "' is not a complete ringtire sweep file");
-    }
-    s.index = int_attr(s.file, "shard_index", p);
-    s.count = int_attr(s.file, "shard_count", p);
-    s.begin = int_attr(s.file, "point_begin", p);
-    s.end = int_attr(s.file, "point_end", p);
-    if (s.begin < 0 || s.end < s.begin || s.count < 1 || s.index < 0 || s.index >= s.count) {
-      throw InputError("'" + p + "' has an impossible shard " + std::to_string(s.index) + "/" +
-                       std::to_string(s.count) + " of points [" + std::to_string(s.begin) + ", " +
-                       std::to_string(s.end) + ")");
-    }
-    const std::string fp = str_attr(s.file, "fingerprint");
-    if (shards.empty()) {
-      fingerprint = fp;
-      n_points = int_attr(s.file, "n_points", p);
-    } else if (fp != fingerprint || s.count != shards.front().count) {
-      throw InputError("'" + p + "' belongs to a different sweep than '" + shards.front().path +
-                       "' (spec, base parameters, build or shard count differ)");
-    }
-    shards.push_back(std::move(s));
+    s.file.openFile(p, H5F_ACC_RDONLY);
+  } catch (const H5::Exception&) {
+    throw InputError("shard file '" + p + "' cannot be opened as HDF5");
   }
+  if (str_attr(s.file, "format") != "ringtire-sweep" || int_attr(s.file, "complete", p) != 1) {
+    throw InputError("'" + p + "' is not a complete ringtire sweep file");
+  }
+  s.index = int_attr(s.file, "shard_index", p);
+  s.count = int_attr(s.file, "shard_count", p);
+  s.begin = int_attr(s.file, "point_begin", p);
+  s.end = int_attr(s.file, "point_end", p);
+  if (s.begin < 0 || s.end < s.begin || s.count < 1 || s.index < 0 || s.index >= s.count) {
+    throw InputError("'" + p + "' has an impossible shard " + std::to_string(s.index) + "/" +
+                     std::to_string(s.count) + " of points [" + std::to_string(s.begin) + ", " +
+                     std::to_string(s.end) + ")");
+  }
+  return s;
+}
+
+/// Every shard of one sweep, once, joining up to the whole design; sorted by shard index.
+void check_shard_set(std::vector<ShardFile>& shards, long long n_points) {
   std::sort(shards.begin(), shards.end(),
             [](const ShardFile& a, const ShardFile& b) { return a.index < b.index; });
   const long long count = shards.front().count;
@@ -620,6 +610,11 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
       throw InputError("'" + shards.front().path + "' has no group /" + g);
     }
   }
+}
+
+/// The point datasets: the same names, types and widths in every shard, with one row per point
+/// of the shard, numbers only, no object linked twice.
+void check_point_groups(const std::vector<ShardFile>& shards) {
   for (const char* g : {"points", "quantities", "status"}) {
     for (const auto& sh : shards) {
       if (!sh.file.nameExists(g)) throw InputError("'" + sh.path + "' has no group /" + g);
@@ -677,11 +672,85 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
       (void)rows0;
     }
   }
+}
+
+/// Point datasets of group g: shard 0 copied (with its attributes), extended, the other shards
+/// appended in blocks of rows.
+void append_shards(const std::vector<ShardFile>& shards, H5::H5File& out, const char* g) {
+  const H5::H5File& first = shards.front().file;
+  const long long count = static_cast<long long>(shards.size());
+  H5::Group src_group = first.openGroup(g);
+  H5Ocopy(first.getId(), g, out.getId(), g, H5P_DEFAULT, H5P_DEFAULT);
+  H5::Group dst_group = out.openGroup(g);
+  for (hsize_t i = 0; i < src_group.getNumObjs(); ++i) {
+    const std::string name = src_group.getObjnameByIdx(i);
+    H5::DataSet dst = dst_group.openDataSet(name);
+    const H5::DataType type = dst.getDataType();
+    const int rank = dst.getSpace().getSimpleExtentNdims();
+    hsize_t dims[2] = {0, 1};
+    dst.getSpace().getSimpleExtentDims(dims);
+    hsize_t rows = dims[0];
+    const hsize_t cols = rank == 2 ? dims[1] : 1;
+    const std::size_t row_bytes = cols * type.getSize();
+    for (long long k = 1; k < count; ++k) {
+      H5::DataSet src = shards[k].file.openGroup(g).openDataSet(name);
+      hsize_t sdims[2] = {0, 1};
+      src.getSpace().getSimpleExtentDims(sdims);
+      const hsize_t new_dims[2] = {rows + sdims[0], cols};
+      dst.extend(new_dims);
+      // Copy in blocks of rows (~8 MB) so memory stays bounded.
+      const hsize_t block = std::max<hsize_t>(1, (8u << 20) / std::max<std::size_t>(1, row_bytes));
+      std::vector<unsigned char> buf;
+      for (hsize_t r = 0; r < sdims[0]; r += block) {
+        const hsize_t n = std::min(block, sdims[0] - r);
+        buf.resize(n * row_bytes);
+        const hsize_t count2[2] = {n, cols};
+        const hsize_t sstart[2] = {r, 0};
+        H5::DataSpace ms(rank, count2);
+        H5::DataSpace sfs = src.getSpace();
+        sfs.selectHyperslab(H5S_SELECT_SET, count2, sstart);
+        src.read(buf.data(), type, ms, sfs);
+        const hsize_t dstart[2] = {rows + r, 0};
+        H5::DataSpace dfs = dst.getSpace();
+        dfs.selectHyperslab(H5S_SELECT_SET, count2, dstart);
+        dst.write(buf.data(), type, ms, dfs);
+      }
+      rows += sdims[0];
+    }
+  }
+}
+
+}  // namespace
+
+void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& path,
+                const std::string& command) {
+  H5::Exception::dontPrint();
+  if (shard_paths.empty()) throw InputError("sweep-merge needs the shard files");
+  std::vector<ShardFile> shards;
+  // Every shard is checked before anything is written: attributes of the right type, a point
+  // range inside the design, and point datasets of the same names, types and widths in every
+  // shard with one row per point of the shard. An HDF5 error while reading is bad input too.
+  try {
+    std::string fingerprint;
+    long long n_points = 0;
+    for (const auto& p : shard_paths) {
+      ShardFile s = open_shard(p);
+      const std::string fp = str_attr(s.file, "fingerprint");
+      if (shards.empty()) {
+        fingerprint = fp;
+        n_points = int_attr(s.file, "n_points", p);
+      } else if (fp != fingerprint || s.count != shards.front().count) {
+        throw InputError("'" + p + "' belongs to a different sweep than '" + shards.front().path +
+                         "' (spec, base parameters, build or shard count differ)");
+      }
+      shards.push_back(std::move(s));
+    }
+    check_shard_set(shards, n_points);
+    check_point_groups(shards);
   } catch (const H5::Exception& e) {
     throw InputError("sweep-merge: a shard file is not a valid ringtire sweep file: " +
                      e.getDetailMsg());
   }
-  const long long count = static_cast<long long>(shards.size());
 
   TempGuard guard{files::temp_path(path)};
   errno = 0;
@@ -708,47 +777,7 @@ void merge_hdf5(const std::vector<std::string>& shard_paths, const std::string& 
       H5Ocopy(first.getId(), g, out.getId(), g, H5P_DEFAULT, H5P_DEFAULT);
     }
     // Point datasets: copy shard 0 (with its attributes), extend, append the other shards.
-    for (const char* g : {"points", "quantities", "status"}) {
-      H5::Group src_group = first.openGroup(g);
-      H5Ocopy(first.getId(), g, out.getId(), g, H5P_DEFAULT, H5P_DEFAULT);
-      H5::Group dst_group = out.openGroup(g);
-      for (hsize_t i = 0; i < src_group.getNumObjs(); ++i) {
-        const std::string name = src_group.getObjnameByIdx(i);
-        H5::DataSet dst = dst_group.openDataSet(name);
-        const H5::DataType type = dst.getDataType();
-        const int rank = dst.getSpace().getSimpleExtentNdims();
-        hsize_t dims[2] = {0, 1};
-        dst.getSpace().getSimpleExtentDims(dims);
-        hsize_t rows = dims[0];
-        const hsize_t cols = rank == 2 ? dims[1] : 1;
-        const std::size_t row_bytes = cols * type.getSize();
-        for (long long k = 1; k < count; ++k) {
-          H5::DataSet src = shards[k].file.openGroup(g).openDataSet(name);
-          hsize_t sdims[2] = {0, 1};
-          src.getSpace().getSimpleExtentDims(sdims);
-          const hsize_t new_dims[2] = {rows + sdims[0], cols};
-          dst.extend(new_dims);
-          // Copy in blocks of rows (~8 MB) so memory stays bounded.
-          const hsize_t block = std::max<hsize_t>(1, (8u << 20) / std::max<std::size_t>(1, row_bytes));
-          std::vector<unsigned char> buf;
-          for (hsize_t r = 0; r < sdims[0]; r += block) {
-            const hsize_t n = std::min(block, sdims[0] - r);
-            buf.resize(n * row_bytes);
-            const hsize_t count2[2] = {n, cols};
-            const hsize_t sstart[2] = {r, 0};
-            H5::DataSpace ms(rank, count2);
-            H5::DataSpace sfs = src.getSpace();
-            sfs.selectHyperslab(H5S_SELECT_SET, count2, sstart);
-            src.read(buf.data(), type, ms, sfs);
-            const hsize_t dstart[2] = {rows + r, 0};
-            H5::DataSpace dfs = dst.getSpace();
-            dfs.selectHyperslab(H5S_SELECT_SET, count2, dstart);
-            dst.write(buf.data(), type, ms, dfs);
-          }
-          rows += sdims[0];
-        }
-      }
-    }
+    for (const char* g : {"points", "quantities", "status"}) append_shards(shards, out, g);
     attr_int(out, "complete", 1);
     out.close();
   } catch (const H5::Exception& e) {
