@@ -90,7 +90,7 @@ int main() {
   const double t_build = seconds([&] {
                            for (int r = 0; r < reps; ++r) {
                              const FrfModel model(p, o);
-                             sink += model.tail_.s22[0].real();
+                             sink += model.coefficients().tail_.s22[0].real();
                            }
                          }) /
                          reps;

@@ -126,58 +126,58 @@ void FrfModel::build_inextensible() {
   const auto wm = wheel_modal(p, Frame::nonrotating, options_.Omega_rad_s);
   {
     const auto a = modal(0);
-    o0.m0 = a.m;
-    o0.k0 = a.k;
-    o0.c0 = a.c;
-    o0.mr = wm.m_r;
-    o0.kr = wm.k_r;
-    o0.k0r = wm.k_0r;
+    d_.o0.m0 = a.m;
+    d_.o0.k0 = a.k;
+    d_.o0.c0 = a.c;
+    d_.o0.mr = wm.m_r;
+    d_.o0.kr = wm.k_r;
+    d_.o0.k0r = wm.k_0r;
     if (rel) {
       // relative: C_0 = eta_0 K'_0 (a damper in parallel with the tangential sidewall spring)
       const double eta = relative_ratio(lam, a.m, a.k);
-      o0.cr = eta * wm.k_r;
-      o0.c0r = eta * wm.k_0r;
+      d_.o0.cr = eta * wm.k_r;
+      d_.o0.c0r = eta * wm.k_0r;
     } else {
-      o0.cr = modal_damper(lam, wm.m_r, wm.k_r);  // Eq. (4.9a): c'_r = 2 lambda sqrt(m'_r k'_r)
-      o0.c0r = 0.0;
+      d_.o0.cr = modal_damper(lam, wm.m_r, wm.k_r);  // Eq. (4.9a): c'_r = 2 lambda sqrt(m'_r k'_r)
+      d_.o0.c0r = 0.0;
     }
   }
   {
     const auto a = modal(1);
-    o1.m1 = a.m;
-    o1.k1 = a.k;
-    o1.c1 = a.c;
-    o1.ma = wm.m_a;
-    o1.ka = wm.k_a;
-    o1.k12 = wm.k_12;
+    d_.o1.m1 = a.m;
+    d_.o1.k1 = a.k;
+    d_.o1.c1 = a.c;
+    d_.o1.ma = wm.m_a;
+    d_.o1.ka = wm.k_a;
+    d_.o1.k12 = wm.k_12;
     if (rel) {
       // relative: C_1 = eta_1 K'_1 (dampers in parallel with the sidewall springs)
       const double eta = relative_ratio(lam, a.m, a.k);
-      o1.ca = eta * wm.k_a;
-      o1.c12 = eta * wm.k_12;
+      d_.o1.ca = eta * wm.k_a;
+      d_.o1.c12 = eta * wm.k_12;
     } else {
-      o1.ca = modal_damper(lam, wm.m_a, wm.k_a);  // Eq. (4.9b): c'_a = 2 lambda sqrt(m'_a k'_a)
-      o1.c12 = 0.0;
+      d_.o1.ca = modal_damper(lam, wm.m_a, wm.k_a);  // Eq. (4.9b): c'_a = 2 lambda sqrt(m'_a k'_a)
+      d_.o1.c12 = 0.0;
     }
   }
   const int N = options_.modes;
   const double psi = options_.phi_rad - options_.phi0_rad;
-  cos1_ = std::cos(psi);
-  sin1_ = std::sin(psi);
+  d_.cos1_ = std::cos(psi);
+  d_.sin1_ = std::sin(psi);
   const auto count = static_cast<std::size_t>(std::max(N - 1, 0));
-  for (auto* v : {&n_, &m_, &g_, &k_, &c_, &cos_, &sin_}) v->resize(count);
+  for (auto* v : {&d_.n_, &d_.m_, &d_.g_, &d_.k_, &d_.c_, &d_.cos_, &d_.sin_}) v->resize(count);
   for (int n = 2; n <= N; ++n) {
     const auto i = static_cast<std::size_t>(n - 2);
     const auto a = modal(n);
-    n_[i] = n;
-    m_[i] = a.m;
-    g_[i] = a.g;
-    k_[i] = a.k;
-    c_[i] = a.c;
-    cos_[i] = std::cos(n * psi);
-    sin_[i] = std::sin(n * psi);
+    d_.n_[i] = n;
+    d_.m_[i] = a.m;
+    d_.g_[i] = a.g;
+    d_.k_[i] = a.k;
+    d_.c_[i] = a.c;
+    d_.cos_[i] = std::cos(n * psi);
+    d_.sin_[i] = std::sin(n * psi);
   }
-  tail_ = {};
+  d_.tail_ = {};
   if (!options_.tail) return;
   // Residual of the orders n > N: the low-frequency expansion of each term in s = j omega,
   //   t11_n = 1/k - (c/k^2) s + ((c^2 - g^2)/k^3 - m/k^2) s^2 + O(s^3)
@@ -197,9 +197,9 @@ void FrfModel::build_inextensible() {
     const double sn = psi == 0.0 ? 0.0 : std::sin(n * psi);
     const double nn = n;
     for (std::size_t o = 0; o < 3; ++o) {
-      tail_.s11[o] += t11[o] * cn - t12[o] * sn;
-      tail_.s12[o] += nn * (t11[o] * sn + t12[o] * cn);
-      tail_.s22[o] += nn * nn * (t11[o] * cn - t12[o] * sn);
+      d_.tail_.s11[o] += t11[o] * cn - t12[o] * sn;
+      d_.tail_.s12[o] += nn * (t11[o] * sn + t12[o] * cn);
+      d_.tail_.s22[o] += nn * nn * (t11[o] * cn - t12[o] * sn);
     }
   }
 }
@@ -208,9 +208,9 @@ Receptance0 FrfModel::receptance0(double w) const {
   // Eq. (6.8), n = 0 with Eq. (4.9a): (a_0, theta_r); b_0 never enters T (docs/errata.md,
   // entry 11)
   const cdouble s{0.0, w};
-  const cdouble d0 = o0.m0 * s * s + o0.c0 * s + o0.k0;
-  const cdouble dr = o0.mr * s * s + o0.cr * s + o0.kr;
-  const cdouble e = o0.k0r + o0.c0r * s;
+  const cdouble d0 = d_.o0.m0 * s * s + d_.o0.c0 * s + d_.o0.k0;
+  const cdouble dr = d_.o0.mr * s * s + d_.o0.cr * s + d_.o0.kr;
+  const cdouble e = d_.o0.k0r + d_.o0.c0r * s;
   const cdouble det = d0 * dr - e * e;
   return {dr / det, -e / det, d0 / det};
 }
@@ -220,9 +220,9 @@ Receptance1 FrfModel::receptance1(double w) const {
   // with coupling -k12 and (b_1, x) with +k23; both have the determinant d1 da - k12^2
   // (the printed t_m1 uses k_1 for k12, docs/errata.md entry T1).
   const cdouble s{0.0, w};
-  const cdouble d1 = o1.m1 * s * s + o1.c1 * s + o1.k1;
-  const cdouble da = o1.ma * s * s + o1.ca * s + o1.ka;
-  const cdouble e = o1.k12 + o1.c12 * s;
+  const cdouble d1 = d_.o1.m1 * s * s + d_.o1.c1 * s + d_.o1.k1;
+  const cdouble da = d_.o1.ma * s * s + d_.o1.ca * s + d_.o1.ka;
+  const cdouble e = d_.o1.k12 + d_.o1.c12 * s;
   const cdouble det = d1 * da - e * e;
   return {da / det, e / det, d1 / det};
 }
@@ -270,10 +270,10 @@ void FrfModel::build_extensible() {
   };
 
   const int N = options_.modes;
-  ext_.clear();
-  ext_.reserve(static_cast<std::size_t>(2 * N + 1));
+  d_.ext_.clear();
+  d_.ext_.reserve(static_cast<std::size_t>(2 * N + 1));
   auto make_order = [&](int n) {
-    ExtOrder o;
+    detail::FrfCoefficients::ExtOrder o;
     o.n = n;
     o.size = (n >= -1 && n <= 1) ? 3 : 2;
     matrices(n, O, o.M, o.G, o.K);
@@ -324,9 +324,9 @@ void FrfModel::build_extensible() {
     o.e_phi0 = std::polar(1.0, -n * options_.phi0_rad);
     return o;
   };
-  for (int n = -N; n <= N; ++n) ext_.push_back(make_order(n));
+  for (int n = -N; n <= N; ++n) d_.ext_.push_back(make_order(n));
 
-  ext_tail_ = {Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero()};
+  d_.ext_tail_ = {Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero()};
   if (!options_.tail) return;
   // Residual of |n| > N: X_n(omega) = [A0 + omega A1 + omega^2 A2]^-1 expanded to omega^2, with
   // A0 = P_n(n Omega) (the static stiffness seen from the non-rotating frame), A1 = -2 n Omega M
@@ -335,7 +335,7 @@ void FrfModel::build_extensible() {
   const double psi = options_.phi_rad - options_.phi0_rad;
   for (int an = N + 1; an <= n_end; ++an) {
     for (int n : {an, -an}) {
-      const ExtOrder o = make_order(n);
+      const detail::FrfCoefficients::ExtOrder o = make_order(n);
       const double wn = n * O;
       const Eigen::Matrix2cd M = o.M.topLeftCorner<2, 2>();
       const Eigen::Matrix2cd A0 =
@@ -346,9 +346,9 @@ void FrfModel::build_extensible() {
       const Eigen::Matrix2cd B1 = -B0 * A1 * B0;
       const Eigen::Matrix2cd B2 = B0 * M * B0 + B0 * A1 * B0 * A1 * B0;
       const cdouble e = std::polar(1.0, n * psi) / (2.0 * piR);
-      ext_tail_[0] += e * B0;
-      ext_tail_[1] += e * B1;
-      ext_tail_[2] += e * B2;
+      d_.ext_tail_[0] += e * B0;
+      d_.ext_tail_[1] += e * B1;
+      d_.ext_tail_[2] += e * B2;
     }
   }
 }
@@ -374,18 +374,18 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   const auto r0 = m.receptance0(w);
   const auto r1 = m.receptance1(w);
   // n = 1 ring terms (t12_1 = 0 since g'_1 = 0)
-  double s11r = (r1.t11 * m.cos1_).real(), s11i = (r1.t11 * m.cos1_).imag();
-  double s12r = (r1.t11 * m.sin1_).real(), s12i = (r1.t11 * m.sin1_).imag();
+  double s11r = (r1.t11 * m.coefficients().cos1_).real(), s11i = (r1.t11 * m.coefficients().cos1_).imag();
+  double s12r = (r1.t11 * m.coefficients().sin1_).real(), s12i = (r1.t11 * m.coefficients().sin1_).imag();
   double s22r = s11r, s22i = s11i;
   const double w2 = w * w;
-  const std::size_t count = m.n_.size();
-  const double* nv = m.n_.data();
-  const double* mv = m.m_.data();
-  const double* gv = m.g_.data();
-  const double* kv = m.k_.data();
-  const double* cv = m.c_.data();
-  const double* co = m.cos_.data();
-  const double* si = m.sin_.data();
+  const std::size_t count = m.coefficients().n_.size();
+  const double* nv = m.coefficients().n_.data();
+  const double* mv = m.coefficients().m_.data();
+  const double* gv = m.coefficients().g_.data();
+  const double* kv = m.coefficients().k_.data();
+  const double* cv = m.coefficients().c_.data();
+  const double* co = m.coefficients().cos_.data();
+  const double* si = m.coefficients().sin_.data();
   const bool same_point = opt.phi_rad == opt.phi0_rad;  // psi = 0: cos n psi = 1, sin n psi = 0
   if (same_point) {
     // The loop of the contact point (H, Eq. 6.13b,f): independent iterations, vectorized.
@@ -434,9 +434,9 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   cdouble S11{s11r, s11i}, S12{s12r, s12i}, S22{s22r, s22i};
   if (opt.tail) {
     const cdouble s{0.0, w};
-    S11 += m.tail_.s11[0] + s * (m.tail_.s11[1] + s * m.tail_.s11[2]);
-    S12 += m.tail_.s12[0] + s * (m.tail_.s12[1] + s * m.tail_.s12[2]);
-    S22 += m.tail_.s22[0] + s * (m.tail_.s22[1] + s * m.tail_.s22[2]);
+    S11 += m.coefficients().tail_.s11[0] + s * (m.coefficients().tail_.s11[1] + s * m.coefficients().tail_.s11[2]);
+    S12 += m.coefficients().tail_.s12[0] + s * (m.coefficients().tail_.s12[1] + s * m.coefficients().tail_.s12[2]);
+    S22 += m.coefficients().tail_.s22[0] + s * (m.coefficients().tail_.s22[1] + s * m.coefficients().tail_.s22[2]);
   }
   const double sp = std::sin(opt.phi_rad), cp = std::cos(opt.phi_rad);
   const double sp0 = std::sin(opt.phi0_rad), cp0 = std::cos(opt.phi0_rad);
@@ -472,7 +472,7 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
   T.setZero();
   constexpr int kRow[2] = {1, 0};  // local (w, v) -> global rows (w = 1, v = 0)
   constexpr int kCol[2] = {1, 0};  // local (q_w, q_v) -> global columns (p_w = 1, p_v = 0)
-  for (const auto& o : m.ext_) {
+  for (const auto& o : m.coefficients().ext_) {
     // P_n = -w_n^2 M + j w_n G + K + j omega D at the rotating-frame frequency w_n = omega + n
     // Omega
     const double wn = w + o.n * O;
@@ -515,7 +515,7 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
     }
   }
   if (m.options().tail) {
-    const Eigen::Matrix2cd tail = m.ext_tail_[0] + w * (m.ext_tail_[1] + w * m.ext_tail_[2]);
+    const Eigen::Matrix2cd tail = m.coefficients().ext_tail_[0] + w * (m.coefficients().ext_tail_[1] + w * m.coefficients().ext_tail_[2]);
     for (int a = 0; a < 2; ++a) {
       for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += tail(a, b);
     }

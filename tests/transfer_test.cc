@@ -270,7 +270,7 @@ TEST(ExtensibleRing, MatricesAreThoseOfTheModesSolver) {
   const FrfModel m(p, o);
   ModeOptions mo;
   mo.ring = RingType::extensible;
-  for (const auto& e : m.ext_) {
+  for (const auto& e : m.coefficients().ext_) {
     if (e.n < 0) continue;  // modal_block covers n >= 0
     const auto b = modal_block(p, mo, e.n, o.Omega_rad_s);
     const int s = e.size;

@@ -110,23 +110,11 @@ struct ModalDamped {
   double m, g, k, c;  ///< m'_n [kg/m], g'_n [kg/(m s)], k'_n [N/m^2], c'_n [kg/(m s)]
 };
 
-/// The immutable model: parameters, options and all frequency-independent precomputation.
-class FrfModel {
- public:
-  /// Validates params and options (InputError) and precomputes the coefficients and tail sums.
-  FrfModel(const TireParams& params, const FrfOptions& options);
-
-  [[nodiscard]] const TireParams& params() const { return params_; }
-  [[nodiscard]] const FrfOptions& options() const { return options_; }
-
-  // ---- in-extensible ring -----------------------------------------------------------------------
-  /// Receptances of order 0, 1 at s = j omega (non-rotating frame, with damping).
-  [[nodiscard]] Receptance0 receptance0(double omega_rad_s) const;
-  [[nodiscard]] Receptance1 receptance1(double omega_rad_s) const;
-  /// Coefficients of order n (any n >= 0), computed from ring_coefficients.h.
-  [[nodiscard]] ModalDamped modal(int n) const;
-
-  // Internal data used by the evaluation functions (public for the free-function algorithms).
+namespace detail {
+/// What FrfModel precomputes: per-order coefficients and tail sums, in-extensible ring (the
+/// thesis's n-series, Eqs. 6.8-6.10) and extensible ring (the Fourier orders n = -N..N). Filled
+/// by the FrfModel constructor, read by evaluate_transfer(); not part of the stable interface.
+struct FrfCoefficients {
   struct Order0 {
     double m0, k0, c0, mr, kr, cr, k0r, c0r;
   };
@@ -143,7 +131,7 @@ class FrfModel {
   double cos1_ = 1.0, sin1_ = 0.0;  ///< cos(psi), sin(psi), psi = phi - phi0
   Tail tail_{};
 
-  // ---- extensible ring --------------------------------------------------------------------------
+  // extensible ring
   struct ExtOrder {
     int n = 0;
     int size = 2;                 ///< 2 (w, v), 3 (w, v, theta_r) n = 0, 3 (w, v, u) |n| = 1
@@ -152,12 +140,34 @@ class FrfModel {
   };
   std::vector<ExtOrder> ext_;                   ///< n = -N..N
   std::array<Eigen::Matrix2cd, 3> ext_tail_{};  ///< ring-ring tail, coefficients of omega^0,1,2
+};
+}  // namespace detail
+
+/// The immutable model: parameters, options and all frequency-independent precomputation.
+class FrfModel {
+ public:
+  /// Validates params and options (InputError) and precomputes the coefficients and tail sums.
+  FrfModel(const TireParams& params, const FrfOptions& options);
+
+  [[nodiscard]] const TireParams& params() const { return params_; }
+  [[nodiscard]] const FrfOptions& options() const { return options_; }
+
+  // ---- in-extensible ring -----------------------------------------------------------------------
+  /// Receptances of order 0, 1 at s = j omega (non-rotating frame, with damping).
+  [[nodiscard]] Receptance0 receptance0(double omega_rad_s) const;
+  [[nodiscard]] Receptance1 receptance1(double omega_rad_s) const;
+  /// Coefficients of order n (any n >= 0), computed from ring_coefficients.h.
+  [[nodiscard]] ModalDamped modal(int n) const;
+
+  /// The precomputed coefficients that the evaluation functions read (internal).
+  [[nodiscard]] const detail::FrfCoefficients& coefficients() const { return d_; }
 
  private:
   void build_inextensible();
   void build_extensible();
   TireParams params_;
   FrfOptions options_;
+  detail::FrfCoefficients d_;
 };
 
 /// Result of one frequency: the 5x5 transfer matrix and its status.
