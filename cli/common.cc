@@ -105,12 +105,15 @@ std::string read_text_file(const std::string& path, const std::string& what) {
 
 std::string cli_error_text(const InputError& e) {
   // parameter key of the library -> the flag that sets it
-  static const std::pair<const char*, const char*> kFlags[] = {
-      {"Omega", "--speed"},      {"modes", "--modes"},
-      {"points", "--points"},    {"damping_model", "--damping-model"},
-      {"ring_damping", "--ring-damping"}, {"quantity", "--quantity"},
-      {"functions", "--functions"}, {"tol", "--tol"},
-      {"set", "--set"}};
+  static const std::pair<const char*, const char*> kFlags[] = {{"Omega", "--speed"},
+                                                               {"modes", "--modes"},
+                                                               {"points", "--points"},
+                                                               {"damping_model", "--damping-model"},
+                                                               {"ring_damping", "--ring-damping"},
+                                                               {"quantity", "--quantity"},
+                                                               {"functions", "--functions"},
+                                                               {"tol", "--tol"},
+                                                               {"set", "--set"}};
   for (const auto& [key, flag] : kFlags) {
     if (e.parameter() == key) return std::string(flag) + ": " + e.what();
   }

@@ -42,7 +42,8 @@ std::vector<double> frequency_grid(const py::object& f_hz, const py::object& ome
                      " must be a number or a 1-D array of numbers");
   }
   std::vector<double> w(a.data(), a.data() + a.size());
-  if (w.empty()) throw InputError(std::string("frf: ") + (hz ? "f_hz" : "omega_rad_s") + " is empty");
+  if (w.empty())
+    throw InputError(std::string("frf: ") + (hz ? "f_hz" : "omega_rad_s") + " is empty");
   for (double& v : w) {
     if (!std::isfinite(v) || v < 0.0) {
       throw InputError(std::string("frf: ") + (hz ? "f_hz [Hz] = " : "omega_rad_s [rad/s] = ") +
@@ -53,10 +54,10 @@ std::vector<double> frequency_grid(const py::object& f_hz, const py::object& ome
   return w;
 }
 
-py::dict frf(const TireParams& p, const std::vector<std::string>& functions,
-             const py::object& f_hz, const py::object& omega_rad_s, double Omega_rad_s,
-             const std::string& ring, const std::string& pressure, const std::string& damping,
-             const std::string& motion, int modes, bool tail, const py::object& points_deg) {
+py::dict frf(const TireParams& p, const std::vector<std::string>& functions, const py::object& f_hz,
+             const py::object& omega_rad_s, double Omega_rad_s, const std::string& ring,
+             const std::string& pressure, const std::string& damping, const std::string& motion,
+             int modes, bool tail, const py::object& points_deg) {
   p.validate();
   FrfOptions opt;
   opt.ring = parse_ring_type(ring);
@@ -95,7 +96,8 @@ py::dict frf(const TireParams& p, const std::vector<std::string>& functions,
     values[py::str(fns[i]->name)] = arrays[i];
     units[py::str(fns[i]->name)] = function_unit(*fns[i], q);
   }
-  py::array_t<double> wa(static_cast<py::ssize_t>(w.size())), fa(static_cast<py::ssize_t>(w.size()));
+  py::array_t<double> wa(static_cast<py::ssize_t>(w.size())),
+      fa(static_cast<py::ssize_t>(w.size()));
   for (std::size_t k = 0; k < w.size(); ++k) {
     wa.mutable_data()[k] = w[k];
     fa.mutable_data()[k] = w[k] / (2.0 * std::numbers::pi);
@@ -214,8 +216,8 @@ PYBIND11_MODULE(_ringtire, m) {
                                 "symbols (param_info() lists units and ranges).");
   params.def(py::init<>(), "The default tire, Table 3.1 (preset 'bohm').");
   for (const ParamInfo& info : param_table()) {
-    const std::string doc = std::string(info.help) + " [" + info.unit + "], " +
-                            param_range_text(info);
+    const std::string doc =
+        std::string(info.help) + " [" + info.unit + "], " + param_range_text(info);
     params.def_property(
         info.key, [f = info.field](const TireParams& p) { return p.*f; },
         [key = std::string(info.key)](TireParams& p, double v) { set_param(p, key, v); },
@@ -227,56 +229,66 @@ PYBIND11_MODULE(_ringtire, m) {
   params.def("ring_mass_kg", &TireParams::ring_mass_kg, "2 pi R rhoA [kg].");
   params.def("prestress_N", &TireParams::prestress_N, py::arg("Omega_rad_s"),
              "Ring prestress resultant at speed Omega, Eq. (2.9) [N].");
-  params.def("to_dict", [](const TireParams& p) {
-    py::dict d;
-    for (const ParamInfo& info : param_table()) d[info.key] = p.*info.field;
-    return d;
-  }, "The parameters as a dict {key: value in SI units}.");
+  params.def(
+      "to_dict",
+      [](const TireParams& p) {
+        py::dict d;
+        for (const ParamInfo& info : param_table()) d[info.key] = p.*info.field;
+        return d;
+      },
+      "The parameters as a dict {key: value in SI units}.");
   params.def("copy", [](const TireParams& p) { return p; });
   params.def("__repr__", [](const TireParams& p) {
     std::string s = "ringtire.Params(";
     bool first = true;
     for (const ParamInfo& info : param_table()) {
-      s += (first ? "" : ", ") + std::string(info.key) + "=" + py::repr(py::float_(p.*info.field)).cast<std::string>();
+      s += (first ? "" : ", ") + std::string(info.key) + "=" +
+           py::repr(py::float_(p.*info.field)).cast<std::string>();
       first = false;
     }
     return s + ")";
   });
-  params.def(py::pickle([](const TireParams& p) {
-    std::vector<double> v;
-    for (const ParamInfo& info : param_table()) v.push_back(p.*info.field);
-    return v;
-  }, [](const std::vector<double>& v) {
-    TireParams p;
-    std::size_t i = 0;
-    for (const ParamInfo& info : param_table()) p.*info.field = v.at(i++);
-    return p;
-  }));
+  params.def(py::pickle(
+      [](const TireParams& p) {
+        std::vector<double> v;
+        for (const ParamInfo& info : param_table()) v.push_back(p.*info.field);
+        return v;
+      },
+      [](const std::vector<double>& v) {
+        TireParams p;
+        std::size_t i = 0;
+        for (const ParamInfo& info : param_table()) p.*info.field = v.at(i++);
+        return p;
+      }));
 
-  m.def("preset", [](const std::string& name) { return preset(name); }, py::arg("name"),
-        "A named tire: 'bohm' (Table 3.1), 'pirelli-heavy', 'pirelli-light' (Tables 8.2/8.3), ...");
+  m.def(
+      "preset", [](const std::string& name) { return preset(name); }, py::arg("name"),
+      "A named tire: 'bohm' (Table 3.1), 'pirelli-heavy', 'pirelli-light' (Tables 8.2/8.3), ...");
   m.def("preset_names", &preset_names, "The names preset() accepts.");
   m.def(
       "_build_params",
-      [](const std::string& preset_name, const std::string& file_text,
-         const std::string& file_name, const std::vector<ParamOverride>& overrides) {
+      [](const std::string& preset_name, const std::string& file_text, const std::string& file_name,
+         const std::vector<ParamOverride>& overrides) {
         return build_params(ParamSource{preset_name, file_text, file_name, overrides});
       },
       py::arg("preset"), py::arg("file_text"), py::arg("file_name"), py::arg("overrides"));
-  m.def("param_info", [] {
-    py::list l;
-    for (const ParamInfo& info : param_table()) {
-      py::dict d;
-      d["key"] = info.key;
-      d["unit"] = info.unit;
-      d["help"] = info.help;
-      d["range"] = param_range_text(info);
-      d["lo"] = info.lo;
-      d["hi"] = info.hi;
-      l.append(d);
-    }
-    return l;
-  }, "Every parameter: key, unit, help and allowed range.");
+  m.def(
+      "param_info",
+      [] {
+        py::list l;
+        for (const ParamInfo& info : param_table()) {
+          py::dict d;
+          d["key"] = info.key;
+          d["unit"] = info.unit;
+          d["help"] = info.help;
+          d["range"] = param_range_text(info);
+          d["lo"] = info.lo;
+          d["hi"] = info.hi;
+          l.append(d);
+        }
+        return l;
+      },
+      "Every parameter: key, unit, help and allowed range.");
   m.def("with_sidewall_correction", &with_sidewall_correction, py::arg("params"),
         "The sidewall-mass correction of the wheel, Eqs. (8.4)/(8.5).");
 
@@ -284,7 +296,8 @@ PYBIND11_MODULE(_ringtire, m) {
                                "One natural frequency of order n (Chapter 3).")
       .def_readonly("n", &NaturalFrequency::n)
       .def_property_readonly("set", [](const NaturalFrequency& f) { return to_string(f.set); })
-      .def_property_readonly("branch", [](const NaturalFrequency& f) { return to_string(f.branch); })
+      .def_property_readonly("branch",
+                             [](const NaturalFrequency& f) { return to_string(f.branch); })
       .def_readonly("omega_rad_s", &NaturalFrequency::omega_rad_s,
                     "signed natural frequency in the chosen frame [rad/s]")
       .def_readonly("growth_rad_s", &NaturalFrequency::growth_rad_s,
@@ -292,8 +305,8 @@ PYBIND11_MODULE(_ringtire, m) {
       .def_property_readonly("f_hz", &NaturalFrequency::f_hz, "omega_rad_s / (2 pi) [Hz]")
       .def("__repr__", [](const NaturalFrequency& f) {
         return "NaturalFrequency(n=" + std::to_string(f.n) + ", set='" + to_string(f.set) +
-               "', branch='" + to_string(f.branch) + "', omega_rad_s=" +
-               py::repr(py::float_(f.omega_rad_s)).cast<std::string>() + ")";
+               "', branch='" + to_string(f.branch) +
+               "', omega_rad_s=" + py::repr(py::float_(f.omega_rad_s)).cast<std::string>() + ")";
       });
   m.def(
       "modes",
@@ -308,8 +321,8 @@ PYBIND11_MODULE(_ringtire, m) {
         return natural_frequencies(p, opt, n, Omega_rad_s);
       },
       py::arg("params"), py::arg("n"), py::arg("Omega_rad_s") = 0.0,
-      py::arg("ring") = "inextensible", py::arg("wheel") = "free",
-      py::arg("pressure") = "follower", py::arg("frame") = "rotating",
+      py::arg("ring") = "inextensible", py::arg("wheel") = "free", py::arg("pressure") = "follower",
+      py::arg("frame") = "rotating",
       "All natural frequencies of order n at speed Omega [rad/s] (Eqs. 3.13-3.15, 3.24).");
   m.def("_frf", &frf, py::arg("params"), py::arg("functions"), py::arg("f_hz"),
         py::arg("omega_rad_s"), py::arg("Omega_rad_s"), py::arg("ring"), py::arg("pressure"),

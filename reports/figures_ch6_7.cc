@@ -235,16 +235,14 @@ void add_free_contact_figure(std::vector<FigureSpec>& out, double Omega) {
   const std::vector<Series> contact = {{"H11", "|H_{11}| [m/N]", 1, false},
                                        {"H22", "|H_{22}| [m/N]", 2, false}};
   const bool rot = Omega > 0;
-  FigureSpec a = frf_figure(rot ? "6.3a" : "6.2a", 6, rot ? kCaption63 : kCaption62,
-                            rot ? "(a) contact point, Ω = 100 rad/s" : "(a) contact point",
-                            Omega,
-                            rot ? std::vector<Series>{contact[0], contact[1],
-                                                      {"H12", "|H_{12}| = |H_{21}| [m/N]", 3,
-                                                       false}}
-                                : contact,
-                            rot ? std::vector<std::string>{"H21"}
-                                : std::vector<std::string>{"H12", "H21"},
-                            {});
+  FigureSpec a = frf_figure(
+      rot ? "6.3a" : "6.2a", 6, rot ? kCaption63 : kCaption62,
+      rot ? "(a) contact point, Ω = 100 rad/s" : "(a) contact point", Omega,
+      rot ? std::vector<Series>{contact[0],
+                                contact[1],
+                                {"H12", "|H_{12}| = |H_{21}| [m/N]", 3, false}}
+          : contact,
+      rot ? std::vector<std::string>{"H21"} : std::vector<std::string>{"H12", "H21"}, {});
   a.checks.push_back({"the driving-point functions at the contact point have many peaks",
                       [](const DataTable& t, const DataLookup&, const TireParams&) {
                         const auto r11 = peak_count(t, "H11", 3, 1000, "at least 3");
@@ -252,10 +250,10 @@ void add_free_contact_figure(std::vector<FigureSpec>& out, double Omega) {
                         return CheckResult{r11.pass && r22.pass, r11.detail + "; " + r22.detail};
                       }});
   if (!rot) {
-    a.checks.push_back({"H12 = 0 at Ω = 0",
-                        [](const DataTable& t, const DataLookup&, const TireParams&) {
-                          return vanishes(t, "H12", "H11");
-                        }});
+    a.checks.push_back(
+        {"H12 = 0 at Ω = 0", [](const DataTable& t, const DataLookup&, const TireParams&) {
+           return vanishes(t, "H12", "H11");
+         }});
   } else {
     a.checks.push_back(
         {"many more resonances than without rotation (Fig. 6.2a)",
@@ -264,10 +262,9 @@ void add_free_contact_figure(std::vector<FigureSpec>& out, double Omega) {
            if (t0 == nullptr) return CheckResult{false, "Fig. 6.2a data missing"};
            const auto x = col(t, "omega_rad_s");
            const auto n1 = local_maxima(x, col(t, "H22_light_abs")).size();
-           const auto n0 =
-               local_maxima(col(*t0, "omega_rad_s"), col(*t0, "H22_light_abs")).size();
-           return CheckResult{n1 > n0, "H22 resonances: " + std::to_string(n1) +
-                                           " at 100 rad/s, " + std::to_string(n0) + " at 0"};
+           const auto n0 = local_maxima(col(*t0, "omega_rad_s"), col(*t0, "H22_light_abs")).size();
+           return CheckResult{n1 > n0, "H22 resonances: " + std::to_string(n1) + " at 100 rad/s, " +
+                                           std::to_string(n0) + " at 0"};
          },
          {"6.2a"}});
     a.checks.push_back(
@@ -299,36 +296,35 @@ void add_free_wheel_figure(std::vector<FigureSpec>& out, double Omega) {
                                      {"H33", "|H_{33}| [rad/(N m)]", 4, false},
                                      {"H44", "|H_{44}| = |H_{55}| [m/N]", 5, false}};
   const bool rot = Omega > 0;
-  FigureSpec b = frf_figure(rot ? "6.3b" : "6.2b", 6, rot ? kCaption63 : kCaption62,
-                            rot ? "(b) wheel and cross functions, Ω = 100 rad/s"
-                                : "(b) wheel and cross functions",
-                            Omega, wheel, {"H31", "H41", "H52", "H55"}, {});
-  b.checks.push_back(
-      {rot ? "the wheel and cross functions keep one main resonance each"
-           : "the wheel functions and the cross functions have one resonance each",
-       [rot](const DataTable& t, const DataLookup&, const TireParams&) {
-         bool ok = true;
-         std::string detail;
-         for (const char* fn : {"H13", "H14", "H25", "H33", "H44"}) {
-           const auto r = peak_count(t, fn, 1, rot ? 3 : 1, rot ? "1 to 3" : "exactly 1");
-           ok = ok && r.pass;
-           detail += (detail.empty() ? "" : "; ") + r.detail;
-         }
-         return CheckResult{ok, detail};
-       }});
-  b.checks.push_back({"H44 = H55 and |H41| = |H52|",
-                      [](const DataTable& t, const DataLookup&, const TireParams&) {
-                        constexpr double kTolSym = 1e-10;
-                        double dev = 0.0;
-                        const auto a44 = col(t, "H44_abs"), a55 = col(t, "H55_abs");
-                        const auto a41 = col(t, "H41_abs"), a52 = col(t, "H52_abs");
-                        for (std::size_t i = 0; i < a44.size(); ++i) {
-                          dev = std::max(dev, std::abs(a44[i] - a55[i]) / a44[i]);
-                          dev = std::max(dev, std::abs(a41[i] - a52[i]) / a41[i]);
+  FigureSpec b = frf_figure(
+      rot ? "6.3b" : "6.2b", 6, rot ? kCaption63 : kCaption62,
+      rot ? "(b) wheel and cross functions, Ω = 100 rad/s" : "(b) wheel and cross functions", Omega,
+      wheel, {"H31", "H41", "H52", "H55"}, {});
+  b.checks.push_back({rot ? "the wheel and cross functions keep one main resonance each"
+                          : "the wheel functions and the cross functions have one resonance each",
+                      [rot](const DataTable& t, const DataLookup&, const TireParams&) {
+                        bool ok = true;
+                        std::string detail;
+                        for (const char* fn : {"H13", "H14", "H25", "H33", "H44"}) {
+                          const auto r =
+                              peak_count(t, fn, 1, rot ? 3 : 1, rot ? "1 to 3" : "exactly 1");
+                          ok = ok && r.pass;
+                          detail += (detail.empty() ? "" : "; ") + r.detail;
                         }
-                        return CheckResult{dev < kTolSym, "largest relative difference " +
-                                                              num(dev)};
+                        return CheckResult{ok, detail};
                       }});
+  b.checks.push_back(
+      {"H44 = H55 and |H41| = |H52|", [](const DataTable& t, const DataLookup&, const TireParams&) {
+         constexpr double kTolSym = 1e-10;
+         double dev = 0.0;
+         const auto a44 = col(t, "H44_abs"), a55 = col(t, "H55_abs");
+         const auto a41 = col(t, "H41_abs"), a52 = col(t, "H52_abs");
+         for (std::size_t i = 0; i < a44.size(); ++i) {
+           dev = std::max(dev, std::abs(a44[i] - a55[i]) / a44[i]);
+           dev = std::max(dev, std::abs(a41[i] - a52[i]) / a41[i]);
+         }
+         return CheckResult{dev < kTolSym, "largest relative difference " + num(dev)};
+       }});
   out.push_back(std::move(b));
 }
 
@@ -349,8 +345,10 @@ void add_case_figure_a(std::vector<FigureSpec>& out, double Omega) {
   FigureSpec a = frf_figure(rot ? "7.2a" : "7.1a", 7, rot ? kCaption72 : kCaption71,
                             "(a) Case I: H_α1 = Z/W", Omega, shown, hidden, {});
   if (!rot) {
-    a.checks.push_back({"H_α2 vanishes", [](const DataTable& t, const DataLookup&,
-                                            const TireParams&) { return vanishes(t, "Ha2", "Ha1"); }});
+    a.checks.push_back(
+        {"H_α2 vanishes", [](const DataTable& t, const DataLookup&, const TireParams&) {
+           return vanishes(t, "Ha2", "Ha1");
+         }});
     a.checks.push_back({"the resonances of H_α1 sit at the antiresonances of the free H22",
                         [](const DataTable& t, const DataLookup&, const TireParams&) {
                           return peaks_at_minima(t, "Ha1", "H22_light_abs", "H22 antiresonances");
@@ -380,12 +378,12 @@ void add_case_figure_b(std::vector<FigureSpec>& out, double Omega) {
   FigureSpec b = frf_figure(rot ? "7.2b" : "7.1b", 7, rot ? kCaption72 : kCaption71,
                             "(b) Case II: H_β1 = F_z/W", Omega, shown, hidden, secondary);
   if (!rot) {
-    b.checks.push_back({"H_β2 and H_β3 vanish",
-                        [](const DataTable& t, const DataLookup&, const TireParams&) {
-                          const auto r2 = vanishes(t, "Hb2", "Hb1");
-                          const auto r3 = vanishes(t, "Hb3", "Hb1");
-                          return CheckResult{r2.pass && r3.pass, r2.detail + "; " + r3.detail};
-                        }});
+    b.checks.push_back(
+        {"H_β2 and H_β3 vanish", [](const DataTable& t, const DataLookup&, const TireParams&) {
+           const auto r2 = vanishes(t, "Hb2", "Hb1");
+           const auto r3 = vanishes(t, "Hb3", "Hb1");
+           return CheckResult{r2.pass && r3.pass, r2.detail + "; " + r3.detail};
+         }});
     b.checks.push_back(
         {"H_β1 lacks the lowest peak; its higher peaks approach the H22 antiresonances",
          [](const DataTable& t, const DataLookup&, const TireParams&) {
@@ -401,9 +399,10 @@ void add_case_figure_b(std::vector<FigureSpec>& out, double Omega) {
            const double d_last = worst_match({pb.back()}, anti);
            return CheckResult{lacks && d_last < d_first && d_last < kTolMatch,
                               "lowest H_α1 peak " + num(pa.front()) + " rad/s, lowest H_β1 peak " +
-                                  num(pb.front()) + " rad/s; distance of the 2nd / last H_β1 "
-                                  "peak to an H22 antiresonance: " + num(d_first) + " / " +
-                                  num(d_last)};
+                                  num(pb.front()) +
+                                  " rad/s; distance of the 2nd / last H_β1 "
+                                  "peak to an H22 antiresonance: " +
+                                  num(d_first) + " / " + num(d_last)};
          }});
   } else {
     b.checks.push_back({"the resonances of Case II sit where α44 α55 - α45 α54 = 0",
@@ -425,8 +424,10 @@ void add_case_figure_c(std::vector<FigureSpec>& out, double Omega) {
   FigureSpec c = frf_figure(rot ? "7.2c" : "7.1c", 7, rot ? kCaption72 : kCaption71,
                             "(c) Case III: H_γ1 = Z/F_z, H_γ3 = X/F_x", Omega, shown, hidden, {});
   if (!rot) {
-    c.checks.push_back({"H_γ2 vanishes", [](const DataTable& t, const DataLookup&,
-                                            const TireParams&) { return vanishes(t, "Hg2", "Hg1"); }});
+    c.checks.push_back(
+        {"H_γ2 vanishes", [](const DataTable& t, const DataLookup&, const TireParams&) {
+           return vanishes(t, "Hg2", "Hg1");
+         }});
     c.checks.push_back(
         {"the resonances of H_γ1 sit at the antiresonances of the free H22 (all of them: "
          "errata 17)",

@@ -335,7 +335,6 @@ void check_report_options(const ReportOptions& o) {
     TireParams probe;
     set_param(probe, k, v);  // InputError for an unknown key or a value out of range
   }
-
 }
 
 /// The report's folders: the final one, the one it is written in, and the previous report's
@@ -436,7 +435,6 @@ void count_failures(const fs::path& work, const ReportOptions& o, ReportResult& 
     }
     for (const auto& c : r.checks) res.failed_checks += c.pass ? 0 : 1;
   }
-
 }
 
 nlohmann::json report_manifest(const ReportOptions& o, const ReportResult& res) {
@@ -470,7 +468,6 @@ nlohmann::json report_manifest(const ReportOptions& o, const ReportResult& res) 
   for (const auto& t : res.tables) manifest["tables"].push_back("table-" + t.id);
   manifest["seconds"] = res.seconds;
   return manifest;
-
 }
 
 /// The template data of one figure: its files, checks, notes, parameters and settings.

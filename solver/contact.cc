@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "solver/ring_coefficients.h"
+#include "solver/number_text.h"
 
 namespace ringtire {
 namespace {
@@ -22,13 +23,6 @@ constexpr int kMaxModes = 500;
 constexpr int kTreadCheckPoints = 400;
 // Reciprocal condition number below which (5.12) is treated as singular.
 constexpr double kMinRcond = 1e-14;
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 // sin(k phi_r) - sin(k phi_f), cos(k phi_r) - cos(k phi_f) for k = -2N-1 .. 2N+1, and the
 // shifted differences by the angle-addition formulas, so the O(N^2) closed forms need no trig.
@@ -68,9 +62,9 @@ bool solve_at(ContactSolution& s, double phi_f, double phi_r) {
   const int N = s.modal.n_modes();
   if (!(lu.rcond() > kMinRcond) || !x.allFinite()) {
     s.status = ContactStatus::singular_system;
-    s.message = "the contact system (5.12) is singular at phi_f = " + num(phi_f) +
-                " rad, phi_r = " + num(phi_r) + " rad (reciprocal condition " + num(lu.rcond()) +
-                ")";
+    s.message = "the contact system (5.12) is singular at phi_f = " + number_text(phi_f, 10) +
+                " rad, phi_r = " + number_text(phi_r, 10) + " rad (reciprocal condition " +
+                number_text(lu.rcond(), 10) + ")";
     return false;
   }
   s.coefficients.phi_f_rad = phi_f;
@@ -132,8 +126,9 @@ bool solve_front(ContactSolution& s, double phi_r, double& slope) {
   };
   auto fail = [&](const std::string& what, double r) {
     s.status = ContactStatus::front_not_converged;
-    s.message = what + " for phi_r = " + num(phi_r) + " rad after " + std::to_string(evals) +
-                " evaluations (residual " + num(r) + " m, tolerance " + num(tol_m) + " m)";
+    s.message = what + " for phi_r = " + number_text(phi_r, 10) + " rad after " +
+                std::to_string(evals) + " evaluations (residual " + number_text(r, 10) +
+                " m, tolerance " + number_text(tol_m, 10) + " m)";
     return finish(false, r);
   };
   // Eq. (5.19): phi_f = -(phi_r + gamma_1)
@@ -165,7 +160,7 @@ bool solve_front(ContactSolution& s, double phi_r, double& slope) {
     }
     if (!bracketed) {
       return fail("no front contact angle satisfying (5.15) in (-pi/2, 0) rad (last phi_f = " +
-                      num(b) + " rad)",
+                      number_text(b, 10) + " rad)",
                   fb);
     }
     const double far = dir > 0.0 ? std::max(a, b) : std::min(a, b);  // end in the search direction
@@ -202,7 +197,7 @@ bool solve_front(ContactSolution& s, double phi_r, double& slope) {
     if (!eval(a, fa)) return finish(false, fa);
     if (a == lo_limit || a == hi_limit) {
       return fail("only a singular point of (5.12), no root of (5.15), found near phi_f = " +
-                      num(a) + " rad",
+                      number_text(a, 10) + " rad",
                   fa);
     }
     step = 0.02 * phi_r;
@@ -232,13 +227,15 @@ void check_tread(ContactSolution& s) {
   if (t.kappa_min_m < -tol_m) {
     t.ok = false;
     s.warnings.push_back("constraint (5.14) violated: the tread is in tension, kappa = " +
-                         num(t.kappa_min_m) + " m at phi = " + num(t.phi_at_min_rad) + " rad");
+                         number_text(t.kappa_min_m, 10) +
+                         " m at phi = " + number_text(t.phi_at_min_rad, 10) + " rad");
   }
   if (t.kappa_max_m >= s.params.tau) {
     t.ok = false;
-    s.warnings.push_back("constraint (5.14) violated: the tread compression kappa = " +
-                         num(t.kappa_max_m) + " m at phi = " + num(t.phi_at_max_rad) +
-                         " rad reaches the tread thickness tau = " + num(s.params.tau) + " m");
+    s.warnings.push_back(
+        "constraint (5.14) violated: the tread compression kappa = " +
+        number_text(t.kappa_max_m, 10) + " m at phi = " + number_text(t.phi_at_max_rad, 10) +
+        " rad reaches the tread thickness tau = " + number_text(s.params.tau, 10) + " m");
   }
   s.tread = t;
 }
@@ -278,9 +275,10 @@ ContactSolution solve_rear(const TireParams& p, const ContactOptions& o, double 
   auto not_converged = [&](double f) {
     s.status = ContactStatus::rear_not_converged;
     s.message = std::string("secant iteration for phi_r did not converge to ") + what + " = " +
-                num(goal) + " " + unit + " in " + std::to_string(evals) + " evaluations (residual " +
-                num(f) + " " + unit + ", tolerance " + num(tol) + " " + unit + ", phi_r in [" +
-                num(lo) + ", " + num(hi) + "] rad)";
+                number_text(goal, 10) + " " + unit + " in " + std::to_string(evals) +
+                " evaluations (residual " + number_text(f, 10) + " " + unit + ", tolerance " +
+                number_text(tol, 10) + " " + unit + ", phi_r in [" + number_text(lo, 10) + ", " +
+                number_text(hi, 10) + "] rad)";
     return done(f);
   };
   double x0 = std::clamp(phi0, 1e-6, hi_limit);
@@ -322,13 +320,13 @@ double quantity_Fz(const ContactSolution& s) { return s.Fz_N; }
 
 void check_angles(double phi_f, double phi_r) {
   if (!std::isfinite(phi_r) || !(phi_r > 0.0) || !(phi_r < 0.5 * kPi)) {
-    throw InputError("rear contact angle phi_r = " + num(phi_r) +
+    throw InputError("rear contact angle phi_r = " + number_text(phi_r, 10) +
                      " rad is out of range: allowed (0, pi/2) rad");
   }
   if (!std::isfinite(phi_f) || !(phi_f > -0.5 * kPi) || !(phi_f < phi_r)) {
-    throw InputError("front contact angle phi_f = " + num(phi_f) +
+    throw InputError("front contact angle phi_f = " + number_text(phi_f, 10) +
                      " rad is out of range: allowed (-pi/2, phi_r) rad with phi_r = " +
-                     num(phi_r) + " rad");
+                     number_text(phi_r, 10) + " rad");
   }
 }
 
@@ -337,7 +335,7 @@ void check_angles(double phi_f, double phi_r) {
 void ContactOptions::validate(const TireParams& p) const {
   p.validate();
   if (!std::isfinite(Omega_rad_s) || Omega_rad_s < 0.0) {
-    throw InputError("rotating speed Omega = " + num(Omega_rad_s) +
+    throw InputError("rotating speed Omega = " + number_text(Omega_rad_s, 10) +
                      " rad/s is out of range: allowed [0, inf) rad/s");
   }
   if (n_modes < 2 || n_modes > kMaxModes) {
@@ -349,10 +347,11 @@ void ContactOptions::validate(const TireParams& p) const {
                      " is out of range: allowed [2, 10000]");
   }
   if (!(tolerance >= 1e-15) || !(tolerance <= 1e-2)) {
-    throw InputError("tolerance = " + num(tolerance) + " is out of range: allowed [1e-15, 0.01]");
+    throw InputError("tolerance = " + number_text(tolerance, 10) +
+                     " is out of range: allowed [1e-15, 0.01]");
   }
   if (!(p.k2 > 0.0)) {
-    throw InputError("parameter 'k2' (tread stiffness) = " + num(p.k2) +
+    throw InputError("parameter 'k2' (tread stiffness) = " + number_text(p.k2, 10) +
                      " N/m^2 is out of range: allowed (0, 1e12] N/m^2");
   }
   if (!(p.kw + p.kv > 0.0)) {
@@ -362,9 +361,9 @@ void ContactOptions::validate(const TireParams& p) const {
   for (int n = 1; n <= n_modes; ++n) {
     const InextensibleModal c = inextensible_modal(p, pressure, Frame::rotating, n, Omega_rad_s);
     if (!(c.k > 0.0)) {  // docs/errata.md, entry C2
-      throw InputError("rotating speed Omega = " + num(Omega_rad_s) +
+      throw InputError("rotating speed Omega = " + number_text(Omega_rad_s, 10) +
                        " rad/s is too high for this tire: the rotating-frame stiffness k_" +
-                       std::to_string(n) + " = " + num(c.k) +
+                       std::to_string(n) + " = " + number_text(c.k, 10) +
                        " N/m^2 is not positive, so the damping c_n = 2 lambda sqrt(m_n k_n) "
                        "(Section 4.3) is undefined");
     }
@@ -520,16 +519,17 @@ void validate_contact_input(const TireParams& p, const ContactOptions& options, 
   options.validate(p);
   if (by_load) {
     if (!std::isfinite(value) || !(value > 0.0)) {
-      throw InputError("vertical load Fz = " + num(value) +
+      throw InputError("vertical load Fz = " + number_text(value, 10) +
                        " N is out of range: allowed (0, inf) N");
     }
     return;
   }
   const double Rbar = p.R + p.tau;
   if (!std::isfinite(value) || !(value > 0.0) || !(value < Rbar)) {
-    throw InputError("tire deflection d0 = " + num(value) + " m is out of range: allowed (0, " +
-                     num(Rbar) + ") m, i.e. 0 < d0 < Rbar = R + tau = " + num(p.R) + " m + " +
-                     num(p.tau) + " m");
+    throw InputError("tire deflection d0 = " + number_text(value, 10) +
+                     " m is out of range: allowed (0, " + number_text(Rbar, 10) +
+                     ") m, i.e. 0 < d0 < Rbar = R + tau = " + number_text(p.R, 10) + " m + " +
+                     number_text(p.tau, 10) + " m");
   }
 }
 

@@ -12,6 +12,7 @@
 
 #include <ringtire/contact.h>
 #include <ringtire/transfer.h>
+#include "solver/number_text.h"
 
 namespace ringtire {
 namespace {
@@ -21,13 +22,6 @@ using SpR = Eigen::SparseMatrix<double>;
 using Trip = Eigen::Triplet<cd>;
 constexpr cd kJ{0.0, 1.0};
 constexpr double kPi = std::numbers::pi;
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
 
 /// Periodic central-difference matrix from a stencil c[k], k = -r..r (offset r), scaled by 1/h^d.
 SpR circulant(int M, const std::vector<double>& c, double scale) {
@@ -132,7 +126,7 @@ void DirectOptions::validate() const {
   check_Omega(Omega_rad_s);
   const auto check_damping = [](const char* key, double v, const char* unit) {
     if (!std::isfinite(v) || v < 0.0) {
-      throw InputError(std::string("damping '") + key + "' = " + num(v) + " " + unit +
+      throw InputError(std::string("damping '") + key + "' = " + number_text(v) + " " + unit +
                        " is out of range: allowed [0, inf) " + unit);
     }
   };
@@ -140,7 +134,7 @@ void DirectOptions::validate() const {
   check_damping("c_v", damping.c_v, "N s/m^2");
   check_damping("beta", damping.beta, "s");
   if (!(singular_rcond >= 0.0 && singular_rcond < 1.0)) {
-    throw InputError("option 'singular_rcond' = " + num(singular_rcond) +
+    throw InputError("option 'singular_rcond' = " + number_text(singular_rcond) +
                      " is out of range: allowed [0, 1)");
   }
 }
@@ -148,17 +142,17 @@ void DirectOptions::validate() const {
 void ContactPatch::validate() const {
   if (!std::isfinite(phi_f_rad) || !std::isfinite(phi_r_rad) || phi_f_rad > 0.0 ||
       phi_r_rad < 0.0 || phi_r_rad - phi_f_rad <= 0.0 || phi_r_rad - phi_f_rad > kPi) {
-    throw InputError("option 'contact-patch' = " + num(phi_f_rad * 180.0 / kPi) + "," +
-                     num(phi_r_rad * 180.0 / kPi) +
+    throw InputError("option 'contact-patch' = " + number_text(phi_f_rad * 180.0 / kPi) + "," +
+                     number_text(phi_r_rad * 180.0 / kPi) +
                      " deg is invalid: need PHI_F <= 0 <= PHI_R, PHI_F < PHI_R and a patch of at "
                      "most 180 deg");
   }
   if (!(k2 > 0.0) || !std::isfinite(k2)) {
-    throw InputError("patch 'k2' (tread stiffness) = " + num(k2) +
+    throw InputError("patch 'k2' (tread stiffness) = " + number_text(k2) +
                      " N/m^2 is out of range: allowed (0, inf) N/m^2");
   }
   if (tangential_tied && (!(kt > 0.0) || !std::isfinite(kt))) {
-    throw InputError("patch 'kt' (tangential tread stiffness) = " + num(kt) +
+    throw InputError("patch 'kt' (tangential tread stiffness) = " + number_text(kt) +
                      " N/m^2 is out of range: allowed (0, inf) N/m^2");
   }
 }
@@ -168,7 +162,7 @@ ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad
   co.Omega_rad_s = Omega_rad_s;
   const ContactSolution s = solve_contact_deflection(p, co, d0_m);
   if (s.status != ContactStatus::converged) {
-    throw InputError("option 'deflection' = " + num(d0_m) +
+    throw InputError("option 'deflection' = " + number_text(d0_m) +
                      " m: the contact solution for the patch did not converge (" + s.message + ")");
   }
   ContactPatch patch;

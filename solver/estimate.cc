@@ -7,16 +7,10 @@
 #include <set>
 #include <sstream>
 #include <utility>
+#include "solver/number_text.h"
 
 namespace ringtire {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 /// Pressure contribution to k_n at Omega = 0 with sigma0 A = p0 b R (Eq. 2.9) [N/m^2].
 double pressure_part(const TireParams& p, PressureTerm pressure, double n2) {
@@ -45,7 +39,7 @@ EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredF
     }
     if (!std::isfinite(m.f_hz) || m.f_hz <= 0.0) {
       throw InputError("measured frequency of mode n = " + std::to_string(m.n) + " is " +
-                       num(m.f_hz) + " Hz; it must be a positive number of Hz");
+                       number_text(m.f_hz, 6) + " Hz; it must be a positive number of Hz");
     }
     if (!orders.insert(m.n).second) {
       throw InputError("mode n = " + std::to_string(m.n) +
@@ -83,7 +77,7 @@ EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredF
   const double cond = sv(0) / sv(2);
   if (!(cond <= opt.max_condition)) {
     throw InputError("the measured orders give an ill-conditioned estimation (condition number " +
-                     num(cond) + " > " + num(opt.max_condition) +
+                     number_text(cond, 6) + " > " + number_text(opt.max_condition, 6) +
                      "); use orders further apart, e.g. 0, a middle and a high one");
   }
   const Eigen::Vector3d x = svd.solve(y).cwiseQuotient(scale);
@@ -94,18 +88,19 @@ EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredF
   r.kv = x(2);
   r.condition_number = cond;
   if (!(r.EI > 0.0) || !(r.kw >= 0.0) || !(r.kv >= 0.0)) {
-    throw InputError("the measured frequencies give non-physical stiffnesses (EI = " + num(r.EI) +
-                     " N m^2, kw = " + num(r.kw) + " N/m^2, kv = " + num(r.kv) +
-                     " N/m^2); check the orders n and the units (Hz)");
+    throw InputError(
+        "the measured frequencies give non-physical stiffnesses (EI = " + number_text(r.EI, 6) +
+        " N m^2, kw = " + number_text(r.kw, 6) + " N/m^2, kv = " + number_text(r.kv, 6) +
+        " N/m^2); check the orders n and the units (Hz)");
   }
   // A fit outside the parameters' own ranges is no tire either (e.g. EI = 1.5e17 N m^2 from
   // frequencies that the ring model cannot produce): refuse it with the range.
   for (const auto& [key, value] : {std::pair{"EI", r.EI}, {"kw", r.kw}, {"kv", r.kv}}) {
     const ParamInfo& info = *find_param(key);
     if (value > info.hi) {
-      throw InputError("the measured frequencies give " + std::string(key) + " = " + num(value) +
-                       " " + info.unit + ", outside the parameter's range " +
-                       param_range_text(info) +
+      throw InputError("the measured frequencies give " + std::string(key) + " = " +
+                       number_text(value, 6) + " " + info.unit +
+                       ", outside the parameter's range " + param_range_text(info) +
                        ": they do not fit the ring model; check the orders n and the units (Hz)");
     }
   }

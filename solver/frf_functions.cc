@@ -5,16 +5,10 @@
 #include <cmath>
 #include <sstream>
 #include <utility>
+#include "solver/number_text.h"
 
 namespace ringtire {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
 
 bool finite(cdouble z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 
@@ -219,7 +213,7 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double w,
   bool ok = true;
   for (std::size_t i = 0; i < fns.size() && i < out.size(); ++i) {
     const FunctionInfo& f = *fns[i];
-    const cdouble v = f.kind == FunctionKind::case_fn       ? cv.get(static_cast<CaseFunction>(f.row))
+    const cdouble v = f.kind == FunctionKind::case_fn ? cv.get(static_cast<CaseFunction>(f.row))
                       : f.kind == FunctionKind::determinant ? dets[f.row]
                                                             : ws.free.T(f.row, f.col);
     out[i] = apply_quantity(f, quantity, w, v);
@@ -246,7 +240,7 @@ cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_ra
 int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omegas,
                  double rel_tol) {
   if (!(rel_tol > 0.0) || rel_tol > 0.1) {
-    throw InputError("tol", "tol (relative accuracy) = " + num(rel_tol) +
+    throw InputError("tol", "tol (relative accuracy) = " + number_text(rel_tol) +
                                 " is out of range: allowed (0, 0.1]");
   }
   std::vector<const FunctionInfo*> fns;
@@ -285,7 +279,7 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
     if (ok) return N;
     prev = next;
   }
-  throw InputError("tol", "tol (relative accuracy) = " + num(rel_tol) +
+  throw InputError("tol", "tol (relative accuracy) = " + number_text(rel_tol) +
                               " is not reached with N <= " + std::to_string(kMaxModes) + " modes");
 }
 

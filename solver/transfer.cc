@@ -5,19 +5,13 @@
 #include <sstream>
 
 #include "solver/ring_coefficients.h"
+#include "solver/number_text.h"
 
 namespace ringtire {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr cdouble kJ{0.0, 1.0};
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
 
 bool finite(cdouble z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 
@@ -62,8 +56,8 @@ DampingModel parse_damping_model(std::string_view s) {
   if (s == "thesis") return DampingModel::thesis;
   if (s == "relative") return DampingModel::relative;
   if (s == "local") return DampingModel::local;
-  throw InputError("damping_model", "damping model '" + std::string(s) +
-                                        "' is not one of: thesis, relative, local");
+  throw InputError("damping_model",
+                   "damping model '" + std::string(s) + "' is not one of: thesis, relative, local");
 }
 Quantity parse_quantity(std::string_view s) {
   if (s == "receptance") return Quantity::receptance;
@@ -77,7 +71,8 @@ void FrfOptions::validate() const {
   check_Omega(Omega_rad_s);
   if (modes < 1 || modes > kMaxModes) {
     throw InputError("modes", "modes (highest order N) = " + std::to_string(modes) +
-                                  " is out of range: allowed [1, " + std::to_string(kMaxModes) + "]");
+                                  " is out of range: allowed [1, " + std::to_string(kMaxModes) +
+                                  "]");
   }
   if (!std::isfinite(phi_rad) || !std::isfinite(phi0_rad)) {
     throw InputError("points", "points: the angles phi, phi0 must be finite (degrees)");
@@ -89,11 +84,11 @@ void FrfOptions::validate() const {
   }
   if (!std::isfinite(ring_damping_s) || ring_damping_s < 0.0 || ring_damping_s > 1.0) {
     throw InputError("ring_damping", "ring damping beta (Kelvin-Voigt time constant) = " +
-                                         num(ring_damping_s) +
+                                         number_text(ring_damping_s) +
                                          " s is out of range: allowed [0, 1] s");
   }
   if (ring_damping_s > 0.0 && damping != DampingModel::local) {
-    throw InputError("ring_damping", "ring damping beta = " + num(ring_damping_s) +
+    throw InputError("ring_damping", "ring damping beta = " + number_text(ring_damping_s) +
                                          " s applies to damping model local only");
   }
 }
@@ -368,24 +363,25 @@ void fill_status(TransferMatrix& out) {
 }
 
 void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
+  const detail::FrfCoefficients& d = m.coefficients();
   const TireParams& p = m.params();
   const FrfOptions& opt = m.options();
   const double piR = kPi * p.R;
   const auto r0 = m.receptance0(w);
   const auto r1 = m.receptance1(w);
   // n = 1 ring terms (t12_1 = 0 since g'_1 = 0)
-  double s11r = (r1.t11 * m.coefficients().cos1_).real(), s11i = (r1.t11 * m.coefficients().cos1_).imag();
-  double s12r = (r1.t11 * m.coefficients().sin1_).real(), s12i = (r1.t11 * m.coefficients().sin1_).imag();
+  double s11r = (r1.t11 * d.cos1_).real(), s11i = (r1.t11 * d.cos1_).imag();
+  double s12r = (r1.t11 * d.sin1_).real(), s12i = (r1.t11 * d.sin1_).imag();
   double s22r = s11r, s22i = s11i;
   const double w2 = w * w;
-  const std::size_t count = m.coefficients().n_.size();
-  const double* nv = m.coefficients().n_.data();
-  const double* mv = m.coefficients().m_.data();
-  const double* gv = m.coefficients().g_.data();
-  const double* kv = m.coefficients().k_.data();
-  const double* cv = m.coefficients().c_.data();
-  const double* co = m.coefficients().cos_.data();
-  const double* si = m.coefficients().sin_.data();
+  const std::size_t count = d.n_.size();
+  const double* nv = d.n_.data();
+  const double* mv = d.m_.data();
+  const double* gv = d.g_.data();
+  const double* kv = d.k_.data();
+  const double* cv = d.c_.data();
+  const double* co = d.cos_.data();
+  const double* si = d.sin_.data();
   const bool same_point = opt.phi_rad == opt.phi0_rad;  // psi = 0: cos n psi = 1, sin n psi = 0
   if (same_point) {
     // The loop of the contact point (H, Eq. 6.13b,f): independent iterations, vectorized.
@@ -434,9 +430,9 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   cdouble S11{s11r, s11i}, S12{s12r, s12i}, S22{s22r, s22i};
   if (opt.tail) {
     const cdouble s{0.0, w};
-    S11 += m.coefficients().tail_.s11[0] + s * (m.coefficients().tail_.s11[1] + s * m.coefficients().tail_.s11[2]);
-    S12 += m.coefficients().tail_.s12[0] + s * (m.coefficients().tail_.s12[1] + s * m.coefficients().tail_.s12[2]);
-    S22 += m.coefficients().tail_.s22[0] + s * (m.coefficients().tail_.s22[1] + s * m.coefficients().tail_.s22[2]);
+    S11 += d.tail_.s11[0] + s * (d.tail_.s11[1] + s * d.tail_.s11[2]);
+    S12 += d.tail_.s12[0] + s * (d.tail_.s12[1] + s * d.tail_.s12[2]);
+    S22 += d.tail_.s22[0] + s * (d.tail_.s22[1] + s * d.tail_.s22[2]);
   }
   const double sp = std::sin(opt.phi_rad), cp = std::cos(opt.phi_rad);
   const double sp0 = std::sin(opt.phi0_rad), cp0 = std::cos(opt.phi0_rad);
@@ -463,6 +459,7 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
 }
 
 void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
+  const detail::FrfCoefficients& d = m.coefficients();
   const TireParams& p = m.params();
   const double O = m.options().Omega_rad_s;
   const double piR = kPi * p.R;
@@ -472,7 +469,7 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
   T.setZero();
   constexpr int kRow[2] = {1, 0};  // local (w, v) -> global rows (w = 1, v = 0)
   constexpr int kCol[2] = {1, 0};  // local (q_w, q_v) -> global columns (p_w = 1, p_v = 0)
-  for (const auto& o : m.coefficients().ext_) {
+  for (const auto& o : d.ext_) {
     // P_n = -w_n^2 M + j w_n G + K + j omega D at the rotating-frame frequency w_n = omega + n
     // Omega
     const double wn = w + o.n * O;
@@ -515,7 +512,7 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
     }
   }
   if (m.options().tail) {
-    const Eigen::Matrix2cd tail = m.coefficients().ext_tail_[0] + w * (m.coefficients().ext_tail_[1] + w * m.coefficients().ext_tail_[2]);
+    const Eigen::Matrix2cd tail = d.ext_tail_[0] + w * (d.ext_tail_[1] + w * d.ext_tail_[2]);
     for (int a = 0; a < 2; ++a) {
       for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += tail(a, b);
     }
@@ -639,6 +636,5 @@ TransferMatrix transfer_by_assembly(const TireParams& p, const FrfOptions& opt, 
   fill_status(out);
   return out;
 }
-
 
 }  // namespace ringtire

@@ -177,8 +177,8 @@ void write_root_attributes(H5::H5File& file, const Plan& plan, const Provenance&
 void write_base_parameters(H5::H5File& file, const SweepSpec& spec) {
   H5::Group base = file.createGroup("base_parameters");
   for (const auto& info : param_table()) {
-    H5::DataSet ds = base.createDataSet(info.key, H5::PredType::NATIVE_DOUBLE,
-                                        H5::DataSpace(H5S_SCALAR));
+    H5::DataSet ds =
+        base.createDataSet(info.key, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
     const double v = spec.base.*(info.field);
     ds.write(&v, H5::PredType::NATIVE_DOUBLE);
     attr(ds, "unit", info.unit);
@@ -241,8 +241,8 @@ PointDatasets create_point_datasets(H5::H5File& file, const Plan& plan, hsize_t 
   const hsize_t chunk_rows = plan.chunk_points();
   H5::Group points = file.createGroup("points");
   for (const Axis& a : spec.axes) {
-    d.points.push_back(point_dataset(points, a.param, H5::PredType::NATIVE_DOUBLE, rows, 1,
-                                       chunk_rows, false));
+    d.points.push_back(
+        point_dataset(points, a.param, H5::PredType::NATIVE_DOUBLE, rows, 1, chunk_rows, false));
     attr(d.points.back(), "unit", axis_unit(a.param));
     attr(d.points.back(), "quantity", help_of(a.param));
     if (a.kind == AxisKind::coupled) {
@@ -258,17 +258,18 @@ PointDatasets create_point_datasets(H5::H5File& file, const Plan& plan, hsize_t 
   d.complex_type = complex_type();
   for (const View& v : d.views) {
     const Quantity& q = *qs[v.q];
-    const H5::DataType& type =
-        q.is_complex ? static_cast<const H5::DataType&>(d.complex_type) : H5::PredType::NATIVE_DOUBLE;
-    d.quantities.push_back(point_dataset(quantities, v.name, type, rows, v.entries, chunk_rows, true));
+    const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(d.complex_type)
+                                            : H5::PredType::NATIVE_DOUBLE;
+    d.quantities.push_back(
+        point_dataset(quantities, v.name, type, rows, v.entries, chunk_rows, true));
     H5::DataSet& ds = d.quantities.back();
     attr(ds, "unit", v.unit);
     attr(ds, "quantity", v.description);
     attr(ds, "kind", q.kind);
     attr(ds, "dims", q.on_frequency_grid ? "point, frequency" : "point, column");
     if (!q.columns.empty()) attr(ds, "columns", q.columns);
-    d.status.push_back(point_dataset(status, v.name, H5::PredType::NATIVE_UINT8, rows, 1,
-                                   chunk_rows, false));
+    d.status.push_back(
+        point_dataset(status, v.name, H5::PredType::NATIVE_UINT8, rows, 1, chunk_rows, false));
     attr(d.status.back(), "legend", status_legend());
   }
   return d;
@@ -291,8 +292,8 @@ void write_chunks(const Plan& plan, const Journal& journal, PointDatasets& d) {
       for (std::size_t a = 0; a < values.size(); ++a) columns[a][p] = values[a];
     }
     for (std::size_t a = 0; a < columns.size(); ++a) {
-      write_rows(d.points[a], columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0,
-                 data.points, 1, false);
+      write_rows(d.points[a], columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0, data.points, 1,
+                 false);
     }
     for (std::size_t k = 0; k < d.views.size(); ++k) {
       const View& v = d.views[k];

@@ -11,6 +11,7 @@
 #include <ringtire/params.h>
 #include "solver/toml_number.h"
 #include "sweeps/files.h"
+#include "solver/number_text.h"
 
 namespace ringtire::sweeps {
 namespace {
@@ -24,13 +25,6 @@ constexpr std::size_t kMaxAxisValues = 50000000;  // all axes together
 constexpr const char* kLimitsText =
     " (limits: 1e7 values per axis or grid, 5e7 over all axes, and a factorial or one-at-a-time "
     "design of at most 4294967295 points; the axes are counted before any value is built)";
-
-std::string number_text(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
 
 class Reader {
  public:
@@ -276,7 +270,8 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
     spec.base = build_params(source);
   } catch (const InputError& e) {
     // An error of the parameter file names its own FILE:LINE; the rest is the [base] table's.
-    if (!source.file_name.empty() && std::string_view(e.what()).starts_with(source.file_name + ":")) {
+    if (!source.file_name.empty() &&
+        std::string_view(e.what()).starts_with(source.file_name + ":")) {
       throw;
     }
     r.fail(*base, std::string("[base]: ") + e.what());
