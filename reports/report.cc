@@ -470,6 +470,18 @@ nlohmann::json report_manifest(const ReportOptions& o, const ReportResult& res) 
   return manifest;
 }
 
+/// The template list of (name, value) settings of a figure or table.
+mu::data settings_data(const std::vector<std::pair<std::string, std::string>>& settings) {
+  mu::data list{mu::data::type::list};
+  for (const auto& [k, v] : settings) {
+    mu::data sd;
+    sd.set("name", k);
+    sd.set("value", v);
+    list.push_back(sd);
+  }
+  return list;
+}
+
 /// The template data of one figure: its files, checks, notes, parameters and settings.
 mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
   const FigureSpec& f = *r.spec;
@@ -525,14 +537,7 @@ mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
     fd.set("params", params);
     fd.set("has_params", true);
     fd.set("preset", f.preset);
-    mu::data settings{mu::data::type::list};
-    for (const auto& [k, v] : f.settings) {
-      mu::data sd;
-      sd.set("name", k);
-      sd.set("value", v);
-      settings.push_back(sd);
-    }
-    fd.set("settings", settings);
+    fd.set("settings", settings_data(f.settings));
   }
   return fd;
 }
@@ -553,14 +558,7 @@ mu::data table_page_data(const ReportTable& t) {
     rows.push_back(mu::data{"cells", cells});
   }
   td.set("rows", rows);
-  mu::data settings{mu::data::type::list};
-  for (const auto& [k, v] : t.settings) {
-    mu::data sd;
-    sd.set("name", k);
-    sd.set("value", v);
-    settings.push_back(sd);
-  }
-  td.set("settings", settings);
+  td.set("settings", settings_data(t.settings));
   mu::data notes{mu::data::type::list};
   for (const auto& nt : t.notes) notes.push_back(mu::data{"text", nt});
   td.set("notes", notes);
