@@ -98,6 +98,91 @@ void through_engine(FigureSpec& f, const SweepSpec& s) {
 
 // ---- Fig. 3.1 -----------------------------------------------------------------------------------
 
+/// Fig. 3.1, high set: the root grows without limit, about as sqrt(EA).
+Check high_set_grows_check(const std::string& label) {
+  return {"the high set grows without limit, about as sqrt(EA)",
+          [label](const DataTable& t, const DataLookup&, const TireParams&) {
+            // Over the last decade of EA the log-log slope tends to 1/2.
+            constexpr double kTolSlope = 0.05;
+            const auto x = t.column("EA_N");
+            const auto y = checks::abs_column(t, fwd(label));
+            const double slope = checks::loglog_slope(x, y, x.size() - 21, x.size() - 1);
+            const bool rising = checks::non_decreasing(y, kTolMonotone);
+            return CheckResult{rising && std::abs(slope - 0.5) < kTolSlope,
+                               "d log ω / d log EA over 1e7..1e8 N: " + num(slope) +
+                                   (rising ? ", monotone" : ", NOT monotone")};
+          }};
+}
+
+/// Fig. 3.1, low set: the root rises with EA, then saturates at the in-extensible value.
+Check low_set_saturates_check(const std::string& label, const std::string& inext) {
+  return {"the low set rises with EA, then saturates at the in-extensible value",
+          [label, inext](const DataTable& t, const DataLookup&, const TireParams&) {
+            // At EA = 1e8 N the extensible low set is within 0.5 % of the in-extensible ring.
+            constexpr double kTolLimit = 5e-3;
+            const auto y = checks::abs_column(t, fwd(label));
+            const auto yb = checks::abs_column(t, bwd(label));
+            const auto lim = checks::abs_column(t, fwd(inext));
+            const auto limb = checks::abs_column(t, bwd(inext));
+            const bool rising =
+                checks::non_decreasing(y, kTolMonotone) && checks::non_decreasing(yb, kTolMonotone);
+            const double dev = std::abs(y.back() - lim.back()) / lim.back();
+            const double devb = std::abs(yb.back() - limb.back()) / limb.back();
+            return CheckResult{rising && dev < kTolLimit && devb < kTolLimit,
+                               std::string(rising ? "monotone" : "NOT monotone") +
+                                   "; at EA = 1e8 N: (+) " + num(y.back()) + " vs limit " +
+                                   num(lim.back()) + " rad/s, (−) " + num(yb.back()) + " vs " +
+                                   num(limb.back()) + " rad/s"};
+          }};
+}
+
+/// Fig. 3.1, across the panels `ids` of n = 1..5: the influence of EA on the low set shrinks
+/// with n, on the high set it grows.
+Check ea_influence_check(const std::vector<std::string>& ids, bool low) {
+  return {low ? "the influence of EA on the low set shrinks with n"
+              : "the influence of EA on the high set grows with n",
+          [ids, low](const DataTable&, const DataLookup& lookup, const TireParams&) {
+            // Influence: relative rise of the forward root over EA = 1e4 .. 1e8 N.
+            std::vector<double> infl;
+            std::string detail = "relative rise over the EA range, n = 1..5:";
+            for (int k = 1; k <= 5; ++k) {
+              const DataTable* t = lookup(ids[static_cast<std::size_t>(k - 1)]);
+              if (t == nullptr) return CheckResult{false, "panel data missing"};
+              const std::string lab = "n" + std::to_string(k) + (low ? "_low" : "_high");
+              infl.push_back(checks::relative_rise(checks::abs_column(*t, fwd(lab))));
+              detail += ' ';
+              detail += num(infl.back());
+            }
+            bool ok = true;
+            for (std::size_t i = 1; i < infl.size(); ++i) {
+              ok = ok && (low ? infl[i] < infl[i - 1] : infl[i] > infl[i - 1]);
+            }
+            return CheckResult{ok, detail};
+          },
+          {ids.begin(), ids.end() - 1}};
+}
+
+/// Fig. 3.1b: the lowest high-set frequencies at Omega = 0, against Section 3.4.2's 3500 rad/s.
+std::vector<std::string> lowest_high_set_notes(const std::vector<Assignment>& extra) {
+  // Section 3.4.2 quotes about 3500 rad/s for the lowest high-set frequency
+  // (docs/errata.md, entries 9 and R1).
+  SweepSpec base;
+  const TireParams p = sweep_base(base, extra);
+  std::vector<std::string> notes;
+  for (int k = 0; k <= 1; ++k) {
+    for (const auto& r : natural_frequencies(p, extensible_free(), k, 0.0)) {
+      if (r.set == FrequencySet::high && r.branch == Branch::forward) {
+        notes.push_back("Lowest high-set frequencies at Ω = 0, EA = " + num(p.EA) + " N: n = " +
+                        std::to_string(k) + ": " + num(r.omega_rad_s) + " rad/s (" + num(r.f_hz()) +
+                        " Hz). Section 3.4.2 says about "
+                        "3500 rad/s (560 Hz); see the errata section.");
+        break;
+      }
+    }
+  }
+  return notes;
+}
+
 void add_fig_3_1(std::vector<FigureSpec>& out) {
   constexpr double kOmega = 50.0;
   const char letters[] = "abcdefghij";
@@ -133,40 +218,10 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
                             return branches_differ(t, label);
                           }});
       if (set == FrequencySet::high) {
-        f.checks.push_back(
-            {"the high set grows without limit, about as sqrt(EA)",
-             [label](const DataTable& t, const DataLookup&, const TireParams&) {
-               // Over the last decade of EA the log-log slope tends to 1/2.
-               constexpr double kTolSlope = 0.05;
-               const auto x = t.column("EA_N");
-               const auto y = checks::abs_column(t, fwd(label));
-               const double slope = checks::loglog_slope(x, y, x.size() - 21, x.size() - 1);
-               const bool rising = checks::non_decreasing(y, kTolMonotone);
-               return CheckResult{rising && std::abs(slope - 0.5) < kTolSlope,
-                                  "d log ω / d log EA over 1e7..1e8 N: " + num(slope) +
-                                      (rising ? ", monotone" : ", NOT monotone")};
-             }});
+        f.checks.push_back(high_set_grows_check(label));
       } else {
         const std::string inext = "n" + std::to_string(n) + "_inext";
-        f.checks.push_back(
-            {"the low set rises with EA, then saturates at the in-extensible value",
-             [label, inext](const DataTable& t, const DataLookup&, const TireParams&) {
-               // At EA = 1e8 N the extensible low set is within 0.5 % of the in-extensible ring.
-               constexpr double kTolLimit = 5e-3;
-               const auto y = checks::abs_column(t, fwd(label));
-               const auto yb = checks::abs_column(t, bwd(label));
-               const auto lim = checks::abs_column(t, fwd(inext));
-               const auto limb = checks::abs_column(t, bwd(inext));
-               const bool rising = checks::non_decreasing(y, kTolMonotone) &&
-                                   checks::non_decreasing(yb, kTolMonotone);
-               const double dev = std::abs(y.back() - lim.back()) / lim.back();
-               const double devb = std::abs(yb.back() - limb.back()) / limb.back();
-               return CheckResult{rising && dev < kTolLimit && devb < kTolLimit,
-                                  std::string(rising ? "monotone" : "NOT monotone") +
-                                      "; at EA = 1e8 N: (+) " + num(y.back()) + " vs limit " +
-                                      num(lim.back()) + " rad/s, (−) " + num(yb.back()) +
-                                      " vs " + num(limb.back()) + " rad/s"};
-             }});
+        f.checks.push_back(low_set_saturates_check(label, inext));
       }
       if (n == 5) {
         // Cross-panel claims, checked on the n = 5 panels with the lower orders as references.
@@ -174,50 +229,10 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
         for (int k = 1; k <= 5; ++k) {
           ids.push_back(std::string("3.1") + letters[2 * (k - 1) + (set == FrequencySet::high)]);
         }
-        const bool low = set == FrequencySet::low;
-        f.checks.push_back(
-            {low ? "the influence of EA on the low set shrinks with n"
-                 : "the influence of EA on the high set grows with n",
-             [ids, low](const DataTable&, const DataLookup& lookup, const TireParams&) {
-               // Influence: relative rise of the forward root over EA = 1e4 .. 1e8 N.
-               std::vector<double> infl;
-               std::string detail = "relative rise over the EA range, n = 1..5:";
-               for (int k = 1; k <= 5; ++k) {
-                 const DataTable* t = lookup(ids[static_cast<std::size_t>(k - 1)]);
-                 if (t == nullptr) return CheckResult{false, "panel data missing"};
-                 const std::string lab = "n" + std::to_string(k) + (low ? "_low" : "_high");
-                 infl.push_back(checks::relative_rise(checks::abs_column(*t, fwd(lab))));
-                 detail += ' ';
-                 detail += num(infl.back());
-               }
-               bool ok = true;
-               for (std::size_t i = 1; i < infl.size(); ++i) {
-                 ok = ok && (low ? infl[i] < infl[i - 1] : infl[i] > infl[i - 1]);
-               }
-               return CheckResult{ok, detail};
-             },
-             {ids.begin(), ids.end() - 1}});
+        f.checks.push_back(ea_influence_check(ids, set == FrequencySet::low));
       }
       if (n == 1 && set == FrequencySet::high) {
-        f.notes = [](const std::vector<Assignment>& extra) {
-          // Section 3.4.2 quotes about 3500 rad/s for the lowest high-set frequency
-          // (docs/errata.md, entries 9 and R1).
-          SweepSpec base;
-          const TireParams p = sweep_base(base, extra);
-          std::vector<std::string> notes;
-          for (int k = 0; k <= 1; ++k) {
-            for (const auto& r : natural_frequencies(p, extensible_free(), k, 0.0)) {
-              if (r.set == FrequencySet::high && r.branch == Branch::forward) {
-                notes.push_back("Lowest high-set frequencies at Ω = 0, EA = " + num(p.EA) +
-                                " N: n = " + std::to_string(k) + ": " + num(r.omega_rad_s) +
-                                " rad/s (" + num(r.f_hz()) + " Hz). Section 3.4.2 says about "
-                                "3500 rad/s (560 Hz); see the errata section.");
-                break;
-              }
-            }
-          }
-          return notes;
-        };
+        f.notes = lowest_high_set_notes;
       }
       through_engine(f, s);
       out.push_back(std::move(f));
