@@ -262,7 +262,8 @@ CheckResult saturation_widens(const DataTable& t, const std::string& label,
   return {ok, detail + " (kw ascending)"};
 }
 
-void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
+// Fig. 3.2a-b: the omega-EA relations for a family of foundation stiffnesses, n = 2.
+void add_fig_3_2(std::vector<FigureSpec>& out) {
   for (const FrequencySet set : {FrequencySet::low, FrequencySet::high}) {
     constexpr double kOmega = 50.0;
     FigureSpec f;
@@ -319,7 +320,10 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
     through_engine(f, s);
     out.push_back(std::move(f));
   }
+}
 
+// Fig. 3.3: the surface omega(EA, kw), n = 3, low set.
+void add_fig_3_3(std::vector<FigureSpec>& out) {
   constexpr double kOmega3 = 100.0;
   FigureSpec f;
   f.id = "3.3";
@@ -380,6 +384,86 @@ void add_fig_3_2_3_3(std::vector<FigureSpec>& out) {
 
 // ---- Fig. 3.4 -----------------------------------------------------------------------------------
 
+/// Fig. 3.4e (n = 6, low set), against panel a (n = 2): EI barely matters for low n and
+/// changes the low set for high n.
+Check ei_low_and_high_order_check() {
+  return {"EI barely matters for low n and changes the low set for high n",
+          [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
+            // Relative change of the (+) root over the plotted EI = 0.01 .. 100 N m^2:
+            // "barely" is below 10 % over these four decades, "changes" is more than doubling.
+            constexpr double kBarely = 0.10;
+            constexpr double kChanges = 1.0;
+            const DataTable* t2 = lookup("3.4a");
+            if (t2 == nullptr) return CheckResult{false, "panel 3.4a missing"};
+            const double c2 = checks::relative_rise(checks::abs_column(*t2, fwd("n2_low")));
+            const double c6 = checks::relative_rise(checks::abs_column(t, fwd("n6_low")));
+            // relative_rise is (last - first) / last; as a ratio to the first value:
+            const double r2 = c2 / (1.0 - c2);
+            const double r6 = c6 / (1.0 - c6);
+            return CheckResult{r2 < kBarely && r6 > kChanges,
+                               "relative change over EI = 0.01..100 N m^2: n = 2: " + num(r2) +
+                                   ", n = 6: " + num(r6)};
+          },
+          {"3.4a"}};
+}
+
+/// Fig. 3.4, across the panels `ids` of n = 2..10 of one set: the influence of EI on the low set
+/// grows with n; the high set changes less than the low set.
+Check ei_influence_check(const std::vector<std::string>& ids, bool low) {
+  return {low ? "the influence of EI on the low set grows with n: barely for n = 2, a change "
+                "for n >= 6"
+              : "for every n the high set changes less with EI than the low set",
+          [ids, low](const DataTable&, const DataLookup& lookup, const TireParams&) {
+            // Same bounds as the check of panel e: "barely" below 10 % over the four decades,
+            // "a change" more than doubling.
+            constexpr double kBarely = 0.10;
+            constexpr double kChanges = 1.0;
+            const auto change = [&](const std::string& id, int order, bool low_set) {
+              const DataTable* t = lookup(id);
+              if (t == nullptr) return std::nan("");
+              const auto y = checks::abs_column(
+                  *t, fwd("n" + std::to_string(order) + (low_set ? "_low" : "_high")));
+              return (y.back() - y.front()) / y.front();
+            };
+            std::vector<double> r_low;
+            std::vector<double> r_high;
+            std::string detail = std::string("relative change over EI = 0.01..100 N m^2, ") +
+                                 (low ? "low" : "high") + " set, n = 2, 4, 6, 8, 10:";
+            for (int i = 0; i < 5; ++i) {
+              const int order = 2 * (i + 1);
+              const std::string low_id = std::string("3.4") + "acegi"[i];
+              r_low.push_back(change(low_id, order, true));
+              if (!low) r_high.push_back(change(ids[static_cast<std::size_t>(i)], order, false));
+              detail += ' ';
+              detail += num(low ? r_low.back() : r_high.back());
+            }
+            bool ok = true;
+            for (std::size_t i = 0; i < r_low.size(); ++i) {
+              if (std::isnan(r_low[i]) || (!low && std::isnan(r_high[i]))) {
+                return CheckResult{false, "panel data missing"};
+              }
+              if (low) {
+                ok = ok && (i == 0 || r_low[i] > r_low[i - 1]);
+                ok = ok && (i > 0 || r_low[i] < kBarely);
+                ok = ok && (i < 2 || r_low[i] > kChanges);
+              } else {
+                ok = ok && r_high[i] < r_low[i];
+              }
+            }
+            if (!low) {
+              detail += "; low set:";
+              for (double r : r_low) {
+                detail += ' ';
+                detail += num(r);
+              }
+            }
+            return CheckResult{ok, detail};
+          },
+          low ? std::vector<std::string>(ids.begin(), ids.end() - 1)
+              : std::vector<std::string>{"3.4a", "3.4b", "3.4c", "3.4d", "3.4e", "3.4f", "3.4g",
+                                         "3.4h", "3.4i"}};
+}
+
 void add_fig_3_4(std::vector<FigureSpec>& out) {
   constexpr double kOmega = 50.0;
   const char letters[] = "abcdefghij";
@@ -411,25 +495,7 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
       f.plot.logx = true;
       f.plot.extra = "set key left top";
       if (set == FrequencySet::low && n == 6) {
-        f.checks.push_back(
-            {"EI barely matters for low n and changes the low set for high n",
-             [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
-               // Relative change of the (+) root over the plotted EI = 0.01 .. 100 N m^2:
-               // "barely" is below 10 % over these four decades, "changes" is more than doubling.
-               constexpr double kBarely = 0.10;
-               constexpr double kChanges = 1.0;
-               const DataTable* t2 = lookup("3.4a");
-               if (t2 == nullptr) return CheckResult{false, "panel 3.4a missing"};
-               const double c2 = checks::relative_rise(checks::abs_column(*t2, fwd("n2_low")));
-               const double c6 = checks::relative_rise(checks::abs_column(t, fwd("n6_low")));
-               // relative_rise is (last - first) / last; as a ratio to the first value:
-               const double r2 = c2 / (1.0 - c2);
-               const double r6 = c6 / (1.0 - c6);
-               return CheckResult{r2 < kBarely && r6 > kChanges,
-                                  "relative change over EI = 0.01..100 N m^2: n = 2: " + num(r2) +
-                                      ", n = 6: " + num(r6)};
-             },
-             {"3.4a"}});
+        f.checks.push_back(ei_low_and_high_order_check());
       }
       if (n == 10) {
         // Across all panels of the set: the influence of EI over the plotted range, as the ratio
@@ -437,59 +503,7 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
         const bool low = set == FrequencySet::low;
         std::vector<std::string> ids;
         for (int i = 0; i < 5; ++i) ids.push_back(std::string("3.4") + letters[2 * i + (low ? 0 : 1)]);
-        f.checks.push_back(
-            {low ? "the influence of EI on the low set grows with n: barely for n = 2, a change "
-                   "for n >= 6"
-                 : "for every n the high set changes less with EI than the low set",
-             [ids, low](const DataTable&, const DataLookup& lookup, const TireParams&) {
-               // Same bounds as the check of panel e: "barely" below 10 % over the four decades,
-               // "a change" more than doubling.
-               constexpr double kBarely = 0.10;
-               constexpr double kChanges = 1.0;
-               const auto change = [&](const std::string& id, int order, bool low_set) {
-                 const DataTable* t = lookup(id);
-                 if (t == nullptr) return std::nan("");
-                 const auto y = checks::abs_column(
-                     *t, fwd("n" + std::to_string(order) + (low_set ? "_low" : "_high")));
-                 return (y.back() - y.front()) / y.front();
-               };
-               std::vector<double> r_low;
-               std::vector<double> r_high;
-               std::string detail = std::string("relative change over EI = 0.01..100 N m^2, ") +
-                                    (low ? "low" : "high") + " set, n = 2, 4, 6, 8, 10:";
-               for (int i = 0; i < 5; ++i) {
-                 const int order = 2 * (i + 1);
-                 const std::string low_id = std::string("3.4") + "acegi"[i];
-                 r_low.push_back(change(low_id, order, true));
-                 if (!low) r_high.push_back(change(ids[static_cast<std::size_t>(i)], order, false));
-                 detail += ' ';
-                 detail += num(low ? r_low.back() : r_high.back());
-               }
-               bool ok = true;
-               for (std::size_t i = 0; i < r_low.size(); ++i) {
-                 if (std::isnan(r_low[i]) || (!low && std::isnan(r_high[i]))) {
-                   return CheckResult{false, "panel data missing"};
-                 }
-                 if (low) {
-                   ok = ok && (i == 0 || r_low[i] > r_low[i - 1]);
-                   ok = ok && (i > 0 || r_low[i] < kBarely);
-                   ok = ok && (i < 2 || r_low[i] > kChanges);
-                 } else {
-                   ok = ok && r_high[i] < r_low[i];
-                 }
-               }
-               if (!low) {
-                 detail += "; low set:";
-                 for (double r : r_low) {
-                   detail += ' ';
-                   detail += num(r);
-                 }
-               }
-               return CheckResult{ok, detail};
-             },
-             low ? std::vector<std::string>(ids.begin(), ids.end() - 1)
-                 : std::vector<std::string>{"3.4a", "3.4b", "3.4c", "3.4d", "3.4e", "3.4f",
-                                            "3.4g", "3.4h", "3.4i"}});
+        f.checks.push_back(ei_influence_check(ids, low));
       }
       f.checks.push_back({"the frequencies do not decrease with EI",
                           [label](const DataTable& t, const DataLookup&, const TireParams&) {
@@ -734,7 +748,8 @@ void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
 
 void add_chapter3_figures(std::vector<FigureSpec>& out) {
   add_fig_3_1(out);
-  add_fig_3_2_3_3(out);
+  add_fig_3_2(out);
+  add_fig_3_3(out);
   add_fig_3_4(out);
   add_fig_3_5(out);
   add_fig_3_6(out);
