@@ -357,6 +357,56 @@ void parse_design(const Reader& r, const toml::table& root, SweepSpec& spec) {
   }
 }
 
+/// What the axes read so far hold, so that no axis builds values that the design could never use
+/// (8 axes of 1e7 values would otherwise take seconds and gigabytes before the design's size is
+/// refused).
+struct AxisBudget {
+  std::size_t values_built = 0;
+  long double design_points = 1.0L;
+};
+
+/// The most values the next axis may hold, and why, for the message of read_grid().
+std::pair<std::size_t, std::string> axis_room(const AxisBudget& b, DesignType design) {
+  long double room =
+      static_cast<long double>(std::min(kMaxListValues, kMaxAxisValues - b.values_built));
+  long double design_room = room;
+  if (design == DesignType::factorial) {
+    design_room = static_cast<long double>(kMaxDesignPoints) / b.design_points;
+  } else if (design == DesignType::one_at_a_time) {
+    design_room = static_cast<long double>(kMaxDesignPoints) - b.design_points;
+  }
+  std::string why = kLimitsText;
+  if (design_room < room) {
+    room = design_room;
+    std::ostringstream os;
+    os << ": with the axes before it the design already has "
+       << static_cast<unsigned long long>(b.design_points) << " points, and more than "
+       << kMaxDesignPoints
+       << " points is beyond what ringtire runs even with --max-points; check the counts";
+    why = os.str();
+  }
+  return {static_cast<std::size_t>(std::max(room, 0.0L)), why};
+}
+
+/// The `coupled = {param, factor, offset}` table of axis `a` (param, unit and context given).
+void read_coupling(const Reader& r, const toml::table& t, const std::string& ctx,
+                   const std::string& unit, Axis& a) {
+  const toml::node* cn = t.get("coupled");
+  if (!cn->is_table()) r.fail(*cn, ctx + ".coupled must be a table {param, factor, offset}");
+  const toml::table& c = *cn->as_table();
+  r.check_keys(c, ctx + ".coupled", {"param", "factor", "offset"});
+  const auto target = r.string(c, "param", ctx + ".coupled");
+  if (!target) r.fail(*cn, ctx + ".coupled needs 'param' (the parameter it follows)");
+  if (*target == a.param) r.fail(*cn, ctx + ".coupled cannot follow itself");
+  if (*target != kOmegaKey && find_param(*target) == nullptr) {
+    r.fail(*cn, ctx + ".coupled.param: unknown parameter '" + *target +
+                    "'; valid keys: " + param_keys_list() + ", Omega");
+  }
+  a.coupled_to = *target;
+  a.factor = r.number(c, "factor", ctx + ".coupled", "-").value_or(1.0);
+  a.offset = r.number(c, "offset", ctx + ".coupled", unit).value_or(0.0);
+}
+
 void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
   const toml::node* node = root.get("axis");
   if (node == nullptr) return;
@@ -368,11 +418,7 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
   std::vector<Axis> coupled;
   std::vector<const toml::node*> coupled_nodes;
   std::set<std::string> seen;
-  // What the axes read so far hold, so that no axis builds values that the design could never use
-  // (8 axes of 1e7 values would otherwise take seconds and gigabytes before the design's size is
-  // refused).
-  std::size_t values_built = 0;
-  long double design_points = 1.0L;
+  AxisBudget budget;
   for (const auto& el : *arr) {
     const toml::table& t = *el.as_table();
     r.check_keys(t, "[[axis]]", {"param", "values", "lin", "log", "coupled"});
@@ -388,50 +434,20 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
     const std::string unit = axis_unit(*param);
     const std::string ctx = "axis '" + *param + "'";
     const bool lhs = spec.design == DesignType::latin_hypercube;
-    long double room = static_cast<long double>(std::min(kMaxListValues, kMaxAxisValues - values_built));
-    long double design_room = room;
-    if (spec.design == DesignType::factorial) {
-      design_room = static_cast<long double>(kMaxDesignPoints) / design_points;
-    } else if (spec.design == DesignType::one_at_a_time) {
-      design_room = static_cast<long double>(kMaxDesignPoints) - design_points;
-    }
-    std::string why = kLimitsText;
-    if (design_room < room) {
-      room = design_room;
-      std::ostringstream os;
-      os << ": with the axes before it the design already has "
-         << static_cast<unsigned long long>(design_points) << " points, and more than "
-         << kMaxDesignPoints
-         << " points is beyond what ringtire runs even with --max-points; check the counts";
-      why = os.str();
-    }
-    GridText g = read_grid(r, t, ctx, unit, !lhs, true, el,
-                           static_cast<std::size_t>(std::max(room, 0.0L)), why);
+    const auto [room, why] = axis_room(budget, spec.design);
+    GridText g = read_grid(r, t, ctx, unit, !lhs, true, el, room, why);
     if (g.kind != AxisKind::coupled) {
-      values_built += g.values.size();
+      budget.values_built += g.values.size();
       const auto n = static_cast<long double>(g.values.size());
-      design_points = spec.design == DesignType::one_at_a_time ? design_points + n
-                                                               : design_points * n;
+      budget.design_points = spec.design == DesignType::one_at_a_time ? budget.design_points + n
+                                                                      : budget.design_points * n;
     }
     Axis a;
     a.param = *param;
     a.kind = g.kind;
     a.line = static_cast<int>(el.source().begin.line);
     if (g.kind == AxisKind::coupled) {
-      const toml::node* cn = t.get("coupled");
-      if (!cn->is_table()) r.fail(*cn, ctx + ".coupled must be a table {param, factor, offset}");
-      const toml::table& c = *cn->as_table();
-      r.check_keys(c, ctx + ".coupled", {"param", "factor", "offset"});
-      const auto target = r.string(c, "param", ctx + ".coupled");
-      if (!target) r.fail(*cn, ctx + ".coupled needs 'param' (the parameter it follows)");
-      if (*target == *param) r.fail(*cn, ctx + ".coupled cannot follow itself");
-      if (*target != kOmegaKey && find_param(*target) == nullptr) {
-        r.fail(*cn, ctx + ".coupled.param: unknown parameter '" + *target + "'; valid keys: " +
-                        param_keys_list() + ", Omega");
-      }
-      a.coupled_to = *target;
-      a.factor = r.number(c, "factor", ctx + ".coupled", "-").value_or(1.0);
-      a.offset = r.number(c, "offset", ctx + ".coupled", unit).value_or(0.0);
+      read_coupling(r, t, ctx, unit, a);
       coupled.push_back(a);
       coupled_nodes.push_back(&el);
       continue;
