@@ -13,6 +13,7 @@
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "reports/tables.h"
 #include "reports/thesis_tables.h"
 #include <ringtire/modes.h>
 
@@ -108,22 +109,8 @@ int run_table_32(const CommonOptions& common) {
   double worst = 0.0;
   for (const auto& row : thesis::table_3_2()) {
     std::vector<Cell> cells{row.Omega_rad_s, static_cast<long long>(row.n)};
-    std::array<double, 4> ours{};
-    int k = 0;
-    for (WheelType wheel : {WheelType::fixed, WheelType::free}) {
-      ModeOptions opt;
-      opt.ring = RingType::inextensible;
-      opt.wheel = wheel;
-      opt.pressure = row.n >= 2 ? PressureTerm::omitted : PressureTerm::follower;
-      double fwd = NAN;
-      double bwd = NAN;
-      for (const auto& f : natural_frequencies(p, opt, row.n, row.Omega_rad_s)) {
-        if (f.set != FrequencySet::low) continue;
-        (f.branch == Branch::forward ? fwd : bwd) = f.omega_rad_s;
-      }
-      ours[k++] = fwd;
-      ours[k++] = std::abs(bwd);  // printed as magnitudes (docs/errata.md, entry 2)
-    }
+    // backward roots as magnitudes, as printed (docs/errata.md, entry 2)
+    const std::array<double, 4> ours = report::table_3_2_row(p, row.n, row.Omega_rad_s);
     for (double v : ours) cells.emplace_back(v);
     double dev = 0.0;
     for (int i = 0; i < 4; ++i) {

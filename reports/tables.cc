@@ -41,6 +41,21 @@ double low_root(const TireParams& p, const ModeOptions& o, int n, double Omega, 
   return r ? std::abs(r->omega_rad_s) : kNaN;
 }
 
+}  // namespace
+
+std::array<double, 4> table_3_2_row(const TireParams& p, int n, double Omega_rad_s) {
+  const PressureTerm pt = n >= 2 ? PressureTerm::omitted : PressureTerm::follower;
+  std::array<double, 4> roots{};
+  for (int c = 0; c < 4; ++c) {
+    const WheelType w = c < 2 ? WheelType::fixed : WheelType::free;
+    const Branch b = c % 2 == 0 ? Branch::forward : Branch::backward;
+    roots[static_cast<std::size_t>(c)] = low_root(p, inextensible(w, pt), n, Omega_rad_s, b);
+  }
+  return roots;
+}
+
+namespace {
+
 ReportTable table_3_2(const std::vector<Assignment>& extra) {
   ReportTable t;
   t.id = "3.2";
@@ -67,13 +82,11 @@ ReportTable table_3_2(const std::vector<Assignment>& extra) {
     t.data.columns.push_back(std::string(tag) + "_thesis_rad_s");
   }
   for (const auto& row : thesis::table_3_2()) {
-    const PressureTerm pt = row.n >= 2 ? PressureTerm::omitted : PressureTerm::follower;
     std::vector<std::string> cells = {fixed(row.Omega_rad_s, 0), std::to_string(row.n)};
     std::vector<double> data = {row.Omega_rad_s, static_cast<double>(row.n)};
+    const std::array<double, 4> roots = table_3_2_row(p, row.n, row.Omega_rad_s);
     for (int c = 0; c < 4; ++c) {
-      const WheelType w = c < 2 ? WheelType::fixed : WheelType::free;
-      const Branch b = c % 2 == 0 ? Branch::forward : Branch::backward;
-      const double ours = low_root(p, inextensible(w, pt), row.n, row.Omega_rad_s, b);
+      const double ours = roots[static_cast<std::size_t>(c)];
       const double printed = row.printed ? (*row.printed)[static_cast<std::size_t>(c)] : kNaN;
       cells.push_back(fixed(ours, 2));
       cells.push_back(fixed(printed, 2));

@@ -2,6 +2,7 @@
 // The thesis tables the report reproduces (3.2, 8.3, 8.4, 8.5, 8.6): computed values side by
 // side with the printed ones (reports/thesis_tables) and the deviation, with the model settings.
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,11 @@ struct ReportTable {
 /// unrounded (docs/errata.md: Table 8.4 was computed from the unrounded estimates).
 TireParams pirelli_estimated(const std::string& preset_name, const std::vector<Assignment>& extra);
 EstimateResult pirelli_estimate(const std::vector<Assignment>& extra);
+
+/// One row of Table 3.2 in the settings the thesis computed it with (in-extensible ring,
+/// rotating-frame definition, the follower pressure term for n = 0, 1 only; docs/errata.md,
+/// entry 1): |omega| of the low-set roots [rad/s], fixed wheel (+), (-), free wheel (+), (-).
+std::array<double, 4> table_3_2_row(const TireParams& p, int n, double Omega_rad_s);
 
 /// Tables 3.2, 8.3, 8.4, 8.5, 8.6 in that order, then X.1.
 std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra);
