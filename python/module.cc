@@ -203,14 +203,9 @@ py::dict sweep_result(const sweeps::SweepResult& res) {
   return r;
 }
 
-}  // namespace
 
-PYBIND11_MODULE(_ringtire, m) {
-  m.doc() = "The flexible-ring tire model of Gong (1993), C++ core of the ringtire package.";
-  m.attr("__version__") = kVersion;
-  m.attr("git_commit") = kGitCommit;
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
-
+/// Params, presets, the parameter table and the builder.
+void bind_params(py::module_& m) {
   py::class_<TireParams> params(m, "Params",
                                 "Tire-wheel parameters, SI units; attribute names are the thesis "
                                 "symbols (param_info() lists units and ranges).");
@@ -292,6 +287,10 @@ PYBIND11_MODULE(_ringtire, m) {
   m.def("with_sidewall_correction", &with_sidewall_correction, py::arg("params"),
         "The sidewall-mass correction of the wheel, Eqs. (8.4)/(8.5).");
 
+}
+
+/// Natural frequencies, transfer functions, contact, estimation and in-memory sweeps.
+void bind_solvers(py::module_& m) {
   py::class_<NaturalFrequency>(m, "NaturalFrequency",
                                "One natural frequency of order n (Chapter 3).")
       .def_readonly("n", &NaturalFrequency::n)
@@ -344,4 +343,16 @@ PYBIND11_MODULE(_ringtire, m) {
         return sweep_result(res);
       },
       py::arg("text"), py::arg("source"), py::arg("threads"));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_ringtire, m) {
+  m.doc() = "The flexible-ring tire model of Gong (1993), C++ core of the ringtire package.";
+  m.attr("__version__") = kVersion;
+  m.attr("git_commit") = kGitCommit;
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+
+  bind_params(m);
+  bind_solvers(m);
 }
