@@ -33,12 +33,13 @@ endforeach()
 add_custom_target(ringtire_python_files ALL DEPENDS ${ringtire_python_copies})
 add_dependencies(ringtire_python ringtire_python_files)
 
-# The package folder of the install prefix that the interpreter searches (Debian:
-# /usr/local/lib/python3.11/dist-packages), unless RINGTIRE_PYTHON_INSTALL_DIR says otherwise.
+# The package folder of the install prefix that the interpreter searches (Debian, prefix
+# /usr/local: lib/python3.11/dist-packages), relative to the prefix so that --prefix moves it,
+# unless RINGTIRE_PYTHON_INSTALL_DIR says otherwise.
 execute_process(
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/site_dir.py ${CMAKE_INSTALL_PREFIX}
   OUTPUT_VARIABLE RINGTIRE_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-set(RINGTIRE_PYTHON_INSTALL_DIR ${RINGTIRE_PYTHON_PLATLIB} CACHE PATH
+set(RINGTIRE_PYTHON_INSTALL_DIR ${RINGTIRE_PYTHON_PLATLIB} CACHE STRING
   "Where `cmake --install` puts the Python package ringtire")
 install(TARGETS ringtire_python LIBRARY DESTINATION ${RINGTIRE_PYTHON_INSTALL_DIR}/ringtire)
 install(FILES ${RINGTIRE_PYTHON_FILES} DESTINATION ${RINGTIRE_PYTHON_INSTALL_DIR}/ringtire)
