@@ -1,9 +1,11 @@
 #include <ringtire/sweep/spec.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -568,6 +570,106 @@ void parse_quantities(const Reader& r, const toml::table& root, SweepSpec& spec)
 }
 
 }  // namespace
+
+namespace {
+
+/// A double as TOML: the shortest of %.15g/%.16g/%.17g that reads back to the same bits, and
+/// always with a '.' or an exponent, so that TOML reads a float ("1e+06" is "1e+06").
+std::string toml_float(double v) {
+  char buf[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  std::string t = buf;
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // n: nan, inf have none
+  return t;
+}
+
+/// A TOML basic string.
+std::string toml_string(const std::string& v) {
+  std::string t = "\"";
+  for (char c : v) {
+    if (c == '"' || c == '\\') {
+      t += '\\';
+      t += c;
+    } else if (c == '\n') {
+      t += "\\n";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+      t += buf;
+    } else {
+      t += c;
+    }
+  }
+  return t + "\"";
+}
+
+std::string toml_list(const std::vector<double>& v) {
+  std::string t = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + toml_float(v[i]);
+  return t + "]";
+}
+
+}  // namespace
+
+std::string to_toml(const SweepSpec& spec) {
+  std::ostringstream os;
+  os << "# " << spec.source_name << ", as read by ringtire (every value exact)\n\n[base]\n";
+  os << "preset = " << toml_string(spec.preset_name) << "\n\n[base.set]\n";
+  for (const ParamInfo& info : param_table()) {
+    os << info.key << " = " << toml_float(spec.base.*info.field) << "  # " << info.unit << "\n";
+  }
+  const ModelSpec& m = spec.model;
+  os << "\n[model]\nring = " << toml_string(to_string(m.ring))
+     << "\nwheel = " << toml_string(to_string(m.wheel))
+     << "\npressure = " << toml_string(to_string(m.pressure))
+     << "\nframe = " << toml_string(to_string(m.frame)) << "\nOmega = " << toml_float(m.Omega_rad_s)
+     << "\nmodes = " << m.modes << "\ndamping = " << toml_string(m.damping)
+     << "\ntail = " << (m.tail ? "true" : "false") << "\n";
+  if (m.modes_tolerance > 0.0) os << "modes_tolerance = " << toml_float(m.modes_tolerance) << "\n";
+  os << "\n[design]\ntype = " << toml_string(to_string(spec.design)) << "\n";
+  if (spec.design == DesignType::latin_hypercube) {
+    os << "samples = " << spec.samples << "\nseed = " << spec.seed << "\n";
+  }
+  if (spec.chunk_points > 0) os << "chunk_points = " << spec.chunk_points << "\n";
+  for (const Axis& a : spec.axes) {
+    os << "\n[[axis]]\nparam = " << toml_string(a.param) << "\n";
+    switch (a.kind) {
+      case AxisKind::list:
+        os << "values = " << toml_list(a.values) << "\n";
+        break;
+      case AxisKind::lin:
+      case AxisKind::log:
+        os << (a.kind == AxisKind::lin ? "lin" : "log") << " = { from = " << toml_float(a.from)
+           << ", to = " << toml_float(a.to);
+        if (spec.design != DesignType::latin_hypercube) os << ", count = " << a.count;
+        os << " }\n";
+        break;
+      case AxisKind::coupled:
+        os << "coupled = { param = " << toml_string(a.coupled_to)
+           << ", factor = " << toml_float(a.factor) << ", offset = " << toml_float(a.offset)
+           << " }\n";
+        break;
+    }
+  }
+  if (!spec.frequencies_rad_s.empty()) {
+    const double scale = spec.frequency_unit == "Hz" ? 2.0 * std::numbers::pi : 1.0;
+    std::vector<double> v;
+    // w / scale reads back as w (the parser multiplies by scale): the round-trip test checks it
+    for (double w : spec.frequencies_rad_s) v.push_back(w / scale);
+    os << "\n[frequency]\nunit = " << toml_string(spec.frequency_unit)
+       << "\nvalues = " << toml_list(v) << "\n";
+  }
+  for (const QuantitySpec& q : spec.quantities) {
+    os << "\n[[quantity]]\nkind = " << toml_string(q.kind) << "\n";
+    if (q.named) os << "name = " << toml_string(q.name) << "\n";
+    // The options are kept as text; as TOML strings they read back to the same text.
+    for (const auto& [k, v] : q.options) os << k << " = " << toml_string(v) << "\n";
+  }
+  return os.str();
+}
 
 const char* to_string(DesignType d) {
   switch (d) {

@@ -33,6 +33,7 @@ set(RINGTIRE_TESTS
   sweep_mode_shape_test
   sweep_patch_test
   sweep_spec_test
+  sweep_spec_toml_test
   synthesis_test
   transfer_cli_test
   transfer_test

@@ -105,6 +105,12 @@ struct SweepSpec {
 /// size and points by the Design (Design::validate).
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name);
 
+/// The spec as TOML that parse_sweep_spec() reads back into the same spec: the same base
+/// parameters, model, design, axes, frequency grid and quantities, bit for bit. The base is
+/// written as the preset and every parameter's value (a parameter file's values are baked in);
+/// the frequency grid and list axes as exact values, lin/log axes as their ranges.
+std::string to_toml(const SweepSpec& spec);
+
 /// The unit of a parameter key or "Omega" ("rad/s").
 std::string axis_unit(const std::string& param);
 

@@ -1,0 +1,153 @@
+// to_toml() against parse_sweep_spec(): every example spec of sweeps/examples/ and specs of every
+// axis kind, design and frequency unit, written as TOML and read back, give the same spec bit for
+// bit, and the same points and values when run (the report's specs go this way to TOML files).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/spec.h>
+
+namespace ringtire::sweeps {
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same_spec(const SweepSpec& a, const SweepSpec& b) {
+  for (const ParamInfo& info : param_table()) {
+    EXPECT_TRUE(same_bits(a.base.*info.field, b.base.*info.field)) << info.key;
+  }
+  EXPECT_EQ(a.preset_name, b.preset_name);
+  EXPECT_EQ(a.model.ring, b.model.ring);
+  EXPECT_EQ(a.model.wheel, b.model.wheel);
+  EXPECT_EQ(a.model.pressure, b.model.pressure);
+  EXPECT_EQ(a.model.frame, b.model.frame);
+  EXPECT_TRUE(same_bits(a.model.Omega_rad_s, b.model.Omega_rad_s));
+  EXPECT_EQ(a.model.modes, b.model.modes);
+  EXPECT_EQ(a.model.damping, b.model.damping);
+  EXPECT_EQ(a.model.tail, b.model.tail);
+  EXPECT_TRUE(same_bits(a.model.modes_tolerance, b.model.modes_tolerance));
+  EXPECT_EQ(a.design, b.design);
+  EXPECT_EQ(a.samples, b.samples);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.chunk_points, b.chunk_points);
+  ASSERT_EQ(a.axes.size(), b.axes.size());
+  for (std::size_t i = 0; i < a.axes.size(); ++i) {
+    const Axis& x = a.axes[i];
+    const Axis& y = b.axes[i];
+    SCOPED_TRACE("axis " + x.param);
+    EXPECT_EQ(x.param, y.param);
+    EXPECT_EQ(x.kind, y.kind);
+    ASSERT_EQ(x.values.size(), y.values.size());
+    for (std::size_t k = 0; k < x.values.size(); ++k) {
+      EXPECT_TRUE(same_bits(x.values[k], y.values[k])) << k;
+    }
+    EXPECT_TRUE(same_bits(x.from, y.from));
+    EXPECT_TRUE(same_bits(x.to, y.to));
+    EXPECT_EQ(x.count, y.count);
+    EXPECT_EQ(x.coupled_to, y.coupled_to);
+    EXPECT_TRUE(same_bits(x.factor, y.factor));
+    EXPECT_TRUE(same_bits(x.offset, y.offset));
+  }
+  EXPECT_EQ(a.frequency_unit, b.frequency_unit);
+  ASSERT_EQ(a.frequencies_rad_s.size(), b.frequencies_rad_s.size());
+  for (std::size_t k = 0; k < a.frequencies_rad_s.size(); ++k) {
+    EXPECT_TRUE(same_bits(a.frequencies_rad_s[k], b.frequencies_rad_s[k])) << k;
+  }
+  ASSERT_EQ(a.quantities.size(), b.quantities.size());
+  for (std::size_t i = 0; i < a.quantities.size(); ++i) {
+    EXPECT_EQ(a.quantities[i].kind, b.quantities[i].kind);
+    EXPECT_EQ(a.quantities[i].name, b.quantities[i].name);
+    EXPECT_EQ(a.quantities[i].named, b.quantities[i].named);
+    EXPECT_EQ(a.quantities[i].options, b.quantities[i].options);
+  }
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+TEST(SweepSpecToml, EveryExampleReadsBackToTheSameSpec) {
+  int n = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(RINGTIRE_SOURCE_DIR) + "/sweeps/examples")) {
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    const SweepSpec a = parse_sweep_spec(slurp(e.path().string()), e.path().string());
+    const SweepSpec b = parse_sweep_spec(to_toml(a), "written.toml");
+    expect_same_spec(a, b);
+    ++n;
+  }
+  EXPECT_GE(n, 9);
+}
+
+TEST(SweepSpecToml, EveryAxisKindDesignAndUnitReadsBack) {
+  const char* specs[] = {
+      // factorial: list, lin, log and a coupled axis; Hz grid from a log range; named quantity
+      "[base]\npreset = \"pirelli-light\"\nset = { kw = 8.1e5, lambda = 0.031 }\n"
+      "[model]\nring = \"extensible\"\nOmega = 33.3\nmodes = 57\ntail = false\n"
+      "[design]\nchunk_points = 3\n"
+      "[[axis]]\nparam = \"EA\"\nlog = { from = 1e4, to = 1e8, count = 7 }\n"
+      "[[axis]]\nparam = \"kw\"\nlin = { from = 2e5, to = 2e6, count = 3 }\n"
+      "[[axis]]\nparam = \"kv\"\ncoupled = { param = \"kw\", factor = 0.6, offset = 1.5 }\n"
+      "[[axis]]\nparam = \"Omega\"\nvalues = [0.1, 2.5, -7]\n"
+      "[frequency]\nunit = \"Hz\"\nlog = { from = 0.3, to = 411.7, count = 23 }\n"
+      "[[quantity]]\nkind = \"frf\"\nname = \"h\"\nfunctions = [\"H22\", \"Hb1\"]\n"
+      "motion = \"mobility\"\n"
+      "[[quantity]]\nkind = \"natural_frequencies\"\nn = 3\nset = \"both\"\n",
+      // latin hypercube with a seed, rad/s grid from a lin range
+      "[design]\ntype = \"latin-hypercube\"\nsamples = 11\nseed = 12345\n"
+      "[[axis]]\nparam = \"EI\"\nlog = { from = 0.1, to = 10 }\n"
+      "[[axis]]\nparam = \"kw\"\nlin = { from = 5e5, to = 1e6 }\n"
+      "[frequency]\nunit = \"rad/s\"\nlin = { from = 10, to = 2000, count = 17 }\n"
+      "[[quantity]]\nkind = \"frf_peaks\"\nfunction = \"H22\"\ncount = 2\n",
+      // one at a time
+      "[design]\ntype = \"one-at-a-time\"\n"
+      "[[axis]]\nparam = \"m\"\nvalues = [5, 10, 20]\n"
+      "[[axis]]\nparam = \"Ir\"\nvalues = [0.1, 0.3]\n"
+      "[[quantity]]\nkind = \"natural_frequencies\"\nn = 1\n",
+  };
+  for (const char* text : specs) {
+    SCOPED_TRACE(text);
+    const SweepSpec a = parse_sweep_spec(text, "s.toml");
+    const std::string written = to_toml(a);
+    SCOPED_TRACE(written);
+    const SweepSpec b = parse_sweep_spec(written, "written.toml");
+    expect_same_spec(a, b);
+    // and the run: the same points and values, bit for bit
+    const SweepResult ra = run_in_memory(a, 1);
+    const SweepResult rb = run_in_memory(b, 1);
+    ASSERT_EQ(ra.points, rb.points);
+    EXPECT_EQ(std::memcmp(ra.axis_values.data(), rb.axis_values.data(),
+                          ra.axis_values.size() * sizeof(double)),
+              0);
+    ASSERT_EQ(ra.datasets.size(), rb.datasets.size());
+    for (std::size_t d = 0; d < ra.datasets.size(); ++d) {
+      ASSERT_EQ(ra.datasets[d].values.size(), rb.datasets[d].values.size());
+      EXPECT_EQ(std::memcmp(ra.datasets[d].values.data(), rb.datasets[d].values.data(),
+                            ra.datasets[d].values.size() * sizeof(double)),
+                0)
+          << ra.datasets[d].name;
+    }
+  }
+}
+
+TEST(SweepSpecToml, StringsAreEscapedAndTheWrittenTextIsCommented) {
+  SweepSpec a = parse_sweep_spec("[[quantity]]\nkind = \"lowest_high_set\"\nring = \"extensible\"\n",
+                                 "a \"quoted\" name.toml");
+  const std::string t = to_toml(a);
+  EXPECT_THAT(t, ::testing::StartsWith("# a \"quoted\" name.toml, as read by ringtire"));
+  EXPECT_THAT(t, ::testing::HasSubstr("ring = \"extensible\""));
+  expect_same_spec(a, parse_sweep_spec(t, "b.toml"));
+}
+
+}  // namespace
+}  // namespace ringtire::sweeps
