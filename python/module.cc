@@ -22,6 +22,8 @@
 #include <ringtire/sweep.h>
 #include <ringtire/version.h>
 
+#include "solver/number_text.h"
+
 namespace py = pybind11;
 using namespace ringtire;
 
@@ -46,8 +48,9 @@ std::vector<double> frequency_grid(const py::object& f_hz, const py::object& ome
     throw InputError(std::string("frf: ") + (hz ? "f_hz" : "omega_rad_s") + " is empty");
   for (double& v : w) {
     if (!std::isfinite(v) || v < 0.0) {
-      throw InputError(std::string("frf: ") + (hz ? "f_hz [Hz] = " : "omega_rad_s [rad/s] = ") +
-                       std::to_string(v) + " is not a finite frequency >= 0");
+      throw InputError(std::string("frf: ") + (hz ? "f_hz" : "omega_rad_s") + " = " +
+                       number_text(v) + (hz ? " Hz" : " rad/s") +
+                       " is out of range: allowed [0, inf) " + (hz ? "Hz" : "rad/s"));
     }
     if (hz) v *= 2.0 * std::numbers::pi;
   }

@@ -107,6 +107,8 @@ def test_frf_grid_units_and_result():
     by_rad = ringtire.frf(p, "H22", omega_rad_s=[20 * math.pi, 200 * math.pi])
     assert np.array_equal(by_hz["H22"], by_rad["H22"])
     assert by_hz.units["H22"] == "m/N"
+    with pytest.raises(ringtire.InputError, match=r"f_hz = -1 Hz is out of range: allowed \[0, inf\) Hz"):
+        ringtire.frf(p, "H22", f_hz=[10.0, -1.0])
     assert by_hz["H22"].dtype == np.complex128
     mob = ringtire.frf(p, "H22", f_hz=[10.0, 100.0], motion="mobility")
     # mobility = j omega x receptance (a limit of the definition, not of the code)
