@@ -36,9 +36,11 @@ std::string figure_sweep_file(const FigureSpec& f, std::size_t k) {
 
 sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
                                     const std::vector<Assignment>& extra) {
-  sweeps::SweepSpec s = sweeps::parse_sweep_spec(f.engine_sweeps.at(k), figure_sweep_file(f, k));
+  sweeps::SweepSpec s = f.engine_sweeps.at(k);
+  s.source_name = figure_sweep_file(f, k);
   for (const auto& [key, v] : extra) set_param(s.base, key, v);
   s.base.validate();
+  sweeps::finish_sweep_spec(s);
   return s;
 }
 

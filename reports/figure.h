@@ -85,14 +85,13 @@ struct FigureSpec {
   std::vector<std::string> swept;  ///< parameter keys that are axes (marked in the table)
 
   /// Data source, exactly one of: engine sweeps (below) or a reason why it is not computed.
-  /// (A natural-frequency SweepSpec becomes engine sweeps through engine_toml() and
-  /// sweep_table(), reports/sweep_spec.h.)
-  /// Engine sweeps: specs in the TOML of `ringtire sweep` (docs/sweeps.md), run by the sweep
-  /// engine with the report's --set applied to their [base], and written beside the figure as
-  /// fig-ID.sweep.toml (fig-ID.sweep-2.toml, ...) so that `ringtire sweep` reruns them. from_sweeps
-  /// turns the results (in spec order) into the figure's table and plots; `base` is the first
-  /// spec's base point.
-  std::vector<std::string> engine_sweeps;
+  /// Engine sweeps: typed specs of the sweep engine (a natural-frequency report::SweepSpec
+  /// becomes them through engine_sweeps() and sweep_table(), reports/sweep_spec.h), run with the
+  /// report's --set applied to their base and written beside the figure (to_toml) as
+  /// fig-ID.sweep.toml (fig-ID.sweep-2.toml, ...) so that `ringtire sweep` reruns them.
+  /// from_sweeps turns the results (in spec order) into the figure's table and plots; `base` is
+  /// the first spec's base point.
+  std::vector<sweeps::SweepSpec> engine_sweeps;
   std::function<FigureData(const std::vector<sweeps::SweepResult>& results, const TireParams& base)>
       from_sweeps;
   std::string pending;
@@ -114,8 +113,8 @@ FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& ex
 /// The parameters a figure is computed with (its preset, overrides and --set).
 TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& extra);
 
-/// Engine sweep k of a figure as run: its TOML parsed (source name fig-ID.sweep.toml), with
-/// `extra` applied to the base point. InputError for a bad spec or override.
+/// Engine sweep k of a figure as run (source name fig-ID.sweep.toml), with `extra` applied to
+/// the base point. InputError for a bad override.
 sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
                                     const std::vector<Assignment>& extra);
 /// The file name of engine sweep k: "fig-3.1a.sweep.toml", "fig-3.1a.sweep-2.toml", ...

@@ -67,10 +67,10 @@ double saturation_x(const std::vector<double>& x, const std::vector<double>& y) 
   return x.back();
 }
 
-/// Makes the figure's data come from the sweep engine: the specs of engine_toml(s), their
+/// Makes the figure's data come from the sweep engine: the specs of engine_sweeps(s), their
 /// results assembled by sweep_table(s), and one curve per column (call after f.plot is set).
 void through_engine(FigureSpec& f, const SweepSpec& s) {
-  f.engine_sweeps = engine_toml(s);
+  f.engine_sweeps = engine_sweeps(s);
   f.from_sweeps = [s, plot = f.plot](const std::vector<sweeps::SweepResult>& results,
                                      const TireParams&) {
     FigureData d;
@@ -678,7 +678,7 @@ void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
                            (b == Branch::forward ? ", forward" : ", backward")});
       }
     }
-    f.engine_sweeps = {mode_shape_toml(f.preset, {}, extensible_free(), kOmega, req, kPoints)};
+    f.engine_sweeps = {mode_shape_sweep(f.preset, {}, extensible_free(), kOmega, req, kPoints)};
     f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams&) {
       return mode_shape_data(results.front(), req, 2, 4);
     };
@@ -710,7 +710,7 @@ void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
     const std::vector<ShapeRequest> req = {
         {0, FrequencySet::high, Branch::forward, "breathing", "breathing mode"},
         {0, FrequencySet::low, Branch::forward, "rotational", "rotational mode"}};
-    f.engine_sweeps = {mode_shape_toml(f.preset, {}, extensible_free(), 0.0, req, kPoints)};
+    f.engine_sweeps = {mode_shape_sweep(f.preset, {}, extensible_free(), 0.0, req, kPoints)};
     f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams& p) {
       FigureData d = mode_shape_data(results.front(), req, 1, 2);
       // Eq. (3.33): the closed forms at Omega = 0, shown for comparison

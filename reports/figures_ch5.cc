@@ -1,6 +1,6 @@
 // Chapter 5 figures: rolling contact with a flat road. Every figure takes its data from the sweep
 // engine (the quantities contact, contact_profile and contact_amplitudes of
-// sweeps/quantity_contact.cc, docs/sweeps.md); the TOML specs below are written beside each figure
+// sweeps/quantity_contact.cc, docs/sweeps.md); the specs built below are written beside each figure
 // as fig-ID.sweep.toml. Table 3.1 tire with the tread defaults k2 = 5e7 N/m^2, tau = 0.01 m
 // (docs/contact.md explains the choice; the thesis prints none), Fig. 5.8 with the preset
 // fig-5-8. Angles are plotted in degrees, negative towards the front of the patch.
@@ -27,11 +27,16 @@ std::vector<std::pair<std::string, std::string>> contact_settings(const std::str
           {"conditions", extra}};
 }
 
-
-std::string toml_list(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + toml_number(v[i]);
-  return s + "]";
+/// A contact sweep of the figures: base `preset`, fixed wheel centre (the model's default
+/// follower pressure), speed Omega unless an axis sets it.
+sweeps::SweepSpec contact_sweep(const std::string& title, const std::string& preset,
+                                double Omega_rad_s) {
+  ParamSource base;
+  base.preset = preset;
+  sweeps::SweepSpec s = sweeps::make_sweep_spec("contact figure", base);
+  s.title = title;
+  s.model.Omega_rad_s = Omega_rad_s;
+  return s;
 }
 
 /// The dataset of a result, failing the figure (with the dataset and point) where the engine
@@ -63,15 +68,18 @@ struct AngleRange {
 };
 
 /// A contact_profile quantity of one deflection on `points` angles.
-std::string profile_quantity(double d0, const std::vector<int>& modes, int points,
-                             std::optional<AngleRange> range) {
-  std::string m;
-  for (int N : modes) m += (m.empty() ? "" : ", ") + std::to_string(N);
-  std::string s = "[[quantity]]\nkind = \"contact_profile\"\nd0 = " + toml_number(d0) +
-                  "\nmodes = [" + m + "]\npoints = " + std::to_string(points) + "\n";
-  if (!range) return s + "span = \"patch\"\nmargin = 1.0\n";
-  return s + "from = " + toml_number(range->from_deg) + "\nto = " + toml_number(range->to_deg) +
-         "\n";
+void add_profile(sweeps::SweepSpec& s, double d0, const std::vector<int>& modes, int points,
+                 std::optional<AngleRange> range) {
+  std::vector<std::pair<std::string, sweeps::OptionValue>> o = {
+      {"d0", d0}, {"modes", modes}, {"points", points}};
+  if (range) {
+    o.emplace_back("from", range->from_deg);
+    o.emplace_back("to", range->to_deg);
+  } else {
+    o.emplace_back("span", "patch");
+    o.emplace_back("margin", 1.0);
+  }
+  sweeps::add_quantity(s, "contact_profile", "", o);
 }
 
 /// Figs. 5.11 and 5.12: d0 = 2.5, 5.0, ..., 40 mm (each the double nearest to the decimal, as
@@ -90,15 +98,18 @@ const int kOrders[] = {10, 20, 30, 50};
 constexpr int kReferenceN = 120;
 constexpr int kConvergencePoints = 361;
 
-std::string convergence_sweep(double d0, bool pressure) {
+sweeps::SweepSpec convergence_sweep(double d0, bool pressure) {
   std::vector<int> modes(std::begin(kOrders), std::end(kOrders));
   modes.push_back(kReferenceN);
+  sweeps::SweepSpec s =
+      contact_sweep("Fig. " + std::string(pressure ? "5.6" : "5.5") +
+                        ": convergence of the contact solution in the number of modes N",
+                    "bohm", 100.0);
   // w around the whole ring; q over the widest patch of all N plus a margin of 1 deg
-  return "# Fig. " + std::string(pressure ? "5.6" : "5.5") +
-         ": convergence of the contact solution in the number of modes N\n"
-         "[base]\npreset = \"bohm\"\n\n[model]\nOmega = 100.0\n\n" +
-         profile_quantity(d0, modes, kConvergencePoints,
-                          pressure ? std::nullopt : std::optional(AngleRange{-180.0, 180.0}));
+  add_profile(s, d0, modes, kConvergencePoints,
+              pressure ? std::nullopt : std::optional(AngleRange{-180.0, 180.0}));
+  sweeps::finish_sweep_spec(s);
+  return s;
 }
 
 FigureData convergence_data(const sweeps::SweepResult& r, bool pressure) {
@@ -227,10 +238,12 @@ void add_fig_5_3(std::vector<FigureSpec>& out) {
   f.chapter = 5;
   f.caption = "Amplitude-mode number relation";
   f.settings = contact_settings("Ω = 100 rad/s, unit concentrated radial load, N = 60");
-  f.engine_sweeps = {
-      "# Fig. 5.3: amplitudes |A_n| of the response to a unit concentrated radial load\n"
-      "[base]\npreset = \"bohm\"\n\n[model]\nOmega = 100.0\n\n"
-      "[[quantity]]\nkind = \"contact_amplitudes\"\nmodes = 60\n"};
+  sweeps::SweepSpec s =
+      contact_sweep("Fig. 5.3: amplitudes |A_n| of the response to a unit concentrated radial load",
+                    "bohm", 100.0);
+  sweeps::add_quantity(s, "contact_amplitudes", "", {{"modes", 60}});
+  sweeps::finish_sweep_spec(s);
+  f.engine_sweeps = {s};
   f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
     const auto& a = checked(r.at(0), "A_abs");
     FigureData d;
@@ -341,13 +354,14 @@ void add_fig_5_8(std::vector<FigureSpec>& out) {
     // A fixed symmetric grid that covers the widest patch of the three pressures with a margin
     // of about 1 deg (17.95 and 10.24 deg).
     const double half_deg = a ? 20.0 : 12.0;
-    f.engine_sweeps = {
-        "# Fig. 5.8: contact pressure for three inflation pressures, kw = 4 p0\n"
-        "[base]\npreset = \"fig-5-8\"\n\n[model]\nOmega = 0.0\n\n"
-        "[[axis]]\nparam = \"p0\"\nvalues = [1.5e5, 2.0e5, 2.5e5]\n\n"
-        "# docs/contact.md: the sidewall stiffness is mostly pneumatic\n"
-        "[[axis]]\nparam = \"kw\"\ncoupled = { param = \"p0\", factor = 4.0 }\n\n" +
-        profile_quantity(d0, {80}, kPressurePoints, AngleRange{-half_deg, half_deg})};
+    sweeps::SweepSpec s = contact_sweep(
+        "Fig. 5.8: contact pressure for three inflation pressures, kw = 4 p0", "fig-5-8", 0.0);
+    s.axes.push_back(sweeps::list_axis("p0", {1.5e5, 2.0e5, 2.5e5}));
+    // docs/contact.md: the sidewall stiffness is mostly pneumatic
+    s.axes.push_back(sweeps::coupled_axis("kw", "p0", 4.0));
+    add_profile(s, d0, {80}, kPressurePoints, AngleRange{-half_deg, half_deg});
+    sweeps::finish_sweep_spec(s);
+    f.engine_sweeps = {s};
     f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       std::vector<std::string> names;
       const std::size_t p0_axis = r.at(0).axis_index("p0");
@@ -407,18 +421,19 @@ void add_fig_5_9(std::vector<FigureSpec>& out) {
                                   "series at 200 rad/s as a thin line");
     f.swept = {"lambda"};
     // One grid for the three panels, covering the widest patch (λ = 0.15) with ~1 deg margin.
-    const std::string quantity =
-        profile_quantity(0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
-    f.engine_sweeps = {
-        "# Fig. 5.9: contact pressure at three rotating speeds, lambda = " + toml_number(lam) +
-            "\n[base]\npreset = \"bohm\"\n\n[[axis]]\nparam = \"lambda\"\nvalues = [" +
-            toml_number(lam) + "]\n\n[[axis]]\nparam = \"Omega\"\nvalues = " +
-            toml_list(std::vector<double>(std::begin(speeds), std::end(speeds))) + "\n\n" +
-            quantity,
-        "# Fig. 5.9: the undamped tire at 200 rad/s (the thin line)\n"
-        "[base]\npreset = \"bohm\"\n\n[[axis]]\nparam = \"lambda\"\nvalues = [0.0]\n\n"
-        "[model]\nOmega = 200.0\n\n" +
-            quantity};
+    sweeps::SweepSpec rotating = contact_sweep(
+        "Fig. 5.9: contact pressure at three rotating speeds, lambda = " + num(lam), "bohm", 0.0);
+    rotating.axes.push_back(sweeps::list_axis("lambda", {lam}));
+    rotating.axes.push_back(
+        sweeps::list_axis("Omega", std::vector<double>(std::begin(speeds), std::end(speeds))));
+    add_profile(rotating, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
+    sweeps::finish_sweep_spec(rotating);
+    sweeps::SweepSpec undamped =
+        contact_sweep("Fig. 5.9: the undamped tire at 200 rad/s (the thin line)", "bohm", 200.0);
+    undamped.axes.push_back(sweeps::list_axis("lambda", {0.0}));
+    add_profile(undamped, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
+    sweeps::finish_sweep_spec(undamped);
+    f.engine_sweeps = {rotating, undamped};
     f.from_sweeps = [speeds](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       std::vector<std::string> names;
       const std::size_t om = r.at(0).axis_index("Omega");
@@ -482,12 +497,14 @@ void add_fig_5_10(std::vector<FigureSpec>& out) {
   f.caption = "Influence of rotating speed on the contact angles (d0 = 0.02 m)";
   f.settings = contact_settings("d0 = 0.02 m, N = 60, λ = 0, 0.05, 0.10, 0.15");
   f.swept = {"Omega", "lambda"};
-  f.engine_sweeps = {
-      "# Fig. 5.10: contact angles vs rotating speed for four damping ratios, d0 = 0.02 m\n"
-      "[base]\npreset = \"bohm\"\n\n"
-      "[[axis]]\nparam = \"Omega\"\nlin = { from = 0.0, to = 200.0, count = 11 }\n\n"
-      "[[axis]]\nparam = \"lambda\"\nvalues = [0.0, 0.05, 0.1, 0.15]\n\n"
-      "[[quantity]]\nkind = \"contact\"\nd0 = [0.02]\nmodes = 60\n"};
+  sweeps::SweepSpec s = contact_sweep(
+      "Fig. 5.10: contact angles vs rotating speed for four damping ratios, d0 = 0.02 m", "bohm",
+      0.0);
+  s.axes.push_back(sweeps::range_axis("Omega", sweeps::AxisKind::lin, 0.0, 200.0, 11));
+  s.axes.push_back(sweeps::list_axis("lambda", {0.0, 0.05, 0.1, 0.15}));
+  sweeps::add_quantity(s, "contact", "", {{"d0", std::vector<double>{0.02}}, {"modes", 60}});
+  sweeps::finish_sweep_spec(s);
+  f.engine_sweeps = {s};
   f.from_sweeps = [](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {
     const sweeps::SweepResult& r = rs.at(0);
     const auto& front = checked(r, "phi_f");
@@ -563,13 +580,14 @@ void add_fig_5_11_5_12(std::vector<FigureSpec>& out) {
                        : "Vertical axle force vs tire deflection (λ = 0.10)";
     f.settings = contact_settings("λ = 0.10, Ω = 100 rad/s, N = 60");
     f.swept = {"lambda"};
-    f.engine_sweeps = {
-        "# Fig. " + std::string(angles ? "5.12" : "5.11") +
-        ": contact solution vs tire deflection, lambda = 0.1, Omega = 100 rad/s\n"
-        "[base]\npreset = \"bohm\"\n\n[[axis]]\nparam = \"lambda\"\nvalues = [0.1]\n\n"
-        "[model]\nOmega = 100.0\n\n"
-        "[[quantity]]\nkind = \"contact\"\nd0 = " + toml_list(deflections_m()) +
-        "\nmodes = 60\n"};
+    sweeps::SweepSpec s =
+        contact_sweep("Fig. " + std::string(angles ? "5.12" : "5.11") +
+                          ": contact solution vs tire deflection, lambda = 0.1, Omega = 100 rad/s",
+                      "bohm", 100.0);
+    s.axes.push_back(sweeps::list_axis("lambda", {0.1}));
+    sweeps::add_quantity(s, "contact", "", {{"d0", deflections_m()}, {"modes", 60}});
+    sweeps::finish_sweep_spec(s);
+    f.engine_sweeps = {s};
     f.from_sweeps = [angles](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {
       const sweeps::SweepResult& r = rs.at(0);
       const std::vector<double> d0 = deflections_m();  // as the spec gives them

@@ -50,32 +50,31 @@ std::vector<std::pair<std::string, std::string>> frf_settings(double Omega) {
           {"points", "contact point φ = φ0 = -90°"}};
 }
 
-
-// The `ringtire sweep` spec of a figure's data: the frf quantity of the named functions at the
-// contact point on the log grid kLo .. kHi, in-extensible ring, thesis damping, N = 100 with the
-// tail correction (the defaults of `ringtire frf`). light: the companion at lambda = kLightLambda,
-// given as a one-value axis so that it stays light when the report's --set changes lambda.
-std::string frf_sweep_text(const std::string& id, double Omega, const std::vector<std::string>& fns,
-                           bool light) {
-  std::string t = "# Fig. " + id;
-  t += light ? ": the light-damping companion (lambda = " + toml_number(kLightLambda) +
-                   ") on which the resonance checks run (docs/errata.md, R4)\n"
-             : ": the plotted transfer functions, damping of Eq. (4.9) with the preset's lambda\n";
-  t += "\n[base]\npreset = \"bohm\"\n\n[model]\nring = \"inextensible\"\nOmega = ";
-  t += toml_number(Omega);
-  t += "   # rad/s\nmodes = 100\ntail = true\ndamping = \"thesis\"   # Eq. (4.9)\n";
-  if (light) {
-    t += "\n[[axis]]\nparam = \"lambda\"\nvalues = [" + toml_number(kLightLambda) + "]\n";
-  }
-  t += "\n[frequency]\nunit = \"rad/s\"\nlog = { from = " + toml_number(kLo) +
-       ", to = " + toml_number(kHi) + ", count = " + std::to_string(kPoints) + " }\n";
-  t += "\n[[quantity]]\nkind = \"frf\"\nfunctions = [";
-  for (std::size_t i = 0; i < fns.size(); ++i) {
-    if (i > 0) t += ", ";
-    t += "\"" + fns[i] + "\"";
-  }
-  t += "]\n";
-  return t;
+// The sweep of a figure's data: the frf quantity of the named functions at the contact point on
+// the log grid kLo .. kHi, in-extensible ring, thesis damping, N = 100 with the tail correction
+// (the defaults of `ringtire frf`). light: the companion at lambda = kLightLambda, given as a
+// one-value axis so that it stays light when the report's --set changes lambda.
+sweeps::SweepSpec frf_sweep(const std::string& id, double Omega,
+                            const std::vector<std::string>& fns, bool light) {
+  ParamSource base;
+  base.preset = "bohm";
+  sweeps::SweepSpec s = sweeps::make_sweep_spec("transfer-function figure", base);
+  s.title = "Fig. " + id +
+            (light ? ": the light-damping companion (lambda = " + num(kLightLambda) +
+                         ") on which the resonance checks run (docs/errata.md, R4)"
+                   : ": the plotted transfer functions, damping of Eq. (4.9) with the preset's "
+                     "lambda");
+  s.model.ring = RingType::inextensible;
+  s.model.Omega_rad_s = Omega;
+  s.model.modes = 100;
+  s.model.tail = true;
+  s.model.damping = "thesis";  // Eq. (4.9)
+  if (light) s.axes.push_back(sweeps::list_axis("lambda", {kLightLambda}));
+  sweeps::set_frequency_grid(s, "rad/s",
+                             sweeps::range_values(sweeps::AxisKind::log, kLo, kHi, kPoints));
+  sweeps::add_quantity(s, "frf", "", {{"functions", fns}});
+  sweeps::finish_sweep_spec(s);
+  return s;
 }
 
 // |F| over the grid of the sweep's single point; NaN where the value is not finite (a singular
@@ -135,8 +134,7 @@ FigureSpec frf_figure(const std::string& id, int chapter, const std::string& cap
   for (const auto& h : hidden) {
     if (h == "H11" || h == "H22" || h == "Ha1" || h.starts_with("det")) light_fns.push_back(h);
   }
-  f.engine_sweeps = {frf_sweep_text(id, Omega, fns, false),
-                     frf_sweep_text(id, Omega, light_fns, true)};
+  f.engine_sweeps = {frf_sweep(id, Omega, fns, false), frf_sweep(id, Omega, light_fns, true)};
   f.from_sweeps = [series, secondary, fns, light_fns](
                       const std::vector<sweeps::SweepResult>& r, const TireParams&) {
     FigureData d;

@@ -1,7 +1,7 @@
 // Chapter 8 figures: the Pirelli P4 175/70R13 tire with the stiffnesses estimated from Table 8.1
 // (Section 8.2.3). In-extensible ring, fixed wheel, Omega = 0, follower pressure term. Fig. 8.2 is
 // a natural_frequencies sweep of the engine, Fig. 8.3 (mode shapes) mode_shape sweeps
-// (reports/mode_shapes.h); both carry the estimate in their spec's [base.set].
+// (reports/mode_shapes.h); both carry the estimate in their spec's base.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -41,34 +41,27 @@ std::string with_number(const char* prefix, int n) {
   return s;
 }
 
-// A parameter value that reads back to the same double.
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // Fig. 8.2: the fixed-wheel natural frequencies n = 0..6 of Table 8.1's orders, for the Pirelli
-// tire with the estimated stiffnesses p.EI, p.kw, p.kv (Section 8.2.3, Eq. 8.3).
-std::string fig_8_2_sweep_text(const TireParams& p) {
-  std::string n_list;
-  for (const auto& row : thesis::table_8_1()) {
-    if (!n_list.empty()) n_list += ", ";
-    n_list += std::to_string(row.n);
-  }
-  std::string t =
-      "# Fig. 8.2: natural frequencies of the Pirelli P4 175/70R13 tire with a fixed wheel,\n"
-      "# in-extensible ring, Omega = 0, with EI, kw, kv estimated from the measured fixed-wheel\n"
-      "# frequencies n = 0, 5, 6 of Table 8.1 (Section 8.2.3), unrounded.\n"
-      "\n[base]\npreset = \"pirelli-heavy\"\n\n[base.set]\n";
-  t += "EI = " + exact(p.EI) + "   # N m^2, estimated\n";
-  t += "kw = " + exact(p.kw) + "   # N/m^2, estimated\n";
-  t += "kv = " + exact(p.kv) + "   # N/m^2, estimated\n";
-  t += "\n[model]\nring = \"inextensible\"\nwheel = \"fixed\"\npressure = \"follower\"\n"
-       "Omega = 0.0   # rad/s\n"
-       "\n[[quantity]]\nkind = \"natural_frequencies\"\nn = [" +
-       n_list + "]\nset = \"low\"\nbranch = \"forward\"\n";
-  return t;
+// tire with the estimated stiffnesses p.EI, p.kw, p.kv (Section 8.2.3, Eq. 8.3), unrounded.
+sweeps::SweepSpec fig_8_2_sweep(const TireParams& p) {
+  std::vector<int> orders;
+  for (const auto& row : thesis::table_8_1()) orders.push_back(row.n);
+  ParamSource base;
+  base.preset = "pirelli-heavy";
+  base.overrides = {{"EI", p.EI}, {"kw", p.kw}, {"kv", p.kv}};
+  sweeps::SweepSpec s = sweeps::make_sweep_spec("Fig. 8.2", base);
+  s.title =
+      "Fig. 8.2: natural frequencies of the Pirelli P4 175/70R13 tire with a fixed wheel, "
+      "in-extensible ring, Omega = 0, with EI, kw, kv estimated from the measured "
+      "fixed-wheel frequencies n = 0, 5, 6 of Table 8.1 (Section 8.2.3), unrounded";
+  s.model.ring = RingType::inextensible;
+  s.model.wheel = WheelType::fixed;
+  s.model.pressure = PressureTerm::follower;
+  s.model.Omega_rad_s = 0.0;
+  sweeps::add_quantity(s, "natural_frequencies", "",
+                       {{"n", orders}, {"set", "low"}, {"branch", "forward"}});
+  sweeps::finish_sweep_spec(s);
+  return s;
 }
 
 }  // namespace
@@ -84,13 +77,14 @@ void add_chapter8_figures(std::vector<FigureSpec>& out) {
     f.settings = ch8_settings();
     // The estimate is computed once, here, and written into the spec, so the spec file beside the
     // figure reruns it exactly with `ringtire sweep` (docs/report.md, "Chapter 8").
-    f.engine_sweeps = {fig_8_2_sweep_text(pirelli_estimated("pirelli-heavy", {}))};
+    f.engine_sweeps = {fig_8_2_sweep(pirelli_estimated("pirelli-heavy", {}))};
     f.from_sweeps = [](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       const sweeps::ResultDataset& w = r.at(0).dataset("natural_frequencies");
       FigureData d;
       d.table.columns = {"n", "measured_hz", "calculated_hz"};
       for (const auto& row : thesis::table_8_1()) {
-        const double omega = w.at(0, w.column(with_number("n=", row.n) + " low forward"));
+        const double omega =
+            w.at(0, w.column(sweeps::RootKey{row.n, FrequencySet::low, Branch::forward}));
         d.table.add_row({static_cast<double>(row.n), row.fixed_hz,
                          std::abs(omega) / (2 * std::numbers::pi)});
       }
@@ -136,9 +130,9 @@ void add_chapter8_figures(std::vector<FigureSpec>& out) {
     }
     // The same tire as Fig. 8.2: the estimate, unrounded, in the spec's [base.set].
     const TireParams est = pirelli_estimated("pirelli-heavy", {});
-    f.engine_sweeps = {mode_shape_toml("pirelli-heavy",
-                                       {{"EI", est.EI}, {"kw", est.kw}, {"kv", est.kv}},
-                                       fixed_inextensible(), 0.0, req, 181)};
+    f.engine_sweeps = {mode_shape_sweep("pirelli-heavy",
+                                        {{"EI", est.EI}, {"kw", est.kw}, {"kv", est.kv}},
+                                        fixed_inextensible(), 0.0, req, 181)};
     f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
       FigureData d = mode_shape_data(r.at(0), req, 2, 4);
       d.notes.push_back("Model mode shapes, not measurements: the thesis shows the measured "

@@ -49,28 +49,40 @@ constexpr double kRichardsonGain = 10.0;
 
 const char* const kOverlayFunctions[] = {"Ha1", "Hb1", "Hg1"};
 
-std::string overlay_spec(bool direct) {
-  std::string s =
-      "# Independent check, Fig. X.1: the Case I/II/III functions by the " +
-      std::string(direct ? "direct finite-difference solver (M = 360 and 720)"
-                         : "modal n-series (N = 400 + tail)") +
-      "\n"
-      "[base]\n"
-      "preset = \"bohm\"\n"
-      "[model]\n"
-      "ring = \"extensible\"\n"
-      "damping = \"local\"\n"
-      "modes = 400\n"
-      "Omega = 100.0\n"
-      "[frequency]\n"
-      "unit = \"rad/s\"\n"
-      "log = { from = 10, to = 1000, count = 61 }\n";
-  const std::string fns = "functions = [\"Ha1\", \"Hb1\", \"Hg1\"]\n";
-  if (!direct) return s + "[[quantity]]\nkind = \"frf\"\n" + fns;
-  for (const auto& [name, grid] : {std::pair{"coarse", kCoarseGrid}, std::pair{"fine", kFineGrid}}) {
-    s += std::string("[[quantity]]\nkind = \"frf\"\nname = \"") + name +
-         "\"\nsolver = \"direct\"\ngrid = " + std::to_string(grid) + "\n" + fns;
+// A sweep of the independent-check figures: the extensible ring with local damping on the
+// Bohm tire, at speed Omega, on a log grid.
+sweeps::SweepSpec check_sweep(const std::string& title, double Omega_rad_s, double lo, double hi,
+                              std::size_t count) {
+  ParamSource base;
+  base.preset = "bohm";
+  sweeps::SweepSpec s = sweeps::make_sweep_spec("independent check", base);
+  s.title = title;
+  s.model.ring = RingType::extensible;
+  s.model.damping = "local";
+  s.model.Omega_rad_s = Omega_rad_s;
+  sweeps::set_frequency_grid(s, "rad/s",
+                             sweeps::range_values(sweeps::AxisKind::log, lo, hi, count));
+  return s;
+}
+
+sweeps::SweepSpec overlay_spec(bool direct) {
+  sweeps::SweepSpec s =
+      check_sweep("Independent check, Fig. X.1: the Case I/II/III functions by the " +
+                      std::string(direct ? "direct finite-difference solver (M = 360 and 720)"
+                                         : "modal n-series (N = 400 + tail)"),
+                  100.0, 10.0, 1000.0, 61);
+  s.model.modes = 400;
+  const std::vector<std::string> fns(std::begin(kOverlayFunctions), std::end(kOverlayFunctions));
+  if (!direct) {
+    sweeps::add_quantity(s, "frf", "", {{"functions", fns}});
+  } else {
+    for (const auto& [name, grid] :
+         {std::pair{"coarse", kCoarseGrid}, std::pair{"fine", kFineGrid}}) {
+      sweeps::add_quantity(s, "frf", name,
+                           {{"solver", "direct"}, {"grid", grid}, {"functions", fns}});
+    }
   }
+  sweeps::finish_sweep_spec(s);
   return s;
 }
 
@@ -241,40 +253,33 @@ ContactPatch bohm_patch(const TireParams& p) {
 
 // The sweep of Fig. X.2: the point contact (frf, solver = "direct") and the patches (frf_patch)
 // on one frequency grid; the Bohm patch on M and 2M for its Richardson value.
-std::string patch_spec() {
-  const std::string grid = std::to_string(kPatchGrid);
-  std::string s =
-      "# Independent check, Fig. X.2: a finite contact patch of tread springs against the point "
-      "contact,\n# direct finite-difference solver (M = " + grid + ", the Bohm patch also M = " +
-      std::to_string(2 * kPatchGrid) + ")\n"
-      "[base]\n"
-      "preset = \"bohm\"\n"
-      "[model]\n"
-      "ring = \"extensible\"\n"
-      "damping = \"local\"\n"
-      "[frequency]\n"
-      "unit = \"rad/s\"\n"
-      "log = { from = " + toml_number(kPatchLo) + ", to = " + toml_number(kPatchHi) +
-      ", count = " + std::to_string(kPatchPoints) + " }\n"
-      "[[quantity]]\n"
-      "kind = \"frf\"\n"
-      "name = \"point\"\n"
-      "solver = \"direct\"\n"
-      "grid = " + grid + "\n"
-      "functions = [\"Hb1\", \"Ha1\"]\n";
-  const std::string half = toml_number(kPatchHalfWidthDeg);
+sweeps::SweepSpec patch_spec() {
+  sweeps::SweepSpec s = check_sweep(
+      "Independent check, Fig. X.2: a finite contact patch of tread springs against the point "
+      "contact, direct finite-difference solver (M = " +
+          std::to_string(kPatchGrid) +
+          ", the Bohm patch also M = " + std::to_string(2 * kPatchGrid) + ")",
+      0.0, kPatchLo, kPatchHi, kPatchPoints);
+  const std::vector<std::string> point_fns = {"Hb1", "Ha1"};
+  const std::vector<std::string> patch_fns = {"Fz", "Z"};
+  sweeps::add_quantity(s, "frf", "point",
+                       {{"solver", "direct"}, {"grid", kPatchGrid}, {"functions", point_fns}});
+  const std::vector<double> patch = {-kPatchHalfWidthDeg, kPatchHalfWidthDeg};
   for (const auto& [name, M] :
        {std::pair{"bohm", kPatchGrid}, std::pair{"bohm_fine", 2 * kPatchGrid}}) {
-    s += std::string("[[quantity]]\nkind = \"frf_patch\"\nname = \"") + name +
-         "\"\npatch = \"-" + half + "," + half + "\"\ntangential_tread = \"tied\"\ngrid = " +
-         std::to_string(M) + "\nfunctions = [\"Fz\", \"Z\"]\n";
+    sweeps::add_quantity(
+        s, "frf_patch", name,
+        {{"patch", patch}, {"tangential_tread", "tied"}, {"grid", M}, {"functions", patch_fns}});
   }
   for (int cells : kStiffCells) {
-    s += "[[quantity]]\nkind = \"frf_patch\"\nname = \"stiff" + std::to_string(cells) +
-         "\"\npatch_cells = " + std::to_string(cells) + "\ntotal_tread_stiffness = " +
-         toml_number(kStiffTotal) + "\ntangential_tread = \"tied\"\ngrid = " + grid +
-         "\nfunctions = [\"Fz\", \"Z\"]\n";
+    sweeps::add_quantity(s, "frf_patch", "stiff" + std::to_string(cells),
+                         {{"patch_cells", cells},
+                          {"total_tread_stiffness", kStiffTotal},
+                          {"tangential_tread", "tied"},
+                          {"grid", kPatchGrid},
+                          {"functions", patch_fns}});
   }
+  sweeps::finish_sweep_spec(s);
   return s;
 }
 

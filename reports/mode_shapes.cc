@@ -9,13 +9,6 @@
 namespace ringtire::report {
 namespace {
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-
-std::string omega_entry(const ShapeRequest& r) {
-  // the entry label of sweeps/quantity_modes.cc natural_frequencies
-  return "n=" + std::to_string(r.n) + " " + to_string(r.set) + " " + to_string(r.branch);
-}
-
 }  // namespace
 
 std::optional<NaturalFrequency> find_root(const TireParams& p, const ModeOptions& opt, int n,
@@ -26,28 +19,28 @@ std::optional<NaturalFrequency> find_root(const TireParams& p, const ModeOptions
   return std::nullopt;
 }
 
-std::string mode_shape_toml(const std::string& preset, const std::vector<Assignment>& set,
-                            const ModeOptions& opt, double Omega_rad_s,
-                            const std::vector<ShapeRequest>& requests, int points) {
-  std::string t = "[base]\npreset = " + quoted(preset) + "\n";
-  if (!set.empty()) {
-    t += "\n[base.set]\n";
-    for (const auto& [k, v] : set) t += k + " = " + toml_number(v) + "\n";
-  }
-  t += "\n[model]\nring = " + quoted(to_string(opt.ring)) + "\nwheel = " +
-       quoted(to_string(opt.wheel)) + "\npressure = " + quoted(to_string(opt.pressure)) +
-       "\nframe = " + quoted(to_string(opt.frame)) + "\nOmega = " + toml_number(Omega_rad_s) +
-       "\n";
+sweeps::SweepSpec mode_shape_sweep(const std::string& preset, const std::vector<Assignment>& set,
+                                   const ModeOptions& opt, double Omega_rad_s,
+                                   const std::vector<ShapeRequest>& requests, int points) {
+  ParamSource base;
+  base.preset = preset;
+  base.overrides = set;
+  sweeps::SweepSpec s = sweeps::make_sweep_spec("mode-shape figure", base);
+  s.model.ring = opt.ring;
+  s.model.wheel = opt.wheel;
+  s.model.pressure = opt.pressure;
+  s.model.frame = opt.frame;
+  s.model.Omega_rad_s = Omega_rad_s;
   for (const auto& r : requests) {
-    const std::string which = "\nn = " + std::to_string(r.n) + "\nset = " +
-                              quoted(to_string(r.set)) + "\nbranch = " +
-                              quoted(to_string(r.branch)) + "\n";
-    t += "\n[[quantity]]\nkind = \"mode_shape\"\nname = " + quoted(r.tag) + which +
-         "points = " + std::to_string(points) + "\n";
-    t += "\n[[quantity]]\nkind = \"natural_frequencies\"\nname = " + quoted(r.tag + "_omega") +
-         which;
+    const std::vector<std::pair<std::string, sweeps::OptionValue>> which = {
+        {"n", r.n}, {"set", to_string(r.set)}, {"branch", to_string(r.branch)}};
+    auto shape = which;
+    shape.emplace_back("points", points);
+    sweeps::add_quantity(s, "mode_shape", r.tag, shape);
+    sweeps::add_quantity(s, "natural_frequencies", r.tag + "_omega", which);
   }
-  return t;
+  sweeps::finish_sweep_spec(s);
+  return s;
 }
 
 FigureData mode_shape_data(const sweeps::SweepResult& result,
@@ -65,7 +58,7 @@ FigureData mode_shape_data(const sweeps::SweepResult& result,
     d.table.columns.push_back("w_" + r.tag);
     d.table.columns.push_back("v_" + r.tag);
     const auto& om = result.dataset(r.tag + "_omega");
-    const double omega = om.at(0, om.column(omega_entry(r)));
+    const double omega = om.at(0, om.column(sweeps::RootKey{r.n, r.set, r.branch}));
 
     Plot plot;
     plot.title = r.title + ", ω = " + checks::num(std::abs(omega)) + " rad/s";
@@ -82,11 +75,10 @@ FigureData mode_shape_data(const sweeps::SweepResult& result,
                            "", 1, false, false, false, ""});
     d.plots.push_back(plot);
   }
-  // The angles are the entry labels "theta_rad=VALUE" of the mode_shape datasets.
-  const auto& labels = w.front()->columns;
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    const std::string& lab = labels[i];
-    std::vector<double> row{std::strtod(lab.c_str() + lab.find('=') + 1, nullptr)};
+  // The angles are the entries' coordinates of the mode_shape datasets.
+  const auto& theta = w.front()->coordinates;
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    std::vector<double> row{theta[i]};
     for (std::size_t k = 0; k < requests.size(); ++k) {
       row.push_back(w[k]->at(0, i));
       row.push_back(v[k]->at(0, i));

@@ -23,15 +23,15 @@ struct ShapeRequest {
   std::string title;  ///< cell title prefix, e.g. "n = 2, forward"
 };
 
-/// The engine spec of a mode-shape figure: [base] preset and [base.set] `set`, [model] ring,
+/// The engine spec of a mode-shape figure: base preset with the overrides `set`, model ring,
 /// wheel, pressure, frame and Omega from opt and Omega_rad_s, no axes (one point), and per
 /// request a quantity mode_shape (name = tag; n, set, branch, points) and natural_frequencies
 /// (name = tag_omega) for the cell title.
-std::string mode_shape_toml(const std::string& preset, const std::vector<Assignment>& set,
-                            const ModeOptions& opt, double Omega_rad_s,
-                            const std::vector<ShapeRequest>& requests, int points);
+sweeps::SweepSpec mode_shape_sweep(const std::string& preset, const std::vector<Assignment>& set,
+                                   const ModeOptions& opt, double Omega_rad_s,
+                                   const std::vector<ShapeRequest>& requests, int points);
 
-/// The figure from the result of mode_shape_toml(): columns theta_rad, then w_<tag>, v_<tag> per
+/// The figure from the result of mode_shape_sweep(): columns theta_rad, then w_<tag>, v_<tag> per
 /// request; one multiplot cell per request. A missing root is NaN in the table.
 FigureData mode_shape_data(const sweeps::SweepResult& result,
                            const std::vector<ShapeRequest>& requests, int rows, int cols);

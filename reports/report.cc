@@ -381,7 +381,8 @@ void write_data_files(const fs::path& work, const ReportOptions& o, const Report
                to_csv(r.data.table, provenance(o, "figure " + f.id + ": " + f.caption +
                                                       (f.panel.empty() ? "" : "; " + f.panel),
                                                f.preset, &p, s)));
-    // The engine sweeps behind the figure, so that `ringtire sweep` reruns them.
+    // The engine sweeps behind the figure as run (the --set included), so that `ringtire sweep`
+    // reruns them.
     for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
       std::string text = "# The sweep behind figure " + f.id + " of ringtire report ";
       text += kVersion;
@@ -393,9 +394,9 @@ void write_data_files(const fs::path& work, const ReportOptions& o, const Report
           std::snprintf(buf, sizeof buf, "%.17g", v);
           text += " " + key + "=" + buf;
         }
-        text += " applied to [base].\n";
+        text += ", included in [base.set].\n";
       }
-      text += f.engine_sweeps[k];
+      text += sweeps::to_toml(figure_sweep_spec(f, k, o.extra));
       write_file(work / figure_sweep_file(f, k), text);
     }
   }

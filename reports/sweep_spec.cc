@@ -19,7 +19,7 @@ struct EngineSpec {
   std::vector<std::size_t> quantities;
 };
 
-/// The engine specs of a sweep, in the order engine_toml() writes them.
+/// The engine specs of a sweep, in the order engine_sweeps() returns them.
 std::vector<EngineSpec> engine_specs(const SweepSpec& spec) {
   std::vector<EngineSpec> out;
   for (std::size_t g = 0; g < spec.groups.size(); ++g) {
@@ -35,32 +35,7 @@ std::vector<EngineSpec> engine_specs(const SweepSpec& spec) {
   return out;
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-
-void list_axis(std::string& t, const std::string& param, const std::vector<double>& values) {
-  t += "\n[[axis]]\nparam = " + quoted(param) + "\nvalues = [";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    // Five values a line keeps the file readable.
-    t += (i == 0 ? "" : (i % 5 == 0 ? ",\n  " : ", ")) + toml_number(values[i]);
-  }
-  t += "]\n";
-}
-
-/// The engine's entry label of a root (sweeps/quantity_modes.cc).
-std::string entry_label(int n, FrequencySet set, Branch branch) {
-  return "n=" + std::to_string(n) + " " + to_string(set) + " " + to_string(branch);
-}
-
 }  // namespace
-
-std::string toml_number(double v) {
-  if (!std::isfinite(v)) throw std::invalid_argument("toml_number: not a finite number");
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-  std::string s(buf, res.ptr);
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
-}
 
 std::vector<double> logspace(double lo, double hi, int n) {
   std::vector<double> v;
@@ -106,41 +81,41 @@ TireParams sweep_base(const SweepSpec& spec, const std::vector<Assignment>& extr
   return build_params(source);
 }
 
-std::vector<std::string> engine_toml(const SweepSpec& spec) {
-  std::vector<std::string> out;
+std::vector<sweeps::SweepSpec> engine_sweeps(const SweepSpec& spec) {
+  std::vector<sweeps::SweepSpec> out;
   for (const EngineSpec& e : engine_specs(spec)) {
     const SweepGroup& g = spec.groups[e.group];
     const FrequencyQuantity& q0 = spec.quantities[e.quantities.front()];
-    std::string t;
-    if (!g.label.empty()) t += "# group " + g.label + (g.title.empty() ? "" : ": " + g.title) + "\n";
-    t += "[base]\npreset = " + quoted(spec.preset) + "\n";
-    if (!spec.overrides.empty()) {
-      t += "\n[base.set]\n";
-      for (const auto& [k, v] : spec.overrides) t += k + " = " + toml_number(v) + "\n";
-    }
-    t += "\n[model]\nring = " + quoted(to_string(q0.options.ring)) +
-         "\nwheel = " + quoted(to_string(q0.options.wheel)) +
-         "\npressure = " + quoted(to_string(e.pressure)) +
-         "\nframe = " + quoted(to_string(q0.options.frame)) +
-         "\nOmega = " + toml_number(spec.Omega_rad_s) + "\n";
-    // Factorial order is last axis fastest: y (the blocks of a surface) before x.
-    if (!spec.y_key.empty()) list_axis(t, spec.y_key, spec.y_values);
-    for (const auto& [k, v] : g.set) list_axis(t, k, {v});
-    list_axis(t, g.x_key.empty() ? spec.x_key : g.x_key, spec.x_values);
+    ParamSource base;
+    base.preset = spec.preset;
+    base.overrides = spec.overrides;
+    sweeps::SweepSpec s = sweeps::make_sweep_spec(
+        g.label.empty() ? "figure sweep" : "figure sweep, group " + g.label, base);
+    s.model.ring = q0.options.ring;
+    s.model.wheel = q0.options.wheel;
+    s.model.pressure = e.pressure;
+    s.model.frame = q0.options.frame;
+    s.model.Omega_rad_s = spec.Omega_rad_s;
+    // Factorial order is last axis fastest: y (the blocks of a surface) before x; the group's
+    // fixed values are one-value axes, so that they, like the axes, win over the report's --set.
+    if (!spec.y_key.empty()) s.axes.push_back(sweeps::list_axis(spec.y_key, spec.y_values));
+    for (const auto& [k, v] : g.set) s.axes.push_back(sweeps::list_axis(k, {v}));
+    s.axes.push_back(sweeps::list_axis(g.x_key.empty() ? spec.x_key : g.x_key, spec.x_values));
     for (const auto& c : spec.couplings) {
-      t += "\n[[axis]]\nparam = " + quoted(c.target) + "\ncoupled = { param = " +
-           quoted(c.source) + ", factor = " + toml_number(c.factor) + " }\n";
+      s.axes.push_back(sweeps::coupled_axis(c.target, c.source, c.factor));
     }
     for (const std::size_t qi : e.quantities) {
       const FrequencyQuantity& q = spec.quantities[qi];
-      t += "\n[[quantity]]\nkind = \"natural_frequencies\"\nname = " + quoted(q.label) +
-           "\nn = [" + std::to_string(q.n) + "]\nset = " + quoted(to_string(q.set)) +
-           "\nbranch = " + quoted(q.backward ? "both" : "forward") +
-           "\nring = " + quoted(to_string(q.options.ring)) +
-           "\nwheel = " + quoted(to_string(q.options.wheel)) +
-           "\nframe = " + quoted(to_string(q.options.frame)) + "\n";
+      sweeps::add_quantity(s, "natural_frequencies", q.label,
+                           {{"n", std::vector<int>{q.n}},
+                            {"set", to_string(q.set)},
+                            {"branch", q.backward ? "both" : "forward"},
+                            {"ring", to_string(q.options.ring)},
+                            {"wheel", to_string(q.options.wheel)},
+                            {"frame", to_string(q.options.frame)}});
     }
-    out.push_back(std::move(t));
+    sweeps::finish_sweep_spec(s);
+    out.push_back(std::move(s));
   }
   return out;
 }
@@ -180,7 +155,7 @@ DataTable sweep_table(const SweepSpec& spec, const std::vector<sweeps::SweepResu
       std::vector<Branch> branches = {Branch::forward};
       if (q.backward) branches.push_back(Branch::backward);
       for (const Branch b : branches) {
-        const std::size_t e = d.column(entry_label(q.n, q.set, b));
+        const std::size_t e = d.column(sweeps::RootKey{q.n, q.set, b});
         for (std::size_t p = 0; p < rows; ++p) t.rows[p][c] = d.at(p, e);
         ++c;
       }

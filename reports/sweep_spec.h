@@ -3,7 +3,7 @@
 // parameter key of param_table() or "Omega"), optionally a second axis (a surface), groups of
 // curves that fix other parameters (families, e.g. several kw), couplings (kv = 0.6 kw, as
 // Figs. 3.2/3.3) and the quantities evaluated at every point (natural frequencies of order n,
-// low or high set, both branches). The sweep engine evaluates it: engine_toml() writes the specs
+// low or high set, both branches). The sweep engine evaluates it: engine_sweeps() writes the specs
 // of `ringtire sweep` (docs/sweeps.md) that produce the data, sweep_table() assembles their
 // results into the figure's columns.
 
@@ -13,6 +13,7 @@
 
 #include "reports/data_table.h"
 #include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/spec.h>
 #include <ringtire/modes.h>
 #include <ringtire/params.h>
 
@@ -82,24 +83,19 @@ std::vector<SweepColumn> sweep_columns(const SweepSpec& spec);
 /// InputError for an unknown key or an out-of-range value.
 TireParams sweep_base(const SweepSpec& spec, const std::vector<Assignment>& extra);
 
-/// The engine specs (TOML of `ringtire sweep`) that produce the data: one per group and pressure
-/// term (the quantities of one spec share [model].pressure). Each spec has [base] preset and
-/// [base.set] overrides, [model] Omega, [[axis]] list values (surface: y, then x, so that the
-/// factorial order, last axis fastest, is the row order y-major), the group's fixed values as
-/// one-value axes (so that they, like the axes, win over the report's --set on [base]), the
-/// couplings as coupled axes, and one [[quantity]] natural_frequencies per FrequencyQuantity
-/// (name = its label, n, set, branch, ring, wheel, frame). Values are written so that they
-/// parse back to the same doubles.
-std::vector<std::string> engine_toml(const SweepSpec& spec);
+/// The engine specs that produce the data: one per group and pressure term (the quantities of
+/// one spec share [model].pressure). Each spec has the preset and overrides as its base, the
+/// model's Omega, list axes (surface: y, then x, so that the factorial order, last axis fastest,
+/// is the row order y-major), the group's fixed values as one-value axes (so that they, like the
+/// axes, win over the report's --set on the base), the couplings as coupled axes, and one
+/// natural_frequencies quantity per FrequencyQuantity (name = its label, n, set, branch, ring,
+/// wheel, frame).
+std::vector<sweeps::SweepSpec> engine_sweeps(const SweepSpec& spec);
 
-/// The figure's table from the results of engine_toml(spec), in its order: the axis columns,
+/// The figure's table from the results of engine_sweeps(spec), in its order: the axis columns,
 /// then sweep_columns(spec). A missing root (the engine's NaN) stays NaN. std::out_of_range when
-/// the results are not those of the spec's engine_toml().
+/// the results are not those of the spec's engine_sweeps().
 DataTable sweep_table(const SweepSpec& spec, const std::vector<sweeps::SweepResult>& results);
-
-/// A number as TOML text that parses back to the same double (shortest round trip, always a
-/// float: "10000.0", "2.5e-05").
-std::string toml_number(double v);
 
 /// n log-spaced values from lo to hi (inclusive), and n linearly spaced ones.
 std::vector<double> logspace(double lo, double hi, int n);

@@ -52,6 +52,7 @@ SweepResult run_in_memory(const SweepSpec& spec, int threads) {
       d.is_complex = Q.is_complex;
       d.on_frequency_grid = Q.on_frequency_grid;
       d.columns = Q.columns;
+      d.coordinates = Q.coordinates;
       d.entries = Q.size() / parts;
       d.values.resize(r.points * d.entries * (Q.is_complex ? 2 : 1));
       d.status.resize(r.points);

@@ -14,6 +14,10 @@ const char* to_string(Status s) {
   return "?";
 }
 
+std::string root_label(const RootKey& key) {
+  return "n=" + std::to_string(key.n) + " " + to_string(key.set) + " " + to_string(key.branch);
+}
+
 std::string status_legend() {
   return "0 = ok, 1 = singular (a non-finite value, e.g. an undamped pole on a grid frequency), "
          "2 = failed (the solver produced no value)";

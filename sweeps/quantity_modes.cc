@@ -18,11 +18,7 @@ namespace {
 
 class NoWorkspace final : public QuantityWorkspace {};
 
-struct Column {
-  int n;
-  FrequencySet set;
-  Branch branch;
-};
+using Column = RootKey;
 
 ModeOptions mode_options(QuantityOptions& o) {
   const ModelSpec& m = o.spec().model;
@@ -40,10 +36,7 @@ class NaturalFrequencies final : public Quantity {
     unit = "rad/s";
     description = std::string("natural frequency (") + to_string(opt_.frame) + " frame, " +
                   to_string(opt_.ring) + " ring, " + to_string(opt_.wheel) + " wheel)";
-    for (const auto& c : cols_) {
-      columns.push_back("n=" + std::to_string(c.n) + " " + to_string(c.set) + " " +
-                        to_string(c.branch));
-    }
+    for (const auto& c : cols_) columns.push_back(root_label(c));
   }
   std::size_t size() const override { return cols_.size(); }
   double flops_per_entry() const override { return 2e4; }  // a small eigenproblem + polish
@@ -184,9 +177,11 @@ class ModeShape final : public Quantity {
     description = parts.front().description;
     // The angles of sample_mode_shape(): theta_i = 2 pi i / (points - 1), i = 0..points-1.
     for (int i = 0; i < points; ++i) {
+      const double theta = 2.0 * std::numbers::pi * i / (points - 1);
       char buf[48];
-      std::snprintf(buf, sizeof buf, "theta_rad=%.17g", 2.0 * std::numbers::pi * i / (points - 1));
+      std::snprintf(buf, sizeof buf, "theta_rad=%.17g", theta);
       columns.push_back(buf);
+      coordinates.push_back(theta);
     }
   }
   std::size_t size() const override { return 2 * static_cast<std::size_t>(points_); }

@@ -111,7 +111,7 @@ std::string option_number_text(const Reader& r, const toml::node& node, const st
   }
   const double v = r.checked_number(node, what, "its unit");
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::snprintf(buf, sizeof buf, "%.17g", v);  // as OptionValue(double)
   return buf;
 }
 
@@ -210,15 +210,7 @@ GridText read_grid(const Reader& r, const toml::table& t, const std::string& con
       r.fail(*node, ctx + ".count must be at least 2 for a range from " + number_text(g.from) +
                         " to " + number_text(g.to));
     }
-    for (std::size_t i = 0; i < g.count; ++i) {
-      const double s = g.count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(g.count - 1);
-      double v = g.kind == AxisKind::lin
-                     ? g.from + (g.to - g.from) * s
-                     : std::exp(std::log(g.from) + (std::log(g.to) - std::log(g.from)) * s);
-      if (i == 0) v = g.from;  // the end points exactly as written
-      if (i + 1 == g.count) v = g.to;
-      g.values.push_back(v);
-    }
+    g.values = range_values(g.kind, g.from, g.to, g.count);
     return g;
   }
   g.kind = AxisKind::coupled;
@@ -606,6 +598,41 @@ std::string toml_string(const std::string& v) {
   return t + "\"";
 }
 
+/// One element of a quantity option's text as the TOML value that reads back to it: a number
+/// where the text is a number's canonical text (integers as integers, floats as %.17g: the text
+/// option_number_text() makes), a string otherwise.
+std::string option_element(const std::string& e) {
+  if (!e.empty() && e.find_first_not_of("-0123456789") == std::string::npos) {
+    char* end = nullptr;
+    const long long i = std::strtoll(e.c_str(), &end, 10);
+    if (*end == '\0' && std::to_string(i) == e) return e;
+  }
+  if (!e.empty() && e.find_first_not_of("-+.0123456789e") == std::string::npos) {
+    char* end = nullptr;
+    const double v = std::strtod(e.c_str(), &end);
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    if (*end == '\0' && std::isfinite(v) && e == buf) return toml_float(v);
+  }
+  return toml_string(e);
+}
+
+/// A quantity option's text as TOML: true/false as booleans, a comma-separated list as an array
+/// (the parser joins an array's elements with ","), one element as a scalar.
+std::string option_toml(const std::string& text) {
+  if (text == "true" || text == "false") return text;
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1) {
+    parts.push_back(text.substr(start, comma - start));
+  }
+  parts.push_back(text.substr(start));
+  if (parts.size() == 1) return option_element(text);
+  std::string t = "[";
+  for (std::size_t i = 0; i < parts.size(); ++i) t += (i ? ", " : "") + option_element(parts[i]);
+  return t + "]";
+}
+
 std::string toml_list(const std::vector<double>& v) {
   std::string t = "[";
   for (std::size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + toml_float(v[i]);
@@ -616,6 +643,7 @@ std::string toml_list(const std::vector<double>& v) {
 
 std::string to_toml(const SweepSpec& spec) {
   std::ostringstream os;
+  if (!spec.title.empty()) os << "# " << spec.title << "\n";
   os << "# " << spec.source_name << ", as read by ringtire (every value exact)\n\n[base]\n";
   os << "preset = " << toml_string(spec.preset_name) << "\n\n[base.set]\n";
   for (const ParamInfo& info : param_table()) {
@@ -665,8 +693,8 @@ std::string to_toml(const SweepSpec& spec) {
   for (const QuantitySpec& q : spec.quantities) {
     os << "\n[[quantity]]\nkind = " << toml_string(q.kind) << "\n";
     if (q.named) os << "name = " << toml_string(q.name) << "\n";
-    // The options are kept as text; as TOML strings they read back to the same text.
-    for (const auto& [k, v] : q.options) os << k << " = " << toml_string(v) << "\n";
+    // The options are kept as text; option_toml() writes the TOML that reads back to it.
+    for (const auto& [k, v] : q.options) os << k << " = " << option_toml(v) << "\n";
   }
   return os.str();
 }

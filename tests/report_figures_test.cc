@@ -69,6 +69,24 @@ TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
   }
 }
 
+TEST(ReportRegistry, WritesEveryEngineSweepAsAFileThatReadsBackToTheSameSpec) {
+  // The specs are built in code; the file beside the figure must parse into the spec that ran
+  // (to_toml writes every value exactly, so equal texts mean bitwise equal specs).
+  int n = 0;
+  for (const auto& f : report::figure_registry()) {
+    for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
+      SCOPED_TRACE(f.id + " sweep " + std::to_string(k + 1));
+      const sweeps::SweepSpec s = report::figure_sweep_spec(f, k, {{"lambda", 0.07}});
+      const std::string text = sweeps::to_toml(s);
+      sweeps::SweepSpec back = sweeps::parse_sweep_spec(text, s.source_name);
+      back.title = s.title;  // a comment of the file
+      EXPECT_EQ(sweeps::to_toml(back), text);
+      ++n;
+    }
+  }
+  EXPECT_GE(n, 60);
+}
+
 TEST(ReportRegistry, LeavesOnlyFigure57UncomputedAndSaysWhy) {
   for (const auto& f : figure_registry()) {
     if (f.id == "5.7") {

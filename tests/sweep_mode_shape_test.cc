@@ -232,7 +232,7 @@ TEST(Chapter3Figures, WriteSpecsThatRingtireSweepReproducesBitwise) {
     ASSERT_NE(f, nullptr);
     ASSERT_FALSE(f->engine_sweeps.empty()) << id;
     const std::string toml = dir + "/" + report::figure_sweep_file(*f, 0);
-    std::ofstream(toml) << f->engine_sweeps.front();
+    std::ofstream(toml) << sweeps::to_toml(f->engine_sweeps.front());
     const std::string h5 = dir + "/fig-" + id + ".h5";
     const auto run = test::run_cli("sweep " + toml + " -o " + h5 + " --threads 1 -q");
     ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -149,5 +149,54 @@ TEST(SweepSpecToml, StringsAreEscapedAndTheWrittenTextIsCommented) {
   expect_same_spec(a, parse_sweep_spec(t, "b.toml"));
 }
 
+TEST(SweepSpecToml, QuantityOptionsAreWrittenAsTheirTomlValues) {
+  // Numbers as numbers, lists as arrays, booleans as booleans; each reads back to the same text.
+  SweepSpec a = parse_sweep_spec(
+      "[frequency]\nunit = \"Hz\"\nvalues = [10, 20]\n"
+      "[[quantity]]\nkind = \"frf_patch\"\npatch = \"-5,5\"\ngrid = 120\n"
+      "functions = [\"Fz\", \"Z\"]\ntangential_tread = \"tied\"\n"
+      "[[quantity]]\nkind = \"contact\"\nd0 = [0.0025, 0.02]\nmodes = 30\n",
+      "options.toml");
+  const std::string t = to_toml(a);
+  EXPECT_THAT(t, ::testing::HasSubstr("\ngrid = 120\n"));
+  EXPECT_THAT(t, ::testing::HasSubstr("\npatch = [-5, 5]\n"));
+  EXPECT_THAT(t, ::testing::HasSubstr("\nfunctions = [\"Fz\", \"Z\"]\n"));
+  EXPECT_THAT(t, ::testing::HasSubstr("\nd0 = [0.0025, 0.02]\n"));
+  expect_same_spec(a, parse_sweep_spec(t, "b.toml"));
+}
+
+TEST(SweepSpecBuild, ASpecBuiltInCodeIsTheSpecOfItsFile) {
+  // The same sweep written by hand as a file and built with the helpers of spec.h.
+  const SweepSpec file = parse_sweep_spec(
+      "[base]\npreset = \"pirelli-light\"\n[base.set]\nkw = 8.1e5\n"
+      "[model]\nring = \"extensible\"\nOmega = 33.3\n"
+      "[[axis]]\nparam = \"kv\"\ncoupled = { param = \"kw\", factor = 0.6 }\n"
+      "[[axis]]\nparam = \"EA\"\nlog = { from = 1e4, to = 1e8, count = 7 }\n"
+      "[[axis]]\nparam = \"kw\"\nvalues = [2e5, 7e5]\n"
+      "[frequency]\nunit = \"Hz\"\nlog = { from = 0.3, to = 411.7, count = 23 }\n"
+      "[[quantity]]\nkind = \"natural_frequencies\"\nn = [1, 2]\nset = \"both\"\n"
+      "[[quantity]]\nkind = \"frf\"\nname = \"h\"\nfunctions = [\"H22\", \"Hb1\"]\n"
+      "[[quantity]]\nkind = \"contact\"\nd0 = [0.0025, 0.02]\nmodes = 30\n",
+      "hand.toml");
+  ParamSource base;
+  base.preset = "pirelli-light";
+  base.overrides = {{"kw", 8.1e5}};
+  SweepSpec code = make_sweep_spec("code", base);
+  code.model.ring = RingType::extensible;
+  code.model.Omega_rad_s = 33.3;
+  code.axes.push_back(coupled_axis("kv", "kw", 0.6));  // finish_sweep_spec moves it last
+  code.axes.push_back(range_axis("EA", AxisKind::log, 1e4, 1e8, 7));
+  code.axes.push_back(list_axis("kw", {2e5, 7e5}));
+  set_frequency_grid(code, "Hz", range_values(AxisKind::log, 0.3, 411.7, 23));
+  add_quantity(code, "natural_frequencies", "", {{"n", std::vector<int>{1, 2}}, {"set", "both"}});
+  add_quantity(code, "frf", "h", {{"functions", std::vector<std::string>{"H22", "Hb1"}}});
+  add_quantity(code, "contact", "", {{"d0", std::vector<double>{0.0025, 0.02}}, {"modes", 30}});
+  finish_sweep_spec(code);
+  expect_same_spec(file, code);
+  EXPECT_EQ(code.axes.back().param, "kv");
+  EXPECT_THROW(add_quantity(code, "frf", "h"), std::invalid_argument);
+  EXPECT_THROW(add_quantity(code, "frf", "bad name"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ringtire::sweeps

@@ -19,6 +19,7 @@ struct ResultDataset {
   bool is_complex = false;
   bool on_frequency_grid = false;
   std::vector<std::string> columns;  ///< entry labels (frequency-grid datasets: empty)
+  std::vector<double> coordinates;   ///< the entries' coordinate (Quantity::coordinates)
   std::size_t entries = 0;           ///< per point
   std::vector<double> values;        ///< points x entries (complex: re, im pairs)
   std::vector<std::uint8_t> status;  ///< per point (sweeps::Status)
@@ -30,6 +31,8 @@ struct ResultDataset {
   double im(std::size_t p, std::size_t e) const { return values[2 * (p * entries + e) + 1]; }
   /// Index of an entry label; std::out_of_range naming the dataset and label when missing.
   std::size_t column(const std::string& label) const;
+  /// Index of a natural frequency entry; std::out_of_range when the dataset has none.
+  std::size_t column(const RootKey& key) const { return column(root_label(key)); }
 };
 
 struct SweepResult {

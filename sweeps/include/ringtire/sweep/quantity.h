@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include <ringtire/modes.h>
 #include <ringtire/sweep/design.h>
 #include <ringtire/sweep/spec.h>
 
@@ -36,6 +37,15 @@ enum class Status : std::uint8_t {
 const char* to_string(Status s);
 /// "0 = ok, 1 = singular ..." for file attributes.
 std::string status_legend();
+
+/// The typed key of one natural frequency entry: order, set and branch. Its entry label
+/// (root_label) is the column name in the output files: "n=2 low forward".
+struct RootKey {
+  int n = 0;
+  FrequencySet set = FrequencySet::low;
+  Branch branch = Branch::forward;
+};
+std::string root_label(const RootKey& key);
 
 /// Per-thread scratch space of one quantity.
 class QuantityWorkspace {
@@ -61,6 +71,9 @@ class Quantity {
   bool on_frequency_grid = false;  ///< entries are the spec's frequency grid
   std::vector<std::string> columns;  ///< labels of the entries when not on the frequency grid
                                      ///< (of one part when there are parts)
+  /// The numeric coordinate of each entry in `columns` where the entries sample a variable
+  /// (mode shapes: the angle theta [rad]); empty otherwise.
+  std::vector<double> coordinates;
   /// One evaluation may fill several datasets (e.g. all FRF functions of one model at once):
   /// then the entries are interleaved, entry e belongs to part e % parts.size(), and each part is
   /// written as its own dataset. Empty: the quantity is one dataset (name, unit, description).

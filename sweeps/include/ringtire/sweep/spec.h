@@ -82,6 +82,7 @@ struct ModelSpec {
 struct SweepSpec {
   std::string source_name;     ///< the file path, for messages
   std::string text;            ///< the spec text as read (provenance)
+  std::string title;           ///< what the sweep computes, one line (to_toml's first comment)
   std::string preset_name = kDefaultPreset;
   std::string params_file;     ///< as resolved (empty: none)
   TireParams base;             ///< preset + params file + [base.set]
@@ -113,5 +114,53 @@ std::string to_toml(const SweepSpec& spec);
 
 /// The unit of a parameter key or "Omega" ("rad/s").
 std::string axis_unit(const std::string& param);
+
+// ---- specs built in code ------------------------------------------------------------------------
+// A program (a report figure, a front end) builds the same typed SweepSpec that a file parses
+// into, with these helpers; to_toml() writes it as a file that `ringtire sweep` reruns.
+
+/// The values of a lin or log range of `count` values from `from` to `to`, the end points
+/// exactly as given: the grid of an [[axis]] lin/log and of [frequency] lin/log.
+std::vector<double> range_values(AxisKind kind, double from, double to, std::size_t count);
+
+/// A spec of `source_name` (for messages) on the base point of `base` (preset, parameter file
+/// text, overrides: build_params); model, design and grid at their defaults, no axes and no
+/// quantities. InputError from build_params.
+SweepSpec make_sweep_spec(const std::string& source_name, const ParamSource& base);
+
+/// An axis of listed values, a lin or log range of count values, or a coupled axis
+/// (param = factor * source + offset).
+Axis list_axis(const std::string& param, std::vector<double> values);
+Axis range_axis(const std::string& param, AxisKind kind, double from, double to, std::size_t count);
+Axis coupled_axis(const std::string& param, const std::string& source, double factor,
+                  double offset = 0.0);
+
+/// Sets the frequency grid: `values` given in `unit` ("Hz" or "rad/s").
+void set_frequency_grid(SweepSpec& spec, const std::string& unit,
+                        const std::vector<double>& values);
+
+/// The value of a quantity option, converted to the text a sweep file's value parses into
+/// (integers as integers, doubles so that they read back to the same double, lists joined by ",").
+struct OptionValue {
+  std::string text;
+  OptionValue(int v);                              // NOLINT(google-explicit-constructor)
+  OptionValue(double v);                           // NOLINT(google-explicit-constructor)
+  OptionValue(bool v);                             // NOLINT(google-explicit-constructor)
+  OptionValue(const char* v);                      // NOLINT(google-explicit-constructor)
+  OptionValue(const std::string& v);               // NOLINT(google-explicit-constructor)
+  OptionValue(const std::vector<int>& v);          // NOLINT(google-explicit-constructor)
+  OptionValue(const std::vector<double>& v);       // NOLINT(google-explicit-constructor)
+  OptionValue(const std::vector<std::string>& v);  // NOLINT(google-explicit-constructor)
+};
+
+/// Appends a [[quantity]] of `kind` named `name` ("" = the kind, numbered when repeated, as in
+/// a file) with `options` (the kind's keys, quantity.h); the engine checks them when it builds
+/// the plan. std::invalid_argument for a name used twice or not letters, digits and _.
+QuantitySpec& add_quantity(SweepSpec& spec, const std::string& kind, const std::string& name,
+                           const std::vector<std::pair<std::string, OptionValue>>& options = {});
+
+/// Puts the coupled axes after the free ones (the order the design needs) and records the
+/// spec's text (to_toml) as its provenance. Call once the spec is complete.
+void finish_sweep_spec(SweepSpec& spec);
 
 }  // namespace ringtire::sweeps
