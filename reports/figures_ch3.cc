@@ -571,6 +571,71 @@ void add_fig_3_5(std::vector<FigureSpec>& out) {
 
 // ---- Fig. 3.6 -----------------------------------------------------------------------------------
 
+/// Fig. 3.6: the two branches coincide at rest and split with speed.
+Check branches_split_check(const std::string& label) {
+  return {"the root splits into two branches when rotating",
+          [label](const DataTable& t, const DataLookup&, const TireParams&) {
+            constexpr double kTolEqual = 1e-9;  // the two roots coincide at Omega = 0
+            const auto p = checks::abs_column(t, fwd(label));
+            const auto m = checks::abs_column(t, bwd(label));
+            const double d0 = std::abs(p[0] - m[0]) / p[0];
+            const double d1 = std::abs(p.back() - m.back()) / p.back();
+            return CheckResult{d0 < kTolEqual && d1 > 0.01, "relative split at Ω = 0: " + num(d0) +
+                                                                ", at 600 rad/s: " + num(d1)};
+          }};
+}
+
+/// Fig. 3.6a: n = 1, Eq. (3.30).
+Check n1_branches_check() {
+  return {"for n = 1 the branches are Ω ± const, the constant of Eq. (3.30)",
+          [](const DataTable& t, const DataLookup&, const TireParams& p) {
+            constexpr double kTolConst = 1e-8;  // root polishing precision, relative
+            // Eq. (3.30): omega = Omega +/- sqrt((2 pi R rhoA + m)(kw + kv) / (2 rhoA m))
+            const double c = std::sqrt((2.0 * std::numbers::pi * p.R * p.rhoA + p.m) *
+                                       (p.kw + p.kv) / (2.0 * p.rhoA * p.m));
+            const auto O = t.column("Omega_rad_s");
+            const auto f1 = t.column(fwd("n1_low"));
+            const auto b1 = t.column(bwd("n1_low"));
+            double dev = 0.0;
+            for (std::size_t i = 0; i < O.size(); ++i) {
+              dev = std::max(dev, std::abs(f1[i] - O[i] - c) / c);
+              dev = std::max(dev, std::abs(b1[i] - O[i] + c) / c);
+            }
+            return CheckResult{dev < kTolConst, "Eq. (3.30) constant " + num(c) +
+                                                    " rad/s; max relative deviation " + num(dev)};
+          }};
+}
+
+/// Fig. 3.6b-f: the backward branch dips to the minimum of Eq. (3.32).
+Check backward_minimum_check(const std::string& label, int n) {
+  return {
+      "one branch rises monotonically, the other dips to the minimum of Eq. (3.32) and "
+      "rises",
+      [label, n](const DataTable& t, const DataLookup&, const TireParams& p) {
+        const double nn = n;
+        const double R4 = std::pow(p.R, 4);
+        // Eq. (3.32): the speed of the minimum of the backward branch
+        const double k = (p.EI / R4 * (1 - nn * nn) - p.p0 * p.b / p.R) * nn * nn * (1 - nn * nn) +
+                         p.kv + p.kw * nn * nn;
+        const double O2 =
+            4 * (1 + nn * nn) /
+            (p.rhoA * std::pow(1 - nn * nn, 2) * nn * nn * (std::pow(nn, 4) - 2 * nn * nn - 3)) * k;
+        const double Omin = std::sqrt(O2);
+        const auto O = t.column("Omega_rad_s");
+        const auto up = checks::abs_column(t, fwd(label));
+        const auto dn = checks::abs_column(t, bwd(label));
+        const std::size_t i = checks::argmin(dn);
+        const double step = O[1] - O[0];
+        // the grid minimum lies within one and a half grid steps of the exact minimum
+        const bool ok = checks::non_decreasing(up, kTolMonotone) && up.back() > up.front() &&
+                        i > 0 && i + 1 < dn.size() && std::abs(O[i] - Omin) <= 1.5 * step;
+        return CheckResult{
+            ok, "minimum of |ω−| at Ω = " + num(O[i]) +
+                    " rad/s on the grid, Eq. (3.32): " + num(Omin) + " rad/s; (+) branch " +
+                    (checks::non_decreasing(up, kTolMonotone) ? "monotone" : "NOT monotone")};
+      }};
+}
+
 void add_fig_3_6(std::vector<FigureSpec>& out) {
   const char letters[] = "abcdef";
   for (int n = 1; n <= 6; ++n) {
@@ -592,66 +657,8 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     f.plot.xlabel = "rotating speed Ω [rad/s]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.extra = "set key left top";
-    f.checks.push_back(
-        {"the root splits into two branches when rotating",
-         [label](const DataTable& t, const DataLookup&, const TireParams&) {
-           constexpr double kTolEqual = 1e-9;  // the two roots coincide at Omega = 0
-           const auto p = checks::abs_column(t, fwd(label));
-           const auto m = checks::abs_column(t, bwd(label));
-           const double d0 = std::abs(p[0] - m[0]) / p[0];
-           const double d1 = std::abs(p.back() - m.back()) / p.back();
-           return CheckResult{d0 < kTolEqual && d1 > 0.01,
-                              "relative split at Ω = 0: " + num(d0) + ", at 600 rad/s: " + num(d1)};
-         }});
-    if (n == 1) {
-      f.checks.push_back(
-          {"for n = 1 the branches are Ω ± const, the constant of Eq. (3.30)",
-           [](const DataTable& t, const DataLookup&, const TireParams& p) {
-             constexpr double kTolConst = 1e-8;  // root polishing precision, relative
-             // Eq. (3.30): omega = Omega +/- sqrt((2 pi R rhoA + m)(kw + kv) / (2 rhoA m))
-             const double c = std::sqrt((2.0 * std::numbers::pi * p.R * p.rhoA + p.m) *
-                                        (p.kw + p.kv) / (2.0 * p.rhoA * p.m));
-             const auto O = t.column("Omega_rad_s");
-             const auto f1 = t.column(fwd("n1_low"));
-             const auto b1 = t.column(bwd("n1_low"));
-             double dev = 0.0;
-             for (std::size_t i = 0; i < O.size(); ++i) {
-               dev = std::max(dev, std::abs(f1[i] - O[i] - c) / c);
-               dev = std::max(dev, std::abs(b1[i] - O[i] + c) / c);
-             }
-             return CheckResult{dev < kTolConst, "Eq. (3.30) constant " + num(c) +
-                                                     " rad/s; max relative deviation " + num(dev)};
-           }});
-    } else {
-      f.checks.push_back(
-          {"one branch rises monotonically, the other dips to the minimum of Eq. (3.32) and "
-           "rises",
-           [label, n](const DataTable& t, const DataLookup&, const TireParams& p) {
-             const double nn = n;
-             const double R4 = std::pow(p.R, 4);
-             // Eq. (3.32): the speed of the minimum of the backward branch
-             const double k = (p.EI / R4 * (1 - nn * nn) - p.p0 * p.b / p.R) * nn * nn *
-                                  (1 - nn * nn) + p.kv + p.kw * nn * nn;
-             const double O2 = 4 * (1 + nn * nn) /
-                               (p.rhoA * std::pow(1 - nn * nn, 2) * nn * nn *
-                                (std::pow(nn, 4) - 2 * nn * nn - 3)) * k;
-             const double Omin = std::sqrt(O2);
-             const auto O = t.column("Omega_rad_s");
-             const auto up = checks::abs_column(t, fwd(label));
-             const auto dn = checks::abs_column(t, bwd(label));
-             const std::size_t i = checks::argmin(dn);
-             const double step = O[1] - O[0];
-             // the grid minimum lies within one and a half grid steps of the exact minimum
-             const bool ok = checks::non_decreasing(up, kTolMonotone) && up.back() > up.front() &&
-                             i > 0 && i + 1 < dn.size() && std::abs(O[i] - Omin) <= 1.5 * step;
-             return CheckResult{ok, "minimum of |ω−| at Ω = " + num(O[i]) +
-                                        " rad/s on the grid, Eq. (3.32): " + num(Omin) +
-                                        " rad/s; (+) branch " +
-                                        (checks::non_decreasing(up, kTolMonotone)
-                                             ? "monotone"
-                                             : "NOT monotone")};
-           }});
-    }
+    f.checks.push_back(branches_split_check(label));
+    f.checks.push_back(n == 1 ? n1_branches_check() : backward_minimum_check(label, n));
     through_engine(f, s);
     out.push_back(std::move(f));
   }
@@ -659,89 +666,96 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
 
 // ---- Figs. 3.7, 3.8 -----------------------------------------------------------------------------
 
-void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
-  constexpr double kOmega = 50.0;
-  constexpr int kPoints = 181;
-  {
-    FigureSpec f;
-    f.id = "3.7";
-    f.caption = "Mode shapes of the ring model";
-    f.panel = "orders n = 1..4, forward (top) and backward (bottom) modes of the low set, "
-              "Ω = 50 rad/s, t = 0";
-    f.settings = settings(extensible_free(), kOmega);
-    std::vector<ShapeRequest> req;
-    for (const Branch b : {Branch::forward, Branch::backward}) {
-      for (int n = 1; n <= 4; ++n) {
-        req.push_back({n, FrequencySet::low, b,
-                       "n" + std::to_string(n) + (b == Branch::forward ? "_fwd" : "_bwd"),
-                       "n = " + std::to_string(n) +
-                           (b == Branch::forward ? ", forward" : ", backward")});
-      }
+constexpr double kFig37Omega = 50.0;  // [rad/s]
+constexpr int kShapePoints = 181;
+
+void add_fig_3_7(std::vector<FigureSpec>& out) {
+  FigureSpec f;
+  f.id = "3.7";
+  f.caption = "Mode shapes of the ring model";
+  f.panel =
+      "orders n = 1..4, forward (top) and backward (bottom) modes of the low set, "
+      "Ω = 50 rad/s, t = 0";
+  f.settings = settings(extensible_free(), kFig37Omega);
+  std::vector<ShapeRequest> req;
+  for (const Branch b : {Branch::forward, Branch::backward}) {
+    for (int n = 1; n <= 4; ++n) {
+      req.push_back(
+          {n, FrequencySet::low, b,
+           "n" + std::to_string(n) + (b == Branch::forward ? "_fwd" : "_bwd"),
+           "n = " + std::to_string(n) + (b == Branch::forward ? ", forward" : ", backward")});
     }
-    f.engine_sweeps = {mode_shape_sweep(f.preset, {}, extensible_free(), kOmega, req, kPoints)};
-    f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams&) {
-      return mode_shape_data(results.front(), req, 2, 4);
-    };
-    f.checks.push_back({"shapes of order n = 1..4 have n waves; forward and backward pairs",
-                        [](const DataTable& t, const DataLookup&, const TireParams&) {
-                          constexpr double kZero = 1e-9;  // normalized amplitude 1
-                          bool ok = true;
-                          std::string detail = "sign changes of w around the ring:";
-                          for (int n = 1; n <= 4; ++n) {
-                            for (const char* b : {"_fwd", "_bwd"}) {
-                              const int c = checks::periodic_sign_changes(
-                                  t.column("w_n" + std::to_string(n) + b), kZero);
-                              ok = ok && c == 2 * n;
-                              detail += ' ';
-                              detail += std::to_string(c);
-                            }
+  }
+  f.engine_sweeps = {
+      mode_shape_sweep(f.preset, {}, extensible_free(), kFig37Omega, req, kShapePoints)};
+  f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams&) {
+    return mode_shape_data(results.front(), req, 2, 4);
+  };
+  f.checks.push_back({"shapes of order n = 1..4 have n waves; forward and backward pairs",
+                      [](const DataTable& t, const DataLookup&, const TireParams&) {
+                        constexpr double kZero = 1e-9;  // normalized amplitude 1
+                        bool ok = true;
+                        std::string detail = "sign changes of w around the ring:";
+                        for (int n = 1; n <= 4; ++n) {
+                          for (const char* b : {"_fwd", "_bwd"}) {
+                            const int c = checks::periodic_sign_changes(
+                                t.column("w_n" + std::to_string(n) + b), kZero);
+                            ok = ok && c == 2 * n;
+                            detail += ' ';
+                            detail += std::to_string(c);
                           }
-                          return CheckResult{ok, detail + " (expected 2n)"};
-                        }});
-    out.push_back(std::move(f));
-  }
-  {
-    FigureSpec f;
-    f.id = "3.8";
-    f.caption = "The zeroth mode shapes of the ring model";
-    f.panel = "breathing mode (ω_01, high set) and rotational mode (ω_02, low set), n = 0, "
-              "Ω = 0";
-    f.settings = settings(extensible_free(), 0.0);
-    const std::vector<ShapeRequest> req = {
-        {0, FrequencySet::high, Branch::forward, "breathing", "breathing mode"},
-        {0, FrequencySet::low, Branch::forward, "rotational", "rotational mode"}};
-    f.engine_sweeps = {mode_shape_sweep(f.preset, {}, extensible_free(), 0.0, req, kPoints)};
-    f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams& p) {
-      FigureData d = mode_shape_data(results.front(), req, 1, 2);
-      // Eq. (3.33): the closed forms at Omega = 0, shown for comparison
-      const double w01 = std::sqrt((p.EA / (p.R * p.R) - p.p0 * p.b / p.R + p.kw) / p.rhoA);
-      const double w02 = std::sqrt((p.Ir + 2 * std::numbers::pi * p.rhoA * std::pow(p.R, 3)) /
-                                   (p.Ir * p.rhoA) * p.kv);
-      d.notes.push_back("Eq. (3.33a) ω_01 = " + num(w01) + " rad/s, Eq. (3.33b) ω_02 = " +
-                        num(w02) + " rad/s.");
-      return d;
-    };
-    f.checks.push_back(
-        {"the breathing mode keeps the circle and changes the radius; the rotational mode turns "
-         "the ring",
-         [](const DataTable& t, const DataLookup&, const TireParams&) {
-           constexpr double kTolShape = 1e-9;  // decoupled exactly at Omega = 0
-           const auto wb = t.column("w_breathing");
-           const auto vb = t.column("v_breathing");
-           const auto wr = t.column("w_rotational");
-           const auto vr = t.column("v_rotational");
-           const bool ok = checks::relative_spread(wb) < kTolShape &&
-                           checks::max_abs(vb) < kTolShape * checks::max_abs(wb) &&
-                           checks::relative_spread(vr) < kTolShape &&
-                           checks::max_abs(wr) < kTolShape * checks::max_abs(vr);
-           return CheckResult{ok, "breathing: w spread " + num(checks::relative_spread(wb)) +
-                                      ", |v|max " + num(checks::max_abs(vb)) +
-                                      "; rotational: v spread " +
-                                      num(checks::relative_spread(vr)) + ", |w|max " +
-                                      num(checks::max_abs(wr))};
-         }});
-    out.push_back(std::move(f));
-  }
+                        }
+                        return CheckResult{ok, detail + " (expected 2n)"};
+                      }});
+  out.push_back(std::move(f));
+}
+
+void add_fig_3_8(std::vector<FigureSpec>& out) {
+  FigureSpec f;
+  f.id = "3.8";
+  f.caption = "The zeroth mode shapes of the ring model";
+  f.panel =
+      "breathing mode (ω_01, high set) and rotational mode (ω_02, low set), n = 0, "
+      "Ω = 0";
+  f.settings = settings(extensible_free(), 0.0);
+  const std::vector<ShapeRequest> req = {
+      {0, FrequencySet::high, Branch::forward, "breathing", "breathing mode"},
+      {0, FrequencySet::low, Branch::forward, "rotational", "rotational mode"}};
+  f.engine_sweeps = {mode_shape_sweep(f.preset, {}, extensible_free(), 0.0, req, kShapePoints)};
+  f.from_sweeps = [req](const std::vector<sweeps::SweepResult>& results, const TireParams& p) {
+    FigureData d = mode_shape_data(results.front(), req, 1, 2);
+    // Eq. (3.33): the closed forms at Omega = 0, shown for comparison
+    const double w01 = std::sqrt((p.EA / (p.R * p.R) - p.p0 * p.b / p.R + p.kw) / p.rhoA);
+    const double w02 = std::sqrt((p.Ir + 2 * std::numbers::pi * p.rhoA * std::pow(p.R, 3)) /
+                                 (p.Ir * p.rhoA) * p.kv);
+    d.notes.push_back("Eq. (3.33a) ω_01 = " + num(w01) + " rad/s, Eq. (3.33b) ω_02 = " + num(w02) +
+                      " rad/s.");
+    return d;
+  };
+  f.checks.push_back(
+      {"the breathing mode keeps the circle and changes the radius; the rotational mode turns "
+       "the ring",
+       [](const DataTable& t, const DataLookup&, const TireParams&) {
+         constexpr double kTolShape = 1e-9;  // decoupled exactly at Omega = 0
+         const auto wb = t.column("w_breathing");
+         const auto vb = t.column("v_breathing");
+         const auto wr = t.column("w_rotational");
+         const auto vr = t.column("v_rotational");
+         const bool ok = checks::relative_spread(wb) < kTolShape &&
+                         checks::max_abs(vb) < kTolShape * checks::max_abs(wb) &&
+                         checks::relative_spread(vr) < kTolShape &&
+                         checks::max_abs(wr) < kTolShape * checks::max_abs(vr);
+         return CheckResult{ok, "breathing: w spread " + num(checks::relative_spread(wb)) +
+                                    ", |v|max " + num(checks::max_abs(vb)) +
+                                    "; rotational: v spread " + num(checks::relative_spread(vr)) +
+                                    ", |w|max " + num(checks::max_abs(wr))};
+       }});
+  out.push_back(std::move(f));
+}
+
+void add_fig_3_7_3_8(std::vector<FigureSpec>& out) {
+  add_fig_3_7(out);
+  add_fig_3_8(out);
 }
 
 }  // namespace

@@ -407,8 +407,82 @@ void add_fig_5_8(std::vector<FigureSpec>& out) {
 }
 
 // Fig. 5.9
+
+/// The two sweeps of a Fig. 5.9 panel: the profiles at the three speeds for damping lam, and the
+/// undamped tire at 200 rad/s. One grid for the three panels, covering the widest patch
+/// (λ = 0.15) with ~1 deg margin.
+std::vector<sweeps::SweepSpec> fig_5_9_sweeps(double lam, const std::vector<double>& speeds) {
+  sweeps::SweepSpec rotating = contact_sweep(
+      "Fig. 5.9: contact pressure at three rotating speeds, lambda = " + num(lam), "bohm", 0.0);
+  rotating.axes.push_back(sweeps::list_axis("lambda", {lam}));
+  rotating.axes.push_back(sweeps::list_axis("Omega", speeds));
+  add_profile(rotating, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
+  sweeps::finish_sweep_spec(rotating);
+  sweeps::SweepSpec undamped =
+      contact_sweep("Fig. 5.9: the undamped tire at 200 rad/s (the thin line)", "bohm", 200.0);
+  undamped.axes.push_back(sweeps::list_axis("lambda", {0.0}));
+  add_profile(undamped, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
+  sweeps::finish_sweep_spec(undamped);
+  return {rotating, undamped};
+}
+
+FigureData fig_5_9_data(const std::vector<sweeps::SweepResult>& r,
+                        const std::vector<double>& speeds) {
+  std::vector<std::string> names;
+  const std::size_t om = r.at(0).axis_index("Omega");
+  for (std::size_t p = 0; p < r.at(0).points; ++p) {
+    names.push_back("q_Omega" + num(r.at(0).axis(p, om)) + "_N_per_m");
+  }
+  names.push_back("q_undamped_Omega200_N_per_m");
+  FigureData d;
+  d.table = pressure_table(r, names);
+  Plot plot = profile_plot("contact pressure q [N/m]");
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    plot.curves.push_back({"1:(column('" + names.at(i) + "'))", "Ω = " + num(speeds[i]) + " rad/s",
+                           static_cast<int>(i) + 1, false, false, false, ""});
+  }
+  plot.curves.push_back({"1:(column('q_undamped_Omega200_N_per_m'))", "λ = 0, Ω = 200 rad/s", 8,
+                         true, true, false, ""});
+  d.plots.push_back(plot);
+  return d;
+}
+
+Check speed_shifts_pressure_check() {
+  return {
+      "symmetric at Ω = 0; with speed the front pressure rises and the rear falls; always "
+      "symmetric when λ = 0",
+      [](const DataTable& t, const DataLookup&, const TireParams&) {
+        constexpr double kTolSym = 1e-6;  // relative to max q (iteration tolerance 1e-10)
+        const double a0 = asymmetry(t, "q_Omega0_N_per_m");
+        const double au = asymmetry(t, "q_undamped_Omega200_N_per_m");
+        const double c0 = centroid_deg(t, "q_Omega0_N_per_m");
+        const double c1 = centroid_deg(t, "q_Omega100_N_per_m");
+        const double c2 = centroid_deg(t, "q_Omega200_N_per_m");
+        const bool ok = a0 < kTolSym && au < kTolSym && c1 < c0 && c2 < c1;
+        return CheckResult{ok, "asymmetry at Ω = 0: " + num(a0) + ", λ = 0 at 200 rad/s: " +
+                                   num(au) + "; pressure centroid at Ω = 0, 100, 200: " + num(c0) +
+                                   ", " + num(c1) + ", " + num(c2) + " deg"};
+      }};
+}
+
+Check damping_strengthens_speed_check() {
+  return {"the effect of speed is stronger with more damping",
+          [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
+            const DataTable* ta = lookup("5.9a");
+            const DataTable* tb = lookup("5.9b");
+            if (ta == nullptr || tb == nullptr) return CheckResult{false, "panels missing"};
+            const double sa = centroid_deg(*ta, "q_Omega200_N_per_m");
+            const double sb = centroid_deg(*tb, "q_Omega200_N_per_m");
+            const double sc = centroid_deg(t, "q_Omega200_N_per_m");
+            return CheckResult{sc < sb && sb < sa,
+                               "pressure centroid at 200 rad/s for λ = 0.05, 0.10, 0.15: " +
+                                   num(sa) + ", " + num(sb) + ", " + num(sc) + " deg"};
+          },
+          {"5.9a", "5.9b"}};
+}
+
 void add_fig_5_9(std::vector<FigureSpec>& out) {
-  const double speeds[] = {0.0, 100.0, 200.0};
+  const std::vector<double> speeds = {0.0, 100.0, 200.0};
   const double lambdas[] = {0.05, 0.10, 0.15};
   for (int k = 0; k < 3; ++k) {
     const double lam = lambdas[k];
@@ -420,71 +494,12 @@ void add_fig_5_9(std::vector<FigureSpec>& out) {
     f.settings = contact_settings("d0 = 0.02 m, N = 100, Ω = 0, 100, 200 rad/s; the λ = 0 "
                                   "series at 200 rad/s as a thin line");
     f.swept = {"lambda"};
-    // One grid for the three panels, covering the widest patch (λ = 0.15) with ~1 deg margin.
-    sweeps::SweepSpec rotating = contact_sweep(
-        "Fig. 5.9: contact pressure at three rotating speeds, lambda = " + num(lam), "bohm", 0.0);
-    rotating.axes.push_back(sweeps::list_axis("lambda", {lam}));
-    rotating.axes.push_back(
-        sweeps::list_axis("Omega", std::vector<double>(std::begin(speeds), std::end(speeds))));
-    add_profile(rotating, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
-    sweeps::finish_sweep_spec(rotating);
-    sweeps::SweepSpec undamped =
-        contact_sweep("Fig. 5.9: the undamped tire at 200 rad/s (the thin line)", "bohm", 200.0);
-    undamped.axes.push_back(sweeps::list_axis("lambda", {0.0}));
-    add_profile(undamped, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
-    sweeps::finish_sweep_spec(undamped);
-    f.engine_sweeps = {rotating, undamped};
+    f.engine_sweeps = fig_5_9_sweeps(lam, speeds);
     f.from_sweeps = [speeds](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
-      std::vector<std::string> names;
-      const std::size_t om = r.at(0).axis_index("Omega");
-      for (std::size_t p = 0; p < r.at(0).points; ++p) {
-        names.push_back("q_Omega" + num(r.at(0).axis(p, om)) + "_N_per_m");
-      }
-      names.push_back("q_undamped_Omega200_N_per_m");
-      FigureData d;
-      d.table = pressure_table(r, names);
-      Plot plot = profile_plot("contact pressure q [N/m]");
-      for (int i = 0; i < 3; ++i) {
-        plot.curves.push_back({"1:(column('" + names.at(static_cast<std::size_t>(i)) + "'))",
-                               "Ω = " + num(speeds[i]) + " rad/s", i + 1, false, false, false,
-                               ""});
-      }
-      plot.curves.push_back({"1:(column('q_undamped_Omega200_N_per_m'))",
-                             "λ = 0, Ω = 200 rad/s", 8, true, true, false, ""});
-      d.plots.push_back(plot);
-      return d;
+      return fig_5_9_data(r, speeds);
     };
-    f.checks.push_back(
-        {"symmetric at Ω = 0; with speed the front pressure rises and the rear falls; always "
-         "symmetric when λ = 0",
-         [](const DataTable& t, const DataLookup&, const TireParams&) {
-           constexpr double kTolSym = 1e-6;  // relative to max q (iteration tolerance 1e-10)
-           const double a0 = asymmetry(t, "q_Omega0_N_per_m");
-           const double au = asymmetry(t, "q_undamped_Omega200_N_per_m");
-           const double c0 = centroid_deg(t, "q_Omega0_N_per_m");
-           const double c1 = centroid_deg(t, "q_Omega100_N_per_m");
-           const double c2 = centroid_deg(t, "q_Omega200_N_per_m");
-           const bool ok = a0 < kTolSym && au < kTolSym && c1 < c0 && c2 < c1;
-           return CheckResult{ok, "asymmetry at Ω = 0: " + num(a0) + ", λ = 0 at 200 rad/s: " +
-                                      num(au) + "; pressure centroid at Ω = 0, 100, 200: " +
-                                      num(c0) + ", " + num(c1) + ", " + num(c2) + " deg"};
-         }});
-    if (k == 2) {
-      f.checks.push_back(
-          {"the effect of speed is stronger with more damping",
-           [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
-             const DataTable* ta = lookup("5.9a");
-             const DataTable* tb = lookup("5.9b");
-             if (ta == nullptr || tb == nullptr) return CheckResult{false, "panels missing"};
-             const double sa = centroid_deg(*ta, "q_Omega200_N_per_m");
-             const double sb = centroid_deg(*tb, "q_Omega200_N_per_m");
-             const double sc = centroid_deg(t, "q_Omega200_N_per_m");
-             return CheckResult{sc < sb && sb < sa,
-                                "pressure centroid at 200 rad/s for λ = 0.05, 0.10, 0.15: " +
-                                    num(sa) + ", " + num(sb) + ", " + num(sc) + " deg"};
-           },
-           {"5.9a", "5.9b"}});
-    }
+    f.checks.push_back(speed_shifts_pressure_check());
+    if (k == 2) f.checks.push_back(damping_strengthens_speed_check());
     out.push_back(std::move(f));
   }
 }
@@ -571,6 +586,76 @@ void add_fig_5_10(std::vector<FigureSpec>& out) {
 }
 
 // Figs. 5.11, 5.12
+/// Figs. 5.11/5.12 from the contact sweep over d0: Fz (5.11) or the contact angles (5.12).
+FigureData deflection_data(const std::vector<sweeps::SweepResult>& rs, bool angles) {
+  const sweeps::SweepResult& r = rs.at(0);
+  const std::vector<double> d0 = deflections_m();  // as the spec gives them
+  const auto& fz = checked(r, "Fz");
+  const auto& front = checked(r, "phi_f");
+  const auto& rear = checked(r, "phi_r");
+  FigureData d;
+  d.table.columns = {"d0_m", "Fz_N", "phi_f_deg", "phi_r_deg"};
+  if (fz.entries != d0.size()) throw std::logic_error("Fig. 5.11: one column per d0");
+  for (std::size_t j = 0; j < d0.size(); ++j) {
+    d.table.add_row({d0[j], fz.at(0, j), front.at(0, j) * kDeg, rear.at(0, j) * kDeg});
+  }
+  Plot plot;
+  plot.xlabel = "tire deflection d_0 [m]";
+  plot.extra = "set key left top";
+  if (angles) {
+    plot.ylabel = "contact angle [deg]";
+    plot.curves.push_back({"1:(column('phi_f_deg'))", "φ_f (front)", 1, true, false, false, ""});
+    plot.curves.push_back({"1:(column('phi_r_deg'))", "φ_r (rear)", 1, false, false, false, ""});
+  } else {
+    plot.ylabel = "vertical axle force F_z [N]";
+    plot.curves.push_back({"1:(column('Fz_N'))", "F_z", 1, false, false, false, ""});
+  }
+  d.plots.push_back(plot);
+  return d;
+}
+
+/// Fig. 5.12: "almost linear": closer to a straight line than the purely geometric angle
+/// acos(1 - d0/Rbar) of a rigid circle cut by the road, which goes as sqrt(d0).
+Check angles_almost_linear_check() {
+  return {"the contact angles are almost linear in the deflection",
+          [](const DataTable& t, const DataLookup&, const TireParams& p) {
+            const auto x = t.column("d0_m");
+            auto chord_dev = [&](const std::vector<double>& y) {
+              const double range = y.back() - y.front();
+              double worst = 0.0;
+              for (std::size_t i = 0; i < y.size(); ++i) {
+                const double c = y.front() + range * (x[i] - x.front()) / (x.back() - x.front());
+                worst = std::max(worst, std::abs(y[i] - c) / std::abs(range));
+              }
+              return worst;
+            };
+            std::vector<double> geo;
+            for (double d0 : x) geo.push_back(std::acos(1.0 - d0 / (p.R + p.tau)) * kDeg);
+            const double g = chord_dev(geo);
+            const double f = chord_dev(t.column("phi_f_deg"));
+            const double r = chord_dev(t.column("phi_r_deg"));
+            return CheckResult{f < g && r < g,
+                               "largest deviation from the chord, % of the range: φ_f " +
+                                   num(100 * f) + ", φ_r " + num(100 * r) + "; geometric angle " +
+                                   num(100 * g)};
+          }};
+}
+
+/// Fig. 5.11: nonlinear: the secant stiffness Fz/d0 rises by more than 20 %.
+Check fz_nonlinear_check() {
+  return {"Fz grows nonlinearly with the deflection, although the model is linear",
+          [](const DataTable& t, const DataLookup&, const TireParams&) {
+            const auto x = t.column("d0_m");
+            const auto fz = t.column("Fz_N");
+            const double k0 = fz.front() / x.front();
+            const double k1 = fz.back() / x.back();
+            const bool mono = checks::non_decreasing(fz, 0.0);
+            return CheckResult{mono && k1 > 1.2 * k0, "secant stiffness Fz/d0 from " + num(k0) +
+                                                          " to " + num(k1) + " N/m" +
+                                                          (mono ? ", monotone" : ", NOT monotone")};
+          }};
+}
+
 void add_fig_5_11_5_12(std::vector<FigureSpec>& out) {
   for (const bool angles : {false, true}) {
     FigureSpec f;
@@ -589,72 +674,9 @@ void add_fig_5_11_5_12(std::vector<FigureSpec>& out) {
     sweeps::finish_sweep_spec(s);
     f.engine_sweeps = {s};
     f.from_sweeps = [angles](const std::vector<sweeps::SweepResult>& rs, const TireParams&) {
-      const sweeps::SweepResult& r = rs.at(0);
-      const std::vector<double> d0 = deflections_m();  // as the spec gives them
-      const auto& fz = checked(r, "Fz");
-      const auto& front = checked(r, "phi_f");
-      const auto& rear = checked(r, "phi_r");
-      FigureData d;
-      d.table.columns = {"d0_m", "Fz_N", "phi_f_deg", "phi_r_deg"};
-      if (fz.entries != d0.size()) throw std::logic_error("Fig. 5.11: one column per d0");
-      for (std::size_t j = 0; j < d0.size(); ++j) {
-        d.table.add_row({d0[j], fz.at(0, j), front.at(0, j) * kDeg, rear.at(0, j) * kDeg});
-      }
-      Plot plot;
-      plot.xlabel = "tire deflection d_0 [m]";
-      plot.extra = "set key left top";
-      if (angles) {
-        plot.ylabel = "contact angle [deg]";
-        plot.curves.push_back({"1:(column('phi_f_deg'))", "φ_f (front)", 1, true, false, false, ""});
-        plot.curves.push_back({"1:(column('phi_r_deg'))", "φ_r (rear)", 1, false, false, false, ""});
-      } else {
-        plot.ylabel = "vertical axle force F_z [N]";
-        plot.curves.push_back({"1:(column('Fz_N'))", "F_z", 1, false, false, false, ""});
-      }
-      d.plots.push_back(plot);
-      return d;
+      return deflection_data(rs, angles);
     };
-    if (angles) {
-      f.checks.push_back(
-          {"the contact angles are almost linear in the deflection",
-           [](const DataTable& t, const DataLookup&, const TireParams& p) {
-             // "almost linear": closer to a straight line than the purely geometric angle
-             // acos(1 - d0/Rbar) of a rigid circle cut by the road, which goes as sqrt(d0)
-             const auto x = t.column("d0_m");
-             auto chord_dev = [&](const std::vector<double>& y) {
-               const double range = y.back() - y.front();
-               double worst = 0.0;
-               for (std::size_t i = 0; i < y.size(); ++i) {
-                 const double c = y.front() + range * (x[i] - x.front()) / (x.back() - x.front());
-                 worst = std::max(worst, std::abs(y[i] - c) / std::abs(range));
-               }
-               return worst;
-             };
-             std::vector<double> geo;
-             for (double d0 : x) geo.push_back(std::acos(1.0 - d0 / (p.R + p.tau)) * kDeg);
-             const double g = chord_dev(geo);
-             const double f = chord_dev(t.column("phi_f_deg"));
-             const double r = chord_dev(t.column("phi_r_deg"));
-             return CheckResult{f < g && r < g,
-                                "largest deviation from the chord, % of the range: φ_f " +
-                                    num(100 * f) + ", φ_r " + num(100 * r) +
-                                    "; geometric angle " + num(100 * g)};
-           }});
-    } else {
-      f.checks.push_back({"Fz grows nonlinearly with the deflection, although the model is linear",
-                          [](const DataTable& t, const DataLookup&, const TireParams&) {
-                            // nonlinear: the secant stiffness Fz/d0 rises by more than 20 %
-                            const auto x = t.column("d0_m");
-                            const auto fz = t.column("Fz_N");
-                            const double k0 = fz.front() / x.front();
-                            const double k1 = fz.back() / x.back();
-                            const bool mono = checks::non_decreasing(fz, 0.0);
-                            return CheckResult{mono && k1 > 1.2 * k0,
-                                               "secant stiffness Fz/d0 from " + num(k0) + " to " +
-                                                   num(k1) + " N/m" +
-                                                   (mono ? ", monotone" : ", NOT monotone")};
-                          }});
-    }
+    f.checks.push_back(angles ? angles_almost_linear_check() : fz_nonlinear_check());
     out.push_back(std::move(f));
   }
 }
