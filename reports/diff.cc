@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <kainjow/mustache.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -121,38 +122,17 @@ std::map<std::string, fs::path> csv_files(const fs::path& dir) {
 
 }  // namespace
 
-FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
-                  const std::string& new_text, const DiffOptions& o) {
-  FileDiff d;
-  d.file = file;
-  auto problem = [&](const std::string& p) {
-    d.regression = true;
-    if (d.problems.size() < 5) d.problems.push_back(p);
-  };
-  if (data_lines(baseline_text) == data_lines(new_text)) {
-    d.status = "same";
-    return d;
-  }
-  DataTable a, b;
-  try {
-    a = parse_data_csv(baseline_text, "baseline " + file);
-    b = parse_data_csv(new_text, "new " + file);
-  } catch (const std::exception& e) {
-    problem(e.what());
-    d.status = "REGRESSION";
-    return d;
-  }
-  if (a.columns != b.columns) {
-    problem("the columns differ");
-    d.status = "REGRESSION";
-    return d;
-  }
-  if (a.rows.size() != b.rows.size()) {
-    problem("rows: baseline " + std::to_string(a.rows.size()) + ", new " +
-            std::to_string(b.rows.size()));
-    d.status = "REGRESSION";
-    return d;
-  }
+namespace {
+
+/// Records a regression; the first five problems are kept for the message.
+void add_problem(FileDiff& d, const std::string& p) {
+  d.regression = true;
+  if (d.problems.size() < 5) d.problems.push_back(p);
+}
+
+/// Every value of table b against the same cell of a (same columns and rows), with the
+/// tolerance of its column kind; updates the worst relative change.
+void compare_values(const DataTable& a, const DataTable& b, const DiffOptions& o, FileDiff& d) {
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
     const bool freq = is_frequency_column(a.columns[c]);
     const bool error = is_error_column(a.columns[c]);
@@ -163,9 +143,9 @@ FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
       const double y = b.rows[r][c];
       if (std::isnan(x) || std::isnan(y)) {
         if (std::isnan(x) != std::isnan(y)) {
-          problem(a.columns[c] + " row " + std::to_string(r + 1) + ": " +
-                  (std::isnan(x) ? "no value in the baseline, " + g(y) + " now"
-                                 : g(x) + " in the baseline, no value now"));
+          add_problem(d, a.columns[c] + " row " + std::to_string(r + 1) + ": " +
+                             (std::isnan(x) ? "no value in the baseline, " + g(y) + " now"
+                                            : g(x) + " in the baseline, no value now"));
         }
         continue;
       }
@@ -176,36 +156,67 @@ FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
         d.worst_column = a.columns[c];
       }
       if (diff > atol + rtol * std::abs(x)) {
-        problem(a.columns[c] + " row " + std::to_string(r + 1) + ": " + g(x) + " -> " + g(y) +
-                (error ? " (absolute " + g(diff) + ", error-column tolerance " + g(atol)
-                       : " (relative " + g(rel) + (freq ? ", frequency tolerance " : ", tolerance ") +
-                             g(rtol)) +
-                ")");
+        add_problem(d,
+                    a.columns[c] + " row " + std::to_string(r + 1) + ": " + g(x) + " -> " + g(y) +
+                        (error ? " (absolute " + g(diff) + ", error-column tolerance " + g(atol)
+                               : " (relative " + g(rel) +
+                                     (freq ? ", frequency tolerance " : ", tolerance ") + g(rtol)) +
+                        ")");
       }
     }
   }
-  // Resonance positions of series over a frequency axis.
-  if (!a.columns.empty() && is_frequency_column(a.columns[0])) {
-    const auto xa = a.column(a.columns[0]);
-    if (strictly_increasing(xa)) {
-      for (std::size_t c = 1; c < a.columns.size(); ++c) {
-        if (is_frequency_column(a.columns[c]) || is_error_column(a.columns[c])) continue;
-        const auto pa = peaks(xa, a.column(a.columns[c]));
-        const auto pb = peaks(b.column(b.columns[0]), b.column(b.columns[c]));
-        if (pa.size() != pb.size()) {
-          problem(a.columns[c] + ": " + std::to_string(pa.size()) + " resonances in the baseline, " +
-                  std::to_string(pb.size()) + " now");
-          continue;
-        }
-        for (std::size_t k = 0; k < pa.size(); ++k) {
-          const double shift = std::abs(pb[k] - pa[k]) / pa[k];
-          if (shift > o.freq_shift_tol) {
-            problem(a.columns[c] + ": resonance " + std::to_string(k + 1) + " moved " + g(pa[k]) +
-                    " -> " + g(pb[k]) + " (relative " + g(shift) + ")");
-          }
-        }
+}
+
+/// Resonance positions of series over a frequency axis: the same count, each within the
+/// frequency-shift tolerance.
+void compare_resonances(const DataTable& a, const DataTable& b, const DiffOptions& o, FileDiff& d) {
+  if (a.columns.empty() || !is_frequency_column(a.columns[0])) return;
+  const auto xa = a.column(a.columns[0]);
+  if (!strictly_increasing(xa)) return;
+  for (std::size_t c = 1; c < a.columns.size(); ++c) {
+    if (is_frequency_column(a.columns[c]) || is_error_column(a.columns[c])) continue;
+    const auto pa = peaks(xa, a.column(a.columns[c]));
+    const auto pb = peaks(b.column(b.columns[0]), b.column(b.columns[c]));
+    if (pa.size() != pb.size()) {
+      add_problem(d, a.columns[c] + ": " + std::to_string(pa.size()) +
+                         " resonances in the baseline, " + std::to_string(pb.size()) + " now");
+      continue;
+    }
+    for (std::size_t k = 0; k < pa.size(); ++k) {
+      const double shift = std::abs(pb[k] - pa[k]) / pa[k];
+      if (shift > o.freq_shift_tol) {
+        add_problem(d, a.columns[c] + ": resonance " + std::to_string(k + 1) + " moved " +
+                           g(pa[k]) + " -> " + g(pb[k]) + " (relative " + g(shift) + ")");
       }
     }
+  }
+}
+
+}  // namespace
+
+FileDiff diff_csv(const std::string& file, const std::string& baseline_text,
+                  const std::string& new_text, const DiffOptions& o) {
+  FileDiff d;
+  d.file = file;
+  if (data_lines(baseline_text) == data_lines(new_text)) {
+    d.status = "same";
+    return d;
+  }
+  DataTable a, b;
+  try {
+    a = parse_data_csv(baseline_text, "baseline " + file);
+    b = parse_data_csv(new_text, "new " + file);
+  } catch (const std::exception& e) {
+    add_problem(d, e.what());
+  }
+  if (!d.regression && a.columns != b.columns) add_problem(d, "the columns differ");
+  if (!d.regression && a.rows.size() != b.rows.size()) {
+    add_problem(d, "rows: baseline " + std::to_string(a.rows.size()) + ", new " +
+                       std::to_string(b.rows.size()));
+  }
+  if (!d.regression) {
+    compare_values(a, b, o, d);
+    compare_resonances(a, b, o, d);
   }
   d.status = d.regression ? "REGRESSION" : "within tolerance";
   return d;
@@ -253,6 +264,92 @@ DiffResult diff_reports(const std::string& baseline_dir, const std::string& new_
   return res;
 }
 
+namespace {
+
+/// The summary table's row of one file.
+mu::data diff_row(const FileDiff& f) {
+  mu::data r;
+  r.set("file", f.file);
+  r.set("status", f.status);
+  r.set("cls", f.regression                                             ? "fail"
+               : (f.status == "same" || f.status == "within tolerance") ? "pass"
+                                                                        : "other");
+  r.set("max_rel", f.max_rel > 0 ? g(f.max_rel) : std::string(""));
+  r.set("worst", f.worst_column);
+  std::string p;
+  for (const auto& s : f.problems) p += (p.empty() ? "" : "; ") + s;
+  r.set("problems", p);
+  return r;
+}
+
+/// The overlay plot of a changed figure: every data column of the new table over the first (or
+/// the row number when that is not monotone), the baseline's in grey beneath.
+Plot overlay_plot(const DataTable& t, const DataTable& base_table, const fs::path& bpath,
+                  const fs::path& npath) {
+  const bool mono = strictly_increasing(t.column(t.columns[0]));
+  Plot plot;
+  plot.xlabel = mono ? t.columns[0] : "row";
+  plot.ylabel = "value";
+  plot.logx = mono && t.columns[0].find("_hz") == std::string::npos &&
+              t.column(t.columns[0]).front() > 0 &&
+              t.column(t.columns[0]).back() / t.column(t.columns[0]).front() > 100;
+  plot.extra = "set key outside right top";
+  int style = 1;
+  for (std::size_t c = 1; c < t.columns.size(); ++c) {
+    const std::string x = mono ? "1" : "0";
+    const std::string y = "(column('" + t.columns[c] + "'))";
+    if (base_table.has(t.columns[c]) && base_table.has(t.columns[0])) {
+      plot.curves.push_back({x + ":" + y, "", 8, false, true, false, bpath.string()});
+    }
+    plot.curves.push_back({x + ":" + y, t.columns[c], style, false, false, false, npath.string()});
+    style = style % 7 + 1;
+  }
+  return plot;
+}
+
+/// Draws the overlay of one changed figure file into `out`; appends any problem to `problems`.
+/// Returns its entry for the page, or an empty value when none was drawn.
+std::optional<mu::data> draw_overlay(const std::string& file, const fs::path& base_path,
+                                     const fs::path& new_path, const fs::path& out,
+                                     std::string& problems) {
+  // gnuplot reads plain CSV: a compressed file is plotted from a copy beside the page.
+  auto plain = [&](const fs::path& p, const std::string& tag) {
+    if (!is_gzip(p)) return fs::absolute(p);
+    const fs::path copy = out / (tag + "-" + file);
+    std::ofstream(copy, std::ios::binary) << slurp(p);
+    return copy;
+  };
+  DataTable t;
+  fs::path bpath, npath;
+  try {
+    bpath = plain(base_path, "baseline");
+    npath = plain(new_path, "new");
+    t = parse_data_csv(slurp(npath), file);
+  } catch (const std::exception& e) {
+    problems += file + ": " + e.what() + "\n";
+    return std::nullopt;
+  }
+  DataTable base_table;
+  try {
+    base_table = parse_data_csv(slurp(bpath), file);
+  } catch (const std::exception&) {
+    // a malformed baseline: the new series are drawn alone
+  }
+  FigureData fd;
+  fd.plots.push_back(overlay_plot(t, base_table, bpath, npath));
+  const std::string stem = "overlay-" + file.substr(0, file.size() - 4);
+  // render_figure reads "<stem>.csv" for curves without their own file: none here
+  const std::string err =
+      render_figure(out.string(), stem, file, file + ": baseline (grey) and new (colour)", fd);
+  if (!err.empty()) problems += file + ": " + err + "\n";
+  mu::data ov;
+  ov.set("file", file);
+  ov.set("svg", stem + ".svg");
+  return ov;
+}
+
+}  // namespace
+
 std::string write_diff_html(const DiffResult& result, const std::string& baseline_dir,
                             const std::string& new_dir, const std::string& html_dir,
                             const DiffOptions& o, const std::string& command_line) {
@@ -264,76 +361,14 @@ std::string write_diff_html(const DiffResult& result, const std::string& baselin
   const auto base_files = csv_files(baseline_dir);
   const auto new_files = csv_files(new_dir);
   for (const auto& f : result.files) {
-    mu::data r;
-    r.set("file", f.file);
-    r.set("status", f.status);
-    r.set("cls", f.regression ? "fail" : (f.status == "same" || f.status == "within tolerance")
-                                            ? "pass"
-                                            : "other");
-    r.set("max_rel", f.max_rel > 0 ? g(f.max_rel) : std::string(""));
-    r.set("worst", f.worst_column);
-    std::string p;
-    for (const auto& s : f.problems) p += (p.empty() ? "" : "; ") + s;
-    r.set("problems", p);
-    rows.push_back(r);
-
+    rows.push_back(diff_row(f));
     const bool changed = f.status == "REGRESSION" || f.status == "within tolerance";
     if (!changed || f.file.rfind("fig-", 0) != 0) continue;
-    // Overlay: every data column over the first (or the row number when that is not monotone).
     if (!base_files.count(f.file) || !new_files.count(f.file)) continue;
-    // gnuplot reads plain CSV: a compressed file is plotted from a copy beside the page.
-    auto plain = [&](const fs::path& p, const std::string& tag) {
-      if (!is_gzip(p)) return fs::absolute(p);
-      const fs::path copy = out / (tag + "-" + f.file);
-      std::ofstream(copy, std::ios::binary) << slurp(p);
-      return copy;
-    };
-    DataTable t;
-    fs::path bpath, npath;
-    try {
-      bpath = plain(base_files.at(f.file), "baseline");
-      npath = plain(new_files.at(f.file), "new");
-      t = parse_data_csv(slurp(npath), f.file);
-    } catch (const std::exception& e) {
-      problems += f.file + ": " + e.what() + "\n";
-      continue;
+    if (auto ov =
+            draw_overlay(f.file, base_files.at(f.file), new_files.at(f.file), out, problems)) {
+      overlays.push_back(*ov);
     }
-    DataTable base_table;
-    try {
-      base_table = parse_data_csv(slurp(bpath), f.file);
-    } catch (const std::exception&) {
-      // a malformed baseline: the new series are drawn alone
-    }
-    const bool mono = strictly_increasing(t.column(t.columns[0]));
-    FigureData fd;
-    Plot plot;
-    plot.xlabel = mono ? t.columns[0] : "row";
-    plot.ylabel = "value";
-    plot.logx = mono && t.columns[0].find("_hz") == std::string::npos &&
-                t.column(t.columns[0]).front() > 0 &&
-                t.column(t.columns[0]).back() / t.column(t.columns[0]).front() > 100;
-    plot.extra = "set key outside right top";
-    int style = 1;
-    for (std::size_t c = 1; c < t.columns.size(); ++c) {
-      const std::string x = mono ? "1" : "0";
-      const std::string y = "(column('" + t.columns[c] + "'))";
-      if (base_table.has(t.columns[c]) && base_table.has(t.columns[0])) {
-        plot.curves.push_back({x + ":" + y, "", 8, false, true, false, bpath.string()});
-      }
-      plot.curves.push_back({x + ":" + y, t.columns[c], style, false, false, false,
-                             npath.string()});
-      style = style % 7 + 1;
-    }
-    fd.plots.push_back(plot);
-    const std::string stem = "overlay-" + f.file.substr(0, f.file.size() - 4);
-    // render_figure reads "<stem>.csv" for curves without their own file: none here
-    const std::string err = render_figure(out.string(), stem, f.file,
-                                          f.file + ": baseline (grey) and new (colour)", fd);
-    if (!err.empty()) problems += f.file + ": " + err + "\n";
-    mu::data ov;
-    ov.set("file", f.file);
-    ov.set("svg", stem + ".svg");
-    overlays.push_back(ov);
   }
   mu::data page;
   page.set("version", std::string(kVersion));

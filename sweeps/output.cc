@@ -387,6 +387,80 @@ void put(std::ostream& os, double v) {
 }
 }  // namespace
 
+namespace {
+
+/// The comment lines of a sweep CSV: provenance, base point, model and the status legend.
+void write_csv_comments(std::ostream& os, const Plan& plan, const Provenance& prov) {
+  const SweepSpec& spec = plan.spec();
+  os << "# ringtire " << prov.version << " (" << prov.commit << "): " << prov.command << "\n";
+  os << "# sweep " << spec.source_name << ", design " << to_string(spec.design) << ", "
+     << plan.design().size() << " points, started " << prov.start_time << ", finished "
+     << prov.end_time << "\n";
+  os << "# base:";
+  for (const auto& info : param_table()) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.12g", spec.base.*(info.field));
+    os << " " << info.key << "=" << buf << info.unit;
+  }
+  os << " ring=" << to_string(spec.model.ring) << " wheel=" << to_string(spec.model.wheel)
+     << " pressure=" << to_string(spec.model.pressure) << " frame=" << to_string(spec.model.frame)
+     << " Omega=" << spec.model.Omega_rad_s << "rad/s\n";
+  os << "# status: " << status_legend() << "\n";
+}
+
+/// The header row: point, the axes, the frequency columns (when a quantity is on the grid) and
+/// per dataset its columns (rad/s values also in Hz) and status.
+void write_csv_header(std::ostream& os, const Plan& plan, const std::vector<View>& vs, bool grid) {
+  const auto& qs = plan.quantities();
+  os << "point";
+  for (const Axis& a : plan.spec().axes) os << "," << a.param << unit_suffix(axis_unit(a.param));
+  if (grid) os << ",omega_rad_s,f_hz";
+  for (const View& v : vs) {
+    const Quantity& q = *qs[v.q];
+    const std::string u = unit_suffix(v.unit);
+    if (q.on_frequency_grid) {
+      if (q.is_complex) {
+        os << "," << v.name << "_re" << u << "," << v.name << "_im" << u;
+      } else {
+        os << "," << v.name << u;
+      }
+    } else {
+      for (const auto& label : q.columns) {
+        os << "," << column_name(v.name, label) << u;
+        if (v.unit == "rad/s") os << "," << column_name(v.name, label) << "_hz";
+      }
+    }
+    os << "," << v.name << "_status";
+  }
+  os << "\n";
+}
+
+/// The values of one dataset in row r of point p (a grid row, or the point's entries).
+void write_csv_view(std::ostream& os, const Quantity& q, const View& v, const double* row,
+                    std::size_t r) {
+  const std::size_t w = q.is_complex ? 2 : 1;
+  if (q.on_frequency_grid) {
+    for (std::size_t k = 0; k < w; ++k) {
+      os << ",";
+      put(os, row[(r * v.stride + v.offset) * w + k]);
+    }
+    return;
+  }
+  for (std::size_t e = 0; e < v.entries; ++e) {
+    for (std::size_t k = 0; k < w; ++k) {
+      const double x = row[(e * v.stride + v.offset) * w + k];
+      os << ",";
+      put(os, x);
+      if (v.unit == "rad/s") {
+        os << ",";
+        put(os, x / (2.0 * std::numbers::pi));
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void write_csv(const Plan& plan, const Journal& journal, const std::string& path,
                const Provenance& prov) {
   const SweepSpec& spec = plan.spec();
@@ -394,44 +468,11 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
   files::AtomicFile file(files::OutputTarget{files::OutputKind::regular, path}, "--output");
   {
     std::ostream& os = file.stream();
-    os << "# ringtire " << prov.version << " (" << prov.commit << "): " << prov.command << "\n";
-    os << "# sweep " << spec.source_name << ", design " << to_string(spec.design) << ", "
-       << plan.design().size() << " points, started " << prov.start_time << ", finished "
-       << prov.end_time << "\n";
-    os << "# base:";
-    for (const auto& info : param_table()) {
-      char buf[40];
-      std::snprintf(buf, sizeof buf, "%.12g", spec.base.*(info.field));
-      os << " " << info.key << "=" << buf << info.unit;
-    }
-    os << " ring=" << to_string(spec.model.ring) << " wheel=" << to_string(spec.model.wheel)
-       << " pressure=" << to_string(spec.model.pressure)
-       << " frame=" << to_string(spec.model.frame) << " Omega=" << spec.model.Omega_rad_s
-       << "rad/s\n";
-    os << "# status: " << status_legend() << "\n";
-    const bool grid = std::any_of(qs.begin(), qs.end(), [](const auto& q) { return q->on_frequency_grid; });
-    os << "point";
-    for (const Axis& a : spec.axes) os << "," << a.param << unit_suffix(axis_unit(a.param));
-    if (grid) os << ",omega_rad_s,f_hz";
+    write_csv_comments(os, plan, prov);
+    const bool grid =
+        std::any_of(qs.begin(), qs.end(), [](const auto& q) { return q->on_frequency_grid; });
     const std::vector<View> vs = views(qs);
-    for (const View& v : vs) {
-      const Quantity& q = *qs[v.q];
-      const std::string u = unit_suffix(v.unit);
-      if (q.on_frequency_grid) {
-        if (q.is_complex) {
-          os << "," << v.name << "_re" << u << "," << v.name << "_im" << u;
-        } else {
-          os << "," << v.name << u;
-        }
-      } else {
-        for (const auto& label : q.columns) {
-          os << "," << column_name(v.name, label) << u;
-          if (v.unit == "rad/s") os << "," << column_name(v.name, label) << "_hz";
-        }
-      }
-      os << "," << v.name << "_status";
-    }
-    os << "\n";
+    write_csv_header(os, plan, vs, grid);
     ChunkData data;
     std::vector<double> values(spec.axes.size());
     const std::size_t n_rows = grid ? spec.frequencies_rad_s.size() : 1;
@@ -453,26 +494,7 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
           }
           for (const View& v : vs) {
             const Quantity& q = *qs[v.q];
-            const double* row = data.values[v.q].data() + p * q.stored_size();
-            const std::size_t w = q.is_complex ? 2 : 1;
-            if (q.on_frequency_grid) {
-              for (std::size_t k = 0; k < w; ++k) {
-                os << ",";
-                put(os, row[(r * v.stride + v.offset) * w + k]);
-              }
-            } else {
-              for (std::size_t e = 0; e < v.entries; ++e) {
-                for (std::size_t k = 0; k < w; ++k) {
-                  const double x = row[(e * v.stride + v.offset) * w + k];
-                  os << ",";
-                  put(os, x);
-                  if (v.unit == "rad/s") {
-                    os << ",";
-                    put(os, x / (2.0 * std::numbers::pi));
-                  }
-                }
-              }
-            }
+            write_csv_view(os, q, v, data.values[v.q].data() + p * q.stored_size(), r);
             os << "," << static_cast<int>(data.status[v.q][p]);
           }
           os << "\n";
