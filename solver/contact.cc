@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "solver/ring_coefficients.h"
@@ -103,106 +104,136 @@ double front_residual(const ContactSolution& s) {
 // negative (the patch of a freely rolling tire includes the point below the centre and shifts
 // forwards), and a bracket on which the false-position residual grows instead of falling is taken
 // as a pole: the search then continues beyond it in the same direction.
-bool solve_front(ContactSolution& s, double phi_r, double& slope) {
-  // The tolerance scales with the geometric deflection at phi_r, Rbar (1 - cos phi_r), the size
-  // of w and d0: for given angles the solution is linear in it, so the relative accuracy is the
-  // same for a 10 micrometre and a 40 mm deflection.
-  const double tol_m = s.options.tolerance * s.Rbar_m * (1.0 - std::cos(phi_r));
-  const double lo_limit = -0.5 * kPi * (1.0 - 1e-9);
-  const double hi_limit = -1e-9 * phi_r;
-  constexpr double kPoleGrowth = 10.0;  // residual growth over the bracket ends that marks a pole
-  int evals = 0;
-  auto eval = [&](double phi_f, double& r) {
-    ++evals;
-    if (!solve_at(s, phi_f, phi_r)) return false;
-    r = front_residual(s);
-    return true;
-  };
-  auto finish = [&](bool ok, double r) {
-    s.front.iterations = evals;
-    s.front.residual = r;
-    s.front_iterations_total += evals;
-    return ok;
-  };
-  auto fail = [&](const std::string& what, double r) {
-    s.status = ContactStatus::front_not_converged;
-    s.message = what + " for phi_r = " + number_text(phi_r, 10) + " rad after " +
-                std::to_string(evals) + " evaluations (residual " + number_text(r, 10) +
-                " m, tolerance " + number_text(tol_m, 10) + " m)";
-    return finish(false, r);
-  };
-  // Eq. (5.19): phi_f = -(phi_r + gamma_1)
-  double a = std::clamp(-(phi_r + s.modal.gamma_rad(1)), lo_limit, hi_limit);
-  double fa = 0.0;
-  if (!eval(a, fa)) return finish(false, fa);
-  if (std::abs(fa) <= tol_m) return finish(true, fa);
-  // kappa(phi_f) > 0: the tread is still compressed at the front edge, the patch must grow
-  // (phi_f more negative); kappa < 0: it must shrink.
-  const double dir = fa > 0.0 ? -1.0 : 1.0;
-  // Overshoot the estimated root by 20 % so that the first step usually brackets it.
-  double step = slope > 0.0 ? std::min(1.2 * std::abs(fa) / slope, 0.2 * phi_r) : 0.02 * phi_r;
-  while (evals < s.options.max_iterations) {
-    double b = a;
-    double fb = fa;
-    bool bracketed = false;
-    while (evals < s.options.max_iterations) {
-      b = std::clamp(a + dir * step, lo_limit, hi_limit);
-      if (!eval(b, fb)) return finish(false, fb);
-      if (std::abs(fb) <= tol_m) return finish(true, fb);
-      if ((fa > 0.0) != (fb > 0.0)) {
-        bracketed = true;
-        break;
+class FrontSearch {
+ public:
+  FrontSearch(ContactSolution& s, double phi_r)
+      : s_(s),
+        phi_r_(phi_r),
+        // The tolerance scales with the geometric deflection at phi_r, Rbar (1 - cos phi_r), the
+        // size of w and d0: for given angles the solution is linear in it, so the relative
+        // accuracy is the same for a 10 micrometre and a 40 mm deflection.
+        tol_m_(s.options.tolerance * s.Rbar_m * (1.0 - std::cos(phi_r))),
+        lo_(-0.5 * kPi * (1.0 - 1e-9)),
+        hi_(-1e-9 * phi_r) {}
+
+  bool run(double& slope) {
+    // Eq. (5.19): phi_f = -(phi_r + gamma_1)
+    a_ = std::clamp(-(phi_r_ + s_.modal.gamma_rad(1)), lo_, hi_);
+    if (!eval(a_, fa_)) return finish(false, fa_);
+    if (std::abs(fa_) <= tol_m_) return finish(true, fa_);
+    // kappa(phi_f) > 0: the tread is still compressed at the front edge, the patch must grow
+    // (phi_f more negative); kappa < 0: it must shrink.
+    dir_ = fa_ > 0.0 ? -1.0 : 1.0;
+    // Overshoot the estimated root by 20 % so that the first step usually brackets it.
+    double step = slope > 0.0 ? std::min(1.2 * std::abs(fa_) / slope, 0.2 * phi_r_) : 0.02 * phi_r_;
+    while (evals_ < s_.options.max_iterations) {
+      if (const auto done = bracket(step)) return *done;
+      // the end of the bracket in the search direction
+      const double far = dir_ > 0.0 ? std::max(a_, b_) : std::min(a_, b_);
+      bool pole = false;
+      if (const auto done = false_position(slope, pole)) return *done;
+      if (!pole) break;
+      // Continue from the far end of the pole's bracket, in the same direction.
+      a_ = far;
+      if (!eval(a_, fa_)) return finish(false, fa_);
+      if (a_ == lo_ || a_ == hi_) {
+        return fail("only a singular point of (5.12), no root of (5.15), found near phi_f = " +
+                        number_text(a_, 10) + " rad",
+                    fa_);
       }
-      if (b == lo_limit || b == hi_limit) break;
-      a = b;
-      fa = fb;
+      step = 0.02 * phi_r_;
+    }
+    return fail("false position for phi_f (5.15) did not converge", front_residual(s_));
+  }
+
+ private:
+  static constexpr double kPoleGrowth = 10.0;  // residual growth over the bracket ends: a pole
+
+  bool eval(double phi_f, double& r) {
+    ++evals_;
+    if (!solve_at(s_, phi_f, phi_r_)) return false;
+    r = front_residual(s_);
+    return true;
+  }
+  bool finish(bool ok, double r) {
+    s_.front.iterations = evals_;
+    s_.front.residual = r;
+    s_.front_iterations_total += evals_;
+    return ok;
+  }
+  bool fail(const std::string& what, double r) {
+    s_.status = ContactStatus::front_not_converged;
+    s_.message = what + " for phi_r = " + number_text(phi_r_, 10) + " rad after " +
+                 std::to_string(evals_) + " evaluations (residual " + number_text(r, 10) +
+                 " m, tolerance " + number_text(tol_m_, 10) + " m)";
+    return finish(false, r);
+  }
+
+  /// Steps from a_ in the search direction, doubling the step, until the residual changes sign
+  /// between a_ and b_ (nullopt). The search's result when it ends here: converged, a failed
+  /// solve, or no sign change before the end of (-pi/2, 0).
+  std::optional<bool> bracket(double step) {
+    b_ = a_;
+    fb_ = fa_;
+    while (evals_ < s_.options.max_iterations) {
+      b_ = std::clamp(a_ + dir_ * step, lo_, hi_);
+      if (!eval(b_, fb_)) return finish(false, fb_);
+      if (std::abs(fb_) <= tol_m_) return finish(true, fb_);
+      if ((fa_ > 0.0) != (fb_ > 0.0)) return std::nullopt;
+      if (b_ == lo_ || b_ == hi_) break;
+      a_ = b_;
+      fa_ = fb_;
       step *= 2.0;
     }
-    if (!bracketed) {
-      return fail("no front contact angle satisfying (5.15) in (-pi/2, 0) rad (last phi_f = " +
-                      number_text(b, 10) + " rad)",
-                  fb);
-    }
-    const double far = dir > 0.0 ? std::max(a, b) : std::min(a, b);  // end in the search direction
-    const double bound = kPoleGrowth * std::max(std::abs(fa), std::abs(fb));
+    return fail("no front contact angle satisfying (5.15) in (-pi/2, 0) rad (last phi_f = " +
+                    number_text(b_, 10) + " rad)",
+                fb_);
+  }
+
+  /// Illinois false position on the bracket [a_, b_]. The search's result when it converged or
+  /// a solve failed; nullopt when the residual grew beyond the bracket ends (a pole of (5.12):
+  /// `pole` set) or the evaluations ran out.
+  std::optional<bool> false_position(double& slope, bool& pole) {
+    const double bound = kPoleGrowth * std::max(std::abs(fa_), std::abs(fb_));
     int side = 0;  // which end was retained last: -1 a, +1 b
-    bool pole = false;
-    while (evals < s.options.max_iterations) {
-      const double c = b - fb * (b - a) / (fb - fa);
+    while (evals_ < s_.options.max_iterations) {
+      const double c = b_ - fb_ * (b_ - a_) / (fb_ - fa_);
       double fc = 0.0;
       if (!eval(c, fc)) return finish(false, fc);
-      if (std::abs(fc) <= tol_m) {
-        if (fb != fa) slope = std::abs((fb - fa) / (b - a));
+      if (std::abs(fc) <= tol_m_) {
+        if (fb_ != fa_) slope = std::abs((fb_ - fa_) / (b_ - a_));
         return finish(true, fc);
       }
-      if (std::abs(fc) > bound || std::abs(b - a) <= 1e-13 * phi_r) {
+      if (std::abs(fc) > bound || std::abs(b_ - a_) <= 1e-13 * phi_r_) {
         pole = true;
-        break;
+        return std::nullopt;
       }
-      if ((fc > 0.0) == (fb > 0.0)) {
-        b = c;
-        fb = fc;
-        if (side == -1) fa *= 0.5;
+      if ((fc > 0.0) == (fb_ > 0.0)) {
+        b_ = c;
+        fb_ = fc;
+        if (side == -1) fa_ *= 0.5;
         side = -1;
       } else {
-        a = c;
-        fa = fc;
-        if (side == 1) fb *= 0.5;
+        a_ = c;
+        fa_ = fc;
+        if (side == 1) fb_ *= 0.5;
         side = 1;
       }
     }
-    if (!pole) break;
-    // Continue from the far end of the pole's bracket, in the same direction.
-    a = far;
-    if (!eval(a, fa)) return finish(false, fa);
-    if (a == lo_limit || a == hi_limit) {
-      return fail("only a singular point of (5.12), no root of (5.15), found near phi_f = " +
-                      number_text(a, 10) + " rad",
-                  fa);
-    }
-    step = 0.02 * phi_r;
+    return std::nullopt;
   }
-  return fail("false position for phi_f (5.15) did not converge", front_residual(s));
+
+  ContactSolution& s_;
+  const double phi_r_;
+  const double tol_m_;
+  const double lo_, hi_;  ///< the range of phi_f [rad]
+  int evals_ = 0;
+  double dir_ = 1.0;
+  double a_ = 0.0, fa_ = 0.0, b_ = 0.0, fb_ = 0.0;  ///< bracket ends and residuals
+};
+
+bool solve_front(ContactSolution& s, double phi_r, double& slope) {
+  return FrontSearch(s, phi_r).run(slope);
 }
 
 void check_tread(ContactSolution& s) {

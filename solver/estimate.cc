@@ -30,8 +30,10 @@ double fixed_wheel_frequency_hz(const TireParams& p, PressureTerm pressure, int 
   return std::sqrt(k / (p.rhoA * (1.0 + n2))) / (2.0 * std::numbers::pi);
 }
 
-EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredFrequency> measured,
-                                  const EstimateOptions& opt) {
+namespace {
+
+/// The measured orders: each n >= 0 once, frequencies positive, at least 3 distinct orders.
+void check_measured(std::span<const MeasuredFrequency> measured) {
   std::set<int> orders;
   for (const auto& m : measured) {
     if (m.n < 0) {
@@ -50,6 +52,34 @@ EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredF
     throw InputError("estimating EI, kw and kv needs the frequencies of at least 3 distinct "
                      "orders n; got " + std::to_string(orders.size()));
   }
+}
+
+/// A fit is a tire only with EI > 0, kw, kv >= 0, each inside its parameter range.
+void check_fit(const EstimateResult& r) {
+  if (!(r.EI > 0.0) || !(r.kw >= 0.0) || !(r.kv >= 0.0)) {
+    throw InputError(
+        "the measured frequencies give non-physical stiffnesses (EI = " + number_text(r.EI, 6) +
+        " N m^2, kw = " + number_text(r.kw, 6) + " N/m^2, kv = " + number_text(r.kv, 6) +
+        " N/m^2); check the orders n and the units (Hz)");
+  }
+  // A fit outside the parameters' own ranges is no tire either (e.g. EI = 1.5e17 N m^2 from
+  // frequencies that the ring model cannot produce): refuse it with the range.
+  for (const auto& [key, value] : {std::pair{"EI", r.EI}, {"kw", r.kw}, {"kv", r.kv}}) {
+    const ParamInfo& info = *find_param(key);
+    if (value > info.hi) {
+      throw InputError("the measured frequencies give " + std::string(key) + " = " +
+                       number_text(value, 6) + " " + info.unit +
+                       ", outside the parameter's range " + param_range_text(info) +
+                       ": they do not fit the ring model; check the orders n and the units (Hz)");
+    }
+  }
+}
+
+}  // namespace
+
+EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredFrequency> measured,
+                                  const EstimateOptions& opt) {
+  check_measured(measured);
 
   const Eigen::Index rows = static_cast<Eigen::Index>(measured.size());
   Eigen::MatrixXd A(rows, 3);
@@ -87,23 +117,7 @@ EstimateResult estimate_stiffness(const TireParams& p, std::span<const MeasuredF
   r.kw = x(1);
   r.kv = x(2);
   r.condition_number = cond;
-  if (!(r.EI > 0.0) || !(r.kw >= 0.0) || !(r.kv >= 0.0)) {
-    throw InputError(
-        "the measured frequencies give non-physical stiffnesses (EI = " + number_text(r.EI, 6) +
-        " N m^2, kw = " + number_text(r.kw, 6) + " N/m^2, kv = " + number_text(r.kv, 6) +
-        " N/m^2); check the orders n and the units (Hz)");
-  }
-  // A fit outside the parameters' own ranges is no tire either (e.g. EI = 1.5e17 N m^2 from
-  // frequencies that the ring model cannot produce): refuse it with the range.
-  for (const auto& [key, value] : {std::pair{"EI", r.EI}, {"kw", r.kw}, {"kv", r.kv}}) {
-    const ParamInfo& info = *find_param(key);
-    if (value > info.hi) {
-      throw InputError("the measured frequencies give " + std::string(key) + " = " +
-                       number_text(value, 6) + " " + info.unit +
-                       ", outside the parameter's range " + param_range_text(info) +
-                       ": they do not fit the ring model; check the orders n and the units (Hz)");
-    }
-  }
+  check_fit(r);
   TireParams fitted = p;
   fitted.EI = r.EI;
   fitted.kw = r.kw;
