@@ -39,6 +39,7 @@ FrfOptions frf_options(QuantityOptions& o) {
   f.damping = parse_damping_model(m.damping);
   f.modes = m.modes;
   f.tail = m.tail;
+  f.ring_damping_s = m.ring_damping_s;
   if (o.has("points")) {
     // points = "PHI,PHI0" [deg]: T(phi, phi0) of Eq. (6.11) instead of the contact point, as
     // `ringtire frf --points`; the T11 .. T55 names then apply.

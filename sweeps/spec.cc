@@ -275,8 +275,9 @@ void parse_base(const Reader& r, const toml::table& root, SweepSpec& spec) {
 void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
   const toml::table* model = r.table(root, "model", "");
   if (model == nullptr) return;
-  r.check_keys(*model, "[model]", {"ring", "wheel", "pressure", "frame", "Omega", "modes", "damping", "tail",
-                               "modes_tolerance"});
+  r.check_keys(*model, "[model]",
+               {"ring", "wheel", "pressure", "frame", "Omega", "modes", "damping", "tail",
+                "modes_tolerance", "ring_damping"});
   auto parse_enum = [&](const char* key, auto parse, auto& field) {
     if (const auto s = r.string(*model, key, "model")) {
       try {
@@ -310,6 +311,13 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
                                                  " is out of range: allowed (0, 0.1]");
     }
     spec.model.modes_tolerance = *tol;
+  }
+  if (const auto beta = r.number(*model, "ring_damping", "model", "s (allowed [0, 1] s)")) {
+    if (!(*beta >= 0.0) || *beta > 1.0) {
+      r.fail(*model->get("ring_damping"),
+             "model.ring_damping = " + number_text(*beta) + " s is out of range: allowed [0, 1] s");
+    }
+    spec.model.ring_damping_s = *beta;
   }
   if (const toml::node* t = model->get("tail")) {
     if (!t->is_boolean()) r.fail(*t, "model.tail must be true or false");
@@ -657,6 +665,7 @@ std::string to_toml(const SweepSpec& spec) {
      << "\nmodes = " << m.modes << "\ndamping = " << toml_string(m.damping)
      << "\ntail = " << (m.tail ? "true" : "false") << "\n";
   if (m.modes_tolerance > 0.0) os << "modes_tolerance = " << toml_float(m.modes_tolerance) << "\n";
+  if (m.ring_damping_s > 0.0) os << "ring_damping = " << toml_float(m.ring_damping_s) << "\n";
   os << "\n[design]\ntype = " << toml_string(to_string(spec.design)) << "\n";
   if (spec.design == DesignType::latin_hypercube) {
     os << "samples = " << spec.samples << "\nseed = " << spec.seed << "\n";

@@ -32,6 +32,7 @@ void expect_same_spec(const SweepSpec& a, const SweepSpec& b) {
   EXPECT_EQ(a.model.damping, b.model.damping);
   EXPECT_EQ(a.model.tail, b.model.tail);
   EXPECT_TRUE(same_bits(a.model.modes_tolerance, b.model.modes_tolerance));
+  EXPECT_TRUE(same_bits(a.model.ring_damping_s, b.model.ring_damping_s));
   EXPECT_EQ(a.design, b.design);
   EXPECT_EQ(a.samples, b.samples);
   EXPECT_EQ(a.seed, b.seed);
@@ -94,6 +95,7 @@ TEST(SweepSpecToml, EveryAxisKindDesignAndUnitReadsBack) {
       // factorial: list, lin, log and a coupled axis; Hz grid from a log range; named quantity
       "[base]\npreset = \"pirelli-light\"\nset = { kw = 8.1e5, lambda = 0.031 }\n"
       "[model]\nring = \"extensible\"\nOmega = 33.3\nmodes = 57\ntail = false\n"
+      "damping = \"local\"\nring_damping = 1.3e-4\n"
       "[design]\nchunk_points = 3\n"
       "[[axis]]\nparam = \"EA\"\nlog = { from = 1e4, to = 1e8, count = 7 }\n"
       "[[axis]]\nparam = \"kw\"\nlin = { from = 2e5, to = 2e6, count = 3 }\n"

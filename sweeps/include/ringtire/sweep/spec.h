@@ -77,6 +77,9 @@ struct ModelSpec {
   /// transfer functions: when > 0, N is chosen per point (doubling from 8) until the functions
   /// change by at most this fraction of their maximum over the grid (overrides modes) [-]
   double modes_tolerance = 0.0;
+  /// transfer functions, damping = "local": Kelvin-Voigt time constant beta of the ring's
+  /// bending and extension (FrfOptions::ring_damping_s) [s]
+  double ring_damping_s = 0.0;
 };
 
 struct SweepSpec {
