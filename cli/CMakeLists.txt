@@ -3,7 +3,7 @@
 # The value parsers (parsers.cc) are a library of their own: the fuzz harnesses link them.
 add_library(ringtire_cli_parsers STATIC parsers.cc)
 target_include_directories(ringtire_cli_parsers PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ringtire_cli_parsers PUBLIC ringtire_solver)
+target_link_libraries(ringtire_cli_parsers PUBLIC ringtire_solver ringtire_sweeps)
 
 add_executable(ringtire
   main.cc

@@ -21,6 +21,8 @@
 #include <ringtire/frf_functions.h>
 #include <ringtire/direct.h>
 #include <ringtire/transfer.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::cli {
 namespace {
@@ -317,6 +319,63 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   return 0;
 }
 
+/// The modal transfer functions of one tire as a one-point spec of the sweep engine (the same
+/// evaluation as a `ringtire sweep` frf quantity): base point, model and grid of the command.
+sweeps::SweepResult modal_sweep(const CommonOptions& common, const FrfOptions& opt,
+                                const Grid& grid, const std::string& freq_unit,
+                                const std::vector<const FunctionInfo*>& fns, Quantity quantity,
+                                bool points) {
+  sweeps::SweepSpec spec;
+  spec.source_name = "ringtire frf";
+  spec.preset_name = common.preset_name;
+  spec.params_file = common.params_file;
+  spec.base = common.params;
+  spec.model.ring = opt.ring;
+  spec.model.pressure = opt.pressure;
+  spec.model.damping = to_string(opt.damping);
+  spec.model.ring_damping_s = opt.ring_damping_s;
+  spec.model.modes = opt.modes;  // --tol: the N that choose_modes picked for this grid
+  spec.model.tail = opt.tail;
+  spec.model.Omega_rad_s = opt.Omega_rad_s;
+  spec.frequency_unit = freq_unit == "hz" ? "Hz" : "rad/s";
+  spec.frequencies_rad_s = grid.omega_rad_s;
+  std::vector<std::string> names;
+  for (const auto* f : fns) names.emplace_back(f->name);
+  std::vector<std::pair<std::string, sweeps::OptionValue>> options = {
+      {"functions", names}, {"motion", to_string(quantity)}};
+  if (points) {
+    options.emplace_back("points", std::vector<double>{opt.phi_rad * 180.0 / std::numbers::pi,
+                                                       opt.phi0_rad * 180.0 / std::numbers::pi});
+  }
+  sweeps::add_quantity(spec, "frf", "", options);
+  sweeps::finish_sweep_spec(spec);
+  return sweeps::run_in_memory(spec, 1);
+}
+
+/// The rows f_hz, omega_rad_s (as the grid gives them), then re, im per function, from the
+/// one-point result on that grid; returns the
+/// number of singular grid points (a value that is not finite: an undamped pole on the grid).
+std::size_t table_from_sweep(const sweeps::SweepResult& result, const Grid& grid,
+                             const std::vector<FnMeta>& metas, ResultTable& table) {
+  std::vector<const sweeps::ResultDataset*> sets;
+  for (const auto& m : metas) sets.push_back(&result.dataset(m.name));
+  std::size_t singular = 0;
+  for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
+    std::vector<Cell> row{grid.f_hz[k], grid.omega_rad_s[k]};
+    bool finite = true;
+    for (const auto* d : sets) {
+      const double re = d->re(0, k);
+      const double im = d->im(0, k);
+      finite = finite && std::isfinite(re) && std::isfinite(im);
+      row.emplace_back(re);
+      row.emplace_back(im);
+    }
+    if (!finite) ++singular;
+    table.add_row(std::move(row));
+  }
+  return singular;
+}
+
 int run_frf(const std::vector<std::string>& args) {
   po::options_description desc("frf options");
   add_common_options(desc);
@@ -429,24 +488,13 @@ int run_frf(const std::vector<std::string>& args) {
     if (vm.count("modes")) opt.modes = vm["modes"].as<int>();
     truncation = "fixed";
   }
-  const FrfModel model(common.params, opt);
-  FrfWorkspace ws(model);
-
+  opt.validate();
+  const sweeps::SweepResult result = modal_sweep(
+      common, opt, grid, vm["freq-unit"].as<std::string>(), fns, quantity, vm.count("points") != 0);
   std::vector<FnMeta> metas;
-  for (const auto* f : fns) metas.push_back({f->name, function_unit(*f, quantity), f->meaning});
+  for (const auto* f : fns) metas.push_back({f->name, result.dataset(f->name).unit, f->meaning});
   ResultTable table = frf_table_header(metas);
-  std::vector<cdouble> values(fns.size());
-  std::size_t singular = 0;
-  for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
-    const bool ok = evaluate_named(model, ws, grid.omega_rad_s[k], fns, quantity, values);
-    if (!ok) ++singular;
-    std::vector<Cell> row{grid.f_hz[k], grid.omega_rad_s[k]};
-    for (const auto& v : values) {
-      row.emplace_back(v.real());
-      row.emplace_back(v.imag());
-    }
-    table.add_row(std::move(row));
-  }
+  const std::size_t singular = table_from_sweep(result, grid, metas, table);
 
   const std::vector<std::pair<std::string, std::string>> settings{
       {"speed_rad_s", text(opt.Omega_rad_s)},

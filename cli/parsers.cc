@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <ringtire/params.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::cli {
 namespace {
@@ -92,9 +93,9 @@ FrequencyGrid parse_frequency_grid(const std::string& spec, const std::string& u
                      " differ: give COUNT >= 2 for a range, or START = STOP for one frequency");
   }
   FrequencyGrid g;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double t = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
-    const double v = spacing == "log" ? lo * std::pow(hi / lo, t) : lo + (hi - lo) * t;
+  // the grid of a sweep file's lin/log range: the end points exactly as typed
+  for (const double v : sweeps::range_values(
+           spacing == "log" ? sweeps::AxisKind::log : sweeps::AxisKind::lin, lo, hi, count)) {
     g.f_hz.push_back(hz ? v : v / kTwoPi);
     g.omega_rad_s.push_back(hz ? kTwoPi * v : v);
   }
