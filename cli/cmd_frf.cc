@@ -106,29 +106,17 @@ ResultTable frf_table_header(const std::vector<FnMeta>& metas) {
 
 // ---- the direct solver (solver/include/ringtire/direct.h): an independent check of the modal sums -----------------
 
-/// The finite-patch functions per unit road displacement W (down), docs/direct-solver.md.
-struct PatchFn {
-  const char* name;
-  const char* unit;
-  const char* meaning;
-  bool output_motion;
-};
-constexpr PatchFn kPatchFunctions[] = {
-    {"patch_Z", "m/m", "free axle: Z / W_road", true},
-    {"patch_X", "m/m", "free axle: X / W_road", true},
-    {"patch_Theta", "rad/m", "free axle: Theta_r / W_road", true},
-    {"patch_Fz", "N/m", "fixed axle: F_z / W_road", false},
-    {"patch_Fx", "N/m", "fixed axle: F_x / W_road", false},
-    {"patch_Theta_fixed", "rad/m", "fixed axle: Theta_r / W_road", true},
-};
+/// `ringtire frf` spells the finite-patch functions (solver/include/ringtire/direct.h)
+/// patch_NAME, the free axle's Theta_r as patch_Theta.
+std::string cli_patch_name(const PatchFnInfo& f) {
+  return f.fn == PatchFn::Theta_r ? std::string("patch_Theta") : "patch_" + std::string(f.name);
+}
 
-std::complex<double> patch_value(const PatchPoint& pt, std::string_view name) {
-  if (name == "patch_Z") return pt.Z;
-  if (name == "patch_X") return pt.X;
-  if (name == "patch_Theta") return pt.Theta_r;
-  if (name == "patch_Fz") return pt.Fz;
-  if (name == "patch_Fx") return pt.Fx;
-  return pt.Theta_fixed;
+const PatchFnInfo* find_cli_patch_function(const std::string& name) {
+  for (const auto& f : patch_functions()) {
+    if (cli_patch_name(f) == name) return &f;
+  }
+  return nullptr;
 }
 
 int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& grid,
@@ -207,7 +195,7 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   if (vm.count("functions")) {
     names = split_names(vm["functions"].as<std::string>());
   } else if (patch) {
-    for (const auto& f : kPatchFunctions) names.emplace_back(f.name);
+    for (const auto& f : patch_functions()) names.push_back(cli_patch_name(f));
   } else {
     for (const auto& f : function_table()) {
       if (f.kind == FunctionKind::free_h) names.emplace_back(f.name);
@@ -215,22 +203,19 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   }
   std::vector<FnMeta> metas;
   std::vector<const FunctionInfo*> point_fns;
-  std::vector<const PatchFn*> patch_fns;
+  std::vector<const PatchFnInfo*> patch_fns;
   for (const auto& name : names) {
     if (patch) {
-      const PatchFn* found = nullptr;
-      for (const auto& f : kPatchFunctions) found = name == f.name ? &f : found;
+      const PatchFnInfo* found = find_cli_patch_function(name);
       if (found == nullptr) {
         std::string valid;
-        for (const auto& f : kPatchFunctions) valid += (valid.empty() ? "" : ", ") + std::string(f.name);
+        for (const auto& f : patch_functions()) {
+          valid += (valid.empty() ? "" : ", ") + cli_patch_name(f);
+        }
         throw InputError("function '" + name + "' is not a finite-patch function; valid: " + valid);
       }
       patch_fns.push_back(found);
-      std::string unit = found->unit;
-      if (quantity != Quantity::receptance && !found->output_motion) {
-        unit = quantity == Quantity::mobility ? "N s/m" : "N s^2/m";
-      }
-      metas.push_back({found->name, unit, found->meaning});
+      metas.push_back({name, patch_function_unit(*found, quantity), found->meaning});
     } else {
       const FunctionInfo* f = find_function(name);
       const auto valid = direct_function_names();
@@ -258,11 +243,7 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
       std::vector<Cell> row{grid.f_hz[k], w};
       bool finite_point = true;
       for (const auto* f : patch_fns) {
-        std::complex<double> v = patch_value(pt, f->name);
-        if (!f->output_motion && quantity != Quantity::receptance) {
-          const std::complex<double> jw{0.0, w};
-          v /= quantity == Quantity::mobility ? jw : jw * jw;  // force per road velocity/accel.
-        }
+        const std::complex<double> v = patch_value(pt, *f, quantity);
         finite_point = finite_point && std::isfinite(v.real()) && std::isfinite(v.imag());
         row.emplace_back(v.real());
         row.emplace_back(v.imag());

@@ -619,4 +619,60 @@ PatchPoint evaluate_patch(PatchWorkspace& ws, double omega_rad_s) {
   return pt;
 }
 
+namespace {
+
+constexpr PatchFnInfo kPatchFns[] = {
+    {PatchFn::Z, "Z", "m/m", "free axle: Z / W_road", true, false},
+    {PatchFn::X, "X", "m/m", "free axle: X / W_road", true, false},
+    {PatchFn::Theta_r, "Theta_r", "rad/m", "free axle: Theta_r / W_road", true, false},
+    {PatchFn::Fz, "Fz", "N/m", "fixed axle: Fz / W_road", false, true},
+    {PatchFn::Fx, "Fx", "N/m", "fixed axle: Fx / W_road", false, true},
+    {PatchFn::Theta_fixed, "Theta_fixed", "rad/m", "fixed axle: Theta_r / W_road", false, false},
+};
+
+}  // namespace
+
+std::span<const PatchFnInfo> patch_functions() { return kPatchFns; }
+
+const PatchFnInfo* find_patch_function(std::string_view name) {
+  for (const auto& f : kPatchFns) {
+    if (name == f.name) return &f;
+  }
+  return nullptr;
+}
+
+std::complex<double> patch_value(const PatchPoint& p, const PatchFnInfo& f, Quantity quantity) {
+  std::complex<double> v{NAN, NAN};
+  switch (f.fn) {
+    case PatchFn::Z:
+      v = p.Z;
+      break;
+    case PatchFn::X:
+      v = p.X;
+      break;
+    case PatchFn::Theta_r:
+      v = p.Theta_r;
+      break;
+    case PatchFn::Fz:
+      v = p.Fz;
+      break;
+    case PatchFn::Fx:
+      v = p.Fx;
+      break;
+    case PatchFn::Theta_fixed:
+      v = p.Theta_fixed;
+      break;
+  }
+  if (f.force && quantity != Quantity::receptance) {
+    const std::complex<double> jw{0.0, p.omega_rad_s};
+    v /= quantity == Quantity::mobility ? jw : jw * jw;  // force per road velocity/acceleration
+  }
+  return v;
+}
+
+std::string patch_function_unit(const PatchFnInfo& f, Quantity quantity) {
+  if (!f.force || quantity == Quantity::receptance) return f.unit;
+  return quantity == Quantity::mobility ? "N s/m" : "N s^2/m";
+}
+
 }  // namespace ringtire

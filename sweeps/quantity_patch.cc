@@ -29,36 +29,6 @@ constexpr double kDeg = kPi / 180.0;  // radians per degree
 /// Frequencies of one work item: each costs two sparse factorizations (free and fixed axle).
 constexpr std::size_t kPatchFrequencyBlock = 8;
 
-/// The functions of PatchPoint, in its order.
-enum class PatchFn { Z, X, Theta_r, Fz, Fx, Theta_fixed };
-struct PatchFnInfo {
-  PatchFn fn;
-  const char* name;
-  const char* unit;
-  const char* meaning;
-  bool free_axle;  ///< from the free-axle system (else the fixed-axle one)
-};
-constexpr PatchFnInfo kPatchFns[] = {
-    {PatchFn::Z, "Z", "m/m", "free axle: Z / W_road", true},
-    {PatchFn::X, "X", "m/m", "free axle: X / W_road", true},
-    {PatchFn::Theta_r, "Theta_r", "rad/m", "free axle: Theta_r / W_road", true},
-    {PatchFn::Fz, "Fz", "N/m", "fixed axle: Fz / W_road", false},
-    {PatchFn::Fx, "Fx", "N/m", "fixed axle: Fx / W_road", false},
-    {PatchFn::Theta_fixed, "Theta_fixed", "rad/m", "fixed axle: Theta_r / W_road", false},
-};
-
-std::complex<double> patch_value(const PatchPoint& p, PatchFn fn) {
-  switch (fn) {
-    case PatchFn::Z: return p.Z;
-    case PatchFn::X: return p.X;
-    case PatchFn::Theta_r: return p.Theta_r;
-    case PatchFn::Fz: return p.Fz;
-    case PatchFn::Fx: return p.Fx;
-    case PatchFn::Theta_fixed: return p.Theta_fixed;
-  }
-  return {NAN, NAN};
-}
-
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;
@@ -193,7 +163,7 @@ class PatchQuantity final : public Quantity {
            (!need_fixed_ || p.fixed_axle_status.ok());
       for (std::size_t k = 0; k < nf; ++k) {
         if (e + k < begin || e + k >= end) continue;
-        const std::complex<double> v = patch_value(p, fns_[k]->fn);
+        const std::complex<double> v = patch_value(p, *fns_[k], ringtire::Quantity::receptance);
         const std::size_t at = 2 * (e + k - begin);
         out[at] = v.real();
         out[at + 1] = v.imag();
@@ -213,7 +183,7 @@ class PatchQuantity final : public Quantity {
 
 std::string valid_names() {
   std::string list;
-  for (const auto& f : kPatchFns) list += (list.empty() ? "" : ", ") + std::string(f.name);
+  for (const auto& f : patch_functions()) list += (list.empty() ? "" : ", ") + std::string(f.name);
   return list;
 }
 
@@ -265,15 +235,14 @@ std::unique_ptr<Quantity> build_frf_patch(QuantityOptions& o) {
   if (o.has("function") || o.has("functions")) {
     const std::string key = o.has("function") ? "function" : "functions";
     for (const auto& n : split(o.text(key, ""))) {
-      const PatchFnInfo* found = nullptr;
-      for (const auto& f : kPatchFns) found = n == f.name ? &f : found;
+      const PatchFnInfo* found = find_patch_function(n);
       if (!found) {
         o.fail("function '" + n + "' is not a finite-patch function; valid: " + valid_names());
       }
       fns.push_back(found);
     }
   } else {
-    for (const auto& f : kPatchFns) fns.push_back(&f);
+    for (const auto& f : patch_functions()) fns.push_back(&f);
   }
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
   return std::make_unique<PatchQuantity>(d, r, std::move(fns), o.spec().frequencies_rad_s, prefix,

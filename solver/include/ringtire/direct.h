@@ -26,12 +26,14 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <ringtire/detail/sparse_lu.h>
 #include <ringtire/params.h>
+#include <ringtire/transfer.h>
 
 namespace ringtire {
 
@@ -245,5 +247,26 @@ class PatchWorkspace {
 /// holds the wheel; with a free tangential tread the wheel rotation stays a rigid-body mode and the
 /// free-axle system is singular at omega = 0).
 PatchPoint evaluate_patch(PatchWorkspace& ws, double omega_rad_s);
+
+/// The functions of PatchPoint, in its order.
+enum class PatchFn { Z, X, Theta_r, Fz, Fx, Theta_fixed };
+struct PatchFnInfo {
+  PatchFn fn;
+  const char* name;  ///< "Z", ... (`ringtire frf` spells them patch_Z, ...)
+  const char* unit;  ///< per unit road displacement, receptance
+  const char* meaning;
+  bool free_axle;  ///< from the free-axle system (else the fixed-axle one)
+  bool force;      ///< a force per road displacement (else a motion per road motion)
+};
+/// Every finite-patch function, in PatchPoint order (docs/direct-solver.md).
+std::span<const PatchFnInfo> patch_functions();
+/// The function of that name, or nullptr.
+const PatchFnInfo* find_patch_function(std::string_view name);
+/// The value of one function at a frequency, for a quantity: a motion per road motion is the same
+/// ratio for any derivative; a force per road displacement becomes per road velocity (/ j omega)
+/// or per road acceleration (/ -omega^2).
+std::complex<double> patch_value(const PatchPoint& p, const PatchFnInfo& f, Quantity quantity);
+/// Its unit for a quantity ("N/m" -> "N s/m" for mobility, "N s^2/m" for accelerance).
+std::string patch_function_unit(const PatchFnInfo& f, Quantity quantity);
 
 }  // namespace ringtire
