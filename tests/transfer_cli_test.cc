@@ -8,6 +8,8 @@
 
 #include <ringtire/frf_functions.h>
 #include <ringtire/transfer.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/spec.h>
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -41,6 +43,37 @@ TEST(FrfCommand, CsvHasTheContractColumnsAndTheLibraryValues) {
     EXPECT_NEAR(csv.num(k, "H22_re"), v[0].real(), kTolPrinted * std::abs(v[0]));
     EXPECT_NEAR(csv.num(k, "H22_im"), v[0].imag(), kTolPrinted * std::abs(v[0]));
     EXPECT_NEAR(csv.num(k, "Hg1_re"), v[1].real(), kTolPrinted * std::abs(v[1]));
+  }
+}
+
+TEST(FrfCommand, GivesBitForBitTheNumbersOfTheSameSweepFile) {
+  // The command and a sweep file of the same tire, model and grid (a Hz lin range, the local
+  // damping model with ring damping, the general points, mobility): the same doubles, since the
+  // command runs that spec through the engine. JSON prints round-trip doubles.
+  const auto r = test::run_cli(
+      "frf --ring extensible --damping-model local --ring-damping 2e-4 --speed 30 "
+      "--set kw=9e5 --freq 5:300:40:lin --points 20,-70 --functions T22,T21 "
+      "--quantity mobility --modes 60 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const sweeps::SweepSpec spec = sweeps::parse_sweep_spec(
+      "[base.set]\nkw = 9e5\n"
+      "[model]\nring = \"extensible\"\ndamping = \"local\"\nring_damping = 2e-4\n"
+      "Omega = 30.0\nmodes = 60\n"
+      "[frequency]\nunit = \"Hz\"\nlin = { from = 5, to = 300, count = 40 }\n"
+      "[[quantity]]\nkind = \"frf\"\nfunctions = [\"T22\", \"T21\"]\npoints = \"20,-70\"\n"
+      "motion = \"mobility\"\n",
+      "same.toml");
+  const sweeps::SweepResult s = sweeps::run_in_memory(spec, 2);
+  ASSERT_EQ(j["rows"].size(), 40u);
+  for (std::size_t k = 0; k < 40; ++k) {
+    const auto& row = j["rows"][k];
+    EXPECT_EQ(row["omega_rad_s"].get<double>(), s.frequencies_rad_s[k]) << k;
+    for (const char* fn : {"T22", "T21"}) {
+      const auto& d = s.dataset(fn);
+      EXPECT_EQ(row[std::string(fn) + "_re"].get<double>(), d.re(0, k)) << fn << " " << k;
+      EXPECT_EQ(row[std::string(fn) + "_im"].get<double>(), d.im(0, k)) << fn << " " << k;
+    }
   }
 }
 
