@@ -334,8 +334,8 @@ sweeps::SweepResult modal_sweep(const CommonOptions& common, const FrfOptions& o
 }
 
 /// The rows f_hz, omega_rad_s (as the grid gives them), then re, im per function, from the
-/// one-point result on that grid; returns the
-/// number of singular grid points (a value that is not finite: an undamped pole on the grid).
+/// one-point result on that grid. Returns the number of singular grid points (a value that is
+/// not finite: an undamped pole on the grid).
 std::size_t table_from_sweep(const sweeps::SweepResult& result, const Grid& grid,
                              const std::vector<FnMeta>& metas, ResultTable& table) {
   std::vector<const sweeps::ResultDataset*> sets;

@@ -27,8 +27,8 @@ std::vector<std::pair<std::string, std::string>> contact_settings(const std::str
           {"conditions", extra}};
 }
 
-/// A contact sweep of the figures: base `preset`, fixed wheel centre (the model's default
-/// follower pressure), speed Omega unless an axis sets it.
+/// A contact sweep of the figures: base `preset`, follower pressure term, speed Omega unless an
+/// axis sets it (the contact quantities hold the wheel centre fixed, Section 5.2).
 sweeps::SweepSpec contact_sweep(const std::string& title, const std::string& preset,
                                 double Omega_rad_s) {
   ParamSource base;

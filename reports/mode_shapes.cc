@@ -7,10 +7,6 @@
 #include <ringtire/sweep/spec.h>
 
 namespace ringtire::report {
-namespace {
-
-}  // namespace
-
 std::optional<NaturalFrequency> find_root(const TireParams& p, const ModeOptions& opt, int n,
                                           double Omega_rad_s, FrequencySet set, Branch branch) {
   for (const auto& r : natural_frequencies(p, opt, n, Omega_rad_s)) {

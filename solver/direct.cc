@@ -622,12 +622,14 @@ PatchPoint evaluate_patch(PatchWorkspace& ws, double omega_rad_s) {
 namespace {
 
 constexpr PatchFnInfo kPatchFns[] = {
-    {PatchFn::Z, "Z", "m/m", "free axle: Z / W_road", true, false},
-    {PatchFn::X, "X", "m/m", "free axle: X / W_road", true, false},
-    {PatchFn::Theta_r, "Theta_r", "rad/m", "free axle: Theta_r / W_road", true, false},
-    {PatchFn::Fz, "Fz", "N/m", "fixed axle: Fz / W_road", false, true},
-    {PatchFn::Fx, "Fx", "N/m", "fixed axle: Fx / W_road", false, true},
-    {PatchFn::Theta_fixed, "Theta_fixed", "rad/m", "fixed axle: Theta_r / W_road", false, false},
+    {PatchFn::Z, "Z", "m/m", "free axle: Z / W_road", true, false, &PatchPoint::Z},
+    {PatchFn::X, "X", "m/m", "free axle: X / W_road", true, false, &PatchPoint::X},
+    {PatchFn::Theta_r, "Theta_r", "rad/m", "free axle: Theta_r / W_road", true, false,
+     &PatchPoint::Theta_r},
+    {PatchFn::Fz, "Fz", "N/m", "fixed axle: Fz / W_road", false, true, &PatchPoint::Fz},
+    {PatchFn::Fx, "Fx", "N/m", "fixed axle: Fx / W_road", false, true, &PatchPoint::Fx},
+    {PatchFn::Theta_fixed, "Theta_fixed", "rad/m", "fixed axle: Theta_r / W_road", false, false,
+     &PatchPoint::Theta_fixed},
 };
 
 }  // namespace
@@ -642,27 +644,7 @@ const PatchFnInfo* find_patch_function(std::string_view name) {
 }
 
 std::complex<double> patch_value(const PatchPoint& p, const PatchFnInfo& f, Quantity quantity) {
-  std::complex<double> v{NAN, NAN};
-  switch (f.fn) {
-    case PatchFn::Z:
-      v = p.Z;
-      break;
-    case PatchFn::X:
-      v = p.X;
-      break;
-    case PatchFn::Theta_r:
-      v = p.Theta_r;
-      break;
-    case PatchFn::Fz:
-      v = p.Fz;
-      break;
-    case PatchFn::Fx:
-      v = p.Fx;
-      break;
-    case PatchFn::Theta_fixed:
-      v = p.Theta_fixed;
-      break;
-  }
+  std::complex<double> v = p.*f.value;
   if (f.force && quantity != Quantity::receptance) {
     const std::complex<double> jw{0.0, p.omega_rad_s};
     v /= quantity == Quantity::mobility ? jw : jw * jw;  // force per road velocity/acceleration

@@ -613,7 +613,8 @@ std::string option_element(const std::string& e) {
   if (!e.empty() && e.find_first_not_of("-0123456789") == std::string::npos) {
     char* end = nullptr;
     const long long i = std::strtoll(e.c_str(), &end, 10);
-    if (*end == '\0' && std::to_string(i) == e) return e;
+    constexpr long long kExact = 1LL << 53;  // the parser refuses larger integers
+    if (*end == '\0' && std::to_string(i) == e && i <= kExact && i >= -kExact) return e;
   }
   if (!e.empty() && e.find_first_not_of("-+.0123456789e") == std::string::npos) {
     char* end = nullptr;
@@ -692,12 +693,17 @@ std::string to_toml(const SweepSpec& spec) {
     }
   }
   if (!spec.frequencies_rad_s.empty()) {
-    const double scale = spec.frequency_unit == "Hz" ? 2.0 * std::numbers::pi : 1.0;
+    // In the spec's unit where every w / scale reads back as w (the parser multiplies by
+    // scale), else in rad/s, so that the grid always reads back bit for bit.
+    std::string unit = spec.frequency_unit;
+    const double scale = unit == "Hz" ? 2.0 * std::numbers::pi : 1.0;
     std::vector<double> v;
-    // w / scale reads back as w (the parser multiplies by scale): the round-trip test checks it
     for (double w : spec.frequencies_rad_s) v.push_back(w / scale);
-    os << "\n[frequency]\nunit = " << toml_string(spec.frequency_unit)
-       << "\nvalues = " << toml_list(v) << "\n";
+    for (std::size_t i = 0; i < v.size() && unit != "rad/s"; ++i) {
+      if (v[i] * scale != spec.frequencies_rad_s[i]) unit = "rad/s";
+    }
+    if (unit == "rad/s") v = spec.frequencies_rad_s;
+    os << "\n[frequency]\nunit = " << toml_string(unit) << "\nvalues = " << toml_list(v) << "\n";
   }
   for (const QuantitySpec& q : spec.quantities) {
     os << "\n[[quantity]]\nkind = " << toml_string(q.kind) << "\n";

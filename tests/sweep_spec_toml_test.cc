@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -165,6 +166,36 @@ TEST(SweepSpecToml, QuantityOptionsAreWrittenAsTheirTomlValues) {
   EXPECT_THAT(t, ::testing::HasSubstr("\nfunctions = [\"Fz\", \"Z\"]\n"));
   EXPECT_THAT(t, ::testing::HasSubstr("\nd0 = [0.0025, 0.02]\n"));
   expect_same_spec(a, parse_sweep_spec(t, "b.toml"));
+}
+
+TEST(SweepSpecToml, AHzGridThatHzCannotHoldExactlyIsWrittenInRadPerSecond) {
+  // A grid built in rad/s but labelled Hz: where some w / 2 pi does not read back as w, the file
+  // gives the grid in rad/s, so that it still reads back bit for bit.
+  SweepSpec a = parse_sweep_spec("[[quantity]]\nkind = \"frf\"\nfunction = \"H22\"\n", "grid.toml");
+  a.frequency_unit = "Hz";
+  int inexact = 0;
+  for (int k = 1; k <= 200; ++k) {
+    const double w = 0.37 * k;  // [rad/s]
+    a.frequencies_rad_s.push_back(w);
+    inexact += (w / (2.0 * std::numbers::pi)) * (2.0 * std::numbers::pi) != w ? 1 : 0;
+  }
+  ASSERT_GT(inexact, 0);  // the case this test is about
+  const std::string t = to_toml(a);
+  EXPECT_THAT(t, ::testing::HasSubstr("unit = \"rad/s\""));
+  const SweepSpec b = parse_sweep_spec(t, "b.toml");
+  ASSERT_EQ(b.frequencies_rad_s.size(), a.frequencies_rad_s.size());
+  for (std::size_t i = 0; i < a.frequencies_rad_s.size(); ++i) {
+    EXPECT_TRUE(same_bits(a.frequencies_rad_s[i], b.frequencies_rad_s[i])) << i;
+  }
+}
+
+TEST(SweepSpecToml, AnIntegerOptionBeyondTwoToThe53IsWrittenAsText) {
+  // The parser refuses TOML integers beyond 2^53; such option text stays a string.
+  SweepSpec a = parse_sweep_spec("[[quantity]]\nkind = \"natural_frequencies\"\n", "big.toml");
+  a.quantities.front().options["n"] = "9007199254740993";
+  const std::string t = to_toml(a);
+  EXPECT_THAT(t, ::testing::HasSubstr("n = \"9007199254740993\""));
+  EXPECT_EQ(parse_sweep_spec(t, "b.toml").quantities.front().options.at("n"), "9007199254740993");
 }
 
 TEST(SweepSpecBuild, ASpecBuiltInCodeIsTheSpecOfItsFile) {

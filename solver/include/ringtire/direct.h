@@ -257,6 +257,7 @@ struct PatchFnInfo {
   const char* meaning;
   bool free_axle;  ///< from the free-axle system (else the fixed-axle one)
   bool force;      ///< a force per road displacement (else a motion per road motion)
+  std::complex<double> PatchPoint::*value;  ///< its member of PatchPoint
 };
 /// Every finite-patch function, in PatchPoint order (docs/direct-solver.md).
 std::span<const PatchFnInfo> patch_functions();
