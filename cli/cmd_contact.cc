@@ -18,11 +18,7 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string fmt(double v) { return output::number_text(v, 6); }
 
 struct Quantity {
   std::string key;   ///< CSV/JSON name with its unit
@@ -155,7 +151,7 @@ int run_contact(const std::vector<std::string>& args) {
         fmt(common.params.lambda) + ", k2 = " + fmt(common.params.k2) + " N/m^2, tau = " +
         fmt(common.params.tau) + " m, N = " + std::to_string(opt.n_modes) +
         (s.tread.ok ? "" : "  [constraint (5.14) violated, see warnings]");
-    write_text_table(os, t, title);
+    output::write_text(os, t, title);
   }
   out.commit();
   return 0;

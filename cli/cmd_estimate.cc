@@ -30,11 +30,7 @@ std::string trim(std::string s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-std::string fmt(double v, const char* spec) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, spec, v);
-  return buf;
-}
+std::string fmt(double v, int digits) { return output::number_text(v, digits); }
 
 int run_estimate(const std::vector<std::string>& args) {
   po::options_description desc("ringtire estimate options");
@@ -78,7 +74,7 @@ int run_estimate(const std::vector<std::string>& args) {
   opt.pressure = read_pressure_term(vm);
   opt.max_condition = vm["max-condition"].as<double>();
   if (!(opt.max_condition >= 1.0)) {
-    throw InputError("--max-condition must be >= 1 (got " + fmt(opt.max_condition, "%g") + ")");
+    throw InputError("--max-condition must be >= 1 (got " + fmt(opt.max_condition, 6) + ")");
   }
   const EstimateResult r = estimate_stiffness(common.params, fit, opt);
 
@@ -96,11 +92,10 @@ int run_estimate(const std::vector<std::string>& args) {
   }
   const std::vector<std::pair<std::string, std::string>> settings = {
       {"pressure_term", to_string(opt.pressure)}, {"fitted_modes", std::to_string(fit.size())}};
-  const std::string fit_line = "EI = " + fmt(r.EI, "%.6g") + " N m^2, kw = " + fmt(r.kw, "%.6g") +
-                               " N/m^2, kv = " + fmt(r.kv, "%.6g") +
-                               " N/m^2, condition number " + fmt(r.condition_number, "%.3g") +
-                               ", rms residual " + fmt(100.0 * r.rms_relative_residual, "%.3g") +
-                               " %";
+  const std::string fit_line = "EI = " + fmt(r.EI, 6) + " N m^2, kw = " + fmt(r.kw, 6) +
+                               " N/m^2, kv = " + fmt(r.kv, 6) + " N/m^2, condition number " +
+                               fmt(r.condition_number, 3) + ", rms residual " +
+                               fmt(100.0 * r.rms_relative_residual, 3) + " %";
   OutputFile out(common.output);
   nlohmann::json prov = provenance_json(common, settings);
   switch (common.format) {
@@ -108,13 +103,14 @@ int run_estimate(const std::vector<std::string>& args) {
       out.stream() << "Stiffnesses from " << fit.size()
                    << " fixed-wheel natural frequencies, Eq. (8.3), pressure term "
                    << to_string(opt.pressure) << "; tire " << common.preset_name << "\n"
-                   << "  EI = " << fmt(r.EI, "%.4g") << " N m^2\n"
-                   << "  kw = " << fmt(r.kw, "%.4g") << " N/m^2\n"
-                   << "  kv = " << fmt(r.kv, "%.4g") << " N/m^2\n"
-                   << "  condition number " << fmt(r.condition_number, "%.3g")
-                   << ", rms residual of the fitted modes " << fmt(100.0 * r.rms_relative_residual, "%.3g")
-                   << " %\n\n";
-      write_text_table(out.stream(), t, "Natural frequencies, fixed wheel, Omega = 0 (as Table 8.4)");
+                   << "  EI = " << fmt(r.EI, 4) << " N m^2\n"
+                   << "  kw = " << fmt(r.kw, 4) << " N/m^2\n"
+                   << "  kv = " << fmt(r.kv, 4) << " N/m^2\n"
+                   << "  condition number " << fmt(r.condition_number, 3)
+                   << ", rms residual of the fitted modes "
+                   << fmt(100.0 * r.rms_relative_residual, 3) << " %\n\n";
+      output::write_text(out.stream(), t,
+                         "Natural frequencies, fixed wheel, Omega = 0 (as Table 8.4)");
       break;
     case Format::csv:
       prov["settings"]["fit"] = fit_line;
@@ -124,11 +120,15 @@ int run_estimate(const std::vector<std::string>& args) {
       const nlohmann::json j = {{"EI", r.EI},
                                 {"kw", r.kw},
                                 {"kv", r.kv},
-                                {"units", {{"EI", "N m^2"}, {"kw", "N/m^2"}, {"kv", "N/m^2"},
-                                           {"frequencies", "Hz"}, {"error", "percent"}}},
+                                {"units",
+                                 {{"EI", "N m^2"},
+                                  {"kw", "N/m^2"},
+                                  {"kv", "N/m^2"},
+                                  {"frequencies", "Hz"},
+                                  {"error", "percent"}}},
                                 {"condition_number", r.condition_number},
                                 {"rms_relative_residual", r.rms_relative_residual},
-                                {"residuals", table_json(t)},
+                                {"residuals", output::rows_json(t)},
                                 {"provenance", prov}};
       out.stream() << j.dump(2) << "\n";
       break;

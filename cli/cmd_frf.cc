@@ -78,12 +78,12 @@ void write_frf_output(const CommonOptions& common, const ResultTable& table,
                      {"units", {{"f_hz", "Hz"}, {"omega_rad_s", "rad/s"}}},
                      {"functions", fj},
                      {"singular_points", singular},
-                     {"rows", table_json(table)}};
+                     {"rows", output::rows_json(table)}};
     os << j.dump(2) << "\n";
   } else {
     std::string title = title_head + "\nunits:";
     for (const auto& m : metas) title += " " + m.name + " " + m.unit + ";";
-    write_text_table(os, table, title);
+    output::write_text(os, table, title);
   }
   out.commit();
   if (singular > 0) {

@@ -52,13 +52,14 @@ void write_result(const CommonOptions& common, const ResultTable& table, const s
   const nlohmann::json prov = provenance_json(common, settings);
   switch (common.format) {
     case Format::table:
-      write_text_table(out.stream(), table, title);
+      output::write_text(out.stream(), table, title);
       break;
     case Format::csv:
       write_csv(out.stream(), table, prov);
       break;
     case Format::json: {
-      nlohmann::json j = {{"provenance", prov}, {"units", units}, {json_key, table_json(table)}};
+      nlohmann::json j = {
+          {"provenance", prov}, {"units", units}, {json_key, output::rows_json(table)}};
       out.stream() << j.dump(2) << "\n";
       break;
     }
@@ -207,8 +208,15 @@ int run_modes(const std::vector<std::string>& args) {
   TireParams p = s.sidewall ? with_sidewall_correction(common.params) : common.params;
 
   ResultTable t;
-  t.columns = {{"Omega_rad_s", 1}, {"n"},          {"set"},          {"branch"}, {"omega_rad_s", 2},
-               {"f_hz", 3},        {"growth_rad_s", 3}, {"D", 5},     {"E", 5}};
+  t.columns = {{"Omega_rad_s", 1, "rad/s"},
+               {"n"},
+               {"set"},
+               {"branch"},
+               {"omega_rad_s", 2, "rad/s"},
+               {"f_hz", 3, "Hz"},
+               {"growth_rad_s", 3, "rad/s"},
+               {"D", 5, "-"},
+               {"E", 5, "- (n=1), rad/m (n=0)"}};
   for (double Omega : s.speeds) {
     for (int n = 0; n <= s.n_max; ++n) {
       for (const auto& f : natural_frequencies(p, s.opt, n, Omega)) {
@@ -227,10 +235,7 @@ int run_modes(const std::vector<std::string>& args) {
                       "-frame definition; tire: " + common.preset_name +
                       (common.params_file.empty() ? "" : " + " + common.params_file) +
                       (s.sidewall ? " (sidewall-corrected wheel)" : "");
-  const nlohmann::json units = {{"Omega_rad_s", "rad/s"}, {"omega_rad_s", "rad/s"},
-                                {"f_hz", "Hz"},          {"growth_rad_s", "rad/s"},
-                                {"D", "-"},              {"E", "- (n=1), rad/m (n=0)"}};
-  write_result(common, t, title, settings_list(s), units, "frequencies");
+  write_result(common, t, title, settings_list(s), output::units_json(t), "frequencies");
   return 0;
 }
 

@@ -190,88 +190,31 @@ nlohmann::json provenance_json(const CommonOptions& common,
           {"settings", s}};
 }
 
-namespace {
-std::string cell_text(const Cell& c, int decimals, bool csv) {
-  if (const auto* d = std::get_if<double>(&c)) {
-    if (!std::isfinite(*d)) return std::isnan(*d) ? "nan" : (*d > 0 ? "inf" : "-inf");
-    char buf[64];
-    if (!csv && decimals >= 0) {
-      // no "-0.00" for a value that rounds to zero
-      const double v = std::abs(*d) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *d;
-      std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    } else {
-      std::snprintf(buf, sizeof buf, "%.12g", *d);
-    }
-    return buf;
+std::vector<std::string> provenance_lines(const nlohmann::json& provenance) {
+  std::vector<std::string> lines;
+  lines.push_back("ringtire " + provenance.value("version", "") + " (" +
+                  provenance.value("commit", "") + "): " + provenance.value("command", ""));
+  std::string params = "parameters:";
+  for (const auto& info : param_table()) {
+    const double v = provenance["parameters"][info.key].get<double>();
+    params +=
+        std::string(" ") + info.key + "=" + output::number_text(v, 12) + " [" + info.unit + "]";
   }
-  if (const auto* i = std::get_if<long long>(&c)) return std::to_string(*i);
-  return std::get<std::string>(c);
-}
-}  // namespace
-
-nlohmann::json table_json(const ResultTable& table) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : table.rows) {
-    nlohmann::json obj = nlohmann::json::object();
-    for (std::size_t i = 0; i < row.size() && i < table.columns.size(); ++i) {
-      std::visit([&](const auto& v) { obj[table.columns[i].name] = v; }, row[i]);
+  lines.push_back(std::move(params));
+  if (!provenance["settings"].empty()) {
+    std::string settings = "settings:";
+    for (const auto& [k, v] : provenance["settings"].items()) {
+      settings += " " + k + "=" + v.get<std::string>();
     }
-    rows.push_back(std::move(obj));
+    lines.push_back(std::move(settings));
   }
-  return rows;
+  return lines;
 }
 
 void write_csv(std::ostream& os, const ResultTable& table, const nlohmann::json& provenance) {
-  os << "# ringtire " << provenance.value("version", "") << " (" << provenance.value("commit", "")
-     << "): " << provenance.value("command", "") << "\n";
-  os << "# parameters:";
-  for (const auto& info : param_table()) {
-    const auto& v = provenance["parameters"][info.key];
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.12g", v.get<double>());
-    os << " " << info.key << "=" << buf << " [" << info.unit << "]";
-  }
-  os << "\n";
-  if (!provenance["settings"].empty()) {
-    os << "# settings:";
-    for (const auto& [k, v] : provenance["settings"].items()) {
-      os << " " << k << "=" << v.get<std::string>();
-    }
-    os << "\n";
-  }
-  for (std::size_t i = 0; i < table.columns.size(); ++i) {
-    os << (i ? "," : "") << table.columns[i].name;
-  }
-  os << "\n";
-  for (const auto& row : table.rows) {
-    for (std::size_t i = 0; i < row.size(); ++i) os << (i ? "," : "") << cell_text(row[i], -1, true);
-    os << "\n";
-  }
-}
-
-void write_text_table(std::ostream& os, const ResultTable& table, const std::string& title) {
-  std::vector<std::size_t> width(table.columns.size());
-  std::vector<std::vector<std::string>> text;
-  for (std::size_t i = 0; i < table.columns.size(); ++i) width[i] = table.columns[i].name.size();
-  for (const auto& row : table.rows) {
-    std::vector<std::string> t;
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      t.push_back(cell_text(row[i], table.columns[i].decimals, false));
-      width[i] = std::max(width[i], t.back().size());
-    }
-    text.push_back(std::move(t));
-  }
-  if (!title.empty()) os << title << "\n";
-  for (std::size_t i = 0; i < table.columns.size(); ++i) {
-    os << (i ? "  " : "") << std::setw(static_cast<int>(width[i])) << table.columns[i].name;
-  }
-  os << "\n";
-  for (const auto& t : text) {
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      os << (i ? "  " : "") << std::setw(static_cast<int>(width[i])) << t[i];
-    }
-    os << "\n";
-  }
+  ResultTable t = table;
+  t.provenance = provenance_lines(provenance);
+  output::write_csv(os, t);
 }
 
 // ---- atomic output ------------------------------------------------------------------------------

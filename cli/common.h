@@ -14,6 +14,8 @@
 #include <vector>
 
 #include <ringtire/params.h>
+#include <ringtire/table.h>
+#include <ringtire/table_json.h>
 #include "sweeps/files.h"
 
 namespace ringtire::cli {
@@ -58,30 +60,20 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 
 // ---- results ------------------------------------------------------------------------------------
 
-/// A cell is a number (printed with `precision` significant digits in table/CSV, full precision in
-/// JSON), an integer or a string.
-using Cell = std::variant<double, long long, std::string>;
-
-struct Column {
-  std::string name;  ///< CSV/JSON name, unit in the name where it has one (omega_rad_s)
-  int decimals = -1; ///< text table: fixed decimals; -1: general format
-};
-
-struct ResultTable {
-  std::vector<Column> columns;
-  std::vector<std::vector<Cell>> rows;
-  void add_row(std::vector<Cell> row) { rows.push_back(std::move(row)); }
-};
+// The results of a command are output::Table (<ringtire/table.h>): the same table and writers as
+// the sweep files and the report's data.
+using Cell = output::Cell;
+using Column = output::Column;
+using ResultTable = output::Table;
 
 /// Provenance of an output: version, commit, command line, parameters and model settings.
 nlohmann::json provenance_json(const CommonOptions& common,
                                const std::vector<std::pair<std::string, std::string>>& settings);
-/// The rows as an array of objects keyed by column name.
-nlohmann::json table_json(const ResultTable& table);
-/// CSV with '#' provenance comment lines above the header.
+/// The provenance as the comment lines of a CSV file: the program and command line, the
+/// parameters with their units, the settings.
+std::vector<std::string> provenance_lines(const nlohmann::json& provenance);
+/// CSV (12 significant digits) with the provenance as '#' comment lines above the header.
 void write_csv(std::ostream& os, const ResultTable& table, const nlohmann::json& provenance);
-/// Aligned text table with a title line.
-void write_text_table(std::ostream& os, const ResultTable& table, const std::string& title = "");
 
 /// An output destination: stdout, or a file written under a temporary name and renamed into place
 /// only by commit(), so an interrupted or failed run never leaves a file that looks complete. An

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ringtire/table.h>
 
 namespace ringtire::report::checks {
 
@@ -62,10 +63,6 @@ double relative_spread(const std::vector<double>& v) {
   return m > 0 ? d / m : 0.0;
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return output::number_text(v, 4); }
 
 }  // namespace ringtire::report::checks

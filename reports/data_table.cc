@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <ringtire/table.h>
+
 namespace ringtire::report {
 
 std::size_t DataTable::col(const std::string& name) const {
@@ -46,24 +48,13 @@ bool is_error_column(const std::string& name) {
 }
 
 std::string to_csv(const DataTable& t, const std::vector<std::string>& provenance) {
-  std::string out;
-  for (const auto& p : provenance) out += "# " + p + "\n";
-  for (std::size_t i = 0; i < t.columns.size(); ++i) out += (i ? "," : "") + t.columns[i];
-  out += "\n";
-  char buf[64];
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const auto& row = t.rows[r];
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (i) out += ',';
-      if (std::isfinite(row[i])) {
-        std::snprintf(buf, sizeof buf, "%.12g", row[i]);
-        out += buf;
-      }
-    }
-    out += '\n';
-    if (t.block_rows > 0 && (r + 1) % t.block_rows == 0 && r + 1 < t.rows.size()) out += '\n';
-  }
-  return out;
+  output::Table out;
+  out.provenance = provenance;
+  out.block_rows = t.block_rows;
+  for (const auto& name : t.columns) out.columns.push_back({name});
+  out.rows.reserve(t.rows.size());
+  for (const auto& row : t.rows) out.rows.emplace_back(row.begin(), row.end());
+  return output::to_csv(out, output::CsvStyle{.digits = 12, .nonfinite_as_empty = true});
 }
 
 DataTable parse_data_csv(const std::string& text, const std::string& what) {

@@ -21,6 +21,7 @@
 #include "ringtire/version.h"
 #include <ringtire/params.h>
 #include "sweeps/files.h"
+#include <ringtire/table.h>
 
 namespace ringtire::report {
 namespace fs = std::filesystem;
@@ -50,11 +51,7 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-std::string g(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string g(double v) { return output::number_text(v, 6); }
 
 /// The data part of a CSV (provenance comments removed), for the bitwise "same" verdict.
 std::string data_lines(const std::string& text) {

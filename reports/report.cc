@@ -17,6 +17,7 @@
 #include "reports/render.h"
 #include "ringtire/version.h"
 #include "sweeps/files.h"
+#include <ringtire/table.h>
 
 namespace ringtire::report {
 namespace fs = std::filesystem;
@@ -30,11 +31,8 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string fmt(double v, const char* f = "%.4g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+/// v with `digits` significant digits.
+std::string fmt(double v, int digits) { return output::number_text(v, digits); }
 
 void write_file(const fs::path& p, const std::string& content) {
   files::write_file_atomically(p.string(), content, "report file");
@@ -111,8 +109,8 @@ std::string utc_now() {
 std::string params_text(const TireParams& p) {
   std::string s;
   for (const auto& info : param_table()) {
-    s += (s.empty() ? "" : ", ") + std::string(info.key) + "=" + fmt(p.*info.field, "%.10g") +
-         " " + info.unit;
+    s += (s.empty() ? "" : ", ") + std::string(info.key) + "=" + fmt(p.*info.field, 10) + " " +
+         info.unit;
   }
   return s;
 }
@@ -127,7 +125,7 @@ std::vector<std::string> provenance(const ReportOptions& o, const std::string& w
   for (const auto& [k, v] : s) settings += (settings.empty() ? "" : "; ") + k + ": " + v;
   if (!settings.empty()) lines.push_back("settings: " + settings);
   std::string extra;
-  for (const auto& [k, v] : o.extra) extra += (extra.empty() ? "" : ", ") + k + "=" + fmt(v, "%.10g");
+  for (const auto& [k, v] : o.extra) extra += (extra.empty() ? "" : ", ") + k + "=" + fmt(v, 10);
   if (!extra.empty()) lines.push_back("--set " + extra);
   return lines;
 }
@@ -390,9 +388,7 @@ void write_data_files(const fs::path& work, const ReportOptions& o, const Report
       if (!o.extra.empty()) {
         text += "# The report ran it with --set";
         for (const auto& [key, v] : o.extra) {
-          char buf[40];
-          std::snprintf(buf, sizeof buf, "%.17g", v);
-          text += " " + key + "=" + buf;
+          text += " " + key + "=" + output::number_text(v, 17);
         }
         text += ", included in [base.set].\n";
       }
@@ -530,7 +526,7 @@ mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
       pd.set("key", std::string(info.key));
       bool swept = false;
       for (const auto& k : f.swept) swept = swept || k == info.key;
-      pd.set("value", swept ? std::string("axis") : fmt(p.*info.field, "%.6g"));
+      pd.set("value", swept ? std::string("axis") : fmt(p.*info.field, 6));
       pd.set("unit", std::string(info.unit));
       pd.set("help", std::string(info.help));
       params.push_back(pd);
@@ -575,7 +571,8 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
   page.set("generated", utc_now());
   page.set("threads", std::to_string(o.threads));
   std::string extra_text;
-  for (const auto& [k, v] : o.extra) extra_text += (extra_text.empty() ? "" : ", ") + k + " = " + fmt(v, "%.10g");
+  for (const auto& [k, v] : o.extra)
+    extra_text += (extra_text.empty() ? "" : ", ") + k + " = " + fmt(v, 10);
   page.set("overrides", extra_text.empty() ? std::string("none") : extra_text);
 
   int n_computed = 0, n_pending = 0, n_checks = 0;
@@ -592,8 +589,8 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
     mu::data td;
     td.set("id", f.id);
     td.set("status", r.status);
-    td.set("compute_ms", fmt(1e3 * r.compute_s, "%.1f"));
-    td.set("render_ms", fmt(1e3 * r.render_s, "%.1f"));
+    td.set("compute_ms", output::fixed_text(1e3 * r.compute_s, 1));
+    td.set("render_ms", output::fixed_text(1e3 * r.render_s, 1));
     timing.push_back(td);
   }
   for (const auto& t : res.tables) {
@@ -621,7 +618,7 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
   page.set("n_checks", std::to_string(n_checks));
   page.set("n_failed_checks", std::to_string(res.failed_checks));
   page.set("all_checks_pass", res.failed_checks == 0);
-  page.set("total_s", fmt(res.seconds, "%.2f"));
+  page.set("total_s", output::fixed_text(res.seconds, 2));
 
   return page;
 }

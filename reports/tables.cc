@@ -8,6 +8,7 @@
 #include "reports/mode_shapes.h"
 #include "reports/thesis_tables.h"
 #include <ringtire/modes.h>
+#include <ringtire/table.h>
 
 namespace ringtire::report {
 namespace {
@@ -15,16 +16,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string fixed(double v, int decimals) {
-  if (!std::isfinite(v)) return "—";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return std::isfinite(v) ? output::fixed_text(v, decimals) : "—";
 }
-std::string sci(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string sci(double v) { return output::number_text(v, 4); }
 
 ModeOptions inextensible(WheelType wheel, PressureTerm pressure) {
   ModeOptions o;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <ringtire/sweep/spec.h>
+#include <ringtire/table.h>
 
 namespace ringtire::sweeps {
 
@@ -84,9 +85,7 @@ void set_frequency_grid(SweepSpec& spec, const std::string& unit,
 namespace {
 
 std::string double_text(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);  // as a file's float option reads
-  return buf;
+  return output::number_text(v, 17);  // as a file's float option reads
 }
 
 template <class T, class F>

@@ -1,4 +1,5 @@
 #include <ringtire/sweep/output.h>
+#include <ringtire/table.h>
 
 #include <H5Cpp.h>
 
@@ -374,87 +375,76 @@ std::string unit_suffix(const std::string& unit) {
   for (char c : unit) s += (std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
   return s == "_" || s == "__" ? "" : s;
 }
-void put(std::ostream& os, double v) {
-  if (std::isnan(v)) {
-    os << "nan";
-  } else if (!std::isfinite(v)) {
-    os << (v > 0 ? "inf" : "-inf");
-  } else {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);  // round-trips exactly
-    os << buf;
-  }
-}
 }  // namespace
 
 namespace {
 
 /// The comment lines of a sweep CSV: provenance, base point, model and the status legend.
-void write_csv_comments(std::ostream& os, const Plan& plan, const Provenance& prov) {
+std::vector<std::string> csv_comments(const Plan& plan, const Provenance& prov) {
   const SweepSpec& spec = plan.spec();
-  os << "# ringtire " << prov.version << " (" << prov.commit << "): " << prov.command << "\n";
-  os << "# sweep " << spec.source_name << ", design " << to_string(spec.design) << ", "
-     << plan.design().size() << " points, started " << prov.start_time << ", finished "
-     << prov.end_time << "\n";
-  os << "# base:";
+  std::vector<std::string> lines;
+  lines.push_back("ringtire " + prov.version + " (" + prov.commit + "): " + prov.command);
+  lines.push_back("sweep " + spec.source_name + ", design " + to_string(spec.design) + ", " +
+                  std::to_string(plan.design().size()) + " points, started " + prov.start_time +
+                  ", finished " + prov.end_time);
+  std::string base = "base:";
   for (const auto& info : param_table()) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.12g", spec.base.*(info.field));
-    os << " " << info.key << "=" << buf << info.unit;
+    base += std::string(" ") + info.key + "=" + output::number_text(spec.base.*(info.field), 12) +
+            info.unit;
   }
-  os << " ring=" << to_string(spec.model.ring) << " wheel=" << to_string(spec.model.wheel)
-     << " pressure=" << to_string(spec.model.pressure) << " frame=" << to_string(spec.model.frame)
-     << " Omega=" << spec.model.Omega_rad_s << "rad/s\n";
-  os << "# status: " << status_legend() << "\n";
+  base += std::string(" ring=") + to_string(spec.model.ring) +
+          " wheel=" + to_string(spec.model.wheel) + " pressure=" + to_string(spec.model.pressure) +
+          " frame=" + to_string(spec.model.frame) +
+          " Omega=" + output::number_text(spec.model.Omega_rad_s, 6) + "rad/s";
+  lines.push_back(std::move(base));
+  lines.push_back("status: " + status_legend());
+  return lines;
 }
 
 /// The header row: point, the axes, the frequency columns (when a quantity is on the grid) and
 /// per dataset its columns (rad/s values also in Hz) and status.
-void write_csv_header(std::ostream& os, const Plan& plan, const std::vector<View>& vs, bool grid) {
+std::vector<std::string> csv_header(const Plan& plan, const std::vector<View>& vs, bool grid) {
   const auto& qs = plan.quantities();
-  os << "point";
-  for (const Axis& a : plan.spec().axes) os << "," << a.param << unit_suffix(axis_unit(a.param));
-  if (grid) os << ",omega_rad_s,f_hz";
+  std::vector<std::string> names{"point"};
+  for (const Axis& a : plan.spec().axes) names.push_back(a.param + unit_suffix(axis_unit(a.param)));
+  if (grid) {
+    names.emplace_back("omega_rad_s");
+    names.emplace_back("f_hz");
+  }
   for (const View& v : vs) {
     const Quantity& q = *qs[v.q];
     const std::string u = unit_suffix(v.unit);
     if (q.on_frequency_grid) {
       if (q.is_complex) {
-        os << "," << v.name << "_re" << u << "," << v.name << "_im" << u;
+        names.push_back(v.name + "_re" + u);
+        names.push_back(v.name + "_im" + u);
       } else {
-        os << "," << v.name << u;
+        names.push_back(v.name + u);
       }
     } else {
       for (const auto& label : q.columns) {
-        os << "," << column_name(v.name, label) << u;
-        if (v.unit == "rad/s") os << "," << column_name(v.name, label) << "_hz";
+        names.push_back(column_name(v.name, label) + u);
+        if (v.unit == "rad/s") names.push_back(column_name(v.name, label) + "_hz");
       }
     }
-    os << "," << v.name << "_status";
+    names.push_back(v.name + "_status");
   }
-  os << "\n";
+  return names;
 }
 
 /// The values of one dataset in row r of point p (a grid row, or the point's entries).
-void write_csv_view(std::ostream& os, const Quantity& q, const View& v, const double* row,
+void write_csv_view(output::CsvWriter& w, const Quantity& q, const View& v, const double* row,
                     std::size_t r) {
-  const std::size_t w = q.is_complex ? 2 : 1;
+  const std::size_t width = q.is_complex ? 2 : 1;
   if (q.on_frequency_grid) {
-    for (std::size_t k = 0; k < w; ++k) {
-      os << ",";
-      put(os, row[(r * v.stride + v.offset) * w + k]);
-    }
+    for (std::size_t k = 0; k < width; ++k) w.cell(row[(r * v.stride + v.offset) * width + k]);
     return;
   }
   for (std::size_t e = 0; e < v.entries; ++e) {
-    for (std::size_t k = 0; k < w; ++k) {
-      const double x = row[(e * v.stride + v.offset) * w + k];
-      os << ",";
-      put(os, x);
-      if (v.unit == "rad/s") {
-        os << ",";
-        put(os, x / (2.0 * std::numbers::pi));
-      }
+    for (std::size_t k = 0; k < width; ++k) {
+      const double x = row[(e * v.stride + v.offset) * width + k];
+      w.cell(x);
+      if (v.unit == "rad/s") w.cell(x / (2.0 * std::numbers::pi));
     }
   }
 }
@@ -467,12 +457,12 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
   const auto& qs = plan.quantities();
   files::AtomicFile file(files::OutputTarget{files::OutputKind::regular, path}, "--output");
   {
-    std::ostream& os = file.stream();
-    write_csv_comments(os, plan, prov);
+    output::CsvWriter w(file.stream(), output::CsvStyle{.digits = 17});  // round-trips exactly
+    w.comments(csv_comments(plan, prov));
     const bool grid =
         std::any_of(qs.begin(), qs.end(), [](const auto& q) { return q->on_frequency_grid; });
     const std::vector<View> vs = views(qs);
-    write_csv_header(os, plan, vs, grid);
+    w.header(csv_header(plan, vs, grid));
     ChunkData data;
     std::vector<double> values(spec.axes.size());
     const std::size_t n_rows = grid ? spec.frequencies_rad_s.size() : 1;
@@ -481,23 +471,18 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
       for (std::size_t p = 0; p < data.points; ++p) {
         plan.design().axis_values(data.point_begin + p, values);
         for (std::size_t r = 0; r < n_rows; ++r) {
-          os << (data.point_begin + p);
-          for (double v : values) {
-            os << ",";
-            put(os, v);
-          }
+          w.cell(data.point_begin + p);
+          for (double v : values) w.cell(v);
           if (grid) {
-            os << ",";
-            put(os, spec.frequencies_rad_s[r]);
-            os << ",";
-            put(os, spec.frequencies_rad_s[r] / (2.0 * std::numbers::pi));
+            w.cell(spec.frequencies_rad_s[r]);
+            w.cell(spec.frequencies_rad_s[r] / (2.0 * std::numbers::pi));
           }
           for (const View& v : vs) {
             const Quantity& q = *qs[v.q];
-            write_csv_view(os, q, v, data.values[v.q].data() + p * q.stored_size(), r);
-            os << "," << static_cast<int>(data.status[v.q][p]);
+            write_csv_view(w, q, v, data.values[v.q].data() + p * q.stored_size(), r);
+            w.cell(static_cast<int>(data.status[v.q][p]));
           }
-          os << "\n";
+          w.end_row();
         }
       }
     }

@@ -14,6 +14,7 @@
 #include "solver/toml_number.h"
 #include "sweeps/files.h"
 #include "solver/number_text.h"
+#include <ringtire/table.h>
 
 namespace ringtire::sweeps {
 namespace {
@@ -110,9 +111,7 @@ std::string option_number_text(const Reader& r, const toml::node& node, const st
     return std::to_string(i->get());
   }
   const double v = r.checked_number(node, what, "its unit");
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);  // as OptionValue(double)
-  return buf;
+  return output::number_text(v, 17);  // as OptionValue(double)
 }
 
 /// Range check of one axis value: the parameter's own range, or the bounds of Omega/frequency.
@@ -619,9 +618,7 @@ std::string option_element(const std::string& e) {
   if (!e.empty() && e.find_first_not_of("-+.0123456789e") == std::string::npos) {
     char* end = nullptr;
     const double v = std::strtod(e.c_str(), &end);
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    if (*end == '\0' && std::isfinite(v) && e == buf) return toml_float(v);
+    if (*end == '\0' && std::isfinite(v) && e == output::number_text(v, 17)) return toml_float(v);
   }
   return toml_string(e);
 }

@@ -35,6 +35,7 @@ set(RINGTIRE_TESTS
   sweep_spec_test
   sweep_spec_toml_test
   synthesis_test
+  table_test
   transfer_cli_test
   transfer_test
 )
