@@ -16,11 +16,11 @@
 #include "reports/tables.h"
 #include "reports/thesis_tables.h"
 #include <ringtire/modes.h>
+#include <ringtire/sweep.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::cli {
 namespace {
-
-constexpr int kMaxOrder = 2000;
 
 struct ModesSettings {
   ModeOptions opt;
@@ -88,6 +88,32 @@ void write_shapes(const std::string& path, const TireParams& p, const ModesSetti
   OutputFile out(path, "--shapes");
   write_csv(out.stream(), t, provenance_json(common, settings_list(s)));
   out.commit();
+}
+
+/// Every root of the orders 0..n_max at each speed, as a sweep over Omega run in memory: the
+/// natural frequency, its growth rate and the mode-shape ratios D and E, one dataset each.
+sweeps::SweepResult modes_sweep(const CommonOptions& common, const TireParams& p,
+                                const ModesSettings& s) {
+  sweeps::SweepSpec spec;
+  spec.source_name = "ringtire modes";
+  spec.preset_name = common.preset_name;
+  spec.params_file = common.params_file;
+  spec.base = p;
+  spec.model.ring = s.opt.ring;
+  spec.model.wheel = s.opt.wheel;
+  spec.model.pressure = s.opt.pressure;
+  spec.model.frame = s.opt.frame;
+  spec.model.Omega_rad_s = s.speeds.front();
+  spec.axes.push_back(sweeps::list_axis("Omega", s.speeds));
+  std::vector<int> orders;
+  for (int n = 0; n <= s.n_max; ++n) orders.push_back(n);
+  for (const char* value : {"omega", "growth", "D", "E"}) {
+    sweeps::add_quantity(
+        spec, "natural_frequencies", value,
+        {{"n", orders}, {"set", std::string("all")}, {"value", std::string(value)}});
+  }
+  sweeps::finish_sweep_spec(spec);
+  return sweeps::run_in_memory(spec, 1);
 }
 
 int run_table_32(const CommonOptions& common) {
@@ -159,7 +185,8 @@ int run_modes(const std::vector<std::string>& args) {
   desc.add_options()
       ("speed", po::value<std::string>()->default_value("0"),
        "rotating speed Omega [rad/s], comma-separated list (e.g. 0,50,100)")
-      ("n-max", po::value<int>()->default_value(6), "highest circumferential order n (0..2000)")
+      ("n-max", po::value<int>()->default_value(6),
+       ("highest circumferential order n (0.." + std::to_string(kMaxModeOrder) + ")").c_str())
       ("ring", po::value<std::string>()->default_value("inextensible"),
        "ring model: inextensible (EA -> infinity, Eq. 3.28) or extensible (finite EA, Eq. 3.11)")
       ("wheel", po::value<std::string>()->default_value("free"),
@@ -198,15 +225,16 @@ int run_modes(const std::vector<std::string>& args) {
   s.opt.pressure = read_pressure_term(vm);
   s.opt.frame = parse_frame(vm["frame"].as<std::string>());
   s.n_max = vm["n-max"].as<int>();
-  if (s.n_max < 0 || s.n_max > kMaxOrder) {
+  if (s.n_max < 0 || s.n_max > kMaxModeOrder) {
     throw InputError("--n-max " + std::to_string(s.n_max) + " is out of range: allowed 0.." +
-                     std::to_string(kMaxOrder));
+                     std::to_string(kMaxModeOrder));
   }
   s.speeds = parse_number_list(vm["speed"].as<std::string>(), "--speed");
   for (double v : s.speeds) check_Omega(v);
   s.sidewall = vm["sidewall-correction"].as<bool>();
   TireParams p = s.sidewall ? with_sidewall_correction(common.params) : common.params;
 
+  const sweeps::SweepResult result = modes_sweep(common, p, s);
   ResultTable t;
   t.columns = {{"Omega_rad_s", 1, "rad/s"},
                {"n"},
@@ -217,14 +245,17 @@ int run_modes(const std::vector<std::string>& args) {
                {"growth_rad_s", 3, "rad/s"},
                {"D", 5, "-"},
                {"E", 5, "- (n=1), rad/m (n=0)"}};
-  for (double Omega : s.speeds) {
-    for (int n = 0; n <= s.n_max; ++n) {
-      for (const auto& f : natural_frequencies(p, s.opt, n, Omega)) {
-        const NaturalMode mode = natural_mode(p, s.opt, n, Omega, f);
-        t.add_row({Omega, static_cast<long long>(n), std::string(to_string(f.set)),
-                   std::string(to_string(f.branch)), f.omega_rad_s, f.f_hz(), f.growth_rad_s,
-                   mode.D, mode.E});
-      }
+  const sweeps::ResultDataset& omega = result.dataset("omega");
+  const sweeps::ResultDataset& growth = result.dataset("growth");
+  const sweeps::ResultDataset& D = result.dataset("D");
+  const sweeps::ResultDataset& E = result.dataset("E");
+  for (std::size_t pt = 0; pt < result.points; ++pt) {
+    for (std::size_t e = 0; e < omega.entries; ++e) {
+      const sweeps::RootKey& key = omega.roots[e];
+      const double w = omega.at(pt, e);
+      t.add_row({s.speeds[pt], static_cast<long long>(key.n), std::string(to_string(key.set)),
+                 std::string(to_string(key.branch)), w, w / (2.0 * std::numbers::pi),
+                 growth.at(pt, e), D.at(pt, e), E.at(pt, e)});
     }
   }
   if (vm.count("shapes")) write_shapes(vm["shapes"].as<std::string>(), p, s, common);

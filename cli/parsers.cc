@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include <ringtire/modes.h>
 #include <ringtire/params.h>
 #include <ringtire/sweep/spec.h>
 
@@ -14,7 +15,6 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMaxGridFrequency = 1e6;  // [Hz or rad/s, as given]
 constexpr double kMaxGridCount = 1e6;
-constexpr int kMaxOrder = 1000;            // circumferential order of a measured mode
 constexpr double kMaxMeasuredHz = 1e5;
 
 std::string text(double v) {
@@ -108,8 +108,9 @@ int parse_order(const std::string& t, const std::string& where) {
   if (t.empty() || ec != std::errc() || ptr != t.data() + t.size()) {
     throw InputError(where + ": mode order '" + t + "' is not an integer n >= 0");
   }
-  if (n < 0 || n > kMaxOrder) {
-    throw InputError(where + ": mode order n = " + t + " is out of range: allowed [0, 1000]");
+  if (n < 0 || n > kMaxModeOrder) {
+    throw InputError(where + ": mode order n = " + t + " is out of range: allowed [0, " +
+                     std::to_string(kMaxModeOrder) + "]");
   }
   return n;
 }

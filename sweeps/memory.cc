@@ -53,6 +53,7 @@ SweepResult run_in_memory(const SweepSpec& spec, int threads) {
       d.on_frequency_grid = Q.on_frequency_grid;
       d.columns = Q.columns;
       d.coordinates = Q.coordinates;
+      d.roots = Q.roots;
       d.entries = Q.size() / parts;
       d.values.resize(r.points * d.entries * (Q.is_complex ? 2 : 1));
       d.status.resize(r.points);

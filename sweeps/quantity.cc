@@ -15,7 +15,10 @@ const char* to_string(Status s) {
 }
 
 std::string root_label(const RootKey& key) {
-  return "n=" + std::to_string(key.n) + " " + to_string(key.set) + " " + to_string(key.branch);
+  std::string label =
+      "n=" + std::to_string(key.n) + " " + to_string(key.set) + " " + to_string(key.branch);
+  if (key.rank > 0) label += " #" + std::to_string(key.rank + 1);
+  return label;
 }
 
 std::string status_legend() {

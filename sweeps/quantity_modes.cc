@@ -5,6 +5,7 @@
 //   mode_shape           the radial and tangential displacement w, v of one natural mode at
 //                        `points` angles around the ring, Eqs. (3.22)/(3.23), normalized as
 //                        natural_mode() (largest ring amplitude 1) [-]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -30,13 +31,21 @@ ModeOptions mode_options(QuantityOptions& o) {
   return opt;
 }
 
+/// What natural_frequencies gives of each root.
+enum class RootValue { omega, growth, D, E };
+
 class NaturalFrequencies final : public Quantity {
  public:
-  NaturalFrequencies(ModeOptions opt, std::vector<Column> cols) : opt_(opt), cols_(std::move(cols)) {
-    unit = "rad/s";
-    description = std::string("natural frequency (") + to_string(opt_.frame) + " frame, " +
-                  to_string(opt_.ring) + " ring, " + to_string(opt_.wheel) + " wheel)";
+  NaturalFrequencies(ModeOptions opt, RootValue value, bool all, std::vector<Column> cols,
+                     std::string u)
+      : opt_(opt), value_(value), all_(all), cols_(std::move(cols)) {
+    unit = std::move(u);
+    const char* what[] = {"natural frequency", "growth rate |Im omega| of the natural frequency",
+                          "mode-shape ratio D = jB/A", "mode-shape ratio E (C/A, Theta_r/B)"};
+    description = std::string(what[static_cast<int>(value_)]) + " (" + to_string(opt_.frame) +
+                  " frame, " + to_string(opt_.ring) + " ring, " + to_string(opt_.wheel) + " wheel)";
     for (const auto& c : cols_) columns.push_back(root_label(c));
+    roots = cols_;
   }
   std::size_t size() const override { return cols_.size(); }
   double flops_per_entry() const override { return 2e4; }  // a small eigenproblem + polish
@@ -48,57 +57,102 @@ class NaturalFrequencies final : public Quantity {
                   std::span<double> out) const override {
     Status status = Status::ok;
     int cached_n = -1;
-    std::vector<NaturalFrequency> roots;
+    std::vector<NaturalFrequency> roots_n;
     for (std::size_t c = begin; c < end; ++c) {
       const Column& col = cols_[c];
-      double value = std::numeric_limits<double>::quiet_NaN();
       if (col.n != cached_n) {
         cached_n = col.n;
         try {
-          roots = natural_frequencies(pt.point->params, opt_, col.n, pt.point->Omega_rad_s);
+          roots_n = natural_frequencies(pt.point->params, opt_, col.n, pt.point->Omega_rad_s);
         } catch (const std::exception&) {
-          roots.clear();
+          roots_n.clear();
         }
       }
+      // The rank-th root of this set and branch; a root asked for by name (set low, high,
+      // rigid or both) must be the only one.
       int found = 0;
-      for (const auto& r : roots) {
+      const NaturalFrequency* root = nullptr;
+      for (const auto& r : roots_n) {
         if (r.set == col.set && r.branch == col.branch) {
-          value = r.omega_rad_s;
+          if (found == col.rank) root = &r;
           ++found;
         }
       }
-      if (found != 1) {
-        value = std::numeric_limits<double>::quiet_NaN();
-        status = Status::failed;
-      }
-      out[c - begin] = value;
+      const bool ok = root != nullptr && (all_ || found == 1);
+      out[c - begin] = ok ? value_of(pt, *root) : std::numeric_limits<double>::quiet_NaN();
+      if (!ok) status = Status::failed;
     }
     return status;
   }
 
  private:
+  double value_of(const PointContext& pt, const NaturalFrequency& r) const {
+    switch (value_) {
+      case RootValue::omega:
+        return r.omega_rad_s;
+      case RootValue::growth:
+        return r.growth_rad_s;
+      case RootValue::D:
+      case RootValue::E: {
+        const NaturalMode m = natural_mode(pt.point->params, opt_, r.n, pt.point->Omega_rad_s, r);
+        return value_ == RootValue::D ? m.D : m.E;
+      }
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
   ModeOptions opt_;
+  RootValue value_;
+  bool all_;  ///< set = "all": every root by rank, duplicates of set and branch included
   std::vector<Column> cols_;
 };
 
+/// The roots of order n that a request (set, branch) selects, in the solver's order (rigid,
+/// then ascending: high backward, low backward, low forward, high forward), from the base point.
+std::vector<Column> selected_roots(const QuantityOptions& o, const ModeOptions& opt, int n,
+                                   const std::string& set, const std::string& branch) {
+  std::vector<Column> cols;
+  if (set == "all") {
+    const auto roots = natural_frequencies(o.spec().base, opt, n, o.spec().model.Omega_rad_s);
+    for (std::size_t i = 0; i < roots.size(); ++i) {
+      const auto& r = roots[i];
+      if (branch != "both" && branch != to_string(r.branch)) continue;
+      int rank = 0;
+      for (std::size_t k = 0; k < i; ++k) {
+        rank += roots[k].set == r.set && roots[k].branch == r.branch ? 1 : 0;
+      }
+      cols.push_back({n, r.set, r.branch, rank});
+    }
+    return cols;
+  }
+  for (FrequencySet s : {FrequencySet::low, FrequencySet::high, FrequencySet::rigid}) {
+    const bool wanted = set == to_string(s) || (set == "both" && s != FrequencySet::rigid);
+    if (!wanted) continue;
+    for (Branch b : {Branch::forward, Branch::backward}) {
+      if (s == FrequencySet::rigid && b == Branch::backward) continue;  // listed once, forward
+      if (branch != "both" && branch != to_string(b)) continue;
+      cols.push_back({n, s, b});
+    }
+  }
+  return cols;
+}
+
 std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
   const ModeOptions opt = mode_options(o);
-  const std::vector<int> ns = o.integer_list("n", {0, 1, 2, 3, 4, 5, 6}, 0, 1000);
-  const std::string set = o.choice("set", "low", {"low", "high", "both"});
+  const std::vector<int> ns = o.integer_list("n", {0, 1, 2, 3, 4, 5, 6}, 0, kMaxModeOrder);
+  const std::string set = o.choice("set", "low", {"low", "high", "both", "rigid", "all"});
   const std::string branch = o.choice("branch", "both", {"forward", "backward", "both"});
-  if (set != "low" && opt.ring != RingType::extensible) {
+  const std::string value = o.choice("value", "omega", {"omega", "growth", "D", "E"});
+  if ((set == "high" || set == "both") && opt.ring != RingType::extensible) {
     o.fail("set = '" + set + "' needs ring = \"extensible\" (the in-extensible ring has no "
            "high set)");
   }
+  if (set == "rigid" && opt.wheel != WheelType::free) {
+    o.fail("set = 'rigid' needs wheel = \"free\" (a fixed wheel has no rigid-body roots)");
+  }
   std::vector<Column> cols;
   for (int n : ns) {
-    for (FrequencySet s : {FrequencySet::low, FrequencySet::high}) {
-      if (set != "both" && set != to_string(s)) continue;
-      for (Branch b : {Branch::forward, Branch::backward}) {
-        if (branch != "both" && branch != to_string(b)) continue;
-        cols.push_back({n, s, b});
-      }
-    }
+    for (const Column& c : selected_roots(o, opt, n, set, branch)) cols.push_back(c);
   }
   // Every requested root must exist for this model: checked once on the base point, so a
   // wrong request is an input error rather than a sweep of NaN.
@@ -111,7 +165,19 @@ std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
              " root for n = " + std::to_string(c.n));
     }
   }
-  return std::make_unique<NaturalFrequencies>(opt, std::move(cols));
+  const bool has_n0 = std::find(ns.begin(), ns.end(), 0) != ns.end();
+  const bool only_n0 = has_n0 && ns.size() == 1;
+  const RootValue v = value == "omega"    ? RootValue::omega
+                      : value == "growth" ? RootValue::growth
+                      : value == "D"      ? RootValue::D
+                                          : RootValue::E;
+  // E is C/A (dimensionless) for n >= 1 and Theta_r/B [rad/m] for n = 0 (Eq. 3.18b).
+  const std::string unit = v == RootValue::omega || v == RootValue::growth ? "rad/s"
+                           : v == RootValue::D                             ? "1"
+                           : only_n0                                       ? "rad/m"
+                           : has_n0 ? "1 (n >= 1), rad/m (n = 0)"
+                                    : "1";
+  return std::make_unique<NaturalFrequencies>(opt, v, set == "all", std::move(cols), unit);
 }
 
 class LowestHighSet final : public Quantity {
@@ -158,7 +224,7 @@ std::unique_ptr<Quantity> build_lowest_high_set(QuantityOptions& o) {
   if (opt.ring != RingType::extensible) {
     o.fail("needs ring = \"extensible\" (set it in [model] or in this quantity)");
   }
-  const int n_max = o.integer("n_max", 6, 0, 1000);
+  const int n_max = o.integer("n_max", 6, 0, kMaxModeOrder);
   return std::make_unique<LowestHighSet>(opt, n_max);
 }
 
@@ -236,7 +302,7 @@ class ModeShape final : public Quantity {
 
 std::unique_ptr<Quantity> build_mode_shape(QuantityOptions& o) {
   const ModeOptions opt = mode_options(o);
-  const int n = o.integer("n", 2, 0, 1000);
+  const int n = o.integer("n", 2, 0, kMaxModeOrder);
   const std::string set = o.choice("set", "low", {"low", "high"});
   const std::string branch = o.choice("branch", "forward", {"forward", "backward"});
   const int points = o.integer("points", 181, 2, 100000);
@@ -261,8 +327,9 @@ std::unique_ptr<Quantity> build_mode_shape(QuantityOptions& o) {
 
 void add_mode_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"natural_frequencies",
-                      "natural frequencies per order n, low/high set, forward/backward branch",
-                      &build_natural_frequencies, "ring, wheel, frame, n, set, branch"});
+                      "natural frequencies per order n, low/high/rigid set, forward/backward "
+                      "branch; or their growth rate or mode-shape ratio D, E",
+                      &build_natural_frequencies, "ring, wheel, frame, n, set, branch, value"});
   registry.push_back({"lowest_high_set", "the lowest high-set natural frequency over n = 0..n_max",
                       &build_lowest_high_set, "ring, wheel, frame, n_max"});
   registry.push_back({"mode_shape",

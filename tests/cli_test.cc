@@ -3,10 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include <ringtire/modes.h>
+#include <ringtire/params.h>
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -56,6 +59,41 @@ TEST(Cli, ThesisTable32CsvReproducesThePrintedTable) {
     }
   }
   EXPECT_EQ(matched, 15);
+}
+
+TEST(Cli, ModesJsonGivesBitForBitTheSolversRootsAndModes) {
+  const auto r = run_cli(
+      "modes --format json --ring extensible --wheel free --speed 0,80 --n-max 4 --preset "
+      "pirelli-light");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = nlohmann::json::parse(r.out)["frequencies"];
+  const TireParams p = preset("pirelli-light");
+  ModeOptions opt;
+  opt.ring = RingType::extensible;
+  std::size_t i = 0;
+  for (double Omega : {0.0, 80.0}) {
+    for (int n = 0; n <= 4; ++n) {
+      for (const auto& f : natural_frequencies(p, opt, n, Omega)) {
+        ASSERT_LT(i, rows.size());
+        const auto& row = rows[i++];
+        const NaturalMode m = natural_mode(p, opt, n, Omega, f);
+        EXPECT_EQ(row["Omega_rad_s"].get<double>(), Omega);
+        EXPECT_EQ(row["n"].get<int>(), n);
+        EXPECT_EQ(row["set"], to_string(f.set));
+        EXPECT_EQ(row["branch"], to_string(f.branch));
+        EXPECT_EQ(row["omega_rad_s"].get<double>(), f.omega_rad_s);
+        EXPECT_EQ(row["f_hz"].get<double>(), f.f_hz());
+        EXPECT_EQ(row["growth_rad_s"].get<double>(), f.growth_rad_s);
+        if (std::isfinite(m.D)) {
+          EXPECT_EQ(row["D"].get<double>(), m.D);
+        } else {
+          EXPECT_TRUE(row["D"].is_null());  // JSON has no infinity: a purely tangential mode
+        }
+        EXPECT_EQ(row["E"].get<double>(), m.E);
+      }
+    }
+  }
+  EXPECT_EQ(i, rows.size());
 }
 
 TEST(Cli, EstimateJsonReproducesTable83) {

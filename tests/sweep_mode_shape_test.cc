@@ -254,3 +254,137 @@ TEST(Chapter3Figures, WriteSpecsThatRingtireSweepReproducesBitwise) {
 
 }  // namespace
 }  // namespace ringtire
+
+// ---- natural_frequencies: set = "all" and value = growth / D / E
+// ---------------------------------
+
+namespace ringtire {
+namespace {
+
+// The in-extensible ring's condition w = -dv/dtheta (Eq. 2.24) fixes A = -j n B, so D = jB/A is
+// -1/n for every root of order n >= 1, whatever the wheel and the speed.
+constexpr double kInextensibleDTol = 1e-12;
+
+sweeps::SweepResult all_roots(const std::string& model, const std::string& value) {
+  return sweeps::run_in_memory(parse(R"(
+[base]
+preset = "bohm"
+[model]
+)" + model + R"(
+[[axis]]
+param = "Omega"
+values = [0.0, 60.0, 150.0]
+[[quantity]]
+kind = "natural_frequencies"
+name = "q"
+n = [0, 1, 2, 3, 4, 5, 6]
+set = "all"
+value = ")" + value + "\"\n"),
+                               1);
+}
+
+TEST(NaturalFrequenciesQuantity, TheInextensibleRingHasDEqualToMinusOneOverN) {
+  for (const char* wheel : {"free", "fixed"}) {
+    const auto r = all_roots(std::string("wheel = \"") + wheel + "\"", "D");
+    const auto& d = r.dataset("q");
+    ASSERT_EQ(d.roots.size(), d.entries);
+    int checked = 0;
+    for (std::size_t p = 0; p < r.points; ++p) {
+      for (std::size_t e = 0; e < d.entries; ++e) {
+        const sweeps::RootKey& k = d.roots[e];
+        if (k.n == 0 || k.set == FrequencySet::rigid) continue;
+        EXPECT_NEAR(d.at(p, e), -1.0 / k.n, kInextensibleDTol)
+            << wheel << " n=" << k.n << " Omega=" << r.axis(p, 0);
+        ++checked;
+      }
+    }
+    EXPECT_EQ(checked, 3 * 6 * 2) << wheel;  // 3 speeds x n = 1..6 x (backward, forward)
+  }
+}
+
+/// Every root of natural_frequencies() for n = 0..6 at the result's speeds, in order, bit for bit.
+void expect_all_roots(const sweeps::SweepResult& r, const ModeOptions& opt) {
+  const auto& d = r.dataset("q");
+  const TireParams p = preset("bohm");
+  for (std::size_t pt = 0; pt < r.points; ++pt) {
+    std::size_t e = 0;
+    for (int n = 0; n <= 6; ++n) {
+      for (const auto& root : natural_frequencies(p, opt, n, r.axis(pt, 0))) {
+        ASSERT_LT(e, d.entries);
+        EXPECT_EQ(d.roots[e].n, n);
+        EXPECT_EQ(d.roots[e].set, root.set);
+        EXPECT_EQ(d.roots[e].branch, root.branch);
+        EXPECT_EQ(d.at(pt, e), root.omega_rad_s);
+        ++e;
+      }
+    }
+    EXPECT_EQ(e, d.entries);
+  }
+}
+
+TEST(NaturalFrequenciesQuantity, SetAllListsEveryRootOfTheModelInTheSolversOrder) {
+  const auto r = all_roots("ring = \"extensible\"\nwheel = \"free\"", "omega");
+  ModeOptions opt;
+  opt.ring = RingType::extensible;
+  expect_all_roots(r, opt);
+  // n = 0, 1 of a free wheel: the rigid-body root and two pairs; n >= 2: two pairs.
+  EXPECT_EQ(r.dataset("q").entries, 2u * 5 + 5u * 4);
+}
+
+TEST(NaturalFrequenciesQuantity, SetAllKeepsTwoRootsOfTheSameSetAndBranchApartByRank) {
+  // Without the follower pressure term the free wheel's n = 0 has no rigid root: two low
+  // backward and two low forward roots.
+  const auto r = all_roots("pressure = \"omitted\"\nwheel = \"free\"", "omega");
+  ModeOptions opt;
+  opt.pressure = PressureTerm::omitted;
+  expect_all_roots(r, opt);
+  const auto& d = r.dataset("q");
+  const std::size_t first = d.column(sweeps::RootKey{0, FrequencySet::low, Branch::backward, 0});
+  const std::size_t second = d.column(sweeps::RootKey{0, FrequencySet::low, Branch::backward, 1});
+  EXPECT_EQ(d.columns[second], "n=0 low backward #2");
+  EXPECT_LT(d.at(0, first), d.at(0, second));  // ascending, as the solver lists them
+}
+
+TEST(NaturalFrequenciesQuantity, GrowthIsZeroForTheStableRootsAndEMatchesTheMode) {
+  const auto g = all_roots("wheel = \"free\"", "growth");
+  const auto e = all_roots("wheel = \"free\"", "E");
+  const auto& gd = g.dataset("q");
+  const auto& ed = e.dataset("q");
+  const TireParams p = preset("bohm");
+  ModeOptions opt;
+  for (std::size_t pt = 0; pt < g.points; ++pt) {
+    for (std::size_t k = 0; k < gd.entries; ++k) EXPECT_EQ(gd.at(pt, k), 0.0);
+  }
+  // E of n = 1, low forward, by the solver's natural_mode directly.
+  const std::size_t col = ed.column(sweeps::RootKey{1, FrequencySet::low, Branch::forward});
+  for (std::size_t pt = 0; pt < e.points; ++pt) {
+    const double Omega = e.axis(pt, 0);
+    for (const auto& root : natural_frequencies(p, opt, 1, Omega)) {
+      if (root.set != FrequencySet::low || root.branch != Branch::forward) continue;
+      EXPECT_EQ(ed.at(pt, col), natural_mode(p, opt, 1, Omega, root).E);
+    }
+  }
+  EXPECT_EQ(ed.unit, "1 (n >= 1), rad/m (n = 0)");
+}
+
+TEST(NaturalFrequenciesQuantity, RigidRootsNeedAFreeWheel) {
+  try {
+    (void)all_roots("wheel = \"fixed\"", "omega");  // set = "all": fine, no rigid roots
+    (void)sweeps::run_in_memory(parse(R"(
+[model]
+wheel = "fixed"
+[[quantity]]
+kind = "natural_frequencies"
+set = "rigid"
+)"),
+                                1);
+    FAIL() << "no error";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("set = 'rigid' needs wheel = \"free\""),
+              std::string::npos)
+        << err.what();
+  }
+}
+
+}  // namespace
+}  // namespace ringtire

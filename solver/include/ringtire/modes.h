@@ -29,6 +29,9 @@ struct ModeOptions {
   Frame frame = Frame::rotating;
 };
 
+/// The highest circumferential order n accepted by every front end.
+inline constexpr int kMaxModeOrder = 2000;
+
 /// low: the flexural (in-extensible-like) set; high: the extensional set (extensible ring only);
 /// rigid: the rigid-body roots of the free wheel, 0 for n = 0 (with the follower pressure term)
 /// and Omega for n = 1 in the rotating definition (0 in the non-rotating one).

@@ -20,6 +20,7 @@ struct ResultDataset {
   bool on_frequency_grid = false;
   std::vector<std::string> columns;  ///< entry labels (frequency-grid datasets: empty)
   std::vector<double> coordinates;   ///< the entries' coordinate (Quantity::coordinates)
+  std::vector<RootKey> roots;        ///< the entries' root (Quantity::roots)
   std::size_t entries = 0;           ///< per point
   std::vector<double> values;        ///< points x entries (complex: re, im pairs)
   std::vector<std::uint8_t> status;  ///< per point (sweeps::Status)

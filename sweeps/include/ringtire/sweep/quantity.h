@@ -38,12 +38,16 @@ const char* to_string(Status s);
 /// "0 = ok, 1 = singular ..." for file attributes.
 std::string status_legend();
 
-/// The typed key of one natural frequency entry: order, set and branch. Its entry label
-/// (root_label) is the column name in the output files: "n=2 low forward".
+/// The typed key of one natural frequency entry: order, set and branch, and which of several
+/// roots of the same order, set and branch (rank 0: the first in the solver's order, by value;
+/// there are two pairs of n = 0 low roots when the free wheel has no rigid root, i.e. without
+/// the follower pressure term). Its entry label (root_label) is the column name in the output
+/// files: "n=2 low forward", "n=0 low forward #2" for rank 1.
 struct RootKey {
   int n = 0;
   FrequencySet set = FrequencySet::low;
   Branch branch = Branch::forward;
+  int rank = 0;
 };
 std::string root_label(const RootKey& key);
 
@@ -74,6 +78,9 @@ class Quantity {
   /// The numeric coordinate of each entry in `columns` where the entries sample a variable
   /// (mode shapes: the angle theta [rad]); empty otherwise.
   std::vector<double> coordinates;
+  /// The root (n, set, branch) of each entry in `columns` for the natural-frequency quantities;
+  /// empty otherwise.
+  std::vector<RootKey> roots;
   /// One evaluation may fill several datasets (e.g. all FRF functions of one model at once):
   /// then the entries are interleaved, entry e belongs to part e % parts.size(), and each part is
   /// written as its own dataset. Empty: the quantity is one dataset (name, unit, description).
