@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <omp.h>
 #include <optional>
 #include <sstream>
 
@@ -117,6 +118,38 @@ const PatchFnInfo* find_cli_patch_function(const std::string& name) {
     if (cli_patch_name(f) == name) return &f;
   }
   return nullptr;
+}
+
+std::size_t table_from_sweep(const sweeps::SweepResult& result, const Grid& grid,
+                             const std::vector<FnMeta>& metas, ResultTable& table);
+
+/// The direct solver's point-contact functions of one tire as a one-point spec of the sweep
+/// engine (a `ringtire sweep` frf quantity with solver = "direct"): the local dashpots of the
+/// tire's lambda and the ring's time constant beta, grid M and speed of the command.
+sweeps::SweepResult direct_sweep(const CommonOptions& common, const DirectOptions& dopt,
+                                 const Grid& grid, const std::string& freq_unit,
+                                 const std::vector<const FunctionInfo*>& fns, Quantity quantity) {
+  sweeps::SweepSpec spec;
+  spec.source_name = "ringtire frf --solver direct";
+  spec.preset_name = common.preset_name;
+  spec.params_file = common.params_file;
+  spec.base = common.params;
+  spec.model.ring = RingType::extensible;
+  spec.model.pressure = dopt.pressure;
+  spec.model.damping = to_string(DampingModel::local);  // lambda = 0 without it: undamped
+  spec.model.ring_damping_s = dopt.damping.beta;
+  spec.model.Omega_rad_s = dopt.Omega_rad_s;
+  spec.frequency_unit = freq_unit == "hz" ? "Hz" : "rad/s";
+  spec.frequencies_rad_s = grid.omega_rad_s;
+  std::vector<std::string> names;
+  for (const auto* f : fns) names.emplace_back(f->name);
+  sweeps::add_quantity(spec, "frf", "",
+                       {{"solver", std::string("direct")},
+                        {"grid", dopt.grid},
+                        {"functions", names},
+                        {"motion", to_string(quantity)}});
+  sweeps::finish_sweep_spec(spec);
+  return sweeps::run_in_memory(spec, omp_get_max_threads());  // frequencies spread over cores
 }
 
 int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& grid,
@@ -232,11 +265,10 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
     }
   }
 
-  const auto model = std::make_shared<const DirectModel>(common.params, dopt, patch);
   ResultTable table = frf_table_header(metas);
   std::size_t singular = 0;
   if (patch) {
-    PatchWorkspace ws(model);
+    PatchWorkspace ws(std::make_shared<const DirectModel>(common.params, dopt, patch));
     for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
       const double w = grid.omega_rad_s[k];
       const PatchPoint pt = evaluate_patch(ws, w);
@@ -252,32 +284,9 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
       table.add_row(std::move(row));
     }
   } else {
-    DirectSelection sel{false, false, false};
-    for (const auto* f : point_fns) {
-      const std::string n = f->name;
-      if (n[0] == 'H' && (n[1] == 'a' || n[1] == 'g')) {
-        sel.contact = true;
-      } else if (n[0] == 'H' && n[1] == 'b') {
-        sel.case2 = true;
-      } else {
-        sel.free = true;
-      }
-    }
-    DirectWorkspace ws(model);
-    for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
-      const double w = grid.omega_rad_s[k];
-      const DirectPoint pt = evaluate_point_contact(ws, w, sel);
-      std::vector<Cell> row{grid.f_hz[k], w};
-      bool finite_point = true;
-      for (const auto* f : point_fns) {
-        const auto v = apply_quantity(*f, quantity, w, direct_function(pt, f->name));
-        finite_point = finite_point && std::isfinite(v.real()) && std::isfinite(v.imag());
-        row.emplace_back(v.real());
-        row.emplace_back(v.imag());
-      }
-      singular += finite_point ? 0 : 1;
-      table.add_row(std::move(row));
-    }
+    const sweeps::SweepResult result =
+        direct_sweep(common, dopt, grid, vm["freq-unit"].as<std::string>(), point_fns, quantity);
+    singular = table_from_sweep(result, grid, metas, table);
   }
   const std::vector<std::pair<std::string, std::string>> settings{
       {"solver", "direct"},

@@ -115,9 +115,10 @@ DirectDamping relative_damping(const TireParams& p) {
 }
 
 void DirectOptions::validate() const {
-  if (grid < 16 || grid > 2000000) {
+  if (grid < kDirectGridMin || grid > kDirectGridMax) {
     throw InputError("option 'grid' (number of grid points M) = " + std::to_string(grid) +
-                     " is out of range: allowed [16, 2000000]");
+                     " is out of range: allowed [" + std::to_string(kDirectGridMin) + ", " +
+                     std::to_string(kDirectGridMax) + "]");
   }
   if (order != 2 && order != 4) {
     throw InputError("option 'order' (finite-difference order) = " + std::to_string(order) +

@@ -9,14 +9,10 @@
 
 namespace ringtire::sweeps {
 
-/// Grid range for sweeps: below 16 the stencils are meaningless; above 20000 one point costs
-/// minutes per frequency (docs/direct-solver.md, cost table).
-inline constexpr int kDirectGridMin = 16;
-inline constexpr int kDirectGridMax = 20000;
-
 /// The direct solver's options of a quantity: checks ring = "extensible" and [model] damping =
 /// "local" (failing with a message that names `what`, e.g. "solver = \"direct\""), reads
-/// `grid` (M) and takes the pressure term of [model].
+/// `grid` (M, kDirectGridMin..kDirectGridMax) and takes the pressure term and the ring's
+/// Kelvin-Voigt time constant (ring_damping) of [model].
 DirectOptions direct_options(QuantityOptions& o, const std::string& what);
 
 }  // namespace ringtire::sweeps

@@ -187,6 +187,7 @@ class DirectCache final : public QuantityWorkspace {
       DirectOptions o = base;
       o.Omega_rad_s = pt.point->Omega_rad_s;
       o.damping = relative_damping(pt.point->params);  // the local dashpots of the point's lambda
+      o.damping.beta = base.damping.beta;              // and the ring's own, [model] ring_damping
       ws_.reset();
       ws_ = std::make_unique<DirectWorkspace>(
           std::make_shared<const DirectModel>(pt.point->params, o));
@@ -411,6 +412,7 @@ DirectOptions direct_options(QuantityOptions& o, const std::string& what) {
   DirectOptions d;
   d.grid = o.integer("grid", DirectOptions{}.grid, kDirectGridMin, kDirectGridMax);
   d.pressure = m.pressure;
+  d.damping.beta = m.ring_damping_s;
   return d;
 }
 

@@ -6,6 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include <ringtire/direct.h>
+#include <ringtire/frf_functions.h>
+#include <ringtire/params.h>
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -17,6 +23,37 @@ using test::run_cli;
 // Second-order scheme on 1440 points against the modal sum, undamped, away from resonances:
 // docs/direct-solver.md measures agreement within 5e-4 below 500 rad/s.
 constexpr double kDirectVsModalRelTol = 2e-3;
+
+TEST(FrfDirectCli, GivesBitForBitTheDirectSolversNumbers) {
+  // The command's model (local dashpots of lambda, the ring's beta, speed, grid, pressure term)
+  // built by hand: the same doubles, whatever path the command takes through the library.
+  const auto r = run_cli(
+      "frf --solver direct --grid 120 --ring-damping 3e-4 --speed 25 --set lambda=0.03 "
+      "--pressure-term omitted --freq-unit rad/s --freq 50:900:9 --functions H22,Ha1,Hb2 "
+      "--quantity mobility --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = nlohmann::json::parse(r.out)["rows"];
+  TireParams p = preset("bohm");
+  p.lambda = 0.03;
+  DirectOptions o;
+  o.grid = 120;
+  o.Omega_rad_s = 25.0;
+  o.pressure = PressureTerm::omitted;
+  o.damping = relative_damping(p);
+  o.damping.beta = 3e-4;
+  DirectWorkspace ws(std::make_shared<const DirectModel>(p, o));
+  ASSERT_EQ(rows.size(), 9u);
+  for (const auto& row : rows) {
+    const double w = row["omega_rad_s"].get<double>();
+    const DirectPoint pt = evaluate_point_contact(ws, w);
+    for (const char* fn : {"H22", "Ha1", "Hb2"}) {
+      const auto v =
+          apply_quantity(*find_function(fn), Quantity::mobility, w, direct_function(pt, fn));
+      EXPECT_EQ(row[std::string(fn) + "_re"].get<double>(), v.real()) << fn << " " << w;
+      EXPECT_EQ(row[std::string(fn) + "_im"].get<double>(), v.imag()) << fn << " " << w;
+    }
+  }
+}
 
 void expect_direct_matches_modal(const std::string& damping) {
   const std::string common = damping +

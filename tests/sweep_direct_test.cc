@@ -5,7 +5,9 @@
 #include <gmock/gmock.h>
 
 #include <cmath>
+#include <algorithm>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include <ringtire/direct.h>
@@ -65,6 +67,73 @@ TEST(SweepDirect, FrfWithTheDirectSolverEqualsTheDirectSolverCalledDirectly) {
   }
 }
 
+TEST(SweepDirect, TheRingsKelvinVoigtDampingReachesTheDirectSolver) {
+  // [model] ring_damping = beta must be the direct model's damping.beta, for the point-contact
+  // functions and for the finite patch; a beta that is dropped changes the values by far more
+  // than the round-off margin (checked below: more than kBetaEffect near the resonances).
+  constexpr double kTolSame = 1e-12;
+  constexpr double kBetaEffect = 1e-3;
+  constexpr double kBeta = 2e-4;  // [s]
+  const SweepSpec spec = parse_sweep_spec(R"(
+[base]
+set = { lambda = 0.02 }
+[model]
+ring = "extensible"
+damping = "local"
+ring_damping = 2e-4
+[frequency]
+unit = "rad/s"
+lin = { from = 200, to = 1200, count = 6 }
+[[quantity]]
+kind = "frf"
+solver = "direct"
+grid = 96
+functions = ["H22", "Hb1"]
+[[quantity]]
+kind = "frf_patch"
+name = "patch"
+grid = 96
+patch = "-6,6"
+function = "Fz"
+)",
+                                          "beta.toml");
+  const SweepResult r = run_in_memory(spec, 2);
+  DirectOptions o;
+  o.grid = 96;
+  o.damping = relative_damping(spec.base);
+  o.damping.beta = kBeta;
+  DirectOptions undamped_ring = o;
+  undamped_ring.damping.beta = 0.0;
+  DirectWorkspace ws(std::make_shared<const DirectModel>(spec.base, o));
+  DirectWorkspace ws0(std::make_shared<const DirectModel>(spec.base, undamped_ring));
+  double largest_effect = 0.0;
+  for (std::size_t k = 0; k < r.frequencies_rad_s.size(); ++k) {
+    const double w = r.frequencies_rad_s[k];
+    const DirectPoint pt = evaluate_point_contact(ws, w);
+    const DirectPoint pt0 = evaluate_point_contact(ws0, w);
+    for (const char* n : {"H22", "Hb1"}) {
+      const std::complex<double> ref = direct_function(pt, n);
+      const std::complex<double> got{r.dataset(n).re(0, k), r.dataset(n).im(0, k)};
+      EXPECT_LE(std::abs(got - ref), kTolSame * std::abs(ref)) << n << " omega " << w;
+      largest_effect =
+          std::max(largest_effect, std::abs(direct_function(pt0, n) - ref) / std::abs(ref));
+    }
+  }
+  EXPECT_GT(largest_effect, kBetaEffect);
+
+  ContactPatch c;
+  c.phi_f_rad = -6.0 * std::numbers::pi / 180.0;
+  c.phi_r_rad = 6.0 * std::numbers::pi / 180.0;
+  c.k2 = c.kt = spec.base.k2;
+  PatchWorkspace pws(std::make_shared<const DirectModel>(spec.base, o, c));
+  for (std::size_t k = 0; k < r.frequencies_rad_s.size(); ++k) {
+    const PatchPoint pt = evaluate_patch(pws, r.frequencies_rad_s[k]);
+    const std::complex<double> ref = pt.Fz;
+    const std::complex<double> got{r.dataset("patch_Fz").re(0, k), r.dataset("patch_Fz").im(0, k)};
+    EXPECT_LE(std::abs(got - ref), kTolSame * std::abs(ref)) << "Fz omega " << k;
+  }
+}
+
 TEST(SweepDirect, UndampedFreeWheelAtZeroFrequencyIsASingularStatusNotAnAbort) {
   // omega = 0 undamped: the free system has the rigid-body modes of the wheel (Theta_r, X, Z)
   const std::string spec_text = R"(
@@ -112,7 +181,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadSpec{"damping = \"local\"", "solver = \"direct\"", "extensible ring"},
         BadSpec{"ring = \"extensible\"", "solver = \"direct\"", "damping = \"local\""},
         BadSpec{"ring = \"extensible\"\ndamping = \"local\"", "solver = \"direct\"\ngrid = 8",
-                "grid = 8 is out of range: allowed [16, 20000]"},
+                "grid = 8 is out of range: allowed [16, 2000000]"},
         BadSpec{"ring = \"extensible\"\ndamping = \"local\"", "solver = \"fem\"",
                 "solver = 'fem' is not one of: modal, direct"},
         BadSpec{"ring = \"extensible\"", "grid = 360", "applies to solver = \"direct\" only"},

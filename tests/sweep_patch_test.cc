@@ -207,7 +207,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "Theta_fixed"},
         BadSpec{kOk, "patch = \"-5,5\"\nsolver = \"direct\"", "unknown key 'solver'"},
         BadSpec{kOk, "patch = \"-5,5\"\ngrid = 8",
-                "grid = 8 is out of range: allowed [16, 20000]"}));
+                "grid = 8 is out of range: allowed [16, 2000000]"}));
 
 }  // namespace
 }  // namespace ringtire::sweeps

@@ -53,8 +53,13 @@ struct DirectDamping {
 /// (tests/direct_damped_test.cc).
 DirectDamping relative_damping(const TireParams& p);
 
+/// The range of the grid M for every front end: below 16 the stencils are meaningless; the top
+/// costs minutes per frequency (docs/direct-solver.md, cost table).
+inline constexpr int kDirectGridMin = 16;
+inline constexpr int kDirectGridMax = 2000000;
+
 struct DirectOptions {
-  int grid = 1440;               ///< number M of grid points around the ring [-], >= 16
+  int grid = 1440;  ///< number M of grid points around the ring [-], kDirectGridMin..Max
   int order = 2;                 ///< order of the central differences: 2 (default) or 4 [-]
   double Omega_rad_s = 0.0;      ///< rotating speed [rad/s]
   PressureTerm pressure = PressureTerm::follower;
