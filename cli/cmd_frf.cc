@@ -121,14 +121,12 @@ const PatchFnInfo* find_cli_patch_function(const std::string& name) {
 }
 
 std::size_t table_from_sweep(const sweeps::SweepResult& result, const Grid& grid,
-                             const std::vector<FnMeta>& metas, ResultTable& table);
+                             const std::vector<std::string>& datasets, ResultTable& table);
 
-/// The direct solver's point-contact functions of one tire as a one-point spec of the sweep
-/// engine (a `ringtire sweep` frf quantity with solver = "direct"): the local dashpots of the
-/// tire's lambda and the ring's time constant beta, grid M and speed of the command.
-sweeps::SweepResult direct_sweep(const CommonOptions& common, const DirectOptions& dopt,
-                                 const Grid& grid, const std::string& freq_unit,
-                                 const std::vector<const FunctionInfo*>& fns, Quantity quantity) {
+/// The one-point spec of the direct solver for one tire: the local dashpots of the tire's lambda
+/// and the ring's time constant beta, speed, pressure term and frequency grid of the command.
+sweeps::SweepSpec direct_spec(const CommonOptions& common, const DirectOptions& dopt,
+                              const Grid& grid, const std::string& freq_unit) {
   sweeps::SweepSpec spec;
   spec.source_name = "ringtire frf --solver direct";
   spec.preset_name = common.preset_name;
@@ -141,6 +139,20 @@ sweeps::SweepResult direct_sweep(const CommonOptions& common, const DirectOption
   spec.model.Omega_rad_s = dopt.Omega_rad_s;
   spec.frequency_unit = freq_unit == "hz" ? "Hz" : "rad/s";
   spec.frequencies_rad_s = grid.omega_rad_s;
+  return spec;
+}
+
+/// Runs a direct spec in memory, its frequencies spread over the cores.
+sweeps::SweepResult run_direct_spec(sweeps::SweepSpec& spec) {
+  sweeps::finish_sweep_spec(spec);
+  return sweeps::run_in_memory(spec, omp_get_max_threads());
+}
+
+/// The point-contact functions: a `ringtire sweep` frf quantity with solver = "direct".
+sweeps::SweepResult direct_sweep(const CommonOptions& common, const DirectOptions& dopt,
+                                 const Grid& grid, const std::string& freq_unit,
+                                 const std::vector<const FunctionInfo*>& fns, Quantity quantity) {
+  sweeps::SweepSpec spec = direct_spec(common, dopt, grid, freq_unit);
   std::vector<std::string> names;
   for (const auto* f : fns) names.emplace_back(f->name);
   sweeps::add_quantity(spec, "frf", "",
@@ -148,8 +160,25 @@ sweeps::SweepResult direct_sweep(const CommonOptions& common, const DirectOption
                         {"grid", dopt.grid},
                         {"functions", names},
                         {"motion", to_string(quantity)}});
-  sweeps::finish_sweep_spec(spec);
-  return sweeps::run_in_memory(spec, omp_get_max_threads());  // frequencies spread over cores
+  return run_direct_spec(spec);
+}
+
+/// The finite-patch functions: a frf_patch quantity named "patch" (datasets patch_Z, ...), the
+/// patch given by its edges [deg] or by the deflection of the rolling contact [m].
+sweeps::SweepResult patch_sweep(const CommonOptions& common, const DirectOptions& dopt,
+                                const Grid& grid, const std::string& freq_unit,
+                                const std::vector<const PatchFnInfo*>& fns, Quantity quantity,
+                                const std::pair<std::string, std::string>& patch, bool tied) {
+  sweeps::SweepSpec spec = direct_spec(common, dopt, grid, freq_unit);
+  std::vector<std::string> names;
+  for (const auto* f : fns) names.emplace_back(f->name);
+  sweeps::add_quantity(spec, "frf_patch", "patch",
+                       {{"grid", dopt.grid},
+                        {patch.first, patch.second},
+                        {"tangential_tread", std::string(tied ? "tied" : "free")},
+                        {"functions", names},
+                        {"motion", to_string(quantity)}});
+  return run_direct_spec(spec);
 }
 
 int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& grid,
@@ -188,6 +217,7 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   dopt.validate();
 
   std::optional<ContactPatch> patch;
+  std::pair<std::string, std::string> patch_option;  // the frf_patch key and value
   std::string patch_text = "none (point contact)";
   if (vm.count("contact-patch")) {
     const std::string spec = vm["contact-patch"].as<std::string>();
@@ -198,6 +228,7 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
       }
       patch = contact_patch_from_deflection(common.params, dopt.Omega_rad_s,
                                             vm["deflection"].as<double>());
+      patch_option = {"deflection", output::number_text(vm["deflection"].as<double>(), 17)};
     } else {
       const auto edges = parse_number_list(spec, "--contact-patch");
       if (edges.size() != 2) {
@@ -210,6 +241,8 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
       c.k2 = common.params.k2;
       c.kt = common.params.k2;
       patch = c;
+      patch_option = {"patch",
+                      output::number_text(edges[0], 17) + "," + output::number_text(edges[1], 17)};
     }
     const std::string tread = vm["tangential-tread"].as<std::string>();
     if (tread != "tied" && tread != "free") {
@@ -268,25 +301,18 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   ResultTable table = frf_table_header(metas);
   std::size_t singular = 0;
   if (patch) {
-    PatchWorkspace ws(std::make_shared<const DirectModel>(common.params, dopt, patch));
-    for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
-      const double w = grid.omega_rad_s[k];
-      const PatchPoint pt = evaluate_patch(ws, w);
-      std::vector<Cell> row{grid.f_hz[k], w};
-      bool finite_point = true;
-      for (const auto* f : patch_fns) {
-        const std::complex<double> v = patch_value(pt, *f, quantity);
-        finite_point = finite_point && std::isfinite(v.real()) && std::isfinite(v.imag());
-        row.emplace_back(v.real());
-        row.emplace_back(v.imag());
-      }
-      singular += finite_point ? 0 : 1;
-      table.add_row(std::move(row));
-    }
+    const sweeps::SweepResult result =
+        patch_sweep(common, dopt, grid, vm["freq-unit"].as<std::string>(), patch_fns, quantity,
+                    patch_option, patch->tangential_tied);
+    std::vector<std::string> datasets;
+    for (const auto* f : patch_fns) datasets.push_back("patch_" + std::string(f->name));
+    singular = table_from_sweep(result, grid, datasets, table);
   } else {
     const sweeps::SweepResult result =
         direct_sweep(common, dopt, grid, vm["freq-unit"].as<std::string>(), point_fns, quantity);
-    singular = table_from_sweep(result, grid, metas, table);
+    std::vector<std::string> datasets;
+    for (const auto* f : point_fns) datasets.emplace_back(f->name);
+    singular = table_from_sweep(result, grid, datasets, table);
   }
   const std::vector<std::pair<std::string, std::string>> settings{
       {"solver", "direct"},
@@ -346,9 +372,9 @@ sweeps::SweepResult modal_sweep(const CommonOptions& common, const FrfOptions& o
 /// one-point result on that grid. Returns the number of singular grid points (a value that is
 /// not finite: an undamped pole on the grid).
 std::size_t table_from_sweep(const sweeps::SweepResult& result, const Grid& grid,
-                             const std::vector<FnMeta>& metas, ResultTable& table) {
+                             const std::vector<std::string>& datasets, ResultTable& table) {
   std::vector<const sweeps::ResultDataset*> sets;
-  for (const auto& m : metas) sets.push_back(&result.dataset(m.name));
+  for (const auto& name : datasets) sets.push_back(&result.dataset(name));
   std::size_t singular = 0;
   for (std::size_t k = 0; k < grid.omega_rad_s.size(); ++k) {
     std::vector<Cell> row{grid.f_hz[k], grid.omega_rad_s[k]};
@@ -484,7 +510,9 @@ int run_frf(const std::vector<std::string>& args) {
   std::vector<FnMeta> metas;
   for (const auto* f : fns) metas.push_back({f->name, result.dataset(f->name).unit, f->meaning});
   ResultTable table = frf_table_header(metas);
-  const std::size_t singular = table_from_sweep(result, grid, metas, table);
+  std::vector<std::string> datasets;
+  for (const auto* f : fns) datasets.emplace_back(f->name);
+  const std::size_t singular = table_from_sweep(result, grid, datasets, table);
 
   const std::vector<std::pair<std::string, std::string>> settings{
       {"speed_rad_s", text(opt.Omega_rad_s)},

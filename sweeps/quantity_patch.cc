@@ -1,14 +1,16 @@
-// The finite contact patch of the direct solver (solver/include/ringtire/direct.h, docs/direct-solver.md) as a
-// sweep quantity:
+// The finite contact patch of the direct solver (solver/include/ringtire/direct.h,
+// docs/direct-solver.md) as a sweep quantity:
 //   frf_patch  the patch functions per unit road displacement W (down, the sign of W in
 //              Table 7.1) on the frequency grid, complex: free axle Z, X [m/m], Theta_r [rad/m];
 //              fixed axle (x = z = 0) Fz, Fx [N/m], Theta_fixed [rad/m], as
 //              `ringtire frf --solver direct --contact-patch PHI_F,PHI_R`
-// Options: the patch as patch = "PHI_F,PHI_R" [deg] or patch_cells = C (C grid cells centred on
-// the contact point), the tread as k2 / kt [N/m^2] (default the point's k2 for both, as the CLI)
-// or total_tread_stiffness = k2 R L [N/m] over the patch length L, tangential_tread = tied/free,
-// grid = M, functions = [...] (default all six). Needs the extensible ring and local damping,
-// like the frf quantity with solver = "direct".
+// Options: the patch as patch = "PHI_F,PHI_R" [deg], patch_cells = C (C grid cells centred on
+// the contact point) or deflection = D0 [m] (the edges of each point's rolling-contact solution
+// at that deflection, as --contact-patch auto), motion = receptance/mobility/accelerance, the tread
+// as k2 / kt [N/m^2] (default the point's k2 for both, as the CLI) or total_tread_stiffness = k2 R
+// L [N/m] over the patch length L, tangential_tread = tied/free, grid = M, functions = [...]
+// (default all six). Needs the extensible ring and local damping, like the frf quantity with solver
+// = "direct".
 #include <cmath>
 #include <complex>
 #include <cstdlib>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include <ringtire/direct.h>
+#include <ringtire/frf_functions.h>
 #include "sweeps/direct_options.h"
 #include <ringtire/sweep/quantity.h>
 
@@ -25,7 +28,7 @@ namespace ringtire::sweeps {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;  // radians per degree
+using Motion = ringtire::Quantity;  // receptance / mobility / accelerance
 /// Frequencies of one work item: each costs two sparse factorizations (free and fixed axle).
 constexpr std::size_t kPatchFrequencyBlock = 8;
 
@@ -72,12 +75,19 @@ struct PatchRecipe {
   double k2 = NAN;            ///< [N/m^2]; NaN: the point's k2
   double kt = NAN;            ///< [N/m^2]; NaN: the radial k2
   double total = NAN;         ///< k2 R L [N/m]; NaN: not given
+  double d0_m = NAN;          ///< given: the edges of the rolling contact at this deflection [m]
   bool tied = true;
 
-  ContactPatch build(const TireParams& p, int grid) const {
+  ContactPatch build(const TireParams& p, int grid, double Omega_rad_s) const {
     ContactPatch c;
     double length_rad = 0.0;
-    if (cells > 0) {
+    if (!std::isnan(d0_m)) {
+      // the edges of the point's rolling-contact solution (Ch. 5), as --contact-patch auto
+      const ContactPatch rolling = contact_patch_from_deflection(p, Omega_rad_s, d0_m);
+      c.phi_f_rad = rolling.phi_f_rad;
+      c.phi_r_rad = rolling.phi_r_rad;
+      length_rad = c.phi_r_rad - c.phi_f_rad;
+    } else if (cells > 0) {
       const double h = 2.0 * kPi / grid;
       c.phi_f_rad = -0.5 * cells * h;
       c.phi_r_rad = 0.5 * cells * h;
@@ -89,7 +99,8 @@ struct PatchRecipe {
     }
     if (!std::isnan(total)) {
       // the total tread stiffness spread over the arc R L
-      c.k2 = cells > 0 ? total / (p.R * cells * (2.0 * kPi / grid)) : total / (p.R * length_rad);
+      c.k2 = cells > 0 && std::isnan(d0_m) ? total / (p.R * cells * (2.0 * kPi / grid))
+                                           : total / (p.R * length_rad);
       c.kt = c.k2;
     } else {
       c.k2 = std::isnan(k2) ? p.k2 : k2;
@@ -111,7 +122,7 @@ class PatchCache final : public QuantityWorkspace {
       o.damping.beta = base.damping.beta;              // and the ring's own, [model] ring_damping
       ws_.reset();
       ws_ = std::make_unique<PatchWorkspace>(std::make_shared<const DirectModel>(
-          pt.point->params, o, r.build(pt.point->params, o.grid)));
+          pt.point->params, o, r.build(pt.point->params, o.grid, o.Omega_rad_s)));
       point_ = pt.index;
     }
     return *ws_;
@@ -125,16 +136,17 @@ class PatchCache final : public QuantityWorkspace {
 class PatchQuantity final : public Quantity {
  public:
   PatchQuantity(DirectOptions opt, PatchRecipe recipe, std::vector<const PatchFnInfo*> fns,
-                const std::vector<double>& grid, const std::string& prefix,
+                Motion motion, const std::vector<double>& grid, const std::string& prefix,
                 const std::string& patch_text)
-      : opt_(opt), recipe_(recipe), fns_(std::move(fns)), grid_(grid) {
+      : opt_(opt), recipe_(recipe), fns_(std::move(fns)), motion_(motion), grid_(grid) {
     is_complex = true;
     on_frequency_grid = true;
     for (const auto* f : fns_) {
       need_free_ = need_free_ || f->free_axle;
       need_fixed_ = need_fixed_ || !f->free_axle;
-      parts.push_back({prefix + f->name, f->unit,
-                       std::string(f->meaning) + " (finite patch " + patch_text +
+      parts.push_back({prefix + f->name, patch_function_unit(*f, motion_),
+                       std::string(f->meaning) + " (" + ringtire::to_string(motion_) +
+                           ", finite patch " + patch_text +
                            ", extensible ring, direct solver M = " + std::to_string(opt_.grid) +
                            ")"});
     }
@@ -152,6 +164,9 @@ class PatchQuantity final : public Quantity {
   std::unique_ptr<QuantityWorkspace> make_workspace() const override {
     return std::make_unique<PatchCache>();
   }
+  void validate(const PointParams& pt) const override {
+    if (!std::isnan(recipe_.d0_m)) (void)recipe_.build(pt.params, opt_.grid, pt.Omega_rad_s);
+  }
   Status evaluate(const PointContext& pt, QuantityWorkspace& w, std::size_t begin,
                   std::size_t end, std::span<double> out) const override {
     PatchWorkspace& ws = static_cast<PatchCache&>(w).ws(pt, opt_, recipe_);
@@ -164,7 +179,7 @@ class PatchQuantity final : public Quantity {
            (!need_fixed_ || p.fixed_axle_status.ok());
       for (std::size_t k = 0; k < nf; ++k) {
         if (e + k < begin || e + k >= end) continue;
-        const std::complex<double> v = patch_value(p, *fns_[k], ringtire::Quantity::receptance);
+        const std::complex<double> v = patch_value(p, *fns_[k], motion_);
         const std::size_t at = 2 * (e + k - begin);
         out[at] = v.real();
         out[at + 1] = v.imag();
@@ -178,6 +193,7 @@ class PatchQuantity final : public Quantity {
   DirectOptions opt_;
   PatchRecipe recipe_;
   std::vector<const PatchFnInfo*> fns_;
+  Motion motion_;
   std::vector<double> grid_;
   bool need_free_ = false, need_fixed_ = false;
 };
@@ -193,11 +209,16 @@ std::unique_ptr<Quantity> build_frf_patch(QuantityOptions& o) {
 
   PatchRecipe r;
   std::string patch_text;
-  if (o.has("patch") == o.has("patch_cells")) {
-    o.fail("give either patch = \"PHI_F,PHI_R\" (edges in degrees, PHI_F <= 0 <= PHI_R) or "
-           "patch_cells = C (C grid cells centred on the contact point)");
+  if (int(o.has("patch")) + int(o.has("patch_cells")) + int(o.has("deflection")) != 1) {
+    o.fail(
+        "give one of patch = \"PHI_F,PHI_R\" (edges in degrees, PHI_F <= 0 <= PHI_R), "
+        "patch_cells = C (C grid cells centred on the contact point) and deflection = D0 "
+        "(the edges of the rolling contact at tire deflection D0 [m], Ch. 5)");
   }
-  if (o.has("patch")) {
+  if (o.has("deflection")) {
+    r.d0_m = positive(o, "deflection", "m");
+    patch_text = "of the rolling contact at d0 = " + o.text("deflection", "") + " m";
+  } else if (o.has("patch")) {
     const std::string text = o.text("patch", "");
     const auto items = split(text);
     const double f = items.size() == 2 ? number_or_nan(items[0]) : NAN;
@@ -209,10 +230,12 @@ std::unique_ptr<Quantity> build_frf_patch(QuantityOptions& o) {
       o.fail("patch = \"" + text + "\" deg is out of range: need PHI_F <= 0 <= PHI_R, "
              "PHI_F < PHI_R and a patch of at most 180 deg");
     }
-    r.phi_f_rad = f * kDeg;
-    r.phi_r_rad = b * kDeg;
+    r.phi_f_rad = f * kPi / 180.0;  // as ringtire frf --contact-patch
+    r.phi_r_rad = b * kPi / 180.0;
     patch_text = items[0] + ".." + items[1] + " deg";
   } else {
+    o.text("patch", "");
+    o.text("deflection", "");
     r.cells = o.integer("patch_cells", 1, 1, d.grid / 2);
     patch_text = std::to_string(r.cells) + " grid cells";
   }
@@ -245,9 +268,11 @@ std::unique_ptr<Quantity> build_frf_patch(QuantityOptions& o) {
   } else {
     for (const auto& f : patch_functions()) fns.push_back(&f);
   }
+  const Motion motion =
+      parse_quantity(o.choice("motion", "receptance", {"receptance", "mobility", "accelerance"}));
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
-  return std::make_unique<PatchQuantity>(d, r, std::move(fns), o.spec().frequencies_rad_s, prefix,
-                                         patch_text);
+  return std::make_unique<PatchQuantity>(d, r, std::move(fns), motion, o.spec().frequencies_rad_s,
+                                         prefix, patch_text);
 }
 
 }  // namespace
@@ -257,8 +282,8 @@ void add_patch_quantities(std::vector<QuantityKind>& registry) {
                       "finite contact patch of the direct solver: Z, X, Theta_r (free axle), Fz, "
                       "Fx, Theta_fixed (fixed axle) per road displacement W (complex)",
                       &build_frf_patch,
-                      "ring, grid, patch, patch_cells, k2, kt, total_tread_stiffness, "
-                      "tangential_tread, function, functions"});
+                      "ring, grid, patch, patch_cells, deflection, k2, kt, "
+                      "total_tread_stiffness, tangential_tread, function, functions, motion"});
 }
 
 }  // namespace ringtire::sweeps

@@ -71,8 +71,8 @@ TEST(SweepPatch, FrfPatchEqualsTheFinitePatchOfTheDirectSolverCalledDirectly) {
     o.Omega_rad_s = r.axis(p, iO);
     o.damping = relative_damping(params);
     ContactPatch c;  // as ringtire frf --contact-patch -8,6: k2 = kt = the tire's k2, tied
-    c.phi_f_rad = -8.0 * (kPi / 180.0);  // degrees to radians as the quantity converts them
-    c.phi_r_rad = 6.0 * (kPi / 180.0);
+    c.phi_f_rad = -8.0 * kPi / 180.0;  // degrees to radians as the quantity converts them
+    c.phi_r_rad = 6.0 * kPi / 180.0;
     c.k2 = params.k2;
     c.kt = params.k2;
     c.tangential_tied = true;
@@ -86,6 +86,74 @@ TEST(SweepPatch, FrfPatchEqualsTheFinitePatchOfTheDirectSolverCalledDirectly) {
         EXPECT_LE(std::abs(value(d, p, k) - ref), kTolSame * std::abs(ref)) << n << " point " << p;
       }
     }
+  }
+}
+
+TEST(SweepPatch, ADeflectionGivesEachPointThePatchOfItsRollingContactAndMotionConverts) {
+  // deflection = D0: the edges of the rolling-contact solution of each point's tire and speed
+  // (contact_patch_from_deflection, as ringtire frf --contact-patch auto); motion = mobility:
+  // j omega times the receptance, by the solver's patch_value.
+  const SweepSpec spec = parse_sweep_spec(R"(
+[model]
+ring = "extensible"
+damping = "local"
+[[axis]]
+param = "Omega"
+values = [0.0, 40.0]
+[[axis]]
+param = "kw"
+values = [6e5, 1.2e6]
+[frequency]
+unit = "rad/s"
+lin = { from = 30, to = 600, count = 5 }
+[[quantity]]
+kind = "frf_patch"
+name = "p"
+deflection = 0.02
+grid = 96
+functions = ["Fz", "Z"]
+motion = "mobility"
+)",
+                                          "deflection.toml");
+  const SweepResult r = run_in_memory(spec, 2);
+  ASSERT_EQ(r.points, 4u);
+  const std::size_t iO = r.axis_index("Omega"), ik = r.axis_index("kw");
+  double widest = 0.0, narrowest = 1.0;
+  for (std::size_t p = 0; p < r.points; ++p) {
+    TireParams params = spec.base;
+    params.kw = r.axis(p, ik);
+    DirectOptions o;
+    o.grid = 96;
+    o.Omega_rad_s = r.axis(p, iO);
+    o.damping = relative_damping(params);
+    const ContactPatch c = contact_patch_from_deflection(params, o.Omega_rad_s, 0.02);
+    widest = std::max(widest, c.phi_r_rad - c.phi_f_rad);
+    narrowest = std::min(narrowest, c.phi_r_rad - c.phi_f_rad);
+    PatchWorkspace ws(std::make_shared<const DirectModel>(params, o, c));
+    for (std::size_t k = 0; k < r.frequencies_rad_s.size(); ++k) {
+      const PatchPoint pt = evaluate_patch(ws, r.frequencies_rad_s[k]);
+      for (const char* n : {"Fz", "Z"}) {
+        const cd ref = patch_value(pt, *find_patch_function(n), ringtire::Quantity::mobility);
+        const ResultDataset& d = r.dataset(std::string("p_") + n);
+        EXPECT_LE(std::abs(value(d, p, k) - ref), kTolSame * std::abs(ref)) << n << " point " << p;
+      }
+    }
+  }
+  EXPECT_GT(widest - narrowest, 1e-3);  // the patch does follow the tire: kw changes its length
+  EXPECT_EQ(r.dataset("p_Fz").unit,
+            patch_function_unit(*find_patch_function("Fz"), ringtire::Quantity::mobility));
+}
+
+TEST(SweepPatch, ADeflectionWithoutAContactSolutionIsAnInputErrorNamingD0) {
+  try {
+    run_in_memory(parse_sweep_spec("[model]\nring = \"extensible\"\ndamping = \"local\"\n"
+                                   "[frequency]\nunit = \"rad/s\"\nvalues = [10.0]\n"
+                                   "[[quantity]]\nkind = \"frf_patch\"\ndeflection = 0.5\n",
+                                   "deep.toml"),
+                  1);
+    FAIL() << "accepted a deflection deeper than R + tau";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("d0"));
   }
 }
 
@@ -186,8 +254,13 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadSpec{"damping = \"local\"", "patch = \"-5,5\"", "set ring = \"extensible\""},
         BadSpec{"ring = \"extensible\"", "patch = \"-5,5\"", "damping = \"local\""},
-        BadSpec{kOk, "", "give either patch = \"PHI_F,PHI_R\""},
-        BadSpec{kOk, "patch = \"-5,5\"\npatch_cells = 3", "give either patch"},
+        BadSpec{kOk, "", "give one of patch = \"PHI_F,PHI_R\""},
+        BadSpec{kOk, "patch = \"-5,5\"\npatch_cells = 3", "give one of patch"},
+        BadSpec{kOk, "patch = \"-5,5\"\ndeflection = 0.02", "and deflection = D0"},
+        BadSpec{kOk, "deflection = -0.01",
+                "deflection = -0.01 m is out of range: allowed (0, inf)"},
+        BadSpec{kOk, "patch = \"-5,5\"\nmotion = \"velocity\"",
+                "motion = 'velocity' is not one of: receptance, mobility, accelerance"},
         BadSpec{kOk, "patch = \"5,10\"", "patch = \"5,10\" deg is out of range"},
         BadSpec{kOk, "patch = \"-100,100\"", "at most 180 deg"},
         BadSpec{kOk, "patch = \"-5\"", "must be two angles \"PHI_F,PHI_R\" in degrees"},
