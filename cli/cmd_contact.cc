@@ -12,6 +12,8 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include <ringtire/contact.h>
+#include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/spec.h>
 
 namespace ringtire::cli {
 namespace {
@@ -20,31 +22,61 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string fmt(double v) { return output::number_text(v, 6); }
 
-struct Quantity {
-  std::string key;   ///< CSV/JSON name with its unit
-  Cell value;
-  std::string text;  ///< description for the text table
+/// One result of the contact solution: the dataset of the sweep engine's contact quantity, the
+/// CSV/JSON key with its unit, and the text-table description.
+struct Result {
+  const char* dataset;
+  const char* key;
+  const char* text;
+  double scale = 1.0;    ///< key value = scale x dataset value (degrees from radians)
+  bool integer = false;  ///< an iteration count
 };
 
-std::vector<Quantity> quantities(const ContactSolution& s) {
-  auto ll = [](int v) { return Cell{static_cast<long long>(v)}; };
-  return {
-      {"phi_f_rad", s.phi_f_rad, "front contact angle [rad]"},
-      {"phi_f_deg", s.phi_f_rad * kDegPerRad, "front contact angle [deg]"},
-      {"phi_r_rad", s.phi_r_rad, "rear contact angle [rad]"},
-      {"phi_r_deg", s.phi_r_rad * kDegPerRad, "rear contact angle [deg]"},
-      {"contact_length_m", s.contact_length_m, "contact length [m]"},
-      {"d0_m", s.d0_m, "tire deflection [m]"},
-      {"Fz_N", s.Fz_N, "vertical axle force [N]"},
-      {"Fx_N", s.Fx_N, "longitudinal force [N]"},
-      {"kappa_max_m", s.tread.kappa_max_m, "largest tread compression [m]"},
-      {"rear_iterations", ll(s.rear.iterations), "secant iterations for phi_r"},
-      {"rear_residual", s.rear.residual, "final residual of phi_r [m or N]"},
-      {"front_iterations", ll(s.front.iterations), "false-position iterations for phi_f (last)"},
-      {"front_iterations_total", ll(s.front_iterations_total),
-       "false-position iterations for phi_f (all)"},
-      {"front_residual_m", s.front.residual, "tread compression at the front edge [m]"},
+const std::vector<Result>& results() {
+  static const std::vector<Result> r = {
+      {"phi_f", "phi_f_rad", "front contact angle [rad]"},
+      {"phi_f", "phi_f_deg", "front contact angle [deg]", kDegPerRad},
+      {"phi_r", "phi_r_rad", "rear contact angle [rad]"},
+      {"phi_r", "phi_r_deg", "rear contact angle [deg]", kDegPerRad},
+      {"contact_length", "contact_length_m", "contact length [m]"},
+      {"d0", "d0_m", "tire deflection [m]"},
+      {"Fz", "Fz_N", "vertical axle force [N]"},
+      {"Fx", "Fx_N", "longitudinal force [N]"},
+      {"kappa_max", "kappa_max_m", "largest tread compression [m]"},
+      {"rear_iterations", "rear_iterations", "secant iterations for phi_r", 1.0, true},
+      {"rear_residual", "rear_residual", "final residual of phi_r [m or N]"},
+      {"front_iterations", "front_iterations", "false-position iterations for phi_f (last)", 1.0,
+       true},
+      {"front_iterations_total", "front_iterations_total",
+       "false-position iterations for phi_f (all)", 1.0, true},
+      {"front_residual", "front_residual_m", "tread compression at the front edge [m]"},
   };
+  return r;
+}
+
+/// The contact solution of one tire as a one-point spec of the sweep engine: the contact
+/// quantity with its diagnostics and, when profile_points > 0, the profile on [-pi, pi).
+sweeps::SweepResult contact_sweep(const CommonOptions& common, const ContactOptions& opt,
+                                  bool by_deflection, double input, int profile_points) {
+  sweeps::SweepSpec spec;
+  spec.source_name = "ringtire contact";
+  spec.preset_name = common.preset_name;
+  spec.params_file = common.params_file;
+  spec.base = common.params;
+  spec.model.pressure = opt.pressure;
+  spec.model.Omega_rad_s = opt.Omega_rad_s;
+  const char* given = by_deflection ? "d0" : "Fz";
+  sweeps::add_quantity(spec, "contact", "",
+                       {{given, input}, {"modes", opt.n_modes}, {"diagnostics", true}});
+  if (profile_points > 0) {
+    sweeps::add_quantity(spec, "contact_profile", "profile",
+                         {{given, input},
+                          {"modes", std::vector<int>{opt.n_modes}},
+                          {"points", profile_points},
+                          {"span", std::string("circle")}});
+  }
+  sweeps::finish_sweep_spec(spec);
+  return sweeps::run_in_memory(spec, 1);
 }
 
 int run_contact(const std::vector<std::string>& args) {
@@ -83,19 +115,25 @@ int run_contact(const std::vector<std::string>& args) {
   opt.n_modes = vm["modes"].as<int>();
   opt.pressure = read_pressure_term(vm);
   const int profile_points = vm["profile-points"].as<int>();
-  if (profile_points < 2 || profile_points > 1000000) {
+  if (profile_points < 2 || profile_points > kMaxProfilePoints) {
     throw InputError("--profile-points " + std::to_string(profile_points) +
-                     " is out of range: allowed [2, 1000000]");
+                     " is out of range: allowed [2, " + std::to_string(kMaxProfilePoints) + "]");
   }
 
-  const ContactSolution s =
-      by_deflection ? solve_contact_deflection(common.params, opt, vm["deflection"].as<double>())
-                    : solve_contact_load(common.params, opt, vm["load"].as<double>());
-  if (s.status != ContactStatus::converged) {
-    std::cerr << "ringtire contact: failed (" << to_string(s.status) << "): " << s.message << "\n";
-    return 1;
+  const double input = by_deflection ? vm["deflection"].as<double>() : vm["load"].as<double>();
+  validate_contact_input(common.params, opt, !by_deflection, input);  // the solver's own words
+  const sweeps::SweepResult result =
+      contact_sweep(common, opt, by_deflection, input, vm.count("profile") ? profile_points : 0);
+  // The notes of the point: "failed (STATUS): what and where", or "warning: ...".
+  const sweeps::ResultDataset& first = result.dataset("phi_f");
+  const bool failed = first.status[0] == static_cast<std::uint8_t>(sweeps::Status::failed);
+  std::vector<std::string> warnings;
+  for (const auto& note : first.notes[0]) {
+    std::cerr << "ringtire contact: " << note << "\n";
+    if (!failed) warnings.push_back(note.substr(note.find(": ") + 2));
   }
-  for (const auto& w : s.warnings) std::cerr << "ringtire contact: warning: " << w << "\n";
+  if (failed) return 1;
+  const bool tread_ok = result.dataset("tread_ok").at(0, 0) == 1.0;
 
   const std::vector<std::pair<std::string, std::string>> settings = {
       {"given", by_deflection ? "deflection" : "load"},
@@ -106,51 +144,55 @@ int run_contact(const std::vector<std::string>& args) {
 
   // The profile first: if it cannot be written, nothing is reported as done.
   if (vm.count("profile")) {
-    const ContactProfile pr = contact_profile(s, profile_points);
+    const sweeps::ResultDataset& q = result.dataset("profile_q");
+    const sweeps::ResultDataset& w = result.dataset("profile_w");
+    const sweeps::ResultDataset& v = result.dataset("profile_v");
     ResultTable t;
     t.columns = {{"phi_rad"}, {"q_N_per_m"}, {"w_m"}, {"v_m"}};
-    for (std::size_t i = 0; i < pr.phi_rad.size(); ++i) {
-      t.add_row({pr.phi_rad[i], pr.q_N_per_m[i], pr.w_m[i], pr.v_m[i]});
+    for (std::size_t i = 0; i < q.entries; ++i) {
+      t.add_row({q.coordinates[i], q.at(0, i), w.at(0, i), v.at(0, i)});
     }
     OutputFile f(vm["profile"].as<std::string>(), "--profile");
     write_csv(f.stream(), t, prov);
     f.commit();
   }
 
-  const auto q = quantities(s);
+  std::vector<Cell> values;
+  for (const auto& r : results()) {
+    const double x = r.scale * result.dataset(r.dataset).at(0, 0);
+    values.push_back(r.integer ? Cell{static_cast<long long>(x)} : Cell{x});
+  }
   OutputFile out(common.output);
   std::ostream& os = out.stream();
   if (common.format == Format::json) {
     nlohmann::json j = nlohmann::json::object();
-    for (const auto& x : q) std::visit([&](const auto& v) { j[x.key] = v; }, x.value);
-    j["status"] = to_string(s.status);
-    j["tread_constraint_ok"] = s.tread.ok;
-    j["warnings"] = s.warnings;
+    for (std::size_t i = 0; i < results().size(); ++i) {
+      std::visit([&](const auto& v) { j[results()[i].key] = v; }, values[i]);
+    }
+    j["status"] = to_string(ContactStatus::converged);
+    j["tread_constraint_ok"] = tread_ok;
+    j["warnings"] = warnings;
     j["provenance"] = prov;
     os << j.dump(2) << "\n";
   } else if (common.format == Format::csv) {
     ResultTable t;
-    std::vector<Cell> row;
-    for (const auto& x : q) {
-      t.columns.push_back({x.key});
-      row.push_back(x.value);
-    }
-    t.add_row(std::move(row));
+    for (const auto& r : results()) t.columns.push_back({r.key});
+    t.add_row(values);
     write_csv(os, t, prov);
   } else {
     ResultTable t;
     t.columns = {{"quantity"}, {"value"}, {"key"}};
-    for (const auto& x : q) {
-      Cell v = x.value;
+    for (std::size_t i = 0; i < results().size(); ++i) {
+      Cell v = values[i];
       if (const auto* d = std::get_if<double>(&v)) v = fmt(*d);
-      t.add_row({x.text, v, x.key});
+      t.add_row({std::string(results()[i].text), v, std::string(results()[i].key)});
     }
     const std::string title =
         "rolling contact, preset " + common.preset_name + ", Omega = " + fmt(opt.Omega_rad_s) +
-        " rad/s (" + fmt(opt.Omega_rad_s / (2.0 * std::numbers::pi)) + " Hz), lambda = " +
-        fmt(common.params.lambda) + ", k2 = " + fmt(common.params.k2) + " N/m^2, tau = " +
-        fmt(common.params.tau) + " m, N = " + std::to_string(opt.n_modes) +
-        (s.tread.ok ? "" : "  [constraint (5.14) violated, see warnings]");
+        " rad/s (" + fmt(opt.Omega_rad_s / (2.0 * std::numbers::pi)) +
+        " Hz), lambda = " + fmt(common.params.lambda) + ", k2 = " + fmt(common.params.k2) +
+        " N/m^2, tau = " + fmt(common.params.tau) + " m, N = " + std::to_string(opt.n_modes) +
+        (tread_ok ? "" : "  [constraint (5.14) violated, see warnings]");
     output::write_text(os, t, title);
   }
   out.commit();

@@ -549,9 +549,10 @@ void validate_contact_input(const TireParams& p, const ContactOptions& options, 
                             double value) {
   options.validate(p);
   if (by_load) {
-    if (!std::isfinite(value) || !(value > 0.0)) {
+    if (!std::isfinite(value) || !(value > 0.0) || value > kMaxContactLoad_N) {
       throw InputError("vertical load Fz = " + number_text(value, 10) +
-                       " N is out of range: allowed (0, inf) N");
+                       " N is out of range: allowed (0, " + number_text(kMaxContactLoad_N, 10) +
+                       "] N");
     }
     return;
   }
@@ -598,9 +599,9 @@ double contact_pressure_N_per_m(const ContactSolution& s, double phi) {
 
 ContactProfile contact_profile(const ContactSolution& s, double phi_first, double phi_last,
                                int n_points) {
-  if (n_points < 2 || n_points > 1000000) {
+  if (n_points < 2 || n_points > kMaxProfilePoints) {
     throw InputError("profile points = " + std::to_string(n_points) +
-                     " is out of range: allowed [2, 1000000]");
+                     " is out of range: allowed [2, " + std::to_string(kMaxProfilePoints) + "]");
   }
   ContactProfile out;
   for (int k = 0; k < n_points; ++k) {
@@ -614,9 +615,9 @@ ContactProfile contact_profile(const ContactSolution& s, double phi_first, doubl
 }
 
 ContactProfile contact_profile(const ContactSolution& s, int n_points) {
-  if (n_points < 2 || n_points > 1000000) {
+  if (n_points < 2 || n_points > kMaxProfilePoints) {
     throw InputError("profile points = " + std::to_string(n_points) +
-                     " is out of range: allowed [2, 1000000]");
+                     " is out of range: allowed [2, " + std::to_string(kMaxProfilePoints) + "]");
   }
   // [-pi, pi) : the last point pi is left out (it is -pi again)
   ContactProfile p = contact_profile(s, -kPi, kPi, n_points + 1);

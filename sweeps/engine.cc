@@ -199,6 +199,7 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
   out.points = plan_.chunk_size(chunk);
   out.values.resize(qs.size());
   out.status.resize(qs.size());
+  out.notes.resize(qs.size());
   points_.resize(out.points);
   for (std::size_t p = 0; p < out.points; ++p) points_[p] = plan_.design().point(out.point_begin + p);
 
@@ -215,8 +216,10 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
   for (std::size_t q = 0; q < qs.size(); ++q) {
     out.values[q].assign(out.points * qs[q]->stored_size(), 0.0);
     out.status[q].assign(out.points, 0);
+    out.notes[q].assign(out.points, {});
   }
   item_status_.assign(items_.size(), 0);
+  item_notes_.assign(items_.size(), {});
 
   const auto n_items = static_cast<std::ptrdiff_t>(items_.size());
   // schedule(dynamic): items differ in cost (a natural-frequency point vs an FRF block); the
@@ -233,9 +236,13 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
     QuantityWorkspace& ws =
         *workspaces_[static_cast<std::size_t>(omp_get_thread_num())][item.quantity];
     Status s = Status::ok;
+    auto& notes = item_notes_[static_cast<std::size_t>(it)];
     try {
-      s = q.evaluate({out.point_begin + item.point, &points_[item.point]}, ws, item.begin,
+      s = q.evaluate({out.point_begin + item.point, &points_[item.point], &notes}, ws, item.begin,
                      item.end, dest);
+    } catch (const std::exception& e) {
+      notes.emplace_back(e.what());
+      s = Status::failed;
     } catch (...) {
       s = Status::failed;
     }
@@ -250,6 +257,8 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
   for (std::size_t i = 0; i < items_.size(); ++i) {
     auto& st = out.status[items_[i].quantity][items_[i].point];
     st = std::max(st, item_status_[i]);
+    auto& notes = out.notes[items_[i].quantity][items_[i].point];
+    notes.insert(notes.end(), item_notes_[i].begin(), item_notes_[i].end());
   }
 }
 
@@ -462,6 +471,7 @@ void Journal::read(std::size_t chunk, ChunkData& out) const {
   out.points = plan_->chunk_size(chunk);
   out.values.resize(qs.size());
   out.status.resize(qs.size());
+  out.notes.resize(qs.size());
   std::int64_t pos = offset_[chunk - plan_->chunk_begin()];
   for (std::size_t q = 0; q < qs.size(); ++q) {
     out.values[q].resize(out.points * qs[q]->stored_size());

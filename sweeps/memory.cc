@@ -57,6 +57,7 @@ SweepResult run_in_memory(const SweepSpec& spec, int threads) {
       d.entries = Q.size() / parts;
       d.values.resize(r.points * d.entries * (Q.is_complex ? 2 : 1));
       d.status.resize(r.points);
+      d.notes.resize(r.points);
       r.datasets.push_back(std::move(d));
     }
   }
@@ -79,6 +80,7 @@ SweepResult run_in_memory(const SweepSpec& spec, int threads) {
         }
         for (std::size_t k = 0; k < parts; ++k) {
           r.datasets[first[q] + k].status[point] = chunk.status[q][p];
+          r.datasets[first[q] + k].notes[point] = chunk.notes[q][p];
         }
       }
     }

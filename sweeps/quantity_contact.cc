@@ -1,7 +1,9 @@
 // Rolling-contact quantities (thesis Ch. 5) from solver/include/ringtire/contact.h:
 //   contact  for each given deflection d0 (Eq. 5.13) or vertical load Fz (Eq. 5.16a): the contact
 //            angles phi_f, phi_r, the axle forces Fz, Fx (Eqs. 5.16a,b), the deflection d0 and the
-//            contact length; one dataset per result, one column per d0 or Fz value
+//            contact length; one dataset per result, one column per d0 or Fz value; with
+//            diagnostics = true also the tread check (5.14) and the iteration counts and residuals
+//            of Section 5.5; a failed solution or a warning of the solver is a note of the point
 //   contact_profile     for one d0 or Fz and a list of mode counts N: q(phi) [N/m], w(phi),
 //            v(phi) [m] (Eqs. 5.2, 5.10, 5.7) on a grid of angles phi, and the grid itself in
 //            degrees; one column per (N, phi), N slowest
@@ -72,8 +74,9 @@ double parse_number(QuantityOptions& o, const std::string& key, double fallback,
 
 class Contact final : public Quantity {
  public:
-  Contact(ContactOptions opt, std::vector<double> inputs, bool by_load, const std::string& prefix)
-      : opt_(opt), inputs_(std::move(inputs)), by_load_(by_load) {
+  Contact(ContactOptions opt, std::vector<double> inputs, bool by_load, bool diagnostics,
+          const std::string& prefix)
+      : opt_(opt), inputs_(std::move(inputs)), by_load_(by_load), diagnostics_(diagnostics) {
     const std::string given = by_load_ ? "given Fz" : "given d0";
     parts = {{prefix + "phi_f", "rad", "front contact angle (" + given + ")"},
              {prefix + "phi_r", "rad", "rear contact angle (" + given + ")"},
@@ -81,6 +84,20 @@ class Contact final : public Quantity {
              {prefix + "Fx", "N", "longitudinal axle force, Eq. (5.16b)"},
              {prefix + "d0", "m", "tire deflection, Eq. (5.13)"},
              {prefix + "contact_length", "m", "contact length"}};
+    if (diagnostics_) {
+      const std::string residual_unit = by_load_ ? "N" : "m";
+      parts.push_back({prefix + "kappa_max", "m", "largest tread compression, constraint (5.14)"});
+      parts.push_back({prefix + "tread_ok", "1", "1 when constraint (5.14) holds, else 0"});
+      parts.push_back({prefix + "rear_iterations", "1", "secant iterations for phi_r"});
+      parts.push_back(
+          {prefix + "rear_residual", residual_unit, "final residual of phi_r (" + given + ")"});
+      parts.push_back(
+          {prefix + "front_iterations", "1", "false-position iterations for phi_f (last)"});
+      parts.push_back({prefix + "front_iterations_total", "1",
+                       "false-position iterations for phi_f (all phi_r iterates)"});
+      parts.push_back(
+          {prefix + "front_residual", "m", "tread compression at the front edge, Eq. (5.15)"});
+    }
     unit = "rad";
     description = "rolling contact with a flat road (Ch. 5)";
     for (double v : inputs_) {
@@ -117,7 +134,13 @@ class Contact final : public Quantity {
       if (s.status != ContactStatus::converged) {
         status = Status::failed;
         std::fill(row, row + parts.size(), std::numeric_limits<double>::quiet_NaN());
+        if (pt.notes) {
+          pt.notes->push_back("failed (" + std::string(to_string(s.status)) + "): " + s.message);
+        }
         continue;
+      }
+      if (pt.notes) {
+        for (const auto& w : s.warnings) pt.notes->push_back("warning: " + w);
       }
       row[0] = s.phi_f_rad;
       row[1] = s.phi_r_rad;
@@ -125,6 +148,15 @@ class Contact final : public Quantity {
       row[3] = s.Fx_N;
       row[4] = s.d0_m;
       row[5] = s.contact_length_m;
+      if (diagnostics_) {
+        row[6] = s.tread.kappa_max_m;
+        row[7] = s.tread.ok ? 1.0 : 0.0;
+        row[8] = s.rear.iterations;
+        row[9] = s.rear.residual;
+        row[10] = s.front.iterations;
+        row[11] = s.front_iterations_total;
+        row[12] = s.front.residual;
+      }
     }
     return status;
   }
@@ -133,6 +165,7 @@ class Contact final : public Quantity {
   ContactOptions opt_;
   std::vector<double> inputs_;
   bool by_load_;
+  bool diagnostics_;
 };
 
 std::unique_ptr<Quantity> build_contact(QuantityOptions& o) {
@@ -141,10 +174,11 @@ std::unique_ptr<Quantity> build_contact(QuantityOptions& o) {
   opt.n_modes = o.integer("modes", std::min(o.spec().model.modes, 500), 2, 500);
   if (o.has("d0") == o.has("Fz")) o.fail("give either d0 = [...] (deflections, m) or Fz = [...] (loads, N)");
   const bool by_load = o.has("Fz");
-  const auto inputs = by_load ? parse_values(o, "Fz", 0.0, 1e7, "N")
+  const auto inputs = by_load ? parse_values(o, "Fz", 0.0, kMaxContactLoad_N, "N")
                               : parse_values(o, "d0", 0.0, kInf, "m");
+  const bool diagnostics = o.choice("diagnostics", "false", {"false", "true"}) == "true";
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
-  return std::make_unique<Contact>(opt, inputs, by_load, prefix);
+  return std::make_unique<Contact>(opt, inputs, by_load, diagnostics, prefix);
 }
 
 constexpr double kDeg = 180.0 / std::numbers::pi;  // degrees per radian
@@ -159,6 +193,8 @@ ContactSolution solve_given(const TireParams& p, const ContactOptions& o, bool b
 /// widened by `margin` on both sides.
 struct ProfileGrid {
   bool patch = false;
+  bool circle = false;  ///< span = "circle": `points` angles on [-180, 180), as ringtire contact
+                        ///< --profile (contact_profile(s, points)); coordinates in rad
   double from_deg = -180.0;  ///< [deg]
   double to_deg = 180.0;     ///< [deg]
   double margin_deg = 1.0;   ///< [deg]
@@ -184,6 +220,10 @@ class ContactProfileQuantity final : public Quantity {
         char buf[64];
         if (grid_.patch) {
           std::snprintf(buf, sizeof buf, "N=%d i=%d", N, i);
+        } else if (grid_.circle) {
+          std::snprintf(buf, sizeof buf, "N=%d i=%d phi=%.6g deg", N, i,
+                        circle_angle_rad(i) * kDeg);
+          coordinates.push_back(circle_angle_rad(i));
         } else {
           // the index keeps labels distinct where a CSV header drops the sign
           std::snprintf(buf, sizeof buf, "N=%d i=%d phi=%.6g deg", N, i, fixed_angle_deg(i));
@@ -241,8 +281,9 @@ class ContactProfileQuantity final : public Quantity {
     for (std::size_t e = begin; e < end; ++e) {
       const std::size_t k = e / per_order();
       const int i = static_cast<int>((e % per_order()) / parts.size());
-      const double phi_deg = lo + (hi - lo) * i / (grid_.points - 1);
-      const double phi = phi_deg / kDeg;
+      const double phi_deg =
+          grid_.circle ? circle_angle_rad(i) * kDeg : lo + (hi - lo) * i / (grid_.points - 1);
+      const double phi = grid_.circle ? circle_angle_rad(i) : phi_deg / kDeg;
       const ContactSolution& s = sols[k];
       double v = 0.0;
       switch (e % parts.size()) {
@@ -258,6 +299,11 @@ class ContactProfileQuantity final : public Quantity {
 
  private:
   std::size_t per_order() const { return static_cast<std::size_t>(grid_.points) * parts.size(); }
+  /// phi_i = -pi + 2 pi i / points [rad], the expression of contact_profile(s, points).
+  double circle_angle_rad(int i) const {
+    constexpr double first = -std::numbers::pi, last = std::numbers::pi;
+    return first + (last - first) * i / grid_.points;
+  }
   double fixed_angle_deg(int i) const {
     return grid_.from_deg + (grid_.to_deg - grid_.from_deg) * i / (grid_.points - 1);
   }
@@ -321,19 +367,24 @@ std::unique_ptr<Quantity> build_contact_profile(QuantityOptions& o) {
   const auto modes = o.integer_list("modes", {std::min(o.spec().model.modes, 500)}, 2, 500);
   if (o.has("d0") == o.has("Fz")) o.fail("give either d0 = DEFLECTION (m) or Fz = LOAD (N)");
   const bool by_load = o.has("Fz");
-  const auto inputs = by_load ? parse_values(o, "Fz", 0.0, 1e7, "N")
+  const auto inputs = by_load ? parse_values(o, "Fz", 0.0, kMaxContactLoad_N, "N")
                               : parse_values(o, "d0", 0.0, kInf, "m");
   if (inputs.size() != 1) {
     o.fail(std::string(by_load ? "Fz" : "d0") +
            " must be a single value (one [[quantity]] per deflection or load)");
   }
   ProfileGrid g;
-  g.points = o.integer("points", 361, 2, 100000);
-  const std::string span = o.choice("span", "range", {"range", "patch"});
+  g.points = o.integer("points", 361, 2, kMaxProfilePoints);
+  const std::string span = o.choice("span", "range", {"range", "patch", "circle"});
   g.patch = span == "patch";
+  g.circle = span == "circle";
   if (g.patch) {
     if (o.has("from") || o.has("to")) o.fail("from/to are for span = \"range\", not \"patch\"");
     g.margin_deg = parse_number(o, "margin", 1.0, 0.0, 90.0, "deg");
+  } else if (g.circle) {
+    if (o.has("from") || o.has("to") || o.has("margin")) {
+      o.fail("from/to/margin are for span = \"range\" or \"patch\", not \"circle\"");
+    }
   } else {
     if (o.has("margin")) o.fail("margin is for span = \"patch\", not \"range\"");
     g.from_deg = parse_number(o, "from", -180.0, -180.0, 180.0, "deg");
@@ -361,7 +412,7 @@ std::unique_ptr<Quantity> build_contact_amplitudes(QuantityOptions& o) {
 void add_contact_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"contact",
                       "contact angles, axle forces, deflection and length for given d0 or Fz",
-                      &build_contact, "d0, Fz, modes"});
+                      &build_contact, "d0, Fz, modes, diagnostics"});
   registry.push_back({"contact_profile",
                       "contact pressure q and ring displacements w, v on an angle grid, for one "
                       "d0 or Fz and several N",

@@ -40,6 +40,49 @@ TEST(ContactCli, JsonReportsTheAnglesForcesAndDeflectionOfTheSolver) {
   EXPECT_EQ(j.at("provenance").at("settings").at("n_modes").get<std::string>(), "40");
 }
 
+TEST(ContactCli, EveryJsonValueAndWarningIsTheSolversBitForBit) {
+  // A tread too thin for the deflection: the solver warns that (5.14) is violated.
+  const test::RunResult r = test::run_cli(
+      "contact --load 2500 --speed 40 --modes 30 --set tau=0.0004 --pressure-term omitted "
+      "--format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  TireParams p = preset("bohm");
+  p.tau = 0.0004;
+  ContactOptions o;
+  o.Omega_rad_s = 40.0;
+  o.n_modes = 30;
+  o.pressure = PressureTerm::omitted;
+  const ContactSolution s = solve_contact_load(p, o, 2500.0);
+  EXPECT_EQ(j.at("phi_f_rad").get<double>(), s.phi_f_rad);
+  EXPECT_EQ(j.at("phi_r_deg").get<double>(), s.phi_r_rad * (180.0 / std::numbers::pi));
+  EXPECT_EQ(j.at("contact_length_m").get<double>(), s.contact_length_m);
+  EXPECT_EQ(j.at("d0_m").get<double>(), s.d0_m);
+  EXPECT_EQ(j.at("Fz_N").get<double>(), s.Fz_N);
+  EXPECT_EQ(j.at("Fx_N").get<double>(), s.Fx_N);
+  EXPECT_EQ(j.at("kappa_max_m").get<double>(), s.tread.kappa_max_m);
+  EXPECT_EQ(j.at("rear_iterations").get<int>(), s.rear.iterations);
+  EXPECT_EQ(j.at("rear_residual").get<double>(), s.rear.residual);
+  EXPECT_EQ(j.at("front_iterations").get<int>(), s.front.iterations);
+  EXPECT_EQ(j.at("front_iterations_total").get<int>(), s.front_iterations_total);
+  EXPECT_EQ(j.at("front_residual_m").get<double>(), s.front.residual);
+  EXPECT_EQ(j.at("tread_constraint_ok").get<bool>(), s.tread.ok);
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_EQ(j.at("warnings").get<std::vector<std::string>>(), s.warnings);
+  for (const auto& w : s.warnings) EXPECT_THAT(r.err, HasSubstr("ringtire contact: warning: " + w));
+}
+
+TEST(ContactCli, ALoadWithoutAContactSolutionFailsWithTheSolversReason) {
+  const test::RunResult r = test::run_cli("contact --load 5e5 --modes 10");
+  EXPECT_EQ(r.exit_code, 1);
+  ContactOptions o;
+  o.n_modes = 10;
+  const ContactSolution s = solve_contact_load(preset("bohm"), o, 5e5);
+  ASSERT_NE(s.status, ContactStatus::converged);
+  EXPECT_EQ(r.err, "ringtire contact: failed (" + std::string(to_string(s.status)) +
+                       "): " + s.message + "\n");
+}
+
 TEST(ContactCli, ProfileFileHoldsThePressureAndDisplacementsAroundTheRing) {
   const std::string dir = test::temp_dir("contact-profile");
   const std::string file = dir + "/profile.csv";

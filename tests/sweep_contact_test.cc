@@ -200,6 +200,76 @@ points = 3
   EXPECT_TRUE(std::isnan(q.at(0, 0)));
 }
 
+TEST(ContactProfileQuantity, TheCircleSpanIsTheSolversProfileOfTheWholeRing) {
+  // span = "circle": contact_profile(s, points) on [-pi, pi), bitwise, its angles [rad] as the
+  // datasets' coordinates.
+  const SweepResult r = run(R"(
+[[axis]]
+param = "Omega"
+values = [0.0, 50.0]
+[[quantity]]
+kind = "contact_profile"
+d0 = 0.015
+modes = 40
+points = 90
+span = "circle"
+)");
+  for (std::size_t p = 0; p < r.points; ++p) {
+    const ContactSolution s =
+        solve_contact_deflection(preset("bohm"), options(40, r.axis(p, 0)), 0.015);
+    const ContactProfile ref = contact_profile(s, 90);
+    ASSERT_EQ(r.dataset("q").entries, ref.phi_rad.size());
+    for (std::size_t i = 0; i < ref.phi_rad.size(); ++i) {
+      EXPECT_EQ(r.dataset("q").coordinates[i], ref.phi_rad[i]);
+      EXPECT_EQ(r.dataset("q").at(p, i), ref.q_N_per_m[i]);
+      EXPECT_EQ(r.dataset("w").at(p, i), ref.w_m[i]);
+      EXPECT_EQ(r.dataset("v").at(p, i), ref.v_m[i]);
+    }
+  }
+}
+
+TEST(ContactQuantity, DiagnosticsAreTheSolversAndItsWordsArriveAsNotes) {
+  // diagnostics = true: the tread check and the iteration counts and residuals of Section 5.5,
+  // bitwise; a soft tread (k2 = 1e3 N/m^2) violates (5.14), which the solver warns about, and
+  // 5e5 N has no contact solution, which the solver says why: both are notes of the point.
+  const SweepResult r = run(R"(
+[[axis]]
+param = "k2"
+values = [1e3, 3e6]
+[[quantity]]
+kind = "contact"
+d0 = 0.02
+modes = 30
+diagnostics = true
+)");
+  for (std::size_t p = 0; p < r.points; ++p) {
+    TireParams tire = preset("bohm");
+    tire.k2 = r.axis(p, 0);
+    const ContactSolution s = solve_contact_deflection(tire, options(30, 0.0), 0.02);
+    EXPECT_EQ(r.dataset("kappa_max").at(p, 0), s.tread.kappa_max_m);
+    EXPECT_EQ(r.dataset("tread_ok").at(p, 0), s.tread.ok ? 1.0 : 0.0);
+    EXPECT_EQ(r.dataset("rear_iterations").at(p, 0), s.rear.iterations);
+    EXPECT_EQ(r.dataset("rear_residual").at(p, 0), s.rear.residual);
+    EXPECT_EQ(r.dataset("front_iterations").at(p, 0), s.front.iterations);
+    EXPECT_EQ(r.dataset("front_iterations_total").at(p, 0), s.front_iterations_total);
+    EXPECT_EQ(r.dataset("front_residual").at(p, 0), s.front.residual);
+    std::vector<std::string> expected;
+    for (const auto& w : s.warnings) expected.push_back("warning: " + w);
+    EXPECT_EQ(r.dataset("phi_f").notes[p], expected);
+    EXPECT_EQ(r.dataset("Fz").notes[p], expected);  // every dataset of the quantity
+  }
+  EXPECT_EQ(r.dataset("tread_ok").at(0, 0), 0.0);  // the soft tread does violate (5.14)
+  EXPECT_FALSE(r.dataset("phi_f").notes[0].empty());
+
+  const SweepResult failed = run("[[quantity]]\nkind = \"contact\"\nFz = [5e5]\nmodes = 10\n");
+  const ContactSolution s = solve_contact_load(preset("bohm"), options(10, 0.0), 5e5);
+  ASSERT_NE(s.status, ContactStatus::converged);
+  EXPECT_EQ(failed.dataset("phi_f").status[0], 2);
+  EXPECT_EQ(
+      failed.dataset("phi_f").notes[0],
+      std::vector<std::string>{"failed (" + std::string(to_string(s.status)) + "): " + s.message});
+}
+
 TEST(ContactProfileQuantity, RejectsBadOptionsNamingTheKey) {
   const std::string head = "[[quantity]]\nkind = \"contact_profile\"\n";
   EXPECT_NE(error_of(head + "d0 = 0.01\nFz = 100.0\n").find("either d0"), std::string::npos);

@@ -61,6 +61,8 @@ struct ModalResponse {
 /// alike: options.validate(p), then the given tire deflection 0 < d0 < R + tau [m]
 /// (by_load = false) or vertical load Fz > 0 [N] (by_load = true). InputError naming the value,
 /// its unit and the allowed range.
+/// The largest vertical load accepted [N] (ten times a truck tire's).
+inline constexpr double kMaxContactLoad_N = 1e7;
 void validate_contact_input(const TireParams& p, const ContactOptions& options, bool by_load,
                             double value);
 
@@ -163,6 +165,9 @@ struct ContactProfile {
   std::vector<double> w_m;
   std::vector<double> v_m;
 };
+/// The most points a profile may have, for every front end.
+inline constexpr int kMaxProfilePoints = 1000000;
+/// q, w, v at n_points angles on [-pi, pi): phi_k = -pi + 2 pi k / n_points.
 ContactProfile contact_profile(const ContactSolution& s, int n_points);
 /// The same on [phi_first, phi_last] (n_points >= 2, both ends included), e.g. the patch.
 ContactProfile contact_profile(const ContactSolution& s, double phi_first_rad,

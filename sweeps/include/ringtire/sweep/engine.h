@@ -84,6 +84,9 @@ struct ChunkData {
   std::size_t points = 0;
   std::vector<std::vector<double>> values;
   std::vector<std::vector<std::uint8_t>> status;
+  /// Per quantity and point: the notes of the evaluation (PointContext::notes; the message of
+  /// an exception that failed it), in entry order. Not journaled.
+  std::vector<std::vector<std::vector<std::string>>> notes;
 };
 
 /// Evaluates chunks with `threads` OpenMP threads, one workspace per thread and quantity.
@@ -104,6 +107,7 @@ class ChunkEvaluator {
   std::vector<std::vector<std::unique_ptr<QuantityWorkspace>>> workspaces_;  ///< [thread][q]
   std::vector<Item> items_;
   std::vector<std::uint8_t> item_status_;
+  std::vector<std::vector<std::string>> item_notes_;
   std::vector<PointParams> points_;
 };
 

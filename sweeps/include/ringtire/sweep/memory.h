@@ -24,6 +24,9 @@ struct ResultDataset {
   std::size_t entries = 0;           ///< per point
   std::vector<double> values;        ///< points x entries (complex: re, im pairs)
   std::vector<std::uint8_t> status;  ///< per point (sweeps::Status)
+  /// Per point: the quantity's notes (why a point failed, a warning of the solver), in entry
+  /// order; the same for every dataset of a quantity with parts.
+  std::vector<std::vector<std::string>> notes;
 
   /// Entry e of point p (real datasets).
   double at(std::size_t p, std::size_t e) const { return values[p * entries + e]; }

@@ -61,6 +61,9 @@ class QuantityWorkspace {
 struct PointContext {
   std::size_t index = 0;
   const PointParams* point = nullptr;
+  /// Where a quantity may leave notes on this point for the caller: why it failed, a warning
+  /// of the solver. Kept by in-memory runs (ResultDataset::notes); may be null.
+  std::vector<std::string>* notes = nullptr;
 };
 
 class Quantity {
