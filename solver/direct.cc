@@ -175,6 +175,125 @@ ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad
   return patch;
 }
 
+// ---- model assembly
+// --------------------------------------------------------------------------------
+
+namespace {
+
+/// The sidewall's springs kw, kv and dampers c_w, c_v between ring and wheel, Eqs. (2.15),
+/// (2.23): R h B^T (k + c D) B, added to the coefficients of omega^0 (t0) and omega^1 (t1).
+template <class Phi>
+void add_sidewall(std::vector<Trip>& t0, std::vector<Trip>& t1, const DirectDofs& dofs,
+                  const TireParams& p, const DirectDamping& damping, const SpR& D1, double R,
+                  double Rh, double Om, Phi phi) {
+  // Sidewall: relative deformation B u = (w~_i, v~_i), Eq. (2.15):
+  //   w~ = w - x cos phi - z sin phi,  v~ = v + x sin phi - z cos phi - R theta_r;
+  // springs kw, kv and dampers c_w, c_v (rate D) in parallel; the foundation's virtual work gives
+  // the ring terms of (2.23a,b) and the integrals of (2.23c-e): R h B^T (k + c D) B.
+  const int M = dofs.M;
+  const int N = dofs.size();
+  std::vector<Eigen::Triplet<double>> tb;
+  for (int i = 0; i < M; ++i) {
+    const double c = std::cos(phi(i)), sn = std::sin(phi(i));
+    tb.emplace_back(2 * i, dofs.w(i), 1.0);
+    tb.emplace_back(2 * i, dofs.x(), -c);
+    tb.emplace_back(2 * i, dofs.z(), -sn);
+    tb.emplace_back(2 * i + 1, dofs.v(i), 1.0);
+    tb.emplace_back(2 * i + 1, dofs.x(), sn);
+    tb.emplace_back(2 * i + 1, dofs.z(), -c);
+    tb.emplace_back(2 * i + 1, dofs.theta(), -R);
+  }
+  SpR B(2 * M, N);
+  B.setFromTriplets(tb.begin(), tb.end());
+  std::vector<Eigen::Triplet<double>> tk, tc, td;
+  for (int i = 0; i < M; ++i) {
+    tk.emplace_back(2 * i, 2 * i, p.kw);
+    tk.emplace_back(2 * i + 1, 2 * i + 1, p.kv);
+    tc.emplace_back(2 * i, 2 * i, damping.c_w);
+    tc.emplace_back(2 * i + 1, 2 * i + 1, damping.c_v);
+  }
+  for (int k = 0; k < D1.outerSize(); ++k) {
+    for (SpR::InnerIterator it(D1, k); it; ++it) {
+      const int r = static_cast<int>(it.row()), c = static_cast<int>(it.col());
+      td.emplace_back(2 * r, 2 * c, it.value());
+      td.emplace_back(2 * r + 1, 2 * c + 1, it.value());
+    }
+  }
+  SpR Kd(2 * M, 2 * M), Cd(2 * M, 2 * M), D1b(2 * M, 2 * M);
+  Kd.setFromTriplets(tk.begin(), tk.end());
+  Cd.setFromTriplets(tc.begin(), tc.end());
+  D1b.setFromTriplets(td.begin(), td.end());
+  const SpR Bt = B.transpose();
+  const SpR S_k = Bt * Kd * B;
+  const auto add_full = [](std::vector<Trip>& t, const SpR& S, cd alpha) {
+    for (int k = 0; k < S.outerSize(); ++k) {
+      for (SpR::InnerIterator it(S, k); it; ++it) {
+        t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), alpha * it.value());
+      }
+    }
+  };
+  add_full(t0, S_k, Rh);
+  if (damping.c_w > 0.0 || damping.c_v > 0.0) {
+    const SpR S_c = Bt * Cd * B;
+    const SpR S_cd = Bt * Cd * D1b * B;
+    add_full(t1, S_c, kJ * Rh);
+    add_full(t0, S_cd, Rh * Om);
+  }
+}
+
+/// The finite patch: tread springs k2 (and kt) on the nodes' shares of the patch (Eq. 5.2),
+/// added to t0; returns the road load per unit road displacement W.
+std::vector<cd> add_patch(std::vector<Trip>& t0, const DirectDofs& dofs, const ContactPatch& patch,
+                          double h, double R) {
+  const int M = dofs.M;
+  std::vector<cd> road_load(static_cast<std::size_t>(dofs.size()), cd{0.0});
+  for (int i = 0; i < M; ++i) {
+    double psi = i * h;  // angle from the patch centre (node 0)
+    if (psi > kPi) psi -= 2.0 * kPi;
+    const double lo = std::max(psi - 0.5 * h, patch.phi_f_rad);
+    const double hi = std::min(psi + 0.5 * h, patch.phi_r_rad);
+    if (hi <= lo) continue;
+    const double L = R * (hi - lo);  // length of the node's share of the patch [m]
+    // radial tread force on the ring: -k2 (w - W cos psi)
+    t0.emplace_back(dofs.w(i), dofs.w(i), patch.k2 * L);
+    road_load[static_cast<std::size_t>(dofs.w(i))] = patch.k2 * L * std::cos(psi);
+    if (patch.tangential_tied) {
+      // tangential tread force: -kt (v - v_road), v_road = -W sin psi
+      t0.emplace_back(dofs.v(i), dofs.v(i), patch.kt * L);
+      road_load[static_cast<std::size_t>(dofs.v(i))] = -patch.kt * L * std::sin(psi);
+    }
+  }
+  return road_load;
+}
+
+/// One CSC pattern (col_ptr, row_idx) for all coefficient matrices, and each one's values on it.
+void assemble(int N, std::initializer_list<const std::vector<Trip>*> terms,
+              std::vector<int>& col_ptr, std::vector<int>& row_idx,
+              std::initializer_list<std::vector<cd>*> values) {
+  std::vector<Trip> all;
+  for (const auto* t : terms) {
+    for (const auto& x : *t) all.emplace_back(x.row(), x.col(), cd{1.0});
+  }
+  const Eigen::SparseMatrix<cd> pattern = from_triplets(N, all);
+  col_ptr.assign(pattern.outerIndexPtr(), pattern.outerIndexPtr() + N + 1);
+  row_idx.assign(pattern.innerIndexPtr(), pattern.innerIndexPtr() + pattern.nonZeros());
+  const auto scatter = [&](const std::vector<Trip>& t, std::vector<cd>& vals) {
+    vals.assign(row_idx.size(), cd{0.0});
+    const Eigen::SparseMatrix<cd> A = from_triplets(N, t);
+    for (int c = 0; c < N; ++c) {
+      for (Eigen::SparseMatrix<cd>::InnerIterator it(A, c); it; ++it) {
+        const auto first = row_idx.begin() + col_ptr[static_cast<std::size_t>(c)];
+        const auto last = row_idx.begin() + col_ptr[static_cast<std::size_t>(c) + 1];
+        const auto pos = std::lower_bound(first, last, static_cast<int>(it.row()));
+        vals[static_cast<std::size_t>(pos - row_idx.begin())] += it.value();
+      }
+    }
+  };
+  for (std::size_t k = 0; k < terms.size(); ++k) scatter(*terms.begin()[k], *values.begin()[k]);
+}
+
+}  // namespace
+
 // ---- model ----------------------------------------------------------------------------------------
 
 double DirectModel::h_rad() const { return 2.0 * kPi / opt_.grid; }
@@ -239,104 +358,10 @@ DirectModel::DirectModel(const TireParams& p, const DirectOptions& opt,
   t2.emplace_back(dofs_.x(), dofs_.x(), -p_.m);
   t2.emplace_back(dofs_.z(), dofs_.z(), -p_.m);
 
-  // Sidewall: relative deformation B u = (w~_i, v~_i), Eq. (2.15):
-  //   w~ = w - x cos phi - z sin phi,  v~ = v + x sin phi - z cos phi - R theta_r;
-  // springs kw, kv and dampers c_w, c_v (rate D) in parallel; the foundation's virtual work gives
-  // the ring terms of (2.23a,b) and the integrals of (2.23c-e): R h B^T (k + c D) B.
-  std::vector<Eigen::Triplet<double>> tb;
-  for (int i = 0; i < M; ++i) {
-    const double c = std::cos(phi_rad(i)), sn = std::sin(phi_rad(i));
-    tb.emplace_back(2 * i, dofs_.w(i), 1.0);
-    tb.emplace_back(2 * i, dofs_.x(), -c);
-    tb.emplace_back(2 * i, dofs_.z(), -sn);
-    tb.emplace_back(2 * i + 1, dofs_.v(i), 1.0);
-    tb.emplace_back(2 * i + 1, dofs_.x(), sn);
-    tb.emplace_back(2 * i + 1, dofs_.z(), -c);
-    tb.emplace_back(2 * i + 1, dofs_.theta(), -R);
-  }
-  SpR B(2 * M, N);
-  B.setFromTriplets(tb.begin(), tb.end());
-  std::vector<Eigen::Triplet<double>> tk, tc, td;
-  for (int i = 0; i < M; ++i) {
-    tk.emplace_back(2 * i, 2 * i, p_.kw);
-    tk.emplace_back(2 * i + 1, 2 * i + 1, p_.kv);
-    tc.emplace_back(2 * i, 2 * i, opt_.damping.c_w);
-    tc.emplace_back(2 * i + 1, 2 * i + 1, opt_.damping.c_v);
-  }
-  for (int k = 0; k < D1.outerSize(); ++k) {
-    for (SpR::InnerIterator it(D1, k); it; ++it) {
-      const int r = static_cast<int>(it.row()), c = static_cast<int>(it.col());
-      td.emplace_back(2 * r, 2 * c, it.value());
-      td.emplace_back(2 * r + 1, 2 * c + 1, it.value());
-    }
-  }
-  SpR Kd(2 * M, 2 * M), Cd(2 * M, 2 * M), D1b(2 * M, 2 * M);
-  Kd.setFromTriplets(tk.begin(), tk.end());
-  Cd.setFromTriplets(tc.begin(), tc.end());
-  D1b.setFromTriplets(td.begin(), td.end());
-  const SpR Bt = B.transpose();
-  const SpR S_k = Bt * Kd * B;
-  const auto add_full = [](std::vector<Trip>& t, const SpR& S, cd alpha) {
-    for (int k = 0; k < S.outerSize(); ++k) {
-      for (SpR::InnerIterator it(S, k); it; ++it) {
-        t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), alpha * it.value());
-      }
-    }
-  };
-  add_full(t0, S_k, Rh);
-  if (opt_.damping.c_w > 0.0 || opt_.damping.c_v > 0.0) {
-    const SpR S_c = Bt * Cd * B;
-    const SpR S_cd = Bt * Cd * D1b * B;
-    add_full(t1, S_c, kJ * Rh);
-    add_full(t0, S_cd, Rh * Om);
-  }
-
-  // Finite patch: tread springs k2 (and kt) on the nodes' shares of the patch (Eq. 5.2).
+  add_sidewall(t0, t1, dofs_, p_, opt_.damping, D1, R, Rh, Om, [&](int i) { return phi_rad(i); });
   road_load.clear();
-  if (patch_) {
-    road_load.assign(static_cast<std::size_t>(N), cd{0.0});
-    for (int i = 0; i < M; ++i) {
-      double psi = i * h;  // angle from the patch centre (node 0)
-      if (psi > kPi) psi -= 2.0 * kPi;
-      const double lo = std::max(psi - 0.5 * h, patch_->phi_f_rad);
-      const double hi = std::min(psi + 0.5 * h, patch_->phi_r_rad);
-      if (hi <= lo) continue;
-      const double L = R * (hi - lo);  // length of the node's share of the patch [m]
-      // radial tread force on the ring: -k2 (w - W cos psi)
-      t0.emplace_back(dofs_.w(i), dofs_.w(i), patch_->k2 * L);
-      road_load[static_cast<std::size_t>(dofs_.w(i))] = patch_->k2 * L * std::cos(psi);
-      if (patch_->tangential_tied) {
-        // tangential tread force: -kt (v - v_road), v_road = -W sin psi
-        t0.emplace_back(dofs_.v(i), dofs_.v(i), patch_->kt * L);
-        road_load[static_cast<std::size_t>(dofs_.v(i))] = -patch_->kt * L * std::sin(psi);
-      }
-    }
-  }
-
-  // One pattern for all three coefficient matrices.
-  std::vector<Trip> all;
-  all.reserve(t0.size() + t1.size() + t2.size());
-  for (const auto* t : {&t0, &t1, &t2}) {
-    for (const auto& x : *t) all.emplace_back(x.row(), x.col(), cd{1.0});
-  }
-  const Eigen::SparseMatrix<cd> pattern = from_triplets(N, all);
-  col_ptr.assign(pattern.outerIndexPtr(), pattern.outerIndexPtr() + N + 1);
-  row_idx.assign(pattern.innerIndexPtr(), pattern.innerIndexPtr() + pattern.nonZeros());
-  const auto scatter = [&](const std::vector<Trip>& t, std::vector<cd>& vals) {
-    vals.assign(row_idx.size(), cd{0.0});
-    const Eigen::SparseMatrix<cd> A = from_triplets(N, t);
-    for (int c = 0; c < N; ++c) {
-      for (Eigen::SparseMatrix<cd>::InnerIterator it(A, c); it; ++it) {
-        const auto first = row_idx.begin() + col_ptr[static_cast<std::size_t>(c)];
-        const auto last = row_idx.begin() + col_ptr[static_cast<std::size_t>(c) + 1];
-        const auto pos = std::lower_bound(first, last, static_cast<int>(it.row()));
-        vals[static_cast<std::size_t>(pos - row_idx.begin())] += it.value();
-      }
-    }
-  };
-  scatter(t0, a0);
-  scatter(t1, a1);
-  scatter(t2, a2);
+  if (patch_) road_load = add_patch(t0, dofs_, *patch_, h, R);
+  assemble(N, {&t0, &t1, &t2}, col_ptr, row_idx, {&a0, &a1, &a2});
 }
 
 // ---- one constrained system ---------------------------------------------------------------------
