@@ -58,11 +58,7 @@ const std::vector<Result>& results() {
 /// quantity with its diagnostics and, when profile_points > 0, the profile on [-pi, pi).
 sweeps::SweepResult contact_sweep(const CommonOptions& common, const ContactOptions& opt,
                                   bool by_deflection, double input, int profile_points) {
-  sweeps::SweepSpec spec;
-  spec.source_name = "ringtire contact";
-  spec.preset_name = common.preset_name;
-  spec.params_file = common.params_file;
-  spec.base = common.params;
+  sweeps::SweepSpec spec = one_point_spec(common, "ringtire contact");
   spec.model.pressure = opt.pressure;
   spec.model.Omega_rad_s = opt.Omega_rad_s;
   const char* given = by_deflection ? "d0" : "Fz";

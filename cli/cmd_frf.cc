@@ -127,11 +127,7 @@ std::size_t table_from_sweep(const sweeps::SweepResult& result, const Grid& grid
 /// and the ring's time constant beta, speed, pressure term and frequency grid of the command.
 sweeps::SweepSpec direct_spec(const CommonOptions& common, const DirectOptions& dopt,
                               const Grid& grid, const std::string& freq_unit) {
-  sweeps::SweepSpec spec;
-  spec.source_name = "ringtire frf --solver direct";
-  spec.preset_name = common.preset_name;
-  spec.params_file = common.params_file;
-  spec.base = common.params;
+  sweeps::SweepSpec spec = one_point_spec(common, "ringtire frf --solver direct");
   spec.model.ring = RingType::extensible;
   spec.model.pressure = dopt.pressure;
   spec.model.damping = to_string(DampingModel::local);  // lambda = 0 without it: undamped
@@ -341,11 +337,7 @@ sweeps::SweepResult modal_sweep(const CommonOptions& common, const FrfOptions& o
                                 const Grid& grid, const std::string& freq_unit,
                                 const std::vector<const FunctionInfo*>& fns, Quantity quantity,
                                 bool points) {
-  sweeps::SweepSpec spec;
-  spec.source_name = "ringtire frf";
-  spec.preset_name = common.preset_name;
-  spec.params_file = common.params_file;
-  spec.base = common.params;
+  sweeps::SweepSpec spec = one_point_spec(common, "ringtire frf");
   spec.model.ring = opt.ring;
   spec.model.pressure = opt.pressure;
   spec.model.damping = to_string(opt.damping);

@@ -94,10 +94,7 @@ void write_shapes(const std::string& path, const TireParams& p, const ModesSetti
 /// natural frequency, its growth rate and the mode-shape ratios D and E, one dataset each.
 sweeps::SweepResult modes_sweep(const CommonOptions& common, const TireParams& p,
                                 const ModesSettings& s) {
-  sweeps::SweepSpec spec;
-  spec.source_name = "ringtire modes";
-  spec.preset_name = common.preset_name;
-  spec.params_file = common.params_file;
+  sweeps::SweepSpec spec = one_point_spec(common, "ringtire modes");
   spec.base = p;
   spec.model.ring = s.opt.ring;
   spec.model.wheel = s.opt.wheel;

@@ -149,6 +149,15 @@ CommonOptions read_common_options(const po::variables_map& vm) {
   return c;
 }
 
+sweeps::SweepSpec one_point_spec(const CommonOptions& common, const std::string& source_name) {
+  sweeps::SweepSpec spec;
+  spec.source_name = source_name;
+  spec.preset_name = common.preset_name;
+  spec.params_file = common.params_file;
+  spec.base = common.params;
+  return spec;
+}
+
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> out;
   std::size_t start = 0;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <ringtire/params.h>
+#include <ringtire/sweep/spec.h>
 #include <ringtire/table.h>
 #include <ringtire/table_json.h>
 #include "sweeps/files.h"
@@ -51,6 +52,11 @@ CommonOptions read_common_options(const po::variables_map& vm);
 /// An input error as the command line says it: the library names its parameters ("Omega", "modes"),
 /// the CLI's user typed a flag, so "--speed: " goes before the message of parameter Omega.
 std::string cli_error_text(const InputError& e);
+
+/// The spec of a one-point run of the command's tire through the sweep engine: source name,
+/// preset, parameter file and base point (preset, file, --set) filled in; the command adds its
+/// model settings and quantities.
+sweeps::SweepSpec one_point_spec(const CommonOptions& common, const std::string& source_name);
 
 /// Reads a whole file; InputError naming the file when it cannot be read.
 std::string read_text_file(const std::string& path, const std::string& what);
