@@ -193,6 +193,8 @@ py::dict sweep_result(const sweeps::SweepResult& res) {
     ds["unit"] = d.unit;
     ds["description"] = d.description;
     ds["columns"] = d.columns;
+    ds["coordinates"] = d.coordinates;
+    ds["notes"] = d.notes;
     ds["on_frequency_grid"] = d.on_frequency_grid;
     datasets[py::str(d.name)] = ds;
   }

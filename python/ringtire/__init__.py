@@ -147,7 +147,9 @@ def run_sweep(spec: str | os.PathLike, *, threads: int = 0) -> dict:
 
     Returns {"points": P, "axes": {PARAM: array[P]}, "frequency_rad_s": array,
     "datasets": {NAME: {"values": array[P, entries] (complex for FRFs), "status": uint8[P],
-    "unit", "description", "columns", "on_frequency_grid"}}}."""
+    "unit", "description", "columns", "coordinates" (the entries' angle [rad] where they
+    sample one, else empty), "notes" (per point: why it failed, the solver's warnings),
+    "on_frequency_grid"}}}."""
     text, source = _spec_text(spec)
     return _ringtire._run_sweep(text, source, threads)
 

@@ -14,6 +14,7 @@ set(RINGTIRE_PYTEST_NAMES
   test_frf_grid_units_and_result
   test_natural_frequencies_are_bitwise_the_sweep_quantity
   test_contact_is_bitwise_the_sweep_quantity
+  test_a_failed_point_says_why_and_a_warning_arrives_as_a_note
   test_sweep_spec_errors_have_the_text_of_the_command
   test_parameter_errors_name_the_parameter_unit_and_range
   test_params_builder_applies_preset_then_file_then_overrides)

@@ -143,6 +143,18 @@ def test_contact_is_bitwise_the_sweep_quantity():
         assert d["values"][0, 0] == c[key], dataset
 
 
+def test_a_failed_point_says_why_and_a_warning_arrives_as_a_note():
+    s = ringtire.run_sweep('[[axis]]\nparam = "tau"\nvalues = [0.0004, 0.01]\n'
+                           '[[quantity]]\nkind = "contact"\nFz = [2500, 5e5]\nmodes = 30\n')
+    d = s["datasets"]["phi_f"]
+    assert list(d["status"]) == [2, 2]  # 5e5 N has no contact solution at either point
+    thin = ringtire.contact(ringtire.params("bohm", tau=0.0004), Fz_N=2500.0, modes=30)
+    notes = d["notes"][0]
+    assert ["warning: " + w for w in thin["warnings"]] == notes[:len(thin["warnings"])]
+    assert notes[-1].startswith("failed (")
+    assert d["notes"][1][-1].startswith("failed (")
+
+
 def test_sweep_spec_errors_have_the_text_of_the_command(tmp_path):
     spec = tmp_path / "bad.toml"
     spec.write_text('[model]\nOmega = 2e4\n[[quantity]]\nkind = "natural_frequencies"\n')
