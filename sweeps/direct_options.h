@@ -15,4 +15,8 @@ namespace ringtire::sweeps {
 /// Kelvin-Voigt time constant (ring_damping) of [model].
 DirectOptions direct_options(QuantityOptions& o, const std::string& what);
 
+/// The options of one point: its speed, the local dashpots of its lambda (relative_damping)
+/// and the ring's time constant of `base`.
+DirectOptions direct_options_at(const DirectOptions& base, const PointParams& point);
+
 }  // namespace ringtire::sweeps

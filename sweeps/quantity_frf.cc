@@ -184,13 +184,9 @@ class DirectCache final : public QuantityWorkspace {
  public:
   DirectWorkspace& ws(const PointContext& pt, const DirectOptions& base) {
     if (!ws_ || point_ != pt.index) {
-      DirectOptions o = base;
-      o.Omega_rad_s = pt.point->Omega_rad_s;
-      o.damping = relative_damping(pt.point->params);  // the local dashpots of the point's lambda
-      o.damping.beta = base.damping.beta;              // and the ring's own, [model] ring_damping
       ws_.reset();
-      ws_ = std::make_unique<DirectWorkspace>(
-          std::make_shared<const DirectModel>(pt.point->params, o));
+      ws_ = std::make_unique<DirectWorkspace>(std::make_shared<const DirectModel>(
+          pt.point->params, direct_options_at(base, *pt.point)));
       point_ = pt.index;
     }
     return *ws_;
@@ -414,6 +410,14 @@ DirectOptions direct_options(QuantityOptions& o, const std::string& what) {
   d.pressure = m.pressure;
   d.damping.beta = m.ring_damping_s;
   return d;
+}
+
+DirectOptions direct_options_at(const DirectOptions& base, const PointParams& point) {
+  DirectOptions o = base;
+  o.Omega_rad_s = point.Omega_rad_s;
+  o.damping = relative_damping(point.params);  // the local dashpots of the point's lambda
+  o.damping.beta = base.damping.beta;          // and the ring's own, [model] ring_damping
+  return o;
 }
 
 void add_frf_quantities(std::vector<QuantityKind>& registry) {

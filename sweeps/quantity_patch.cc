@@ -116,10 +116,7 @@ class PatchCache final : public QuantityWorkspace {
  public:
   PatchWorkspace& ws(const PointContext& pt, const DirectOptions& base, const PatchRecipe& r) {
     if (!ws_ || point_ != pt.index) {
-      DirectOptions o = base;
-      o.Omega_rad_s = pt.point->Omega_rad_s;
-      o.damping = relative_damping(pt.point->params);  // the local dashpots of the point's lambda
-      o.damping.beta = base.damping.beta;              // and the ring's own, [model] ring_damping
+      const DirectOptions o = direct_options_at(base, *pt.point);
       ws_.reset();
       ws_ = std::make_unique<PatchWorkspace>(std::make_shared<const DirectModel>(
           pt.point->params, o, r.build(pt.point->params, o.grid, o.Omega_rad_s)));
