@@ -177,8 +177,10 @@ sweeps::SweepResult patch_sweep(const CommonOptions& common, const DirectOptions
   return run_direct_spec(spec);
 }
 
-int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& grid,
-               const Quantity quantity) {
+/// --solver direct: the options that do not apply, the ring, the damping model (local by
+/// default) and the solver's options of the command.
+std::pair<DirectOptions, DampingModel> read_direct_options(const po::variables_map& vm,
+                                                           const CommonOptions& common) {
   for (const char* modal_only : {"modes", "tol", "no-tail", "points"}) {
     if (vm.count(modal_only)) {
       throw InputError(std::string("--") + modal_only + " applies to --solver modal only");
@@ -212,9 +214,21 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   }
   dopt.validate();
 
-  std::optional<ContactPatch> patch;
-  std::pair<std::string, std::string> patch_option;  // the frf_patch key and value
-  std::string patch_text = "none (point contact)";
+  return {dopt, damping};
+}
+
+/// --contact-patch: the finite patch (edges in degrees, or auto from --deflection) and the
+/// frf_patch option that gives it to the engine.
+struct PatchChoice {
+  std::optional<ContactPatch> patch;           ///< none: point contact
+  std::pair<std::string, std::string> option;  ///< the frf_patch key and value
+  std::string text = "none (point contact)";
+};
+
+PatchChoice read_patch(const po::variables_map& vm, const CommonOptions& common,
+                       double Omega_rad_s) {
+  PatchChoice c;
+  std::optional<ContactPatch>& patch = c.patch;
   if (vm.count("contact-patch")) {
     const std::string spec = vm["contact-patch"].as<std::string>();
     if (spec == "auto") {
@@ -222,23 +236,23 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
         throw InputError("--contact-patch auto needs --deflection D0 [m] (the tire deflection of "
                          "the rolling-contact solution)");
       }
-      patch = contact_patch_from_deflection(common.params, dopt.Omega_rad_s,
-                                            vm["deflection"].as<double>());
-      patch_option = {"deflection", output::number_text(vm["deflection"].as<double>(), 17)};
+      patch =
+          contact_patch_from_deflection(common.params, Omega_rad_s, vm["deflection"].as<double>());
+      c.option = {"deflection", output::number_text(vm["deflection"].as<double>(), 17)};
     } else {
       const auto edges = parse_number_list(spec, "--contact-patch");
       if (edges.size() != 2) {
         throw InputError("--contact-patch '" + spec +
                          "' needs two angles PHI_F,PHI_R in degrees (front < 0 < rear) or auto");
       }
-      ContactPatch c;
-      c.phi_f_rad = edges[0] * std::numbers::pi / 180.0;
-      c.phi_r_rad = edges[1] * std::numbers::pi / 180.0;
-      c.k2 = common.params.k2;
-      c.kt = common.params.k2;
-      patch = c;
-      patch_option = {"patch",
-                      output::number_text(edges[0], 17) + "," + output::number_text(edges[1], 17)};
+      ContactPatch e;
+      e.phi_f_rad = edges[0] * std::numbers::pi / 180.0;
+      e.phi_r_rad = edges[1] * std::numbers::pi / 180.0;
+      e.k2 = common.params.k2;
+      e.kt = common.params.k2;
+      patch = e;
+      c.option = {"patch",
+                  output::number_text(edges[0], 17) + "," + output::number_text(edges[1], 17)};
     }
     const std::string tread = vm["tangential-tread"].as<std::string>();
     if (tread != "tied" && tread != "free") {
@@ -246,28 +260,40 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
     }
     patch->tangential_tied = tread == "tied";
     patch->validate();
-    patch_text = text(patch->phi_f_rad * 180.0 / std::numbers::pi) + ".." +
-                 text(patch->phi_r_rad * 180.0 / std::numbers::pi) + " deg, k2 = " +
-                 text(patch->k2) + " N/m^2, tangential tread " + tread;
+    c.text = text(patch->phi_f_rad * 180.0 / std::numbers::pi) + ".." +
+             text(patch->phi_r_rad * 180.0 / std::numbers::pi) + " deg, k2 = " + text(patch->k2) +
+             " N/m^2, tangential tread " + tread;
   } else if (vm.count("deflection")) {
     throw InputError("--deflection applies to --contact-patch auto only");
   }
 
+  return c;
+}
+
+/// --functions of the direct solver: the point-contact functions, or the finite-patch ones
+/// (patch_Z ... patch_Theta) when there is a patch; by default all free-system H or all six.
+struct DirectFunctions {
+  std::vector<FnMeta> metas;
+  std::vector<const FunctionInfo*> point_fns;
+  std::vector<const PatchFnInfo*> patch_fns;
+};
+
+DirectFunctions read_direct_functions(const po::variables_map& vm, bool patch_fns_wanted,
+                                      Quantity quantity) {
   std::vector<std::string> names;
   if (vm.count("functions")) {
     names = split_names(vm["functions"].as<std::string>());
-  } else if (patch) {
+  } else if (patch_fns_wanted) {
     for (const auto& f : patch_functions()) names.push_back(cli_patch_name(f));
   } else {
     for (const auto& f : function_table()) {
       if (f.kind == FunctionKind::free_h) names.emplace_back(f.name);
     }
   }
-  std::vector<FnMeta> metas;
-  std::vector<const FunctionInfo*> point_fns;
-  std::vector<const PatchFnInfo*> patch_fns;
+  DirectFunctions d;
+  std::vector<FnMeta>& metas = d.metas;
   for (const auto& name : names) {
-    if (patch) {
+    if (patch_fns_wanted) {
       const PatchFnInfo* found = find_cli_patch_function(name);
       if (found == nullptr) {
         std::string valid;
@@ -276,7 +302,7 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
         }
         throw InputError("function '" + name + "' is not a finite-patch function; valid: " + valid);
       }
-      patch_fns.push_back(found);
+      d.patch_fns.push_back(found);
       metas.push_back({name, patch_function_unit(*found, quantity), found->meaning});
     } else {
       const FunctionInfo* f = find_function(name);
@@ -289,17 +315,31 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
         throw InputError("function '" + name + "' is not available with --solver direct; valid: " +
                          list);
       }
-      point_fns.push_back(f);
+      d.point_fns.push_back(f);
       metas.push_back({f->name, function_unit(*f, quantity), f->meaning});
     }
   }
+
+  return d;
+}
+
+int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& grid,
+               const Quantity quantity) {
+  const auto [dopt, damping] = read_direct_options(vm, common);
+  const PatchChoice pc = read_patch(vm, common, dopt.Omega_rad_s);
+  const std::optional<ContactPatch>& patch = pc.patch;
+  const std::string& patch_text = pc.text;
+  const DirectFunctions fns = read_direct_functions(vm, patch.has_value(), quantity);
+  const std::vector<FnMeta>& metas = fns.metas;
+  const std::vector<const FunctionInfo*>& point_fns = fns.point_fns;
+  const std::vector<const PatchFnInfo*>& patch_fns = fns.patch_fns;
 
   ResultTable table = frf_table_header(metas);
   std::size_t singular = 0;
   if (patch) {
     const sweeps::SweepResult result =
         patch_sweep(common, dopt, grid, vm["freq-unit"].as<std::string>(), patch_fns, quantity,
-                    patch_option, patch->tangential_tied);
+                    pc.option, patch->tangential_tied);
     std::vector<std::string> datasets;
     for (const auto* f : patch_fns) datasets.push_back("patch_" + std::string(f->name));
     singular = table_from_sweep(result, grid, datasets, table);
