@@ -424,8 +424,8 @@ std::size_t table_from_sweep(const sweeps::SweepResult& result, const Grid& grid
   return singular;
 }
 
-int run_frf(const std::vector<std::string>& args) {
-  po::options_description desc("frf options");
+/// The options of ringtire frf (both solvers).
+void add_frf_options(po::options_description& desc) {
   add_common_options(desc);
   add_pressure_term_option(desc);
   desc.add_options()("speed", po::value<double>()->default_value(0.0),
@@ -466,6 +466,10 @@ int run_frf(const std::vector<std::string>& args) {
       "--contact-patch auto: tire deflection d0 [m] of the rolling-contact solution (Ch. 5)")(
       "tangential-tread", po::value<std::string>()->default_value("tied"),
       "--contact-patch: the tread's tangential motion tied to the road or free");
+}
+
+/// The help text after the options: the functions with their meaning and units.
+std::string frf_help_details() {
   std::string details = "Functions (receptance units):\n";
   for (const auto& f : function_table()) {
     if (f.kind == FunctionKind::free_t) continue;
@@ -476,13 +480,11 @@ int run_frf(const std::vector<std::string>& args) {
   details +=
       "  T11..T55  T(phi, phi0) of Eq. (6.11): rows v, w, theta_r, x, z; columns p_v, p_w, "
       "T, f_x, f_z\n";
-  po::variables_map vm;
-  if (!parse_command_line(args, desc, vm, "usage: ringtire frf [options]", details)) return 0;
-  CommonOptions common = read_common_options(vm);
-  if (vm.count("damping")) {
-    set_param(common.params, "lambda", vm["damping"].as<double>());
-  }
+  return details;
+}
 
+/// The modal solver's options of the command (the speed, damping, ring, tail and points).
+FrfOptions read_frf_options(const po::variables_map& vm) {
   FrfOptions opt;
   opt.Omega_rad_s = vm["speed"].as<double>();
   opt.damping = parse_damping_model(vm["damping-model"].as<std::string>());
@@ -499,11 +501,12 @@ int run_frf(const std::vector<std::string>& args) {
     opt.phi_rad = pts[0] * std::numbers::pi / 180.0;
     opt.phi0_rad = pts[1] * std::numbers::pi / 180.0;
   }
-  const Quantity quantity = parse_quantity(vm["quantity"].as<std::string>());
-  const Grid grid = parse_frequency_grid(vm["freq"].as<std::string>(), vm["freq-unit"].as<std::string>());
-  const std::string solver = vm["solver"].as<std::string>();
-  if (solver == "direct") return run_direct(vm, common, grid, quantity);
-  if (solver != "modal") throw InputError("--solver '" + solver + "' is not one of: modal, direct");
+  return opt;
+}
+
+/// --solver modal: the functions, the truncation N (fixed or --tol) and the one-point spec.
+int run_modal(const po::variables_map& vm, const CommonOptions& common, const Grid& grid,
+              const Quantity quantity, FrfOptions opt) {
   // Options of the direct solver that have defaults count as given only when typed.
   for (const char* direct_only : {"contact-patch", "deflection", "grid", "tangential-tread"}) {
     if (vm.count(direct_only) && !vm[direct_only].defaulted()) {
@@ -567,6 +570,27 @@ int run_frf(const std::vector<std::string>& args) {
                        to_string(opt.damping) + " damping), N = " + std::to_string(opt.modes) +
                        (opt.tail ? " + tail" : ""));
   return 0;
+}
+
+int run_frf(const std::vector<std::string>& args) {
+  po::options_description desc("frf options");
+  add_frf_options(desc);
+  po::variables_map vm;
+  if (!parse_command_line(args, desc, vm, "usage: ringtire frf [options]", frf_help_details()))
+    return 0;
+  CommonOptions common = read_common_options(vm);
+  if (vm.count("damping")) {
+    set_param(common.params, "lambda", vm["damping"].as<double>());
+  }
+
+  const FrfOptions opt = read_frf_options(vm);
+  const Quantity quantity = parse_quantity(vm["quantity"].as<std::string>());
+  const Grid grid =
+      parse_frequency_grid(vm["freq"].as<std::string>(), vm["freq-unit"].as<std::string>());
+  const std::string solver = vm["solver"].as<std::string>();
+  if (solver == "direct") return run_direct(vm, common, grid, quantity);
+  if (solver != "modal") throw InputError("--solver '" + solver + "' is not one of: modal, direct");
+  return run_modal(vm, common, grid, quantity, opt);
 }
 
 const CommandRegistrar reg{
