@@ -138,10 +138,13 @@ sweeps::SweepSpec direct_spec(const CommonOptions& common, const DirectOptions& 
   return spec;
 }
 
-/// Runs a direct spec in memory, its frequencies spread over the cores.
-sweeps::SweepResult run_direct_spec(sweeps::SweepSpec& spec) {
+/// Runs a direct spec in memory, its frequencies spread over the cores. Each thread holds a
+/// factorization of its own, so a large grid (M > 20000, about 1 GB each) runs on one.
+sweeps::SweepResult run_direct_spec(sweeps::SweepSpec& spec, int grid_points) {
+  constexpr int kLargestGridPerThread = 20000;
   sweeps::finish_sweep_spec(spec);
-  return sweeps::run_in_memory(spec, omp_get_max_threads());
+  return sweeps::run_in_memory(spec,
+                               grid_points > kLargestGridPerThread ? 1 : omp_get_max_threads());
 }
 
 /// The point-contact functions: a `ringtire sweep` frf quantity with solver = "direct".
@@ -156,7 +159,7 @@ sweeps::SweepResult direct_sweep(const CommonOptions& common, const DirectOption
                         {"grid", dopt.grid},
                         {"functions", names},
                         {"motion", to_string(quantity)}});
-  return run_direct_spec(spec);
+  return run_direct_spec(spec, dopt.grid);
 }
 
 /// The finite-patch functions: a frf_patch quantity named "patch" (datasets patch_Z, ...), the
@@ -174,7 +177,7 @@ sweeps::SweepResult patch_sweep(const CommonOptions& common, const DirectOptions
                         {"tangential_tread", std::string(tied ? "tied" : "free")},
                         {"functions", names},
                         {"motion", to_string(quantity)}});
-  return run_direct_spec(spec);
+  return run_direct_spec(spec, dopt.grid);
 }
 
 /// --solver direct: the options that do not apply, the ring, the damping model (local by

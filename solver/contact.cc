@@ -597,12 +597,17 @@ double contact_pressure_N_per_m(const ContactSolution& s, double phi) {
   return s.params.k2 * tread_compression_m(s, phi);  // Eq. (5.2): q = k2 kappa
 }
 
-ContactProfile contact_profile(const ContactSolution& s, double phi_first, double phi_last,
-                               int n_points) {
+namespace {
+void check_profile_points(int n_points) {
   if (n_points < 2 || n_points > kMaxProfilePoints) {
     throw InputError("profile points = " + std::to_string(n_points) +
                      " is out of range: allowed [2, " + std::to_string(kMaxProfilePoints) + "]");
   }
+}
+
+/// q, w, v at n_points >= 2 angles on [phi_first, phi_last], both ends included.
+ContactProfile sample_profile(const ContactSolution& s, double phi_first, double phi_last,
+                              int n_points) {
   ContactProfile out;
   for (int k = 0; k < n_points; ++k) {
     const double phi = phi_first + (phi_last - phi_first) * k / (n_points - 1);
@@ -613,14 +618,18 @@ ContactProfile contact_profile(const ContactSolution& s, double phi_first, doubl
   }
   return out;
 }
+}  // namespace
+
+ContactProfile contact_profile(const ContactSolution& s, double phi_first, double phi_last,
+                               int n_points) {
+  check_profile_points(n_points);
+  return sample_profile(s, phi_first, phi_last, n_points);
+}
 
 ContactProfile contact_profile(const ContactSolution& s, int n_points) {
-  if (n_points < 2 || n_points > kMaxProfilePoints) {
-    throw InputError("profile points = " + std::to_string(n_points) +
-                     " is out of range: allowed [2, " + std::to_string(kMaxProfilePoints) + "]");
-  }
+  check_profile_points(n_points);
   // [-pi, pi) : the last point pi is left out (it is -pi again)
-  ContactProfile p = contact_profile(s, -kPi, kPi, n_points + 1);
+  ContactProfile p = sample_profile(s, -kPi, kPi, n_points + 1);
   p.phi_rad.pop_back();
   p.q_N_per_m.pop_back();
   p.w_m.pop_back();

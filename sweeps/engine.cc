@@ -476,6 +476,7 @@ void Journal::read(std::size_t chunk, ChunkData& out) const {
   for (std::size_t q = 0; q < qs.size(); ++q) {
     out.values[q].resize(out.points * qs[q]->stored_size());
     out.status[q].resize(out.points);
+    out.notes[q].assign(out.points, {});  // notes are not journaled
     if (!read_at(fd_, out.values[q].data(), out.values[q].size() * 8, pos)) {
       io_fail("cannot read the checkpoint", path_);
     }

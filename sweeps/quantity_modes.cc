@@ -46,6 +46,8 @@ class NaturalFrequencies final : public Quantity {
                   " frame, " + to_string(opt_.ring) + " ring, " + to_string(opt_.wheel) + " wheel)";
     for (const auto& c : cols_) columns.push_back(root_label(c));
     roots = cols_;
+    // D is infinite for a purely tangential mode (n = 0): a value, not a singular point.
+    nan_is_missing = value_ == RootValue::D;
   }
   std::size_t size() const override { return cols_.size(); }
   double flops_per_entry() const override { return 2e4; }  // a small eigenproblem + polish
@@ -154,15 +156,21 @@ std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
   for (int n : ns) {
     for (const Column& c : selected_roots(o, opt, n, set, branch)) cols.push_back(c);
   }
-  // Every requested root must exist for this model: checked once on the base point, so a
-  // wrong request is an input error rather than a sweep of NaN.
+  // Every requested root must exist for this model, once (set = "all" ranks duplicates):
+  // checked on the base point, so a wrong request is an input error rather than a sweep of NaN.
   for (const auto& c : cols) {
     const auto roots = natural_frequencies(o.spec().base, opt, c.n, o.spec().model.Omega_rad_s);
-    bool found = false;
-    for (const auto& r : roots) found = found || (r.set == c.set && r.branch == c.branch);
-    if (!found) {
+    int found = 0;
+    for (const auto& r : roots) found += r.set == c.set && r.branch == c.branch ? 1 : 0;
+    if (found == 0) {
       o.fail(std::string("the model has no ") + to_string(c.set) + " " + to_string(c.branch) +
              " root for n = " + std::to_string(c.n));
+    }
+    if (found > 1 && set != "all") {
+      o.fail("the model has " + std::to_string(found) + " " + to_string(c.set) + " " +
+             to_string(c.branch) + " roots for n = " + std::to_string(c.n) +
+             " (without the follower pressure term the free wheel's n = 0 has two low pairs): "
+             "use set = \"all\", which tells them apart by rank");
     }
   }
   const bool has_n0 = std::find(ns.begin(), ns.end(), 0) != ns.end();
@@ -171,12 +179,13 @@ std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
                       : value == "growth" ? RootValue::growth
                       : value == "D"      ? RootValue::D
                                           : RootValue::E;
-  // E is C/A (dimensionless) for n >= 1 and Theta_r/B [rad/m] for n = 0 (Eq. 3.18b).
+  // E is C/A (dimensionless) for n >= 1 and Theta_r/B [rad/m] for n = 0 (Eq. 3.18b); with both
+  // in one quantity the unit reads "1 or rad/m".
   const std::string unit = v == RootValue::omega || v == RootValue::growth ? "rad/s"
                            : v == RootValue::D                             ? "1"
                            : only_n0                                       ? "rad/m"
-                           : has_n0 ? "1 (n >= 1), rad/m (n = 0)"
-                                    : "1";
+                           : has_n0                                        ? "1 or rad/m"
+                                                                           : "1";
   return std::make_unique<NaturalFrequencies>(opt, v, set == "all", std::move(cols), unit);
 }
 

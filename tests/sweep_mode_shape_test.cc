@@ -364,7 +364,32 @@ TEST(NaturalFrequenciesQuantity, GrowthIsZeroForTheStableRootsAndEMatchesTheMode
       EXPECT_EQ(ed.at(pt, col), natural_mode(p, opt, 1, Omega, root).E);
     }
   }
-  EXPECT_EQ(ed.unit, "1 (n >= 1), rad/m (n = 0)");
+  EXPECT_EQ(ed.unit, "1 or rad/m");
+}
+
+TEST(NaturalFrequenciesQuantity, AnInfiniteDIsAValueNotASingularPoint) {
+  // n = 0: the rigid root and the low pair are purely tangential (A = 0), D = jB/A infinite.
+  const auto r = all_roots("wheel = \"free\"", "D");
+  const auto& d = r.dataset("q");
+  EXPECT_TRUE(
+      std::isinf(d.at(0, d.column(sweeps::RootKey{0, FrequencySet::low, Branch::forward}))));
+  for (std::size_t p = 0; p < r.points; ++p) EXPECT_EQ(d.status[p], 0) << p;
+}
+
+TEST(NaturalFrequenciesQuantity, ANamedRootThatIsNotUniqueIsAnInputError) {
+  try {
+    (void)sweeps::run_in_memory(parse(R"(
+[model]
+pressure = "omitted"
+[[quantity]]
+kind = "natural_frequencies"
+n = [0]
+)"),
+                                1);
+    FAIL() << "no error";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("use set = \"all\""), std::string::npos) << err.what();
+  }
 }
 
 TEST(NaturalFrequenciesQuantity, RigidRootsNeedAFreeWheel) {

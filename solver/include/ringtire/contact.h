@@ -57,12 +57,12 @@ struct ModalResponse {
   [[nodiscard]] double A_abs_m2_per_N(int n) const;
 };
 
-/// The one check of a contact problem's input, for `ringtire contact` and the sweep quantities
-/// alike: options.validate(p), then the given tire deflection 0 < d0 < R + tau [m]
-/// (by_load = false) or vertical load Fz > 0 [N] (by_load = true). InputError naming the value,
-/// its unit and the allowed range.
 /// The largest vertical load accepted [N] (ten times a truck tire's).
 inline constexpr double kMaxContactLoad_N = 1e7;
+/// The one check of a contact problem's input, for `ringtire contact` and the sweep quantities
+/// alike: options.validate(p), then the given tire deflection 0 < d0 < R + tau [m]
+/// (by_load = false) or vertical load 0 < Fz <= kMaxContactLoad_N [N] (by_load = true).
+/// InputError naming the value, its unit and the allowed range.
 void validate_contact_input(const TireParams& p, const ContactOptions& options, bool by_load,
                             double value);
 
