@@ -1,7 +1,7 @@
 // Fuzz target: the measured frequencies of `ringtire estimate --measured` (cli/parsers.h), the
 // same bytes as the option text ("n:f_hz,...") and as the text of a CSV file. The one accepted
 // way to refuse an input is InputError; anything else is a finding, and so is an accepted mode
-// outside the documented ranges (order 0..1000, frequency in (0, 1e5] Hz).
+// outside the documented ranges (order 0..kMaxModeOrder, frequency in (0, 1e5] Hz).
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -9,13 +9,15 @@
 #include <vector>
 
 #include "cli/parsers.h"
+#include <ringtire/modes.h>
 #include <ringtire/params.h>
 
 namespace {
 void check(const std::vector<ringtire::MeasuredFrequency>& modes) {
   if (modes.empty()) std::abort();
   for (const auto& m : modes) {
-    if (m.n < 0 || m.n > 1000 || !(m.f_hz > 0.0) || !(m.f_hz <= 1e5)) std::abort();
+    const bool order_ok = m.n >= 0 && m.n <= ringtire::kMaxModeOrder;
+    if (!order_ok || !(m.f_hz > 0.0) || !(m.f_hz <= 1e5)) std::abort();
   }
 }
 }  // namespace
