@@ -79,19 +79,19 @@ py::dict frf(const TireParams& p, const std::vector<std::string>& functions, con
   const std::vector<double> w = frequency_grid(f_hz, omega_rad_s);
   const auto fns = resolve_functions(functions, opt);
   const FrfModel model(p, opt);
-  FrfWorkspace ws(model);
+  FrfBlockWorkspace ws(model);
   std::vector<py::array_t<std::complex<double>>> arrays;
   std::vector<std::complex<double>*> data;
   for (std::size_t i = 0; i < fns.size(); ++i) {
     arrays.emplace_back(static_cast<py::ssize_t>(w.size()));
     data.push_back(arrays.back().mutable_data());
   }
-  std::vector<std::complex<double>> out(fns.size());
+  std::vector<std::complex<double>> out(fns.size() * w.size());
   {
     py::gil_scoped_release release;
+    evaluate_named_block(model, ws, w, fns, q, out);  // the sweep engine's evaluation
     for (std::size_t k = 0; k < w.size(); ++k) {
-      evaluate_named(model, ws, w[k], fns, q, out);
-      for (std::size_t i = 0; i < fns.size(); ++i) data[i][k] = out[i];
+      for (std::size_t i = 0; i < fns.size(); ++i) data[i][k] = out[k * fns.size() + i];
     }
   }
   py::dict values, units;

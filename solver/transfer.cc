@@ -24,6 +24,20 @@ double relative_ratio(double lambda, double m, double k) {
   return k > 0.0 ? 2.0 * lambda * std::sqrt(m / k) : 0.0;
 }
 
+/// The polynomial coefficients of (k - m w^2 + j c w)(ke - me w^2 + j ce w) - (ke2 + j ce2 w)^2,
+/// with the constant p0 given.
+detail::FrfCoefficients::BlockDeterminant block_determinant(double p0, double m, double c,
+                                                            double me, double ke, double ce,
+                                                            double k, double ke2, double ce2) {
+  return {p0, k * me + m * ke + c * ce - ce2 * ce2, m * me, k * ce + c * ke - 2.0 * ke2 * ce2,
+          m * ce + c * me};
+}
+
+cdouble determinant_at(const detail::FrfCoefficients::BlockDeterminant& d, double w) {
+  const double w2 = w * w;
+  return {d.p0 - w2 * (d.p2 - w2 * d.p4), w * (d.q1 - w2 * d.q3)};
+}
+
 }  // namespace
 
 const char* to_string(DampingModel v) {
@@ -136,6 +150,11 @@ void FrfModel::build_inextensible() {
       d_.o0.cr = modal_damper(lam, wm.m_r, wm.k_r);  // Eq. (4.9a): c'_r = 2 lambda sqrt(m'_r k'_r)
       d_.o0.c0r = 0.0;
     }
+    // k'_0 k'_r - k'_0r^2 = k'_r (k'_0 - kv), since k'_0r^2 = kv k'_r (k'_r = kv R^2, k'_0r = -kv
+    // R)
+    const auto& o = d_.o0;
+    d_.o0.det =
+        block_determinant(o.kr * (o.k0 - p.kv), o.m0, o.c0, o.mr, o.kr, o.cr, o.k0, o.k0r, o.c0r);
   }
   {
     const auto a = modal(1);
@@ -154,17 +173,23 @@ void FrfModel::build_inextensible() {
       d_.o1.ca = modal_damper(lam, wm.m_a, wm.k_a);  // Eq. (4.9b): c'_a = 2 lambda sqrt(m'_a k'_a)
       d_.o1.c12 = 0.0;
     }
+    // k'_1 k'_a - k'_12^2 = k'_a (k'_1 - k'_12) + k'_12 (k'_a - k'_12): 0 for the free wheel
+    const auto& o = d_.o1;
+    d_.o1.det = block_determinant(o.ka * (o.k1 - o.k12) + o.k12 * (o.ka - o.k12), o.m1, o.c1, o.ma,
+                                  o.ka, o.ca, o.k1, o.k12, o.c12);
   }
   const int N = options_.modes;
   const double psi = options_.phi_rad - options_.phi0_rad;
   d_.cos1_ = std::cos(psi);
   d_.sin1_ = std::sin(psi);
   const auto count = static_cast<std::size_t>(std::max(N - 1, 0));
-  for (auto* v : {&d_.n_, &d_.m_, &d_.g_, &d_.k_, &d_.c_, &d_.cos_, &d_.sin_}) v->resize(count);
+  for (auto* v : {&d_.n_, &d_.n2_, &d_.m_, &d_.g_, &d_.k_, &d_.c_, &d_.cos_, &d_.sin_})
+    v->resize(count);
   for (int n = 2; n <= N; ++n) {
     const auto i = static_cast<std::size_t>(n - 2);
     const auto a = modal(n);
     d_.n_[i] = n;
+    d_.n2_[i] = static_cast<double>(n) * n;
     d_.m_[i] = a.m;
     d_.g_[i] = a.g;
     d_.k_[i] = a.k;
@@ -206,7 +231,7 @@ Receptance0 FrfModel::receptance0(double w) const {
   const cdouble d0 = d_.o0.m0 * s * s + d_.o0.c0 * s + d_.o0.k0;
   const cdouble dr = d_.o0.mr * s * s + d_.o0.cr * s + d_.o0.kr;
   const cdouble e = d_.o0.k0r + d_.o0.c0r * s;
-  const cdouble det = d0 * dr - e * e;
+  const cdouble det = determinant_at(d_.o0.det, w);  // d0 dr - e^2
   return {dr / det, -e / det, d0 / det};
 }
 
@@ -218,7 +243,7 @@ Receptance1 FrfModel::receptance1(double w) const {
   const cdouble d1 = d_.o1.m1 * s * s + d_.o1.c1 * s + d_.o1.k1;
   const cdouble da = d_.o1.ma * s * s + d_.o1.ca * s + d_.o1.ka;
   const cdouble e = d_.o1.k12 + d_.o1.c12 * s;
-  const cdouble det = d1 * da - e * e;
+  const cdouble det = determinant_at(d_.o1.det, w);  // d1 da - e^2
   return {da / det, e / det, d1 / det};
 }
 

@@ -86,19 +86,19 @@ class FrfCache final : public QuantityWorkspace {
       if (tolerance > 0.0) o.modes = choose_modes(pt.point->params, o, grid, tolerance);
       ws_.reset();
       model_ = std::make_unique<FrfModel>(pt.point->params, o);
-      ws_ = std::make_unique<FrfWorkspace>(*model_);
+      ws_ = std::make_unique<FrfBlockWorkspace>(*model_);
       point_ = pt.index;
     }
     return *model_;
   }
-  FrfWorkspace& ws() { return *ws_; }
+  FrfBlockWorkspace& ws() { return *ws_; }
   std::vector<std::complex<double>> values;
   std::vector<double> magnitude;
 
  private:
   std::size_t point_ = 0;
   std::unique_ptr<FrfModel> model_;
-  std::unique_ptr<FrfWorkspace> ws_;
+  std::unique_ptr<FrfBlockWorkspace> ws_;
 };
 
 std::vector<const FunctionInfo*> resolve(QuantityOptions& o, const std::vector<std::string>& names,
@@ -155,11 +155,9 @@ class FrfQuantity final : public Quantity {
     const std::size_t nf = fns_.size();
     // std::complex<double> is layout-compatible with double[2] ([complex.numbers]).
     auto* values = reinterpret_cast<std::complex<double>*>(out.data());
-    bool ok = true;
-    for (std::size_t e = begin; e < end; e += nf) {
-      ok = evaluate_named(model, cache.ws(), grid_[e / nf], fns_, motion_,
-                          std::span<std::complex<double>>(values + (e - begin), nf)) && ok;
-    }
+    const std::span<const double> omega(grid_.data() + begin / nf, (end - begin) / nf);
+    const bool ok = evaluate_named_block(model, cache.ws(), omega, fns_, motion_,
+                                         std::span<std::complex<double>>(values, end - begin));
     return ok ? Status::ok : Status::singular;
   }
 
@@ -344,7 +342,7 @@ class FrfPeaks final : public Quantity {
     const FunctionInfo* const fns[1] = {fn_};
     bool ok = true;
     for (std::size_t i = 0; i < grid_.size(); ++i) {
-      ok = evaluate_named(model, cache.ws(), grid_[i], fns, motion_, std::span(&v, 1)) && ok;
+      ok = evaluate_named(model, cache.ws().scalar, grid_[i], fns, motion_, std::span(&v, 1)) && ok;
       cache.magnitude[i] = std::abs(v);
     }
     const std::size_t np = parts.size();

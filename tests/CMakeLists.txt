@@ -13,6 +13,7 @@ set(RINGTIRE_TESTS
   direct_report_test
   direct_solver_test
   estimate_test
+  frf_block_test
   frf_direct_cli_test
   hardening_test
   install_test

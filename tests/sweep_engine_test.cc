@@ -452,12 +452,12 @@ function = "H22"
   o.modes = choose_modes(sp.base, o, sp.frequencies_rad_s, 1e-4);
   EXPECT_GT(o.modes, 5);
   const FrfModel model(sp.base, o);
-  FrfWorkspace ws(model);
+  FrfBlockWorkspace ws(model);  // the engine's evaluation: the same numbers bit for bit
   const auto fns = resolve_functions({"H22"}, o);
   for (std::size_t i : {std::size_t{0}, std::size_t{99}, std::size_t{199}}) {
     std::complex<double> h;
-    evaluate_named(model, ws, sp.frequencies_rad_s[i], fns, ringtire::Quantity::receptance,
-                   std::span(&h, 1));
+    evaluate_named_block(model, ws, std::span(&sp.frequencies_rad_s[i], 1), fns,
+                         ringtire::Quantity::receptance, std::span(&h, 1));
     EXPECT_EQ(v.values[2 * i], h.real());
     EXPECT_EQ(v.values[2 * i + 1], h.imag());
   }
@@ -497,11 +497,13 @@ points = "0,-90"
     o.phi_rad = 0.0;
     o.phi0_rad = -0.5 * std::numbers::pi;
     const FrfModel model(preset("bohm"), o);
-    FrfWorkspace ws(model);
+    FrfBlockWorkspace ws(model);  // the engine's evaluation: the same numbers bit for bit
     const auto fns = resolve_functions({"T22"}, o);
     for (int k = 0; k < 5; ++k) {
       std::complex<double> v;
-      evaluate_named(model, ws, 100.0 + 200.0 * k, fns, ringtire::Quantity::receptance, {&v, 1});
+      const double w = 100.0 + 200.0 * k;
+      evaluate_named_block(model, ws, std::span(&w, 1), fns, ringtire::Quantity::receptance,
+                           {&v, 1});
       EXPECT_EQ(t22.values[(i * 5 + k) * 2], v.real()) << i << " " << k;
       EXPECT_EQ(t22.values[(i * 5 + k) * 2 + 1], v.imag()) << i << " " << k;
     }

@@ -46,6 +46,41 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double omega_rad_s,
                     std::span<const FunctionInfo* const> fns, Quantity quantity,
                     std::span<cdouble> out);
 
+/// The instruction-set paths of the batched kernel (evaluate_named_block): the generic x86-64
+/// code (SSE2), AVX2 with FMA, AVX-512 (F, DQ, VL) with FMA. All paths give the same values to
+/// 1e-13 relative (tests/frf_block_test.cc); the wider ones use fused multiply-adds.
+enum class SimdPath { generic, avx2, avx512 };
+const char* to_string(SimdPath p);
+/// InputError naming RINGTIRE_SIMD for a name that is not a path or not supported here.
+SimdPath parse_simd_path(std::string_view name);
+/// The paths this processor runs, generic first, the widest last.
+std::vector<SimdPath> supported_simd_paths();
+/// The widest supported path, or the one the environment variable RINGTIRE_SIMD names
+/// (generic, avx2, avx512).
+SimdPath default_simd_path();
+
+/// Scratch of evaluate_named_block: one per thread and model; no allocation per call.
+class FrfBlockWorkspace {
+ public:
+  explicit FrfBlockWorkspace(const FrfModel& model, SimdPath path = default_simd_path());
+  [[nodiscard]] SimdPath path() const { return path_; }
+  FrfWorkspace scalar;        ///< for the functions the kernel does not cover
+  std::vector<double> slots;  ///< the kernel's output block
+  std::vector<double> omega;  ///< the block's frequencies
+
+ private:
+  SimdPath path_;
+};
+
+/// evaluate_named at every frequency of omega_rad_s: out[k * fns.size() + i] is function i at
+/// omega_rad_s[k]. The in-extensible ring's functions (H, T, Case I/II/III) come from the
+/// batched kernel, blocks of frequencies at a time; the determinants and the extensible ring
+/// from evaluate_named per frequency. Returns false when any value is not finite.
+bool evaluate_named_block(const FrfModel& model, FrfBlockWorkspace& ws,
+                          std::span<const double> omega_rad_s,
+                          std::span<const FunctionInfo* const> fns, Quantity quantity,
+                          std::span<cdouble> out);
+
 /// Converts a receptance value of function f at omega to the requested quantity (mobility: motions
 /// per force times j omega; accelerance: times -omega^2; forces per prescribed motion divided).
 cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_rad_s,

@@ -115,11 +115,21 @@ namespace detail {
 /// thesis's n-series, Eqs. 6.8-6.10) and extensible ring (the Fourier orders n = -N..N). Filled
 /// by the FrfModel constructor, read by evaluate_transfer(); not part of the stable interface.
 struct FrfCoefficients {
+  /// The determinant of an order-0 or order-1 block, d de - e^2 with d = k - m w^2 + j c w,
+  /// de = ke - me w^2 + j ce w, e = ke2 + j ce2 w, as the polynomial
+  /// (p0 - w^2 (p2 - w^2 p4)) + j w (q1 - w^2 q3) whose constant p0 = k ke - ke2^2 is formed
+  /// once: for the free wheel it is the rigid-body stiffness (0 for n = 1), and forming it per
+  /// frequency would lose (omega_rigid / omega)^2 ulps at low frequency.
+  struct BlockDeterminant {
+    double p0, p2, p4, q1, q3;
+  };
   struct Order0 {
     double m0, k0, c0, mr, kr, cr, k0r, c0r;
+    BlockDeterminant det;
   };
   struct Order1 {
     double m1, k1, c1, ma, ka, ca, k12, c12;
+    BlockDeterminant det;
   };
   struct Tail {
     std::array<cdouble, 3> s11, s12, s22;
@@ -127,7 +137,7 @@ struct FrfCoefficients {
   Order0 o0{};
   Order1 o1{};
   // n = 2..N, structure of arrays (index i = n - 2)
-  std::vector<double> n_, m_, g_, k_, c_, cos_, sin_;
+  std::vector<double> n_, n2_, m_, g_, k_, c_, cos_, sin_;
   double cos1_ = 1.0, sin1_ = 0.0;  ///< cos(psi), sin(psi), psi = phi - phi0
   Tail tail_{};
 

@@ -1,0 +1,61 @@
+#pragma once
+// The batched kernel of the in-extensible ring's transfer functions (Eqs. 6.8-6.13, 7.15-7.22):
+// a block of frequencies of one model per call, vectorised across the frequencies. It is compiled
+// once per instruction set (frf_kernel_generic.cc, frf_kernel_avx2.cc, frf_kernel_avx512.cc, all
+// from frf_kernel_body.h) and chosen at run time (frf_block.cc); the arguments are plain arrays so
+// that no inline function of another library is compiled for a wider instruction set than the
+// caller's.
+#include <cstddef>
+
+namespace ringtire::kernel {
+
+/// The frequency-independent coefficients of one model, as FrfModel precomputes them.
+struct InextensibleInput {
+  // orders n = 2..N (index i = n - 2): n, n^2, m'_n, g'_n, k'_n, c'_n, cos(n psi), sin(n psi)
+  const double* n = nullptr;
+  const double* n2 = nullptr;
+  const double* m = nullptr;
+  const double* g = nullptr;
+  const double* k = nullptr;
+  const double* c = nullptr;
+  const double* co = nullptr;
+  const double* si = nullptr;
+  std::size_t count = 0;
+  bool same_point = true;  ///< phi = phi0: cos(n psi) = 1, sin(n psi) = 0
+  // n = 0: m'_0, k'_0, c'_0, m'_r, k'_r, c'_r, k'_0r, c'_0r; n = 1: m'_1, k'_1, c'_1, m'_a, k'_a,
+  // c'_a, k'_12, c'_12; then the block determinant's p0, p2, p4, q1, q3 (FrfCoefficients)
+  double o0[13] = {};
+  double o1[13] = {};
+  double cos1 = 1.0, sin1 = 0.0;  ///< cos(psi), sin(psi)
+  bool tail = false;
+  /// Tail sums of S11, S12, S22: [sum][power of s][re, im]
+  double tail_s[3][3][2] = {};
+  double piR = 1.0;
+  double sp = 0.0, cp = 0.0, sp0 = 0.0, cp0 = 0.0;  ///< sin, cos of phi and phi0
+};
+
+/// Output slots of a block: the 25 elements T(i, j) (slot 5 i + j, zero where Eq. 6.11 has none)
+/// and the eight Case I/II/III functions (slot 25 + CaseFunction).
+inline constexpr int kTransferSlots = 25;
+inline constexpr int kSlots = 33;
+/// Frequencies per kernel call (the scratch of one call stays in the first-level cache).
+inline constexpr std::size_t kBlock = 64;
+
+/// Evaluates nw <= kBlock frequencies w [rad/s]. out holds kSlots x 2 x kBlock doubles: slot s
+/// real parts at out[(2 s) kBlock + k], imaginary parts at out[(2 s + 1) kBlock + k]. The case
+/// slots are filled only when `cases`.
+using InextensibleBlockFn = void (*)(const InextensibleInput& in, const double* w, std::size_t nw,
+                                     bool cases, double* out);
+
+void inextensible_block_generic(const InextensibleInput& in, const double* w, std::size_t nw,
+                                bool cases, double* out);
+void inextensible_block_avx2(const InextensibleInput& in, const double* w, std::size_t nw,
+                             bool cases, double* out);
+void inextensible_block_avx512(const InextensibleInput& in, const double* w, std::size_t nw,
+                               bool cases, double* out);
+
+/// Floating-point operations of one order n >= 2 at one frequency in the loop of the contact
+/// point (same_point), counted from frf_kernel_body.h: a fused multiply-add counts as two.
+inline constexpr double kFlopsPerModeContact = 35.0;
+
+}  // namespace ringtire::kernel
