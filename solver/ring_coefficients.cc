@@ -22,27 +22,59 @@ ExtensibleStiffness extensible_stiffness(const TireParams& p, PressureTerm press
   return k;
 }
 
-InextensibleModal inextensible_modal(const TireParams& p, PressureTerm pressure, Frame frame, int n,
-                                     double Omega_rad_s) {
-  const double nn = static_cast<double>(n);
+namespace {
+
+/// The order-independent parts of Sections 4.1/4.2 at one speed.
+struct ModalConstants {
+  double rhoA, EI_R4, s0, pb, kv, kw, Omega, O2;
+};
+ModalConstants modal_constants(const TireParams& p, PressureTerm pressure, double Omega_rad_s) {
   const double R2 = p.R * p.R;
+  return {p.rhoA,
+          p.EI / (R2 * R2),
+          p.prestress_N(Omega_rad_s) / R2,  // sigma0 A / R^2, Eq. (2.9)
+          pressure == PressureTerm::follower ? p.p0 * p.b / p.R : 0.0,
+          p.kv,
+          p.kw,
+          Omega_rad_s,
+          Omega_rad_s * Omega_rad_s};
+}
+
+inline InextensibleModal modal_at(const ModalConstants& q, Frame frame, double nn) {
   const double one_m_n2 = 1.0 - nn * nn;
-  const double s0 = p.prestress_N(Omega_rad_s) / R2;  // sigma0 A / R^2, Eq. (2.9)
-  const double pb = pressure == PressureTerm::follower ? p.p0 * p.b / p.R : 0.0;
-  const double O2 = Omega_rad_s * Omega_rad_s;
   InextensibleModal c{};
-  c.m = p.rhoA * (1.0 + nn * nn);  // m_n = rhoA (1 + n^2)
+  c.m = q.rhoA * (1.0 + nn * nn);  // m_n = rhoA (1 + n^2)
   // k_n without its speed term, common to Sections 4.1 and 4.2
-  const double k_static = (p.EI / (R2 * R2) * nn * nn + s0) * one_m_n2 * one_m_n2 - pb * one_m_n2 +
-                          p.kv + p.kw * nn * nn;
+  const double k_static =
+      (q.EI_R4 * nn * nn + q.s0) * one_m_n2 * one_m_n2 - q.pb * one_m_n2 + q.kv + q.kw * nn * nn;
   if (frame == Frame::rotating) {
-    c.g = -4.0 * p.rhoA * nn * Omega_rad_s;               // Section 4.1: g_n = -4 rhoA n Omega
-    c.k = k_static - p.rhoA * (1.0 + nn * nn) * O2;       // Section 4.1: k_n
+    c.g = -4.0 * q.rhoA * nn * q.Omega;                // Section 4.1: g_n = -4 rhoA n Omega
+    c.k = k_static - q.rhoA * (1.0 + nn * nn) * q.O2;  // Section 4.1: k_n
   } else {
-    c.g = 2.0 * nn * p.rhoA * Omega_rad_s * (nn * nn - 1.0);  // Section 4.2: g'_n
-    c.k = k_static - p.rhoA * O2 * one_m_n2 * one_m_n2;       // Section 4.2: k'_n
+    c.g = 2.0 * nn * q.rhoA * q.Omega * (nn * nn - 1.0);   // Section 4.2: g'_n
+    c.k = k_static - q.rhoA * q.O2 * one_m_n2 * one_m_n2;  // Section 4.2: k'_n
   }
   return c;
+}
+
+}  // namespace
+
+InextensibleModal inextensible_modal(const TireParams& p, PressureTerm pressure, Frame frame, int n,
+                                     double Omega_rad_s) {
+  return modal_at(modal_constants(p, pressure, Omega_rad_s), frame, static_cast<double>(n));
+}
+
+void inextensible_modal_orders(const TireParams& p, PressureTerm pressure, int n_begin, int n_end,
+                               double Omega_rad_s, double* m, double* g, double* k) {
+  const ModalConstants q = modal_constants(p, pressure, Omega_rad_s);
+  const int count = n_end - n_begin;
+#pragma omp simd
+  for (int i = 0; i < count; ++i) {
+    const InextensibleModal c = modal_at(q, Frame::nonrotating, static_cast<double>(n_begin + i));
+    m[i] = c.m;
+    g[i] = c.g;
+    k[i] = c.k;
+  }
 }
 
 WheelModal wheel_modal(const TireParams& p, Frame frame, double Omega_rad_s) {

@@ -32,6 +32,10 @@ struct InextensibleModal {
 };
 InextensibleModal inextensible_modal(const TireParams& p, PressureTerm pressure, Frame frame, int n,
                                      double Omega_rad_s);
+/// inextensible_modal for the orders n = n_begin .. n_end - 1 (index n - n_begin), in one
+/// vectorised loop, non-rotating frame (Section 4.2): the same numbers.
+void inextensible_modal_orders(const TireParams& p, PressureTerm pressure, int n_begin, int n_end,
+                               double Omega_rad_s, double* m, double* g, double* k);
 
 /// Wheel coefficients of the in-extensible modal equations (Sections 4.1/4.2), in the scaling of
 /// the thesis: the n = 0 block (a_0, theta_r) divided by 2 pi R, the n = 1 block (a_1, b_1, x, z)

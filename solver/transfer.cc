@@ -207,21 +207,41 @@ void FrfModel::build_inextensible() {
   // max(kTailOrders, 2N); beyond, the terms of H22 fall as n^-4 and their sum is below 1e-10 of
   // H22 (docs/transfer-functions.md).
   const int n_end = std::max(kTailOrders, 2 * N);
-  for (int n = N + 1; n <= n_end; ++n) {
-    const auto a = modal(n);
-    const double k = a.k, c = a.c, g = a.g, m = a.m;
-    const double ik = 1.0 / k, ik2 = ik * ik, ik3 = ik2 * ik;
-    const std::array<double, 3> t11{ik, -c * ik2, (c * c - g * g) * ik3 - m * ik2};
-    const std::array<double, 3> t12{0.0, -g * ik2, 2.0 * g * c * ik3};
-    const double cn = psi == 0.0 ? 1.0 : std::cos(n * psi);
-    const double sn = psi == 0.0 ? 0.0 : std::sin(n * psi);
-    const double nn = n;
-    for (std::size_t o = 0; o < 3; ++o) {
-      d_.tail_.s11[o] += t11[o] * cn - t12[o] * sn;
-      d_.tail_.s12[o] += nn * (t11[o] * sn + t12[o] * cn);
-      d_.tail_.s22[o] += nn * nn * (t11[o] * cn - t12[o] * sn);
+  // sums of [t11 s^0, s^1, s^2] with the weights of Eq. (6.11), in blocks of orders on the stack
+  double a0 = 0, a1 = 0, a2 = 0, f0 = 0, f1 = 0, f2 = 0, e0 = 0, e1 = 0, e2 = 0;
+  constexpr int kOrders = 256;
+  double mt[kOrders], gt[kOrders], kt[kOrders], co[kOrders], si[kOrders];
+  for (int n0 = N + 1; n0 <= n_end; n0 += kOrders) {
+    const int count = std::min(kOrders, n_end + 1 - n0);
+    inextensible_modal_orders(p, options_.pressure, n0, n0 + count, options_.Omega_rad_s, mt, gt,
+                              kt);
+    for (int i = 0; i < count; ++i) {
+      co[i] = psi == 0.0 ? 1.0 : std::cos((n0 + i) * psi);
+      si[i] = psi == 0.0 ? 0.0 : std::sin((n0 + i) * psi);
+    }
+#pragma omp simd reduction(+ : a0, a1, a2, f0, f1, f2, e0, e1, e2)
+    for (int i = 0; i < count; ++i) {
+      const double n = static_cast<double>(n0 + i);
+      const double m = mt[i], g = gt[i], k = kt[i];
+      const double c = modal_damper(lam, m, k);  // Eq. (4.9)
+      const double ik = 1.0 / k, ik2 = ik * ik, ik3 = ik2 * ik;
+      const double t0 = ik, t1 = -c * ik2, t2 = (c * c - g * g) * ik3 - m * ik2;  // t11
+      const double r1 = -g * ik2, r2 = 2.0 * g * c * ik3;                         // t12
+      // Eq. (6.11a,b,g): S11 += t11 cos - t12 sin, S12 += n (t11 sin + t12 cos), S22 += n^2 (..)
+      a0 += t0 * co[i];
+      a1 += t1 * co[i] - r1 * si[i];
+      a2 += t2 * co[i] - r2 * si[i];
+      f0 += n * (t0 * si[i]);
+      f1 += n * (t1 * si[i] + r1 * co[i]);
+      f2 += n * (t2 * si[i] + r2 * co[i]);
+      e0 += n * n * (t0 * co[i]);
+      e1 += n * n * (t1 * co[i] - r1 * si[i]);
+      e2 += n * n * (t2 * co[i] - r2 * si[i]);
     }
   }
+  d_.tail_.s11 = {a0, a1, a2};
+  d_.tail_.s12 = {f0, f1, f2};
+  d_.tail_.s22 = {e0, e1, e2};
 }
 
 Receptance0 FrfModel::receptance0(double w) const {
