@@ -264,8 +264,23 @@ int run_sweep(const std::vector<std::string>& args) {
   options.stop = &g_stop;
   options.stop_after_chunks = stop_after_chunks;
   options.progress = [&](const Progress& p) { printer(p); };
+  // The HDF5 file is written while the chunks are computed; CSV from the finished checkpoint.
+  std::optional<Hdf5Writer> hdf5;
+  if (kind == OutKind::hdf5) {
+    hdf5.emplace(plan, out_path);
+    options.sink = &*hdf5;
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  const RunOutcome outcome = run_chunks(plan, *journal, options);
+  RunOutcome outcome;
+  try {
+    outcome = run_chunks(plan, *journal, options);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; the chunks finished so far are kept in " +
+                             "the checkpoint '" + journal_path + "': fix the cause and run the " +
+                             "same command with --resume to continue");
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -282,7 +297,7 @@ int run_sweep(const std::vector<std::string>& args) {
                   iso_time_utc(static_cast<std::int64_t>(std::time(nullptr)))};
   try {
     if (kind == OutKind::hdf5) {
-      write_hdf5(plan, *journal, out_path, prov);
+      hdf5->finish(prov);
     } else {
       write_csv(plan, *journal, out_path, prov);
     }

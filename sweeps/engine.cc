@@ -5,12 +5,16 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <exception>
 #include <fcntl.h>
 #include <limits>
+#include <mutex>
 #include <omp.h>
 #include <stdexcept>
 #include <sys/stat.h>
+#include <thread>
 #include <unistd.h>
 
 namespace ringtire::sweeps {
@@ -221,6 +225,27 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
   item_status_.assign(items_.size(), 0);
   item_notes_.assign(items_.size(), {});
 
+  // Pass 1: each point's shared state (the FRF model), one (point, quantity) per iteration.
+  const std::size_t nq = qs.size();
+  states_.clear();
+  states_.resize(out.points * nq);
+  state_errors_.assign(out.points * nq, {});
+  const auto n_states = static_cast<std::ptrdiff_t>(states_.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+  for (std::ptrdiff_t i = 0; i < n_states; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const std::size_t p = k / nq;
+    try {
+      states_[k] = qs[k % nq]->prepare({out.point_begin + p, &points_[p], nullptr, nullptr});
+    } catch (const std::exception& e) {
+      state_errors_[k] = e.what();
+      if (state_errors_[k].empty()) state_errors_[k] = "failed";
+    } catch (...) {
+      state_errors_[k] = "failed";
+    }
+  }
+
+  // Pass 2: the blocks.
   const auto n_items = static_cast<std::ptrdiff_t>(items_.size());
   // schedule(dynamic): items differ in cost (a natural-frequency point vs an FRF block); the
   // assignment of items to threads varies from run to run, but each item's result depends on the
@@ -237,9 +262,16 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
         *workspaces_[static_cast<std::size_t>(omp_get_thread_num())][item.quantity];
     Status s = Status::ok;
     auto& notes = item_notes_[static_cast<std::size_t>(it)];
+    const std::size_t k = item.point * nq + item.quantity;
     try {
-      s = q.evaluate({out.point_begin + item.point, &points_[item.point], &notes}, ws, item.begin,
-                     item.end, dest);
+      if (!state_errors_[k].empty()) {
+        if (item.begin == 0) notes.push_back(state_errors_[k]);  // once per point
+        s = Status::failed;
+      } else {
+        s = q.evaluate(
+            {out.point_begin + item.point, &points_[item.point], states_[k].get(), &notes}, ws,
+            item.begin, item.end, dest);
+      }
     } catch (const std::exception& e) {
       notes.emplace_back(e.what());
       s = Status::failed;
@@ -443,7 +475,8 @@ std::size_t Journal::chunks_done() const {
 
 void Journal::append(const ChunkData& data) {
   const std::size_t length = payload_bytes(*plan_, data.points);
-  std::vector<unsigned char> rec(24 + length + 8);
+  std::vector<unsigned char>& rec = record_;
+  rec.resize(24 + length + 8);
   const std::uint64_t head[3] = {kRecordMagic, data.chunk, length};
   std::memcpy(rec.data(), head, sizeof head);
   std::size_t pos = 24;
@@ -490,6 +523,92 @@ void Journal::read(std::size_t chunk, ChunkData& out) const {
 
 // ---- run ----------------------------------------------------------------------------------------
 
+namespace {
+
+/// The run's writer thread: appends each computed chunk to the journal and hands every chunk to
+/// the sink, in the order submitted, while the caller computes the next one. One chunk waits at
+/// most; the three buffers (the caller's, the waiting one, the one being written) are recycled.
+class ChunkWriter {
+ public:
+  ChunkWriter(Journal& journal, ChunkSink* sink)
+      : journal_(journal), sink_(sink), thread_([this] { loop(); }) {}
+  ~ChunkWriter() {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  ChunkWriter(const ChunkWriter&) = delete;
+  ChunkWriter& operator=(const ChunkWriter&) = delete;
+
+  /// Hands over a computed chunk (computed = true) or the number of a chunk to copy from the
+  /// journal to the sink; `data` comes back as an empty buffer to fill next. Rethrows the error
+  /// of an earlier write.
+  void submit(ChunkData& data, bool computed) {
+    std::unique_lock lock(mutex_);
+    cv_.wait(lock, [this] { return !pending_ || error_; });
+    if (error_) std::rethrow_exception(error_);
+    // the slot holds the buffer the writer finished with last: it comes back to the caller
+    std::swap(slot_, data);
+    pending_ = true;
+    pending_computed_ = computed;
+    cv_.notify_all();
+  }
+  /// Waits until every submitted chunk is written; rethrows a write error.
+  void drain() {
+    std::unique_lock lock(mutex_);
+    cv_.wait(lock, [this] { return (!pending_ && !busy_) || error_; });
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  void loop() {
+    ChunkData work;
+    for (;;) {
+      bool computed = false;
+      {
+        std::unique_lock lock(mutex_);
+        cv_.wait(lock, [this] { return pending_ || closing_; });
+        if (!pending_) return;
+        std::swap(work, slot_);
+        computed = pending_computed_;
+        pending_ = false;
+        busy_ = true;
+        cv_.notify_all();
+      }
+      try {
+        if (!error_) {
+          if (computed) {
+            journal_.append(work);
+          } else {
+            journal_.read(work.chunk, work);
+          }
+          if (sink_ != nullptr) sink_->write(work);
+        }
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+      }
+      std::lock_guard lock(mutex_);
+      busy_ = false;
+      cv_.notify_all();
+    }
+  }
+
+  Journal& journal_;
+  ChunkSink* sink_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  ChunkData slot_;
+  bool pending_ = false, pending_computed_ = false, busy_ = false, closing_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: started when everything above exists
+};
+
+}  // namespace
+
 RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& options) {
   RunOutcome outcome;
   ChunkEvaluator evaluator(plan, options.threads);
@@ -506,22 +625,32 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
   }
   const auto t0 = std::chrono::steady_clock::now();
   if (options.progress) options.progress(progress);
+  ChunkWriter writer(journal, options.sink);
   for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
-    if (journal.has(c)) continue;
-    if (options.stop != nullptr && options.stop->load()) return outcome;
-    if (options.stop_after_chunks != 0 && outcome.chunks_computed >= options.stop_after_chunks) {
+    if (journal.has(c)) {
+      if (options.sink != nullptr) {
+        data.chunk = c;
+        writer.submit(data, false);
+      }
+      continue;
+    }
+    if ((options.stop != nullptr && options.stop->load()) ||
+        (options.stop_after_chunks != 0 && outcome.chunks_computed >= options.stop_after_chunks)) {
+      writer.drain();
       return outcome;
     }
     evaluator.compute(c, data);
-    journal.append(data);
+    const std::size_t points = data.points;
+    writer.submit(data, true);
     ++outcome.chunks_computed;
     ++progress.chunks_done;
-    progress.points_done += data.points;
-    progress.points_this_run += data.points;
+    progress.points_done += points;
+    progress.points_this_run += points;
     progress.elapsed_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (options.progress) options.progress(progress);
   }
+  writer.drain();
   outcome.complete = true;
   return outcome;
 }

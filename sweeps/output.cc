@@ -12,6 +12,9 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "sweeps/files.h"
@@ -276,77 +279,157 @@ PointDatasets create_point_datasets(H5::H5File& file, const Plan& plan, hsize_t 
   return d;
 }
 
-/// Copies every chunk of the journal into the point datasets.
-void write_chunks(const Plan& plan, const Journal& journal, PointDatasets& d) {
-  const SweepSpec& spec = plan.spec();
-  const auto& qs = plan.quantities();
-  ChunkData data;
-  std::vector<double> values(spec.axes.size());
-  std::vector<std::vector<double>> columns(spec.axes.size());
+/// Scratch of write_chunk, kept across chunks.
+struct ChunkScratch {
+  std::vector<double> values;
+  std::vector<std::vector<double>> columns;
   std::vector<double> gathered;
-  for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
-    journal.read(c, data);
-    const hsize_t row0 = data.point_begin - plan.point_begin();
-    for (auto& col : columns) col.assign(data.points, 0.0);
-    for (std::size_t p = 0; p < data.points; ++p) {
-      plan.design().axis_values(data.point_begin + p, values);
-      for (std::size_t a = 0; a < values.size(); ++a) columns[a][p] = values[a];
-    }
-    for (std::size_t a = 0; a < columns.size(); ++a) {
-      write_rows(d.points[a], columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0, data.points, 1,
-                 false);
-    }
-    for (std::size_t k = 0; k < d.views.size(); ++k) {
-      const View& v = d.views[k];
-      const Quantity& q = *qs[v.q];
-      const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(d.complex_type)
-                                              : H5::PredType::NATIVE_DOUBLE;
-      const double* src = data.values[v.q].data();
-      if (v.stride != 1) {
-        // De-interleave one part of the quantity's entries.
-        const std::size_t w = q.is_complex ? 2 : 1;
-        gathered.resize(data.points * v.entries * w);
+};
+
+/// Writes one chunk's rows into the point datasets.
+void write_chunk(const Plan& plan, const ChunkData& data, PointDatasets& d, ChunkScratch& x) {
+  const auto& qs = plan.quantities();
+  const std::size_t axes = plan.spec().axes.size();
+  x.values.resize(axes);
+  x.columns.resize(axes);
+  const hsize_t row0 = data.point_begin - plan.point_begin();
+  for (auto& col : x.columns) col.assign(data.points, 0.0);
+  for (std::size_t p = 0; p < data.points; ++p) {
+    plan.design().axis_values(data.point_begin + p, x.values);
+    for (std::size_t a = 0; a < axes; ++a) x.columns[a][p] = x.values[a];
+  }
+  for (std::size_t a = 0; a < axes; ++a) {
+    write_rows(d.points[a], x.columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0, data.points, 1,
+               false);
+  }
+  for (std::size_t k = 0; k < d.views.size(); ++k) {
+    const View& v = d.views[k];
+    const Quantity& q = *qs[v.q];
+    const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(d.complex_type)
+                                            : H5::PredType::NATIVE_DOUBLE;
+    const double* src = data.values[v.q].data();
+    if (v.stride != 1) {
+      // De-interleave the parts of the quantity, all in one pass over the chunk (at its first
+      // part), into [part][point][entry].
+      const std::size_t w = q.is_complex ? 2 : 1;
+      const std::size_t per_part = data.points * v.entries * w;
+      if (v.offset == 0) {
+        x.gathered.resize(per_part * v.stride);
+        const std::size_t row_doubles = q.stored_size();
         for (std::size_t p = 0; p < data.points; ++p) {
-          const double* row = src + p * q.stored_size();
+          const double* row = src + p * row_doubles;
           for (std::size_t e = 0; e < v.entries; ++e) {
-            for (std::size_t j = 0; j < w; ++j) {
-              gathered[(p * v.entries + e) * w + j] = row[(e * v.stride + v.offset) * w + j];
+            for (std::size_t part = 0; part < v.stride; ++part) {
+              double* to = x.gathered.data() + part * per_part + (p * v.entries + e) * w;
+              const double* from = row + (e * v.stride + part) * w;
+              for (std::size_t j = 0; j < w; ++j) to[j] = from[j];
             }
           }
         }
-        src = gathered.data();
       }
-      write_rows(d.quantities[k], src, type, row0, data.points, v.entries, true);
-      write_rows(d.status[k], data.status[v.q].data(), H5::PredType::NATIVE_UINT8, row0,
-                 data.points, 1, false);
+      src = x.gathered.data() + v.offset * per_part;
     }
+    write_rows(d.quantities[k], src, type, row0, data.points, v.entries, true);
+    write_rows(d.status[k], data.status[v.q].data(), H5::PredType::NATIVE_UINT8, row0, data.points,
+               1, false);
   }
 }
 
 }  // namespace
 
-void write_hdf5(const Plan& plan, const Journal& journal, const std::string& path,
-                const Provenance& prov) {
+struct Hdf5Writer::Impl {
+  Impl(const Plan& p, const std::string& out) : plan(p), path(out), guard{files::temp_path(out)} {}
+  const Plan& plan;
+  std::string path;
+  TempGuard guard;
+  std::unique_ptr<H5::H5File> file;
+  std::unique_ptr<PointDatasets> sets;
+  ChunkScratch scratch;
+  int fd = -1;  ///< the temporary file's descriptor, as HDF5's sec2 driver holds it
+  bool finished = false;
+};
+
+namespace {
+/// The descriptor under an HDF5 file (sec2 driver), or -1.
+int descriptor_of(const H5::H5File& file) {
+  void* handle = nullptr;
+  if (H5Fget_vfd_handle(file.getId(), H5P_DEFAULT, &handle) < 0 || handle == nullptr) return -1;
+  return *static_cast<int*>(handle);
+}
+/// Points a descriptor at /dev/null, so that whatever HDF5 still flushes into an abandoned file
+/// goes nowhere.
+void discard_writes(int fd) {
+  if (fd < 0) return;
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null < 0) return;
+  (void)::dup2(null, fd);
+  ::close(null);
+}
+}  // namespace
+
+Hdf5Writer::Hdf5Writer(const Plan& plan, const std::string& path) {
   H5::Exception::dontPrint();
-  const hsize_t rows = plan.point_end() - plan.point_begin();
-  TempGuard guard{files::temp_path(path)};
   errno = 0;
   try {
-    H5::H5File file(guard.path, H5F_ACC_TRUNC);
-    write_root_attributes(file, plan, prov);
-    write_base_parameters(file, plan.spec());
-    write_axes(file, plan);
-    PointDatasets sets = create_point_datasets(file, plan, rows);
-    write_chunks(plan, journal, sets);
-    // The completion marker, written last.
-    attr_int(file, "complete", 1);
-    file.close();
+    impl_ = std::make_unique<Impl>(plan, path);
+    impl_->file = std::make_unique<H5::H5File>(impl_->guard.path, H5F_ACC_TRUNC);
+    impl_->fd = descriptor_of(*impl_->file);
+    write_base_parameters(*impl_->file, plan.spec());
+    write_axes(*impl_->file, plan);
+    impl_->sets = std::make_unique<PointDatasets>(
+        create_point_datasets(*impl_->file, plan, plan.point_end() - plan.point_begin()));
   } catch (const H5::Exception& e) {
     hdf5_fail(path, e);
   }
-  files::sync_file(guard.path, path);
-  files::commit_temp(guard.path, path);
-  guard.committed = true;
+}
+
+Hdf5Writer::~Hdf5Writer() {
+  if (!impl_ || impl_->finished || !impl_->file) return;
+  // A stopped or failed run: the temporary file is removed (the TempGuard) without closing it
+  // through HDF5. After a failed write (a full disk) libhdf5 1.10 cannot close the file and
+  // crashes when it tries again at exit; so its handles stay open, their writes discarded, and
+  // the library's own cleanup at exit closes them.
+  discard_writes(impl_->fd);
+  (void)impl_->sets.release();
+  (void)impl_->file.release();
+}
+
+void Hdf5Writer::write(const ChunkData& data) {
+  try {
+    write_chunk(impl_->plan, data, *impl_->sets, impl_->scratch);
+  } catch (const H5::Exception& e) {
+    hdf5_fail(impl_->path, e);
+  }
+}
+
+void Hdf5Writer::finish(const Provenance& prov) {
+  try {
+    write_root_attributes(*impl_->file, impl_->plan, prov);
+    // The completion marker, written last.
+    attr_int(*impl_->file, "complete", 1);
+    // Flushed with every handle still open: a failure here (a full disk) leaves the file in a
+    // state that the destructor can abandon.
+    impl_->file->flush(H5F_SCOPE_GLOBAL);
+    impl_->sets.reset();
+    impl_->file->close();
+  } catch (const H5::Exception& e) {
+    hdf5_fail(impl_->path, e);
+  }
+  impl_->finished = true;
+  files::sync_file(impl_->guard.path, impl_->path);
+  files::commit_temp(impl_->guard.path, impl_->path);
+  impl_->guard.committed = true;
+}
+
+void write_hdf5(const Plan& plan, const Journal& journal, const std::string& path,
+                const Provenance& prov) {
+  Hdf5Writer writer(plan, path);
+  ChunkData data;
+  for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+    journal.read(c, data);
+    writer.write(data);
+  }
+  writer.finish(prov);
 }
 
 std::size_t csv_rows(const Plan& plan) {

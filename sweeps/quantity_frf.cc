@@ -73,31 +73,42 @@ FrfOptions frf_options(QuantityOptions& o) {
   return f;
 }
 
-/// The model of the last point a thread evaluated, rebuilt when the point changes.
+/// The model of a point, built once per point and chunk by Quantity::prepare and read by every
+/// block of the point, whichever thread evaluates it.
+struct FrfPointState final : PointState {
+  FrfPointState(const TireParams& params, const FrfOptions& options) : model(params, options) {}
+  FrfModel model;
+};
+
+/// tolerance > 0: N from choose_modes over the whole grid (so every block of the point gets the
+/// same N).
+std::unique_ptr<PointState> prepare_model(const PointContext& pt, const FrfOptions& base,
+                                          double tolerance, std::span<const double> grid) {
+  FrfOptions o = base;
+  o.Omega_rad_s = pt.point->Omega_rad_s;
+  if (tolerance > 0.0) o.modes = choose_modes(pt.point->params, o, grid, tolerance);
+  return std::make_unique<FrfPointState>(pt.point->params, o);
+}
+
+const FrfModel& model_of(const PointContext& pt) {
+  return static_cast<const FrfPointState&>(*pt.state).model;
+}
+
+/// A thread's scratch for the models it evaluates.
 class FrfCache final : public QuantityWorkspace {
  public:
-  /// tolerance > 0: N from choose_modes over the whole grid (so every block of the point gets
-  /// the same N, whichever thread evaluates it).
-  const FrfModel& model(const PointContext& pt, const FrfOptions& base, double tolerance,
-                        std::span<const double> grid) {
-    if (!model_ || point_ != pt.index) {
-      FrfOptions o = base;
-      o.Omega_rad_s = pt.point->Omega_rad_s;
-      if (tolerance > 0.0) o.modes = choose_modes(pt.point->params, o, grid, tolerance);
-      ws_.reset();
-      model_ = std::make_unique<FrfModel>(pt.point->params, o);
-      ws_ = std::make_unique<FrfBlockWorkspace>(*model_);
-      point_ = pt.index;
+  FrfBlockWorkspace& ws(const FrfModel& model) {
+    if (model_ != &model) {
+      ws_ = std::make_unique<FrfBlockWorkspace>(model);
+      model_ = &model;
     }
-    return *model_;
+    return *ws_;
   }
-  FrfBlockWorkspace& ws() { return *ws_; }
   std::vector<std::complex<double>> values;
   std::vector<double> magnitude;
 
  private:
-  std::size_t point_ = 0;
-  std::unique_ptr<FrfModel> model_;
+  const FrfModel* model_ = nullptr;
   std::unique_ptr<FrfBlockWorkspace> ws_;
 };
 
@@ -148,15 +159,18 @@ class FrfQuantity final : public Quantity {
   std::unique_ptr<QuantityWorkspace> make_workspace() const override {
     return std::make_unique<FrfCache>();
   }
+  std::unique_ptr<PointState> prepare(const PointContext& pt) const override {
+    return prepare_model(pt, opt_, tolerance_, grid_);
+  }
   Status evaluate(const PointContext& pt, QuantityWorkspace& w, std::size_t begin,
                   std::size_t end, std::span<double> out) const override {
     auto& cache = static_cast<FrfCache&>(w);
-    const FrfModel& model = cache.model(pt, opt_, tolerance_, grid_);
+    const FrfModel& model = model_of(pt);
     const std::size_t nf = fns_.size();
     // std::complex<double> is layout-compatible with double[2] ([complex.numbers]).
     auto* values = reinterpret_cast<std::complex<double>*>(out.data());
     const std::span<const double> omega(grid_.data() + begin / nf, (end - begin) / nf);
-    const bool ok = evaluate_named_block(model, cache.ws(), omega, fns_, motion_,
+    const bool ok = evaluate_named_block(model, cache.ws(model), omega, fns_, motion_,
                                          std::span<std::complex<double>>(values, end - begin));
     return ok ? Status::ok : Status::singular;
   }
@@ -333,18 +347,18 @@ class FrfPeaks final : public Quantity {
   std::unique_ptr<QuantityWorkspace> make_workspace() const override {
     return std::make_unique<FrfCache>();
   }
+  std::unique_ptr<PointState> prepare(const PointContext& pt) const override {
+    return prepare_model(pt, opt_, tolerance_, grid_);
+  }
   Status evaluate(const PointContext& pt, QuantityWorkspace& w, std::size_t, std::size_t,
                   std::span<double> out) const override {
     auto& cache = static_cast<FrfCache&>(w);
-    const FrfModel& model = cache.model(pt, opt_, tolerance_, grid_);
+    const FrfModel& model = model_of(pt);
     cache.magnitude.resize(grid_.size());
-    std::complex<double> v;
+    cache.values.resize(grid_.size());
     const FunctionInfo* const fns[1] = {fn_};
-    bool ok = true;
-    for (std::size_t i = 0; i < grid_.size(); ++i) {
-      ok = evaluate_named(model, cache.ws().scalar, grid_[i], fns, motion_, std::span(&v, 1)) && ok;
-      cache.magnitude[i] = std::abs(v);
-    }
+    const bool ok = evaluate_named_block(model, cache.ws(model), grid_, fns, motion_, cache.values);
+    for (std::size_t i = 0; i < grid_.size(); ++i) cache.magnitude[i] = std::abs(cache.values[i]);
     const std::size_t np = parts.size();
     std::fill(out.begin(), out.end(), std::numeric_limits<double>::quiet_NaN());
     std::size_t part = 0;

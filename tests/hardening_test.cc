@@ -570,6 +570,26 @@ TEST(Hardening, AFullDiskDuringTheCheckpointKeepsTheFinishedChunksForResume) {
   expect_same_datasets(out, dir + "/ref.h5");
 }
 
+TEST(Hardening, AFullDiskUnderTheHdf5OutputKeepsTheCheckpointAndLeavesNoOutput) {
+  const std::string dir = test::temp_dir("full-hdf5");
+  write(dir + "/s.toml", kSmallSweep);
+  ASSERT_EQ(run_cli("sweep " + dir + "/s.toml --output " + dir + "/ref.h5 -q").exit_code, 0);
+  const std::string out = dir + "/o.h5";
+  // The checkpoint (6 x 25.6 kB) fits under 360 blocks of 512 bytes (180 kB), the HDF5 file that
+  // is written beside it (about 205 kB) does not.
+  auto r = run_cli_shell("ulimit -f 360;", "sweep " + dir + "/s.toml --output " + out + " -q");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("File too large"));
+  EXPECT_THAT(r.err, HasSubstr("--resume"));
+  EXPECT_THAT(r.err, Not(HasSubstr("close failed")));  // no noise of the HDF5 library
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(count_files_containing(dir, ".tmp."), 0);
+  ASSERT_TRUE(fs::exists(out + ".partial"));
+  r = run_cli("sweep " + dir + "/s.toml --output " + out + " -q --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_datasets(out, dir + "/ref.h5");
+}
+
 TEST(Hardening, AFullDiskDuringTheFinalWriteKeepsTheCheckpointAndLeavesNoOutput) {
   const std::string dir = test::temp_dir("full-output");
   write(dir + "/s.toml", kSmallSweep);

@@ -106,6 +106,9 @@ class ChunkEvaluator {
   int threads_;
   std::vector<std::vector<std::unique_ptr<QuantityWorkspace>>> workspaces_;  ///< [thread][q]
   std::vector<Item> items_;
+  /// [point * quantities + q]: the prepared state and, when prepare() threw, its message
+  std::vector<std::unique_ptr<PointState>> states_;
+  std::vector<std::string> state_errors_;
   std::vector<std::uint8_t> item_status_;
   std::vector<std::vector<std::string>> item_notes_;
   std::vector<PointParams> points_;
@@ -151,6 +154,7 @@ class Journal {
   std::int64_t start_time_s_ = 0;
   std::vector<std::int64_t> offset_;  ///< payload offset per shard chunk, -1: not done
   std::uint64_t dev_ = 0, ino_ = 0;   ///< the file the path named when it was opened
+  std::vector<unsigned char> record_;  ///< append()'s record buffer, reused
   void remember_identity();
   /// runtime_error when the path no longer names the file this run writes.
   void check_identity() const;
@@ -167,8 +171,18 @@ struct Progress {
   double elapsed_s = 0.0;           ///< of this run
 };
 
+/// Receives every chunk of the shard in chunk order, those found in the journal included, on the
+/// run's writer thread, after the chunk is durable in the journal. An exception stops the run.
+class ChunkSink {
+ public:
+  virtual ~ChunkSink() = default;
+  virtual void write(const ChunkData& data) = 0;
+};
+
 struct RunOptions {
   int threads = 1;
+  /// Where the chunks go besides the journal (the output file); may be null.
+  ChunkSink* sink = nullptr;
   /// Checked before each chunk: set by a SIGINT handler to stop with a resumable journal.
   const std::atomic<bool>* stop = nullptr;
   /// Testing aid: stop after computing this many chunks in this run (0: never).
@@ -182,7 +196,9 @@ struct RunOutcome {
   std::size_t chunks_reused = 0;    ///< found finished in the journal
 };
 
-/// Computes every chunk of the shard that the journal does not hold yet, in order.
+/// Computes every chunk of the shard that the journal does not hold yet, in order. A writer
+/// thread appends each computed chunk to the journal and hands every chunk to the sink while the
+/// next one is computed.
 RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& options);
 
 }  // namespace ringtire::sweeps

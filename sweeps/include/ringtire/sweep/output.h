@@ -1,5 +1,6 @@
 #pragma once
-// Sweep outputs, written from a finished checkpoint chunk by chunk (memory bounded by a chunk):
+// Sweep outputs, written chunk by chunk (memory bounded by a chunk): the HDF5 file while the run
+// computes (Hdf5Writer), the CSV file from the finished checkpoint:
 //
 // HDF5 (readable with h5py; docs/sweeps.md has the snippet):
 //   /                       attributes: format = "ringtire-sweep", format_version, complete = 1,
@@ -19,6 +20,7 @@
 // CSV (small sweeps): one row per point, or per point and frequency when a quantity is on the
 // frequency grid; '#' provenance lines above the header.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,25 @@ struct Provenance {
 
 /// "2026-12-13T17:40:00Z"
 std::string iso_time_utc(std::int64_t unix_seconds);
+
+/// The HDF5 output written while the run computes: every chunk of the shard in order (write()),
+/// then the provenance and the completion marker (finish()), under a temporary name that
+/// finish() makes durable and renames onto `path`. Destroyed without finish() (a stopped or
+/// failed run), it removes its temporary file: the journal keeps the finished chunks.
+/// runtime_error "writing 'PATH' failed: REASON" for a failed write.
+class Hdf5Writer final : public ChunkSink {
+ public:
+  Hdf5Writer(const Plan& plan, const std::string& path);
+  ~Hdf5Writer() override;
+  Hdf5Writer(const Hdf5Writer&) = delete;
+  Hdf5Writer& operator=(const Hdf5Writer&) = delete;
+  void write(const ChunkData& data) override;
+  void finish(const Provenance& provenance);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Writes the HDF5 file of a finished journal (every chunk of the shard present).
 void write_hdf5(const Plan& plan, const Journal& journal, const std::string& path,

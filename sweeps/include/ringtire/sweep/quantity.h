@@ -57,10 +57,19 @@ class QuantityWorkspace {
   virtual ~QuantityWorkspace() = default;
 };
 
+/// What a quantity builds once per point and shares among the work items of that point, on any
+/// thread (e.g. the FRF model with its tail sums): see Quantity::prepare.
+class PointState {
+ public:
+  virtual ~PointState() = default;
+};
+
 /// The point being evaluated: its index in the design (usable as a cache key) and parameters.
 struct PointContext {
   std::size_t index = 0;
   const PointParams* point = nullptr;
+  /// The quantity's prepare() result for this point (null when it prepares nothing).
+  const PointState* state = nullptr;
   /// Where a quantity may leave notes on this point for the caller: why it failed, a warning
   /// of the solver. Kept by in-memory runs (ResultDataset::notes); may be null.
   std::vector<std::string>* notes = nullptr;
@@ -103,6 +112,10 @@ class Quantity {
   /// Rough cost of one entry in floating-point operations, for --dry-run estimates.
   virtual double flops_per_entry() const { return 0.0; }
   virtual std::unique_ptr<QuantityWorkspace> make_workspace() const = 0;
+  /// Builds the state that every block of the point reads (PointContext::state), once per point
+  /// and chunk, before its blocks are evaluated. Thread-safe; the default prepares nothing. An
+  /// exception fails every entry of the point, with its message as the point's note.
+  virtual std::unique_ptr<PointState> prepare(const PointContext& /*pt*/) const { return nullptr; }
   /// Writes entries [begin, end) of the point into out (end - begin values, or twice that for
   /// complex values as re, im pairs). Must not throw for a numeric failure: return the status.
   virtual Status evaluate(const PointContext& pt, QuantityWorkspace& ws, std::size_t begin,
