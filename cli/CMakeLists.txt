@@ -22,4 +22,6 @@ add_dependencies(ringtire ringtire_version)
 target_include_directories(ringtire PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ringtire PRIVATE ringtire_cli_parsers ringtire_reports ringtire_sweeps
   ringtire_solver Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+# `ringtire bench` runs the NumPy baseline of the source tree.
+target_compile_definitions(ringtire PRIVATE RINGTIRE_BENCH_DIR="${CMAKE_SOURCE_DIR}/bench")
 install(TARGETS ringtire RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,24 +1,36 @@
-// `ringtire bench`: throughput of the sweep engine on a representative transfer-function sweep
-// (bohm preset, N = 100 modes, all H and Case I/II/III functions), compared in the same run with
-// a straightforward single-threaded implementation (the literal assembly sum of Eq. 6.10 with
-// dense inverses, solver/include/ringtire/transfer.h transfer_by_assembly), with the parallel efficiency on the
-// available threads, the fraction of the machine's double-precision peak and the peak memory.
+// `ringtire bench`: the sweep path a DOE user runs, measured against what the user would run
+// instead, in one run on this machine:
+//   - `ringtire sweep` of a speed sweep (bohm, S speeds 0..200 rad/s x F log frequencies 1..3000
+//     rad/s, 15 functions, N = 100) to its HDF5 file, on 1 and on all threads: wall and CPU time,
+//     points/s and the parallel efficiency;
+//   - bench/numpy_frf.py, the same 15 functions in vectorised NumPy, to its .npz file: at equal N
+//     (100, no tail) and at equal accuracy (N = 2000 without a tail reaches the 1e-6 that N = 100
+//     with the tail reaches, docs/transfer-functions.md);
+//   - the batched kernel alone on each instruction-set path this processor runs, in GFLOP/s
+//     against that path's peak;
+//   - the peak memory of the engine for 1x, 4x and 16x the points.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <cstdlib>
+#include <cmath>
+#include <functional>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <omp.h>
 #include <sstream>
-#include <sys/resource.h>
-#include <thread>
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "solver/frf_kernel.h"
+#include "sweeps/files.h"
 #include <ringtire/frf_functions.h>
-#include <ringtire/synthesis.h>
-#include <ringtire/transfer.h>
 #include <ringtire/sweep/engine.h>
 #include <ringtire/sweep/spec.h>
 
@@ -28,220 +40,333 @@ namespace {
 using namespace ringtire::sweeps;
 using Clock = std::chrono::steady_clock;
 
-// Floating-point operations of the inner loop of the in-extensible n-series (evaluate_transfer,
-// one order n >= 2 at one frequency), counted from the source: the modal receptance t11, t12
-// (23, one of them a division) and the accumulation of S11, S12, S22 (27).
-constexpr double kFlopsPerMode = 50.0;
+constexpr const char* kFunctions =
+    "\"H11\", \"H12\", \"H22\", \"H14\", \"H25\", \"H33\", \"H44\", \"Ha1\", \"Ha2\", \"Hb1\", "
+    "\"Hb2\", \"Hb3\", \"Hg1\", \"Hg2\", \"Hg3\"";
+constexpr int kFunctionCount = 15;
+constexpr int kModes = 100;
+/// N of a plain n-series (no tail) with the accuracy of N = 100 with the tail
+/// (docs/transfer-functions.md: 1e-6 of each function's maximum).
+constexpr int kModesEqualAccuracy = 2000;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+std::string sweep_spec(long long speeds, long long freqs) {
+  std::ostringstream os;
+  os << "[base]\npreset = \"bohm\"\n[model]\nmodes = " << kModes << "\n"
+     << "[[axis]]\nparam = \"Omega\"\nlin = { from = 0, to = 200, count = " << speeds << " }\n"
+     << "[frequency]\nunit = \"rad/s\"\nlog = { from = 1, to = 3000, count = " << freqs << " }\n"
+     << "[[quantity]]\nkind = \"frf\"\nfunctions = [" << kFunctions << "]\n";
+  return os.str();
 }
 
-long peak_rss_kb() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return ru.ru_maxrss;
-}
-
-/// Double-precision flops per cycle and core from the instruction-set flags, and the clock.
-struct Machine {
-  double ghz = 0.0;
-  double flops_per_cycle = 4.0;
-  std::string isa = "SSE2";
-  std::string model;
+/// A finished child process: wall seconds, CPU seconds (user + system), peak memory, status.
+struct ChildRun {
+  double wall = 0.0, cpu = 0.0;
+  long peak_kb = 0;
+  int status = -1;
 };
-Machine detect_machine() {
-  Machine m;
+
+/// Runs argv with extra environment entries, its output thrown away.
+ChildRun run_child(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const auto t0 = Clock::now();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("bench: fork failed");
+  if (pid == 0) {
+    for (const auto& e : env) ::putenv(const_cast<char*>(e.c_str()));
+    std::FILE* null = std::fopen("/dev/null", "w");
+    if (null != nullptr) {
+      ::dup2(::fileno(null), 1);
+      ::dup2(::fileno(null), 2);
+    }
+    ::execvp(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage ru{};
+  ::wait4(pid, &status, 0, &ru);
+  ChildRun r;
+  r.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+          1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  r.peak_kb = ru.ru_maxrss;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+/// The median run of `reps` by wall time.
+ChildRun median_run(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+                    int reps, const std::function<void()>& before) {
+  std::vector<ChildRun> runs;
+  for (int i = 0; i < reps; ++i) {
+    if (before) before();
+    runs.push_back(run_child(argv, env));
+    if (runs.back().status != 0) return runs.back();
+  }
+  std::sort(runs.begin(), runs.end(),
+            [](const ChildRun& a, const ChildRun& b) { return a.wall < b.wall; });
+  return runs[runs.size() / 2];
+}
+
+std::string self_exe() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("ringtire") : p.string();
+}
+
+/// The clock under load, measured: a chain of dependent integer additions retires one per
+/// cycle on every x86-64 core, so their rate is the clock [GHz] (a virtual machine's
+/// /proc/cpuinfo shows the nominal clock, not the boost).
+double measured_ghz() {
+  double best = 0.0;
+  for (int rep = 0; rep < 5; ++rep) {
+    std::uint64_t x = 0;
+    constexpr int kLoops = 2000000;
+    const auto t0 = Clock::now();
+    for (int i = 0; i < kLoops; ++i) {
+#define RINGTIRE_ADD10                                                         \
+  asm volatile(                                                                \
+      "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t" \
+      "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0"     \
+      : "+r"(x));
+      RINGTIRE_ADD10 RINGTIRE_ADD10 RINGTIRE_ADD10 RINGTIRE_ADD10 RINGTIRE_ADD10
+#undef RINGTIRE_ADD10
+    }
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    best = std::max(best, static_cast<double>(x) / s / 1e9);
+  }
+  return best;
+}
+
+/// Per-path peak [flop/cycle]: two FMA pipes of the path's width (Zen 4/5 and Intel server
+/// cores; AVX-512 counted at its full 512 bits, as on Zen 5 and Intel, twice Zen 4's rate);
+/// the generic SSE2 code has no FMA: two multiply and two add pipes of 2 doubles (Zen).
+double flops_per_cycle(SimdPath p) {
+  switch (p) {
+    case SimdPath::avx512:
+      return 8.0 * 2.0 * 2.0;
+    case SimdPath::avx2:
+      return 4.0 * 2.0 * 2.0;
+    case SimdPath::generic:
+      break;
+  }
+  return 2.0 * 4.0;
+}
+
+std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
-  bool avx2 = false, fma = false, avx512 = false;
   while (std::getline(in, line)) {
-    if (m.model.empty() && line.rfind("model name", 0) == 0) m.model = line.substr(line.find(':') + 2);
-    if (m.ghz == 0.0 && line.rfind("cpu MHz", 0) == 0) m.ghz = std::stod(line.substr(line.find(':') + 1)) / 1e3;
-    if (line.rfind("flags", 0) == 0) {
-      std::istringstream ss(line);
-      std::string f;
-      while (ss >> f) {
-        avx2 = avx2 || f == "avx2";
-        fma = fma || f == "fma";
-        avx512 = avx512 || f == "avx512f";
-      }
-      break;
-    }
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
   }
-  // Two FMA pipes of 256 bits (Zen 2-4, Haswell and later; AVX-512 on Zen 4 is double-pumped
-  // 256-bit): 2 x 4 x 2 = 16 flop/cycle.
-  if (avx2 && fma) {
-    m.flops_per_cycle = 16.0;
-    m.isa = avx512 ? "AVX-512/FMA (2 x 256-bit FMA pipes assumed)" : "AVX2/FMA";
-  }
-  return m;
-}
-
-std::string bench_spec(std::size_t params, std::size_t freqs) {
-  std::ostringstream os;
-  os << "[model]\nmodes = 100\nOmega = 0.0\n"
-     << "[[axis]]\nparam = \"kw\"\nlin = { from = 5e5, to = 1.5e6, count = " << params << " }\n"
-     << "[frequency]\nunit = \"Hz\"\nlin = { from = 1, to = 400, count = " << freqs << " }\n"
-     << "[[quantity]]\nkind = \"frf\"\nfunctions = [\"H11\", \"H12\", \"H13\", \"H14\", \"H21\", "
-        "\"H22\", \"H25\", \"H31\", \"H33\", \"H41\", \"H44\", \"H52\", \"H55\", \"Ha1\", \"Ha2\", "
-        "\"Hb1\", \"Hb2\", \"Hb3\", \"Hg1\", \"Hg2\", \"Hg3\"]\n";
-  return os.str();
+  return "an unknown processor";
 }
 
 double cpu_seconds() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
-/// Throughput of the engine over all chunks (compute only), per wall-clock second and per
-/// CPU second actually obtained (the machine may be shared).
-struct Rate {
-  double wall = 0.0;  ///< frequency-parameter points per second
-  double cpu = 0.0;   ///< frequency-parameter points per CPU second (all threads)
-};
-Rate engine_rate(const Plan& plan, int threads, double& checksum) {
+/// Frequency points per CPU second of evaluate_named_block on one path (best of three).
+double kernel_rate(const FrfModel& model, SimdPath path, const std::vector<double>& grid,
+                   const std::vector<const FunctionInfo*>& fns, double& sink) {
+  FrfBlockWorkspace ws(model, path);
+  std::vector<cdouble> out(grid.size() * fns.size());
+  double best = 0.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    const double c0 = cpu_seconds();
+    int loops = 0;
+    do {
+      evaluate_named_block(model, ws, grid, fns, ringtire::Quantity::receptance, out);
+      sink += out[5].real();
+      ++loops;
+    } while (cpu_seconds() - c0 < 0.3);
+    best = std::max(best, loops * static_cast<double>(grid.size()) / (cpu_seconds() - c0));
+  }
+  return best;
+}
+
+long engine_peak_kb(const std::string& spec_text, int threads) {
+  const SweepSpec spec = parse_sweep_spec(spec_text, "bench");
+  const Plan plan(spec, Shard{}, "bench");
   ChunkEvaluator eval(plan, threads);
   ChunkData data;
-  const double c0 = cpu_seconds();
-  const auto t0 = Clock::now();
-  for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
-    eval.compute(c, data);
-    checksum += data.values[0][0];
-  }
-  const double s = seconds_since(t0);
-  const double cpu = cpu_seconds() - c0;
-  const double n = static_cast<double>(plan.design().size()) * plan.spec().frequencies_rad_s.size();
-  return {n / s, n / cpu};
+  for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) eval.compute(c, data);
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss;
 }
 
 int run_bench(const std::vector<std::string>& args) {
   po::options_description desc("Options");
-  desc.add_options()("help,h", "show this help")(
-      "frequencies", po::value<long long>()->default_value(12500),
-      "frequencies per parameter point (8 parameter points)");
+  // clang-format off
+  desc.add_options()
+      ("help,h", "show this help")
+      ("speeds", po::value<long long>()->default_value(500),
+       "speeds Omega 0..200 rad/s of the sweep")
+      ("frequencies", po::value<long long>()->default_value(2000),
+       "log frequencies 1..3000 rad/s per speed")
+      ("repeats", po::value<int>()->default_value(3), "runs of each command (the median is shown)")
+      ("numpy-script", po::value<std::string>()->default_value(RINGTIRE_BENCH_DIR "/numpy_frf.py"),
+       "the NumPy baseline (bench/numpy_frf.py of the source tree)")
+      ("python", po::value<std::string>()->default_value("python3"), "the Python with NumPy")
+      ("dir", po::value<std::string>()->default_value(""),
+       "folder for the output files (default: a new folder under the system's temporary folder)");
+  // clang-format on
   po::variables_map vm;
-  if (!parse_command_line(args, desc, vm, "usage: ringtire bench [--frequencies F]")) return 0;
-  const long long freqs_given = vm["frequencies"].as<long long>();
-  if (freqs_given < 100 || freqs_given > 10000000) {
-    throw InputError("--frequencies " + std::to_string(freqs_given) +
-                     " is out of range: allowed [100, 1e7]");
+  if (!parse_command_line(args, desc, vm, "usage: ringtire bench [options]")) return 0;
+  const long long speeds = vm["speeds"].as<long long>();
+  const long long freqs = vm["frequencies"].as<long long>();
+  const int reps = vm["repeats"].as<int>();
+  if (speeds < 2 || speeds > 100000) {
+    throw InputError("--speeds " + std::to_string(speeds) + " is out of range: allowed [2, 1e5]");
   }
-  const auto freqs = static_cast<std::size_t>(freqs_given);
-  constexpr std::size_t kParams = 8;
-  const int threads = std::max(1, omp_get_max_threads());
-  const SweepSpec spec = parse_sweep_spec(bench_spec(kParams, freqs), "bench");
-  const Plan plan(spec, Shard{}, "bench");
-  const double points = static_cast<double>(kParams) * freqs;
-  std::printf("ringtire bench: bohm preset, in-extensible ring, N = 100 modes, 21 functions "
-              "(13 H + 8 Case I/II/III)\n  %zu parameter points x %zu frequencies = %.3g "
-              "frequency-parameter points, %zu chunks\n\n",
-              kParams, freqs, points, plan.total_chunks());
-
-  // Baseline: the literal assembly sum with dense inverses, one thread, on a sample of points.
-  FrfOptions fo;
-  fo.modes = 100;
-  fo.tail = false;
-  const std::size_t n_base = std::max<std::size_t>(50, freqs / 100);
-  double sink = 0.0;
-  auto t0 = Clock::now();
-  for (std::size_t i = 0; i < n_base; ++i) {
-    const double w = spec.frequencies_rad_s[i * (freqs / n_base)];
-    const TransferMatrix T = transfer_by_assembly(spec.base, fo, w);
-    const CaseValues cv = case_functions_closed_form(T.T);
-    sink += std::abs(T.T(1, 1)) + std::abs(cv.Hg1);
+  if (freqs < 10 || freqs > 1000000) {
+    throw InputError("--frequencies " + std::to_string(freqs) +
+                     " is out of range: allowed [10, 1e6]");
   }
-  const double base_rate = static_cast<double>(n_base) / seconds_since(t0);
+  if (reps < 1 || reps > 20) {
+    throw InputError("--repeats " + std::to_string(reps) + " is out of range: allowed [1, 20]");
+  }
+  std::string dir = vm["dir"].as<std::string>();
+  if (dir.empty()) {
+    dir =
+        (std::filesystem::temp_directory_path() / ("ringtire-bench-" + std::to_string(::getpid())))
+            .string();
+  }
+  std::filesystem::create_directories(dir);
+  const std::string spec_path = dir + "/spec.toml";
+  files::write_file_atomically(spec_path, sweep_spec(speeds, freqs), "bench spec");
+  const int threads = std::max(1, omp_get_num_procs());
+  const double points = static_cast<double>(speeds) * static_cast<double>(freqs);
+  const double ghz = measured_ghz();
+  std::printf(
+      "ringtire bench on %s (%d cores, %.2f GHz measured under load)\n"
+      "  sweep: bohm, %lld speeds 0..200 rad/s x %lld log frequencies 1..3000 rad/s = "
+      "%.3g points, %d functions, N = %d (+ tail), to HDF5 in %s\n\n",
+      cpu_model().c_str(), threads, ghz, speeds, freqs, points, kFunctionCount, kModes,
+      dir.c_str());
 
-  // The kernel alone: one model, all functions at every frequency, no engine around it.
-  double kernel_cpu_rate = 0.0;
-  {
-    FrfOptions ko;
-    ko.modes = 100;
-    const FrfModel model(spec.base, ko);
-    FrfWorkspace ws(model);
-    const auto& q = *plan.quantities().front();
-    std::vector<std::string> names;
-    for (const auto& part : q.parts) names.push_back(part.name);
-    const auto fns = resolve_functions(names, ko);
-    std::vector<std::complex<double>> out(fns.size());
-    for (int rep = 0; rep < 3; ++rep) {
-      const double c0 = cpu_seconds();
-      for (double w : spec.frequencies_rad_s) {
-        evaluate_named(model, ws, w, fns, ringtire::Quantity::receptance, out);
-        sink += out[5].real();
-      }
-      kernel_cpu_rate = std::max(kernel_cpu_rate, spec.frequencies_rad_s.size() / (cpu_seconds() - c0));
+  // ---- the user path: the command to its output file, against NumPy --------------------------
+  const std::string out = dir + "/sweep.h5";
+  const auto clean = [&] {
+    std::error_code ec;
+    std::filesystem::remove(out, ec);
+    std::filesystem::remove(out + ".partial", ec);
+  };
+  const std::vector<std::string> sweep_cmd = {self_exe(), "sweep", spec_path,
+                                              "--output", out,     "-q"};
+  const ChildRun one = median_run(sweep_cmd, {"OMP_NUM_THREADS=1"}, reps, clean);
+  const ChildRun all =
+      median_run(sweep_cmd, {"OMP_NUM_THREADS=" + std::to_string(threads)}, reps, clean);
+  if (one.status != 0 || all.status != 0) {
+    throw std::runtime_error("bench: `ringtire sweep` failed (exit " +
+                             std::to_string(one.status != 0 ? one.status : all.status) + ")");
+  }
+  const double bytes = static_cast<double>(std::filesystem::file_size(out));
+  std::printf("  ringtire sweep, 1 thread          %8.3f s wall %8.3f s CPU  %10.4g points/s\n",
+              one.wall, one.cpu, points / one.wall);
+  std::printf("  ringtire sweep, %d threads         %8.3f s wall %8.3f s CPU  %10.4g points/s\n",
+              threads, all.wall, all.cpu, points / all.wall);
+  std::printf(
+      "  parallel efficiency on %d threads: wall %.1f %%, CPU time %.1f %% (CPU s per "
+      "point, 1 thread / %d threads)\n",
+      threads, 100.0 * one.wall / (threads * all.wall), 100.0 * one.cpu / all.cpu, threads);
+  std::printf("  output %.1f MB; peak memory %.1f MB (1 thread), %.1f MB (%d threads)\n",
+              bytes / 1e6, one.peak_kb / 1024.0, all.peak_kb / 1024.0, threads);
+
+  const std::string script = vm["numpy-script"].as<std::string>();
+  const std::string python = vm["python"].as<std::string>();
+  if (!std::filesystem::exists(script)) {
+    std::printf("\n  NumPy baseline skipped: no script '%s' (give --numpy-script)\n",
+                script.c_str());
+  } else {
+    const std::string npz = dir + "/numpy.npz";
+    const std::vector<std::string> np_cmd = {python,          script,
+                                             "--speeds",      std::to_string(speeds),
+                                             "--frequencies", std::to_string(freqs),
+                                             "--modes",       std::to_string(kModes),
+                                             "--output",      npz};
+    const ChildRun np = median_run(np_cmd, {"OMP_NUM_THREADS=1"}, reps, nullptr);
+    if (np.status != 0) {
+      std::printf("\n  NumPy baseline failed (exit %d): is NumPy installed for '%s'?\n", np.status,
+                  python.c_str());
+    } else {
+      // At equal accuracy NumPy needs N = 2000: run on a twentieth of the speeds and scale.
+      const long long sub = std::max(2LL, speeds / 20);
+      std::vector<std::string> acc_cmd = np_cmd;
+      acc_cmd[3] = std::to_string(sub);
+      acc_cmd[7] = std::to_string(kModesEqualAccuracy);
+      const ChildRun acc = median_run(acc_cmd, {"OMP_NUM_THREADS=1"}, 1, nullptr);
+      const double acc_wall = acc.wall * static_cast<double>(speeds) / static_cast<double>(sub);
+      std::printf(
+          "\n  NumPy script, N = %d (no tail)    %8.3f s wall %8.3f s CPU  %10.4g "
+          "points/s, peak %.1f MB\n",
+          kModes, np.wall, np.cpu, points / np.wall, np.peak_kb / 1024.0);
+      std::printf("  NumPy script, N = %d (no tail)   %8.3f s wall (%lld speeds, scaled to %lld)\n",
+                  kModesEqualAccuracy, acc_wall, sub, speeds);
+      std::printf(
+          "  ringtire sweep vs NumPy at equal N:        x%.1f (1 thread), x%.1f (%d "
+          "threads)\n",
+          np.wall / one.wall, np.wall / all.wall, threads);
+      std::printf(
+          "  ringtire sweep vs NumPy at equal accuracy: x%.0f (1 thread), x%.0f (%d "
+          "threads)\n",
+          acc_wall / one.wall, acc_wall / all.wall, threads);
     }
   }
 
-  // Best of three runs each: the machine may be shared, and the best run is the least disturbed.
-  double checksum = 0.0;
-  double rate1 = 0.0, rateN = 0.0, cpu1 = 0.0, cpuN = 0.0;
-  for (int rep = 0; rep < 3; ++rep) {
-    const Rate r1 = engine_rate(plan, 1, checksum);
-    const Rate rN = engine_rate(plan, threads, checksum);
-    rate1 = std::max(rate1, r1.wall);
-    cpu1 = std::max(cpu1, r1.cpu);
-    rateN = std::max(rateN, rN.wall);
-    cpuN = std::max(cpuN, rN.cpu);
+  // ---- the kernel alone, per instruction-set path ---------------------------------------------
+  double sink = 0.0;
+  FrfOptions ko;
+  ko.modes = kModes;
+  ko.Omega_rad_s = 100.0;
+  const FrfModel model(preset("bohm"), ko);
+  std::vector<double> grid(static_cast<std::size_t>(freqs));
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    grid[k] = std::pow(3000.0, static_cast<double>(k) / static_cast<double>(grid.size() - 1));
   }
-  const long rss_small = peak_rss_kb();
-  const double efficiency = rateN / (threads * rate1);
+  std::vector<std::string> names = {"H11", "H12", "H22", "H14", "H25", "H33", "H44", "Ha1",
+                                    "Ha2", "Hb1", "Hb2", "Hb3", "Hg1", "Hg2", "Hg3"};
+  const auto fns = resolve_functions(names, ko);
+  const double flops = kernel::kFlopsPerModeContact * (kModes - 1);
+  std::printf(
+      "\n  kernel (evaluate_named_block, one model, 15 functions), counting the n-series "
+      "only: %.0f flop per order and frequency (one division), %.0f per frequency\n",
+      kernel::kFlopsPerModeContact, flops);
+  for (SimdPath path : supported_simd_paths()) {
+    const double rate = kernel_rate(model, path, grid, fns, sink);
+    const double peak = ghz * 1e9 * flops_per_cycle(path);
+    std::printf(
+        "    %-8s %10.4g frequencies/s per core: %6.2f GFLOP/s of a peak %6.1f "
+        "(%.0f flop/cycle x %.2f GHz): %5.1f %%\n",
+        to_string(path), rate, rate * flops / 1e9, peak / 1e9, flops_per_cycle(path), ghz,
+        100.0 * rate * flops / peak);
+  }
 
-  // The same sweep with 4 and 16 times the parameter points: the peak memory must not grow.
-  const SweepSpec big_spec = parse_sweep_spec(bench_spec(4 * kParams, freqs), "bench");
-  const Plan big(big_spec, Shard{}, "bench");
-  engine_rate(big, threads, checksum);
-  const long rss_big = peak_rss_kb();
-  const SweepSpec huge_spec = parse_sweep_spec(bench_spec(16 * kParams, freqs), "bench");
-  const Plan huge(huge_spec, Shard{}, "bench");
-  engine_rate(huge, threads, checksum);
-  const long rss_huge = peak_rss_kb();
-
-  const Machine m = detect_machine();
-  const double peak = threads * m.ghz * 1e9 * m.flops_per_cycle;
-  const double flops_per_point = kFlopsPerMode * (fo.modes - 1);  // orders n = 2..N
-  const double achieved = rateN * flops_per_point;
-
-  std::printf("  baseline (assembly sum, dense inverses, 1 thread)  %12.4g points/s\n", base_rate);
-  std::printf("  engine, 1 thread                                    %12.4g points/s  (x%.1f baseline)\n",
-              rate1, rate1 / base_rate);
-  std::printf("  engine, %d threads                                   %12.4g points/s  (x%.1f baseline)\n",
-              threads, rateN, rateN / base_rate);
-  std::printf("  parallel efficiency on %d threads                    %11.1f %%\n", threads,
-              100.0 * efficiency);
-  std::printf("  CPU-time efficiency on %d threads (CPU s per point, 1 vs %d) %5.1f %%\n",
-              threads, threads, 100.0 * cpuN / cpu1);
-  std::printf("  engine, 1 thread, per CPU second obtained           %12.4g points/s  (CPU share "
-              "%.0f %% of a core)\n", cpu1, 100.0 * rate1 / cpu1);
-  std::printf("  kernel alone (evaluate_named), per CPU second       %12.4g points/s  (engine "
-              "overhead %.1f %%)\n", kernel_cpu_rate, 100.0 * (kernel_cpu_rate / cpu1 - 1.0));
-  std::printf("  kernel arithmetic: %.0f flop per mode and point (1 division), %.3g per point\n",
-              kFlopsPerMode, flops_per_point);
-  std::printf("  achieved %.3g GFLOP/s of a peak %.3g GFLOP/s (%d threads x %.2f GHz x %.0f "
-              "flop/cycle, %s): %.1f %% of peak\n",
-              achieved / 1e9, peak / 1e9, threads, m.ghz, m.flops_per_cycle, m.isa.c_str(),
-              100.0 * achieved / peak);
-  const double core_peak = m.ghz * 1e9 * m.flops_per_cycle;
-  std::printf("  per CPU second obtained: %.3g GFLOP/s of a core's %.3g GFLOP/s: %.1f %% of peak\n",
-              cpu1 * flops_per_point / 1e9, core_peak / 1e9,
-              100.0 * cpu1 * flops_per_point / core_peak);
-  std::printf("  peak memory (RSS): %.1f MB after %.3g points, %.1f MB after %.3g, %.1f MB after "
-              "%.3g\n", rss_small / 1024.0, points, rss_big / 1024.0, 4 * points,
-              rss_huge / 1024.0, 16 * points);
+  // ---- peak memory of the engine, flat in the number of points --------------------------------
+  const long rss1 = engine_peak_kb(sweep_spec(std::max(2LL, speeds / 16), freqs), threads);
+  const long rss4 = engine_peak_kb(sweep_spec(std::max(2LL, speeds / 4), freqs), threads);
+  const long rss16 = engine_peak_kb(sweep_spec(speeds, freqs), threads);
+  std::printf("\n  engine peak memory (RSS) after %lld, %lld, %lld speeds: %.1f, %.1f, %.1f MB\n",
+              std::max(2LL, speeds / 16), std::max(2LL, speeds / 4), speeds, rss1 / 1024.0,
+              rss4 / 1024.0, rss16 / 1024.0);
   double load[1] = {0.0};
   if (getloadavg(load, 1) == 1 && load[0] > threads) {
-    std::printf("  note: load average %.1f on %d threads: the machine is shared, rates and "
-                "efficiency are lower bounds\n", load[0], threads);
+    std::printf(
+        "  note: load average %.1f on %d cores: the machine is shared, the figures are "
+        "lower bounds\n",
+        load[0], threads);
   }
-  std::printf("  (checksums %.6g %.6g)\n", sink, checksum);
+  std::printf("  (checksum %.6g; files in %s)\n", sink, dir.c_str());
   return 0;
 }
 
-const CommandRegistrar reg{{"bench", "throughput of the sweep engine against a baseline",
-                            &run_bench}};
+const CommandRegistrar reg{
+    {"bench", "the sweep path against a NumPy script, and the kernel", &run_bench}};
 
 }  // namespace
 }  // namespace ringtire::cli

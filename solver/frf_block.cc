@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "solver/frf_kernel.h"
@@ -181,17 +182,23 @@ bool evaluate_named_block(const FrfModel& model, FrfBlockWorkspace& ws,
   for (std::size_t k0 = 0; k0 < omega.size(); k0 += B) {
     const std::size_t nw = std::min(B, omega.size() - k0);
     fn(in, omega.data() + k0, nw, cases, ws.slots.data());
+    bool finite = true;
     for (std::size_t i = 0; i < nf; ++i) {
       const FunctionInfo& f = *fns[i];
       const auto s = static_cast<std::size_t>(slot_of(f));
       const double* re = ws.slots.data() + (2 * s) * B;
       const double* im = re + B;
+      cdouble* to = out.data() + k0 * nf + i;
+      const double* w = omega.data() + k0;
       for (std::size_t k = 0; k < nw; ++k) {
-        const cdouble v = to_quantity(f, quantity, omega[k0 + k], re[k], im[k]);
-        ok = ok && std::isfinite(v.real()) && std::isfinite(v.imag());
-        out[(k0 + k) * nf + i] = v;
+        const cdouble v = to_quantity(f, quantity, w[k], re[k], im[k]);
+        // |x| <= max is false for inf and NaN
+        finite = finite && std::abs(v.real()) <= std::numeric_limits<double>::max() &&
+                 std::abs(v.imag()) <= std::numeric_limits<double>::max();
+        to[k * nf] = v;
       }
     }
+    ok = ok && finite;
   }
   return ok;
 }

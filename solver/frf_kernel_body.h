@@ -3,7 +3,9 @@
 //   RINGTIRE_KERNEL_NAME   the entry point's name
 //   RINGTIRE_KERNEL_LANES  frequencies held in registers across the n-series loop
 // Everything here but the entry point is local to the including file (anonymous namespace), so
-// that each instruction set's copy stays its own.
+// that each instruction set's copy stays its own. The loops over the block's frequencies that use
+// the complex helpers carry no `omp simd`: GCC 12 turns their struct locals into per-lane arrays
+// and then cannot vectorize them, while its own vectorizer (-O3) does.
 #include <cstring>
 
 #include "solver/frf_kernel.h"
@@ -26,6 +28,11 @@ inline C div(C a, C b) {
   const double d = 1.0 / (b.r * b.r + b.i * b.i);
   return {(a.r * b.r + a.i * b.i) * d, (a.i * b.r - a.r * b.i) * d};
 }
+/// 1 / b: one division for all the quotients by b.
+inline C inv(C b) {
+  const double d = 1.0 / (b.r * b.r + b.i * b.i);
+  return {b.r * d, -b.i * d};
+}
 /// j w times a
 inline C jw(double w, C a) { return {-w * a.i, w * a.r}; }
 
@@ -36,10 +43,7 @@ inline C determinant(const double* p, double w) {
 }
 
 /// The residual of the orders n > N: c0 + s (c1 + s c2), s = j omega.
-inline C tail(const double (*c)[2], double w) {
-  const C inner = add(C{c[1][0], c[1][1]}, jw(w, C{c[2][0], c[2][1]}));
-  return add(C{c[0][0], c[0][1]}, jw(w, inner));
-}
+inline C tail(C c0, C c1, C c2, double w) { return add(c0, jw(w, add(c1, jw(w, c2)))); }
 
 /// The n-series of Eq. (6.10)/(6.11) over the orders n = 2..N for kLanes frequencies, added to
 /// acc[q kBlock + l], q = S11 re, S11 im, S12 re, S12 im, S22 re, S22 im.
@@ -132,7 +136,6 @@ void RINGTIRE_KERNEL_NAME(const InextensibleInput& in, const double* w_in, std::
   const double* o1 = in.o1;
   // n = 0 and n = 1 blocks (Eq. 6.8 with the damping of Eq. 4.9), and the n = 1 ring term
   alignas(64) double r0[6][kBlock], r1[6][kBlock];
-#pragma omp simd
   for (std::size_t k = 0; k < kBlock; ++k) {
     const double wk = w[k], wk2 = wk * wk;
     // n = 0: (a_0, theta_r), d0 = k0 - m0 w^2 + j c0 w, dr = kr - mr w^2 + j cr w,
@@ -140,15 +143,15 @@ void RINGTIRE_KERNEL_NAME(const InextensibleInput& in, const double* w_in, std::
     const C d0{o0[1] - o0[0] * wk2, o0[2] * wk};
     const C dr{o0[4] - o0[3] * wk2, o0[5] * wk};
     const C e0{o0[6], o0[7] * wk};
-    const C det0 = determinant(o0 + 8, wk);  // d0 dr - e0^2
-    const C t011 = div(dr, det0), t013 = div(neg(e0), det0), t033 = div(d0, det0);
+    const C idet0 = inv(determinant(o0 + 8, wk));  // 1 / (d0 dr - e0^2)
+    const C t011 = mul(dr, idet0), t013 = neg(mul(e0, idet0)), t033 = mul(d0, idet0);
     // n = 1: (a_1, z) with coupling k12 (docs/errata.md T1); t11 = da/det, t14 = e/det,
     // t33 = d1/det, det = d1 da - e^2
     const C d1{o1[1] - o1[0] * wk2, o1[2] * wk};
     const C da{o1[4] - o1[3] * wk2, o1[5] * wk};
     const C e1{o1[6], o1[7] * wk};
-    const C det1 = determinant(o1 + 8, wk);  // d1 da - e1^2
-    const C t111 = div(da, det1), t114 = div(e1, det1), t133 = div(d1, det1);
+    const C idet1 = inv(determinant(o1 + 8, wk));  // 1 / (d1 da - e1^2)
+    const C t111 = mul(da, idet1), t114 = mul(e1, idet1), t133 = mul(d1, idet1);
     r0[0][k] = t011.r, r0[1][k] = t011.i, r0[2][k] = t013.r, r0[3][k] = t013.i;
     r0[4][k] = t033.r, r0[5][k] = t033.i;
     r1[0][k] = t111.r, r1[1][k] = t111.i, r1[2][k] = t114.r, r1[3][k] = t114.i;
@@ -177,16 +180,23 @@ void RINGTIRE_KERNEL_NAME(const InextensibleInput& in, const double* w_in, std::
     return C{out[(2 * slot) * kBlock + k], out[(2 * slot + 1) * kBlock + k]};
   };
   const double piR = in.piR, ipiR = 1.0 / piR, i2piR = 1.0 / (2.0 * piR);
-#pragma omp simd
-  for (std::size_t k = 0; k < kBlock; ++k) {
-    C S11{acc[0 * kBlock + k], acc[1 * kBlock + k]};
-    C S12{acc[2 * kBlock + k], acc[3 * kBlock + k]};
-    C S22{acc[4 * kBlock + k], acc[5 * kBlock + k]};
-    if (in.tail) {
-      S11 = add(S11, tail(in.tail_s[0], w[k]));
-      S12 = add(S12, tail(in.tail_s[1], w[k]));
-      S22 = add(S22, tail(in.tail_s[2], w[k]));
+  if (in.tail) {
+    for (int q = 0; q < 3; ++q) {
+      const double(*c)[2] = in.tail_s[q];
+      const C c0{c[0][0], c[0][1]}, c1{c[1][0], c[1][1]}, c2{c[2][0], c[2][1]};
+      double* re = acc + (2 * q) * kBlock;
+      double* im = re + kBlock;
+      for (std::size_t k = 0; k < kBlock; ++k) {
+        const C v = add(C{re[k], im[k]}, tail(c0, c1, c2, w[k]));
+        re[k] = v.r;
+        im[k] = v.i;
+      }
     }
+  }
+  for (std::size_t k = 0; k < kBlock; ++k) {
+    const C S11{acc[0 * kBlock + k], acc[1 * kBlock + k]};
+    const C S12{acc[2 * kBlock + k], acc[3 * kBlock + k]};
+    const C S22{acc[4 * kBlock + k], acc[5 * kBlock + k]};
     const C t011{r0[0][k], r0[1][k]}, t013{r0[2][k], r0[3][k]}, t033{r0[4][k], r0[5][k]};
     const C t114 = scale(C{r1[2][k], r1[3][k]}, ipiR), t133{r1[4][k], r1[5][k]};
     put(0, k, scale(add(scale(t011, 0.5), S11), ipiR));  // Eq. (6.11a), docs/errata.md T2
@@ -208,7 +218,6 @@ void RINGTIRE_KERNEL_NAME(const InextensibleInput& in, const double* w_in, std::
     put(24, k, scale(t133, ipiR));                       // Eq. (6.11y)
   }
   if (!cases) return;
-#pragma omp simd
   for (std::size_t k = 0; k < kBlock; ++k) {
     // H(i, j) with the thesis's 1-based indices: slot 5 (i - 1) + (j - 1)
     const C H11 = get(0, k), H12 = get(1, k), H14 = get(3, k), H21 = get(5, k), H22 = get(6, k);

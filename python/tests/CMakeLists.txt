@@ -17,7 +17,8 @@ set(RINGTIRE_PYTEST_NAMES
   test_a_failed_point_says_why_and_a_warning_arrives_as_a_note
   test_sweep_spec_errors_have_the_text_of_the_command
   test_parameter_errors_name_the_parameter_unit_and_range
-  test_params_builder_applies_preset_then_file_then_overrides)
+  test_params_builder_applies_preset_then_file_then_overrides
+  test_the_sweep_equals_an_independent_numpy_implementation)
 foreach(t ${RINGTIRE_PYTEST_NAMES})
   add_test(NAME python.${t}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

@@ -189,3 +189,48 @@ def test_params_builder_applies_preset_then_file_then_overrides(tmp_path):
     assert pickle.loads(pickle.dumps(p)).to_dict() == p.to_dict()
     keys = [i["key"] for i in ringtire.param_info()]
     assert keys[:3] == ["R", "b", "rhoA"] and "lambda" in keys
+
+
+# bench/numpy_frf.py: the 15 functions written out in NumPy from Eqs. (6.8), (6.11), (7.14)-(7.22),
+# a second implementation. Against it: the plain n-series to rounding (the low frequencies lose
+# ulps in the rigid-body cancellations of both), and the tail-corrected N = 100 to the 1e-6 of
+# each function's maximum that docs/transfer-functions.md states, against N = 2000 without a tail.
+NUMPY_SAME_SERIES_TOL = 1e-11
+TAIL_ACCURACY_TOL = 1e-6
+
+
+def numpy_reference():
+    import importlib.util
+    path = pathlib.Path(__file__).resolve().parents[2] / "bench" / "numpy_frf.py"
+    spec = importlib.util.spec_from_file_location("numpy_frf", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def speed_sweep(tmp_path, modes, tail):
+    spec = tmp_path / f"n{modes}_{tail}.toml"
+    names = ", ".join(f'"{f}"' for f in numpy_reference().FUNCTIONS)
+    spec.write_text(f'[base]\npreset = "bohm"\n[model]\nmodes = {modes}\n'
+                    f'tail = {"true" if tail else "false"}\n'
+                    '[[axis]]\nparam = "Omega"\nlin = { from = 0, to = 200, count = 3 }\n'
+                    '[frequency]\nunit = "rad/s"\nlog = { from = 1, to = 3000, count = 60 }\n'
+                    f'[[quantity]]\nkind = "frf"\nfunctions = [{names}]\n')
+    return ringtire.run_sweep(spec)
+
+
+def test_the_sweep_equals_an_independent_numpy_implementation(tmp_path):
+    ref = numpy_reference()
+    plain = speed_sweep(tmp_path, 100, False)
+    tailed = speed_sweep(tmp_path, 100, True)
+    Omegas = np.asarray(plain["axes"]["Omega"])
+    omega = np.asarray(plain["frequency_rad_s"])
+    assert Omegas.shape == (3,) and omega.shape == (60,)
+    same_n = ref.sweep(Omegas, omega, 100, 8)
+    long_sum = ref.sweep(Omegas, omega, 2000, 1)
+    for f in ref.FUNCTIONS:
+        peak = np.max(np.abs(long_sum[f]))
+        err = np.max(np.abs(plain["datasets"][f]["values"] - same_n[f]))
+        assert err <= NUMPY_SAME_SERIES_TOL * peak, (f, err / peak)
+        err = np.max(np.abs(tailed["datasets"][f]["values"] - long_sum[f]))
+        assert err <= TAIL_ACCURACY_TOL * peak, (f, err / peak)
