@@ -34,7 +34,8 @@ set_source_files_properties(frf_kernel_avx2.cc PROPERTIES COMPILE_OPTIONS
 set_source_files_properties(frf_kernel_avx512.cc PROPERTIES COMPILE_OPTIONS
   "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma;-mprefer-vector-width=512;-ffp-contract=fast")
 
-# The direct solver (solver/direct*.cc) factorizes its sparse systems with UMFPACK.
+# The direct solver (solver/direct*.cc) factorizes its sparse systems with KLU (UMFPACK: the
+# alternative backend of solver/sparse_lu.cc).
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 find_package(SuiteSparse REQUIRED)
-target_link_libraries(ringtire_solver PRIVATE SuiteSparse::UMFPACK)
+target_link_libraries(ringtire_solver PRIVATE SuiteSparse::UMFPACK SuiteSparse::KLU)

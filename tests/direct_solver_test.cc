@@ -3,11 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <vector>
 #include <functional>
 #include <memory>
 #include <string>
 
+#include <ringtire/detail/sparse_lu.h>
 #include <ringtire/direct.h>
 
 namespace ringtire {
@@ -45,6 +49,57 @@ TEST(DirectSolver, SymbolicAnalysisIsDoneOncePerSystemAndReusedAcrossFrequencies
   evaluate_point_contact(ws, 123.0, only_free);
   EXPECT_EQ(ws.free_system().numeric_count(), kPoints + 1);
   EXPECT_EQ(ws.contact_system().numeric_count(), kPoints);
+}
+
+// KLU (the default) against UMFPACK, two libraries on the same free system at M = 720: the
+// solution to the system's conditioning (both solves refine once; the ring's finite differences
+// have a condition number near 1e8 at this grid) and the determinant that the direct natural
+// frequencies search the zeros of, a product of 1443 pivots with different pivot orders (3.4e-9
+// measured at 40 rad/s, the worst frequency).
+constexpr double kTolLuSolution = 1e-8;
+constexpr double kTolLuDeterminant = 1e-7;
+
+TEST(DirectSolver, KluAndUmfpackGiveTheSameSolutionAndDeterminant) {
+  const TireParams p = preset("bohm");
+  DirectOptions opt;
+  opt.grid = 720;
+  opt.Omega_rad_s = 100.0;
+  const DirectModel model(p, opt);
+  const int n = model.dofs().size();
+  std::vector<int> cp(model.col_ptr.begin(), model.col_ptr.end());
+  std::vector<int> ri(model.row_idx.begin(), model.row_idx.end());
+  SparseLu klu(n, cp, ri, LuBackend::klu), umf(n, cp, ri, LuBackend::umfpack);
+  std::vector<double> re(ri.size()), im(ri.size());
+  std::vector<double> b_re(static_cast<std::size_t>(n), 0.0), b_im(b_re);
+  b_re[static_cast<std::size_t>(model.dofs().w(0))] = 1.0;
+  b_im[static_cast<std::size_t>(model.dofs().z())] = 0.5;
+  std::vector<double> xk_re(b_re.size()), xk_im(b_re.size()), xu_re(b_re.size()),
+      xu_im(b_re.size());
+  // a sweep, so that KLU refactorizes with its first pivot sequence
+  for (double w = 40.0; w < 1000.0; w += 97.0) {
+    for (std::size_t k = 0; k < ri.size(); ++k) {
+      const std::complex<double> v = model.a0[k] + w * model.a1[k] + w * w * model.a2[k];
+      re[k] = v.real();
+      im[k] = v.imag();
+    }
+    ASSERT_EQ(klu.factorize(re, im, 1e-14), FactorStatus::ok) << w;
+    ASSERT_EQ(umf.factorize(re, im, 1e-14), FactorStatus::ok) << w;
+    klu.solve(b_re.data(), b_im.data(), xk_re.data(), xk_im.data());
+    umf.solve(b_re.data(), b_im.data(), xu_re.data(), xu_im.data());
+    double diff = 0.0, size = 0.0;
+    for (std::size_t j = 0; j < b_re.size(); ++j) {
+      diff =
+          std::max(diff, std::abs(std::complex<double>(xk_re[j] - xu_re[j], xk_im[j] - xu_im[j])));
+      size = std::max(size, std::abs(std::complex<double>(xu_re[j], xu_im[j])));
+    }
+    EXPECT_LE(diff, kTolLuSolution * size) << "omega " << w;
+    const ScaledDeterminant dk = klu.determinant(), du = umf.determinant();
+    const std::complex<double> ratio =
+        dk.mantissa / du.mantissa * std::pow(10.0, dk.exponent10 - du.exponent10);
+    EXPECT_NEAR(ratio.real(), 1.0, kTolLuDeterminant) << "omega " << w;
+    EXPECT_NEAR(ratio.imag(), 0.0, kTolLuDeterminant) << "omega " << w;
+  }
+  EXPECT_EQ(klu.symbolic_count(), 1);
 }
 
 TEST(DirectSolver, AnUndampedRigidBodyPointIsASingularStatusNotAnAbort) {
