@@ -56,6 +56,6 @@ void inextensible_block_avx512(const InextensibleInput& in, const double* w, std
 
 /// Floating-point operations of one order n >= 2 at one frequency in the loop of the contact
 /// point (same_point), counted from frf_kernel_body.h: a fused multiply-add counts as two.
-inline constexpr double kFlopsPerModeContact = 35.0;
+inline constexpr double kFlopsPerModeContact = 37.0;
 
 }  // namespace ringtire::kernel

@@ -45,6 +45,22 @@ inline C determinant(const double* p, double w) {
 /// The residual of the orders n > N: c0 + s (c1 + s c2), s = j omega.
 inline C tail(C c0, C c1, C c2, double w) { return add(c0, jw(w, add(c1, jw(w, c2)))); }
 
+/// Eq. (6.8), n >= 2, at s = j w: t11 = d/(d^2 + (g s)^2), t12 = -g s/(d^2 + (g s)^2) with
+/// d = k - m w^2 + j c w (real and imaginary parts; w2 = w^2).
+inline void modal_receptance(double k, double m, double c, double g, double w, double w2,
+                             double& t11r, double& t11i, double& t12r, double& t12i) {
+  const double dr = k - m * w2;
+  const double di = c * w;
+  const double gw = g * w;
+  const double qr = dr * dr - di * di - gw * gw;
+  const double qi = 2.0 * dr * di;
+  const double iq = 1.0 / (qr * qr + qi * qi);
+  t11r = (dr * qr + di * qi) * iq;
+  t11i = (di * qr - dr * qi) * iq;
+  t12r = -gw * qi * iq;
+  t12i = -gw * qr * iq;
+}
+
 /// The n-series of Eq. (6.10)/(6.11) over the orders n = 2..N for kLanes frequencies, added to
 /// acc[q kBlock + l], q = S11 re, S11 im, S12 re, S12 im, S22 re, S22 im.
 inline void modes_tile(const InextensibleInput& in, const double* w, double* acc) {
@@ -67,23 +83,15 @@ inline void modes_tile(const InextensibleInput& in, const double* w, double* acc
       const double n = in.n[i], n2 = in.n2[i];
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {
-        // Eq. (6.8), n >= 2: t11 = d/(d^2 + (g s)^2), t12 = -g s/(d^2 + (g s)^2), s = j omega,
-        // d = k - m omega^2 + j c omega; weights of Eq. (6.11a,b,g) at psi = 0
-        const double dr = k - m * w2[l];
-        const double di = c * wl[l];
-        const double gw = g * wl[l];
-        const double qr = dr * dr - di * di - gw * gw;
-        const double qi = 2.0 * dr * di;
-        const double iq = 1.0 / (qr * qr + qi * qi);
-        const double t11r = (dr * qr + di * qi) * iq;
-        const double t11i = (di * qr - dr * qi) * iq;
+        // weights of Eq. (6.11a,b,g) at psi = 0
+        double t11r, t11i, t12r, t12i;
+        modal_receptance(k, m, c, g, wl[l], w2[l], t11r, t11i, t12r, t12i);
         s11r[l] += t11r;
         s11i[l] += t11i;
         s22r[l] += n2 * t11r;
         s22i[l] += n2 * t11i;
-        const double gq = n * gw * iq;  // n t12 = -gq (qi + j qr)
-        s12r[l] -= gq * qi;
-        s12i[l] -= gq * qr;
+        s12r[l] += n * t12r;
+        s12i[l] += n * t12i;
       }
     }
   } else {
@@ -92,16 +100,8 @@ inline void modes_tile(const InextensibleInput& in, const double* w, double* acc
       const double n = in.n[i], n2 = in.n2[i], co = in.co[i], si = in.si[i];
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {
-        const double dr = k - m * w2[l];
-        const double di = c * wl[l];
-        const double gw = g * wl[l];
-        const double qr = dr * dr - di * di - gw * gw;
-        const double qi = 2.0 * dr * di;
-        const double iq = 1.0 / (qr * qr + qi * qi);
-        const double t11r = (dr * qr + di * qi) * iq;
-        const double t11i = (di * qr - dr * qi) * iq;
-        const double t12r = -gw * qi * iq;
-        const double t12i = -gw * qr * iq;
+        double t11r, t11i, t12r, t12i;
+        modal_receptance(k, m, c, g, wl[l], w2[l], t11r, t11i, t12r, t12i);
         // Eq. (6.11a,b,g) weights cos(n psi), sin(n psi)
         const double ar = t11r * co - t12r * si;
         const double ai = t11i * co - t12i * si;
