@@ -139,9 +139,10 @@ int run_sweep(const std::vector<std::string>& args) {
   if (!parse_command_line(args, desc, vm,
                           "usage: ringtire sweep SPEC.toml --output OUT.h5 [--threads N] "
                           "[--resume] [--shard K/N] [--dry-run] [--quiet]",
-                          "The checkpoint OUT.partial holds every finished chunk; after Ctrl-C "
-                          "or a kill, run the same command with --resume.\nThe output file "
-                          "appears only when the sweep is complete.",
+                          "The checkpoint OUT.partial records every finished chunk (an HDF5 "
+                          "output keeps their values in OUT.partial.data, the file that becomes "
+                          "the output); after Ctrl-C or a kill, run the same command with "
+                          "--resume.\nThe output file appears only when the sweep is complete.",
                           &pos)) {
     return 0;
   }
@@ -232,13 +233,18 @@ int run_sweep(const std::vector<std::string>& args) {
 
   // Before any work: the output's folder must take a new file (read-only, missing, no permission).
   files::check_writable_location(out_path, "--output");
+  // An uncompressed HDF5 output is the run's data store, each chunk written once (the journal
+  // holds digests); a CSV or compressed output is written from (or beside) a journal that keeps
+  // a copy of every chunk.
+  const bool store = kind == OutKind::hdf5 && spec.output.compression == "none";
+  const JournalMode journal_mode = store ? JournalMode::digests : JournalMode::payload;
   std::optional<Journal> journal;
   if (vm.count("resume")) {
     if (!std::filesystem::exists(journal_path) && std::filesystem::exists(out_path)) {
       throw InputError("--resume: '" + out_path + "' is already complete (no checkpoint '" +
                        journal_path + "')");
     }
-    journal.emplace(Journal::open_for_resume(journal_path, plan));
+    journal.emplace(Journal::open_for_resume(journal_path, plan, journal_mode));
   } else {
     if (std::filesystem::exists(journal_path)) {
       if (const long pid = Journal::lock_holder(journal_path)) {
@@ -249,7 +255,8 @@ int run_sweep(const std::vector<std::string>& args) {
       throw InputError("an unfinished run of '" + out_path + "' exists (checkpoint '" +
                        journal_path + "'): add --resume to continue it, or delete it");
     }
-    journal.emplace(Journal::create(journal_path, plan, static_cast<std::int64_t>(std::time(nullptr))));
+    journal.emplace(Journal::create(journal_path, plan,
+                                    static_cast<std::int64_t>(std::time(nullptr)), journal_mode));
   }
 
   // This run holds the checkpoint's lock: temporary outputs of earlier runs that were killed while
@@ -266,13 +273,18 @@ int run_sweep(const std::vector<std::string>& args) {
   options.progress = [&](const Progress& p) { printer(p); };
   // The HDF5 file is written while the chunks are computed; CSV from the finished checkpoint.
   std::optional<Hdf5Writer> hdf5;
-  if (kind == OutKind::hdf5) {
-    hdf5.emplace(plan, out_path);
-    options.sink = &*hdf5;
-  }
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome;
   try {
+    if (kind == OutKind::hdf5) {
+      hdf5.emplace(plan, out_path, store ? Hdf5Writer::Mode::store : Hdf5Writer::Mode::stream,
+                   vm.count("resume") > 0);
+      if (store) {
+        options.store = &*hdf5;
+      } else {
+        options.sink = &*hdf5;
+      }
+    }
     outcome = run_chunks(plan, *journal, options);
   } catch (const InputError&) {
     throw;
@@ -282,6 +294,12 @@ int run_sweep(const std::vector<std::string>& args) {
                              "same command with --resume to continue");
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (outcome.chunks_redone > 0) {
+    std::cerr << "ringtire sweep: " << outcome.chunks_redone << " chunk"
+              << (outcome.chunks_redone == 1 ? "" : "s")
+              << " of the checkpoint were not intact in '" << Hdf5Writer::store_path(out_path)
+              << "' and were computed again\n";
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (!outcome.complete) {

@@ -17,6 +17,7 @@
 #include "cli/common.h"
 #include "ringtire/version.h"
 #include <ringtire/params.h>
+#include <ringtire/sweep/output.h>
 #include "sweeps/files.h"
 
 namespace ringtire::cli {
@@ -54,7 +55,8 @@ void set_invocation(std::string s) { invocation_storage() = std::move(s); }
 
 }  // namespace ringtire::cli
 
-int main(int argc, char** argv) {
+namespace {
+int run_main(int argc, char** argv) {
   using namespace ringtire::cli;
   std::string line = "ringtire";
   for (int i = 1; i < argc; ++i) {
@@ -102,4 +104,18 @@ int main(int argc, char** argv) {
     std::cerr << "ringtire " << name << ": failed: " << e.what() << "\n";
     return 1;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int code = run_main(argc, argv);
+  if (ringtire::sweeps::hdf5_files_abandoned()) {
+    // An HDF5 file abandoned after a failed write (a full disk) would crash libhdf5's teardown at
+    // exit: end without it, once the standard streams are out.
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  return code;
 }

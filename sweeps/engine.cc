@@ -85,7 +85,8 @@ bool read_at(int fd, void* data, std::size_t n, std::int64_t offset) {
   return true;
 }
 
-std::size_t payload_bytes(const Plan& plan, std::size_t points) {
+std::size_t payload_bytes(const Plan& plan, std::size_t points, JournalMode mode) {
+  if (mode == JournalMode::digests) return 8;
   std::size_t bytes = 0;
   for (const auto& q : plan.quantities()) bytes += points * (q->stored_size() * 8 + 1);
   return bytes;
@@ -196,7 +197,8 @@ ChunkEvaluator::ChunkEvaluator(const Plan& plan, int threads)
   }
 }
 
-void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
+void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out, int threads) {
+  const int team = threads > 0 ? std::min(threads, threads_) : threads_;
   const auto& qs = plan_.quantities();
   out.chunk = chunk;
   out.point_begin = plan_.chunk_first_point(chunk);
@@ -231,7 +233,7 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
   states_.resize(out.points * nq);
   state_errors_.assign(out.points * nq, {});
   const auto n_states = static_cast<std::ptrdiff_t>(states_.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(team)
   for (std::ptrdiff_t i = 0; i < n_states; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const std::size_t p = k / nq;
@@ -250,7 +252,7 @@ void ChunkEvaluator::compute(std::size_t chunk, ChunkData& out) {
   // schedule(dynamic): items differ in cost (a natural-frequency point vs an FRF block); the
   // assignment of items to threads varies from run to run, but each item's result depends on the
   // item alone, so the output does not.
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(team)
   for (std::ptrdiff_t it = 0; it < n_items; ++it) {
     const Item& item = items_[static_cast<std::size_t>(it)];
     const Quantity& q = *qs[item.quantity];
@@ -335,12 +337,15 @@ long Journal::lock_holder(const std::string& path) {
   return held ? static_cast<long>(probe.l_pid) : 0;
 }
 
-Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t start_time_s) {
+Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t start_time_s,
+                        JournalMode mode) {
   Journal j;
   j.path_ = path;
   j.plan_ = &plan;
+  j.mode_ = mode;
   j.start_time_s_ = start_time_s;
   j.offset_.assign(plan.chunk_end() - plan.chunk_begin(), -1);
+  j.digest_.assign(j.offset_.size(), 0);
   // Opened once, locked, then emptied: a second run started at the same instant finds the lock
   // and is refused before it can truncate the first run's records.
   j.fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
@@ -349,8 +354,12 @@ Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t 
   if (::ftruncate(j.fd_, 0) != 0) io_fail("cannot create the checkpoint", path);
   unsigned char header[kHeaderBytes] = {};
   std::memcpy(header, kJournalMagic, 8);
-  const std::uint64_t fields[5] = {plan.fingerprint(), plan.total_chunks(), plan.shard().index,
-                                   plan.shard().count, static_cast<std::uint64_t>(start_time_s)};
+  const std::uint64_t fields[6] = {plan.fingerprint(),
+                                   plan.total_chunks(),
+                                   plan.shard().index,
+                                   plan.shard().count,
+                                   static_cast<std::uint64_t>(start_time_s),
+                                   static_cast<std::uint64_t>(mode)};
   std::memcpy(header + 8, fields, sizeof fields);
   write_all(j.fd_, header, sizeof header, path);
   if (::fdatasync(j.fd_) != 0) io_fail("cannot flush the checkpoint", path);
@@ -358,11 +367,13 @@ Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t 
   return j;
 }
 
-Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
+Journal Journal::open_for_resume(const std::string& path, const Plan& plan, JournalMode mode) {
   Journal j;
   j.path_ = path;
   j.plan_ = &plan;
+  j.mode_ = mode;
   j.offset_.assign(plan.chunk_end() - plan.chunk_begin(), -1);
+  j.digest_.assign(j.offset_.size(), 0);
   j.fd_ = ::open(path.c_str(), O_RDWR | O_APPEND | O_CLOEXEC);
   if (j.fd_ < 0) {
     throw InputError("--resume: no checkpoint '" + path + "' to resume (" + std::strerror(errno) +
@@ -371,7 +382,7 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
   lock_checkpoint(j.fd_, path);
   j.remember_identity();
   unsigned char header[kHeaderBytes];
-  std::uint64_t fields[5];
+  std::uint64_t fields[6];
   if (!read_at(j.fd_, header, sizeof header, 0) || std::memcmp(header, kJournalMagic, 8) != 0) {
     throw InputError("--resume: '" + path + "' is not a ringtire sweep checkpoint");
   }
@@ -386,6 +397,13 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
                      std::to_string(fields[2]) + "/" + std::to_string(fields[3]));
   }
   j.start_time_s_ = static_cast<std::int64_t>(fields[4]);
+  if (fields[5] != static_cast<std::uint64_t>(mode)) {
+    throw InputError("--resume: the checkpoint '" + path + "' was written " +
+                     (fields[5] == static_cast<std::uint64_t>(JournalMode::digests)
+                          ? "beside an uncompressed HDF5 output"
+                          : "with a copy of every chunk (a CSV or compressed HDF5 output)") +
+                     ", not for this output; delete it to start afresh");
+  }
 
   struct stat st {};
   if (::fstat(j.fd_, &st) != 0) io_fail("cannot inspect the checkpoint", path);
@@ -400,7 +418,7 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
     const std::uint64_t chunk = head[1];
     const std::uint64_t length = head[2];
     if (chunk < plan.chunk_begin() || chunk >= plan.chunk_end() ||
-        length != payload_bytes(plan, plan.chunk_size(chunk)) ||
+        length != payload_bytes(plan, plan.chunk_size(chunk), mode) ||
         pos + static_cast<std::int64_t>(sizeof head + length + 8) > st.st_size) {
       break;
     }
@@ -410,6 +428,8 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
     std::memcpy(&sum, buf.data() + length, 8);
     if (sum != payload_checksum(buf.data(), length, chunk)) break;
     j.offset_[chunk - plan.chunk_begin()] = pos + static_cast<std::int64_t>(sizeof head);
+    if (mode == JournalMode::digests)
+      std::memcpy(&j.digest_[chunk - plan.chunk_begin()], buf.data(), 8);
     pos += static_cast<std::int64_t>(sizeof head + length + 8);
   }
   if (pos < st.st_size) {
@@ -422,8 +442,15 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan) {
 }
 
 Journal::Journal(Journal&& o) noexcept
-    : path_(std::move(o.path_)), fd_(o.fd_), plan_(o.plan_), start_time_s_(o.start_time_s_),
-      offset_(std::move(o.offset_)), dev_(o.dev_), ino_(o.ino_) {
+    : path_(std::move(o.path_)),
+      fd_(o.fd_),
+      plan_(o.plan_),
+      mode_(o.mode_),
+      start_time_s_(o.start_time_s_),
+      offset_(std::move(o.offset_)),
+      digest_(std::move(o.digest_)),
+      dev_(o.dev_),
+      ino_(o.ino_) {
   o.fd_ = -1;
 }
 Journal& Journal::operator=(Journal&& o) noexcept {
@@ -432,8 +459,10 @@ Journal& Journal::operator=(Journal&& o) noexcept {
     path_ = std::move(o.path_);
     fd_ = o.fd_;
     plan_ = o.plan_;
+    mode_ = o.mode_;
     start_time_s_ = o.start_time_s_;
     offset_ = std::move(o.offset_);
+    digest_ = std::move(o.digest_);
     dev_ = o.dev_;
     ino_ = o.ino_;
     o.fd_ = -1;
@@ -474,29 +503,59 @@ std::size_t Journal::chunks_done() const {
 }
 
 void Journal::append(const ChunkData& data) {
-  const std::size_t length = payload_bytes(*plan_, data.points);
-  std::vector<unsigned char>& rec = record_;
-  rec.resize(24 + length + 8);
-  const std::uint64_t head[3] = {kRecordMagic, data.chunk, length};
-  std::memcpy(rec.data(), head, sizeof head);
+  if (mode_ != JournalMode::payload) throw std::logic_error("Journal::append in digests mode");
+  const std::size_t length = payload_bytes(*plan_, data.points, mode_);
+  record_.resize(24 + length + 8);
   std::size_t pos = 24;
   for (std::size_t q = 0; q < data.values.size(); ++q) {
-    std::memcpy(rec.data() + pos, data.values[q].data(), data.values[q].size() * 8);
+    std::memcpy(record_.data() + pos, data.values[q].data(), data.values[q].size() * 8);
     pos += data.values[q].size() * 8;
-    std::memcpy(rec.data() + pos, data.status[q].data(), data.status[q].size());
+    std::memcpy(record_.data() + pos, data.status[q].data(), data.status[q].size());
     pos += data.status[q].size();
   }
-  const std::uint64_t sum = payload_checksum(rec.data() + 24, length, data.chunk);
-  std::memcpy(rec.data() + pos, &sum, 8);
+  write_record(data.chunk, length);
+}
+
+void Journal::append_digest(std::size_t chunk, std::uint64_t digest) {
+  if (mode_ != JournalMode::digests)
+    throw std::logic_error("Journal::append_digest in payload mode");
+  record_.resize(24 + 8 + 8);
+  std::memcpy(record_.data() + 24, &digest, 8);
+  write_record(chunk, 8);
+  digest_[chunk - plan_->chunk_begin()] = digest;
+}
+
+/// Frames the payload in record_[24, 24 + length) and appends the record (durable at sync()).
+void Journal::write_record(std::size_t chunk, std::size_t length) {
+  std::vector<unsigned char>& rec = record_;
+  const std::uint64_t head[3] = {kRecordMagic, chunk, length};
+  std::memcpy(rec.data(), head, sizeof head);
+  const std::uint64_t sum = payload_checksum(rec.data() + 24, length, chunk);
+  std::memcpy(rec.data() + 24 + length, &sum, 8);
   check_identity();
   struct stat st {};
   if (::fstat(fd_, &st) != 0) io_fail("cannot inspect the checkpoint", path_);
   write_all(fd_, rec.data(), rec.size(), path_);
+  offset_[chunk - plan_->chunk_begin()] = st.st_size + 24;
+}
+
+void Journal::sync() {
   if (::fdatasync(fd_) != 0) io_fail("cannot flush the checkpoint", path_);
-  offset_[data.chunk - plan_->chunk_begin()] = st.st_size + 24;
+}
+
+std::uint64_t Journal::digest(std::size_t chunk) const {
+  if (!has(chunk) || mode_ != JournalMode::digests) {
+    throw std::logic_error("chunk " + std::to_string(chunk) + " has no digest in the checkpoint");
+  }
+  return digest_[chunk - plan_->chunk_begin()];
+}
+
+void Journal::forget(std::size_t chunk) {
+  if (has(chunk)) offset_[chunk - plan_->chunk_begin()] = -1;
 }
 
 void Journal::read(std::size_t chunk, ChunkData& out) const {
+  if (mode_ != JournalMode::payload) throw std::logic_error("Journal::read in digests mode");
   if (!has(chunk)) throw std::logic_error("chunk " + std::to_string(chunk) + " not in checkpoint");
   const auto& qs = plan_->quantities();
   out.chunk = chunk;
@@ -526,12 +585,13 @@ void Journal::read(std::size_t chunk, ChunkData& out) const {
 namespace {
 
 /// The run's writer thread: appends each computed chunk to the journal and hands every chunk to
-/// the sink, in the order submitted, while the caller computes the next one. One chunk waits at
+/// the sink (or stores it and journals its digest), in the order submitted, while the caller
+/// computes the next one. One chunk waits at
 /// most; the three buffers (the caller's, the waiting one, the one being written) are recycled.
 class ChunkWriter {
  public:
-  ChunkWriter(Journal& journal, ChunkSink* sink)
-      : journal_(journal), sink_(sink), thread_([this] { loop(); }) {}
+  ChunkWriter(Journal& journal, ChunkSink* sink, ChunkStore* store)
+      : journal_(journal), sink_(sink), store_(store), thread_([this] { loop(); }) {}
   ~ChunkWriter() {
     {
       std::lock_guard lock(mutex_);
@@ -556,14 +616,35 @@ class ChunkWriter {
     pending_computed_ = computed;
     cv_.notify_all();
   }
-  /// Waits until every submitted chunk is written; rethrows a write error.
+  /// The writer's time on the last computed chunk it wrote [s].
+  double last_busy_s() {
+    std::lock_guard lock(mutex_);
+    return last_busy_s_;
+  }
+  /// Waits until every submitted chunk is written and durable; rethrows a write error.
   void drain() {
     std::unique_lock lock(mutex_);
     cv_.wait(lock, [this] { return (!pending_ && !busy_) || error_; });
     if (error_) std::rethrow_exception(error_);
+    sync_if_due(true);
   }
 
  private:
+  /// Makes the chunks written so far durable (the store's data first, then the journal's records
+  /// that refer to it), at most every kSyncInterval: a disk sync per chunk would bound the run
+  /// by the disk's latency. A kill loses nothing (the records are in the page cache); a crash of
+  /// the machine loses at most the chunks of the last interval, which resume computes again
+  /// (torn records are cut off, stored chunks are checked against their digests).
+  void sync_if_due(bool now) {
+    const auto t = std::chrono::steady_clock::now();
+    if (!now && t - last_sync_ < kSyncInterval) return;
+    if (store_ != nullptr) store_->sync();
+    journal_.sync();
+    last_sync_ = t;
+  }
+  static constexpr std::chrono::milliseconds kSyncInterval{1000};
+  std::chrono::steady_clock::time_point last_sync_ = std::chrono::steady_clock::now();
+
   void loop() {
     ChunkData work;
     for (;;) {
@@ -578,20 +659,30 @@ class ChunkWriter {
         busy_ = true;
         cv_.notify_all();
       }
+      const auto t0 = std::chrono::steady_clock::now();
       try {
         if (!error_) {
-          if (computed) {
-            journal_.append(work);
+          if (store_ != nullptr) {
+            // written once, into the store; the journal records its digest
+            journal_.append_digest(work.chunk, store_->store(work));
           } else {
-            journal_.read(work.chunk, work);
+            if (computed) {
+              journal_.append(work);
+            } else {
+              journal_.read(work.chunk, work);
+            }
+            if (sink_ != nullptr) sink_->write(work);
           }
-          if (sink_ != nullptr) sink_->write(work);
+          if (computed) sync_if_due(false);
         }
       } catch (...) {
         std::lock_guard lock(mutex_);
         error_ = std::current_exception();
       }
+      const double busy =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard lock(mutex_);
+      if (computed) last_busy_s_ = busy;
       busy_ = false;
       cv_.notify_all();
     }
@@ -599,10 +690,12 @@ class ChunkWriter {
 
   Journal& journal_;
   ChunkSink* sink_;
+  ChunkStore* store_;
   std::mutex mutex_;
   std::condition_variable cv_;
   ChunkData slot_;
   bool pending_ = false, pending_computed_ = false, busy_ = false, closing_ = false;
+  double last_busy_s_ = 0.0;
   std::exception_ptr error_;
   std::thread thread_;  // last: started when everything above exists
 };
@@ -611,6 +704,20 @@ class ChunkWriter {
 
 RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& options) {
   RunOutcome outcome;
+  const bool digests = journal.mode() == JournalMode::digests;
+  if (digests != (options.store != nullptr)) {
+    throw std::logic_error("run_chunks: a journal in digests mode needs a store, and only it");
+  }
+  if (digests) {
+    // Each journaled chunk must be in the store as it was recorded: a chunk that a kill tore, or
+    // a store that was replaced or lost, is computed again rather than trusted.
+    for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+      if (journal.has(c) && options.store->stored_digest(c) != journal.digest(c)) {
+        journal.forget(c);
+        ++outcome.chunks_redone;
+      }
+    }
+  }
   ChunkEvaluator evaluator(plan, options.threads);
   ChunkData data;
   Progress progress;
@@ -625,10 +732,21 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
   }
   const auto t0 = std::chrono::steady_clock::now();
   if (options.progress) options.progress(progress);
-  ChunkWriter writer(journal, options.sink);
+  ChunkWriter writer(journal, options.sink, options.store);
+  // The writer thread needs a core of its own when writing a chunk takes about as long as
+  // computing it: with every core computing, the OpenMP threads (which spin while they wait at
+  // the end of each loop) and the writer take turns, and the run is slower than on one core
+  // fewer. So when the run uses every core and the writer's time per chunk is at least the
+  // compute time per chunk on all of them, the next chunk is computed on one core fewer: the run
+  // is bound by its writer either way (the results do not depend on the number of threads).
+  const int threads = std::max(1, options.threads);
+  const bool writer_shares_cores = threads >= 2 && threads >= omp_get_num_procs() &&
+                                   (options.sink != nullptr || options.store != nullptr);
+  int active = threads;
+  double compute_cpu_s = 0.0;  // of the last chunk: wall time x threads
   for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
     if (journal.has(c)) {
-      if (options.sink != nullptr) {
+      if (options.sink != nullptr && !digests) {
         data.chunk = c;
         writer.submit(data, false);
       }
@@ -639,9 +757,15 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
       writer.drain();
       return outcome;
     }
-    evaluator.compute(c, data);
+    const auto tc = std::chrono::steady_clock::now();
+    evaluator.compute(c, data, active);
+    compute_cpu_s =
+        active * std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
     const std::size_t points = data.points;
     writer.submit(data, true);
+    if (writer_shares_cores) {
+      active = writer.last_busy_s() * threads >= compute_cpu_s ? threads - 1 : threads;
+    }
     ++outcome.chunks_computed;
     ++progress.chunks_done;
     progress.points_done += points;

@@ -4,8 +4,10 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -70,17 +72,6 @@ void write_vector(H5::Group& g, const std::string& name, const std::vector<doubl
 
 /// A dataset whose leading dimension is the point index, chunked by rows and extensible along
 /// that dimension (so that sweep-merge can append the rows of further shards).
-H5::DataSet point_dataset(H5::Group& g, const std::string& name, const H5::DataType& type,
-                          hsize_t rows, hsize_t cols, hsize_t chunk_rows, bool matrix) {
-  const int rank = matrix ? 2 : 1;
-  const hsize_t dims[2] = {rows, cols};
-  const hsize_t maxdims[2] = {H5S_UNLIMITED, cols};
-  H5::DSetCreatPropList plist;
-  const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min(rows, chunk_rows)), std::max<hsize_t>(1, cols)};
-  plist.setChunk(rank, chunk);
-  return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxdims), plist);
-}
-
 void write_rows(H5::DataSet& ds, const void* data, const H5::DataType& memtype, hsize_t row0,
                 hsize_t rows, hsize_t cols, bool matrix) {
   if (rows == 0) return;
@@ -231,22 +222,80 @@ void write_axes(H5::H5File& file, const Plan& plan) {
   }
 }
 
+/// How the datasets are laid out on disk.
+struct Storage {
+  bool float32 = false;  ///< [output] precision = "float32"
+  int deflate = 0;       ///< deflate level with shuffle (0: none); the quantities and statuses
+  /// Every chunk allocated when the dataset is created, never filled: writing a chunk then
+  /// changes raw data only, never the file's metadata, so that the flushed file stays readable
+  /// whenever the process is killed (the data store of a resumable run).
+  bool preallocated = false;
+};
+
+Storage storage_of(const SweepSpec& spec, bool preallocated) {
+  Storage st;
+  st.float32 = spec.output.precision == "float32";
+  st.deflate = spec.output.compression == "deflate" ? spec.output.compression_level : 0;
+  st.preallocated = preallocated;
+  return st;
+}
+
+H5::CompType complex_type_f32() {
+  H5::CompType t(2 * sizeof(float));
+  t.insertMember("r", 0, H5::PredType::NATIVE_FLOAT);
+  t.insertMember("i", sizeof(float), H5::PredType::NATIVE_FLOAT);
+  return t;
+}
+
+/// A chunked dataset of `rows` rows, each a point (with `cols` entries when `matrix`).
+H5::DataSet stored_dataset(H5::Group& g, const std::string& name, const H5::DataType& type,
+                           hsize_t rows, hsize_t cols, hsize_t chunk_rows, bool matrix,
+                           const Storage& st, bool compressible) {
+  const int rank = matrix ? 2 : 1;
+  const hsize_t dims[2] = {rows, cols};
+  const hsize_t maxdims[2] = {H5S_UNLIMITED, cols};
+  H5::DSetCreatPropList plist;
+  const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min(rows, chunk_rows)),
+                            std::max<hsize_t>(1, cols)};
+  plist.setChunk(rank, chunk);
+  if (compressible && st.deflate > 0) {
+    plist.setShuffle();
+    plist.setDeflate(st.deflate);
+  }
+  if (st.preallocated) {
+    plist.setAllocTime(H5D_ALLOC_TIME_EARLY);
+    plist.setFillTime(H5D_FILL_TIME_NEVER);
+  }
+  return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxdims), plist);
+}
+
 /// The datasets that the chunks fill: /points/PARAM, /quantities/NAME and /status/NAME.
 struct PointDatasets {
   std::vector<H5::DataSet> points, quantities, status;
   std::vector<View> views;
-  H5::CompType complex_type;
+  H5::CompType complex_type, complex_type_f32;
+  Storage storage;
+  /// The memory (= file) type of a view's values.
+  const H5::DataType& value_type(const Quantity& q) const {
+    if (q.is_complex) {
+      return storage.float32 ? static_cast<const H5::DataType&>(complex_type_f32)
+                             : static_cast<const H5::DataType&>(complex_type);
+    }
+    return storage.float32 ? H5::PredType::NATIVE_FLOAT : H5::PredType::NATIVE_DOUBLE;
+  }
 };
 
-PointDatasets create_point_datasets(H5::H5File& file, const Plan& plan, hsize_t rows) {
+PointDatasets create_point_datasets(H5::H5File& file, const Plan& plan, hsize_t rows,
+                                    const Storage& st) {
   const SweepSpec& spec = plan.spec();
   const auto& qs = plan.quantities();
   PointDatasets d;
+  d.storage = st;
   const hsize_t chunk_rows = plan.chunk_points();
   H5::Group points = file.createGroup("points");
   for (const Axis& a : spec.axes) {
-    d.points.push_back(
-        point_dataset(points, a.param, H5::PredType::NATIVE_DOUBLE, rows, 1, chunk_rows, false));
+    d.points.push_back(stored_dataset(points, a.param, H5::PredType::NATIVE_DOUBLE, rows, 1,
+                                      chunk_rows, false, st, false));
     attr(d.points.back(), "unit", axis_unit(a.param));
     attr(d.points.back(), "quantity", help_of(a.param));
     if (a.kind == AxisKind::coupled) {
@@ -260,34 +309,97 @@ PointDatasets create_point_datasets(H5::H5File& file, const Plan& plan, hsize_t 
   H5::Group status = file.createGroup("status");
   d.views = views(qs);
   d.complex_type = complex_type();
+  d.complex_type_f32 = complex_type_f32();
   for (const View& v : d.views) {
     const Quantity& q = *qs[v.q];
-    const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(d.complex_type)
-                                            : H5::PredType::NATIVE_DOUBLE;
-    d.quantities.push_back(
-        point_dataset(quantities, v.name, type, rows, v.entries, chunk_rows, true));
+    d.quantities.push_back(stored_dataset(quantities, v.name, d.value_type(q), rows, v.entries,
+                                          chunk_rows, true, st, true));
     H5::DataSet& ds = d.quantities.back();
     attr(ds, "unit", v.unit);
     attr(ds, "quantity", v.description);
     attr(ds, "kind", q.kind);
     attr(ds, "dims", q.on_frequency_grid ? "point, frequency" : "point, column");
     if (!q.columns.empty()) attr(ds, "columns", q.columns);
-    d.status.push_back(
-        point_dataset(status, v.name, H5::PredType::NATIVE_UINT8, rows, 1, chunk_rows, false));
+    if (st.float32) attr(ds, "precision", "float32 (rounded from the computed float64)");
+    d.status.push_back(stored_dataset(status, v.name, H5::PredType::NATIVE_UINT8, rows, 1,
+                                      chunk_rows, false, st, true));
     attr(d.status.back(), "legend", status_legend());
   }
   return d;
 }
+
+/// Reopens the datasets of a data store that create_point_datasets() made.
+PointDatasets open_point_datasets(H5::H5File& file, const Plan& plan, hsize_t rows,
+                                  const Storage& st) {
+  PointDatasets d;
+  d.storage = st;
+  d.views = views(plan.quantities());
+  d.complex_type = complex_type();
+  d.complex_type_f32 = complex_type_f32();
+  auto open = [&](const std::string& name, hsize_t cols) {
+    H5::DataSet ds = file.openDataSet(name);
+    const H5::DataSpace space = ds.getSpace();
+    hsize_t dims[2] = {0, 0};
+    const int rank = space.getSimpleExtentNdims();
+    if (rank < 1 || rank > 2) throw H5::DataSetIException("open", name + ": wrong rank");
+    space.getSimpleExtentDims(dims);
+    if (dims[0] != rows || (rank == 2 && dims[1] != cols)) {
+      throw H5::DataSetIException("open", name + ": wrong shape");
+    }
+    return ds;
+  };
+  for (const Axis& a : plan.spec().axes) d.points.push_back(open("points/" + a.param, 1));
+  for (const View& v : d.views) {
+    d.quantities.push_back(open("quantities/" + v.name, v.entries));
+    d.status.push_back(open("status/" + v.name, 1));
+  }
+  return d;
+}
+
+/// Digest of the bytes of a chunk's datasets, in dataset order: 64-bit words mixed with a
+/// multiply-xorshift in four independent lanes (so that it runs at memory speed), each buffer's
+/// length mixed in. Detects torn and stale chunks, not adversarial edits.
+struct Digest {
+  std::uint64_t h[4];
+  explicit Digest(std::size_t chunk) {
+    for (std::uint64_t k = 0; k < 4; ++k) {
+      h[k] = 0x9e3779b97f4a7c15ULL * (k + 1) ^ (chunk * 0xff51afd7ed558ccdULL);
+    }
+  }
+  static std::uint64_t mix(std::uint64_t h, std::uint64_t w) {
+    h = (h ^ w) * 0xff51afd7ed558ccdULL;
+    return h ^ (h >> 32);
+  }
+  void add(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    h[0] = mix(h[0], n);
+    std::size_t i = 0;
+    for (; i + 32 <= n; i += 32) {
+      std::uint64_t w[4];
+      std::memcpy(w, p + i, 32);
+      for (int k = 0; k < 4; ++k) h[k] = mix(h[k], w[k]);
+    }
+    for (; i < n; ++i) h[1] = mix(h[1], p[i]);
+  }
+  std::uint64_t value() const {
+    std::uint64_t v = h[0];
+    for (int k = 1; k < 4; ++k) v = mix(v, h[k]);
+    return v ^ (v >> 29);
+  }
+};
 
 /// Scratch of write_chunk, kept across chunks.
 struct ChunkScratch {
   std::vector<double> values;
   std::vector<std::vector<double>> columns;
   std::vector<double> gathered;
+  std::vector<float> narrowed;
+  std::vector<unsigned char> read_back;
 };
 
-/// Writes one chunk's rows into the point datasets.
-void write_chunk(const Plan& plan, const ChunkData& data, PointDatasets& d, ChunkScratch& x) {
+/// Writes one chunk's rows into the point datasets; with `digest`, adds the bytes written to it.
+void write_chunk(const Plan& plan, const ChunkData& data, PointDatasets& d, ChunkScratch& x,
+                 Digest* digest) {
   const auto& qs = plan.quantities();
   const std::size_t axes = plan.spec().axes.size();
   x.values.resize(axes);
@@ -301,18 +413,17 @@ void write_chunk(const Plan& plan, const ChunkData& data, PointDatasets& d, Chun
   for (std::size_t a = 0; a < axes; ++a) {
     write_rows(d.points[a], x.columns[a].data(), H5::PredType::NATIVE_DOUBLE, row0, data.points, 1,
                false);
+    if (digest) digest->add(x.columns[a].data(), data.points * sizeof(double));
   }
   for (std::size_t k = 0; k < d.views.size(); ++k) {
     const View& v = d.views[k];
     const Quantity& q = *qs[v.q];
-    const H5::DataType& type = q.is_complex ? static_cast<const H5::DataType&>(d.complex_type)
-                                            : H5::PredType::NATIVE_DOUBLE;
     const double* src = data.values[v.q].data();
+    const std::size_t w = q.is_complex ? 2 : 1;
+    const std::size_t per_part = data.points * v.entries * w;
     if (v.stride != 1) {
       // De-interleave the parts of the quantity, all in one pass over the chunk (at its first
       // part), into [part][point][entry].
-      const std::size_t w = q.is_complex ? 2 : 1;
-      const std::size_t per_part = data.points * v.entries * w;
       if (v.offset == 0) {
         x.gathered.resize(per_part * v.stride);
         const std::size_t row_doubles = q.stored_size();
@@ -329,24 +440,74 @@ void write_chunk(const Plan& plan, const ChunkData& data, PointDatasets& d, Chun
       }
       src = x.gathered.data() + v.offset * per_part;
     }
-    write_rows(d.quantities[k], src, type, row0, data.points, v.entries, true);
+    const void* bytes = src;
+    std::size_t size = per_part * sizeof(double);
+    if (d.storage.float32) {
+      x.narrowed.resize(per_part);
+      for (std::size_t i = 0; i < per_part; ++i) x.narrowed[i] = static_cast<float>(src[i]);
+      bytes = x.narrowed.data();
+      size = per_part * sizeof(float);
+    }
+    write_rows(d.quantities[k], bytes, d.value_type(q), row0, data.points, v.entries, true);
     write_rows(d.status[k], data.status[v.q].data(), H5::PredType::NATIVE_UINT8, row0, data.points,
                1, false);
+    if (digest) {
+      digest->add(bytes, size);
+      digest->add(data.status[v.q].data(), data.points);
+    }
   }
+}
+
+/// The digest of a chunk as the datasets hold it now (write_chunk's bytes, read back).
+std::uint64_t read_chunk_digest(const Plan& plan, std::size_t chunk, PointDatasets& d,
+                                ChunkScratch& x) {
+  const auto& qs = plan.quantities();
+  const std::size_t points = plan.chunk_size(chunk);
+  const hsize_t row0 = plan.chunk_first_point(chunk) - plan.point_begin();
+  Digest digest(chunk);
+  auto read = [&](H5::DataSet& ds, const H5::DataType& type, std::size_t cols, bool matrix,
+                  std::size_t bytes) {
+    x.read_back.resize(bytes);
+    if (points > 0) {
+      H5::DataSpace fs = ds.getSpace();
+      const hsize_t start[2] = {row0, 0};
+      const hsize_t count[2] = {points, cols};
+      fs.selectHyperslab(H5S_SELECT_SET, count, start);
+      H5::DataSpace ms(matrix ? 2 : 1, count);
+      ds.read(x.read_back.data(), type, ms, fs);
+    }
+    digest.add(x.read_back.data(), bytes);
+  };
+  for (auto& ds : d.points)
+    read(ds, H5::PredType::NATIVE_DOUBLE, 1, false, points * sizeof(double));
+  for (std::size_t k = 0; k < d.views.size(); ++k) {
+    const View& v = d.views[k];
+    const Quantity& q = *qs[v.q];
+    const std::size_t n = points * v.entries * (q.is_complex ? 2 : 1);
+    read(d.quantities[k], d.value_type(q), v.entries, true,
+         n * (d.storage.float32 ? sizeof(float) : sizeof(double)));
+    read(d.status[k], H5::PredType::NATIVE_UINT8, 1, false, points);
+  }
+  return digest.value();
 }
 
 }  // namespace
 
 struct Hdf5Writer::Impl {
-  Impl(const Plan& p, const std::string& out) : plan(p), path(out), guard{files::temp_path(out)} {}
+  Impl(const Plan& p, const std::string& out, Mode m)
+      : plan(p),
+        path(out),
+        mode(m),
+        guard{m == Mode::store ? Hdf5Writer::store_path(out) : files::temp_path(out)} {}
   const Plan& plan;
   std::string path;
-  TempGuard guard;
+  Mode mode;
+  TempGuard guard;  ///< the file being written (kept by a stopped store: committed = true)
   std::unique_ptr<H5::H5File> file;
   std::unique_ptr<PointDatasets> sets;
   ChunkScratch scratch;
-  int fd = -1;  ///< the temporary file's descriptor, as HDF5's sec2 driver holds it
-  bool finished = false;
+  int fd = -1;  ///< the file's descriptor, as HDF5's sec2 driver holds it
+  bool finished = false, failed = false, reopened = false;
 };
 
 namespace {
@@ -367,43 +528,159 @@ void discard_writes(int fd) {
 }
 }  // namespace
 
-Hdf5Writer::Hdf5Writer(const Plan& plan, const std::string& path) {
+namespace {
+/// No raw-data chunk cache: a chunk of the run is a whole dataset chunk, written straight from
+/// the run's buffer (a cache would copy it once more).
+H5::FileAccPropList file_access() {
+  H5::FileAccPropList fapl;
+  int mdc = 0;
+  size_t slots = 0, bytes = 0;
+  double w0 = 0.0;
+  fapl.getCache(mdc, slots, bytes, w0);
+  fapl.setCache(mdc, slots, 0, w0);
+  return fapl;
+}
+}  // namespace
+
+std::string Hdf5Writer::store_path(const std::string& path) { return path + ".partial.data"; }
+
+Hdf5Writer::Hdf5Writer(const Plan& plan, const std::string& path, Mode mode, bool resume) {
   H5::Exception::dontPrint();
   errno = 0;
+  impl_ = std::make_unique<Impl>(plan, path, mode);
+  // A store is the run's data: it outlives a stopped or failed run (the journal refers to it).
+  impl_->guard.committed = mode == Mode::store;
+  const hsize_t rows = plan.point_end() - plan.point_begin();
+  const Storage st = storage_of(plan.spec(), mode == Mode::store);
+  if (mode == Mode::store && resume && std::filesystem::exists(impl_->guard.path)) {
+    // The store of an interrupted run: reopened when its datasets are the plan's; the journal's
+    // digests then decide which chunks it holds. Otherwise it is made afresh below and every
+    // chunk is computed again.
+    try {
+      impl_->file = std::make_unique<H5::H5File>(impl_->guard.path, H5F_ACC_RDWR,
+                                                 H5::FileCreatPropList::DEFAULT, file_access());
+      impl_->sets =
+          std::make_unique<PointDatasets>(open_point_datasets(*impl_->file, plan, rows, st));
+      impl_->fd = descriptor_of(*impl_->file);
+      impl_->reopened = true;
+      return;
+    } catch (const H5::Exception&) {
+      impl_->sets.reset();
+      impl_->file.reset();
+      errno = 0;
+    }
+  }
   try {
-    impl_ = std::make_unique<Impl>(plan, path);
-    impl_->file = std::make_unique<H5::H5File>(impl_->guard.path, H5F_ACC_TRUNC);
+    impl_->file = std::make_unique<H5::H5File>(impl_->guard.path, H5F_ACC_TRUNC,
+                                               H5::FileCreatPropList::DEFAULT, file_access());
     impl_->fd = descriptor_of(*impl_->file);
     write_base_parameters(*impl_->file, plan.spec());
     write_axes(*impl_->file, plan);
-    impl_->sets = std::make_unique<PointDatasets>(
-        create_point_datasets(*impl_->file, plan, plan.point_end() - plan.point_begin()));
+    impl_->sets =
+        std::make_unique<PointDatasets>(create_point_datasets(*impl_->file, plan, rows, st));
+    if (mode == Mode::store) {
+      // The metadata is complete and on disk before the first chunk: from here on the chunks
+      // change raw data only.
+      impl_->file->flush(H5F_SCOPE_GLOBAL);
+      if (impl_->fd >= 0 && ::fdatasync(impl_->fd) != 0) {
+        throw H5::FileIException("fdatasync", "cannot flush the data store");
+      }
+    }
   } catch (const H5::Exception& e) {
+    impl_->failed = true;
+    const int err = errno;
+    abandon();  // the destructor does not run for a constructor that throws
+    errno = err;
     hdf5_fail(path, e);
   }
 }
 
-Hdf5Writer::~Hdf5Writer() {
-  if (!impl_ || impl_->finished || !impl_->file) return;
-  // A stopped or failed run: the temporary file is removed (the TempGuard) without closing it
-  // through HDF5. After a failed write (a full disk) libhdf5 1.10 cannot close the file and
-  // crashes when it tries again at exit; so its handles stay open, their writes discarded, and
-  // the library's own cleanup at exit closes them.
+namespace {
+std::atomic<bool> g_abandoned{false};
+}  // namespace
+
+bool hdf5_files_abandoned() { return g_abandoned.load(); }
+
+void Hdf5Writer::abandon() {
+  g_abandoned = true;
+  // After a failed write (a full disk) libhdf5 1.10 cannot close the file, and after a failed
+  // flush its teardown at exit crashes on it; so its handles stay open, their writes discarded,
+  // and the program ends without the teardown (hdf5_files_abandoned()). A stream's temporary file
+  // is removed (the TempGuard); a store stays as it was last flushed, and resume checks each
+  // chunk's digest.
   discard_writes(impl_->fd);
   (void)impl_->sets.release();
   (void)impl_->file.release();
 }
 
+Hdf5Writer::~Hdf5Writer() {
+  if (!impl_ || impl_->finished || !impl_->file) return;
+  if (impl_->mode == Mode::store && !impl_->failed) {
+    // A stopped run: the store is closed as it was last flushed, for --resume.
+    try {
+      impl_->sets.reset();
+      impl_->file->close();
+      return;
+    } catch (const H5::Exception&) {
+      impl_->failed = true;
+    }
+  }
+  // A failed run (or a stopped stream): the file is abandoned without closing it through HDF5.
+  abandon();
+}
+
+bool Hdf5Writer::reopened() const { return impl_->reopened; }
+
 void Hdf5Writer::write(const ChunkData& data) {
   try {
-    write_chunk(impl_->plan, data, *impl_->sets, impl_->scratch);
+    write_chunk(impl_->plan, data, *impl_->sets, impl_->scratch, nullptr);
   } catch (const H5::Exception& e) {
+    impl_->failed = true;
     hdf5_fail(impl_->path, e);
+  }
+}
+
+std::uint64_t Hdf5Writer::store(const ChunkData& data) {
+  if (impl_->mode != Mode::store) throw std::logic_error("Hdf5Writer::store on a stream");
+  Digest digest(data.chunk);
+  try {
+    write_chunk(impl_->plan, data, *impl_->sets, impl_->scratch, &digest);
+    // out of HDF5's buffers into the operating system's: a kill cannot lose it
+    impl_->file->flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    impl_->failed = true;
+    hdf5_fail(impl_->path, e);
+  }
+  // Starts the disk's writeback of the chunk now (without waiting for it), so that the disk
+  // works while the run computes and the sync at the end finds little left to write.
+  if (impl_->fd >= 0) (void)::sync_file_range(impl_->fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+  return digest.value();
+}
+
+void Hdf5Writer::sync() {
+  if (impl_->fd >= 0 && ::fdatasync(impl_->fd) != 0) {
+    impl_->failed = true;
+    throw std::runtime_error("writing '" + impl_->path + "' failed: " + files::errno_text(errno));
+  }
+}
+
+std::uint64_t Hdf5Writer::stored_digest(std::size_t chunk) {
+  try {
+    return read_chunk_digest(impl_->plan, chunk, *impl_->sets, impl_->scratch);
+  } catch (const H5::Exception&) {
+    return 0;  // unreadable: not the digest of any stored chunk, so it is computed again
   }
 }
 
 void Hdf5Writer::finish(const Provenance& prov) {
   try {
+    // A store reopened after a kill during an earlier finish() may carry its attributes already.
+    while (impl_->file->getNumAttrs() > 0) {
+      if (H5Adelete_by_idx(impl_->file->getId(), ".", H5_INDEX_NAME, H5_ITER_INC, 0, H5P_DEFAULT) <
+          0) {
+        throw H5::AttributeIException("H5Adelete_by_idx", "cannot replace the root attributes");
+      }
+    }
     write_root_attributes(*impl_->file, impl_->plan, prov);
     // The completion marker, written last.
     attr_int(*impl_->file, "complete", 1);
@@ -413,6 +690,7 @@ void Hdf5Writer::finish(const Provenance& prov) {
     impl_->sets.reset();
     impl_->file->close();
   } catch (const H5::Exception& e) {
+    impl_->failed = true;
     hdf5_fail(impl_->path, e);
   }
   impl_->finished = true;
@@ -895,6 +1173,17 @@ DatasetValues read_dataset(const std::string& path, const std::string& name) {
     n *= d;
   }
   out.is_complex = ds.getTypeClass() == H5T_COMPOUND;
+  out.stored_bytes = ds.getDataType().getSize();
+  const H5::DSetCreatPropList plist = ds.getCreatePlist();
+  for (int k = 0; k < plist.getNfilters(); ++k) {
+    unsigned flags = 0, config = 0;
+    size_t nvalues = 0;
+    char name[64] = {};
+    const H5Z_filter_t f = plist.getFilter(k, flags, nvalues, nullptr, sizeof name, name, config);
+    out.filters.push_back(f == H5Z_FILTER_DEFLATE   ? "deflate"
+                          : f == H5Z_FILTER_SHUFFLE ? "shuffle"
+                                                    : std::string(name));
+  }
   out.values.resize(out.is_complex ? 2 * n : n);
   if (out.is_complex) {
     ds.read(out.values.data(), complex_type());

@@ -324,6 +324,33 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
   }
 }
 
+void parse_output(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::table* out = r.table(root, "output", "");
+  if (out == nullptr) return;
+  r.check_keys(*out, "[output]", {"compression", "compression_level", "precision"});
+  if (const auto c = r.string(*out, "compression", "output")) {
+    if (*c != "none" && *c != "deflate") {
+      r.fail(*out->get("compression"),
+             "output.compression '" + *c + "' is not known; use \"none\" or \"deflate\"");
+    }
+    spec.output.compression = *c;
+  }
+  if (const auto l = r.integer(*out, "compression_level", "output", 1, 9)) {
+    if (spec.output.compression != "deflate") {
+      r.fail(*out->get("compression_level"),
+             "output.compression_level applies to compression = \"deflate\" only");
+    }
+    spec.output.compression_level = static_cast<int>(*l);
+  }
+  if (const auto p = r.string(*out, "precision", "output")) {
+    if (*p != "float64" && *p != "float32") {
+      r.fail(*out->get("precision"),
+             "output.precision '" + *p + "' is not known; use \"float64\" or \"float32\"");
+    }
+    spec.output.precision = *p;
+  }
+}
+
 void parse_design(const Reader& r, const toml::table& root, SweepSpec& spec) {
   const toml::table* design = r.table(root, "design", "");
   if (design == nullptr) return;
@@ -708,6 +735,12 @@ std::string to_toml(const SweepSpec& spec) {
     // The options are kept as text; option_toml() writes the TOML that reads back to it.
     for (const auto& [k, v] : q.options) os << k << " = " << option_toml(v) << "\n";
   }
+  const OutputSpec& o = spec.output;
+  if (o.compression != "none" || o.precision != "float64") {
+    os << "\n[output]\ncompression = " << toml_string(o.compression) << "\n";
+    if (o.compression == "deflate") os << "compression_level = " << o.compression_level << "\n";
+    os << "precision = " << toml_string(o.precision) << "\n";
+  }
   return os.str();
 }
 
@@ -735,7 +768,8 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name
     throw InputError(source_name + ":" + std::to_string(e.source().begin.line) +
                      ": TOML syntax error: " + std::string(e.description()));
   }
-  r.check_keys(root, "the sweep file", {"base", "model", "design", "axis", "frequency", "quantity"});
+  r.check_keys(root, "the sweep file",
+               {"base", "model", "design", "axis", "frequency", "quantity", "output"});
   SweepSpec spec;
   spec.source_name = source_name;
   spec.text = std::string(text);
@@ -745,6 +779,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name
   parse_axes(r, root, spec);
   parse_frequency(r, root, spec);
   parse_quantities(r, root, spec);
+  parse_output(r, root, spec);
   if (spec.design == DesignType::latin_hypercube) {
     const bool any_free = std::any_of(spec.axes.begin(), spec.axes.end(),
                                       [](const Axis& a) { return a.kind != AxisKind::coupled; });

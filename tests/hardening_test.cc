@@ -543,12 +543,13 @@ TEST(Hardening, AKillBeforeTheFinalRenameLeavesNoOutputAndResumeFinishesAndClean
                          "sweep " + dir + "/s.toml --output " + out + " -q");
   EXPECT_EQ(r.signal, SIGKILL);
   EXPECT_FALSE(fs::exists(out));                      // nothing that looks complete
-  EXPECT_EQ(count_files_containing(dir, "o.h5.tmp."), 1);  // the hidden, unrenamed file
+  EXPECT_TRUE(fs::exists(out + ".partial.data"));     // the unrenamed file
   EXPECT_TRUE(fs::exists(out + ".partial"));          // nothing lost
   r = run_cli("sweep " + dir + "/s.toml --output " + out + " -q --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count_files_containing(dir, ".tmp."), 0);
   EXPECT_FALSE(fs::exists(out + ".partial"));
+  EXPECT_FALSE(fs::exists(out + ".partial.data"));
   expect_same_datasets(out, dir + "/ref.h5");
 }
 
@@ -556,15 +557,17 @@ TEST(Hardening, AFullDiskDuringTheCheckpointKeepsTheFinishedChunksForResume) {
   const std::string dir = test::temp_dir("full-journal");
   write(dir + "/s.toml", kSmallSweep);
   ASSERT_EQ(run_cli("sweep " + dir + "/s.toml --output " + dir + "/ref.h5 -q").exit_code, 0);
+  // A compressed output: its checkpoint keeps a copy of every chunk.
+  write(dir + "/z.toml", std::string(kSmallSweep) + "[output]\ncompression = \"deflate\"\n");
   const std::string out = dir + "/o.h5";
   // Each chunk is 4 x 400 complex values (25.6 kB): a limit of 64 blocks of 512 bytes (32 kB)
   // holds the first of six.
-  auto r = run_cli_shell("ulimit -f 64;", "sweep " + dir + "/s.toml --output " + out + " -q");
+  auto r = run_cli_shell("ulimit -f 64;", "sweep " + dir + "/z.toml --output " + out + " -q");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("File too large"));
   EXPECT_FALSE(fs::exists(out));
   ASSERT_TRUE(fs::exists(out + ".partial"));
-  r = run_cli("sweep " + dir + "/s.toml --output " + out + " -q --resume");
+  r = run_cli("sweep " + dir + "/z.toml --output " + out + " -q --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, Not(HasSubstr("error")));
   expect_same_datasets(out, dir + "/ref.h5");
@@ -575,8 +578,8 @@ TEST(Hardening, AFullDiskUnderTheHdf5OutputKeepsTheCheckpointAndLeavesNoOutput) 
   write(dir + "/s.toml", kSmallSweep);
   ASSERT_EQ(run_cli("sweep " + dir + "/s.toml --output " + dir + "/ref.h5 -q").exit_code, 0);
   const std::string out = dir + "/o.h5";
-  // The checkpoint (6 x 25.6 kB) fits under 360 blocks of 512 bytes (180 kB), the HDF5 file that
-  // is written beside it (about 205 kB) does not.
+  // The checkpoint (six digests) fits under 360 blocks of 512 bytes (180 kB), the HDF5 file that
+  // is the run's data store (about 205 kB, allocated when it is created) does not.
   auto r = run_cli_shell("ulimit -f 360;", "sweep " + dir + "/s.toml --output " + out + " -q");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("File too large"));

@@ -181,6 +181,106 @@ TEST_F(SweepEngine, TornLastRecordIsCutOffOnResume) {
   expect_same_datasets(path("ref.h5"), out, kMixedDatasets);
 }
 
+/// The first occurrence of `needle` in `hay` (npos when none).
+std::size_t find_bytes(const std::string& hay, const void* needle, std::size_t n) {
+  return hay.find(std::string(static_cast<const char*>(needle), n));
+}
+
+TEST_F(SweepEngine, AnHdf5OutputIsWrittenOnceAndItsCheckpointHoldsOnlyDigests) {
+  const std::string s = spec(kMixedSpec);
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " -q").exit_code, 0);
+  const std::string out = path("o.h5");
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + out + " -q --stop-after-chunks 3").exit_code, 3);
+  // Header of 64 bytes and 3 records of [magic, chunk, length, digest, checksum]: no values.
+  EXPECT_EQ(fs::file_size(out + ".partial"), 64u + 3u * 40u);
+  // The values of the finished chunks are in the data store, the file that becomes the output.
+  const std::string store = slurp(out + ".partial.data");
+  const DatasetValues ref = read_dataset(path("ref.h5"), "quantities/H22");
+  const std::size_t row = ref.values.size() / ref.dims[0];  // doubles per point
+  EXPECT_NE(find_bytes(store, &ref.values[2 * row + 7], 16), std::string::npos);   // chunk 1
+  EXPECT_EQ(find_bytes(store, &ref.values[10 * row + 7], 16), std::string::npos);  // chunk 5
+  const auto r = test::run_cli("sweep " + s + " -o " + out + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("3 chunks computed, 3 from the checkpoint"));
+  EXPECT_FALSE(fs::exists(out + ".partial.data"));
+  expect_same_datasets(path("ref.h5"), out, kMixedDatasets);
+}
+
+TEST_F(SweepEngine, ResumeRecomputesAChunkThatTheDataStoreNoLongerHoldsIntact) {
+  const std::string s = spec(kMixedSpec);
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " -q").exit_code, 0);
+  const std::string out = path("o.h5");
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + out + " -q --stop-after-chunks 3").exit_code, 3);
+  // One value of chunk 1 (points 2, 3) overwritten in the store, as a torn write would leave it.
+  std::string store = slurp(out + ".partial.data");
+  const DatasetValues ref = read_dataset(path("ref.h5"), "quantities/H22");
+  const std::size_t row = ref.values.size() / ref.dims[0];
+  const std::size_t at = find_bytes(store, &ref.values[3 * row + 11], 16);
+  ASSERT_NE(at, std::string::npos);
+  store[at + 3] = static_cast<char>(store[at + 3] ^ 0x5a);
+  write_file(out + ".partial.data", store);
+  const auto r = test::run_cli("sweep " + s + " -o " + out + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("1 chunk of the checkpoint were not intact"));
+  EXPECT_THAT(r.err, HasSubstr("4 chunks computed, 2 from the checkpoint"));
+  expect_same_datasets(path("ref.h5"), out, kMixedDatasets);
+}
+
+TEST_F(SweepEngine, ResumeWithoutTheDataStoreComputesEveryChunkAgain) {
+  const std::string s = spec(kMixedSpec);
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " -q").exit_code, 0);
+  const std::string out = path("o.h5");
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + out + " -q --stop-after-chunks 2").exit_code, 3);
+  fs::remove(out + ".partial.data");
+  const auto r = test::run_cli("sweep " + s + " -o " + out + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("6 chunks computed, 0 from the checkpoint"));
+  expect_same_datasets(path("ref.h5"), out, kMixedDatasets);
+}
+
+TEST_F(SweepEngine, CompressedOutputHoldsTheSameValuesAndResumes) {
+  const std::string s = spec(kMixedSpec);
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " -q").exit_code, 0);
+  const std::string z = spec(
+      std::string(kMixedSpec) + "\n[output]\ncompression = \"deflate\"\ncompression_level = 6\n",
+      "z.toml");
+  const std::string out = path("z.h5");
+  ASSERT_EQ(test::run_cli("sweep " + z + " -o " + out + " -q --stop-after-chunks 2").exit_code, 3);
+  // A compressed file's chunk index changes with every chunk: the checkpoint keeps the values.
+  EXPECT_GT(fs::file_size(out + ".partial"), 64u + 2u * 2u * 300u * 3u * 16u);
+  const auto r = test::run_cli("sweep " + z + " -o " + out + " --resume --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_datasets(path("ref.h5"), out, kMixedDatasets);
+  const DatasetValues h = read_dataset(out, "quantities/H22");
+  EXPECT_EQ(h.filters, (std::vector<std::string>{"shuffle", "deflate"}));
+  EXPECT_TRUE(read_dataset(path("ref.h5"), "quantities/H22").filters.empty());
+}
+
+TEST_F(SweepEngine, Float32OutputIsTheFloat64ResultRoundedToSinglePrecision) {
+  const std::string s = spec(kMixedSpec);
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " -q").exit_code, 0);
+  const std::string f =
+      spec(std::string(kMixedSpec) + "\n[output]\nprecision = \"float32\"\n", "f.toml");
+  const std::string out = path("f.h5");
+  ASSERT_EQ(test::run_cli("sweep " + f + " -o " + out + " -q --stop-after-chunks 4").exit_code, 3);
+  ASSERT_EQ(test::run_cli("sweep " + f + " -o " + out + " -q --resume").exit_code, 0);
+  for (const char* name : {"quantities/H22", "quantities/natural_frequencies"}) {
+    const DatasetValues a = read_dataset(path("ref.h5"), name), b = read_dataset(out, name);
+    EXPECT_EQ(b.stored_bytes, a.stored_bytes / 2) << name;  // complex64 / float32
+    ASSERT_EQ(a.values.size(), b.values.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.values.size(); ++i) {
+      const double rounded = static_cast<double>(static_cast<float>(a.values[i]));
+      if (std::memcmp(&rounded, &b.values[i], sizeof rounded) != 0) ++differ;
+    }
+    EXPECT_EQ(differ, 0u) << name;
+  }
+  // The points and statuses stay exact.
+  expect_same_datasets(path("ref.h5"), out, {"points/kw", "points/Omega"});
+  EXPECT_EQ(read_status(path("ref.h5"), "H22"), read_status(out, "H22"));
+  EXPECT_THAT(read_string_attribute(out, "quantities/H22", "precision"), HasSubstr("float32"));
+}
+
 TEST_F(SweepEngine, ResumeRefusesTheCheckpointOfAnotherSpec) {
   const std::string s = spec(kMixedSpec);
   EXPECT_EQ(test::run_cli("sweep " + s + " -o " + path("o.h5") + " -q --stop-after-chunks 1").exit_code,
@@ -245,8 +345,9 @@ bool run_and_kill(const std::string& spec_path, const std::string& out, std::uin
 TEST_F(SweepEngine, ResumeAfterSigkillAtSeveralPointsEqualsAnUninterruptedRun) {
   const std::string s = spec(kLongSpec);
   ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " --threads 1 -q").exit_code, 0);
-  // One record: 3 points x 16 doubles + 3 status bytes + 32 bytes of framing.
-  constexpr std::uintmax_t kRecord = 3 * 16 * 8 + 3 + 32;
+  // One record of an HDF5 output's checkpoint: the chunk's digest (8 bytes) in 32 bytes of
+  // framing; the values are in the data store.
+  constexpr std::uintmax_t kRecord = 8 + 32;
   int killed = 0;
   for (std::uintmax_t records : {1, 20, 120}) {
     const std::string out = path(std::to_string(records) + "-records.h5");
@@ -267,7 +368,7 @@ TEST_F(SweepEngine, SigintExitsCleanlyWithAResumableCheckpoint) {
   ASSERT_EQ(test::run_cli("sweep " + s + " -o " + path("ref.h5") + " --threads 1 -q").exit_code, 0);
   const std::string out = path("int.h5");
   int status = 0;
-  if (run_and_kill(s, out, 64 + 10 * (3 * 16 * 8 + 3 + 32), SIGINT, &status)) {
+  if (run_and_kill(s, out, 64 + 10 * (8 + 32), SIGINT, &status)) {
     EXPECT_EQ(status, 130);  // a clean exit, not death by the signal
     EXPECT_FALSE(fs::exists(out));
     const auto r = test::run_cli("sweep " + s + " -o " + out + " --resume");

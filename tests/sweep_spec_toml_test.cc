@@ -38,6 +38,9 @@ void expect_same_spec(const SweepSpec& a, const SweepSpec& b) {
   EXPECT_EQ(a.samples, b.samples);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.chunk_points, b.chunk_points);
+  EXPECT_EQ(a.output.compression, b.output.compression);
+  EXPECT_EQ(a.output.compression_level, b.output.compression_level);
+  EXPECT_EQ(a.output.precision, b.output.precision);
   ASSERT_EQ(a.axes.size(), b.axes.size());
   for (std::size_t i = 0; i < a.axes.size(); ++i) {
     const Axis& x = a.axes[i];
@@ -111,12 +114,14 @@ TEST(SweepSpecToml, EveryAxisKindDesignAndUnitReadsBack) {
       "[[axis]]\nparam = \"EI\"\nlog = { from = 0.1, to = 10 }\n"
       "[[axis]]\nparam = \"kw\"\nlin = { from = 5e5, to = 1e6 }\n"
       "[frequency]\nunit = \"rad/s\"\nlin = { from = 10, to = 2000, count = 17 }\n"
-      "[[quantity]]\nkind = \"frf_peaks\"\nfunction = \"H22\"\ncount = 2\n",
+      "[[quantity]]\nkind = \"frf_peaks\"\nfunction = \"H22\"\ncount = 2\n"
+      "[output]\ncompression = \"deflate\"\ncompression_level = 7\nprecision = \"float32\"\n",
       // one at a time
       "[design]\ntype = \"one-at-a-time\"\n"
       "[[axis]]\nparam = \"m\"\nvalues = [5, 10, 20]\n"
       "[[axis]]\nparam = \"Ir\"\nvalues = [0.1, 0.3]\n"
-      "[[quantity]]\nkind = \"natural_frequencies\"\nn = 1\n",
+      "[[quantity]]\nkind = \"natural_frequencies\"\nn = 1\n"
+      "[output]\nprecision = \"float32\"\n",
   };
   for (const char* text : specs) {
     SCOPED_TRACE(text);

@@ -93,7 +93,8 @@ struct ChunkData {
 class ChunkEvaluator {
  public:
   ChunkEvaluator(const Plan& plan, int threads);
-  void compute(std::size_t chunk, ChunkData& out);
+  /// Computes a chunk on `threads` threads (0: all of the evaluator's).
+  void compute(std::size_t chunk, ChunkData& out, int threads = 0);
   int threads() const { return threads_; }
 
  private:
@@ -116,10 +117,17 @@ class ChunkEvaluator {
 
 // ---- checkpoint journal -------------------------------------------------------------------------
 
+/// What a checkpoint record holds.
+enum class JournalMode : std::uint8_t {
+  payload = 0,  ///< the chunk's values and statuses (the checkpoint is the data store)
+  digests = 1,  ///< the 64-bit digest of the chunk as a ChunkStore keeps it (the output file
+                ///< under construction is the data store; the chunk is written once)
+};
+
 /// The checkpoint of a run: an append-only file of finished chunks, each record
-/// [magic, chunk, length, payload, checksum] made durable (fdatasync) before the next chunk
-/// starts. After a kill at any moment the file holds a prefix of complete records, possibly
-/// followed by a torn one that open_for_resume() cuts off. A run holds an advisory lock on it
+/// [magic, chunk, length, payload, checksum], made durable (fdatasync) by sync(). After a kill at
+/// any moment the file holds a prefix of complete records, possibly followed by a torn one that
+/// open_for_resume() cuts off. A run holds an advisory lock on it
 /// (fcntl) for its whole life: a second run on the same output is refused with the first one's
 /// pid. A checkpoint deleted or replaced during the run stops the run at the next chunk.
 class Journal {
@@ -127,23 +135,36 @@ class Journal {
   /// The pid of the process holding the lock of the checkpoint at `path`, 0 when none.
   static long lock_holder(const std::string& path);
   /// Creates (truncates) the journal for this plan, after taking its lock.
-  static Journal create(const std::string& path, const Plan& plan, std::int64_t start_time_s);
+  static Journal create(const std::string& path, const Plan& plan, std::int64_t start_time_s,
+                        JournalMode mode = JournalMode::payload);
   /// Opens and locks an existing journal; InputError when another run holds it or it belongs to
-  /// another plan, code version or shard. A torn last record is removed.
-  static Journal open_for_resume(const std::string& path, const Plan& plan);
+  /// another plan, code version, shard or mode. A torn last record is removed.
+  static Journal open_for_resume(const std::string& path, const Plan& plan,
+                                 JournalMode mode = JournalMode::payload);
 
   Journal(Journal&&) noexcept;
   Journal& operator=(Journal&&) noexcept;
   Journal(const Journal&) = delete;
   ~Journal();
 
+  JournalMode mode() const { return mode_; }
   bool has(std::size_t chunk) const;
   std::size_t chunks_done() const;
   std::int64_t start_time_s() const { return start_time_s_; }
-  /// Appends a chunk and makes it durable.
+  /// Appends a chunk (payload mode); durable after the next sync().
   void append(const ChunkData& data);
-  /// Reads a finished chunk back (layout of the plan).
+  /// Reads a finished chunk back (payload mode; layout of the plan).
   void read(std::size_t chunk, ChunkData& out) const;
+  /// Appends the digest of a chunk that its store wrote (digests mode); durable after the next
+  /// sync().
+  void append_digest(std::size_t chunk, std::uint64_t digest);
+  /// Makes the records appended so far durable (fdatasync).
+  void sync();
+  /// The recorded digest of a finished chunk (digests mode).
+  std::uint64_t digest(std::size_t chunk) const;
+  /// Marks a finished chunk as not done (its store no longer holds it): it is computed again,
+  /// and its new record supersedes the old one.
+  void forget(std::size_t chunk);
   const std::string& path() const { return path_; }
 
  private:
@@ -151,13 +172,16 @@ class Journal {
   std::string path_;
   int fd_ = -1;
   const Plan* plan_ = nullptr;
+  JournalMode mode_ = JournalMode::payload;
   std::int64_t start_time_s_ = 0;
   std::vector<std::int64_t> offset_;  ///< payload offset per shard chunk, -1: not done
+  std::vector<std::uint64_t> digest_;  ///< digests mode: per shard chunk
   std::uint64_t dev_ = 0, ino_ = 0;   ///< the file the path named when it was opened
   std::vector<unsigned char> record_;  ///< append()'s record buffer, reused
   void remember_identity();
   /// runtime_error when the path no longer names the file this run writes.
   void check_identity() const;
+  void write_record(std::size_t chunk, std::size_t length);
 };
 
 // ---- running ------------------------------------------------------------------------------------
@@ -179,10 +203,28 @@ class ChunkSink {
   virtual void write(const ChunkData& data) = 0;
 };
 
+/// An output that is also the run's data store (the journal in digests mode then records only
+/// each chunk's digest): every chunk is written once, into the file that becomes the output.
+/// Called on the run's writer thread; an exception stops the run.
+class ChunkStore {
+ public:
+  virtual ~ChunkStore() = default;
+  /// Writes a computed chunk so that a kill of the process cannot lose it (in the operating
+  /// system's cache); returns the digest of the bytes as stored.
+  virtual std::uint64_t store(const ChunkData& data) = 0;
+  /// Makes the chunks stored so far durable on disk (before the journal records them as such).
+  virtual void sync() = 0;
+  /// Reads a chunk back and returns the digest of its stored bytes: on resume, a chunk whose
+  /// digest differs from its record (torn by a kill, a store that was replaced) is recomputed.
+  virtual std::uint64_t stored_digest(std::size_t chunk) = 0;
+};
+
 struct RunOptions {
   int threads = 1;
   /// Where the chunks go besides the journal (the output file); may be null.
   ChunkSink* sink = nullptr;
+  /// The data store of a journal in digests mode (required then; null otherwise).
+  ChunkStore* store = nullptr;
   /// Checked before each chunk: set by a SIGINT handler to stop with a resumable journal.
   const std::atomic<bool>* stop = nullptr;
   /// Testing aid: stop after computing this many chunks in this run (0: never).
@@ -194,11 +236,14 @@ struct RunOutcome {
   bool complete = false;
   std::size_t chunks_computed = 0;  ///< in this run
   std::size_t chunks_reused = 0;    ///< found finished in the journal
+  /// digests mode: journaled chunks that their store did not hold intact, computed again
+  std::size_t chunks_redone = 0;
 };
 
 /// Computes every chunk of the shard that the journal does not hold yet, in order. A writer
 /// thread appends each computed chunk to the journal and hands every chunk to the sink while the
-/// next one is computed.
+/// next one is computed. In digests mode the writer thread stores each chunk (options.store) and
+/// journals its digest; a journaled chunk whose stored digest differs is computed again.
 RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& options);
 
 }  // namespace ringtire::sweeps

@@ -11,11 +11,15 @@
 //   /axes/PARAM             the values of each free axis (lin/log ranges of a hypercube: from, to)
 //   /points/PARAM           [points] the value of every swept parameter at each point (the
 //                           parameter table of a DOE design)
-//   /quantities/NAME        [points, entries] float64, or complex (compound r, i: numpy complex128)
+//   /quantities/NAME        [points, entries] float64, or complex (compound r, i: numpy
+//   complex128);
+//                           float32 / complex64 with [output] precision = "float32"
 //                           attributes unit, quantity, kind, dims, columns (entry labels)
 //   /status/NAME            [points] uint8, attribute legend (sweeps::Status)
 //   /base_parameters/KEY    the base point (scalar, attribute unit); model switches as attributes
-// The file is written under a temporary name and renamed when complete.
+// Datasets are chunked by the run's chunks; [output] compression = "deflate" adds shuffle and
+// deflate. The file is written under another name (OUT.partial.data, or a temporary name when
+// compressed) and renamed when complete.
 //
 // CSV (small sweeps): one row per point, or per point and frequency when a quantity is on the
 // frequency grid; '#' provenance lines above the header.
@@ -39,24 +43,47 @@ struct Provenance {
 /// "2026-12-13T17:40:00Z"
 std::string iso_time_utc(std::int64_t unix_seconds);
 
-/// The HDF5 output written while the run computes: every chunk of the shard in order (write()),
-/// then the provenance and the completion marker (finish()), under a temporary name that
-/// finish() makes durable and renames onto `path`. Destroyed without finish() (a stopped or
-/// failed run), it removes its temporary file: the journal keeps the finished chunks.
+/// The HDF5 output written while the run computes: every chunk of the shard in order, then the
+/// provenance and the completion marker (finish()), which makes the file durable and renames it
+/// onto `path`. Two modes:
+///  - stream (write()): under a temporary name, beside a journal that keeps a copy of every
+///    chunk (a compressed output, whose chunk index changes with every chunk). Destroyed without
+///    finish() (a stopped or failed run), it removes its temporary file.
+///  - store (store(), stored_digest()): the run's data store, at store_path(path), each chunk
+///    written once and made durable; the journal (digests mode) records each chunk's digest.
+///    Its datasets are preallocated, so a chunk changes raw data only and the flushed file stays
+///    readable after a kill. Destroyed without finish() it stays for --resume, which reopens it
+///    (`resume`) and recomputes only the chunks whose digests differ.
 /// runtime_error "writing 'PATH' failed: REASON" for a failed write.
-class Hdf5Writer final : public ChunkSink {
+class Hdf5Writer final : public ChunkSink, public ChunkStore {
  public:
-  Hdf5Writer(const Plan& plan, const std::string& path);
+  enum class Mode { stream, store };
+  Hdf5Writer(const Plan& plan, const std::string& path, Mode mode = Mode::stream,
+             bool resume = false);
   ~Hdf5Writer() override;
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
   void write(const ChunkData& data) override;
+  std::uint64_t store(const ChunkData& data) override;
+  std::uint64_t stored_digest(std::size_t chunk) override;
+  void sync() override;
   void finish(const Provenance& provenance);
+  /// Store mode with `resume`: whether an existing store was reopened (false: made afresh).
+  bool reopened() const;
+  /// The data store of the output `path` while its run is unfinished: "PATH.partial.data".
+  static std::string store_path(const std::string& path);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  /// Leaves the file without closing it through HDF5 (after a failure).
+  void abandon();
 };
+
+/// Whether an Hdf5Writer abandoned its file after a failed write (a full disk): libhdf5's teardown
+/// at exit can crash on such a file, so a program should then end with std::_Exit (after
+/// flushing its streams), as the ringtire command does.
+bool hdf5_files_abandoned();
 
 /// Writes the HDF5 file of a finished journal (every chunk of the shard present).
 void write_hdf5(const Plan& plan, const Journal& journal, const std::string& path,
@@ -79,6 +106,8 @@ struct DatasetValues {
   std::vector<unsigned long long> dims;
   std::vector<double> values;  ///< complex datasets as re, im pairs
   bool is_complex = false;
+  std::size_t stored_bytes = 0;      ///< bytes per stored element (complex128: 16, float32: 4)
+  std::vector<std::string> filters;  ///< the dataset's filters in order, e.g. shuffle, deflate
 };
 DatasetValues read_dataset(const std::string& path, const std::string& name);
 std::vector<std::uint8_t> read_status(const std::string& path, const std::string& name);

@@ -82,6 +82,17 @@ struct ModelSpec {
   double ring_damping_s = 0.0;
 };
 
+/// [output]: how an HDF5 output stores the quantities (CSV output ignores it).
+struct OutputSpec {
+  /// "none", or "deflate": each dataset chunk byte-shuffled then deflated (gzip), which h5py and
+  /// every HDF5 reader decode without plugins
+  std::string compression = "none";
+  int compression_level = 4;  ///< deflate level 1 (fastest) .. 9 (smallest)
+  /// "float64", or "float32": the quantities' values rounded to single precision (7 digits,
+  /// half the bytes); the points, axes and statuses stay exact
+  std::string precision = "float64";
+};
+
 struct SweepSpec {
   std::string source_name;     ///< the file path, for messages
   std::string text;            ///< the spec text as read (provenance)
@@ -98,6 +109,7 @@ struct SweepSpec {
   std::vector<double> frequencies_rad_s;  ///< the frequency grid (may be empty) [rad/s]
   std::string frequency_unit = "rad/s";   ///< the unit the grid was given in
   std::vector<QuantitySpec> quantities;
+  OutputSpec output;
   /// Largest design accepted (a run setting, not part of the spec text or its fingerprint):
   /// a larger design is refused before any memory or work is spent on it [points].
   std::size_t max_points = kDefaultMaxDesignPoints;
