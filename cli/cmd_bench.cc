@@ -6,8 +6,12 @@
 //   - bench/numpy_frf.py, the same 15 functions in vectorised NumPy, to its .npz file: at equal N
 //     (100, no tail) and at equal accuracy (N = 2000 without a tail reaches the 1e-6 that N = 100
 //     with the tail reaches, docs/transfer-functions.md);
+//   - what the disk takes to write and sync the same number of bytes, and the sweep with
+//     [output] precision = "float32" (half the bytes);
 //   - the batched kernel alone on each instruction-set path this processor runs, in GFLOP/s
 //     against that path's peak;
+//   - the direct solver's factorization and solve per frequency, KLU (its default) against
+//     UMFPACK, at M = 360, 1440 and 5760 grid points;
 //   - the peak memory of the engine for 1x, 4x and 16x the points.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -30,6 +34,9 @@
 #include "cli/common.h"
 #include "solver/frf_kernel.h"
 #include "sweeps/files.h"
+#include <fcntl.h>
+#include <ringtire/detail/sparse_lu.h>
+#include <ringtire/direct.h>
 #include <ringtire/frf_functions.h>
 #include <ringtire/sweep/engine.h>
 #include <ringtire/sweep/spec.h>
@@ -200,6 +207,66 @@ long engine_peak_kb(const std::string& spec_text, int threads) {
   return ru.ru_maxrss;
 }
 
+/// Seconds to write `bytes` to a new file at `path` and make it durable, the way the sweep's
+/// writer does (2 MB blocks, the disk's writeback started after each, fdatasync at the end);
+/// the file is removed.
+double disk_write_seconds(const std::string& path, double bytes) {
+  std::vector<char> block(2u << 20, 1);
+  const auto t0 = Clock::now();
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("bench: cannot create '" + path + "'");
+  for (double left = bytes; left > 0; left -= static_cast<double>(block.size())) {
+    const auto n = static_cast<std::size_t>(std::min(left, static_cast<double>(block.size())));
+    if (::write(fd, block.data(), n) != static_cast<ssize_t>(n)) {
+      ::close(fd);
+      throw std::runtime_error("bench: cannot write '" + path + "'");
+    }
+    (void)::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+  }
+  const bool synced = ::fdatasync(fd) == 0;
+  ::close(fd);
+  const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::filesystem::remove(path);
+  if (!synced) throw std::runtime_error("bench: cannot sync '" + path + "'");
+  return t;
+}
+
+/// The direct solver's numeric factorization and solve per frequency [s] with `backend`, as the
+/// solver runs them (one analysis, then factorize + solve at each of `count` frequencies; best
+/// of three passes): free system of bohm at Omega = 100 rad/s on M grid points.
+double lu_seconds_per_frequency(int M, LuBackend backend, int count) {
+  DirectOptions opt;
+  opt.grid = M;
+  opt.Omega_rad_s = 100.0;
+  const DirectModel model(preset("bohm"), opt);
+  const int n = model.dofs().size();
+  const std::vector<int> cp(model.col_ptr.begin(), model.col_ptr.end());
+  const std::vector<int> ri(model.row_idx.begin(), model.row_idx.end());
+  std::vector<double> re(ri.size()), im(ri.size());
+  std::vector<double> b_re(static_cast<std::size_t>(n), 0.0), b_im(b_re), x_re(b_re), x_im(b_re);
+  b_re[static_cast<std::size_t>(model.dofs().w(0))] = 1.0;  // a unit radial force at node 0
+  double best = 1e30;
+  for (int rep = 0; rep < 3; ++rep) {
+    SparseLu lu(n, cp, ri, backend);
+    const auto t0 = Clock::now();
+    for (int i = 0; i < count; ++i) {
+      const double w = 50.0 + 900.0 * i / std::max(1, count - 1) + 0.123;
+      for (std::size_t k = 0; k < ri.size(); ++k) {
+        const std::complex<double> v = model.a0[k] + w * model.a1[k] + w * w * model.a2[k];
+        re[k] = v.real();
+        im[k] = v.imag();
+      }
+      if (lu.factorize(re, im, 1e-14) != FactorStatus::ok) {
+        throw std::runtime_error("bench: the direct model is singular at " + std::to_string(w) +
+                                 " rad/s");
+      }
+      lu.solve(b_re.data(), b_im.data(), x_re.data(), x_im.data());
+    }
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count() / count);
+  }
+  return best;
+}
+
 int run_bench(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   // clang-format off
@@ -256,6 +323,7 @@ int run_bench(const std::vector<std::string>& args) {
     std::error_code ec;
     std::filesystem::remove(out, ec);
     std::filesystem::remove(out + ".partial", ec);
+    std::filesystem::remove(out + ".partial.data", ec);
   };
   const std::vector<std::string> sweep_cmd = {self_exe(), "sweep", spec_path,
                                               "--output", out,     "-q"};
@@ -277,6 +345,25 @@ int run_bench(const std::vector<std::string>& args) {
       threads, 100.0 * one.wall / (threads * all.wall), 100.0 * one.cpu / all.cpu, threads);
   std::printf("  output %.1f MB; peak memory %.1f MB (1 thread), %.1f MB (%d threads)\n",
               bytes / 1e6, one.peak_kb / 1024.0, all.peak_kb / 1024.0, threads);
+  // What bounds the run: the disk's time for the same bytes, and the run with half of them.
+  const double disk = disk_write_seconds(dir + "/disk.bin", bytes);
+  std::printf(
+      "  the disk writes and syncs %.1f MB in %.3f s (%.2f GB/s): %.0f %% of the run's wall "
+      "time on %d threads\n",
+      bytes / 1e6, disk, bytes / disk / 1e9, 100.0 * disk / all.wall, threads);
+  const std::string spec32_path = dir + "/spec-float32.toml";
+  files::write_file_atomically(
+      spec32_path, sweep_spec(speeds, freqs) + "[output]\nprecision = \"float32\"\n", "bench spec");
+  std::vector<std::string> sweep32_cmd = sweep_cmd;
+  sweep32_cmd[2] = spec32_path;
+  const ChildRun f32 =
+      median_run(sweep32_cmd, {"OMP_NUM_THREADS=" + std::to_string(threads)}, reps, clean);
+  if (f32.status != 0) throw std::runtime_error("bench: `ringtire sweep` (float32) failed");
+  const double bytes32 = static_cast<double>(std::filesystem::file_size(out));
+  std::printf(
+      "  ringtire sweep, float32 output, %d threads %6.3f s wall %8.3f s CPU  %10.4g points/s "
+      "(%.1f MB)\n",
+      threads, f32.wall, f32.cpu, points / f32.wall, bytes32 / 1e6);
 
   const std::string script = vm["numpy-script"].as<std::string>();
   const std::string python = vm["python"].as<std::string>();
@@ -354,6 +441,17 @@ int run_bench(const std::vector<std::string>& args) {
   std::printf("\n  engine peak memory (RSS) after %lld, %lld, %lld speeds: %.1f, %.1f, %.1f MB\n",
               std::max(2LL, speeds / 16), std::max(2LL, speeds / 4), speeds, rss1 / 1024.0,
               rss4 / 1024.0, rss16 / 1024.0);
+
+  // ---- the direct solver: KLU against UMFPACK ---------------------------------------------------
+  std::printf(
+      "\n  direct solver (bohm, free system, Omega = 100 rad/s), factorization + solve per "
+      "frequency, 50..950 rad/s:\n");
+  for (const auto& [M, count] : {std::pair{360, 40}, std::pair{1440, 20}, std::pair{5760, 6}}) {
+    const double klu = lu_seconds_per_frequency(M, LuBackend::klu, count);
+    const double umf = lu_seconds_per_frequency(M, LuBackend::umfpack, count);
+    std::printf("    M = %4d: KLU %8.3f ms, UMFPACK %8.3f ms: KLU x%.1f faster (%d frequencies)\n",
+                M, 1e3 * klu, 1e3 * umf, umf / klu, count);
+  }
   double load[1] = {0.0};
   if (getloadavg(load, 1) == 1 && load[0] > threads) {
     std::printf(
