@@ -1,6 +1,7 @@
 #include <ringtire/transfer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -373,7 +374,17 @@ void FrfModel::build_extensible() {
   // + j G + j D, A2 = -M.
   const int n_end = std::max(kTailOrders, 2 * N);
   const double psi = options_.phi_rad - options_.phi0_rad;
+  // At speed the orders +n and -n together fall only as 1/n^2 (the tangential compliance,
+  // R^2/(EA n^2), no longer cancels between them), so the explicit sum leaves a remainder of
+  // order 1/n_end: sampled at three orders to fit below.
+  const int fit_orders[3] = {n_end / 4, n_end / 2, n_end};
+  std::array<std::array<Eigen::Matrix2cd, 3>, 3> fit{};  // [order][power of omega]
   for (int an = N + 1; an <= n_end; ++an) {
+    for (int k = 0; k < 3; ++k) {
+      if (an == fit_orders[k]) {
+        for (auto& m : fit[static_cast<std::size_t>(k)]) m.setZero();
+      }
+    }
     for (int n : {an, -an}) {
       const detail::FrfCoefficients::ExtOrder o = make_order(n);
       const double wn = n * O;
@@ -389,7 +400,44 @@ void FrfModel::build_extensible() {
       d_.ext_tail_[0] += e * B0;
       d_.ext_tail_[1] += e * B1;
       d_.ext_tail_[2] += e * B2;
+      for (int k = 0; k < 3; ++k) {
+        if (an == fit_orders[k]) {
+          auto& f = fit[static_cast<std::size_t>(k)];
+          f[0] += B0 / (2.0 * piR);
+          f[1] += B1 / (2.0 * piR);
+          f[2] += B2 / (2.0 * piR);
+        }
+      }
     }
+  }
+  // The remainder of the orders |n| > n_end: each entry of the pair sum P(n) = (B(n) + B(-n)) /
+  // (2 pi R) is fitted as x^2 (a2 + a3 x + a4 x^2), x = 1/n, through the three sampled orders,
+  // and summed with the Euler-Maclaurin tails z_k = sum_{n > M} n^-k. With a phase (psi != 0
+  // mod 2 pi) the weights cos(n psi) make the remainder O(P(n_end)) ~ 1/n_end^2 instead: left.
+  if (std::abs(std::sin(0.5 * psi)) > 1e-12) return;
+  const double M = n_end;
+  auto zeta_tail = [M](int k) {  // sum_{n > M} n^-k, Euler-Maclaurin
+    return std::pow(M, 1 - k) / (k - 1) - 0.5 * std::pow(M, -k) + k / 12.0 * std::pow(M, -k - 1);
+  };
+  const double z2 = zeta_tail(2), z3 = zeta_tail(3), z4 = zeta_tail(4);
+  double x[3];
+  for (int k = 0; k < 3; ++k) x[k] = 1.0 / fit_orders[k];
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Matrix2cd rem;
+    for (int e = 0; e < 4; ++e) {
+      cdouble y[3];
+      for (int k = 0; k < 3; ++k) {
+        y[k] = fit[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)](e / 2, e % 2) /
+               (x[k] * x[k]);
+      }
+      // y(x) = a2 + a3 x + a4 x^2 through the three points (Newton's divided differences)
+      const cdouble d01 = (y[1] - y[0]) / (x[1] - x[0]), d12 = (y[2] - y[1]) / (x[2] - x[1]);
+      const cdouble a4 = (d12 - d01) / (x[2] - x[0]);
+      const cdouble a3 = d01 - a4 * (x[0] + x[1]);
+      const cdouble a2 = y[0] - a3 * x[0] - a4 * x[0] * x[0];
+      rem(e / 2, e % 2) = a2 * z2 + a3 * z3 + a4 * z4;
+    }
+    d_.ext_tail_[static_cast<std::size_t>(j)] += std::cos(psi) * rem;
   }
 }
 

@@ -403,6 +403,56 @@ TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGr
   }
 }
 
+// At speed the extensible ring's orders +n and -n together fall only as 1/n^2, so its plain
+// series converges as 1/N and a 20000-mode sum is off by ~1e-4 of Hb2. The independent reference
+// is that series extrapolated to N = infinity (Richardson for a 1/N error: 2 S(2M) - S(M)),
+// checked by extrapolating from two pairs. Measured: the two extrapolations agree to 1.2e-8; N =
+// 100 with the tail is within 9e-9 of them (1.4e-4 when the tail stopped at its last explicit
+// order).
+constexpr double kTolExtrapolated = 1e-7;
+
+TEST(Truncation, ExtensibleTailAtSpeedMatchesTheSeriesExtrapolatedToInfiniteN) {
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.ring = RingType::extensible;
+  o.Omega_rad_s = 150.0;
+  const auto fns = resolve_functions({"H11", "H22", "Hb1", "Hb2", "Hg2"}, o);
+  std::vector<double> grid;  // 1..500 Hz, with the sensitive neighbourhood of 415 Hz
+  for (int i = 0; i < 24; ++i) grid.push_back(2.0 * kPi * (1.0 + 499.0 * i / 23.0));
+  for (int i = 0; i < 8; ++i) grid.push_back(2.0 * kPi * (413.0 + 0.5 * i));
+  auto series = [&](int N, bool tail) {
+    FrfOptions q = o;
+    q.modes = N;
+    q.tail = tail;
+    const FrfModel model(p, q);
+    FrfWorkspace ws(model);
+    std::vector<cdouble> out(grid.size() * fns.size());
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      evaluate_named(model, ws, grid[k], fns, Quantity::receptance,
+                     std::span<cdouble>(out.data() + k * fns.size(), fns.size()));
+    }
+    return out;
+  };
+  const auto s10 = series(10000, false), s20 = series(20000, false), s40 = series(40000, false);
+  const auto tail = series(100, true);
+  std::vector<double> peak(fns.size()), consistency(fns.size()), err(fns.size()), plain(fns.size());
+  for (std::size_t i = 0; i < s40.size(); ++i) {
+    const std::size_t j = i % fns.size();
+    const cdouble r1 = 2.0 * s20[i] - s10[i], r2 = 2.0 * s40[i] - s20[i];
+    peak[j] = std::max(peak[j], std::abs(r2));
+    consistency[j] = std::max(consistency[j], std::abs(r2 - r1));
+    err[j] = std::max(err[j], std::abs(tail[i] - r2));
+    plain[j] = std::max(plain[j], std::abs(s20[i] - r2));
+  }
+  for (std::size_t j = 0; j < fns.size(); ++j) {
+    ASSERT_GT(peak[j], 0.0) << fns[j]->name;
+    EXPECT_LT(consistency[j], kTolExtrapolated * peak[j]) << fns[j]->name << ": not 1/N";
+    EXPECT_LT(err[j], kTolExtrapolated * peak[j]) << fns[j]->name;
+  }
+  // the reason for the extrapolation: the plain 20000-mode sum of Hb2 is far off
+  EXPECT_GT(plain[3], 1e-5 * peak[3]);
+}
+
 TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
   const TireParams p = preset("bohm");
   FrfOptions o;
