@@ -198,8 +198,10 @@ int run_sweep(const std::vector<std::string>& args) {
     throw InputError("--output '" + out_path + "': the sweep has " + std::to_string(csv_rows(plan)) +
                      " CSV rows (more than " + std::to_string(kMaxCsvRows) + "); use .h5");
   }
-  const double out_bytes = static_cast<double>(points) *
-                           (8.0 * plan.doubles_per_point() + plan.quantities().size() * 1.0);
+  const double value_bytes =
+      kind == OutKind::hdf5 && spec.output.precision == "float32" ? 4.0 : 8.0;
+  const double out_bytes = static_cast<double>(points) * (value_bytes * plan.doubles_per_point() +
+                                                          plan.quantities().size() * 1.0);
 
   if (vm.count("dry-run")) {
     const double spp = measure_seconds_per_point(plan);
@@ -245,6 +247,17 @@ int run_sweep(const std::vector<std::string>& args) {
                        journal_path + "')");
     }
     journal.emplace(Journal::open_for_resume(journal_path, plan, journal_mode));
+    if (store && journal->chunks_done() == plan.chunk_end() - plan.chunk_begin() &&
+        !std::filesystem::exists(Hdf5Writer::store_path(out_path)) &&
+        std::filesystem::exists(out_path)) {
+      // Killed after the finished file was renamed into place, before its checkpoint was removed.
+      std::filesystem::remove(journal_path);
+      if (!quiet) {
+        std::cerr << "ringtire sweep: '" << out_path << "' is complete; removed its checkpoint '"
+                  << journal_path << "', left by a run stopped right after it finished\n";
+      }
+      return 0;
+    }
   } else {
     if (std::filesystem::exists(journal_path)) {
       if (const long pid = Journal::lock_holder(journal_path)) {
@@ -271,6 +284,10 @@ int run_sweep(const std::vector<std::string>& args) {
   options.stop = &g_stop;
   options.stop_after_chunks = stop_after_chunks;
   options.progress = [&](const Progress& p) { printer(p); };
+  // Where the finished chunks are, for the messages of a failed run.
+  const std::string kept =
+      store ? "'" + Hdf5Writer::store_path(out_path) + "' (checkpoint '" + journal_path + "')"
+            : "the checkpoint '" + journal_path + "'";
   // The HDF5 file is written while the chunks are computed; CSV from the finished checkpoint.
   std::optional<Hdf5Writer> hdf5;
   const auto t0 = std::chrono::steady_clock::now();
@@ -290,8 +307,8 @@ int run_sweep(const std::vector<std::string>& args) {
     throw;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + "; the chunks finished so far are kept in " +
-                             "the checkpoint '" + journal_path + "': fix the cause and run the " +
-                             "same command with --resume to continue");
+                             kept + ": fix the cause and run the same command with --resume to " +
+                             "continue");
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (outcome.chunks_redone > 0) {
@@ -320,9 +337,9 @@ int run_sweep(const std::vector<std::string>& args) {
       write_csv(plan, *journal, out_path, prov);
     }
   } catch (const std::exception& e) {
-    throw std::runtime_error(std::string(e.what()) + "; every computed chunk is kept in the "
-                             "checkpoint '" + journal_path + "': fix the cause and run the same "
-                             "command with --resume to write the output without recomputing");
+    throw std::runtime_error(std::string(e.what()) + "; every computed chunk is kept in " + kept +
+                             ": fix the cause and run the same command with --resume to write " +
+                             "the output without recomputing");
   }
   std::filesystem::remove(journal_path);
   if (!quiet) {

@@ -377,14 +377,16 @@ void FrfModel::build_extensible() {
   // At speed the orders +n and -n together fall only as 1/n^2 (the tangential compliance,
   // R^2/(EA n^2), no longer cancels between them), so the explicit sum leaves a remainder of
   // order 1/n_end: sampled at three orders to fit below.
-  const int fit_orders[3] = {n_end / 4, n_end / 2, n_end};
-  std::array<std::array<Eigen::Matrix2cd, 3>, 3> fit{};  // [order][power of omega]
+  // Three distinct orders in (N, n_end], about n_end/4, n_end/2 and n_end.
+  int fit_orders[3];
+  fit_orders[0] = n_end / 4 > N ? n_end / 4 : N + 1;
+  fit_orders[1] = n_end / 2 > fit_orders[0] ? n_end / 2 : (fit_orders[0] + n_end) / 2;
+  fit_orders[2] = n_end;
+  std::array<std::array<Eigen::Matrix2cd, 3>, 3> fit;  // [order][power of omega]
+  for (auto& per_order : fit) {
+    for (auto& m : per_order) m.setZero();
+  }
   for (int an = N + 1; an <= n_end; ++an) {
-    for (int k = 0; k < 3; ++k) {
-      if (an == fit_orders[k]) {
-        for (auto& m : fit[static_cast<std::size_t>(k)]) m.setZero();
-      }
-    }
     for (int n : {an, -an}) {
       const detail::FrfCoefficients::ExtOrder o = make_order(n);
       const double wn = n * O;

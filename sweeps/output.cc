@@ -29,12 +29,14 @@ const H5::StrType& string_type() {
   return t;
 }
 
-H5::CompType complex_type() {
-  H5::CompType t(2 * sizeof(double));
-  t.insertMember("r", 0, H5::PredType::NATIVE_DOUBLE);
-  t.insertMember("i", sizeof(double), H5::PredType::NATIVE_DOUBLE);
+/// A complex number as the compound {r, i} of two `part`s (numpy's complex128 / complex64).
+H5::CompType complex_of(const H5::PredType& part, std::size_t bytes) {
+  H5::CompType t(2 * bytes);
+  t.insertMember("r", 0, part);
+  t.insertMember("i", bytes, part);
   return t;
 }
+H5::CompType complex_type() { return complex_of(H5::PredType::NATIVE_DOUBLE, sizeof(double)); }
 
 void attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
   H5::Attribute a = obj.createAttribute(name, string_type(), H5::DataSpace(H5S_SCALAR));
@@ -240,12 +242,7 @@ Storage storage_of(const SweepSpec& spec, bool preallocated) {
   return st;
 }
 
-H5::CompType complex_type_f32() {
-  H5::CompType t(2 * sizeof(float));
-  t.insertMember("r", 0, H5::PredType::NATIVE_FLOAT);
-  t.insertMember("i", sizeof(float), H5::PredType::NATIVE_FLOAT);
-  return t;
-}
+H5::CompType complex_type_f32() { return complex_of(H5::PredType::NATIVE_FLOAT, sizeof(float)); }
 
 /// A chunked dataset of `rows` rows, each a point (with `cols` entries when `matrix`).
 H5::DataSet stored_dataset(H5::Group& g, const std::string& name, const H5::DataType& type,
@@ -602,7 +599,7 @@ std::atomic<bool> g_abandoned{false};
 bool hdf5_files_abandoned() { return g_abandoned.load(); }
 
 void Hdf5Writer::abandon() {
-  g_abandoned = true;
+  if (impl_->failed) g_abandoned = true;
   // After a failed write (a full disk) libhdf5 1.10 cannot close the file, and after a failed
   // flush its teardown at exit crashes on it; so its handles stay open, their writes discarded,
   // and the program ends without the teardown (hdf5_files_abandoned()). A stream's temporary file
@@ -674,12 +671,12 @@ std::uint64_t Hdf5Writer::stored_digest(std::size_t chunk) {
 
 void Hdf5Writer::finish(const Provenance& prov) {
   try {
-    // A store reopened after a kill during an earlier finish() may carry its attributes already.
-    while (impl_->file->getNumAttrs() > 0) {
-      if (H5Adelete_by_idx(impl_->file->getId(), ".", H5_INDEX_NAME, H5_ITER_INC, 0, H5P_DEFAULT) <
-          0) {
-        throw H5::AttributeIException("H5Adelete_by_idx", "cannot replace the root attributes");
-      }
+    // A store reopened after a kill during an earlier finish() may carry these already.
+    for (const char* name :
+         {"format", "format_version", "spec", "spec_file", "design", "n_points", "ringtire_version",
+          "ringtire_commit", "command_line", "start_time", "end_time", "fingerprint", "shard_index",
+          "shard_count", "point_begin", "point_end", "complete"}) {
+      if (impl_->file->attrExists(name)) impl_->file->removeAttr(name);
     }
     write_root_attributes(*impl_->file, impl_->plan, prov);
     // The completion marker, written last.

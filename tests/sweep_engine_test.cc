@@ -204,6 +204,33 @@ TEST_F(SweepEngine, AnHdf5OutputIsWrittenOnceAndItsCheckpointHoldsOnlyDigests) {
   EXPECT_THAT(r.err, HasSubstr("3 chunks computed, 3 from the checkpoint"));
   EXPECT_FALSE(fs::exists(out + ".partial.data"));
   expect_same_datasets(path("ref.h5"), out, kMixedDatasets);
+  // the factorial layout, written when the store was created, survives the final attributes
+  for (const std::string& f : {path("ref.h5"), out}) {
+    EXPECT_EQ(read_string_list_attribute(f, "/", "factorial_axes"),
+              (std::vector<std::string>{"kw", "Omega"}));
+    EXPECT_EQ(read_string_list_attribute(f, "/", "factorial_shape"),
+              (std::vector<std::string>{"4", "3"}));
+  }
+}
+
+TEST_F(SweepEngine, ResumeAfterAKillBetweenTheRenameAndTheCheckpointsRemovalKeepsTheOutput) {
+  const std::string s = spec(kMixedSpec);
+  const std::string out = path("o.h5");
+  // Killed right before the rename: every chunk recorded, the store complete.
+  const auto killed = test::run_cli_shell("export RINGTIRE_FAULT=kill-before-rename;",
+                                          "sweep " + s + " -o " + out + " -q");
+  ASSERT_EQ(killed.signal, SIGKILL);
+  ASSERT_FALSE(fs::exists(out));
+  const std::string journal = slurp(out + ".partial");
+  ASSERT_EQ(test::run_cli("sweep " + s + " -o " + out + " -q --resume").exit_code, 0);
+  const std::string finished = slurp(out);
+  // the state of a run killed after renaming its file into place, before removing the checkpoint
+  write_file(out + ".partial", journal);
+  const auto r = test::run_cli("sweep " + s + " -o " + out + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("is complete; removed its checkpoint"));
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+  EXPECT_EQ(slurp(out), finished);  // not recomputed, not rewritten
 }
 
 TEST_F(SweepEngine, ResumeRecomputesAChunkThatTheDataStoreNoLongerHoldsIntact) {

@@ -453,6 +453,33 @@ TEST(Truncation, ExtensibleTailAtSpeedMatchesTheSeriesExtrapolatedToInfiniteN) {
   EXPECT_GT(plain[3], 1e-5 * peak[3]);
 }
 
+TEST(Truncation, ExtensibleTailIsContinuousInNAcrossItsSampledOrders) {
+  // The remainder is fitted through orders near n_end/4, n_end/2 and n_end (n_end = max(16384,
+  // 2N)); for N past n_end/4 and n_end/2 the samples move. The result must not jump with N.
+  const TireParams p = preset("bohm");
+  FrfOptions o;
+  o.ring = RingType::extensible;
+  o.Omega_rad_s = 150.0;
+  const auto fns = resolve_functions({"H11", "Hb2"}, o);
+  auto at = [&](int N) {
+    FrfOptions q = o;
+    q.modes = N;
+    const FrfModel model(p, q);
+    FrfWorkspace ws(model);
+    std::vector<cdouble> out(fns.size());
+    evaluate_named(model, ws, 2.0 * kPi * 300.0, fns, Quantity::receptance, out);
+    return out;
+  };
+  const auto ref = at(100);
+  for (int N : {4000, 4095, 4096, 6000, 8191, 8192, 10000}) {
+    const auto v = at(N);
+    for (std::size_t j = 0; j < fns.size(); ++j) {
+      EXPECT_LT(std::abs(v[j] - ref[j]), kTolExtrapolated * std::abs(ref[j]))
+          << fns[j]->name << " N " << N;
+    }
+  }
+}
+
 TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
   const TireParams p = preset("bohm");
   FrfOptions o;
