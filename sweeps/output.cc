@@ -587,6 +587,9 @@ Hdf5Writer::Hdf5Writer(const Plan& plan, const std::string& path, Mode mode, boo
     impl_->failed = true;
     const int err = errno;
     abandon();  // the destructor does not run for a constructor that throws
+    // The file being made holds no finished chunk: it is removed (the TempGuard), so that a resume
+    // makes it afresh instead of opening a half-written file.
+    impl_->guard.committed = false;
     errno = err;
     hdf5_fail(path, e);
   }
@@ -599,7 +602,7 @@ std::atomic<bool> g_abandoned{false};
 bool hdf5_files_abandoned() { return g_abandoned.load(); }
 
 void Hdf5Writer::abandon() {
-  if (impl_->failed) g_abandoned = true;
+  g_abandoned = true;
   // After a failed write (a full disk) libhdf5 1.10 cannot close the file, and after a failed
   // flush its teardown at exit crashes on it; so its handles stay open, their writes discarded,
   // and the program ends without the teardown (hdf5_files_abandoned()). A stream's temporary file
@@ -612,8 +615,9 @@ void Hdf5Writer::abandon() {
 
 Hdf5Writer::~Hdf5Writer() {
   if (!impl_ || impl_->finished || !impl_->file) return;
-  if (impl_->mode == Mode::store && !impl_->failed) {
-    // A stopped run: the store is closed as it was last flushed, for --resume.
+  if (!impl_->failed) {
+    // A stopped run: the file is closed; a store stays as it was last flushed, for --resume, a
+    // stream's temporary file is removed (the TempGuard).
     try {
       impl_->sets.reset();
       impl_->file->close();
@@ -622,7 +626,7 @@ Hdf5Writer::~Hdf5Writer() {
       impl_->failed = true;
     }
   }
-  // A failed run (or a stopped stream): the file is abandoned without closing it through HDF5.
+  // A failed run: the file is abandoned without closing it through HDF5.
   abandon();
 }
 
