@@ -64,9 +64,10 @@ kernel::InextensibleInput kernel_input(const FrfModel& model) {
   in.cos1 = d.cos1_;
   in.sin1 = d.sin1_;
   in.tail = opt.tail;
-  const std::array<cdouble, 3>* sums[3] = {&d.tail_.s11, &d.tail_.s12, &d.tail_.s22};
+  static_assert(kernel::kTailPowers == kTailPowers);
+  const std::array<cdouble, kTailPowers>* sums[3] = {&d.tail_.s11, &d.tail_.s12, &d.tail_.s22};
   for (int q = 0; q < 3; ++q) {
-    for (int o = 0; o < 3; ++o) {
+    for (int o = 0; o < kTailPowers; ++o) {
       in.tail_s[q][o][0] = (*sums[q])[static_cast<std::size_t>(o)].real();
       in.tail_s[q][o][1] = (*sums[q])[static_cast<std::size_t>(o)].imag();
     }

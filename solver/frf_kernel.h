@@ -9,6 +9,9 @@
 
 namespace ringtire::kernel {
 
+/// Terms of the tail's expansion in s (ringtire::kTailPowers, checked in frf_block.cc).
+inline constexpr int kTailPowers = 7;
+
 /// The frequency-independent coefficients of one model, as FrfModel precomputes them.
 struct InextensibleInput {
   // orders n = 2..N (index i = n - 2): n, n^2, m'_n, g'_n, k'_n, c'_n, cos(n psi), sin(n psi)
@@ -29,7 +32,7 @@ struct InextensibleInput {
   double cos1 = 1.0, sin1 = 0.0;  ///< cos(psi), sin(psi)
   bool tail = false;
   /// Tail sums of S11, S12, S22: [sum][power of s][re, im]
-  double tail_s[3][3][2] = {};
+  double tail_s[3][kTailPowers][2] = {};
   double piR = 1.0;
   double sp = 0.0, cp = 0.0, sp0 = 0.0, cp0 = 0.0;  ///< sin, cos of phi and phi0
 };

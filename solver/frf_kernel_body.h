@@ -43,7 +43,12 @@ inline C determinant(const double* p, double w) {
 }
 
 /// The residual of the orders n > N: c0 + s (c1 + s c2), s = j omega.
-inline C tail(C c0, C c1, C c2, double w) { return add(c0, jw(w, add(c1, jw(w, c2)))); }
+/// The tail polynomial sum_j c_j (j w)^j (Horner).
+inline C tail(const double (*c)[2], double w) {
+  C v{c[kTailPowers - 1][0], c[kTailPowers - 1][1]};
+  for (int j = kTailPowers - 2; j >= 0; --j) v = add(C{c[j][0], c[j][1]}, jw(w, v));
+  return v;
+}
 
 /// Eq. (6.8), n >= 2, at s = j w: t11 = d/(d^2 + (g s)^2), t12 = -g s/(d^2 + (g s)^2) with
 /// d = k - m w^2 + j c w (real and imaginary parts; w2 = w^2).
@@ -183,11 +188,10 @@ void RINGTIRE_KERNEL_NAME(const InextensibleInput& in, const double* w_in, std::
   if (in.tail) {
     for (int q = 0; q < 3; ++q) {
       const double(*c)[2] = in.tail_s[q];
-      const C c0{c[0][0], c[0][1]}, c1{c[1][0], c[1][1]}, c2{c[2][0], c[2][1]};
       double* re = acc + (2 * q) * kBlock;
       double* im = re + kBlock;
       for (std::size_t k = 0; k < kBlock; ++k) {
-        const C v = add(C{re[k], im[k]}, tail(c0, c1, c2, w[k]));
+        const C v = add(C{re[k], im[k]}, tail(c, w[k]));
         re[k] = v.r;
         im[k] = v.i;
       }

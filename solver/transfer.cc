@@ -16,6 +16,13 @@ constexpr cdouble kJ{0.0, 1.0};
 
 bool finite(cdouble z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 
+/// sum_j c_j s^j (Horner).
+cdouble horner(const std::array<cdouble, kTailPowers>& c, cdouble s) {
+  cdouble v = c[kTailPowers - 1];
+  for (int j = kTailPowers - 2; j >= 0; --j) v = c[static_cast<std::size_t>(j)] + s * v;
+  return v;
+}
+
 // 2 lambda sqrt(m k), with k clipped at 0 (a negative k'_n would mean an unstable order).
 double modal_damper(double lambda, double m, double k) {
   return 2.0 * lambda * std::sqrt(m * std::max(k, 0.0));
@@ -243,6 +250,49 @@ void FrfModel::build_inextensible() {
   d_.tail_.s11 = {a0, a1, a2};
   d_.tail_.s12 = {f0, f1, f2};
   d_.tail_.s22 = {e0, e1, e2};
+  // The terms in s^3 .. s^6 of the same expansion, from t11 = d / q, t12 = -g s / q with q = d^2
+  // + g^2 s^2 as power series in s (1/q by recursive division). They fall as n^(-4-2j) in S22
+  // (each power of s brings c/k ~ 1/n^2), so orders up to 16 N + 64 carry them to 1e-12 of
+  // their sum; with them the first neglected term is (omega / omega_(N+1))^7 instead of ^3.
+  const int n_high = std::min(n_end, 16 * N + 64);
+  constexpr int kHigh = kTailPowers - 3;
+  cdouble h11[kHigh] = {}, h12[kHigh] = {}, h22[kHigh] = {};
+  for (int n0 = N + 1; n0 <= n_high; n0 += kOrders) {
+    const int count = std::min(kOrders, n_high + 1 - n0);
+    inextensible_modal_orders(p, options_.pressure, n0, n0 + count, options_.Omega_rad_s, mt, gt,
+                              kt);
+    for (int i = 0; i < count; ++i) {
+      const double n = static_cast<double>(n0 + i);
+      const double m = mt[i], g = gt[i], k = kt[i];
+      const double c = modal_damper(lam, m, k);  // Eq. (4.9)
+      const double q[5] = {k * k, 2.0 * k * c, c * c + 2.0 * k * m + g * g, 2.0 * c * m, m * m};
+      const double dd[3] = {k, c, m};
+      double inv[kTailPowers];
+      inv[0] = 1.0 / q[0];
+      for (int j = 1; j < kTailPowers; ++j) {
+        double acc = 0.0;
+        for (int l = 1; l <= std::min(j, 4); ++l) acc += q[l] * inv[j - l];
+        inv[j] = -acc * inv[0];
+      }
+      const double co_n = psi == 0.0 ? 1.0 : std::cos(n * psi);
+      const double si_n = psi == 0.0 ? 0.0 : std::sin(n * psi);
+      for (int j = 3; j < kTailPowers; ++j) {
+        double t11 = 0.0;
+        for (int l = 0; l <= 2; ++l) t11 += dd[l] * inv[j - l];
+        const double t12 = -g * inv[j - 1];
+        // Eq. (6.11a,b,g), as above
+        const double w11 = t11 * co_n - t12 * si_n;
+        h11[j - 3] += w11;
+        h12[j - 3] += n * (t11 * si_n + t12 * co_n);
+        h22[j - 3] += n * n * w11;
+      }
+    }
+  }
+  for (int j = 3; j < kTailPowers; ++j) {
+    d_.tail_.s11[static_cast<std::size_t>(j)] = h11[j - 3];
+    d_.tail_.s12[static_cast<std::size_t>(j)] = h12[j - 3];
+    d_.tail_.s22[static_cast<std::size_t>(j)] = h22[j - 3];
+  }
 }
 
 Receptance0 FrfModel::receptance0(double w) const {
@@ -367,12 +417,13 @@ void FrfModel::build_extensible() {
   };
   for (int n = -N; n <= N; ++n) d_.ext_.push_back(make_order(n));
 
-  d_.ext_tail_ = {Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero(), Eigen::Matrix2cd::Zero()};
+  for (auto& m : d_.ext_tail_) m.setZero();
   if (!options_.tail) return;
-  // Residual of |n| > N: X_n(omega) = [A0 + omega A1 + omega^2 A2]^-1 expanded to omega^2, with
+  // Residual of |n| > N: X_n(omega) = [A0 + omega A1 + omega^2 A2]^-1 expanded to omega^6, with
   // A0 = P_n(n Omega) (the static stiffness seen from the non-rotating frame), A1 = -2 n Omega M
   // + j G + j D, A2 = -M.
   const int n_end = std::max(kTailOrders, 2 * N);
+  const int n_high = std::min(n_end, 16 * N + 64);  // the orders of the terms in omega^3..^6
   const double psi = options_.phi_rad - options_.phi0_rad;
   // At speed the orders +n and -n together fall only as 1/n^2 (the tangential compliance,
   // R^2/(EA n^2), no longer cancels between them), so the explicit sum leaves a remainder of
@@ -402,6 +453,17 @@ void FrfModel::build_extensible() {
       d_.ext_tail_[0] += e * B0;
       d_.ext_tail_[1] += e * B1;
       d_.ext_tail_[2] += e * B2;
+      if (an <= n_high) {
+        // omega^3 .. omega^6: B_j = -B0 (A1 B_(j-1) + A2 B_(j-2)), A2 = -M; they fall faster
+        // in n than B0..B2, so the orders up to 16 N + 64 carry them
+        Eigen::Matrix2cd prev2 = B1, prev1 = B2;
+        for (int j = 3; j < kTailPowers; ++j) {
+          const Eigen::Matrix2cd Bj = -B0 * (A1 * prev1 - M * prev2);
+          d_.ext_tail_[static_cast<std::size_t>(j)] += e * Bj;
+          prev2 = prev1;
+          prev1 = Bj;
+        }
+      }
       for (int k = 0; k < 3; ++k) {
         if (an == fit_orders[k]) {
           auto& f = fit[static_cast<std::size_t>(k)];
@@ -525,9 +587,9 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   cdouble S11{s11r, s11i}, S12{s12r, s12i}, S22{s22r, s22i};
   if (opt.tail) {
     const cdouble s{0.0, w};
-    S11 += d.tail_.s11[0] + s * (d.tail_.s11[1] + s * d.tail_.s11[2]);
-    S12 += d.tail_.s12[0] + s * (d.tail_.s12[1] + s * d.tail_.s12[2]);
-    S22 += d.tail_.s22[0] + s * (d.tail_.s22[1] + s * d.tail_.s22[2]);
+    S11 += horner(d.tail_.s11, s);
+    S12 += horner(d.tail_.s12, s);
+    S22 += horner(d.tail_.s22, s);
   }
   const double sp = std::sin(opt.phi_rad), cp = std::cos(opt.phi_rad);
   const double sp0 = std::sin(opt.phi0_rad), cp0 = std::cos(opt.phi0_rad);
@@ -607,7 +669,9 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
     }
   }
   if (m.options().tail) {
-    const Eigen::Matrix2cd tail = d.ext_tail_[0] + w * (d.ext_tail_[1] + w * d.ext_tail_[2]);
+    Eigen::Matrix2cd tail = d.ext_tail_[kTailPowers - 1];
+    for (int j = kTailPowers - 2; j >= 0; --j)
+      tail = d.ext_tail_[static_cast<std::size_t>(j)] + w * tail;
     for (int a = 0; a < 2; ++a) {
       for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += tail(a, b);
     }

@@ -214,14 +214,16 @@ TEST(Alpha, NamedDeterminantsAreTheSynthesisDeterminants) {
 using Fn = std::function<double(double)>;
 
 // Zeros of g on [lo, hi]: sign changes on the grid, bisected; a sign change through a pole (|g|
-// grows towards the crossing) is dropped.
+// grows towards the crossing) is dropped. Whether |g| fell is read at the final bracket's ends,
+// not at its midpoint: within 1e-10 rad/s of a resonance the partitioned solve behind g may
+// overflow, so the value at one point there says nothing.
 std::vector<double> zeros_of(const Fn& g, double lo, double hi, double step) {
   std::vector<double> out;
   double a = lo, ga = g(a);
   for (double b = lo + step; b <= hi; b += step) {
     const double gb = g(b);
     if (std::isfinite(ga) && std::isfinite(gb) && (ga < 0.0) != (gb < 0.0)) {
-      double x0 = a, x1 = b, g0 = ga;
+      double x0 = a, x1 = b, g0 = ga, g1 = gb;
       for (int it = 0; it < 100 && x1 - x0 > 1e-10; ++it) {
         const double xm = 0.5 * (x0 + x1), gm = g(xm);
         if ((gm < 0.0) == (g0 < 0.0)) {
@@ -229,10 +231,11 @@ std::vector<double> zeros_of(const Fn& g, double lo, double hi, double step) {
           g0 = gm;
         } else {
           x1 = xm;
+          g1 = gm;
         }
       }
-      const double x = 0.5 * (x0 + x1);
-      if (std::abs(g(x)) < std::min(std::abs(ga), std::abs(gb))) out.push_back(x);
+      const double ends = std::max(std::abs(g0), std::abs(g1));
+      if (ends < std::min(std::abs(ga), std::abs(gb))) out.push_back(0.5 * (x0 + x1));
     }
     a = b;
     ga = gb;

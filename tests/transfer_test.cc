@@ -310,7 +310,8 @@ FrfOptions long_sum(FrfOptions o) {
   return o;
 }
 
-// The figure (1e-7 at 3000 rad/s) with margin; measured 5.7e-9.
+// 1e-7 at 3000 rad/s; measured 2.4e-10, which is the 20000-mode reference's own truncation (the
+// s^0..s^2 tail alone gave 5.7e-9).
 constexpr double kTolTail3000 = 1e-7;
 // At 50 rad/s the 20000-mode reference itself lacks sum_{n > 20000} n^2/k_n ~ 1.5e-11 of H22.
 constexpr double kTolTail50 = 1e-10;
@@ -341,8 +342,11 @@ TEST(Truncation, PlainH22ConvergesAsNToTheMinusThree) {
   EXPECT_NEAR(rate, 3.0, 0.15);
 }
 
-TEST(Truncation, TailCorrectionConvergesAtLeastAsNToTheMinusSeven) {
-  // after the s^0..s^2 terms the first neglected term is ~ omega^3 n^2 c m / k^3 ~ n^-8 per order
+TEST(Truncation, TailCorrectionConvergesAtLeastAsNToTheMinusThirteen) {
+  // After the s^0..s^6 terms the first neglected one is ~ omega^7 n^2 c m^3 / k^5 per order, with
+  // k ~ n^4 and c ~ sqrt(m k) ~ n^2: ~ n^-16, a remainder ~ N^-15. Measured at N = 20 and 40,
+  // where it is still 100x above the 20000-mode reference's own truncation (2e-10 of H22); the
+  // s^0..s^2 tail alone gives a rate of 7.
   const TireParams p = preset("bohm");
   FrfOptions o;
   const double w = 3000.0;
@@ -351,8 +355,8 @@ TEST(Truncation, TailCorrectionConvergesAtLeastAsNToTheMinusSeven) {
     o.modes = N;
     return std::abs(eval(p, o, w).T(1, 1) - ref);
   };
-  const double rate = std::log2(err(50) / err(100));
-  EXPECT_GT(rate, 7.0);
+  const double rate = std::log2(err(20) / err(40));
+  EXPECT_GT(rate, 13.0);
 }
 
 // The brief's accuracy contract: 1e-6 of each function's maximum over the default grid.

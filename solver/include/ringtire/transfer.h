@@ -91,6 +91,8 @@ struct FrfOptions {
 /// explicitly before the power-law remainder.
 inline constexpr int kMaxModes = 200000;
 inline constexpr int kTailOrders = 16384;
+/// Terms of the tail's expansion in s = j omega: s^0 .. s^6.
+inline constexpr int kTailPowers = 7;
 
 /// The non-rotating generalized receptances of order 0 and 1 (Eq. 6.8 with damping, Eq. 4.9) and
 /// of one order n >= 2; the n = 1 block derived from M, G, K (docs/errata.md, entry T1: the
@@ -132,8 +134,8 @@ struct FrfCoefficients {
     BlockDeterminant det;
   };
   struct Tail {
-    std::array<cdouble, 3> s11, s12, s22;
-  };  ///< coefficients of s^0, s^1, s^2
+    std::array<cdouble, kTailPowers> s11, s12, s22;
+  };  ///< coefficients of s^0 .. s^6
   Order0 o0{};
   Order1 o1{};
   // n = 2..N, structure of arrays (index i = n - 2)
@@ -149,7 +151,8 @@ struct FrfCoefficients {
     cdouble e_phi, e_phi0;        ///< e^{j n phi}, e^{-j n phi0}
   };
   std::vector<ExtOrder> ext_;                   ///< n = -N..N
-  std::array<Eigen::Matrix2cd, 3> ext_tail_{};  ///< ring-ring tail, coefficients of omega^0,1,2
+  /// ring-ring tail, coefficients of omega^0 .. omega^6
+  std::array<Eigen::Matrix2cd, kTailPowers> ext_tail_{};
 };
 }  // namespace detail
 
