@@ -2,11 +2,15 @@
 // choice of its instruction-set path at run time.
 #include <ringtire/frf_functions.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <numbers>
 #include <string>
+#include <vector>
 
+#include "solver/frf_extensible.h"
 #include "solver/frf_kernel.h"
 
 namespace ringtire {
@@ -35,6 +39,35 @@ kernel::InextensibleBlockFn kernel_of(SimdPath p) {
       break;
   }
   return &kernel::inextensible_block_generic;
+}
+
+kernel::ExtensibleBlockFn extensible_kernel_of(SimdPath p) {
+  switch (p) {
+    case SimdPath::avx2:
+      return &kernel::extensible_block_avx2;
+    case SimdPath::avx512:
+      return &kernel::extensible_block_avx512;
+    case SimdPath::generic:
+      break;
+  }
+  return &kernel::extensible_block_generic;
+}
+
+kernel::ExtensibleInput extensible_input(const FrfModel& model) {
+  const detail::FrfCoefficients& d = model.coefficients();
+  kernel::ExtensibleInput in;
+  in.orders = d.ext_kernel_.data();
+  in.count = d.ext_kernel_.size() / kernel::kExtRecord;
+  in.tail = model.options().tail;
+  constexpr int kA[4] = {0, 0, 1, 1}, kB[4] = {0, 1, 0, 1};
+  for (int e = 0; e < 4; ++e) {
+    for (int p = 0; p < kTailPowers; ++p) {
+      const cdouble c = d.ext_tail_[static_cast<std::size_t>(p)](kA[e], kB[e]);
+      in.tail_w[e][p][0] = c.real();
+      in.tail_w[e][p][1] = c.imag();
+    }
+  }
+  return in;
 }
 
 kernel::InextensibleInput kernel_input(const FrfModel& model) {
@@ -107,6 +140,33 @@ cdouble to_quantity(const FunctionInfo& f, Quantity q, double w, double re, doub
   return out ? cdouble{w2 * re, w2 * im} : cdouble{re / w2, im / w2};
 }
 
+/// The extensible ring: the kernel sums the orders |n| >= 2 and the tail of a block, then per
+/// frequency the orders n = -1, 0, 1 complete T and the functions come from T.
+bool extensible_named_block(const FrfModel& model, FrfBlockWorkspace& ws,
+                            std::span<const double> omega, std::span<const FunctionInfo* const> fns,
+                            Quantity quantity, std::span<cdouble> out) {
+  const std::size_t nf = fns.size();
+  const kernel::ExtensibleInput in = extensible_input(model);
+  const kernel::ExtensibleBlockFn fn = extensible_kernel_of(ws.path());
+  constexpr std::size_t B = kernel::kBlock;
+  TransferMatrix& t = ws.scalar.free;
+  bool ok = true;
+  for (std::size_t k0 = 0; k0 < omega.size(); k0 += B) {
+    const std::size_t nw = std::min(B, omega.size() - k0);
+    fn(in, omega.data() + k0, nw, ws.slots.data());
+    for (std::size_t k = 0; k < nw; ++k) {
+      const double* s = ws.slots.data() + k;
+      auto at = [s](int e) { return cdouble{s[(2 * e) * B], s[(2 * e + 1) * B]}; };
+      const cdouble ring[2][2] = {{at(0), at(1)}, {at(2), at(3)}};
+      detail::extensible_transfer_from_ring_sum(model, omega[k0 + k], ring, t);
+      ok = detail::named_from_transfer(model, t, omega[k0 + k], fns, quantity,
+                                       out.subspan((k0 + k) * nf, nf)) &&
+           ok;
+    }
+  }
+  return ok;
+}
+
 }  // namespace
 
 const char* to_string(SimdPath p) {
@@ -164,7 +224,10 @@ bool evaluate_named_block(const FrfModel& model, FrfBlockWorkspace& ws,
                           std::span<const double> omega, std::span<const FunctionInfo* const> fns,
                           Quantity quantity, std::span<cdouble> out) {
   const std::size_t nf = fns.size();
-  bool batched = model.options().ring == RingType::inextensible;
+  if (model.options().ring == RingType::extensible) {
+    return extensible_named_block(model, ws, omega, fns, quantity, out);
+  }
+  bool batched = true;
   bool cases = false;
   for (const auto* f : fns) {
     batched = batched && slot_of(*f) >= 0;

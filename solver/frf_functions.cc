@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <utility>
+#include "solver/frf_extensible.h"
 #include "solver/number_text.h"
 
 namespace ringtire {
@@ -193,29 +194,35 @@ bool evaluate_named(const FrfModel& model, FrfWorkspace& ws, double w,
                     std::span<const FunctionInfo* const> fns, Quantity quantity,
                     std::span<cdouble> out) {
   evaluate_transfer(model, ws, w, ws.free);
+  return detail::named_from_transfer(model, ws.free, w, fns, quantity, out);
+}
+
+bool detail::named_from_transfer(const FrfModel& model, const TransferMatrix& free, double w,
+                                 std::span<const FunctionInfo* const> fns, Quantity quantity,
+                                 std::span<cdouble> out) {
   bool need_case = false;
   for (const auto* f : fns) need_case = need_case || f->kind == FunctionKind::case_fn;
   CaseValues cv{};
   cdouble dets[2] = {};
   for (const auto* f : fns) {
     if (f->kind == FunctionKind::determinant) {
-      dets[0] = contact_determinant(ws.free.T);
-      dets[1] = case2_determinant(ws.free.T);  // from the full H: any ring (errata D1)
+      dets[0] = contact_determinant(free.T);
+      dets[1] = case2_determinant(free.T);  // from the full H: any ring (errata D1)
       break;
     }
   }
   if (need_case) {
     // The closed forms (7.15)-(7.22) assume the zero pattern of Eq. (6.12); the rotating extensible
     // ring has non-zero H15, H23, H24, H45 (docs/errata.md, D1), so it takes the general synthesis.
-    cv = model.options().ring == RingType::inextensible ? case_functions_closed_form(ws.free.T)
-                                                        : case_functions_generic(ws.free.T);
+    cv = model.options().ring == RingType::inextensible ? case_functions_closed_form(free.T)
+                                                        : case_functions_generic(free.T);
   }
   bool ok = true;
   for (std::size_t i = 0; i < fns.size() && i < out.size(); ++i) {
     const FunctionInfo& f = *fns[i];
     const cdouble v = f.kind == FunctionKind::case_fn ? cv.get(static_cast<CaseFunction>(f.row))
                       : f.kind == FunctionKind::determinant ? dets[f.row]
-                                                            : ws.free.T(f.row, f.col);
+                                                            : free.T(f.row, f.col);
     out[i] = apply_quantity(f, quantity, w, v);
     ok = ok && finite(out[i]);
   }
@@ -251,6 +258,12 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
     }
   }
   const std::size_t nf = fns.size();
+  // the functions of one unit family: the T elements, H_alpha, H_beta, H_gamma
+  auto family = [](const FunctionInfo& f) -> std::size_t {
+    if (f.kind != FunctionKind::case_fn) return 0;
+    return f.name[1] == 'a' ? 1 : (f.name[1] == 'b' ? 2 : 3);
+  };
+  constexpr double kVanishing = 1e-9;
   auto evaluate_all = [&](int N) {
     options.modes = N;
     const FrfModel model(params, options);
@@ -262,20 +275,36 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
     }
     return v;
   };
+  // The step between the two N compared: the plain series converges as N^-1 (extensible ring) to
+  // N^-3, so the pair must be N, 2N for the difference to bound the larger N's error; with the
+  // tail it converges faster than N^-7 (docs/transfer-functions.md), so N, 1.25 N suffices
+  // (1.25^7 - 1 = 3.8 > 1) and picks N four times finer.
+  auto step = [&](int n) {
+    return options.tail ? std::max(n + 1, static_cast<int>(std::lround(1.25 * n))) : 2 * n;
+  };
   int N = 8;
   std::vector<cdouble> prev = evaluate_all(N);
-  while (2 * N <= kMaxModes) {
-    const std::vector<cdouble> next = evaluate_all(2 * N);
+  while (step(N) <= kMaxModes) {
+    const std::vector<cdouble> next = evaluate_all(step(N));
+    std::vector<double> peak(nf, 0.0), err(nf, 0.0);
+    double family_peak[4] = {};
+    for (std::size_t j = 0; j < nf; ++j) {
+      for (std::size_t k = 0; k < omegas.size(); ++k) {
+        peak[j] = std::max(peak[j], std::abs(next[k * nf + j]));
+        err[j] = std::max(err[j], std::abs(next[k * nf + j] - prev[k * nf + j]));
+      }
+      if (std::isfinite(peak[j])) {
+        family_peak[family(*fns[j])] = std::max(family_peak[family(*fns[j])], peak[j]);
+      }
+    }
     bool ok = true;
     for (std::size_t j = 0; j < nf && ok; ++j) {
-      double peak = 0.0, err = 0.0;
-      for (std::size_t k = 0; k < omegas.size(); ++k) {
-        peak = std::max(peak, std::abs(next[k * nf + j]));
-        err = std::max(err, std::abs(next[k * nf + j] - prev[k * nf + j]));
-      }
-      if (std::isfinite(peak) && err > rel_tol * peak) ok = false;
+      // a function below kVanishing of its family's largest is a zero of the structure (T12 at
+      // Omega = 0, H_beta3 of the non-rotating extensible ring) carrying rounding only
+      if (!std::isfinite(peak[j]) || peak[j] <= kVanishing * family_peak[family(*fns[j])]) continue;
+      if (err[j] > rel_tol * peak[j]) ok = false;
     }
-    N *= 2;
+    N = step(N);
     if (ok) return N;
     prev = next;
   }

@@ -1,6 +1,8 @@
 #pragma once
-// The batched kernel of the in-extensible ring's transfer functions (Eqs. 6.8-6.13, 7.15-7.22):
-// a block of frequencies of one model per call, vectorised across the frequencies. It is compiled
+// The batched kernels of the transfer functions: the in-extensible ring's (Eqs. 6.8-6.13,
+// 7.15-7.22) and the extensible ring's n-series over |n| >= 2 (Eq. 6.8 with the blocks of
+// FrfCoefficients::ExtOrder): a block of frequencies of one model per call, vectorised across the
+// frequencies. It is compiled
 // once per instruction set (frf_kernel_generic.cc, frf_kernel_avx2.cc, frf_kernel_avx512.cc, all
 // from frf_kernel_body.h) and chosen at run time (frf_block.cc); the arguments are plain arrays so
 // that no inline function of another library is compiled for a wider instruction set than the
@@ -56,6 +58,32 @@ void inextensible_block_avx2(const InextensibleInput& in, const double* w, std::
                              bool cases, double* out);
 void inextensible_block_avx512(const InextensibleInput& in, const double* w, std::size_t nw,
                                bool cases, double* out);
+
+/// The extensible ring's orders |n| >= 2, one record of kExtRecord doubles each: n Omega, the ring
+/// factor e^{j n phi} e^{-j n phi0} / (2 pi R) (re, im), a pad, then for each element e = ww, wv,
+/// vw, vv of the 2x2 block P_n = K + w_n (j G) + w_n^2 (-M) + omega (j D), w_n = omega + n Omega,
+/// the coefficients K, j G, -M, j D (re, im each).
+inline constexpr int kExtRecord = 36;
+struct ExtensibleInput {
+  const double* orders = nullptr;
+  std::size_t count = 0;
+  bool tail = false;
+  /// The tail in the ring block: [element e][power of omega][re, im]
+  double tail_w[4][kTailPowers][2] = {};
+};
+/// Output slots of an extensible block: sum over the orders of X_n ring factor for e = ww, wv, vw,
+/// vv, plus the tail (layout as for kSlots).
+inline constexpr int kExtSlots = 4;
+using ExtensibleBlockFn = void (*)(const ExtensibleInput& in, const double* w, std::size_t nw,
+                                   double* out);
+void extensible_block_generic(const ExtensibleInput& in, const double* w, std::size_t nw,
+                              double* out);
+void extensible_block_avx2(const ExtensibleInput& in, const double* w, std::size_t nw, double* out);
+void extensible_block_avx512(const ExtensibleInput& in, const double* w, std::size_t nw,
+                             double* out);
+/// Floating-point operations of one extensible order at one frequency, counted from
+/// frf_kernel_body.h (a fused multiply-add counts as two; the division as one).
+inline constexpr double kFlopsPerExtensibleOrder = 108.0;
 
 /// Floating-point operations of one order n >= 2 at one frequency in the loop of the contact
 /// point (same_point), counted from frf_kernel_body.h: a fused multiply-add counts as two.

@@ -1,6 +1,7 @@
-// The body of the batched in-extensible kernel (frf_kernel.h), included once by each of
+// The body of the batched kernels (frf_kernel.h), included once by each of
 // frf_kernel_generic.cc, frf_kernel_avx2.cc and frf_kernel_avx512.cc with
-//   RINGTIRE_KERNEL_NAME   the entry point's name
+//   RINGTIRE_KERNEL_NAME   the in-extensible entry point's name
+//   RINGTIRE_EXT_KERNEL_NAME  the extensible entry point's name
 //   RINGTIRE_KERNEL_LANES  frequencies held in registers across the n-series loop
 // Everything here but the entry point is local to the including file (anonymous namespace), so
 // that each instruction set's copy stays its own. The loops over the block's frequencies that use
@@ -42,7 +43,6 @@ inline C determinant(const double* p, double w) {
   return {p[0] - w2 * (p[1] - w2 * p[2]), w * (p[3] - w2 * p[4])};
 }
 
-/// The residual of the orders n > N: c0 + s (c1 + s c2), s = j omega.
 /// The tail polynomial sum_j c_j (j w)^j (Horner).
 inline C tail(const double (*c)[2], double w) {
   C v{c[kTailPowers - 1][0], c[kTailPowers - 1][1]};
@@ -249,6 +249,86 @@ void RINGTIRE_KERNEL_NAME(const InextensibleInput& in, const double* w_in, std::
     put(30, k, a55);  // Eq. (7.20): H_gamma1 = H55 - H52 H11 H25 / det
     put(31, k, a45);  // Eq. (7.21): H_gamma2 = H41 H12 H25 / det
     put(32, k, a44);  // Eq. (7.22): H_gamma3 = H44 - H41 H22 H14 / det
+  }
+}
+
+namespace {
+
+/// The extensible ring's orders |n| >= 2 for kLanes frequencies, added to acc[q kBlock + l], q =
+/// (re, im) of the elements ww, wv, vw, vv.
+inline void extensible_tile(const ExtensibleInput& in, const double* w, double* acc) {
+  double a0r[kLanes], a0i[kLanes], a1r[kLanes], a1i[kLanes];
+  double a2r[kLanes], a2i[kLanes], a3r[kLanes], a3i[kLanes], wl[kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    a0r[l] = a0i[l] = a1r[l] = a1i[l] = a2r[l] = a2i[l] = a3r[l] = a3i[l] = 0.0;
+    wl[l] = w[l];
+  }
+  for (std::size_t i = 0; i < in.count; ++i) {
+    const double* r = in.orders + i * kExtRecord;
+    const double nO = r[0], fr = r[1], fi = r[2];
+    const double* c = r + 4;  // c[8 e + 2 t + (0 re, 1 im)], t = K, jG, -M, jD
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+      const double om = wl[l], wn = om + nO, wn2 = wn * wn;
+      // Eq. (6.8): P_n = K + w_n (j G) + w_n^2 (-M) + omega (j D), element by element
+      const double p0r = c[0] + wn * c[2] + wn2 * c[4] + om * c[6];
+      const double p0i = c[1] + wn * c[3] + wn2 * c[5] + om * c[7];
+      const double p1r = c[8] + wn * c[10] + wn2 * c[12] + om * c[14];
+      const double p1i = c[9] + wn * c[11] + wn2 * c[13] + om * c[15];
+      const double p2r = c[16] + wn * c[18] + wn2 * c[20] + om * c[22];
+      const double p2i = c[17] + wn * c[19] + wn2 * c[21] + om * c[23];
+      const double p3r = c[24] + wn * c[26] + wn2 * c[28] + om * c[30];
+      const double p3i = c[25] + wn * c[27] + wn2 * c[29] + om * c[31];
+      // X_n = P_n^-1 = adj(P_n) / det, times the ring factor f: adj(P) (f / det)
+      const double dr = (p0r * p3r - p0i * p3i) - (p1r * p2r - p1i * p2i);
+      const double di = (p0r * p3i + p0i * p3r) - (p1r * p2i + p1i * p2r);
+      const double id = 1.0 / (dr * dr + di * di);
+      const double qr = (fr * dr + fi * di) * id, qi = (fi * dr - fr * di) * id;
+      a0r[l] += p3r * qr - p3i * qi;  // X(w, w) = P(v, v) / det
+      a0i[l] += p3r * qi + p3i * qr;
+      a1r[l] -= p1r * qr - p1i * qi;  // X(w, v) = -P(w, v) / det
+      a1i[l] -= p1r * qi + p1i * qr;
+      a2r[l] -= p2r * qr - p2i * qi;  // X(v, w) = -P(v, w) / det
+      a2i[l] -= p2r * qi + p2i * qr;
+      a3r[l] += p0r * qr - p0i * qi;  // X(v, v) = P(w, w) / det
+      a3i[l] += p0r * qi + p0i * qr;
+    }
+  }
+  for (int l = 0; l < kLanes; ++l) {
+    acc[0 * kBlock + l] = a0r[l];
+    acc[1 * kBlock + l] = a0i[l];
+    acc[2 * kBlock + l] = a1r[l];
+    acc[3 * kBlock + l] = a1i[l];
+    acc[4 * kBlock + l] = a2r[l];
+    acc[5 * kBlock + l] = a2i[l];
+    acc[6 * kBlock + l] = a3r[l];
+    acc[7 * kBlock + l] = a3i[l];
+  }
+}
+
+/// The tail in powers of the real omega: sum_j c_j omega^j (Horner).
+inline C tail_real(const double (*c)[2], double w) {
+  C v{c[kTailPowers - 1][0], c[kTailPowers - 1][1]};
+  for (int j = kTailPowers - 2; j >= 0; --j) v = add(C{c[j][0], c[j][1]}, scale(v, w));
+  return v;
+}
+
+}  // namespace
+
+void RINGTIRE_EXT_KERNEL_NAME(const ExtensibleInput& in, const double* w_in, std::size_t nw,
+                              double* out) {
+  alignas(64) double w[kBlock];
+  for (std::size_t k = 0; k < kBlock; ++k) w[k] = w_in[k < nw ? k : nw - 1];
+  for (std::size_t t = 0; t < kBlock; t += kLanes) extensible_tile(in, w + t, out + t);
+  if (!in.tail) return;
+  for (int e = 0; e < kExtSlots; ++e) {
+    double* re = out + (2 * e) * kBlock;
+    double* im = re + kBlock;
+    for (std::size_t k = 0; k < kBlock; ++k) {
+      const C v = tail_real(in.tail_w[e], w[k]);
+      re[k] += v.r;
+      im[k] += v.i;
+    }
   }
 }
 

@@ -1,5 +1,6 @@
-// The batched in-extensible kernel for the generic instruction set (solver/CMakeLists.txt sets its
+// The batched kernels for the generic instruction set (solver/CMakeLists.txt sets its
 // flags); the code is frf_kernel_body.h.
 #define RINGTIRE_KERNEL_NAME inextensible_block_generic
+#define RINGTIRE_EXT_KERNEL_NAME extensible_block_generic
 #define RINGTIRE_KERNEL_LANES 8
 #include "solver/frf_kernel_body.h"

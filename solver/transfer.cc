@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/frf_extensible.h"
+#include "solver/frf_kernel.h"
 #include "solver/ring_coefficients.h"
 #include "solver/number_text.h"
 
@@ -416,6 +418,23 @@ void FrfModel::build_extensible() {
     return o;
   };
   for (int n = -N; n <= N; ++n) d_.ext_.push_back(make_order(n));
+  // the batched kernel's records of the orders |n| >= 2 (solver/frf_kernel.h)
+  const double f_ring = 1.0 / (2.0 * kPi * p.R);
+  for (const auto& o : d_.ext_) {
+    if (o.n >= -1 && o.n <= 1) continue;
+    const cdouble ring = o.e_phi * o.e_phi0 * f_ring;
+    double r[kernel::kExtRecord] = {o.n * options_.Omega_rad_s, ring.real(), ring.imag(), 0.0};
+    constexpr int kA[4] = {0, 0, 1, 1}, kB[4] = {0, 1, 0, 1};  // ww, wv, vw, vv (local indices)
+    for (int e = 0; e < 4; ++e) {
+      const cdouble t[4] = {o.K(kA[e], kB[e]), kJ * o.G(kA[e], kB[e]), -o.M(kA[e], kB[e]),
+                            kJ * o.D(kA[e], kB[e])};
+      for (int q = 0; q < 4; ++q) {
+        r[4 + 8 * e + 2 * q] = t[q].real();
+        r[4 + 8 * e + 2 * q + 1] = t[q].imag();
+      }
+    }
+    d_.ext_kernel_.insert(d_.ext_kernel_.end(), r, r + kernel::kExtRecord);
+  }
 
   for (auto& m : d_.ext_tail_) m.setZero();
   if (!options_.tail) return;
@@ -615,66 +634,82 @@ void evaluate_inextensible(const FrfModel& m, double w, TransferMatrix& out) {
   T(4, 4) = r1.t33 / piR;                // Eq. (6.11y)
 }
 
-void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
-  const detail::FrfCoefficients& d = m.coefficients();
-  const TireParams& p = m.params();
-  const double O = m.options().Omega_rad_s;
-  const double piR = kPi * p.R;
+constexpr int kRow[2] = {1, 0};  // local (w, v) -> global rows (w = 1, v = 0)
+constexpr int kCol[2] = {1, 0};  // local (q_w, q_v) -> global columns (p_w = 1, p_v = 0)
+
+/// One order n of the extensible ring's n-series added to T at omega w.
+void add_extensible_order(const detail::FrfCoefficients::ExtOrder& o, double w, double O,
+                          double piR, Matrix5c& T) {
   const double f_ring = 1.0 / (2.0 * piR);  // q_n = p e^{-j n phi0}/(2 pi R), T/(2 pi R)
   const double f_u = 1.0 / (4.0 * piR);     // u rows divided by 4 pi R: (f_x - j n f_z)/(4 pi R)
-  Matrix5c& T = out.T;
-  T.setZero();
-  constexpr int kRow[2] = {1, 0};  // local (w, v) -> global rows (w = 1, v = 0)
-  constexpr int kCol[2] = {1, 0};  // local (q_w, q_v) -> global columns (p_w = 1, p_v = 0)
-  for (const auto& o : d.ext_) {
-    // P_n = -w_n^2 M + j w_n G + K + j omega D at the rotating-frame frequency w_n = omega + n
-    // Omega
-    const double wn = w + o.n * O;
-    const Eigen::Matrix3cd P = -wn * wn * o.M + kJ * wn * o.G + o.K + kJ * w * o.D;
-    Eigen::Matrix3cd X;
-    if (o.size == 2) {
-      const cdouble det = P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0);
-      X.setZero();
-      X(0, 0) = P(1, 1) / det;
-      X(0, 1) = -P(0, 1) / det;
-      X(1, 0) = -P(1, 0) / det;
-      X(1, 1) = P(0, 0) / det;
-    } else {
-      X = P.inverse();
-    }
-    const cdouble ring = o.e_phi * o.e_phi0 * f_ring;
+  // P_n = -w_n^2 M + j w_n G + K + j omega D at the rotating-frame frequency w_n = omega + n Omega
+  const double wn = w + o.n * O;
+  const Eigen::Matrix3cd P = -wn * wn * o.M + kJ * wn * o.G + o.K + kJ * w * o.D;
+  Eigen::Matrix3cd X;
+  if (o.size == 2) {
+    const cdouble det = P(0, 0) * P(1, 1) - P(0, 1) * P(1, 0);
+    X.setZero();
+    X(0, 0) = P(1, 1) / det;
+    X(0, 1) = -P(0, 1) / det;
+    X(1, 0) = -P(1, 0) / det;
+    X(1, 1) = P(0, 0) / det;
+  } else {
+    X = P.inverse();
+  }
+  const cdouble ring = o.e_phi * o.e_phi0 * f_ring;
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += X(a, b) * ring;
+  }
+  if (o.n == 0) {
     for (int a = 0; a < 2; ++a) {
-      for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += X(a, b) * ring;
+      T(kRow[a], 2) += X(a, 2) * f_ring;  // ring response to the torque
+      T(2, kCol[a]) += X(2, a) * f_ring;  // theta_r response to the ring forces
     }
-    if (o.n == 0) {
-      for (int a = 0; a < 2; ++a) {
-        T(kRow[a], 2) += X(a, 2) * f_ring;  // ring response to the torque
-        T(2, kCol[a]) += X(2, a) * f_ring;  // theta_r response to the ring forces
-      }
-      T(2, 2) += X(2, 2) * f_ring;
-    } else if (o.n == 1 || o.n == -1) {
-      const double nn = o.n;
-      const cdouble jn = kJ * nn;
-      // x = (U_1 + U_-1)/2, z = j (U_1 - U_-1)/2; forcing (f_x - j n f_z)/(4 pi R)
-      for (int a = 0; a < 2; ++a) {
-        T(kRow[a], 3) += X(a, 2) * o.e_phi * f_u;
-        T(kRow[a], 4) += X(a, 2) * o.e_phi * (-jn) * f_u;
-        T(3, kCol[a]) += 0.5 * X(2, a) * o.e_phi0 * f_ring;
-        T(4, kCol[a]) += 0.5 * jn * X(2, a) * o.e_phi0 * f_ring;
-      }
-      T(3, 3) += 0.5 * X(2, 2) * f_u;
-      T(3, 4) += 0.5 * (-jn) * X(2, 2) * f_u;
-      T(4, 3) += 0.5 * jn * X(2, 2) * f_u;
-      T(4, 4) += 0.5 * X(2, 2) * f_u;
+    T(2, 2) += X(2, 2) * f_ring;
+  } else if (o.n == 1 || o.n == -1) {
+    const double nn = o.n;
+    const cdouble jn = kJ * nn;
+    // x = (U_1 + U_-1)/2, z = j (U_1 - U_-1)/2; forcing (f_x - j n f_z)/(4 pi R)
+    for (int a = 0; a < 2; ++a) {
+      T(kRow[a], 3) += X(a, 2) * o.e_phi * f_u;
+      T(kRow[a], 4) += X(a, 2) * o.e_phi * (-jn) * f_u;
+      T(3, kCol[a]) += 0.5 * X(2, a) * o.e_phi0 * f_ring;
+      T(4, kCol[a]) += 0.5 * jn * X(2, a) * o.e_phi0 * f_ring;
     }
+    T(3, 3) += 0.5 * X(2, 2) * f_u;
+    T(3, 4) += 0.5 * (-jn) * X(2, 2) * f_u;
+    T(4, 3) += 0.5 * jn * X(2, 2) * f_u;
+    T(4, 4) += 0.5 * X(2, 2) * f_u;
+  }
+}
+
+void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
+  const detail::FrfCoefficients& d = m.coefficients();
+  const double O = m.options().Omega_rad_s;
+  const double piR = kPi * m.params().R;
+  // The orders |n| >= 2 and the tail, which touch only the ring block, are summed on their own
+  // first and then added to the orders n = -1, 0, 1, in the order of the batched kernel
+  // (evaluate_named_block), so that the two differ by the rounding of each term only.
+  Matrix5c ring = Matrix5c::Zero();
+  for (const auto& o : d.ext_) {
+    if (o.n < -1 || o.n > 1) add_extensible_order(o, w, O, piR, ring);
   }
   if (m.options().tail) {
     Eigen::Matrix2cd tail = d.ext_tail_[kTailPowers - 1];
-    for (int j = kTailPowers - 2; j >= 0; --j)
+    for (int j = kTailPowers - 2; j >= 0; --j) {
       tail = d.ext_tail_[static_cast<std::size_t>(j)] + w * tail;
-    for (int a = 0; a < 2; ++a) {
-      for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += tail(a, b);
     }
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) ring(kRow[a], kCol[b]) += tail(a, b);
+    }
+  }
+  Matrix5c& T = out.T;
+  T.setZero();
+  for (const auto& o : d.ext_) {
+    if (o.n >= -1 && o.n <= 1) add_extensible_order(o, w, O, piR, T);
+  }
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += ring(kRow[a], kCol[b]);
   }
 }
 
@@ -686,6 +721,22 @@ void evaluate_transfer(const FrfModel& model, FrfWorkspace&, double omega_rad_s,
     evaluate_inextensible(model, omega_rad_s, out);
   } else {
     evaluate_extensible(model, omega_rad_s, out);
+  }
+  fill_status(out);
+}
+
+void detail::extensible_transfer_from_ring_sum(const FrfModel& model, double omega_rad_s,
+                                               const cdouble (&ring)[2][2], TransferMatrix& out) {
+  const detail::FrfCoefficients& d = model.coefficients();
+  const double O = model.options().Omega_rad_s;
+  const double piR = kPi * model.params().R;
+  Matrix5c& T = out.T;
+  T.setZero();
+  for (const auto& o : d.ext_) {
+    if (o.n >= -1 && o.n <= 1) add_extensible_order(o, omega_rad_s, O, piR, T);
+  }
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += ring[a][b];
   }
   fill_status(out);
 }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <functional>
 #include <numbers>
 
@@ -506,6 +507,77 @@ TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
   // the doubling test estimates the error of N/2; the returned N is better by about 8x
   EXPECT_LT(err, 1e-4 * peak);
   EXPECT_THROW(choose_modes(p, o, grid, 0.0), InputError);
+}
+
+// The accuracy asked of --tol below, and the N it may take for it with the tail: N = 35-50 meet
+// 1e-6 on 1..500 Hz at 0 and 150 rad/s (docs/transfer-functions.md); the plain sum needs ~2000.
+constexpr double kTolAdaptive = 1e-6;
+constexpr int kModesAdaptiveAtMost = 61;
+
+TEST(Truncation, AdaptiveModesWithTheTailMeetOnePpmWithFewModes) {
+  const TireParams p = preset("bohm");
+  std::vector<double> grid;
+  for (int i = 0; i < 60; ++i) grid.push_back(2.0 * kPi * std::pow(500.0, i / 59.0));
+  std::vector<const FunctionInfo*> fns;
+  for (const auto& f : function_table()) {
+    if (f.kind == FunctionKind::free_h || f.kind == FunctionKind::case_fn) fns.push_back(&f);
+  }
+  const std::size_t nf = fns.size();
+  for (const auto& [ring, Omega] :
+       {std::pair{RingType::inextensible, 0.0}, std::pair{RingType::inextensible, 150.0},
+        std::pair{RingType::extensible, 0.0}}) {
+    FrfOptions o;
+    o.ring = ring;
+    o.Omega_rad_s = Omega;
+    const int N = choose_modes(p, o, grid, kTolAdaptive);
+    EXPECT_LE(N, kModesAdaptiveAtMost) << "Omega " << Omega;
+    o.modes = N;
+    // reference: the plain 20000-mode sum (in-extensible); the extensible ring's plain sum
+    // converges only as 1/N, so there the series extrapolated to infinite N, 2 S(8000) - S(4000)
+    auto values = [&](const FrfOptions& opt) {
+      const FrfModel m(p, opt);
+      FrfWorkspace ws(m);
+      std::vector<cdouble> v(grid.size() * nf);
+      for (std::size_t k = 0; k < grid.size(); ++k) {
+        evaluate_named(m, ws, grid[k], fns, Quantity::receptance,
+                       std::span<cdouble>(v.data() + k * nf, nf));
+      }
+      return v;
+    };
+    std::vector<cdouble> ref;
+    if (ring == RingType::inextensible) {
+      ref = values(long_sum(o));
+    } else {
+      FrfOptions a = long_sum(o), b = long_sum(o);
+      a.modes = 8000;
+      b.modes = 4000;
+      const auto va = values(a), vb = values(b);
+      for (std::size_t i = 0; i < va.size(); ++i) ref.push_back(2.0 * va[i] - vb[i]);
+    }
+    const auto got = values(o);
+    // each function's error relative to its maximum; one below 1e-9 of its family's largest (H,
+    // H_alpha, H_beta, H_gamma; H12 and H_beta2 at Omega = 0) vanishes by symmetry and is measured
+    // relative to that largest instead
+    std::vector<double> peak(nf, 0.0), err(nf, 0.0);
+    std::map<char, double> family;
+    for (std::size_t j = 0; j < nf; ++j) {
+      for (std::size_t k = 0; k < grid.size(); ++k) {
+        peak[j] = std::max(peak[j], std::abs(ref[k * nf + j]));
+        err[j] = std::max(err[j], std::abs(got[k * nf + j] - ref[k * nf + j]));
+      }
+      family[fns[j]->name[1]] = std::max(family[fns[j]->name[1]], peak[j]);
+    }
+    for (std::size_t j = 0; j < nf; ++j) {
+      const char key = fns[j]->name[1];
+      const char fam = key == 'a' || key == 'b' || key == 'g' ? key : '1';
+      double largest = 0.0;
+      for (const auto& [k, v] : family) {
+        if (k == fam || (fam == '1' && k >= '1' && k <= '5')) largest = std::max(largest, v);
+      }
+      const double scale = std::max(peak[j], 1e-9 * largest);
+      EXPECT_LT(err[j], kTolAdaptive * scale) << fns[j]->name << " Omega " << Omega << " N " << N;
+    }
+  }
 }
 
 TEST(Parallel, ThreadsWithTheirOwnWorkspacesGiveTheSerialBits) {

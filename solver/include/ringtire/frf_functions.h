@@ -74,8 +74,10 @@ class FrfBlockWorkspace {
 
 /// evaluate_named at every frequency of omega_rad_s: out[k * fns.size() + i] is function i at
 /// omega_rad_s[k]. The in-extensible ring's functions (H, T, Case I/II/III) come from the
-/// batched kernel, blocks of frequencies at a time; the determinants and the extensible ring
-/// from evaluate_named per frequency. Returns false when any value is not finite.
+/// batched kernel, blocks of frequencies at a time, its determinants from evaluate_named per
+/// frequency; the extensible ring's n-series over |n| >= 2 and its tail come from the batched
+/// kernel, its orders n = -1, 0, 1 and all its functions from T per frequency. Returns false when
+/// any value is not finite.
 bool evaluate_named_block(const FrfModel& model, FrfBlockWorkspace& ws,
                           std::span<const double> omega_rad_s,
                           std::span<const FunctionInfo* const> fns, Quantity quantity,
@@ -86,10 +88,12 @@ bool evaluate_named_block(const FrfModel& model, FrfBlockWorkspace& ws,
 cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_rad_s,
                        cdouble receptance);
 
-/// Smallest N (from 8, doubling) such that the tail-corrected (or plain) functions of the model
-/// change between N and 2N by at most rel_tol times each function's maximum over the grid; returns
-/// the larger N of the last pair. All 25 T elements and, at the contact point, the case functions
-/// are checked. InputError when rel_tol is not in (0, 0.1] or no N <= kMaxModes meets it.
+/// Smallest N (from 8; N, 1.25 N with the tail, N, 2N without) such that the tail-corrected (or
+/// plain) functions of the model change between the pair by at most rel_tol times each function's
+/// maximum over the grid; returns the larger N of the last pair. A function whose maximum is below
+/// 1e-9 of the largest of its family (T elements, H_alpha, H_beta, H_gamma) vanishes by the
+/// model's structure and is not checked. All 25 T elements and, at the contact point, the case
+/// functions are checked. InputError when rel_tol is not in (0, 0.1] or no N <= kMaxModes meets it.
 int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omega_rad_s,
                  double rel_tol);
 

@@ -151,6 +151,8 @@ struct FrfCoefficients {
     cdouble e_phi, e_phi0;        ///< e^{j n phi}, e^{-j n phi0}
   };
   std::vector<ExtOrder> ext_;                   ///< n = -N..N
+  /// the orders |n| >= 2 as the batched kernel reads them (solver/frf_kernel.h, kExtRecord)
+  std::vector<double> ext_kernel_;
   /// ring-ring tail, coefficients of omega^0 .. omega^6
   std::array<Eigen::Matrix2cd, kTailPowers> ext_tail_{};
 };
