@@ -4,8 +4,9 @@
 //     rad/s, 15 functions, N = 100) to its HDF5 file, on 1 and on all threads: wall and CPU time,
 //     points/s and the parallel efficiency;
 //   - bench/numpy_frf.py, the same 15 functions in vectorised NumPy, to its .npz file: at equal N
-//     (100, no tail) and at equal accuracy (N = 2000 without a tail reaches the 1e-6 that N = 100
-//     with the tail reaches, docs/transfer-functions.md);
+//     (100, no tail) and at equal accuracy (1e-6 of each function's maximum: NumPy without a tail
+//     needs N = 2000, the sweep with the tail the N that --tol 1e-6 picks at 200 rad/s, ~50;
+//     docs/transfer-functions.md);
 //   - what the disk takes to write and sync the same number of bytes, and the sweep with
 //     [output] precision = "float32" (half the bytes);
 //   - the batched kernel alone on each instruction-set path this processor runs, in GFLOP/s
@@ -56,9 +57,12 @@ constexpr int kModes = 100;
 /// (docs/transfer-functions.md: 1e-6 of each function's maximum).
 constexpr int kModesEqualAccuracy = 2000;
 
-std::string sweep_spec(long long speeds, long long freqs) {
+/// The accuracy of the equal-accuracy comparison: of each function's maximum over the grid.
+constexpr double kTolEqualAccuracy = 1e-6;
+
+std::string sweep_spec(long long speeds, long long freqs, int modes = kModes) {
   std::ostringstream os;
-  os << "[base]\npreset = \"bohm\"\n[model]\nmodes = " << kModes << "\n"
+  os << "[base]\npreset = \"bohm\"\n[model]\nmodes = " << modes << "\n"
      << "[[axis]]\nparam = \"Omega\"\nlin = { from = 0, to = 200, count = " << speeds << " }\n"
      << "[frequency]\nunit = \"rad/s\"\nlog = { from = 1, to = 3000, count = " << freqs << " }\n"
      << "[[quantity]]\nkind = \"frf\"\nfunctions = [" << kFunctions << "]\n";
@@ -351,6 +355,29 @@ int run_bench(const std::vector<std::string>& args) {
       "  the disk writes and syncs %.1f MB in %.3f s (%.2f GB/s): %.0f %% of the run's wall "
       "time on %d threads\n",
       bytes / 1e6, disk, bytes / disk / 1e9, 100.0 * disk / all.wall, threads);
+  // The same sweep at the N that reaches 1e-6 with the tail: what --tol picks at the sweep's
+  // fastest speed (the hardest; it then serves every speed), on every tenth frequency.
+  std::vector<double> tol_grid;
+  for (long long k = 0; k < freqs; k += 10) {
+    tol_grid.push_back(std::pow(3000.0, static_cast<double>(k) / static_cast<double>(freqs - 1)));
+  }
+  FrfOptions tol_opt;
+  tol_opt.Omega_rad_s = 200.0;
+  const int n_tol = choose_modes(preset("bohm"), tol_opt, tol_grid, kTolEqualAccuracy);
+  const std::string spec_tol_path = dir + "/spec-tol.toml";
+  files::write_file_atomically(spec_tol_path, sweep_spec(speeds, freqs, n_tol), "bench spec");
+  std::vector<std::string> sweep_tol_cmd = sweep_cmd;
+  sweep_tol_cmd[2] = spec_tol_path;
+  const ChildRun tol_one = median_run(sweep_tol_cmd, {"OMP_NUM_THREADS=1"}, reps, clean);
+  const ChildRun tol_all =
+      median_run(sweep_tol_cmd, {"OMP_NUM_THREADS=" + std::to_string(threads)}, reps, clean);
+  if (tol_one.status != 0 || tol_all.status != 0) {
+    throw std::runtime_error("bench: `ringtire sweep` (N = " + std::to_string(n_tol) + ") failed");
+  }
+  std::printf(
+      "  ringtire sweep, N = %d (--tol %.0e at 200 rad/s): %6.3f s wall (1 thread), %6.3f s "
+      "(%d threads)\n",
+      n_tol, kTolEqualAccuracy, tol_one.wall, tol_all.wall, threads);
   const std::string spec32_path = dir + "/spec-float32.toml";
   files::write_file_atomically(
       spec32_path, sweep_spec(speeds, freqs) + "[output]\nprecision = \"float32\"\n", "bench spec");
@@ -401,8 +428,9 @@ int run_bench(const std::vector<std::string>& args) {
           np.wall / one.wall, np.wall / all.wall, threads);
       std::printf(
           "  ringtire sweep vs NumPy at equal accuracy: x%.0f (1 thread), x%.0f (%d "
-          "threads)\n",
-          acc_wall / one.wall, acc_wall / all.wall, threads);
+          "threads) at N = %d; x%.0f, x%.0f at N = %d\n",
+          acc_wall / tol_one.wall, acc_wall / tol_all.wall, threads, n_tol, acc_wall / one.wall,
+          acc_wall / all.wall, kModes);
     }
   }
 
@@ -432,6 +460,24 @@ int run_bench(const std::vector<std::string>& args) {
         "(%.0f flop/cycle x %.2f GHz): %5.1f %%\n",
         to_string(path), rate, rate * flops / 1e9, peak / 1e9, flops_per_cycle(path), ghz,
         100.0 * rate * flops / peak);
+  }
+  // The extensible ring's kernel: its orders |n| >= 2 (2 N - 2 of them), H22 only, so that the
+  // per-frequency rest (the orders n = -1, 0, 1 and T) is as small as it gets.
+  FrfOptions eo = ko;
+  eo.ring = RingType::extensible;
+  const FrfModel emodel(preset("bohm"), eo);
+  const auto efns = resolve_functions({"H22"}, eo);
+  const double eflops = kernel::kFlopsPerExtensibleOrder * 2.0 * (kModes - 1);
+  std::printf(
+      "  extensible ring (H22): %.0f flop per order |n| >= 2 and frequency (one division), %.0f "
+      "per frequency, the orders n = -1, 0, 1 per frequency included in the time\n",
+      kernel::kFlopsPerExtensibleOrder, eflops);
+  for (SimdPath path : supported_simd_paths()) {
+    const double rate = kernel_rate(emodel, path, grid, efns, sink);
+    const double peak = ghz * 1e9 * flops_per_cycle(path);
+    std::printf("    %-8s %10.4g frequencies/s per core: %6.2f GFLOP/s of a peak %6.1f: %5.1f %%\n",
+                to_string(path), rate, rate * eflops / 1e9, peak / 1e9,
+                100.0 * rate * eflops / peak);
   }
 
   // ---- peak memory of the engine, flat in the number of points --------------------------------
