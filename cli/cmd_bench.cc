@@ -452,15 +452,23 @@ int run_bench(const std::vector<std::string>& args) {
       "\n  kernel (evaluate_named_block, one model, 15 functions), counting the n-series "
       "only: %.0f flop per order and frequency (one division), %.0f per frequency\n",
       kernel::kFlopsPerModeContact, flops);
-  for (SimdPath path : supported_simd_paths()) {
-    const double rate = kernel_rate(model, path, grid, fns, sink);
-    const double peak = ghz * 1e9 * flops_per_cycle(path);
-    std::printf(
-        "    %-8s %10.4g frequencies/s per core: %6.2f GFLOP/s of a peak %6.1f "
-        "(%.0f flop/cycle x %.2f GHz): %5.1f %%\n",
-        to_string(path), rate, rate * flops / 1e9, peak / 1e9, flops_per_cycle(path), ghz,
-        100.0 * rate * flops / peak);
-  }
+  // Per path: the rate, GFLOP/s and the share of the path's peak (with the peak's make-up when
+  // `explain`).
+  auto print_rates = [&](const FrfModel& m, const std::vector<const FunctionInfo*>& f, double fl,
+                         bool explain) {
+    for (SimdPath path : supported_simd_paths()) {
+      const double rate = kernel_rate(m, path, grid, f, sink);
+      const double peak = ghz * 1e9 * flops_per_cycle(path);
+      char how[64] = "";
+      if (explain) {
+        std::snprintf(how, sizeof how, " (%.0f flop/cycle x %.2f GHz)", flops_per_cycle(path), ghz);
+      }
+      std::printf(
+          "    %-8s %10.4g frequencies/s per core: %6.2f GFLOP/s of a peak %6.1f%s: %5.1f %%\n",
+          to_string(path), rate, rate * fl / 1e9, peak / 1e9, how, 100.0 * rate * fl / peak);
+    }
+  };
+  print_rates(model, fns, flops, true);
   // The extensible ring's kernel: its orders |n| >= 2 (2 N - 2 of them), H22 only, so that the
   // per-frequency rest (the orders n = -1, 0, 1 and T) is as small as it gets.
   FrfOptions eo = ko;
@@ -472,13 +480,7 @@ int run_bench(const std::vector<std::string>& args) {
       "  extensible ring (H22): %.0f flop per order |n| >= 2 and frequency (one division), %.0f "
       "per frequency, the orders n = -1, 0, 1 per frequency included in the time\n",
       kernel::kFlopsPerExtensibleOrder, eflops);
-  for (SimdPath path : supported_simd_paths()) {
-    const double rate = kernel_rate(emodel, path, grid, efns, sink);
-    const double peak = ghz * 1e9 * flops_per_cycle(path);
-    std::printf("    %-8s %10.4g frequencies/s per core: %6.2f GFLOP/s of a peak %6.1f: %5.1f %%\n",
-                to_string(path), rate, rate * eflops / 1e9, peak / 1e9,
-                100.0 * rate * eflops / peak);
-  }
+  print_rates(emodel, efns, eflops, false);
 
   // ---- peak memory of the engine, flat in the number of points --------------------------------
   const long rss1 = engine_peak_kb(sweep_spec(std::max(2LL, speeds / 16), freqs), threads);
