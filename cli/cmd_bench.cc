@@ -356,11 +356,13 @@ int run_bench(const std::vector<std::string>& args) {
       "time on %d threads\n",
       bytes / 1e6, disk, bytes / disk / 1e9, 100.0 * disk / all.wall, threads);
   // The same sweep at the N that reaches 1e-6 with the tail: what --tol picks at the sweep's
-  // fastest speed (the hardest; it then serves every speed), on every tenth frequency.
+  // fastest speed (the hardest; it then serves every speed), on every tenth frequency and the
+  // last (where the tail converges slowest).
   std::vector<double> tol_grid;
   for (long long k = 0; k < freqs; k += 10) {
     tol_grid.push_back(std::pow(3000.0, static_cast<double>(k) / static_cast<double>(freqs - 1)));
   }
+  tol_grid.push_back(3000.0);
   FrfOptions tol_opt;
   tol_opt.Omega_rad_s = 200.0;
   const int n_tol = choose_modes(preset("bohm"), tol_opt, tol_grid, kTolEqualAccuracy);

@@ -299,10 +299,13 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
     }
     bool ok = true;
     for (std::size_t j = 0; j < nf && ok; ++j) {
-      // a function below kVanishing of its family's largest is a zero of the structure (T12 at
-      // Omega = 0, H_beta3 of the non-rotating extensible ring) carrying rounding only
-      if (!std::isfinite(peak[j]) || peak[j] <= kVanishing * family_peak[family(*fns[j])]) continue;
-      if (err[j] > rel_tol * peak[j]) ok = false;
+      if (!std::isfinite(peak[j])) continue;
+      // a function below kVanishing of its family's largest is taken as vanishing (by symmetry:
+      // T12 at Omega = 0, H_beta2 and H_beta3 of the non-rotating extensible ring; its values are
+      // rounding) and checked against the family's largest instead of its own
+      const double fam = family_peak[family(*fns[j])];
+      const double scale = peak[j] <= kVanishing * fam ? fam : peak[j];
+      if (err[j] > rel_tol * scale) ok = false;
     }
     N = step(N);
     if (ok) return N;

@@ -254,8 +254,8 @@ void RINGTIRE_KERNEL_NAME(const InextensibleInput& in, const double* w_in, std::
 
 namespace {
 
-/// The extensible ring's orders |n| >= 2 for kLanes frequencies, added to acc[q kBlock + l], q =
-/// (re, im) of the elements ww, wv, vw, vv.
+/// The extensible ring's orders |n| >= 2 for kLanes frequencies, summed and stored to
+/// acc[q kBlock + l], q = (re, im) of the elements ww, wv, vw, vv.
 inline void extensible_tile(const ExtensibleInput& in, const double* w, double* acc) {
   double a0r[kLanes], a0i[kLanes], a1r[kLanes], a1i[kLanes];
   double a2r[kLanes], a2i[kLanes], a3r[kLanes], a3i[kLanes], wl[kLanes];

@@ -1,4 +1,4 @@
-// `ringtire contact`: the CLI contract of issue 6 (JSON keys, the profile file, input errors).
+// `ringtire contact`: the CLI contract (JSON keys, the profile file, input errors).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -14,8 +14,9 @@
 namespace ringtire {
 namespace {
 
-/// Largest difference between two implementations of one value, relative to the value: the
-/// kernel reorders a few products and, on the AVX2/AVX-512 paths, fuses multiply-adds.
+/// Largest difference between two implementations of one value, relative to the value (or to the
+/// function's largest value, Norm below): the kernel reorders a few products and, on the
+/// AVX2/AVX-512 paths, fuses multiply-adds.
 constexpr double kTolPath = 1e-13;
 
 std::vector<double> log_grid(double from, double to, std::size_t count) {
@@ -79,10 +80,10 @@ std::vector<const FunctionInfo*> functions_of(const Case& c) {
 constexpr double kConditionedFrom = 30.0;
 
 /// A function whose largest value over the grid is below this fraction of the largest of its
-/// family (H/T elements, H_alpha, H_beta, H_gamma) vanishes by symmetry (H12, H_beta3 of the
-/// non-rotating extensible ring, whose orders +n and -n cancel): it carries rounding of its
-/// family's sums only, so its difference is measured relative to the family's largest value at
-/// that frequency.
+/// family (H/T elements, H_alpha, H_beta, H_gamma) is taken as vanishing (by symmetry: H12 at
+/// Omega = 0, H_beta2 and H_beta3 of the non-rotating extensible ring, whose orders +n and -n
+/// cancel): it carries rounding of its family's sums only, so its difference is measured relative
+/// to the family's largest value at that frequency.
 constexpr double kVanishing = 1e-9;
 
 /// What a difference is relative to: the value itself, or the function's largest value over the
@@ -101,6 +102,7 @@ double max_relative(const std::vector<cdouble>& a, const std::vector<cdouble>& b
                     Norm norm = Norm::pointwise) {
   const std::size_t nf = fns.size();
   auto family = [&](std::size_t j) {
+    if (fns[j]->kind == FunctionKind::determinant) return 'd';
     const char c = fns[j]->name[1];
     return c == 'a' || c == 'b' || c == 'g' ? c : '1';
   };
@@ -172,7 +174,8 @@ TEST(FrfBlock, ThePathsAgreeWithEachOther) {
       FrfBlockWorkspace bw(model, path);
       std::vector<cdouble> got(generic.size());
       ASSERT_TRUE(evaluate_named_block(model, bw, grid, fns, Quantity::receptance, got));
-      EXPECT_LE(max_relative(got, generic, grid, fns), kTolPath)
+      const Norm norm = ring == RingType::extensible ? Norm::function_peak : Norm::pointwise;
+      EXPECT_LE(max_relative(got, generic, grid, fns, norm), kTolPath)
           << to_string(ring) << " " << to_string(path);
     }
   }

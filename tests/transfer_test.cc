@@ -346,7 +346,7 @@ TEST(Truncation, PlainH22ConvergesAsNToTheMinusThree) {
 TEST(Truncation, TailCorrectionConvergesAtLeastAsNToTheMinusThirteen) {
   // After the s^0..s^6 terms the first neglected one is ~ omega^7 n^2 c m^3 / k^5 per order, with
   // k ~ n^4 and c ~ sqrt(m k) ~ n^2: ~ n^-16, a remainder ~ N^-15. Measured at N = 20 and 40,
-  // where it is still 100x above the 20000-mode reference's own truncation (2e-10 of H22); the
+  // where it is still 80x above the 20000-mode reference's own truncation (2e-10 of H22); the
   // s^0..s^2 tail alone gives a rate of 7.
   const TireParams p = preset("bohm");
   FrfOptions o;
@@ -360,7 +360,7 @@ TEST(Truncation, TailCorrectionConvergesAtLeastAsNToTheMinusThirteen) {
   EXPECT_GT(rate, 13.0);
 }
 
-// The brief's accuracy contract: 1e-6 of each function's maximum over the default grid.
+// The default accuracy: 1e-6 of each function's maximum over the default grid.
 constexpr double kTolDefault = 1e-6;
 
 TEST(Truncation, DefaultsAreAccurateToOnePpmOfEachFunctionsMaximumOnTheDefaultGrid) {
@@ -556,8 +556,8 @@ TEST(Truncation, AdaptiveModesWithTheTailMeetOnePpmWithFewModes) {
     }
     const auto got = values(o);
     // each function's error relative to its maximum; one below 1e-9 of its family's largest (H,
-    // H_alpha, H_beta, H_gamma; H12 and H_beta2 at Omega = 0) vanishes by symmetry and is measured
-    // relative to that largest instead
+    // H_alpha, H_beta, H_gamma) is taken as vanishing (by symmetry: H12 at Omega = 0, H_beta2 and
+    // H_beta3 of the non-rotating extensible ring) and measured relative to that largest instead
     std::vector<double> peak(nf, 0.0), err(nf, 0.0);
     std::map<char, double> family;
     for (std::size_t j = 0; j < nf; ++j) {
@@ -574,7 +574,7 @@ TEST(Truncation, AdaptiveModesWithTheTailMeetOnePpmWithFewModes) {
       for (const auto& [k, v] : family) {
         if (k == fam || (fam == '1' && k >= '1' && k <= '5')) largest = std::max(largest, v);
       }
-      const double scale = std::max(peak[j], 1e-9 * largest);
+      const double scale = peak[j] < 1e-9 * largest ? largest : peak[j];
       EXPECT_LT(err[j], kTolAdaptive * scale) << fns[j]->name << " Omega " << Omega << " N " << N;
     }
   }

@@ -91,9 +91,10 @@ cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_ra
 /// Smallest N (from 8; N, 1.25 N with the tail, N, 2N without) such that the tail-corrected (or
 /// plain) functions of the model change between the pair by at most rel_tol times each function's
 /// maximum over the grid; returns the larger N of the last pair. A function whose maximum is below
-/// 1e-9 of the largest of its family (T elements, H_alpha, H_beta, H_gamma) vanishes by the
-/// model's structure and is not checked. All 25 T elements and, at the contact point, the case
-/// functions are checked. InputError when rel_tol is not in (0, 0.1] or no N <= kMaxModes meets it.
+/// 1e-9 of the largest of its family (T elements, H_alpha, H_beta, H_gamma) is taken as vanishing
+/// (by symmetry: its values are rounding) and checked against that largest instead. All 25 T
+/// elements and, at the contact point, the case functions are checked. InputError when rel_tol is
+/// not in (0, 0.1] or no N <= kMaxModes meets it.
 int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omega_rad_s,
                  double rel_tol);
 
