@@ -254,8 +254,9 @@ void FrfModel::build_inextensible() {
   d_.tail_.s22 = {e0, e1, e2};
   // The terms in s^3 .. s^6 of the same expansion, from t11 = d / q, t12 = -g s / q with q = d^2
   // + g^2 s^2 as power series in s (1/q by recursive division). They fall as n^(-4-2j) in S22
-  // (each power of s brings c/k ~ 1/n^2), so orders up to 16 N + 64 carry them to 1e-12 of
-  // their sum; with them the first neglected term is (omega / omega_(N+1))^7 instead of ^3.
+  // (each power of s brings c/k ~ 1/n^2), so orders up to 16 N + 64 carry them to ~1e-11 of
+  // their sum (the s^3 term's remainder, ~16^-9); with them the first neglected term is (omega /
+  // omega_(N+1))^7 instead of ^3.
   const int n_high = std::min(n_end, 16 * N + 64);
   constexpr int kHigh = kTailPowers - 3;
   cdouble h11[kHigh] = {}, h12[kHigh] = {}, h22[kHigh] = {};
@@ -365,7 +366,7 @@ void FrfModel::build_extensible() {
   const int N = options_.modes;
   d_.ext_.clear();
   d_.ext_.reserve(static_cast<std::size_t>(2 * N + 1));
-  auto make_order = [&](int n) {
+  auto make_order = [&](int n, bool phases = true) {
     detail::FrfCoefficients::ExtOrder o;
     o.n = n;
     o.size = (n >= -1 && n <= 1) ? 3 : 2;
@@ -413,12 +414,16 @@ void FrfModel::build_extensible() {
       if (n == 0) o.D(2, 2) = cr_thesis;
       if (n == 1 || n == -1) o.D(2, 2) = 0.25 * ca_thesis;  // rows divided by 4 pi R
     }
-    o.e_phi = std::polar(1.0, n * options_.phi_rad);
-    o.e_phi0 = std::polar(1.0, -n * options_.phi0_rad);
+    if (phases) {
+      o.e_phi = std::polar(1.0, n * options_.phi_rad);
+      o.e_phi0 = std::polar(1.0, -n * options_.phi0_rad);
+    }
     return o;
   };
   for (int n = -N; n <= N; ++n) d_.ext_.push_back(make_order(n));
   // the batched kernel's records of the orders |n| >= 2 (solver/frf_kernel.h)
+  d_.ext_kernel_.clear();
+  d_.ext_kernel_.reserve(static_cast<std::size_t>(kernel::kExtRecord) * 2 * N);
   const double f_ring = 1.0 / (2.0 * kPi * p.R);
   for (const auto& o : d_.ext_) {
     if (o.n >= -1 && o.n <= 1) continue;
@@ -456,29 +461,46 @@ void FrfModel::build_extensible() {
   for (auto& per_order : fit) {
     for (auto& m : per_order) m.setZero();
   }
+  std::array<Eigen::Matrix2cd, kTailPowers> sums;
+  for (auto& m : sums) m.setZero();
   for (int an = N + 1; an <= n_end; ++an) {
     for (int n : {an, -an}) {
-      const detail::FrfCoefficients::ExtOrder o = make_order(n);
+      const detail::FrfCoefficients::ExtOrder o = make_order(n, false);
       const double wn = n * O;
       const Eigen::Matrix2cd M = o.M.topLeftCorner<2, 2>();
       const Eigen::Matrix2cd A0 =
           -wn * wn * M + kJ * wn * o.G.topLeftCorner<2, 2>() + o.K.topLeftCorner<2, 2>();
       const Eigen::Matrix2cd A1 =
           -2.0 * wn * M + kJ * o.G.topLeftCorner<2, 2>() + kJ * o.D.topLeftCorner<2, 2>();
-      const Eigen::Matrix2cd B0 = A0.inverse();
-      const Eigen::Matrix2cd B1 = -B0 * A1 * B0;
-      const Eigen::Matrix2cd B2 = B0 * M * B0 + B0 * A1 * B0 * A1 * B0;
-      const cdouble e = std::polar(1.0, n * psi) / (2.0 * piR);
-      d_.ext_tail_[0] += e * B0;
-      d_.ext_tail_[1] += e * B1;
-      d_.ext_tail_[2] += e * B2;
+      // A0^-1 by its adjugate, 1/det as conj(det)/|det|^2 (no complex division)
+      const cdouble det = A0(0, 0) * A0(1, 1) - A0(0, 1) * A0(1, 0);
+      const cdouble idet = std::conj(det) / std::norm(det);
+      Eigen::Matrix2cd B0;
+      B0 << A0(1, 1) * idet, -A0(0, 1) * idet, -A0(1, 0) * idet, A0(0, 0) * idet;
+      // with C = B0 A1, D = B0 M: B1 = -C B0, B2 = D B0 - C B1 (= B0 M B0 + B0 A1 B0 A1 B0)
+      const Eigen::Matrix2cd C = B0 * A1, D = B0 * M;
+      const Eigen::Matrix2cd B1 = -C * B0;
+      const Eigen::Matrix2cd B2 = D * B0 - C * B1;
+      // the weight e^{j n psi} / (2 pi R); at psi = 0 the 1/(2 pi R) is applied after the sum
+      const bool phase = psi != 0.0;
+      const cdouble e = phase ? std::polar(1.0, n * psi) : cdouble{1.0};
+      auto add = [&](int j, const Eigen::Matrix2cd& B) {
+        if (phase) {
+          sums[static_cast<std::size_t>(j)] += e * B;
+        } else {
+          sums[static_cast<std::size_t>(j)] += B;
+        }
+      };
+      add(0, B0);
+      add(1, B1);
+      add(2, B2);
       if (an <= n_high) {
-        // omega^3 .. omega^6: B_j = -B0 (A1 B_(j-1) + A2 B_(j-2)), A2 = -M; they fall faster
-        // in n than B0..B2, so the orders up to 16 N + 64 carry them
+        // omega^3 .. omega^6: B_j = -B0 (A1 B_(j-1) + A2 B_(j-2)) = D B_(j-2) - C B_(j-1), A2 =
+        // -M; they fall faster in n than B0..B2, so the orders up to 16 N + 64 carry them
         Eigen::Matrix2cd prev2 = B1, prev1 = B2;
         for (int j = 3; j < kTailPowers; ++j) {
-          const Eigen::Matrix2cd Bj = -B0 * (A1 * prev1 - M * prev2);
-          d_.ext_tail_[static_cast<std::size_t>(j)] += e * Bj;
+          const Eigen::Matrix2cd Bj = D * prev2 - C * prev1;
+          add(j, Bj);
           prev2 = prev1;
           prev1 = Bj;
         }
@@ -492,6 +514,9 @@ void FrfModel::build_extensible() {
         }
       }
     }
+  }
+  for (int j = 0; j < kTailPowers; ++j) {
+    d_.ext_tail_[static_cast<std::size_t>(j)] = sums[static_cast<std::size_t>(j)] / (2.0 * piR);
   }
   // The remainder of the orders |n| > n_end: each entry of the pair sum P(n) = (B(n) + B(-n)) /
   // (2 pi R) is fitted as x^2 (a2 + a3 x + a4 x^2), x = 1/n, through the three sampled orders,
