@@ -59,10 +59,10 @@ kernel::ExtensibleInput extensible_input(const FrfModel& model) {
   in.orders = d.ext_kernel_.data();
   in.count = d.ext_kernel_.size() / kernel::kExtRecord;
   in.tail = model.options().tail;
-  constexpr int kA[4] = {0, 0, 1, 1}, kB[4] = {0, 1, 0, 1};
-  for (int e = 0; e < 4; ++e) {
+  for (int e = 0; e < kernel::kExtSlots; ++e) {
     for (int p = 0; p < kTailPowers; ++p) {
-      const cdouble c = d.ext_tail_[static_cast<std::size_t>(p)](kA[e], kB[e]);
+      const cdouble c =
+          d.ext_tail_[static_cast<std::size_t>(p)](kernel::kExtRow[e], kernel::kExtCol[e]);
       in.tail_w[e][p][0] = c.real();
       in.tail_w[e][p][1] = c.imag();
     }
@@ -156,8 +156,10 @@ bool extensible_named_block(const FrfModel& model, FrfBlockWorkspace& ws,
     fn(in, omega.data() + k0, nw, ws.slots.data());
     for (std::size_t k = 0; k < nw; ++k) {
       const double* s = ws.slots.data() + k;
-      auto at = [s](int e) { return cdouble{s[(2 * e) * B], s[(2 * e + 1) * B]}; };
-      const cdouble ring[2][2] = {{at(0), at(1)}, {at(2), at(3)}};
+      cdouble ring[2][2];
+      for (int e = 0; e < kernel::kExtSlots; ++e) {
+        ring[kernel::kExtRow[e]][kernel::kExtCol[e]] = {s[(2 * e) * B], s[(2 * e + 1) * B]};
+      }
       detail::extensible_transfer_from_ring_sum(model, omega[k0 + k], ring, t);
       ok = detail::named_from_transfer(model, t, omega[k0 + k], fns, quantity,
                                        out.subspan((k0 + k) * nf, nf)) &&

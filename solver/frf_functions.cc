@@ -244,6 +244,12 @@ cdouble apply_quantity(const FunctionInfo& f, Quantity quantity, double omega_ra
   return receptance;
 }
 
+char function_family(const FunctionInfo& f) {
+  if (f.kind == FunctionKind::determinant) return 'd';
+  if (f.kind == FunctionKind::case_fn) return f.name[1];  // Ha., Hb., Hg.
+  return 'H';
+}
+
 int choose_modes(const TireParams& params, FrfOptions options, std::span<const double> omegas,
                  double rel_tol) {
   if (!(rel_tol > 0.0) || rel_tol > 0.1) {
@@ -258,10 +264,17 @@ int choose_modes(const TireParams& params, FrfOptions options, std::span<const d
     }
   }
   const std::size_t nf = fns.size();
-  // the functions of one unit family: the T elements, H_alpha, H_beta, H_gamma
   auto family = [](const FunctionInfo& f) -> std::size_t {
-    if (f.kind != FunctionKind::case_fn) return 0;
-    return f.name[1] == 'a' ? 1 : (f.name[1] == 'b' ? 2 : 3);
+    switch (function_family(f)) {
+      case 'a':
+        return 1;
+      case 'b':
+        return 2;
+      case 'g':
+        return 3;
+      default:
+        return 0;  // the T elements (the determinants are not among fns)
+    }
   };
   constexpr double kVanishing = 1e-9;
   auto evaluate_all = [&](int N) {

@@ -64,6 +64,9 @@ void inextensible_block_avx512(const InextensibleInput& in, const double* w, std
 /// vw, vv of the 2x2 block P_n = K + w_n (j G) + w_n^2 (-M) + omega (j D), w_n = omega + n Omega,
 /// the coefficients K, j G, -M, j D (re, im each).
 inline constexpr int kExtRecord = 36;
+/// The elements e = ww, wv, vw, vv of the ring block as (row, column) in the local (w, v) order.
+inline constexpr int kExtRow[4] = {0, 0, 1, 1};
+inline constexpr int kExtCol[4] = {0, 1, 0, 1};
 struct ExtensibleInput {
   const double* orders = nullptr;
   std::size_t count = 0;

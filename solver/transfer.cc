@@ -429,10 +429,9 @@ void FrfModel::build_extensible() {
     if (o.n >= -1 && o.n <= 1) continue;
     const cdouble ring = o.e_phi * o.e_phi0 * f_ring;
     double r[kernel::kExtRecord] = {o.n * options_.Omega_rad_s, ring.real(), ring.imag(), 0.0};
-    constexpr int kA[4] = {0, 0, 1, 1}, kB[4] = {0, 1, 0, 1};  // ww, wv, vw, vv (local indices)
-    for (int e = 0; e < 4; ++e) {
-      const cdouble t[4] = {o.K(kA[e], kB[e]), kJ * o.G(kA[e], kB[e]), -o.M(kA[e], kB[e]),
-                            kJ * o.D(kA[e], kB[e])};
+    for (int e = 0; e < kernel::kExtSlots; ++e) {
+      const int a = kernel::kExtRow[e], b = kernel::kExtCol[e];
+      const cdouble t[4] = {o.K(a, b), kJ * o.G(a, b), -o.M(a, b), kJ * o.D(a, b)};
       for (int q = 0; q < 4; ++q) {
         r[4 + 8 * e + 2 * q] = t[q].real();
         r[4 + 8 * e + 2 * q + 1] = t[q].imag();
@@ -708,6 +707,19 @@ void add_extensible_order(const detail::FrfCoefficients::ExtOrder& o, double w, 
   }
 }
 
+/// T from the orders n = -1, 0, 1 plus ring[a][b], the rest of the ring block (local w, v).
+void add_low_orders(const FrfModel& m, double w, const cdouble (&ring)[2][2], Matrix5c& T) {
+  const double O = m.options().Omega_rad_s;
+  const double piR = kPi * m.params().R;
+  T.setZero();
+  for (const auto& o : m.coefficients().ext_) {
+    if (o.n >= -1 && o.n <= 1) add_extensible_order(o, w, O, piR, T);
+  }
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += ring[a][b];
+  }
+}
+
 void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
   const detail::FrfCoefficients& d = m.coefficients();
   const double O = m.options().Omega_rad_s;
@@ -715,9 +727,13 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
   // The orders |n| >= 2 and the tail, which touch only the ring block, are summed on their own
   // first and then added to the orders n = -1, 0, 1, in the order of the batched kernel
   // (evaluate_named_block), so that the two differ by the rounding of each term only.
-  Matrix5c ring = Matrix5c::Zero();
+  Matrix5c high = Matrix5c::Zero();
   for (const auto& o : d.ext_) {
-    if (o.n < -1 || o.n > 1) add_extensible_order(o, w, O, piR, ring);
+    if (o.n < -1 || o.n > 1) add_extensible_order(o, w, O, piR, high);
+  }
+  cdouble ring[2][2];
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) ring[a][b] = high(kRow[a], kCol[b]);
   }
   if (m.options().tail) {
     Eigen::Matrix2cd tail = d.ext_tail_[kTailPowers - 1];
@@ -725,17 +741,10 @@ void evaluate_extensible(const FrfModel& m, double w, TransferMatrix& out) {
       tail = d.ext_tail_[static_cast<std::size_t>(j)] + w * tail;
     }
     for (int a = 0; a < 2; ++a) {
-      for (int b = 0; b < 2; ++b) ring(kRow[a], kCol[b]) += tail(a, b);
+      for (int b = 0; b < 2; ++b) ring[a][b] += tail(a, b);
     }
   }
-  Matrix5c& T = out.T;
-  T.setZero();
-  for (const auto& o : d.ext_) {
-    if (o.n >= -1 && o.n <= 1) add_extensible_order(o, w, O, piR, T);
-  }
-  for (int a = 0; a < 2; ++a) {
-    for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += ring(kRow[a], kCol[b]);
-  }
+  add_low_orders(m, w, ring, out.T);
 }
 
 }  // namespace
@@ -752,17 +761,7 @@ void evaluate_transfer(const FrfModel& model, FrfWorkspace&, double omega_rad_s,
 
 void detail::extensible_transfer_from_ring_sum(const FrfModel& model, double omega_rad_s,
                                                const cdouble (&ring)[2][2], TransferMatrix& out) {
-  const detail::FrfCoefficients& d = model.coefficients();
-  const double O = model.options().Omega_rad_s;
-  const double piR = kPi * model.params().R;
-  Matrix5c& T = out.T;
-  T.setZero();
-  for (const auto& o : d.ext_) {
-    if (o.n >= -1 && o.n <= 1) add_extensible_order(o, omega_rad_s, O, piR, T);
-  }
-  for (int a = 0; a < 2; ++a) {
-    for (int b = 0; b < 2; ++b) T(kRow[a], kCol[b]) += ring[a][b];
-  }
+  add_low_orders(model, omega_rad_s, ring, out.T);
   fill_status(out);
 }
 

@@ -101,11 +101,7 @@ double max_relative(const std::vector<cdouble>& a, const std::vector<cdouble>& b
                     const std::vector<double>& grid, const std::vector<const FunctionInfo*>& fns,
                     Norm norm = Norm::pointwise) {
   const std::size_t nf = fns.size();
-  auto family = [&](std::size_t j) {
-    if (fns[j]->kind == FunctionKind::determinant) return 'd';
-    const char c = fns[j]->name[1];
-    return c == 'a' || c == 'b' || c == 'g' ? c : '1';
-  };
+  auto family = [&](std::size_t j) { return function_family(*fns[j]); };
   std::vector<double> peak(nf, 0.0);
   for (std::size_t i = 0; i < b.size(); ++i) peak[i % nf] = std::max(peak[i % nf], std::abs(b[i]));
   std::vector<bool> vanishing(nf);
@@ -206,8 +202,8 @@ TEST(FrfBlock, AResultDoesNotDependOnItsPlaceInTheBlock) {
 }
 
 TEST(FrfBlock, TheDeterminantsTakeThePerFrequencyPath) {
-  // in-extensible: bit for bit the per-frequency values; extensible: from the same T, which the
-  // kernel sums in another order
+  // in-extensible: bit for bit the per-frequency values; extensible: from the T whose orders
+  // |n| >= 2 the kernel sums, within each term's rounding
   const std::vector<double> grid = log_grid(5.0, 3000.0, 90);
   FrfOptions o;
   o.ring = RingType::extensible;

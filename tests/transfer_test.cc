@@ -514,6 +514,18 @@ TEST(Truncation, AdaptiveModesMeetTheRequestedTolerance) {
 constexpr double kTolAdaptive = 1e-6;
 constexpr int kModesAdaptiveAtMost = 61;
 
+TEST(Truncation, FunctionsFallIntoTheFamiliesOfTheirDefinition) {
+  // H and T elements (Eqs. 6.11-6.13), Case I/II/III (Table 7.1), the determinants (Section 7.5)
+  const std::pair<const char*, char> expected[] = {{"H11", 'H'}, {"H52", 'H'}, {"T12", 'H'},
+                                                   {"Ha2", 'a'}, {"Hb3", 'b'}, {"Hg1", 'g'},
+                                                   {"det", 'd'}, {"det_alpha", 'd'}};
+  for (const auto& [name, family] : expected) {
+    const FunctionInfo* f = find_function(name);
+    ASSERT_NE(f, nullptr) << name;
+    EXPECT_EQ(function_family(*f), family) << name;
+  }
+}
+
 TEST(Truncation, AdaptiveModesWithTheTailMeetOnePpmWithFewModes) {
   const TireParams p = preset("bohm");
   std::vector<double> grid;
@@ -565,15 +577,11 @@ TEST(Truncation, AdaptiveModesWithTheTailMeetOnePpmWithFewModes) {
         peak[j] = std::max(peak[j], std::abs(ref[k * nf + j]));
         err[j] = std::max(err[j], std::abs(got[k * nf + j] - ref[k * nf + j]));
       }
-      family[fns[j]->name[1]] = std::max(family[fns[j]->name[1]], peak[j]);
+      double& f = family[function_family(*fns[j])];
+      f = std::max(f, peak[j]);
     }
     for (std::size_t j = 0; j < nf; ++j) {
-      const char key = fns[j]->name[1];
-      const char fam = key == 'a' || key == 'b' || key == 'g' ? key : '1';
-      double largest = 0.0;
-      for (const auto& [k, v] : family) {
-        if (k == fam || (fam == '1' && k >= '1' && k <= '5')) largest = std::max(largest, v);
-      }
+      const double largest = family[function_family(*fns[j])];
       const double scale = peak[j] < 1e-9 * largest ? largest : peak[j];
       EXPECT_LT(err[j], kTolAdaptive * scale) << fns[j]->name << " Omega " << Omega << " N " << N;
     }

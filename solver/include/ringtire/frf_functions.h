@@ -32,6 +32,10 @@ struct FunctionInfo {
 /// All names: H11 H12 H13 H14 H21 H22 H25 H31 H33 H41 H44 H52 H55, Ha1 Ha2 Hb1 Hb2 Hb3 Hg1 Hg2
 /// Hg3, T11 ... T55, det (H11 H22 - H12 H21), det_alpha (alpha44 alpha55 - alpha45 alpha54).
 std::span<const FunctionInfo> function_table();
+/// The family a function is compared within when its own values vanish by symmetry: 'H' for the
+/// H and T elements, 'a', 'b', 'g' for H_alpha, H_beta, H_gamma, 'd' for the determinants.
+char function_family(const FunctionInfo& f);
+
 /// The entry for a name, or nullptr.
 const FunctionInfo* find_function(std::string_view name);
 /// The unit of a function for a quantity ("m/N" -> "m/(N s)" for mobility, ...).
