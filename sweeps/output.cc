@@ -1003,6 +1003,12 @@ void check_point_groups(const std::vector<ShardFile>& shards) {
         }
         seen.push_back(info.addr);
       }
+      // The same number of datasets as shard 0 (with every name of shard 0, checked below):
+      // also when shard 0 has none, a shard's datasets would otherwise be left out.
+      if (gk.getNumObjs() != n) {
+        throw InputError("'" + sh.path + "': the datasets of /" + g + " differ from those of '" +
+                         shards.front().path + "'");
+      }
     }
     for (hsize_t i = 0; i < n; ++i) {
       const std::string name = g0.getObjnameByIdx(i);
@@ -1025,7 +1031,7 @@ void check_point_groups(const std::vector<ShardFile>& shards) {
       }
       for (const auto& sh : shards) {
         const H5::Group gk = sh.file.openGroup(g);
-        if (gk.getNumObjs() != n || !gk.nameExists(name)) {
+        if (!gk.nameExists(name)) {
           throw InputError("'" + sh.path + "': the datasets of /" + g + " differ from those of '" +
                            shards.front().path + "'");
         }
