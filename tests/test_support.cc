@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -66,11 +67,31 @@ CsvTable read_reference_csv(const std::string& file_name) {
   return parse_csv(text);
 }
 
+namespace {
+/// The folders temp_dir made in this process, removed when it exits (a test's files are kept
+/// for a look with RINGTIRE_KEEP_TEST_FILES=1).
+struct TempDirs {
+  std::vector<std::filesystem::path> paths;
+  ~TempDirs() {
+    const char* keep = std::getenv("RINGTIRE_KEEP_TEST_FILES");
+    if (keep != nullptr && *keep != '\0' && std::string(keep) != "0") return;
+    std::error_code ec;
+    for (const auto& p : paths) std::filesystem::remove_all(p, ec);
+  }
+};
+TempDirs& temp_dirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+}  // namespace
+
 std::string temp_dir(const std::string& tag) {
   const auto base = std::filesystem::temp_directory_path() /
                     ("ringtire-test-" + tag + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(base);
   std::filesystem::create_directories(base);
+  auto& dirs = temp_dirs().paths;
+  if (std::find(dirs.begin(), dirs.end(), base) == dirs.end()) dirs.push_back(base);
   return base.string();
 }
 

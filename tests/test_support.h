@@ -38,7 +38,8 @@ RunResult run_cli(const std::string& args);
 RunResult run_cli_shell(const std::string& before, const std::string& args,
                         const std::string& stdout_path = "", const std::string& wrapper = "");
 
-/// A fresh empty temporary folder for one test.
+/// A fresh empty temporary folder for one test, removed when the test process exits (kept with
+/// RINGTIRE_KEEP_TEST_FILES=1).
 std::string temp_dir(const std::string& tag);
 
 }  // namespace ringtire::test
