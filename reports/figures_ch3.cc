@@ -211,7 +211,7 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
       f.plot.xlabel = "extensional stiffness EA [N]";
       f.plot.ylabel = kOmegaLabel;
       f.plot.logx = true;
-      f.plot.extra = "set key left top";
+      f.plot.extra = "";
 
       f.checks.push_back({"the negative branch differs from the positive one (Coriolis)",
                           [label](const DataTable& t, const DataLookup&, const TireParams&) {
@@ -292,7 +292,7 @@ void add_fig_3_2(std::vector<FigureSpec>& out) {
     f.plot.xlabel = "extensional stiffness EA [N]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.logx = true;
-    f.plot.extra = "set key left top";
+    f.plot.extra = "";
     if (low) {
       f.checks.push_back({"larger foundation stiffness widens the EA range over which the low "
                           "set depends on EA",
@@ -493,7 +493,7 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
       f.plot.xlabel = "bending stiffness EI [N m^2]";
       f.plot.ylabel = kOmegaLabel;
       f.plot.logx = true;
-      f.plot.extra = "set key left top";
+      f.plot.extra = "";
       if (set == FrequencySet::low && n == 6) {
         f.checks.push_back(ei_low_and_high_order_check());
       }
@@ -543,7 +543,7 @@ void add_fig_3_5(std::vector<FigureSpec>& out) {
     f.plot.xlabel = "foundation stiffness k_w or k_v [N/m^2]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.logx = true;
-    f.plot.extra = "set key left top";
+    f.plot.extra = "";
     f.checks.push_back(
         {"the frequencies rise with kw and with kv; kw matters more than kv",
          [label](const DataTable& t, const DataLookup&, const TireParams&) {
@@ -656,7 +656,7 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
                             inextensible_free(), true, 1, false});
     f.plot.xlabel = "rotating speed Ω [rad/s]";
     f.plot.ylabel = kOmegaLabel;
-    f.plot.extra = "set key left top";
+    f.plot.extra = "";
     f.checks.push_back(branches_split_check(label));
     f.checks.push_back(n == 1 ? n1_branches_check() : backward_minimum_check(label, n));
     through_engine(f, s);

@@ -57,7 +57,7 @@ Plot profile_plot(const std::string& ylabel) {
   p.xlabel = "angle φ [deg] (front < 0 < rear)";
   p.ylabel = ylabel;
   // pressure profiles peak near the front edge: the key goes below them, inside the patch
-  p.extra = ylabel.rfind("contact pressure", 0) == 0 ? "set key center bottom" : "set key left top";
+  p.extra = "";
   return p;
 }
 
@@ -250,7 +250,7 @@ void add_fig_5_3(std::vector<FigureSpec>& out) {
     d.table.columns = {"n", "A_abs_m2_per_N"};
     for (std::size_t n = 1; n < a.entries; ++n) d.table.add_row({double(n), a.at(0, n)});
     Plot plot;
-    plot.xlabel = "mode number n";
+    plot.xlabel = "mode number n [-]";
     plot.ylabel = "|A_n| per unit load [m^2/N]";
     plot.logy = true;
     plot.extra = "unset key";
@@ -548,7 +548,7 @@ void add_fig_5_10(std::vector<FigureSpec>& out) {
     Plot plot;
     plot.xlabel = "rotating speed Ω [rad/s]";
     plot.ylabel = "contact angle [deg]";
-    plot.extra = "set key outside right top";
+    plot.extra = "";
     int style = 1;
     for (double l : lams) {
       plot.curves.push_back({"1:(column('phi_f_lambda" + num(l) + "_deg'))",
@@ -601,7 +601,7 @@ FigureData deflection_data(const std::vector<sweeps::SweepResult>& rs, bool angl
   }
   Plot plot;
   plot.xlabel = "tire deflection d_0 [m]";
-  plot.extra = "set key left top";
+  plot.extra = "";
   if (angles) {
     plot.ylabel = "contact angle [deg]";
     plot.curves.push_back({"1:(column('phi_f_deg'))", "φ_f (front)", 1, true, false, false, ""});

@@ -4,6 +4,7 @@
 // frequencies 1 .. 3000 rad/s on a log grid. The data of every figure are two `frf` sweeps of the
 // engine (the plotted functions, and their light-damping companions for the checks), written
 // beside the figure as fig-ID.sweep.toml and fig-ID.sweep-2.toml (docs/report.md).
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -35,10 +36,36 @@ constexpr double kLightLambda = 0.002;
 
 struct Series {
   std::string fn;
-  std::string title;
+  std::string title;  ///< legend: "|symbol| = |ratio| [unit]" ([-]: dimensionless)
   int style;
   bool thin;
+  bool right = false;   ///< on the right-hand axis (a reference of another unit)
+  bool dashed = false;  ///< drawn over a curve it coincides with, so that both show
 };
+
+/// An axis label from the legends of the series on it: the symbols grouped by unit, e.g.
+/// "|H_{β1}|, |H_{β2}| [N/m];  |H_{β3}| [rad/m]".
+std::string axis_label(const std::vector<Series>& series) {
+  std::vector<std::pair<std::string, std::string>> groups;  // unit, symbols
+  for (const auto& s : series) {
+    const auto open = s.title.rfind('[');
+    const std::string unit = open == std::string::npos
+                                 ? "[-]"
+                                 : s.title.substr(open, s.title.find(']', open) - open + 1);
+    std::string symbol = s.title.substr(0, std::min(s.title.find(" = "), s.title.find(" [")));
+    auto g =
+        std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first == unit; });
+    if (g == groups.end()) {
+      groups.push_back({unit, symbol});
+    } else {
+      g->second += ", " + symbol;
+    }
+  }
+  std::string out;
+  for (const auto& [unit, symbols] : groups)
+    out += (out.empty() ? "" : ";  ") + symbols + " " + unit;
+  return out;
+}
 
 std::vector<std::pair<std::string, std::string>> frf_settings(double Omega) {
   return {{"ring", "in-extensible"},
@@ -141,13 +168,20 @@ FigureSpec frf_figure(const std::string& id, int chapter, const std::string& cap
     d.table = frf_table(r.at(0), fns, r.at(1), light_fns);
     Plot plot;
     plot.xlabel = "frequency ω [rad/s]";
-    plot.ylabel = "receptance magnitude |H|";
+    std::vector<Series> left, right;
+    for (const auto& s : series) (s.right ? right : left).push_back(s);
+    plot.ylabel = axis_label(left);
     plot.logx = true;
     plot.logy = true;
-    plot.extra = "set key outside right top width 2\nset xrange [1:3000]";
+    plot.extra = "set xrange [1:3000]";
     for (const auto& s : series) {
-      plot.curves.push_back({"1:(column('" + s.fn + "_abs'))", s.title, s.style, false, s.thin,
-                             false, ""});
+      Curve c{"1:(column('" + s.fn + "_abs'))", s.title, s.style, s.dashed, s.thin, false, ""};
+      c.y2 = s.right;
+      plot.curves.push_back(c);
+    }
+    if (!right.empty()) {
+      plot.extra += "\nset y2tics\nset logscale y2\nset format y2 '10^{%T}'\nset y2label '" +
+                    axis_label(right) + "'";
     }
     for (const auto& s : secondary) {
       // the axis label is the legend up to its first comma (the quantity and its unit)
@@ -290,7 +324,7 @@ void add_free_contact_figure(std::vector<FigureSpec>& out, double Omega) {
 void add_free_wheel_figure(std::vector<FigureSpec>& out, double Omega) {
   const std::vector<Series> wheel = {{"H13", "|H_{13}| = |H_{31}| [m/(N m)]", 1, false},
                                      {"H14", "|H_{14}| [m/N]", 2, false},
-                                     {"H25", "|H_{25}| [m/N]", 3, false},
+                                     {"H25", "|H_{25}| [m/N]", 3, false, false, true},
                                      {"H33", "|H_{33}| [rad/(N m)]", 4, false},
                                      {"H44", "|H_{44}| = |H_{55}| [m/N]", 5, false}};
   const bool rot = Omega > 0;
@@ -336,9 +370,9 @@ const std::string kCaption72 =
 // Fig. 7.1a / 7.2a: Case I
 void add_case_figure_a(std::vector<FigureSpec>& out, double Omega) {
   const bool rot = Omega > 0;
-  std::vector<Series> shown{{"Ha1", "|H_{α1}| = |Z/W|", 1, false}};
-  if (rot) shown.push_back({"Ha2", "|H_{α2}| = |X/W|", 2, false});
-  shown.push_back({"H22", "free |H_{22}| (reference)", 8, true});
+  std::vector<Series> shown{{"Ha1", "|H_{α1}| = |Z/W| [-]", 1, false}};
+  if (rot) shown.push_back({"Ha2", "|H_{α2}| = |X/W| [-]", 2, false});
+  shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
   const std::vector<std::string> hidden{rot ? "det" : "Ha2"};
   FigureSpec a = frf_figure(rot ? "7.2a" : "7.1a", 7, rot ? kCaption72 : kCaption71,
                             "(a) Case I: H_α1 = Z/W", Omega, shown, hidden, {});

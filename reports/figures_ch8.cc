@@ -89,9 +89,9 @@ void add_fig_8_2(std::vector<FigureSpec>& out) {
           {static_cast<double>(row.n), row.fixed_hz, std::abs(omega) / (2 * std::numbers::pi)});
     }
     Plot plot;
-    plot.xlabel = "order n";
+    plot.xlabel = "order n [-]";
     plot.ylabel = "natural frequency f_n [Hz]";
-    plot.extra = "set key left top\nset xrange [-0.5:6.5]\nset xtics 1";
+    plot.extra = "set xrange [-0.5:6.5]\nset xtics 1";
     plot.curves.push_back(
         {"1:(column('calculated_hz'))", "calculated (model)", 1, false, false, false, ""});
     plot.curves.push_back(

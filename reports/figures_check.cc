@@ -120,7 +120,7 @@ FigureData overlay_data(const std::vector<sweeps::SweepResult>& r, const TirePar
   p.ylabel = "|H| (Ha1 [-], Hb1 [N/m] / 10^5, Hg1 [m/N] x 10^5)";
   p.logx = true;
   p.logy = true;
-  p.extra = "set key outside right top width 2\nset xrange [10:1000]";
+  p.extra = "set xrange [10:1000]";
   const char* scale[] = {"", "/1e5", "*1e5"};
   int style = 1;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -320,7 +320,7 @@ FigureData patch_data(const std::vector<sweeps::SweepResult>& r, const TireParam
   a.ylabel = "|Fz/W| [N/m]";
   a.logx = true;
   a.logy = true;
-  a.extra = "set key left top\nset xrange [1:1000]";
+  a.extra = "set xrange [1:1000]";
   a.curves = {{"1:(column('point_Hb1_abs'))", "point contact |Hb1|", 1, false, false, false, ""},
               {"1:(column('bohm_Fz_abs'))", "patch ±5°, Bohm tread k_2", 2, false, false, false, ""},
               {"1:(column('stiff9_Fz_abs'))", "stiff patch, 9 cells", 3, true, false, false, ""},
@@ -328,7 +328,7 @@ FigureData patch_data(const std::vector<sweeps::SweepResult>& r, const TireParam
   Plot b = a;
   b.title = "free axle: |Z/W| [-]";
   b.ylabel = "|Z/W| [-]";
-  b.extra = "set key left bottom\nset xrange [1:1000]";
+  b.extra = "set xrange [1:1000]";
   b.curves = {{"1:(column('point_Ha1_abs'))", "point contact |Ha1|", 1, false, false, false, ""},
               {"1:(column('bohm_Z_abs'))", "patch ±5°, Bohm tread k_2", 2, false, false, false, ""},
               {"1:(column('stiff9_Z_abs'))", "stiff patch, 9 cells", 3, true, false, false, ""},

@@ -33,22 +33,43 @@ std::string slurp(const fs::path& p) {
 
 }  // namespace
 
+CanvasSize canvas_size(const FigureData& d) {
+  // Every figure is shown at its own width on the page (at most 1040 px), so that its text has
+  // the one size of the report: a single plot 720 x 480, two cells side by side 360 px each, four
+  // cells 260 px each.
+  if (d.plots.size() <= 1) return {720, 480};
+  const int cell_width = d.cols >= 4 ? 260 : 360;
+  const int cell_height = d.cols >= 4 ? 280 : 380;
+  return {cell_width * d.cols, cell_height * d.rows + 20};
+}
+
+std::string terminal(const std::string& kind, const CanvasSize& size) {
+  if (kind == "svg") {
+    return "svg size " + std::to_string(size.width) + "," + std::to_string(size.height) +
+           " dynamic enhanced font 'Helvetica,11' background rgb 'white'";
+  }
+  // The PNG is the SVG at 1.5 times its size. pngcairo sizes fonts in points at 96 dpi where the
+  // SVG counts pixels (x 0.75), and draws points at half and dashes at twice the SVG's size for
+  // the same line width (measured on gnuplot 5.4).
+  return "pngcairo size " + std::to_string(size.width * 3 / 2) + "," +
+         std::to_string(size.height * 3 / 2) +
+         " enhanced font 'Helvetica,11' fontscale 1.125 linewidth 1.5 pointscale 2 dashlength 0.5"
+         " background rgb 'white'";
+}
+
 std::string gnuplot_script(const std::string& id, const std::string& title, const FigureData& d,
-                           const std::string& csv_path, const std::string& kind,
-                           const std::string& output_path) {
+                           const std::string& csv_path, const ScriptOptions& o) {
   const bool multi = d.plots.size() > 1;
-  const int width = multi ? 300 * d.cols : 720;
-  const int height = multi ? 320 * d.rows : 480;
+  const CanvasSize size = o.canvas ? *o.canvas : canvas_size(d);
+  const std::string& kind = o.kind;
   mu::data data;
   data.set("id", id);
   data.set("style", std::string(embedded_file("templates/gnuplot/style.gp")));
-  data.set("terminal", kind == "svg"
-                           ? "svg size " + std::to_string(width) + "," + std::to_string(height) +
-                                 " dynamic enhanced font 'Helvetica,11' background rgb 'white'"
-                           : "pngcairo size " + std::to_string(width * 3 / 2) + "," +
-                                 std::to_string(height * 3 / 2) +
-                                 " enhanced font 'Helvetica,14' background rgb 'white'");
-  data.set("output", gp_quote(output_path));
+  data.set("terminal", terminal(kind, size));
+  // The SVG terminal spaces lines at 1.38, pngcairo at 1.05 times the font size: a key spacing
+  // of each that gives both a pitch of 1.27 font sizes.
+  data.set("key_spacing", kind == "svg" ? "0.92" : "1.22");
+  data.set("output", gp_quote(o.output));
   data.set("multiplot", multi);
   data.set("rows", std::to_string(d.rows));
   data.set("cols", std::to_string(d.cols));
@@ -56,7 +77,9 @@ std::string gnuplot_script(const std::string& id, const std::string& title, cons
   mu::data plots{mu::data::type::list};
   for (const auto& p : d.plots) {
     mu::data pd;
-    pd.set("cell_title", gp_quote(multi ? p.title : (p.title.empty() ? title : p.title)));
+    // The page's heading names the figure: a single plot has no title of its own (unless it
+    // sets one), the cells of a multiplot their panel titles.
+    pd.set("cell_title", gp_quote(p.title));
     pd.set("xlabel", gp_quote(p.xlabel));
     pd.set("ylabel", gp_quote(p.ylabel));
     if (!p.zlabel.empty()) pd.set("zlabel", gp_quote(p.zlabel));
@@ -77,6 +100,7 @@ std::string gnuplot_script(const std::string& id, const std::string& title, cons
       cd.set("with", c.points ? "points" : "lines");
       const int base = c.thin ? 8 : ((c.style - 1) % 7 + 1);
       cd.set("ls", std::to_string(base + (c.dashed ? 10 : 0)));
+      if (!o.line_colour.empty()) cd.set("lc", o.line_colour);
       if (!c.title.empty()) cd.set("title", gp_quote(c.title));
       cd.set("last", i + 1 == p.curves.size());
       curves.push_back(cd);
@@ -98,7 +122,10 @@ std::string render_figure(const std::string& dir, const std::string& stem, const
   // One gnuplot process writes both files (its start-up is a good part of the cost).
   std::string script;
   for (const std::string kind : {"svg", "png"}) {
-    script += gnuplot_script(id, title, d, csv, kind, (base / (stem + "." + kind + ".tmp")).string());
+    ScriptOptions so;
+    so.kind = kind;
+    so.output = (base / (stem + "." + kind + ".tmp")).string();
+    script += gnuplot_script(id, title, d, csv, so);
     script += "\nset output\n";
   }
   {

@@ -3,16 +3,35 @@
 // one report style (templates/gnuplot/style.gp) and the script template
 // templates/gnuplot/figure.gp.mustache.
 
+#include <optional>
 #include <string>
 
 #include "reports/figure.h"
 
 namespace ringtire::report {
 
-/// Renders the gnuplot script for one terminal ("svg" or "png") and output file.
+/// A figure's canvas in SVG pixels (the PNG has 1.5 times as many in each direction).
+struct CanvasSize {
+  int width = 720;
+  int height = 480;
+};
+CanvasSize canvas_size(const FigureData& d);
+
+/// The gnuplot terminal of one kind ("svg" or "png"): the PNG is the same picture as the SVG.
+std::string terminal(const std::string& kind, const CanvasSize& size);
+
+/// How gnuplot_script renders: the terminal kind ("svg" or "png"), the output file, and for the
+/// figure lint a canvas of another size and one colour for every curve.
+struct ScriptOptions {
+  std::string kind = "svg";
+  std::string output;
+  std::optional<CanvasSize> canvas;  ///< default: canvas_size(d)
+  std::string line_colour;           ///< "" = the report style, else e.g. "rgb 'black'"
+};
+
+/// Renders the gnuplot script of a figure.
 std::string gnuplot_script(const std::string& id, const std::string& title, const FigureData& d,
-                           const std::string& csv_path, const std::string& kind,
-                           const std::string& output_path);
+                           const std::string& csv_path, const ScriptOptions& o);
 
 /// Writes dir/stem.svg and dir/stem.png from dir/stem.csv (each under a temporary name, renamed
 /// when complete). Returns "" on success, else gnuplot's error text.

@@ -2,8 +2,14 @@
 # backward (-) branch (as Fig. 3.6), grey thin = reference lines (limits, undeformed ring).
 set encoding utf8
 set border lw 1 lc rgb '#404040'
-set grid lw 0.5 lc rgb '#d0d0d0'
-set key box opaque samplen 3 spacing 1.1 font ',10'
+set grid lt 1 lw 0.5 lc rgb '#d0d0d0' dt 1
+# The key below the plot, where it covers no curve and leaves the plot its full width (a figure
+# may place it inside where the lint finds room: reports/lint.h).
+set key below center horizontal Left reverse nobox samplen 3 font ',10'
+# Axes end at the data (no run to the next tic), with 5 % headroom above and below the curves.
+set autoscale xfix
+set autoscale yfix
+set offsets 0, 0, graph 0.05, graph 0.05
 set tics font ',10'
 set style line 1 lc rgb '#1f4e9c' lw 2 dt 1
 set style line 2 lc rgb '#c0392b' lw 2 dt 1 pt 7 ps 1.2
