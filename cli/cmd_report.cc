@@ -29,19 +29,23 @@ std::vector<std::string> split_ids(const std::string& s) {
 
 int run_report(const std::vector<std::string>& args) {
   po::options_description desc("options");
-  desc.add_options()
-      ("help,h", "show this help")
-      ("out", po::value<std::string>()->default_value("report"),
-       "report folder: created, or replaced when ringtire wrote it (it holds .ringtire-report)")
-      ("force", "replace --out even when it is a file or a folder of other files")
-      ("only", po::value<std::string>(),
-       "comma-separated figure ids (3.1a; 3.1 = all panels of Fig. 3.1), table ids (table-3.2) "
-       "or 'tables'; default: everything")
-      ("threads", po::value<int>()->default_value(2), "worker threads [1, 256]")
-      ("set", po::value<std::vector<std::string>>()->composing(),
-       ("override a parameter of every figure's tire, KEY=VALUE in SI units, repeatable; keys: " +
-        param_keys_list()).c_str())
-      ("no-plots", "write data, tables and HTML without running gnuplot");
+  desc.add_options()("help,h", "show this help")(
+      "out", po::value<std::string>()->default_value("report"),
+      "report folder: created, or replaced when ringtire wrote it (it holds .ringtire-report)")(
+      "force", "replace --out even when it is a file or a folder of other files")(
+      "only", po::value<std::string>(),
+      "comma-separated figure ids (3.1a; 3.1 = all panels of Fig. 3.1), table ids (table-3.2) "
+      "or 'tables'; default: everything")("threads", po::value<int>()->default_value(2),
+                                          "worker threads [1, 256]")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      ("override a parameter of every figure's tire, KEY=VALUE in SI units, repeatable; keys: " +
+       param_keys_list())
+          .c_str())("no-plots", "write data, tables and HTML without running gnuplot")(
+      "lint",
+      "check every plot as a reader would: the key covers no curve and stays on the "
+      "canvas, no curve on the top or bottom border, at most 25 % of an axis span "
+      "empty, every axis label with a unit; findings go to stderr and report.json, "
+      "and make the exit status 1");
   po::variables_map vm;
   if (!parse_command_line(args, desc, vm,
                           "usage: ringtire report [--out DIR] [--only IDS] [--threads N] "
@@ -58,6 +62,8 @@ int run_report(const std::vector<std::string>& args) {
   if (vm.count("only")) o.only = split_ids(vm["only"].as<std::string>());
   o.threads = vm["threads"].as<int>();
   o.plots = vm.count("no-plots") == 0;
+  o.lint = vm.count("lint") != 0;
+  if (o.lint && !o.plots) throw InputError("--lint needs the plots: it cannot go with --no-plots");
   o.force = vm.count("force") != 0;
   o.command_line = invocation();
   if (vm.count("set")) {
@@ -81,6 +87,10 @@ int run_report(const std::vector<std::string>& args) {
         std::cerr << "ringtire report: figure " << f.spec->id << ": " << f.message << "\n";
       }
     }
+    for (const auto& l : f.lint) {
+      std::cerr << "ringtire report: figure " << f.spec->id << (l.plot.empty() ? "" : ", " + l.plot)
+                << ": lint " << l.check << ": " << l.detail << "\n";
+    }
     for (const auto& c : f.checks) {
       if (!c.pass) {
         std::cerr << "ringtire report: figure " << f.spec->id << ": check failed: " << c.claim
@@ -90,8 +100,10 @@ int run_report(const std::vector<std::string>& args) {
   }
   std::cout << "ringtire report: " << computed << " figures computed, " << pending
             << " not yet computed, " << r.tables.size() << " tables, " << r.failed_checks
-            << " failed checks, in " << r.seconds << " s -> " << o.out_dir << "/index.html\n";
-  return (r.failed_figures > 0 || r.failed_checks > 0) ? 1 : 0;
+            << " failed checks"
+            << (o.lint ? ", " + std::to_string(r.lint_findings) + " lint findings" : "") << ", in "
+            << r.seconds << " s -> " << o.out_dir << "/index.html\n";
+  return (r.failed_figures > 0 || r.failed_checks > 0 || r.lint_findings > 0) ? 1 : 0;
 }
 
 const CommandRegistrar reg{{"report", "regenerate the thesis figures and tables as an HTML report",

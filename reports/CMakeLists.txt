@@ -11,6 +11,7 @@ set(RINGTIRE_REPORTS_SOURCES
   figures_ch8.cc
   figures_check.cc
   frf_data.cc
+  lint.cc
   mode_shapes.cc
   render.cc
   report.cc
@@ -30,6 +31,8 @@ add_custom_command(OUTPUT ${RINGTIRE_EMBEDDED_CC}
 
 # gnuplot-iostream needs Boost.Iostreams and Boost.Filesystem.
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
+# The figure lint reads the PNGs that gnuplot renders (reports/lint.h).
+find_package(PNG REQUIRED)
 
 add_library(ringtire_reports STATIC ${RINGTIRE_REPORTS_SOURCES} ${RINGTIRE_EMBEDDED_CC})
 # diff.cc and report.cc include the generated ringtire/version.h.
@@ -37,4 +40,5 @@ add_dependencies(ringtire_reports ringtire_version)
 target_include_directories(ringtire_reports PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
   PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ringtire_reports PUBLIC ringtire_solver ringtire_sweeps
-  PRIVATE Boost::iostreams Boost::filesystem nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  PRIVATE Boost::iostreams Boost::filesystem nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PNG::PNG)

@@ -421,6 +421,18 @@ void render_plots(const fs::path& work, const ReportOptions& o, ReportResult& re
   }
 }
 
+/// The figure lint of every plotted figure, in parallel.
+void lint_plots(const fs::path& work, const ReportOptions& o, ReportResult& res) {
+  const long n = static_cast<long>(res.figures.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(o.threads)
+  for (long i = 0; i < n; ++i) {
+    FigureResult& r = res.figures[static_cast<std::size_t>(i)];
+    if (r.status != "computed") continue;
+    r.lint = lint_figure(work.string(), figure_stem(r.spec->id), r.spec->id, r.data);
+  }
+  for (const auto& r : res.figures) res.lint_findings += static_cast<int>(r.lint.size());
+}
+
 /// Failed figures (a computation, or a plot file missing) and failed checks.
 void count_failures(const fs::path& work, const ReportOptions& o, ReportResult& res) {
   for (const auto& r : res.figures) {
@@ -459,10 +471,17 @@ nlohmann::json report_manifest(const ReportOptions& o, const ReportResult& res) 
     for (const auto& c : r.checks) {
       fj["checks"].push_back({{"claim", c.claim}, {"pass", c.pass}, {"detail", c.detail}});
     }
+    if (o.lint) {
+      fj["lint"] = nlohmann::json::array();
+      for (const auto& l : r.lint) {
+        fj["lint"].push_back({{"plot", l.plot}, {"check", l.check}, {"detail", l.detail}});
+      }
+    }
     manifest["figures"].push_back(fj);
   }
   manifest["tables"] = nlohmann::json::array();
   for (const auto& t : res.tables) manifest["tables"].push_back("table-" + t.id);
+  if (o.lint) manifest["lint_findings"] = res.lint_findings;
   manifest["seconds"] = res.seconds;
   return manifest;
 }
@@ -650,6 +669,7 @@ ReportResult run_report(const ReportOptions& o) {
   }
   write_data_files(folders.work, o, res);
   if (o.plots) render_plots(folders.work, o, res);
+  if (o.plots && o.lint) lint_plots(folders.work, o, res);
   count_failures(folders.work, o, res);
   res.seconds = seconds_since(t_start);
 

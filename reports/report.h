@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reports/figure.h"
+#include "reports/lint.h"
 #include "reports/tables.h"
 
 namespace ringtire::report {
@@ -23,6 +24,7 @@ struct ReportOptions {
   std::vector<Assignment> extra;   ///< --set overrides applied to every figure's tire
   std::string command_line;        ///< for provenance
   bool plots = true;               ///< false: data and HTML only (no gnuplot)
+  bool lint = false;               ///< run the figure lint (reports/lint.h) on every plot
   /// Replace out_dir even when it is not a folder that ringtire wrote (a file, or a folder of
   /// other files); without it such an out_dir is an error and nothing is touched.
   bool force = false;
@@ -40,6 +42,7 @@ struct FigureResult {
   std::string message;  ///< the reason for the last two, or a plotting problem
   FigureData data;
   std::vector<CheckOutcome> checks;
+  std::vector<LintFinding> lint;  ///< with ReportOptions::lint
   double compute_s = 0.0;
   double render_s = 0.0;
 };
@@ -50,6 +53,7 @@ struct ReportResult {
   double seconds = 0.0;
   int failed_checks = 0;
   int failed_figures = 0;
+  int lint_findings = 0;
 };
 
 /// The figures selected by `only` (and the figures their checks compare with). Throws InputError

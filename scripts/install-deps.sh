@@ -13,6 +13,7 @@ packages=(
   libsuitesparse-dev         # sparse direct solver
   libhdf5-dev                # sweep output
   libgnuplot-iostream-dev gnuplot-nox
+  libpng-dev                 # the figure lint reads the plots gnuplot renders
   libkainjow-mustache-dev    # HTML report templates
   chromium libxml2-utils     # headless browser and xmllint for the check of the HTML report
   python3-h5py               # the test that h5py reads sweep output (the users' reader)

@@ -24,6 +24,7 @@ set(RINGTIRE_TESTS
   report_diff_test
   report_figures_test
   report_frf_figures_test
+  report_lint_test
   report_patch_figure_test
   report_tables_test
   sweep_contact_test
