@@ -47,9 +47,33 @@ bool is_error_column(const std::string& name) {
   return ends_with("_rel_err") || ends_with("_rel_diff") || ends_with("rel_error");
 }
 
+bool has_unit(const DataTable& t, const std::string& name) {
+  for (const auto& [c, u] : t.units) {
+    if (c == name) return !u.empty();
+  }
+  // the unit suffixes of the report's column names
+  static const char* const kSuffixes[] = {"_rad_s", "_hz", "_N",       "_m",        "_deg",
+                                          "_rad",   "_m2", "_N_per_m", "_N_per_m2", "_m2_per_N",
+                                          "_N_m2",  "_kg", "_s",       "_Pa"};
+  for (const char* s : kSuffixes) {
+    const std::string suffix = s;
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::string to_csv(const DataTable& t, const std::vector<std::string>& provenance) {
   output::Table out;
   out.provenance = provenance;
+  if (!t.units.empty()) {
+    std::string line = "units:";
+    for (const auto& [c, u] : t.units) line += " " + c + " [" + u + "];";
+    line.pop_back();
+    out.provenance.push_back(line);
+  }
   out.block_rows = t.block_rows;
   for (const auto& name : t.columns) out.columns.push_back({name});
   out.rows.reserve(t.rows.size());

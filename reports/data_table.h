@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ringtire::report {
@@ -16,6 +17,9 @@ struct DataTable {
   /// Rows per block for surfaces (gnuplot splot): a blank line is written after every block.
   /// 0: one block.
   std::size_t block_rows = 0;
+  /// The units of columns whose names carry none (H11_abs: "m/N", a normalised shape: "-"),
+  /// written as a provenance line "units: ..." above the header.
+  std::vector<std::pair<std::string, std::string>> units;
 
   /// Index of a column; throws std::out_of_range naming it when missing.
   [[nodiscard]] std::size_t col(const std::string& name) const;
@@ -32,6 +36,9 @@ struct DataTable {
 /// round-off is absolute (about 1e-12 of the values compared), so they are compared with an
 /// absolute tolerance and carry no resonances.
 [[nodiscard]] bool is_error_column(const std::string& name);
+/// Whether a column's unit is known: its name ends in a unit (EA_N, omega_rad_s, q_N_per_m, ...)
+/// or the table's `units` name it.
+[[nodiscard]] bool has_unit(const DataTable& t, const std::string& name);
 
 /// CSV text: each provenance line prefixed by "# ", then the header, then the rows (12 significant
 /// digits: far below any comparison tolerance, and a baseline stays small).

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <ringtire/frf_functions.h>
+
 namespace ringtire::report {
 
 const std::vector<FigureSpec>& figure_registry() {
@@ -52,6 +54,54 @@ TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& ext
   return build_params(source);
 }
 
+namespace {
+
+/// The unit of a column whose name carries none, from the report's naming: transfer-function
+/// magnitudes <fn>_abs (and _light_abs, _modal_abs, _direct_abs, prefixed ones such as
+/// point_Hb1_abs), the axle-force and -motion ratios Fz, Z of a road input W, relative errors,
+/// normalised mode shapes w_*, v_* and the order n. "" when none applies.
+std::string column_unit(const std::string& c) {
+  if (c.ends_with("_rel_err") || c.ends_with("_rel_diff") || c == "rel_error") {
+    return "- (relative)";
+  }
+  if ((c.rfind("w_", 0) == 0 || c.rfind("v_", 0) == 0)) {
+    return "- (normalised: the larger peak of w and v is 1)";
+  }
+  if (c == "n") return "- (order)";
+  if (!(c.ends_with("_abs") || c.ends_with("_re") || c.ends_with("_im"))) return "";
+  // the tokens of the name, e.g. point Hb1 abs, Ha1 direct M720 abs, det alpha light abs
+  std::vector<std::string> tokens;
+  std::string cur;
+  for (char ch : c + "_") {
+    if (ch == '_') {
+      if (!cur.empty()) tokens.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const std::string& t = tokens[i];
+    if (t == "det" && i + 1 < tokens.size() && tokens[i + 1] == "alpha") {
+      return find_function("det_alpha")->unit;
+    }
+    if (const FunctionInfo* fn = find_function(t)) return fn->unit;
+    if (t == "Fz") return "N/m";  // F_z / W
+    if (t == "Z") return "m/m";   // Z / W
+  }
+  return "";
+}
+
+}  // namespace
+
+void complete_units(DataTable& t) {
+  for (const auto& c : t.columns) {
+    if (has_unit(t, c)) continue;
+    const std::string u = column_unit(c);
+    if (!u.empty()) t.units.emplace_back(c, u);
+  }
+}
+
 FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads) {
   if (f.engine_sweeps.empty() || !f.from_sweeps) {
     throw std::logic_error("figure " + f.id + " declares no engine sweeps");
@@ -63,7 +113,9 @@ FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& ex
     if (k == 0) base = spec.base;
     results.push_back(sweeps::run_in_memory(spec, threads));
   }
-  return f.from_sweeps(results, base);
+  FigureData d = f.from_sweeps(results, base);
+  complete_units(d.table);
+  return d;
 }
 
 }  // namespace ringtire::report

@@ -29,6 +29,7 @@ struct Curve {
   bool points = false;    ///< markers instead of lines (measurements)
   std::string data;       ///< CSV file to read; "" = the figure's own CSV
   bool y2 = false;        ///< against the right-hand axis (a secondary series of another unit)
+  std::string with = "";  ///< a gnuplot style instead of lines/points, e.g. "vectors nohead"
 };
 
 /// One plot (a panel, or one cell of a multiplot).
@@ -44,6 +45,9 @@ struct Plot {
   bool no_axes = false;     ///< mode shapes: no tics and border
   std::string extra;        ///< further gnuplot commands (ranges, key position)
   std::vector<Curve> curves;
+  /// A deliberately wide y range, and why (e.g. so that a small change reads as small): the
+  /// figure lint does not count the y span as empty.
+  std::string wide_y_range;
 };
 
 /// A figure's computed data and its plots.
@@ -52,6 +56,7 @@ struct FigureData {
   std::vector<Plot> plots;            ///< more than one: a multiplot of layout rows x cols
   int rows = 1;
   int cols = 1;
+  int cell_height = 0;                ///< a stacked multiplot's cell height in SVG pixels (0: 300)
   std::vector<std::string> notes;     ///< computed remarks shown under the figure
 };
 
@@ -94,7 +99,8 @@ struct FigureSpec {
   std::vector<sweeps::SweepSpec> engine_sweeps;
   std::function<FigureData(const std::vector<sweeps::SweepResult>& results, const TireParams& base)>
       from_sweeps;
-  std::string pending;
+  std::string pending;          ///< why the figure is not reproducible (shown on its page)
+  std::string pending_summary;  ///< the same in a few words, for the report's summary
 
   Plot plot;                   ///< labels and axes (natural-frequency sweeps: curves are added)
   std::vector<Check> checks;
@@ -107,7 +113,11 @@ const std::vector<FigureSpec>& figure_registry();
 /// The entry of an id, or nullptr.
 const FigureSpec* find_figure(const std::string& id);
 
-/// Computes a figure's data (not for pending figures).
+/// Adds the units of the columns whose names carry none and whose naming tells it (transfer
+/// functions <fn>_abs, relative errors, normalised mode shapes, the order n).
+void complete_units(DataTable& t);
+
+/// Computes a figure's data (not for pending figures), its units completed.
 FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads);
 
 /// The parameters a figure is computed with (its preset, overrides and --set).

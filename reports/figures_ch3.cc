@@ -67,31 +67,82 @@ double saturation_x(const std::vector<double>& x, const std::vector<double>& y) 
   return x.back();
 }
 
+/// How a natural-frequency figure draws its roots.
+enum class Ordinate {
+  magnitude,  ///< |ω|, the backward branch dashed (Fig. 3.6)
+  with_sign,  ///< ω with its sign: the backward branch below zero (Figs. 3.1, 3.2 low set)
+  split_log,  ///< two cells on log axes: ω > 0 above, ω < 0 below (the high set of 3.1, 3.2)
+};
+
+const char* kSignedLabel = "natural frequency ω_{ni} [rad/s]";
+
 /// Makes the figure's data come from the sweep engine: the specs of engine_sweeps(s), their
 /// results assembled by sweep_table(s), and one curve per column (call after f.plot is set).
-void through_engine(FigureSpec& f, const SweepSpec& s) {
+void through_engine(FigureSpec& f, const SweepSpec& s, Ordinate ordinate = Ordinate::magnitude) {
   f.engine_sweeps = engine_sweeps(s);
-  f.from_sweeps = [s, plot = f.plot](const std::vector<sweeps::SweepResult>& results,
-                                     const TireParams&) {
+  f.from_sweeps = [s, plot = f.plot, ordinate](const std::vector<sweeps::SweepResult>& results,
+                                               const TireParams&) {
     FigureData d;
     d.table = sweep_table(s, results);
-    Plot p = plot;
     const bool surface = !s.y_key.empty();
+    Plot p = plot;
     p.surface = surface;
+    Plot fwd_cell = plot, bwd_cell = plot;
+    if (ordinate == Ordinate::split_log) {
+      fwd_cell.title = "forward branch, ω > 0";
+      bwd_cell.title = "backward branch, ω < 0";
+      fwd_cell.logy = bwd_cell.logy = true;
+      fwd_cell.ylabel = bwd_cell.ylabel = kSignedLabel;
+      fwd_cell.xlabel = "";  // the lower cell names the shared abscissa
+      // one key for both cells (the colours are the same curves), aligned plot areas
+      bwd_cell.extra += "\nunset key";
+      fwd_cell.extra += "\nset lmargin 11\nset rmargin 3";
+      bwd_cell.extra += "\nset lmargin 11\nset rmargin 3";
+      // |ω| on a reversed log axis labelled with its sign, more negative downwards; the range
+      // from the data with the report's 5 % headroom (gnuplot's offsets misplace a reversed
+      // log range)
+      double lo = 1e300, hi = 0.0;
+      for (const auto& c : sweep_columns(s)) {
+        if (!c.backward) continue;
+        for (double v : checks::abs_column(d.table, c.name)) {
+          if (std::isfinite(v) && v > 0) lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+      }
+      if (hi > 0) {
+        const double pad = std::pow(hi / lo, 0.05);
+        bwd_cell.extra += "\nset yrange [" + num(hi * pad) + ":" + num(lo / pad) + "]";
+      }
+      bwd_cell.extra += "\nset format y '−10^{%T}'";
+    }
     for (const auto& c : sweep_columns(s)) {
       Curve curve;
-      // Surfaces keep the sign (the negative branch on one side, as Fig. 3.3); curves show the
-      // backward branch as a magnitude, dashed, as Fig. 3.6.
-      const std::string y = surface ? "(column('" + c.name + "'))"
-                                    : "(abs(column('" + c.name + "')))";
+      // Surfaces and signed plots keep the sign (the negative branch on one side, as Figs. 3.1,
+      // 3.3); magnitudes show the backward branch dashed, as Fig. 3.6.
+      const bool keep_sign = surface || ordinate == Ordinate::with_sign;
+      const std::string y =
+          keep_sign ? "(column('" + c.name + "'))" : "(abs(column('" + c.name + "')))";
       curve.using_expr = surface ? "1:2:" + y : "1:" + y;
-      curve.title = c.title + (c.backward ? " (−)" : " (+)");
+      curve.title = c.title;
+      if (ordinate != Ordinate::split_log) curve.title += c.backward ? " (−)" : " (+)";
       curve.style = c.style;
       curve.dashed = c.backward;
       curve.thin = c.reference;
-      p.curves.push_back(curve);
+      if (ordinate == Ordinate::split_log) {
+        (c.backward ? bwd_cell : fwd_cell).curves.push_back(curve);
+      } else {
+        p.curves.push_back(curve);
+      }
     }
-    d.plots.push_back(p);
+    if (ordinate == Ordinate::split_log) {
+      d.plots = {fwd_cell, bwd_cell};
+      d.rows = 2;
+      d.cols = 1;
+    } else {
+      // (+) and (−) of one curve side by side in the key
+      if (ordinate == Ordinate::with_sign) p.ylabel = kSignedLabel;
+      if (ordinate == Ordinate::with_sign || surface) p.extra += "\nset key maxcols 2";
+      d.plots.push_back(p);
+    }
     return d;
   };
 }
@@ -234,7 +285,7 @@ void add_fig_3_1(std::vector<FigureSpec>& out) {
       if (n == 1 && set == FrequencySet::high) {
         f.notes = lowest_high_set_notes;
       }
-      through_engine(f, s);
+      through_engine(f, s, set == FrequencySet::low ? Ordinate::with_sign : Ordinate::split_log);
       out.push_back(std::move(f));
     }
   }
@@ -257,9 +308,11 @@ CheckResult saturation_widens(const DataTable& t, const std::string& label,
     detail += num(sat.back());
     detail += " N";
   }
-  bool ok = true;
+  // The knee lies inside the plotted range for every kw (not already saturated at the first
+  // EA), and moves to larger EA as kw grows.
+  bool ok = !sat.empty() && sat.front() > x.front() && sat.back() < x.back();
   for (std::size_t i = 1; i < sat.size(); ++i) ok = ok && sat[i] > sat[i - 1];
-  return {ok, detail + " (kw ascending)"};
+  return {ok, detail + " (kw ascending; range " + num(x.front()) + " .. " + num(x.back()) + " N)"};
 }
 
 // Fig. 3.2a-b: the omega-EA relations for a family of foundation stiffnesses, n = 2.
@@ -279,7 +332,8 @@ void add_fig_3_2(std::vector<FigureSpec>& out) {
     s.Omega_rad_s = kOmega;
     s.x_key = "EA";
     s.x_column = "EA_N";
-    s.x_values = logspace(1e4, 1e8, 81);
+    // from 1e2 N: the knee of the low set lies inside the range for every kw
+    s.x_values = logspace(1e2, 1e8, 121);
     s.groups.clear();
     std::vector<std::string> tags;
     for (double kw : kFoundationFamily) {
@@ -317,7 +371,7 @@ void add_fig_3_2(std::vector<FigureSpec>& out) {
              return CheckResult{ok, detail};
            }});
     }
-    through_engine(f, s);
+    through_engine(f, s, low ? Ordinate::with_sign : Ordinate::split_log);
     out.push_back(std::move(f));
   }
 }
@@ -336,7 +390,7 @@ void add_fig_3_3(std::vector<FigureSpec>& out) {
   s.Omega_rad_s = kOmega3;
   s.x_key = "EA";
   s.x_column = "EA_N";
-  s.x_values = logspace(1e4, 1e8, 33);
+  s.x_values = logspace(1e2, 1e8, 49);  // the knee inside the range for every kw
   s.y_key = "kw";
   s.y_column = "kw_N_per_m2";
   s.y_values = linspace(2e5, 2e6, 10);
@@ -344,10 +398,10 @@ void add_fig_3_3(std::vector<FigureSpec>& out) {
   s.quantities.push_back({"n3_low", "n = 3", 3, FrequencySet::low, extensible_free(), true, 0,
                           false});
   f.plot.xlabel = "EA [N]";
-  f.plot.ylabel = "k_w [N/m^2]";
+  f.plot.ylabel = "k_w [MN/m^2]";
   f.plot.zlabel = "ω_{3i} [rad/s]";
   f.plot.logx = true;
-  f.plot.extra = "set view 60,30\nset key at screen 0.98,0.95";
+  f.plot.extra = "set view 60,30";
   f.checks.push_back(
       {"larger foundation stiffness widens the EA range over which the low set depends on EA",
        [](const DataTable& t, const DataLookup&, const TireParams&) {
@@ -363,9 +417,10 @@ void add_fig_3_3(std::vector<FigureSpec>& out) {
            detail += ' ';
            detail += num(sat.back());
          }
-         bool ok = true;
+         // the knee inside the EA range for every kw, moving to larger EA with kw
+         bool ok = !sat.empty() && sat.front() > x.front();
          for (std::size_t i = 1; i < sat.size(); ++i) ok = ok && sat[i] >= sat[i - 1];
-         ok = ok && sat.back() > sat.front();
+         ok = ok && sat.back() > sat.front() && sat.back() < x.back();
          (void)kw;
          return CheckResult{ok, detail};
        }});
@@ -379,6 +434,13 @@ void add_fig_3_3(std::vector<FigureSpec>& out) {
                                                   : "a root has the wrong sign"};
                       }});
   through_engine(f, s);
+  // kw in MN/m^2 on its axis: one tick-label format (gnuplot writes 800000 beside 1x10^6)
+  f.from_sweeps = [inner = f.from_sweeps](const std::vector<sweeps::SweepResult>& r,
+                                          const TireParams& p) {
+    FigureData d = inner(r, p);
+    for (auto& c : d.plots.front().curves) c.using_expr.replace(0, 4, "1:($2/1e6):");
+    return d;
+  };
   out.push_back(std::move(f));
 }
 
@@ -464,6 +526,9 @@ Check ei_influence_check(const std::vector<std::string>& ids, bool low) {
                                          "3.4h", "3.4i"}};
 }
 
+// A plotted span below this fraction of the frequency is shown on a range of this width.
+constexpr double kMinRelativeSpan = 0.10;
+
 void add_fig_3_4(std::vector<FigureSpec>& out) {
   constexpr double kOmega = 50.0;
   const char letters[] = "abcdefghij";
@@ -479,7 +544,17 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
       f.caption = "The influence of bending stiffness on the natural frequencies ω_ni "
                   "(Ω = 50 rad/s)";
       f.panel = "(" + std::string(1, letters[panel]) + ") n = " + std::to_string(n) + ", " +
-                set_name(set) + " set";
+                set_name(set) + " set" + (panel >= 6 ? " (the report's own panel)" : "");
+      f.settings.push_back({"ordinate",
+                            "|ω|: the backward (−) branch, negative in the "
+                            "convention of Figs. 3.1-3.3, dashed above zero"});
+      if (panel >= 6) {
+        f.notes = [](const std::vector<Assignment>&) {
+          return std::vector<std::string>{
+              "Panels g-j (n = 8, 10) are the report's own: the thesis prints panels a-f "
+              "(n = 2, 4, 6) and a continuation page whose panels its text does not name."};
+        };
+      }
       f.settings = settings(extensible_free(), kOmega);
       f.swept = {"EI"};
       SweepSpec s;
@@ -512,12 +587,41 @@ void add_fig_3_4(std::vector<FigureSpec>& out) {
                             return CheckResult{ok, ok ? "monotone" : "NOT monotone"};
                           }});
       through_engine(f, s);
+      // The y range spans at least ±5 % of the frequency, so that a change of a few tenths of a
+      // percent (the high set) does not look like a steep rise.
+      f.from_sweeps = [inner = f.from_sweeps](const std::vector<sweeps::SweepResult>& r,
+                                              const TireParams& p) {
+        FigureData d = inner(r, p);
+        double lo = 1e300, hi = 0.0;
+        for (const auto& c : d.table.columns) {
+          if (c.rfind("omega_", 0) != 0) continue;
+          for (double v : checks::abs_column(d.table, c)) {
+            if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+          }
+        }
+        const double mid = 0.5 * (lo + hi);
+        if (hi > lo && hi - lo < kMinRelativeSpan * mid) {
+          Plot& pl = d.plots.front();
+          pl.extra += "\nset yrange [" + num(mid * (1 - kMinRelativeSpan / 2)) + ":" +
+                      num(mid * (1 + kMinRelativeSpan / 2)) + "]";
+          pl.wide_y_range = "at least ±5 % of the frequency";
+          d.notes.push_back("The frequencies change by " + num(100 * (hi - lo) / mid) +
+                            " % over the plotted EI; the y axis spans ±5 % of their mean so "
+                            "that the change reads as small as it is.");
+        }
+        return d;
+      };
       out.push_back(std::move(f));
     }
   }
 }
 
 // ---- Fig. 3.5 -----------------------------------------------------------------------------------
+
+// The (kw, kv) grid of Fig. 3.5: 1e5 .. 2e6 N/m^2 in steps of 1e5, and the kv of its slices.
+constexpr double kFig35Lo = 1e5, kFig35Hi = 2e6;
+constexpr int kFig35Points = 20;
+const double kFig35Slices[] = {1e5, 1e6, 2e6};
 
 void add_fig_3_5(std::vector<FigureSpec>& out) {
   constexpr double kOmega = 100.0;
@@ -529,42 +633,85 @@ void add_fig_3_5(std::vector<FigureSpec>& out) {
                 "(Ω = 100 rad/s, low set)";
     f.panel = "(" + std::string(1, letters[n - 2]) + ") n = " + std::to_string(n);
     f.settings = settings(extensible_free(), kOmega);
-    f.settings.push_back({"families", "kw varied (kv = Table 3.1), kv varied (kw = Table 3.1)"});
+    f.settings.push_back({"surface",
+                          "kw and kv = 1e5 .. 2e6 N/m^2 in steps of 1e5; both "
+                          "branches, the backward one below zero"});
+    f.settings.push_back(
+        {"lower panel (the report's own)", "slices of the surface at kv = 1e5, 1e6, 2e6 N/m^2"});
     f.swept = {"kw", "kv"};
     SweepSpec s;
     s.Omega_rad_s = kOmega;
     s.x_key = "kw";
-    s.x_column = "k_N_per_m2";
-    s.x_values = logspace(1e5, 2e6, 61);
-    s.groups = {{"kw", "k_w varied", "kw", {}}, {"kv", "k_v varied", "kv", {}}};
+    s.x_column = "kw_N_per_m2";
+    s.x_values = linspace(kFig35Lo, kFig35Hi, kFig35Points);
+    s.y_key = "kv";
+    s.y_column = "kv_N_per_m2";
+    s.y_values = linspace(kFig35Lo, kFig35Hi, kFig35Points);
     const std::string label = "n" + std::to_string(n) + "_low";
     s.quantities.push_back({label, "n = " + std::to_string(n), n, FrequencySet::low,
                             extensible_free(), true, 0, false});
-    f.plot.xlabel = "foundation stiffness k_w or k_v [N/m^2]";
-    f.plot.ylabel = kOmegaLabel;
-    f.plot.logx = true;
-    f.plot.extra = "";
+    f.plot.xlabel = "k_w [MN/m^2]";
+    f.plot.ylabel = "k_v [MN/m^2]";
+    f.plot.zlabel = "ω_{" + std::to_string(n) + "i} [rad/s]";
+    f.plot.extra = "set view 60,30";
     f.checks.push_back(
         {"the frequencies rise with kw and with kv; kw matters more than kv",
          [label](const DataTable& t, const DataLookup&, const TireParams&) {
+           // the grid is kv-major: block j holds kw = lo .. hi at kv_j
+           const std::size_t nx = t.block_rows, ny = t.rows.size() / nx;
            bool rising = true;
-           for (const char* g : {"kw", "kv"}) {
-             for (const char* b : {"fwd", "bwd"}) {
-               const auto y = checks::abs_column(
-                   t, "omega_" + label + "_" + g + "_" + b + "_rad_s");
-               rising = rising && checks::non_decreasing(y, kTolMonotone) && y.back() > y.front();
+           double dw = 0.0, dv = 0.0;
+           for (const char* b : {"fwd", "bwd"}) {
+             const auto y = checks::abs_column(t, "omega_" + label + "_" + b + "_rad_s");
+             for (std::size_t j = 0; j < ny; ++j) {
+               for (std::size_t i = 1; i < nx; ++i) {
+                 rising = rising && y[j * nx + i] >= y[j * nx + i - 1] * (1 - kTolMonotone);
+                 if (j > 0)
+                   rising = rising && y[j * nx + i] >= y[(j - 1) * nx + i] * (1 - kTolMonotone);
+               }
+             }
+             if (std::string(b) == "fwd") {
+               dw = y[nx - 1] - y[0];         // along kw at the smallest kv
+               dv = y[(ny - 1) * nx] - y[0];  // along kv at the smallest kw
              }
            }
-           const auto yw = checks::abs_column(t, "omega_" + label + "_kw_fwd_rad_s");
-           const auto yv = checks::abs_column(t, "omega_" + label + "_kv_fwd_rad_s");
-           const double dw = yw.back() - yw.front();
-           const double dv = yv.back() - yv.front();
            return CheckResult{rising && dw > dv,
-                              std::string(rising ? "all branches rise" : "NOT all rising") +
-                                  "; rise of (+) over 1e5..2e6 N/m^2: kw " + num(dw) +
-                                  " rad/s, kv " + num(dv) + " rad/s"};
+                              std::string(rising ? "both branches rise" : "NOT all rising") +
+                                  " over the grid; rise of (+) over 1e5..2e6 N/m^2: along kw " +
+                                  num(dw) + " rad/s, along kv " + num(dv) + " rad/s"};
          }});
     through_engine(f, s);
+    const std::string fwd_col = fwd(label), bwd_col = bwd(label);
+    f.from_sweeps = [inner = f.from_sweeps, fwd_col, bwd_col](
+                        const std::vector<sweeps::SweepResult>& r, const TireParams& p) {
+      FigureData d = inner(r, p);
+      Plot& surf = d.plots.front();
+      for (auto& c : surf.curves) c.using_expr = "($1/1e6):($2/1e6):" + c.using_expr.substr(4);
+      // the report's own lower panel: slices of the surface at three kv
+      Plot slices;
+      slices.title = "slices at fixed k_v (the report's own panel)";
+      slices.xlabel = "k_w [MN/m^2]";
+      slices.ylabel = kSignedLabel;
+      slices.extra = "set key maxcols 3";
+      int style = 1;
+      for (double kv : kFig35Slices) {
+        const std::string on = "(abs(column('kv_N_per_m2') - " + num(kv) + ") < 1 ? ";
+        for (const auto& [col, dashed] : {std::pair{fwd_col, false}, std::pair{bwd_col, true}}) {
+          Curve c;
+          c.using_expr = "($1/1e6):" + on + "column('" + col + "') : NaN)";
+          c.title = "k_v = " + num(kv / 1e6) + " MN/m^2" + (dashed ? " (−)" : " (+)");
+          c.style = style;
+          c.dashed = dashed;
+          slices.curves.push_back(c);
+        }
+        ++style;
+      }
+      d.plots.push_back(slices);
+      d.rows = 2;
+      d.cols = 1;
+      d.cell_height = 380;
+      return d;
+    };
     out.push_back(std::move(f));
   }
 }
@@ -646,6 +793,9 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     f.settings = settings(inextensible_free(), 0.0);
     f.settings.back() = {"Omega", "0 .. 600 rad/s (beyond the suggested 300 rad/s, so that the "
                                   "minimum of Eq. (3.32) for n = 2, at about 500 rad/s, shows)"};
+    f.settings.push_back({"ordinate",
+                          "|ω|: the backward (−) branch plotted as positive and "
+                          "dashed, as the thesis draws it"});
     f.swept = {"Omega"};
     SweepSpec s;
     s.x_key = "Omega";
@@ -657,6 +807,25 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     f.plot.xlabel = "rotating speed Ω [rad/s]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.extra = "";
+    if (n >= 2) {
+      // Table 3.2's rows n >= 2 omit the pressure term; these curves keep the follower term.
+      f.notes = [n](const std::vector<Assignment>& extra) {
+        SweepSpec base;
+        const TireParams p = sweep_base(base, extra);
+        ModeOptions o = inextensible_free();
+        const auto with = find_root(p, o, n, 0.0, FrequencySet::low, Branch::forward);
+        o.pressure = PressureTerm::omitted;
+        const auto without = find_root(p, o, n, 0.0, FrequencySet::low, Branch::forward);
+        if (!with || !without) return std::vector<std::string>{};
+        return std::vector<std::string>{
+            "These curves keep the follower pressure term, as every figure of Ch. 3 does: at "
+            "Ω = 0 the root is " +
+            num(with->omega_rad_s) +
+            " rad/s. Table 3.2's rows n ≥ 2 "
+            "omit the term, as the printed values need (errata), and give " +
+            num(without->omega_rad_s) + " rad/s."};
+      };
+    }
     f.checks.push_back(branches_split_check(label));
     f.checks.push_back(n == 1 ? n1_branches_check() : backward_minimum_check(label, n));
     through_engine(f, s);

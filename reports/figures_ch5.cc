@@ -128,17 +128,41 @@ FigureData convergence_data(const sweeps::SweepResult& r, bool pressure) {
     for (std::size_t k = 0; k < orders; ++k) row.push_back(y.at(0, k * kConvergencePoints + i));
     d.table.add_row(std::move(row));
   }
-  Plot plot = profile_plot(pressure ? "contact pressure q [N/m]" : "radial displacement w [m]");
+  // w in mm, as the thesis plots it (the data stay in m); a lower panel shows each N's difference
+  // from the reference, which the upper one cannot (the curves of N >= 20 coincide there)
+  const std::string scale = pressure ? "" : "1e3*";
+  Plot plot = profile_plot(pressure ? "contact pressure q [N/m]" : "radial displacement w [mm]");
+  plot.xlabel = "";
+  Plot diff = profile_plot(pressure ? "|q − q_{ref}| [N/m]" : "|w − w_{ref}| [mm]");
+  diff.title = "difference from N = " + std::to_string(kReferenceN) + " (the report's own panel)";
+  diff.logy = true;
+  plot.extra += "\nset key maxcols 4\nset lmargin 11";
+  diff.extra += "\nunset key\nset lmargin 11";
+  const std::string ref = d.table.columns.back();
   int style = 1;
   for (int N : kOrders) {
     const std::string c = d.table.columns[static_cast<std::size_t>(style)];
-    plot.curves.push_back({"1:(column('" + c + "'))", "N = " + std::to_string(N), style, false,
-                           false, false, ""});
+    Curve curve;
+    curve.using_expr = "1:(" + scale + "column('" + c + "'))";
+    curve.title = "N = " + std::to_string(N);
+    curve.style = style;
+    plot.curves.push_back(curve);
+    curve.using_expr = "1:(" + scale + "abs(column('" + c + "') - column('" + ref + "')))";
+    diff.curves.push_back(curve);
     ++style;
   }
-  d.plots.push_back(plot);
-  d.notes.push_back("Reference for the checks: N = " + std::to_string(kReferenceN) +
-                    " (column " + d.table.columns.back() + ", not plotted).");
+  // one abscissa for both cells (where q = 0 the lower one has no logarithm to plot)
+  const auto phi_deg = d.table.column("phi_deg");
+  const std::string xrange =
+      "\nset xrange [" + num(phi_deg.front()) + ":" + num(phi_deg.back()) + "]";
+  plot.extra += xrange;
+  diff.extra += xrange;
+  d.plots = {plot, diff};
+  d.rows = 2;
+  d.cols = 1;
+  d.cell_height = 320;
+  d.notes.push_back("Reference for the checks and the lower panel: N = " +
+                    std::to_string(kReferenceN) + " (column " + d.table.columns.back() + ").");
   return d;
 }
 
@@ -333,8 +357,10 @@ void add_fig_5_7(std::vector<FigureSpec>& out) {
   f.id = "5.7";
   f.chapter = 5;
   f.caption = "Comparison with measured contact pressure (Yamagishi)";
-  f.pending = "not reproduced: the thesis compares with measurements and tire parameters of "
-              "Yamagishi that it does not print, and the report does not invent them";
+  f.pending =
+      "the thesis compares with measurements and tire parameters of "
+      "Yamagishi that it does not print, and the report does not invent them";
+  f.pending_summary = "parameters not printed";
   out.push_back(std::move(f));
 }
 
@@ -441,8 +467,13 @@ FigureData fig_5_9_data(const std::vector<sweeps::SweepResult>& r,
     plot.curves.push_back({"1:(column('" + names.at(i) + "'))", "Ω = " + num(speeds[i]) + " rad/s",
                            static_cast<int>(i) + 1, false, false, false, ""});
   }
-  plot.curves.push_back({"1:(column('q_undamped_Omega200_N_per_m'))", "λ = 0, Ω = 200 rad/s", 8,
-                         true, true, false, ""});
+  // markers: without damping the profile at speed lies on the one at rest
+  Curve undamped;
+  undamped.using_expr = "1:(int($0) % 8 == 0 ? column('q_undamped_Omega200_N_per_m') : NaN)";
+  undamped.title = "λ = 0, Ω = 200 rad/s (on the Ω = 0 curve)";
+  undamped.style = 2;
+  undamped.with = "points pt 6 ps 0.8";
+  plot.curves.push_back(undamped);
   d.plots.push_back(plot);
   return d;
 }

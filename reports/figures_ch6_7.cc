@@ -357,6 +357,36 @@ void add_free_wheel_figure(std::vector<FigureSpec>& out, double Omega) {
          }
          return CheckResult{dev < kTolSym, "largest relative difference " + num(dev)};
        }});
+  if (rot) {
+    // The wheel functions involve only the orders n = 0 and 1 of the ring, whose natural
+    // frequencies in the space-fixed frame do not depend on Ω (n = 1: Ω ± const in the rotating
+    // frame, Eq. 3.30): the panel equals Fig. 6.2b, and the check says so with numbers.
+    b.checks.push_back(
+        {"equal to Fig. 6.2b: the wheel functions (orders n = 0, 1) do not depend on Ω in the "
+         "space-fixed frame",
+         [](const DataTable& t, const DataLookup& lookup, const TireParams&) {
+           constexpr double kTolSame = 1e-9;  // relative, far above rounding of two runs
+           const DataTable* t0 = lookup("6.2b");
+           if (t0 == nullptr) return CheckResult{false, "Fig. 6.2b data missing"};
+           double dev = 0.0;
+           for (const char* fn : {"H13_abs", "H14_abs", "H25_abs", "H33_abs", "H44_abs"}) {
+             const auto a = col(t, fn), b0 = col(*t0, fn);
+             for (std::size_t i = 0; i < a.size() && i < b0.size(); ++i) {
+               dev = std::max(dev, std::abs(a[i] - b0[i]) / b0[i]);
+             }
+           }
+           return CheckResult{dev < kTolSame,
+                              "largest relative difference from Fig. 6.2b: " + num(dev)};
+         },
+         {"6.2b"}});
+    b.notes = [](const std::vector<Assignment>&) {
+      return std::vector<std::string>{
+          "This panel equals Fig. 6.2b. The wheel and cross functions involve only the orders "
+          "n = 0 and 1 of the ring, and their natural frequencies in the space-fixed frame do "
+          "not depend on the speed (for n = 1 they are Ω ± const in the rotating frame, "
+          "Eq. 3.30); rotation changes only the functions of the contact point (Fig. 6.3a)."};
+    };
+  }
   out.push_back(std::move(b));
 }
 

@@ -115,23 +115,36 @@ FigureData overlay_data(const std::vector<sweeps::SweepResult>& r, const TirePar
     }
     d.table.add_row(row);
   }
-  Plot p;
-  p.xlabel = "frequency ω [rad/s]";
-  p.ylabel = "|H| (Ha1 [-], Hb1 [N/m] / 10^5, Hg1 [m/N] x 10^5)";
-  p.logx = true;
-  p.logy = true;
-  p.extra = "set xrange [10:1000]";
-  const char* scale[] = {"", "/1e5", "*1e5"};
-  int style = 1;
+  // one cell per function, each on its own axis and unit; the direct values as open markers
+  // on every 6th frequency, so that the modal line shows through
+  const char* symbol[] = {"|H_{α1}| = |Z/W| [-]", "|H_{β1}| = |F_z/W| [N/m]",
+                          "|H_{γ1}| = |Z/F_z| [m/N]"};
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string fn = kOverlayFunctions[i];
-    p.curves.push_back({"1:(column('" + fn + "_modal_abs')" + scale[i] + ")",
-                        "|" + fn + "| modal", style, false, false, false, ""});
-    p.curves.push_back({"1:(column('" + fn + "_direct_abs')" + scale[i] + ")",
-                        "|" + fn + "| direct", style, false, false, true, ""});
-    ++style;
+    Plot p;
+    p.title = std::string("Case ") + (i == 0 ? "I" : i == 1 ? "II" : "III");
+    p.xlabel = i == 2 ? "frequency ω [rad/s]" : "";
+    p.ylabel = symbol[i];
+    p.logx = true;
+    p.logy = true;
+    // one key, in the first cell: the line is the modal n-series, the circles the direct solver
+    p.extra = std::string("set xrange [10:1000]\nset lmargin 11\nset mytics 10\n") +
+              (i == 0 ? "set key maxcols 2" : "unset key");
+    Curve modal_line;
+    modal_line.using_expr = "1:(column('" + fn + "_modal_abs'))";
+    modal_line.title = "modal n-series";
+    modal_line.style = static_cast<int>(i) + 1;
+    Curve direct_points;
+    direct_points.using_expr = "1:(int($0) % 6 == 0 ? column('" + fn + "_direct_abs') : NaN)";
+    direct_points.title = "direct solver";
+    direct_points.style = static_cast<int>(i) + 1;
+    direct_points.with = "points pt 6 ps 0.9";
+    p.curves = {modal_line, direct_points};
+    d.plots.push_back(p);
   }
-  d.plots.push_back(p);
+  d.rows = 3;
+  d.cols = 1;
+  d.cell_height = 250;
   d.notes.push_back("Direct: Richardson value (4 H(M=720) − H(M=360)) / 3 of the second-order "
                     "scheme; modal: N = 400 orders plus the tail; both with the local dashpots of "
                     "λ = 0.05.");
@@ -420,6 +433,12 @@ ReportTable independent_check_table(const std::vector<Assignment>& extra) {
     t.header.push_back("order " + std::to_string(grids[g - 1]) + "→" + std::to_string(grids[g]));
   }
   t.data.columns = {"function_index", "omega_rad_s", "grid", "rel_error", "observed_order"};
+  t.data.units = {{"function_index",
+                   "- (0 = H11, 1 = H12, 2 = H22, 3 = Ha1, 4 = Ha2, 5 = Hb1, 6 = Hb2, "
+                   "7 = Hb3, 8 = Hg1, 9 = Hg3)"},
+                  {"grid", "- (points M around the ring)"},
+                  {"rel_error", "- (relative)"},
+                  {"observed_order", "- (log2 of the error ratio per grid doubling)"}};
   const auto fmt = [](const char* f, double v) {
     char b[32];
     std::snprintf(b, sizeof b, f, v);

@@ -121,6 +121,12 @@ std::string cell_name(const FigureData& d, std::size_t i) {
 
 std::vector<LintFinding> lint_labels(const FigureData& d) {
   std::vector<LintFinding> out;
+  for (const auto& c : d.table.columns) {
+    if (!has_unit(d.table, c)) {
+      out.push_back(
+          {"", "unit", "data column '" + c + "' has no unit (in its name or the units line)"});
+    }
+  }
   for (std::size_t i = 0; i < d.plots.size(); ++i) {
     const Plot& p = d.plots[i];
     if (p.no_axes) continue;
@@ -128,6 +134,8 @@ std::vector<LintFinding> lint_labels(const FigureData& d) {
         {"x", &p.xlabel}, {"y", &p.ylabel}, {"z", &p.zlabel}};
     for (const auto& [axis, label] : labels) {
       if (std::string(axis) == "z" && !p.surface) continue;
+      // a cell of a stacked multiplot may leave the shared abscissa to the cell below
+      if (label->empty() && d.plots.size() > 1) continue;
       if (!has_unit(*label)) {
         out.push_back({cell_name(d, i), "unit",
                        std::string(axis) + " label '" + *label + "' names no unit in [...]"});
@@ -264,7 +272,7 @@ std::vector<LintFinding> lint_figure(const std::string& dir, const std::string& 
                      "x axis: " + std::to_string(std::lround(100 * empty_x)) +
                          " % of the span holds no data"});
     }
-    if (empty_y > kMaxEmptyFraction) {
+    if (empty_y > kMaxEmptyFraction && p.wide_y_range.empty()) {
       out.push_back({name, "empty",
                      "y axis: " + std::to_string(std::lround(100 * empty_y)) +
                          " % of the span holds no data"});

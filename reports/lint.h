@@ -3,8 +3,10 @@
 // rendered pictures (gnuplot's own PNG of each plot, read back with libpng):
 //  - key: the legend lies inside the canvas and covers no curve;
 //  - border: no curve runs along the top or bottom border of the plot area;
-//  - empty: neither axis has more than kMaxEmptyFraction of its span without data;
-//  - unit: every axis label names a unit in [...] (dimensionless: [-]).
+//  - empty: neither axis has more than kMaxEmptyFraction of its span without data (a plot may
+//    declare a wide y range, with its reason: Plot::wide_y_range);
+//  - unit: every axis label names a unit in [...] (dimensionless: [-]), every data column has one
+//    (in its name, EA_N, or in the table's units line).
 // Each plot (each cell of a multiplot) is rendered alone, at its size in the figure, three
 // times: as in the report, then its key alone and its curves alone on the same plot area.
 

@@ -42,6 +42,7 @@ sweeps::SweepSpec mode_shape_sweep(const std::string& preset, const std::vector<
 FigureData mode_shape_data(const sweeps::SweepResult& result,
                            const std::vector<ShapeRequest>& requests, int rows, int cols) {
   constexpr double kScale = 0.15;  // drawing scale of the normalized displacement
+  constexpr int kMarkerStep = 10;  // every 10th of the samples carries an arrow
   FigureData d;
   d.rows = rows;
   d.cols = cols;
@@ -57,7 +58,11 @@ FigureData mode_shape_data(const sweeps::SweepResult& result,
     const double omega = om.at(0, om.column(sweeps::RootKey{r.n, r.set, r.branch}));
 
     Plot plot;
-    plot.title = r.title + ", ω = " + checks::num(std::abs(omega)) + " rad/s";
+    // Eq. (3.22a): w ~ cos(nθ + ωt) travels at dθ/dt = -ω/n, clockwise in the drawing for ω > 0
+    const std::string travel = r.n == 0 || !std::isfinite(omega) ? ""
+                               : omega > 0                       ? ", travels ↻"
+                                                                 : ", travels ↺";
+    plot.title = r.title + ", ω = " + checks::num(std::abs(omega)) + " rad/s" + travel;
     plot.square = true;
     plot.no_axes = true;
     plot.extra = "set xrange [-1.35:1.35]\nset yrange [-1.35:1.35]\nunset key";
@@ -69,8 +74,23 @@ FigureData mode_shape_data(const sweeps::SweepResult& result,
                                "*sin($1)):((1+" + s + "*" + wc + ")*sin($1)+" + s + "*" + vc +
                                "*cos($1))",
                            "", 1, false, false, false, ""});
+    // The motion of material points: an arrow from the undeformed to the displaced position of
+    // every kMarkerStep-th sample, so that tangential motion (the rotational mode) shows too.
+    Curve arrows;
+    const std::string every = "(int($0) % " + std::to_string(kMarkerStep) + " == 0 ? ";
+    arrows.using_expr = every + "cos($1) : NaN):(sin($1)):(" + s + "*(" + wc + "*cos($1)-" + vc +
+                        "*sin($1))):(" + s + "*(" + wc + "*sin($1)+" + vc + "*cos($1)))";
+    arrows.style = 2;
+    arrows.with = "vectors head size 0.04,25 filled";
+    plot.curves.push_back(arrows);
     d.plots.push_back(plot);
   }
+  d.notes.push_back(
+      "Solid: the ring at t = 0, displaced by " + checks::num(kScale) +
+      " of its normalised amplitude; dotted: the undeformed ring; arrows: the motion of material "
+      "points (radial w and tangential v, Eq. 3.22). A mode of order n ≥ 1 is a wave that travels "
+      "at −ω/n relative to the ring (Eq. 3.22a): clockwise (↻) in the drawing for ω > 0, "
+      "anticlockwise (↺) for ω < 0.");
   // The angles are the entries' coordinates of the mode_shape datasets.
   const auto& theta = w.front()->coordinates;
   for (std::size_t i = 0; i < theta.size(); ++i) {

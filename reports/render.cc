@@ -35,9 +35,10 @@ std::string slurp(const fs::path& p) {
 
 CanvasSize canvas_size(const FigureData& d) {
   // Every figure is shown at its own width on the page (at most 1040 px), so that its text has
-  // the one size of the report: a single plot 720 x 480, two cells side by side 360 px each, four
-  // cells 260 px each.
+  // the one size of the report: a single plot 720 x 480, cells stacked in one column 720 x 300
+  // each, two cells side by side 360 px each, four cells 260 px each.
   if (d.plots.size() <= 1) return {720, 480};
+  if (d.cols == 1) return {720, (d.cell_height > 0 ? d.cell_height : 300) * d.rows};
   const int cell_width = d.cols >= 4 ? 260 : 360;
   const int cell_height = d.cols >= 4 ? 280 : 380;
   return {cell_width * d.cols, cell_height * d.rows + 20};
@@ -67,13 +68,13 @@ std::string gnuplot_script(const std::string& id, const std::string& title, cons
   data.set("style", std::string(embedded_file("templates/gnuplot/style.gp")));
   data.set("terminal", terminal(kind, size));
   // The SVG terminal spaces lines at 1.38, pngcairo at 1.05 times the font size: a key spacing
-  // of each that gives both a pitch of 1.27 font sizes.
-  data.set("key_spacing", kind == "svg" ? "0.92" : "1.22");
+  // of each that gives both a pitch of 1.36 font sizes (room for the superscripts of units).
+  data.set("key_spacing", kind == "svg" ? "0.98" : "1.3");
   data.set("output", gp_quote(o.output));
   data.set("multiplot", multi);
   data.set("rows", std::to_string(d.rows));
   data.set("cols", std::to_string(d.cols));
-  data.set("title", gp_quote(title));
+  data.set("figure_title", gp_quote(title));
   mu::data plots{mu::data::type::list};
   for (const auto& p : d.plots) {
     mu::data pd;
@@ -97,11 +98,17 @@ std::string gnuplot_script(const std::string& id, const std::string& title, cons
       cd.set("data", gp_quote(c.data.empty() ? csv_path : c.data));
       cd.set("using", c.using_expr);
       cd.set("y2", c.y2);
-      cd.set("with", c.points ? "points" : "lines");
+      // a style's own options ("points pt 6") follow the line style, which would reset them
+      const std::string with = !c.with.empty() ? c.with : c.points ? "points" : "lines";
+      const auto space = with.find(' ');
+      cd.set("with", with.substr(0, space));
+      cd.set("style_options", space == std::string::npos ? "" : with.substr(space + 1));
       const int base = c.thin ? 8 : ((c.style - 1) % 7 + 1);
       cd.set("ls", std::to_string(base + (c.dashed ? 10 : 0)));
       if (!o.line_colour.empty()) cd.set("lc", o.line_colour);
-      if (!c.title.empty()) cd.set("title", gp_quote(c.title));
+      // set for every curve: an unset name would be looked up in the enclosing context
+      cd.set("has_title", !c.title.empty());
+      cd.set("title", gp_quote(c.title));
       cd.set("last", i + 1 == p.curves.size());
       curves.push_back(cd);
     }

@@ -57,9 +57,12 @@ ReportTable table_3_2(const std::vector<Assignment>& extra) {
   t.settings = {{"ring", "in-extensible"},
                 {"pressure term", "follower for n = 0, 1; omitted for n ≥ 2 (docs/errata.md)"},
                 {"frequency definition", "rotating frame; (−) roots as magnitudes"}};
-  t.notes = {"The printed rows n ≥ 2 are reproduced only by the in-extensible ring without the "
-             "follower term -p0 b/R (1 - n^2); with it every n ≥ 2 entry is 9-11 rad/s higher "
-             "(errata). Rows Ω = 150 and 200 rad/s are withheld in the reference: only ours."};
+  t.notes = {
+      "The printed rows n ≥ 2 are reproduced only by the in-extensible ring without the "
+      "follower term -p0 b/R (1 - n^2); with it every n ≥ 2 entry is 9-11 rad/s higher "
+      "(errata). The figures of Ch. 3 (e.g. Fig. 3.6) keep the follower term for every n, "
+      "so their n ≥ 2 values at Ω = 0 lie that much above this table. Rows Ω = 150 and "
+      "200 rad/s are withheld in the reference: only ours."};
   SweepSpec base;
   const TireParams p = sweep_base(base, extra);
   t.header = {"Ω [rad/s]", "n"};
@@ -105,6 +108,9 @@ ReportTable table_8_3(const std::vector<Assignment>& extra) {
                 {"ring", "in-extensible, follower pressure term"}};
   t.header = {"parameter", "unit", "ours", "thesis", "deviation %"};
   t.data.columns = {"row", "value", "thesis"};
+  t.data.units = {{"row", "- (0 = EI, 1 = kw, 2 = kv)"},
+                  {"value", "N m^2 (EI), N/m^2 (kw, kv)"},
+                  {"thesis", "N m^2 (EI), N/m^2 (kw, kv)"}};
   const double ours[] = {e.EI, e.kw, e.kv};
   const double thes[] = {printed.EI_N_m2, printed.kw_N_per_m2, printed.kv_N_per_m2};
   const char* names[] = {"bending stiffness EI", "radial spring stiffness k_w",

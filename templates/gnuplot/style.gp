@@ -1,6 +1,8 @@
 # The report's one plot style: eight colours; solid = forward (+) branch or data, dashed = the
 # backward (-) branch (as Fig. 3.6), grey thin = reference lines (limits, undeformed ring).
 set encoding utf8
+# negative tick labels with the minus sign (U+2212), not a hyphen
+set minussign
 set border lw 1 lc rgb '#404040'
 set grid lt 1 lw 0.5 lc rgb '#d0d0d0' dt 1
 # The key below the plot, where it covers no curve and leaves the plot its full width (a figure
