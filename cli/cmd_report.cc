@@ -79,11 +79,16 @@ int run_report(const std::vector<std::string>& args) {
   }
   const report::ReportResult r = report::run_report(o);
   int computed = 0, pending = 0;
+  std::string pending_ids;  // "5.7: parameters not printed"
   for (const auto& f : r.figures) {
     if (f.status == "computed") ++computed;
-    if (f.status == "not yet computed") ++pending;
+    if (f.status == "not reproducible") {
+      ++pending;
+      pending_ids += (pending_ids.empty() ? "" : ", ") + f.spec->id +
+                     (f.spec->pending_summary.empty() ? "" : ": " + f.spec->pending_summary);
+    }
     if (f.status == "failed" || !f.message.empty()) {
-      if (f.status != "not yet computed") {
+      if (f.status != "not reproducible") {
         std::cerr << "ringtire report: figure " << f.spec->id << ": " << f.message << "\n";
       }
     }
@@ -99,8 +104,8 @@ int run_report(const std::vector<std::string>& args) {
     }
   }
   std::cout << "ringtire report: " << computed << " figures computed, " << pending
-            << " not yet computed, " << r.tables.size() << " tables, " << r.failed_checks
-            << " failed checks"
+            << " not reproducible" << (pending_ids.empty() ? "" : " (" + pending_ids + ")") << ", "
+            << r.tables.size() << " tables, " << r.failed_checks << " failed checks"
             << (o.lint ? ", " + std::to_string(r.lint_findings) + " lint findings" : "") << ", in "
             << r.seconds << " s -> " << o.out_dir << "/index.html\n";
   return (r.failed_figures > 0 || r.failed_checks > 0 || r.lint_findings > 0) ? 1 : 0;

@@ -132,6 +132,75 @@ std::vector<std::string> provenance(const ReportOptions& o, const std::string& w
 
 // ---- errata (docs/errata.md) as sections of paragraphs and list items ---------------------------
 
+/// HTML of one line of Markdown text: escaped, with `code`, **bold** and *emphasis*.
+std::string markdown_inline(const std::string& text) {
+  std::string esc;
+  for (char c : text) {
+    if (c == '&')
+      esc += "&amp;";
+    else if (c == '<')
+      esc += "&lt;";
+    else if (c == '>')
+      esc += "&gt;";
+    else if (c == '"')
+      esc += "&quot;";
+    else
+      esc += c;
+  }
+  // a span "open ... close" becomes <tag>...</tag> when both delimiters are present
+  const auto spans = [](const std::string& in, const std::string& delim, const std::string& tag) {
+    std::string out;
+    std::size_t pos = 0;
+    while (true) {
+      const std::size_t a = in.find(delim, pos);
+      if (a == std::string::npos) break;
+      const std::size_t b = in.find(delim, a + delim.size());
+      if (b == std::string::npos || b == a + delim.size()) break;
+      const std::string inner = in.substr(a + delim.size(), b - a - delim.size());
+      // emphasis needs a word inside the stars (not "a * b * c")
+      if (delim == "*" && (inner.front() == ' ' || inner.back() == ' ')) {
+        out += in.substr(pos, a + 1 - pos);
+        pos = a + 1;
+        continue;
+      }
+      out += in.substr(pos, a - pos) + "<" + tag + ">" + inner + "</" + tag + ">";
+      pos = b + delim.size();
+    }
+    return out + in.substr(pos);
+  };
+  // code spans are cut out first, so that their * and ** stay literal
+  std::vector<std::string> code;
+  std::string with_marks;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t a = esc.find('`', pos);
+    const std::size_t b = a == std::string::npos ? a : esc.find('`', a + 1);
+    if (b == std::string::npos) break;
+    with_marks += esc.substr(pos, a - pos) + "\x01" + std::to_string(code.size()) + "\x02";
+    code.push_back(esc.substr(a + 1, b - a - 1));
+    pos = b + 1;
+  }
+  with_marks += esc.substr(pos);
+  std::string html = spans(spans(with_marks, "**", "strong"), "*", "em");
+  for (std::size_t k = 0; k < code.size(); ++k) {
+    const std::string mark = "\x01" + std::to_string(k) + "\x02";
+    html.replace(html.find(mark), mark.size(), "<code>" + code[k] + "</code>");
+  }
+  return html;
+}
+
+/// The label of an errata entry ("12. ..." or "R3. ...": an optional capital and one or two
+/// digits before ". "), or "".
+std::string entry_label(const std::string& line) {
+  std::size_t i = 0;
+  if (i < line.size() && std::isupper(static_cast<unsigned char>(line[i]))) ++i;
+  const std::size_t digits = i;
+  while (i < line.size() && i < digits + 2 && std::isdigit(static_cast<unsigned char>(line[i])))
+    ++i;
+  if (i == digits || line.compare(i, 2, ". ") != 0) return "";
+  return line.substr(0, i);
+}
+
 mu::data errata_data() {
   mu::data sections{mu::data::type::list};
   std::string text;
@@ -147,7 +216,23 @@ mu::data errata_data() {
   bool any = false;
   auto flush_para = [&] {
     if (!para.empty()) {
-      items.push_back(mu::data{"text", para});
+      // an entry "N. text" or "- text" is a list item, its number kept; else a paragraph
+      mu::data item;
+      std::string body = para;
+      std::string number;
+      if (body.rfind("- ", 0) == 0) {
+        body.erase(0, 2);
+      } else if (const std::string label = entry_label(body); !label.empty()) {
+        number = label;
+        body.erase(0, label.size() + 2);
+      } else {
+        number = "-";
+      }
+      // numbered entries show their label; bullets and paragraphs do not
+      item.set("entry", !number.empty() && number != "-");
+      item.set("number", number == "-" ? "" : number);
+      item.set("html", markdown_inline(body));
+      items.push_back(item);
       para.clear();
     }
   };
@@ -169,13 +254,11 @@ mu::data errata_data() {
       flush_section();
       heading = line.substr(line.find_first_not_of('#'));
       if (!heading.empty() && heading[0] == ' ') heading.erase(0, 1);
+      heading = markdown_inline(heading);
       any = true;
       continue;
     }
-    const bool item_start = line.rfind("- ", 0) == 0 ||
-                            (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])) &&
-                             line.find(". ") != std::string::npos &&
-                             line.find(". ") < 4);
+    const bool item_start = line.rfind("- ", 0) == 0 || !entry_label(line).empty();
     if (line.find_first_not_of(' ') == std::string::npos) {
       flush_para();
     } else if (item_start) {
@@ -271,7 +354,7 @@ std::vector<FigureResult> compute_figures(const std::vector<const FigureSpec*>& 
     FigureResult& r = results[static_cast<std::size_t>(i)];
     r.spec = figures[static_cast<std::size_t>(i)];
     if (!r.spec->pending.empty()) {
-      r.status = "not yet computed";
+      r.status = "not reproducible";
       r.message = r.spec->pending;
       continue;
     }
@@ -498,13 +581,71 @@ mu::data settings_data(const std::vector<std::pair<std::string, std::string>>& s
   return list;
 }
 
+/// HTML of a caption, claim or note: escaped, with the report's plain-text sub- and superscripts
+/// typeset as the thesis writes them: ω_ni, H_α1, k_{w}, m^2 -> ω<sub>ni</sub>, ..., m<sup>2</sup>.
+std::string html_text(const std::string& text) {
+  std::string out;
+  const auto escaped = [](char c) -> std::string {
+    switch (c) {
+      case '&':
+        return "&amp;";
+      case '<':
+        return "&lt;";
+      case '>':
+        return "&gt;";
+      case '"':
+        return "&quot;";
+      default:
+        return std::string(1, c);
+    }
+  };
+  // a letter, digit or a byte of a UTF-8 sequence (Greek letters)
+  const auto word = [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return std::isalnum(u) || u >= 0x80;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool after_word = i > 0 && word(text[i - 1]);
+    if ((c == '_' || c == '^') && after_word && i + 1 < text.size()) {
+      const std::string tag = c == '_' ? "sub" : "sup";
+      std::size_t end = i + 1;
+      std::string inner;
+      if (text[end] == '{' && text.find('}', end) != std::string::npos) {
+        const std::size_t close = text.find('}', end);
+        inner = text.substr(end + 1, close - end - 1);
+        end = close + 1;
+      } else {
+        // sub: a run of letters and digits; sup: digits (with a minus sign)
+        while (end < text.size() &&
+               (c == '_' ? word(text[end])
+                         : (std::isdigit(static_cast<unsigned char>(text[end])) ||
+                            (end == i + 1 && text[end] == '-')))) {
+          ++end;
+        }
+        inner = text.substr(i + 1, end - i - 1);
+      }
+      if (!inner.empty()) {
+        out += "<" + tag + ">";
+        for (char ch : inner) out += escaped(ch);
+        out += "</" + tag + ">";
+        i = end - 1;
+        continue;
+      }
+    }
+    out += escaped(c);
+  }
+  return out;
+}
+
 /// The template data of one figure: its files, checks, notes, parameters and settings.
 mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
   const FigureSpec& f = *r.spec;
   mu::data fd;
   fd.set("id", f.id);
-  fd.set("caption", f.caption);
-  if (!f.panel.empty()) fd.set("panel", f.panel);
+  fd.set("caption", f.caption);  // plain, for the image's alt text
+  fd.set("caption_html", html_text(f.caption));
+  if (!f.panel.empty()) fd.set("panel", html_text(f.panel));
   const bool computed = r.status == "computed";
   const std::string stem = figure_stem(f.id);
   if (computed) {
@@ -517,19 +658,19 @@ mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
       specs.push_back(mu::data{"file", figure_sweep_file(f, k)});
     }
     fd.set("sweeps", specs);
-  } else if (r.status == "not yet computed") {
+  } else if (r.status == "not reproducible") {
     fd.set("pending", r.message);
   } else {
     fd.set("failed", r.message);
   }
   if (computed && !r.message.empty()) fd.set("problem", r.message);
   mu::data notes{mu::data::type::list};
-  for (const auto& nt : r.data.notes) notes.push_back(mu::data{"text", nt});
+  for (const auto& nt : r.data.notes) notes.push_back(mu::data{"text", html_text(nt)});
   fd.set("notes", notes);
   mu::data checks{mu::data::type::list};
   for (const auto& c : r.checks) {
     mu::data cd;
-    cd.set("claim", c.claim);
+    cd.set("claim", html_text(c.claim));
     cd.set("detail", c.detail);
     cd.set("cls", c.pass ? "pass" : "fail");
     cd.set("mark", c.pass ? "✓" : "✗");
@@ -562,7 +703,7 @@ mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
 mu::data table_page_data(const ReportTable& t) {
   mu::data td;
   td.set("id", t.id);
-  td.set("title", t.title);
+  td.set("title", html_text(t.title));
   td.set("csv", "table-" + t.id + ".csv");
   mu::data header{mu::data::type::list};
   for (const auto& h : t.header) header.push_back(mu::data{"text", h});
@@ -576,7 +717,7 @@ mu::data table_page_data(const ReportTable& t) {
   td.set("rows", rows);
   td.set("settings", settings_data(t.settings));
   mu::data notes{mu::data::type::list};
-  for (const auto& nt : t.notes) notes.push_back(mu::data{"text", nt});
+  for (const auto& nt : t.notes) notes.push_back(mu::data{"text", html_text(nt)});
   td.set("notes", notes);
   return td;
 }
@@ -595,13 +736,18 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
   page.set("overrides", extra_text.empty() ? std::string("none") : extra_text);
 
   int n_computed = 0, n_pending = 0, n_checks = 0;
+  std::string pending_ids;
   std::map<int, mu::data> chapter_figs;
   std::map<int, mu::data> chapter_tabs;
   mu::data timing{mu::data::type::list};
   for (const auto& r : res.figures) {
     const FigureSpec& f = *r.spec;
     n_computed += r.status == "computed" ? 1 : 0;
-    n_pending += r.status == "not yet computed" ? 1 : 0;
+    if (r.status == "not reproducible") {
+      ++n_pending;
+      pending_ids += (pending_ids.empty() ? "" : ", ") + f.id +
+                     (f.pending_summary.empty() ? "" : ": " + f.pending_summary);
+    }
     n_checks += static_cast<int>(r.checks.size());
     if (!chapter_figs.count(f.chapter)) chapter_figs[f.chapter] = mu::data{mu::data::type::list};
     chapter_figs[f.chapter].push_back(figure_page_data(r, o));
@@ -624,6 +770,7 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
     cd.set("number", std::to_string(ch));
     cd.set("title", chapter_title(ch));
     cd.set("heading", chapter_heading(ch));
+    cd.set("short_heading", ch == 10 ? chapter_title(ch) : "Ch. " + std::to_string(ch));
     cd.set("figures", chapter_figs.count(ch) ? chapter_figs[ch] : mu::data{mu::data::type::list});
     cd.set("tables", chapter_tabs.count(ch) ? chapter_tabs[ch] : mu::data{mu::data::type::list});
     chapters.push_back(cd);
@@ -634,6 +781,7 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
   page.set("n_figures", std::to_string(res.figures.size()));
   page.set("n_computed", std::to_string(n_computed));
   page.set("n_pending", std::to_string(n_pending));
+  page.set("pending_ids", pending_ids.empty() ? "" : " (" + pending_ids + ")");
   page.set("n_checks", std::to_string(n_checks));
   page.set("n_failed_checks", std::to_string(res.failed_checks));
   page.set("all_checks_pass", res.failed_checks == 0);

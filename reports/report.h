@@ -38,7 +38,7 @@ struct CheckOutcome {
 
 struct FigureResult {
   const FigureSpec* spec = nullptr;
-  std::string status;   ///< "computed", "not yet computed", "failed"
+  std::string status;   ///< "computed", "not reproducible", "failed"
   std::string message;  ///< the reason for the last two, or a plotting problem
   FigureData data;
   std::vector<CheckOutcome> checks;

@@ -71,6 +71,24 @@ TEST_F(ReportCli, RecordsProvenanceInEveryDataFile) {
   EXPECT_NE(csv.find("EA_N,omega_n1_low_fwd_rad_s"), std::string::npos);
 }
 
+TEST_F(ReportCli, TypesetsSubscriptsAndTheErrataAsTheThesisWritesThem) {
+  const std::string html = slurp(*dir_ + "/index.html");
+  // captions: ω_ni of the plain-text caption is ω<sub>ni</sub>
+  EXPECT_NE(html.find("natural frequencies ω<sub>ni</sub>"), std::string::npos);
+  // errata: numbered entries with their Markdown emphasis, no raw ** or backticks
+  EXPECT_NE(html.find("<span class=\"erratum-number\">1.</span> <strong>Table 3.2 mixes two "
+                      "models.</strong>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<span class=\"erratum-number\">R1.</span>"), std::string::npos);
+  const std::string errata = html.substr(html.find("id=\"errata\""));
+  EXPECT_EQ(errata.find("**"), std::string::npos);
+  EXPECT_EQ(errata.find('`'), std::string::npos);
+  // the index links every figure, the summary names what is not reproducible
+  EXPECT_NE(html.find("<a href=\"#fig-3.7\">3.7</a>"), std::string::npos);
+  EXPECT_NE(html.find("1 not reproducible (5.7: parameters not printed)"), std::string::npos);
+  EXPECT_NE(html.find("loading=\"lazy\""), std::string::npos);
+}
+
 TEST_F(ReportCli, ProducesOfflineHtmlWithEveryFigureAndItsData) {
   const std::string html = slurp(*dir_ + "/index.html");
   EXPECT_NE(html.find("<img src=\"fig-3.1a.svg\""), std::string::npos);
@@ -78,7 +96,7 @@ TEST_F(ReportCli, ProducesOfflineHtmlWithEveryFigureAndItsData) {
   EXPECT_NE(html.find("href=\"report.css\""), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
-  EXPECT_NE(html.find("Not yet computed"), std::string::npos);  // Fig. 5.7
+  EXPECT_NE(html.find("Not reproducible: the thesis compares"), std::string::npos);  // Fig. 5.7
   EXPECT_NE(html.find("Errata"), std::string::npos);
   EXPECT_NE(html.find("Timing per figure"), std::string::npos);
   EXPECT_TRUE(fs::exists(*dir_ + "/report.css"));

@@ -112,7 +112,7 @@ TEST_P(FigureClaims, HoldOnTheFiguresData) {
   for (const auto& r : compute_figures(select_figures({GetParam()}), {}, 2)) {
     if (r.spec->id != GetParam()) continue;
     if (!r.spec->pending.empty()) {
-      EXPECT_EQ(r.status, "not yet computed");
+      EXPECT_EQ(r.status, "not reproducible");
       EXPECT_TRUE(r.data.table.rows.empty()) << "a pending figure must have no data";
       return;
     }
