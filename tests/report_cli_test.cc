@@ -128,6 +128,25 @@ TEST(ReportCliBrowser, RendersInHeadlessChromiumWithoutConsoleErrorsOrMissingIma
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << slurp(dir + "/check.log");
   EXPECT_TRUE(fs::exists(dir + "/screenshot.png"));
+  // a screenshot of each chapter, wide and narrow
+  for (const char* shot : {"chapter-3-1280", "chapter-3-420", "chapter-8-420"}) {
+    EXPECT_TRUE(fs::exists(dir + "/screenshot-" + shot + ".png")) << shot;
+  }
+
+  // The check fails on text that runs out of its box in a narrow window.
+  const std::string bad = temp_dir("report-browser-overflow") + "/report";
+  fs::copy(dir, bad, fs::copy_options::recursive);
+  std::string html = slurp(bad + "/index.html");
+  const std::string anchor = "<section class=\"chapter\" id=\"chapter-3\">";
+  html.insert(html.find(anchor) + anchor.size(),
+              "<p style=\"white-space: nowrap\">a line of text that does not wrap and so runs "
+              "out of its box in a narrow window</p>");
+  std::ofstream(bad + "/index.html") << html;
+  const std::string bad_cmd = std::string(RINGTIRE_SOURCE_DIR) + "/tests/browser/check_report.sh " +
+                              bad + " " + bad + "/screenshot.png > " + bad + "/check.log 2>&1";
+  EXPECT_NE(std::system(bad_cmd.c_str()), 0);
+  EXPECT_NE(slurp(bad + "/check.log").find("text overflows"), std::string::npos)
+      << slurp(bad + "/check.log");
 }
 
 }  // namespace

@@ -104,7 +104,7 @@ TEST(LintTerminals, TheBitmapIsTheVectorPictureAtOneAndAHalfTimesItsSize) {
   EXPECT_LE(canvas_size(d).width, 1040);
 }
 
-TEST(ReportLint, EveryFigureOfTheReportPassesTheLint) {
+TEST(ReportLint, EveryFigureOfTheReportPassesTheLintAndEveryChapterFitsTheWindow) {
   const std::string dir = test::temp_dir("report-lint-all") + "/report";
   const auto r = test::run_cli("report --lint --threads 2 --out " + dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -113,6 +113,16 @@ TEST(ReportLint, EveryFigureOfTheReportPassesTheLint) {
   std::ostringstream ss;
   ss << in.rdbuf();
   EXPECT_THAT(ss.str(), HasSubstr("\"lint_findings\": 0"));
+  // and the page of every chapter, wide and narrow, in headless Chromium
+  const std::string cmd = std::string(RINGTIRE_SOURCE_DIR) + "/tests/browser/check_report.sh " +
+                          dir + " " + dir + "/screenshot.png > " + dir + "/check.log 2>&1";
+  std::ifstream log_in;
+  const int rc = std::system(cmd.c_str());
+  log_in.open(dir + "/check.log");
+  std::ostringstream log;
+  log << log_in.rdbuf();
+  EXPECT_EQ(rc, 0) << log.str();
+  EXPECT_THAT(log.str(), HasSubstr("6 chapters at 1280 and 420 px"));
 }
 
 TEST(ReportLint, IsRefusedWithoutPlots) {

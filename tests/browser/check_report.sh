@@ -55,4 +55,23 @@ if grep -q 'CONSOLE' "$log"; then
   fail "console messages: $(grep 'CONSOLE' "$log" | head -5)"
 fi
 [ -s "$shot" ] || fail "no screenshot written"
-echo "check_report: ok: $count images, no console errors, screenshot $shot"
+
+# Each chapter, in a desktop and in a phone-sized window: a screenshot beside the first, and no
+# image wider than the window or text that overflows its box (the page's script reports them).
+chapters=$(grep -o '<section class="chapter" id="[^"]*"' "$page" | sed 's/.*id="//; s/"$//' || true)
+for ch in $chapters; do
+  for size in 1280,1600 420,900; do
+    out="${shot%.png}-$ch-${size%%,*}.png"
+    timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+      --disable-background-networking --disable-component-update --disable-sync \
+      --user-data-dir="$profile" --enable-logging=stderr --v=0 --hide-scrollbars \
+      --window-size="$size" --virtual-time-budget=10000 \
+      --screenshot="$out" "file://$abs_page#$ch" >"$log" 2>&1 || fail "chromium failed: $(tail -5 "$log")"
+    if grep -q 'CONSOLE' "$log"; then
+      fail "$ch at ${size%%,*} px: $(grep 'CONSOLE' "$log" | head -5)"
+    fi
+    [ -s "$out" ] || fail "no screenshot of $ch written"
+  done
+done
+echo "check_report: ok: $count images, no console errors or overflow; screenshots $shot and" \
+  "$(echo "$chapters" | wc -w) chapters at 1280 and 420 px"
