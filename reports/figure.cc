@@ -1,5 +1,7 @@
 #include "reports/figure.h"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <ringtire/frf_functions.h>
@@ -93,6 +95,23 @@ std::string column_unit(const std::string& c) {
 }
 
 }  // namespace
+
+std::string narrow_log_tics(const std::string& axis, double lo, double hi) {
+  if (!(lo > 0) || !(hi > lo) || hi / lo >= 100.0) return "";
+  std::string tics;
+  for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= std::ceil(std::log10(hi)); ++e) {
+    for (int m : {1, 2, 5}) {
+      const double v = m * std::pow(10.0, e);
+      if (v < lo / 1.02 || v > hi * 1.02) continue;
+      const std::string label =
+          (m == 1 ? "" : std::to_string(m) + "×") + "10^{" + std::to_string(e) + "}";
+      char value[32];
+      std::snprintf(value, sizeof value, "%.17g", v);
+      tics += (tics.empty() ? "" : ", ") + std::string("'") + label + "' " + value;
+    }
+  }
+  return tics.empty() ? "" : "set " + axis + "tics (" + tics + ")";
+}
 
 void complete_units(DataTable& t) {
   for (const auto& c : t.columns) {

@@ -113,6 +113,11 @@ const std::vector<FigureSpec>& figure_registry();
 /// The entry of an id, or nullptr.
 const FigureSpec* find_figure(const std::string& id);
 
+/// The gnuplot command that labels a log axis ("y", "y2") spanning lo .. hi: "" when the span
+/// has at least two decades (gnuplot's decade labels read well), else explicit tics at 1, 2, 5
+/// times the powers of ten inside it, labelled 2×10^5.
+std::string narrow_log_tics(const std::string& axis, double lo, double hi);
+
 /// Adds the units of the columns whose names carry none and whose naming tells it (transfer
 /// functions <fn>_abs, relative errors, normalised mode shapes, the order n).
 void complete_units(DataTable& t);

@@ -114,7 +114,9 @@ void through_engine(FigureSpec& f, const SweepSpec& s, Ordinate ordinate = Ordin
       }
       bwd_cell.extra += "\nset format y '−10^{%T}'";
     }
-    for (const auto& c : sweep_columns(s)) {
+    const auto columns = sweep_columns(s);
+    const bool single_curve = columns.size() == 2;  // one quantity, both branches
+    for (const auto& c : columns) {
       Curve curve;
       // Surfaces and signed plots keep the sign (the negative branch on one side, as Figs. 3.1,
       // 3.3); magnitudes show the backward branch dashed, as Fig. 3.6.
@@ -125,8 +127,14 @@ void through_engine(FigureSpec& f, const SweepSpec& s, Ordinate ordinate = Ordin
       curve.title = c.title;
       if (ordinate != Ordinate::split_log) curve.title += c.backward ? " (−)" : " (+)";
       curve.style = c.style;
-      curve.dashed = c.backward;
+      // reference lines (the in-extensible limit) dashed on both branches, as FIGURES.md draws
+      // them; in a magnitude plot of one curve the backward branch gets a colour of its own,
+      // so that it shows where it lies on the forward one (the high orders of Fig. 3.4)
+      curve.dashed = c.backward || c.reference;
       curve.thin = c.reference;
+      if (ordinate == Ordinate::magnitude && c.backward && !c.reference && single_curve) {
+        curve.style = c.style % 7 + 1;
+      }
       if (ordinate == Ordinate::split_log) {
         (c.backward ? bwd_cell : fwd_cell).curves.push_back(curve);
       } else {

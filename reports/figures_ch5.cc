@@ -20,9 +20,12 @@ namespace {
 using checks::num;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-std::vector<std::pair<std::string, std::string>> contact_settings(const std::string& extra) {
+std::vector<std::pair<std::string, std::string>> contact_settings(
+    const std::string& extra, const std::string& preset_name = "bohm") {
+  const TireParams p = preset(preset_name);
   return {{"wheel", "centre fixed, rotating at Ω (Section 5.2)"},
-          {"tread", "k2 and tau of the preset (bohm: k2 = 5e7 N/m^2, tau = 0.01 m)"},
+          {"tread", "k2 and tau of the preset (" + preset_name + ": k2 = " + num(p.k2) +
+                        " N/m^2, tau = " + num(p.tau) + " m)"},
           {"pressure term", "follower"},
           {"conditions", extra}};
 }
@@ -374,8 +377,8 @@ void add_fig_5_8(std::vector<FigureSpec>& out) {
     f.preset = "fig-5-8";
     f.caption = "Pressure distribution patterns (R = 0.3 m, b = 0.14 m, τ = 0.014 m, kv = 0)";
     f.panel = std::string(a ? "(a)" : "(b)") + " d0 = " + num(d0) + " m";
-    f.settings = contact_settings("Ω = 0, d0 = " + num(d0) +
-                                  " m, N = 80; p0 = 1.5, 2.0, 2.5 bar with kw = 4 p0");
+    f.settings = contact_settings(
+        "Ω = 0, d0 = " + num(d0) + " m, N = 80; p0 = 1.5, 2.0, 2.5 bar with kw = 4 p0", f.preset);
     f.swept = {"p0", "kw"};
     // A fixed symmetric grid that covers the widest patch of the three pressures with a margin
     // of about 1 deg (17.95 and 10.24 deg).
@@ -445,7 +448,7 @@ std::vector<sweeps::SweepSpec> fig_5_9_sweeps(double lam, const std::vector<doub
   add_profile(rotating, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
   sweeps::finish_sweep_spec(rotating);
   sweeps::SweepSpec undamped =
-      contact_sweep("Fig. 5.9: the undamped tire at 200 rad/s (the thin line)", "bohm", 200.0);
+      contact_sweep("Fig. 5.9: the undamped tire at 200 rad/s (the markers)", "bohm", 200.0);
   undamped.axes.push_back(sweeps::list_axis("lambda", {0.0}));
   add_profile(undamped, 0.02, {100}, kPressurePoints, AngleRange{-18.0, 18.0});
   sweeps::finish_sweep_spec(undamped);
@@ -471,7 +474,7 @@ FigureData fig_5_9_data(const std::vector<sweeps::SweepResult>& r,
   Curve undamped;
   undamped.using_expr = "1:(int($0) % 8 == 0 ? column('q_undamped_Omega200_N_per_m') : NaN)";
   undamped.title = "λ = 0, Ω = 200 rad/s (on the Ω = 0 curve)";
-  undamped.style = 2;
+  undamped.thin = true;  // grey: the colour of no speed curve
   undamped.with = "points pt 6 ps 0.8";
   plot.curves.push_back(undamped);
   d.plots.push_back(plot);
@@ -522,8 +525,9 @@ void add_fig_5_9(std::vector<FigureSpec>& out) {
     f.chapter = 5;
     f.caption = "Influence of rotating speed on the contact pressure (d0 = 0.02 m)";
     f.panel = "(" + std::string(1, "abc"[k]) + ") λ = " + num(lam);
-    f.settings = contact_settings("d0 = 0.02 m, N = 100, Ω = 0, 100, 200 rad/s; the λ = 0 "
-                                  "series at 200 rad/s as a thin line");
+    f.settings = contact_settings(
+        "d0 = 0.02 m, N = 100, Ω = 0, 100, 200 rad/s; the λ = 0 "
+        "series at 200 rad/s as grey markers");
     f.swept = {"lambda"};
     f.engine_sweeps = fig_5_9_sweeps(lam, speeds);
     f.from_sweeps = [speeds](const std::vector<sweeps::SweepResult>& r, const TireParams&) {
@@ -576,19 +580,29 @@ void add_fig_5_10(std::vector<FigureSpec>& out) {
       }
       d.table.add_row(std::move(row));
     }
-    Plot plot;
-    plot.xlabel = "rotating speed Ω [rad/s]";
-    plot.ylabel = "contact angle [deg]";
-    plot.extra = "";
+    // the rear and the front angle in cells of their own: on one axis from -18 to +16 deg
+    // their changes of about 2 deg would be squeezed into two thin bands
+    Plot rear_cell, front_cell;
+    rear_cell.title = "rear contact angle φ_r";
+    rear_cell.ylabel = "φ_r [deg]";
+    rear_cell.extra = "set key maxcols 4\nset lmargin 11";
+    front_cell.title = "front contact angle φ_f";
+    front_cell.xlabel = "rotating speed Ω [rad/s]";
+    front_cell.ylabel = "φ_f [deg]";
+    front_cell.extra = "unset key\nset lmargin 11";  // one key, in the upper cell
     int style = 1;
     for (double l : lams) {
-      plot.curves.push_back({"1:(column('phi_f_lambda" + num(l) + "_deg'))",
-                             "φ_f, λ = " + num(l), style, true, false, false, ""});
-      plot.curves.push_back({"1:(column('phi_r_lambda" + num(l) + "_deg'))",
-                             "φ_r, λ = " + num(l), style, false, false, false, ""});
-      ++style;
+      Curve c;
+      c.style = style++;
+      c.title = "λ = " + num(l);
+      c.using_expr = "1:(column('phi_r_lambda" + num(l) + "_deg'))";
+      rear_cell.curves.push_back(c);
+      c.using_expr = "1:(column('phi_f_lambda" + num(l) + "_deg'))";
+      front_cell.curves.push_back(c);
     }
-    d.plots.push_back(plot);
+    d.plots = {rear_cell, front_cell};
+    d.rows = 2;
+    d.cols = 1;
     return d;
   };
   f.checks.push_back(

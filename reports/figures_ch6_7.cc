@@ -183,6 +183,16 @@ FigureSpec frf_figure(const std::string& id, int chapter, const std::string& cap
       plot.extra += "\nset y2tics\nset logscale y2\nset format y2 '10^{%T}'\nset y2label '" +
                     axis_label(right) + "'";
     }
+    // a left axis of less than two decades gets labels between the decades
+    double lo = 1e300, hi = 0.0;
+    for (const auto& s : left) {
+      for (double v : d.table.column(s.fn + "_abs")) {
+        if (std::isfinite(v) && v > 0) lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+    }
+    if (const std::string tics = narrow_log_tics("y", lo, hi); !tics.empty()) {
+      plot.extra += "\n" + tics;
+    }
     for (const auto& s : secondary) {
       // the axis label is the legend up to its first comma (the quantity and its unit)
       plot.extra += "\nset y2tics\nset logscale y2\nset format y2 '10^{%T}'\nset y2label '" +
@@ -402,10 +412,18 @@ void add_case_figure_a(std::vector<FigureSpec>& out, double Omega) {
   const bool rot = Omega > 0;
   std::vector<Series> shown{{"Ha1", "|H_{α1}| = |Z/W| [-]", 1, false}};
   if (rot) shown.push_back({"Ha2", "|H_{α2}| = |X/W| [-]", 2, false});
-  shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
+  // the reference of the claim on the right axis: the free H22 at rest, the determinant
+  // H11 H22 - H12 H21 whose zeros are the resonances when rotating
+  std::vector<Series> secondary;
+  if (rot) {
+    secondary.push_back(
+        {"det", "|H_{11}H_{22} − H_{12}H_{21}| [m^2/N^2], λ = 0.002, right axis", 8, true});
+  } else {
+    shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
+  }
   const std::vector<std::string> hidden{rot ? "det" : "Ha2"};
   FigureSpec a = frf_figure(rot ? "7.2a" : "7.1a", 7, rot ? kCaption72 : kCaption71,
-                            "(a) Case I: H_α1 = Z/W", Omega, shown, hidden, {});
+                            "(a) Case I: H_α1 = Z/W", Omega, shown, hidden, secondary);
   if (!rot) {
     a.checks.push_back(
         {"H_α2 vanishes", [](const DataTable& t, const DataLookup&, const TireParams&) {
@@ -428,8 +446,9 @@ void add_case_figure_a(std::vector<FigureSpec>& out, double Omega) {
 void add_case_figure_b(std::vector<FigureSpec>& out, double Omega) {
   const bool rot = Omega > 0;
   std::vector<Series> shown{{"Hb1", "|H_{β1}| = |F_z/W| [N/m]", 1, false}};
-  std::vector<std::string> hidden{"Hb2", "Hb3", "H22", "Ha1"};
+  std::vector<std::string> hidden{"Hb2", "Hb3", "Ha1"};
   std::vector<Series> secondary;
+  if (!rot) shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
   if (rot) {
     shown.push_back({"Hb2", "|H_{β2}| = |F_x/W| [N/m]", 2, false});
     shown.push_back({"Hb3", "|H_{β3}| = |Θ_r/W| [rad/m]", 3, false});
@@ -482,9 +501,18 @@ void add_case_figure_c(std::vector<FigureSpec>& out, double Omega) {
   if (rot) shown.push_back({"Hg2", "|H_{γ2}| = |X/F_z| [m/N]", 2, false});
   shown.push_back({"Hg3", "|H_{γ3}| = |X/F_x| [m/N]", 3, false});
   const std::vector<std::string> hidden =
-      rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Hg2", "H22", "H11"};
-  FigureSpec c = frf_figure(rot ? "7.2c" : "7.1c", 7, rot ? kCaption72 : kCaption71,
-                            "(c) Case III: H_γ1 = Z/F_z, H_γ3 = X/F_x", Omega, shown, hidden, {});
+      rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Hg2"};
+  std::vector<Series> secondary;
+  if (rot) {
+    secondary.push_back(
+        {"det", "|H_{11}H_{22} − H_{12}H_{21}| [m^2/N^2], λ = 0.002, right axis", 8, true});
+  } else {
+    shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
+    shown.push_back({"H11", "free |H_{11}| [m/N] (reference), right axis", 7, true, true, true});
+  }
+  FigureSpec c =
+      frf_figure(rot ? "7.2c" : "7.1c", 7, rot ? kCaption72 : kCaption71,
+                 "(c) Case III: H_γ1 = Z/F_z, H_γ3 = X/F_x", Omega, shown, hidden, secondary);
   if (!rot) {
     c.checks.push_back(
         {"H_γ2 vanishes", [](const DataTable& t, const DataLookup&, const TireParams&) {

@@ -140,6 +140,11 @@ FigureData overlay_data(const std::vector<sweeps::SweepResult>& r, const TirePar
     direct_points.style = static_cast<int>(i) + 1;
     direct_points.with = "points pt 6 ps 0.9";
     p.curves = {modal_line, direct_points};
+    const auto m = d.table.column(fn + "_modal_abs");
+    const auto [lo, hi] = std::minmax_element(m.begin(), m.end());
+    if (const std::string tics = narrow_log_tics("y", *lo, *hi); !tics.empty()) {
+      p.extra += "\n" + tics;
+    }
     d.plots.push_back(p);
   }
   d.rows = 3;
@@ -181,7 +186,7 @@ FigureSpec overlay_figure() {
   f.chapter = 10;
   f.caption = "Modal n-series against the direct finite-difference solver: Case I, II, III "
               "functions of the rotating tire (beyond the thesis)";
-  f.panel = "Ω = 100 rad/s, |Ha1| = |Z/W|, |Hb1| = |Fz/W|, |Hg1| = |Z/Fz|";
+  f.panel = "Ω = 100 rad/s, |H_α1| = |Z/W|, |H_β1| = |F_z/W|, |H_γ1| = |Z/F_z|";
   f.settings = {{"ring", "extensible (EA of Table 3.1)"},
                 {"damping", "local: dashpots 2λ√(ρA kw), 2λ√(ρA kv) along the sidewall, λ = 0.05"},
                 {"modal", "N = 400 orders plus the tail, Cases by the generic synthesis (7.13)"},
@@ -328,21 +333,22 @@ FigureData patch_data(const std::vector<sweeps::SweepResult>& r, const TireParam
     d.table.add_row(row);
   }
   Plot a;
-  a.title = "fixed axle: |Fz/W| [N/m]";
+  a.title = "fixed axle";
   a.xlabel = "frequency ω [rad/s]";
-  a.ylabel = "|Fz/W| [N/m]";
+  a.ylabel = "|F_z/W| [N/m]";
   a.logx = true;
   a.logy = true;
   a.extra = "set xrange [1:1000]";
-  a.curves = {{"1:(column('point_Hb1_abs'))", "point contact |Hb1|", 1, false, false, false, ""},
-              {"1:(column('bohm_Fz_abs'))", "patch ±5°, Bohm tread k_2", 2, false, false, false, ""},
-              {"1:(column('stiff9_Fz_abs'))", "stiff patch, 9 cells", 3, true, false, false, ""},
-              {"1:(column('stiff1_Fz_abs'))", "stiff patch, 1 cell", 4, false, false, true, ""}};
+  a.curves = {
+      {"1:(column('point_Hb1_abs'))", "point contact |H_{β1}|", 1, false, false, false, ""},
+      {"1:(column('bohm_Fz_abs'))", "patch ±5°, Bohm tread k_2", 2, false, false, false, ""},
+      {"1:(column('stiff9_Fz_abs'))", "stiff patch, 9 cells", 3, true, false, false, ""},
+      {"1:(column('stiff1_Fz_abs'))", "stiff patch, 1 cell", 4, false, false, true, ""}};
   Plot b = a;
-  b.title = "free axle: |Z/W| [-]";
+  b.title = "free axle";
   b.ylabel = "|Z/W| [-]";
   b.extra = "set xrange [1:1000]";
-  b.curves = {{"1:(column('point_Ha1_abs'))", "point contact |Ha1|", 1, false, false, false, ""},
+  b.curves = {{"1:(column('point_Ha1_abs'))", "point contact |H_{α1}|", 1, false, false, false, ""},
               {"1:(column('bohm_Z_abs'))", "patch ±5°, Bohm tread k_2", 2, false, false, false, ""},
               {"1:(column('stiff9_Z_abs'))", "stiff patch, 9 cells", 3, true, false, false, ""},
               {"1:(column('stiff1_Z_abs'))", "stiff patch, 1 cell", 4, false, false, true, ""}};

@@ -85,12 +85,16 @@ FigureData mode_shape_data(const sweeps::SweepResult& result,
     plot.curves.push_back(arrows);
     d.plots.push_back(plot);
   }
+  bool waves = false;
+  for (const auto& r : requests) waves = waves || r.n >= 1;
   d.notes.push_back(
       "Solid: the ring at t = 0, displaced by " + checks::num(kScale) +
       " of its normalised amplitude; dotted: the undeformed ring; arrows: the motion of material "
-      "points (radial w and tangential v, Eq. 3.22). A mode of order n ≥ 1 is a wave that travels "
-      "at −ω/n relative to the ring (Eq. 3.22a): clockwise (↻) in the drawing for ω > 0, "
-      "anticlockwise (↺) for ω < 0.");
+      "points (radial w and tangential v, Eq. 3.22)." +
+      std::string(waves ? " A mode of order n ≥ 1 is a wave that travels at −ω/n relative to the "
+                          "ring (Eq. 3.22a): clockwise (↻) in the drawing for ω > 0, "
+                          "anticlockwise (↺) for ω < 0."
+                        : ""));
   // The angles are the entries' coordinates of the mode_shape datasets.
   const auto& theta = w.front()->coordinates;
   for (std::size_t i = 0; i < theta.size(); ++i) {

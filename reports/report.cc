@@ -132,22 +132,75 @@ std::vector<std::string> provenance(const ReportOptions& o, const std::string& w
 
 // ---- errata (docs/errata.md) as sections of paragraphs and list items ---------------------------
 
-/// HTML of one line of Markdown text: escaped, with `code`, **bold** and *emphasis*.
-std::string markdown_inline(const std::string& text) {
-  std::string esc;
-  for (char c : text) {
-    if (c == '&')
-      esc += "&amp;";
-    else if (c == '<')
-      esc += "&lt;";
-    else if (c == '>')
-      esc += "&gt;";
-    else if (c == '"')
-      esc += "&quot;";
-    else
-      esc += c;
+/// HTML of a caption, claim or note: escaped, with the report's plain-text sub- and superscripts
+/// typeset as the thesis writes them: ω_ni, H_α1, k_{w}, m^2 -> ω<sub>ni</sub>, ..., m<sup>2</sup>.
+std::string html_text(const std::string& text) {
+  std::string out;
+  const auto escaped = [](char c) -> std::string {
+    switch (c) {
+      case '&':
+        return "&amp;";
+      case '<':
+        return "&lt;";
+      case '>':
+        return "&gt;";
+      case '"':
+        return "&quot;";
+      default:
+        return std::string(1, c);
+    }
+  };
+  // a letter, digit or a byte of a UTF-8 sequence (Greek letters)
+  const auto word = [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return std::isalnum(u) || u >= 0x80;
+  };
+  // an identifier with two or more underscores (a column name, w_ref_m) stays as it is
+  const auto identifier = [&](std::size_t i) {
+    std::size_t lo = i, hi = i;
+    while (lo > 0 && (word(text[lo - 1]) || text[lo - 1] == '_')) --lo;
+    while (hi < text.size() && (word(text[hi]) || text[hi] == '_')) ++hi;
+    return std::count(text.begin() + static_cast<long>(lo), text.begin() + static_cast<long>(hi),
+                      '_') > 1;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool after_word = i > 0 && word(text[i - 1]) && !(c == '_' && identifier(i));
+    if ((c == '_' || c == '^') && after_word && i + 1 < text.size()) {
+      const std::string tag = c == '_' ? "sub" : "sup";
+      std::size_t end = i + 1;
+      std::string inner;
+      if (text[end] == '{' && text.find('}', end) != std::string::npos) {
+        const std::size_t close = text.find('}', end);
+        inner = text.substr(end + 1, close - end - 1);
+        end = close + 1;
+      } else {
+        // sub: a run of letters and digits; sup: digits (with a minus sign)
+        while (end < text.size() &&
+               (c == '_' ? word(text[end])
+                         : (std::isdigit(static_cast<unsigned char>(text[end])) ||
+                            (end == i + 1 && text[end] == '-')))) {
+          ++end;
+        }
+        inner = text.substr(i + 1, end - i - 1);
+      }
+      if (!inner.empty()) {
+        out += "<" + tag + ">";
+        for (char ch : inner) out += escaped(ch);
+        out += "</" + tag + ">";
+        i = end - 1;
+        continue;
+      }
+    }
+    out += escaped(c);
   }
-  // a span "open ... close" becomes <tag>...</tag> when both delimiters are present
+  return out;
+}
+
+/// HTML of one line of Markdown text: `code` (literal), **bold**, *emphasis*, and the sub- and
+/// superscripts of html_text (n^2, K_e) in the rest.
+std::string markdown_inline(const std::string& text) {
+  // a span "delim ... delim" becomes <tag>...</tag> when both delimiters are present
   const auto spans = [](const std::string& in, const std::string& delim, const std::string& tag) {
     std::string out;
     std::size_t pos = 0;
@@ -168,23 +221,27 @@ std::string markdown_inline(const std::string& text) {
     }
     return out + in.substr(pos);
   };
-  // code spans are cut out first, so that their * and ** stay literal
+  // code spans are cut out first (kept literal, escaped), the rest typeset, then put back
   std::vector<std::string> code;
-  std::string with_marks;
+  std::string rest;
   std::size_t pos = 0;
   while (true) {
-    const std::size_t a = esc.find('`', pos);
-    const std::size_t b = a == std::string::npos ? a : esc.find('`', a + 1);
+    const std::size_t a = text.find('`', pos);
+    const std::size_t b = a == std::string::npos ? a : text.find('`', a + 1);
     if (b == std::string::npos) break;
-    with_marks += esc.substr(pos, a - pos) + "\x01" + std::to_string(code.size()) + "\x02";
-    code.push_back(esc.substr(a + 1, b - a - 1));
+    rest += text.substr(pos, a - pos) + "\x01" + std::to_string(code.size()) + "\x02";
+    code.push_back(text.substr(a + 1, b - a - 1));
     pos = b + 1;
   }
-  with_marks += esc.substr(pos);
-  std::string html = spans(spans(with_marks, "**", "strong"), "*", "em");
+  rest += text.substr(pos);
+  std::string html = spans(spans(html_text(rest), "**", "strong"), "*", "em");
   for (std::size_t k = 0; k < code.size(); ++k) {
+    std::string esc;
+    for (char ch : code[k]) {
+      esc += ch == '&' ? "&amp;" : ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : std::string(1, ch);
+    }
     const std::string mark = "\x01" + std::to_string(k) + "\x02";
-    html.replace(html.find(mark), mark.size(), "<code>" + code[k] + "</code>");
+    html.replace(html.find(mark), mark.size(), "<code>" + esc + "</code>");
   }
   return html;
 }
@@ -575,67 +632,10 @@ mu::data settings_data(const std::vector<std::pair<std::string, std::string>>& s
   for (const auto& [k, v] : settings) {
     mu::data sd;
     sd.set("name", k);
-    sd.set("value", v);
+    sd.set("value", html_text(v));
     list.push_back(sd);
   }
   return list;
-}
-
-/// HTML of a caption, claim or note: escaped, with the report's plain-text sub- and superscripts
-/// typeset as the thesis writes them: ω_ni, H_α1, k_{w}, m^2 -> ω<sub>ni</sub>, ..., m<sup>2</sup>.
-std::string html_text(const std::string& text) {
-  std::string out;
-  const auto escaped = [](char c) -> std::string {
-    switch (c) {
-      case '&':
-        return "&amp;";
-      case '<':
-        return "&lt;";
-      case '>':
-        return "&gt;";
-      case '"':
-        return "&quot;";
-      default:
-        return std::string(1, c);
-    }
-  };
-  // a letter, digit or a byte of a UTF-8 sequence (Greek letters)
-  const auto word = [](char c) {
-    const auto u = static_cast<unsigned char>(c);
-    return std::isalnum(u) || u >= 0x80;
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    const bool after_word = i > 0 && word(text[i - 1]);
-    if ((c == '_' || c == '^') && after_word && i + 1 < text.size()) {
-      const std::string tag = c == '_' ? "sub" : "sup";
-      std::size_t end = i + 1;
-      std::string inner;
-      if (text[end] == '{' && text.find('}', end) != std::string::npos) {
-        const std::size_t close = text.find('}', end);
-        inner = text.substr(end + 1, close - end - 1);
-        end = close + 1;
-      } else {
-        // sub: a run of letters and digits; sup: digits (with a minus sign)
-        while (end < text.size() &&
-               (c == '_' ? word(text[end])
-                         : (std::isdigit(static_cast<unsigned char>(text[end])) ||
-                            (end == i + 1 && text[end] == '-')))) {
-          ++end;
-        }
-        inner = text.substr(i + 1, end - i - 1);
-      }
-      if (!inner.empty()) {
-        out += "<" + tag + ">";
-        for (char ch : inner) out += escaped(ch);
-        out += "</" + tag + ">";
-        i = end - 1;
-        continue;
-      }
-    }
-    out += escaped(c);
-  }
-  return out;
 }
 
 /// The template data of one figure: its files, checks, notes, parameters and settings.
@@ -671,7 +671,7 @@ mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
   for (const auto& c : r.checks) {
     mu::data cd;
     cd.set("claim", html_text(c.claim));
-    cd.set("detail", c.detail);
+    cd.set("detail", html_text(c.detail));
     cd.set("cls", c.pass ? "pass" : "fail");
     cd.set("mark", c.pass ? "✓" : "✗");
     checks.push_back(cd);
@@ -686,8 +686,30 @@ mu::data figure_page_data(const FigureResult& r, const ReportOptions& o) {
       pd.set("key", std::string(info.key));
       bool swept = false;
       for (const auto& k : f.swept) swept = swept || k == info.key;
-      pd.set("value", swept ? std::string("axis") : fmt(p.*info.field, 6));
-      pd.set("unit", std::string(info.unit));
+      // an axis of the figure's sweeps: its values when it has one or a few ("0.1"), else
+      // "axis" (a grid); coupled axes (kv = 0.6 kw) stay "axis"
+      std::vector<double> values;
+      bool grid = false;
+      for (const auto& s : f.engine_sweeps) {
+        for (const auto& a : s.axes) {
+          if (a.param != info.key) continue;
+          if (!a.coupled_to.empty() || a.values.size() > 4) grid = true;
+          for (double v : a.values) {
+            if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+          }
+        }
+      }
+      std::string shown = fmt(p.*info.field, 6);
+      if (swept || !values.empty()) {
+        shown = "axis";
+        if (!grid && !values.empty() && values.size() <= 4) {
+          shown.clear();
+          for (double v : values) shown += (shown.empty() ? "" : ", ") + fmt(v, 6);
+          shown += values.size() == 1 ? " (fixed by the figure)" : " (one per curve)";
+        }
+      }
+      pd.set("value", shown);
+      pd.set("unit", html_text(info.unit));
       pd.set("help", std::string(info.help));
       params.push_back(pd);
     }
