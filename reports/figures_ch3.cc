@@ -345,12 +345,13 @@ void add_fig_3_2(std::vector<FigureSpec>& out) {
     s.groups.clear();
     std::vector<std::string> tags;
     for (double kw : kFoundationFamily) {
-      s.groups.push_back({kw_tag(kw), "k_w = " + num(kw) + " N/m^2", "", {{"kw", kw}}});
+      s.groups.push_back({kw_tag(kw), "k_w = " + num(kw / 1e6) + " MN/m^2", "", {{"kw", kw}}});
       tags.push_back(kw_tag(kw));
     }
     s.couplings = {{"kv", "kw", 0.6}};
     const std::string label = low ? "n2_low" : "n2_high";
-    s.quantities.push_back({label, "n = 2", 2, set, extensible_free(), true, 0, false});
+    // the order is in the panel's title: the key names only the kw of each curve
+    s.quantities.push_back({label, "", 2, set, extensible_free(), true, 0, false});
     f.plot.xlabel = "extensional stiffness EA [N]";
     f.plot.ylabel = kOmegaLabel;
     f.plot.logx = true;
@@ -837,6 +838,21 @@ void add_fig_3_6(std::vector<FigureSpec>& out) {
     f.checks.push_back(branches_split_check(label));
     f.checks.push_back(n == 1 ? n1_branches_check() : backward_minimum_check(label, n));
     through_engine(f, s);
+    if (n >= 2) {
+      // the dip of the backward branch, in numbers: for high orders it is a few rad/s deep
+      f.from_sweeps = [inner = f.from_sweeps, label](const std::vector<sweeps::SweepResult>& r,
+                                                     const TireParams& p) {
+        FigureData d = inner(r, p);
+        const auto O = d.table.column("Omega_rad_s");
+        const auto dn = checks::abs_column(d.table, bwd(label));
+        const std::size_t k = checks::argmin(dn);
+        d.notes.push_back("The backward branch dips from " + num(dn.front()) +
+                          " rad/s at rest to " + num(dn[k]) + " rad/s at Ω = " + num(O[k]) +
+                          " rad/s (" + num(dn.front() - dn[k]) +
+                          " rad/s deep; Eq. 3.32), then rises.");
+        return d;
+      };
+    }
     out.push_back(std::move(f));
   }
 }

@@ -342,6 +342,25 @@ void add_free_wheel_figure(std::vector<FigureSpec>& out, double Omega) {
       rot ? "6.3b" : "6.2b", 6, rot ? kCaption63 : kCaption62,
       rot ? "(b) wheel and cross functions, Ω = 100 rad/s" : "(b) wheel and cross functions", Omega,
       wheel, {"H31", "H41", "H52", "H55"}, {});
+  // Curves that lie on each other, said under the figure with the numbers of its data.
+  b.from_sweeps = [inner = b.from_sweeps](const std::vector<sweeps::SweepResult>& r,
+                                          const TireParams& p) {
+    FigureData d = inner(r, p);
+    const auto w = col(d.table, "omega_rad_s");
+    const auto h14 = col(d.table, "H14_abs"), h25 = col(d.table, "H25_abs");
+    const auto h44 = col(d.table, "H44_abs");
+    double dev = 0.0, joined = 0.0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      dev = std::max(dev, std::abs(h14[i] - h25[i]) / h14[i]);
+      if (joined == 0.0 && std::abs(h44[i] - h14[i]) > 0.01 * h14[i]) joined = w[i];
+    }
+    d.notes.push_back(
+        "|H_14| and |H_25| are equal at every plotted frequency (largest relative "
+        "difference " +
+        num(dev) + "): the dashed |H_25| lies on |H_14|. Below " + num(joined) +
+        " rad/s |H_44| lies on them too (within 1 %).");
+    return d;
+  };
   b.checks.push_back({rot ? "the wheel and cross functions keep one main resonance each"
                           : "the wheel functions and the cross functions have one resonance each",
                       [rot](const DataTable& t, const DataLookup&, const TireParams&) {

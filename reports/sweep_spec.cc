@@ -61,7 +61,9 @@ std::vector<SweepColumn> sweep_columns(const SweepSpec& spec) {
   for (const auto& g : spec.groups) {
     for (const auto& q : spec.quantities) {
       const int style = q.style != 0 ? q.style : ++position;
-      const std::string title = g.title.empty() ? q.title : q.title + ", " + g.title;
+      const std::string title = g.title.empty()   ? q.title
+                                : q.title.empty() ? g.title
+                                                  : q.title + ", " + g.title;
       cols.push_back({"omega_" + q.label + group_tag(g) + "_fwd_rad_s", title, false, style,
                       q.set, q.reference});
       if (q.backward) {
