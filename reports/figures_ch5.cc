@@ -280,7 +280,9 @@ void add_fig_5_3(std::vector<FigureSpec>& out) {
     plot.xlabel = "mode number n [-]";
     plot.ylabel = "|A_n| per unit load [m^2/N]";
     plot.logy = true;
-    plot.extra = "unset key";
+    // one order of room on either side: the markers at n = 1 and the last n stay clear of the
+    // frame
+    plot.extra = "unset key\nset xrange [0:" + std::to_string(a.entries) + "]";
     plot.curves.push_back({"1:(column('A_abs_m2_per_N'))", "|A_n|", 1, false, false, true, ""});
     d.plots.push_back(plot);
     return d;
@@ -644,16 +646,20 @@ FigureData deflection_data(const std::vector<sweeps::SweepResult>& rs, bool angl
   for (std::size_t j = 0; j < d0.size(); ++j) {
     d.table.add_row({d0[j], fz.at(0, j), front.at(0, j) * kDeg, rear.at(0, j) * kDeg});
   }
+  // d0 in mm on the axis (the data stay in m), as tire deflections are read
   Plot plot;
-  plot.xlabel = "tire deflection d_0 [m]";
+  plot.xlabel = "tire deflection d_0 [mm]";
   plot.extra = "";
   if (angles) {
     plot.ylabel = "contact angle [deg]";
-    plot.curves.push_back({"1:(column('phi_f_deg'))", "φ_f (front)", 1, true, false, false, ""});
-    plot.curves.push_back({"1:(column('phi_r_deg'))", "φ_r (rear)", 1, false, false, false, ""});
+    plot.curves.push_back(
+        {"($1*1e3):(column('phi_f_deg'))", "φ_f (front)", 1, true, false, false, ""});
+    plot.curves.push_back(
+        {"($1*1e3):(column('phi_r_deg'))", "φ_r (rear)", 1, false, false, false, ""});
   } else {
     plot.ylabel = "vertical axle force F_z [N]";
-    plot.curves.push_back({"1:(column('Fz_N'))", "F_z", 1, false, false, false, ""});
+    plot.extra = "unset key";  // one curve: its axis label names it
+    plot.curves.push_back({"($1*1e3):(column('Fz_N'))", "F_z", 1, false, false, false, ""});
   }
   d.plots.push_back(plot);
   return d;

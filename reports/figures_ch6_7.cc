@@ -426,6 +426,13 @@ const std::string kCaption72 =
     "Transfer functions of the rotating tire-wheel system under various boundary conditions "
     "(Ω = 100 rad/s)";
 
+// The references of the Case figures on the right axis: the free H22 whose antiresonances the
+// resonances approach at rest, and the determinant whose zeros they are when rotating (its light
+// companion, where the zeros show).
+const Series kFreeH22Reference{"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true};
+const Series kDetReference{"det", "|H_{11}H_{22} − H_{12}H_{21}| [m^2/N^2], λ = 0.002, right axis",
+                           8, true};
+
 // Fig. 7.1a / 7.2a: Case I
 void add_case_figure_a(std::vector<FigureSpec>& out, double Omega) {
   const bool rot = Omega > 0;
@@ -435,10 +442,9 @@ void add_case_figure_a(std::vector<FigureSpec>& out, double Omega) {
   // H11 H22 - H12 H21 whose zeros are the resonances when rotating
   std::vector<Series> secondary;
   if (rot) {
-    secondary.push_back(
-        {"det", "|H_{11}H_{22} − H_{12}H_{21}| [m^2/N^2], λ = 0.002, right axis", 8, true});
+    secondary.push_back(kDetReference);
   } else {
-    shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
+    shown.push_back(kFreeH22Reference);
   }
   const std::vector<std::string> hidden{rot ? "det" : "Ha2"};
   FigureSpec a = frf_figure(rot ? "7.2a" : "7.1a", 7, rot ? kCaption72 : kCaption71,
@@ -467,7 +473,7 @@ void add_case_figure_b(std::vector<FigureSpec>& out, double Omega) {
   std::vector<Series> shown{{"Hb1", "|H_{β1}| = |F_z/W| [N/m]", 1, false}};
   std::vector<std::string> hidden{"Hb2", "Hb3", "Ha1"};
   std::vector<Series> secondary;
-  if (!rot) shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
+  if (!rot) shown.push_back(kFreeH22Reference);
   if (rot) {
     shown.push_back({"Hb2", "|H_{β2}| = |F_x/W| [N/m]", 2, false});
     shown.push_back({"Hb3", "|H_{β3}| = |Θ_r/W| [rad/m]", 3, false});
@@ -523,10 +529,9 @@ void add_case_figure_c(std::vector<FigureSpec>& out, double Omega) {
       rot ? std::vector<std::string>{"det"} : std::vector<std::string>{"Hg2"};
   std::vector<Series> secondary;
   if (rot) {
-    secondary.push_back(
-        {"det", "|H_{11}H_{22} − H_{12}H_{21}| [m^2/N^2], λ = 0.002, right axis", 8, true});
+    secondary.push_back(kDetReference);
   } else {
-    shown.push_back({"H22", "free |H_{22}| [m/N] (reference), right axis", 8, true, true});
+    shown.push_back(kFreeH22Reference);
     shown.push_back({"H11", "free |H_{11}| [m/N] (reference), right axis", 7, true, true, true});
   }
   FigureSpec c =

@@ -79,15 +79,6 @@ int ink_count(const Picture& p, int x0, int y0, int x1, int y1) {
   return n;
 }
 
-std::string quote(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    out += c;
-    if (c == '\'') out += '\'';
-  }
-  return out;
-}
-
 /// The plot area of a rendered plot in pixels from the top left, and its ranges.
 struct Geometry {
   double left = 0, right = 0, bottom = 0, top = 0;  // gnuplot's terminal pixels (y up)
@@ -96,7 +87,7 @@ struct Geometry {
 /// Runs a gnuplot script; returns its error output.
 std::string run_gnuplot(const std::string& script, const fs::path& err) {
   {
-    Gnuplot gp("gnuplot 2>'" + quote(err.string()) + "'");
+    Gnuplot gp("gnuplot 2>'" + gp_quote(err.string()) + "'");
     gp << script << "exit\n";
   }
   std::ifstream in(err);
@@ -196,9 +187,9 @@ std::vector<LintFinding> lint_figure(const std::string& dir, const std::string& 
     script += "set rmargin at screen " + std::to_string(1.0 / W) + " * GPVAL_TERM_XMAX\n";
     script += "set bmargin at screen " + std::to_string(1.0 / H) + " * GPVAL_TERM_YMIN\n";
     script += "set tmargin at screen " + std::to_string(1.0 / H) + " * GPVAL_TERM_YMAX\n";
-    script += "unset key\nLINT_COLOUR = 'black'\nset output '" + quote(tmp(i, "curves").string()) +
-              "'\nreplot\nset output\n";
-    script += "set print '" + quote(geom_file.string()) + "' append\n";
+    script += "unset key\nLINT_COLOUR = 'black'\nset output '" +
+              gp_quote(tmp(i, "curves").string()) + "'\nreplot\nset output\n";
+    script += "set print '" + gp_quote(geom_file.string()) + "' append\n";
     script += "print " + std::to_string(i) +
               ", GPVAL_TERM_XMIN, GPVAL_TERM_XMAX, GPVAL_TERM_YMIN, GPVAL_TERM_YMAX\n"
               "unset print\n";

@@ -14,16 +14,6 @@ namespace mu = kainjow::mustache;
 
 namespace {
 
-/// gnuplot single-quoted strings: a quote is doubled.
-std::string gp_quote(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    out += c;
-    if (c == '\'') out += '\'';
-  }
-  return out;
-}
-
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::ostringstream ss;
@@ -32,6 +22,15 @@ std::string slurp(const fs::path& p) {
 }
 
 }  // namespace
+
+std::string gp_quote(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out;
+}
 
 CanvasSize canvas_size(const FigureData& d) {
   // Every figure is shown at its own width on the page (at most 1040 px), so that its text has

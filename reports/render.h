@@ -10,6 +10,9 @@
 
 namespace ringtire::report {
 
+/// A gnuplot single-quoted string: each quote doubled.
+std::string gp_quote(const std::string& s);
+
 /// A figure's canvas in SVG pixels (the PNG has 1.5 times as many in each direction).
 struct CanvasSize {
   int width = 720;
