@@ -155,17 +155,37 @@ std::string html_text(const std::string& text) {
     const auto u = static_cast<unsigned char>(c);
     return std::isalnum(u) || u >= 0x80;
   };
-  // an identifier with two or more underscores (a column name, w_ref_m) stays as it is
+  // An identifier stays as it is: two or more underscores (a column name, w_ref_m), or a base of
+  // more than two bytes before its one underscore (function_index, frf_patch; a symbol is one
+  // letter, a Greek one two bytes, or one with a prime: K'_n).
   const auto identifier = [&](std::size_t i) {
     std::size_t lo = i, hi = i;
-    while (lo > 0 && (word(text[lo - 1]) || text[lo - 1] == '_')) --lo;
+    while (lo > 0 && (word(text[lo - 1]) || text[lo - 1] == '_' || text[lo - 1] == '\'')) --lo;
     while (hi < text.size() && (word(text[hi]) || text[hi] == '_')) ++hi;
-    return std::count(text.begin() + static_cast<long>(lo), text.begin() + static_cast<long>(hi),
-                      '_') > 1;
+    const auto underscores =
+        std::count(text.begin() + static_cast<long>(lo), text.begin() + static_cast<long>(hi), '_');
+    std::size_t base = i - lo;
+    if (base > 0 && text[i - 1] == '\'') --base;
+    return underscores > 1 || base > 2;
+  };
+  // Greek names in a subscript, as the thesis writes them: H_gamma1 -> H<sub>γ1</sub>
+  const auto greek = [](std::string s) {
+    static const std::pair<const char*, const char*> kNames[] = {
+        {"alpha", "α"}, {"beta", "β"},  {"gamma", "γ"}, {"lambda", "λ"},
+        {"omega", "ω"}, {"theta", "θ"}, {"phi", "φ"}};
+    for (const auto& [name, letter] : kNames) {
+      if (s.rfind(name, 0) == 0) return letter + s.substr(std::string(name).size());
+    }
+    return s;
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
-    const bool after_word = i > 0 && word(text[i - 1]) && !(c == '_' && identifier(i));
+    // a sub- or superscript follows a symbol (a letter or digit, also primed: k'_n), a
+    // superscript also a closing parenthesis: (1 - n^2)^2
+    const bool primed = i > 1 && text[i - 1] == '\'' && word(text[i - 2]);
+    const bool after_word = i > 0 &&
+                            (word(text[i - 1]) || primed || (c == '^' && text[i - 1] == ')')) &&
+                            !(c == '_' && identifier(i));
     if ((c == '_' || c == '^') && after_word && i + 1 < text.size()) {
       const std::string tag = c == '_' ? "sub" : "sup";
       std::size_t end = i + 1;
@@ -185,6 +205,7 @@ std::string html_text(const std::string& text) {
         inner = text.substr(i + 1, end - i - 1);
       }
       if (!inner.empty()) {
+        if (c == '_') inner = greek(inner);
         out += "<" + tag + ">";
         for (char ch : inner) out += escaped(ch);
         out += "</" + tag + ">";
@@ -728,12 +749,12 @@ mu::data table_page_data(const ReportTable& t) {
   td.set("title", html_text(t.title));
   td.set("csv", "table-" + t.id + ".csv");
   mu::data header{mu::data::type::list};
-  for (const auto& h : t.header) header.push_back(mu::data{"text", h});
+  for (const auto& h : t.header) header.push_back(mu::data{"text", html_text(h)});
   td.set("header", header);
   mu::data rows{mu::data::type::list};
   for (const auto& row : t.cells) {
     mu::data cells{mu::data::type::list};
-    for (const auto& c : row) cells.push_back(mu::data{"text", c});
+    for (const auto& c : row) cells.push_back(mu::data{"text", html_text(c)});
     rows.push_back(mu::data{"cells", cells});
   }
   td.set("rows", rows);
