@@ -130,7 +130,10 @@ TEST(ReportCliBrowser, RendersInHeadlessChromiumWithoutConsoleErrorsOrMissingIma
   EXPECT_TRUE(fs::exists(dir + "/screenshot.png"));
   // a screenshot of each chapter, wide and narrow
   for (const char* shot : {"chapter-3-1280", "chapter-3-420", "chapter-8-420"}) {
-    EXPECT_TRUE(fs::exists(dir + "/screenshot-" + shot + ".png")) << shot;
+    const std::string f = dir + "/screenshot-" + shot + ".png";
+    ASSERT_TRUE(fs::exists(f)) << shot;
+    // a picture of the chapter, not an empty window (a blank 420 x 900 PNG is about 3 kB)
+    EXPECT_GT(fs::file_size(f), 10000u) << shot;
   }
 
   // The check fails on text that runs out of its box in a narrow window.

@@ -56,8 +56,9 @@ if grep -q 'CONSOLE' "$log"; then
 fi
 [ -s "$shot" ] || fail "no screenshot written"
 
-# Each chapter, in a desktop and in a phone-sized window: a screenshot beside the first, and no
-# image wider than the window or text that overflows its box (the page's script reports them).
+# Each chapter alone (index.html?only=ID), in a desktop and in a phone-sized window: a screenshot
+# beside the first, and no image wider than the window or text that overflows its box (the
+# page's script reports them).
 chapters=$(grep -o '<section class="chapter" id="[^"]*"' "$page" | sed 's/.*id="//; s/"$//' || true)
 for ch in $chapters; do
   for size in 1280,1600 420,900; do
@@ -66,7 +67,7 @@ for ch in $chapters; do
       --disable-background-networking --disable-component-update --disable-sync \
       --user-data-dir="$profile" --enable-logging=stderr --v=0 --hide-scrollbars \
       --window-size="$size" --virtual-time-budget=10000 \
-      --screenshot="$out" "file://$abs_page#$ch" >"$log" 2>&1 || fail "chromium failed: $(tail -5 "$log")"
+      --screenshot="$out" "file://$abs_page?only=$ch" >"$log" 2>&1 || fail "chromium failed: $(tail -5 "$log")"
     if grep -q 'CONSOLE' "$log"; then
       fail "$ch at ${size%%,*} px: $(grep 'CONSOLE' "$log" | head -5)"
     fi
