@@ -62,6 +62,7 @@ add_custom_target(ringtire_version
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(solver)
 add_subdirectory(sweeps)
+add_subdirectory(fit)  # parameters from measured FRFs (Ceres); not in the installed library
 include(cmake/library.cmake)  # libringtire.so, <ringtire/*.h>, find_package(ringtire)
 add_subdirectory(reports)
 add_subdirectory(cli)

@@ -11,6 +11,7 @@ packages=(
   libtomlplusplus-dev        # parameter and sweep files (TOML)
   nlohmann-json3-dev         # JSON output
   libsuitesparse-dev         # sparse direct solver
+  libceres-dev               # ringtire fit: least squares with bounds, robust losses, covariance
   libhdf5-dev                # sweep output
   libgnuplot-iostream-dev gnuplot-nox
   libpng-dev                 # the figure lint reads the plots gnuplot renders
