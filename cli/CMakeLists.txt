@@ -1,8 +1,11 @@
 # The ringtire executable: a thin layer over the libraries. Each subcommand lives in its own
 # cmd_*.cc and registers itself (see command.h), so adding a command touches only this list.
 # The value parsers (parsers.cc) are a library of their own: the fuzz harnesses link them.
-add_library(ringtire_cli_parsers STATIC parsers.cc)
-target_include_directories(ringtire_cli_parsers PUBLIC ${CMAKE_SOURCE_DIR})
+add_library(ringtire_cli_parsers STATIC parsers.cc measured_frf.cc)
+# measured_frf.cc fills the MeasuredFrf of <ringtire/fit.h> (a plain struct): the header only, not
+# the Ceres-linked library, so the fuzz harnesses stay free of Ceres.
+target_include_directories(ringtire_cli_parsers PUBLIC ${CMAKE_SOURCE_DIR}
+  ${CMAKE_SOURCE_DIR}/fit/include)
 target_link_libraries(ringtire_cli_parsers PUBLIC ringtire_solver ringtire_sweeps)
 
 add_executable(ringtire
@@ -11,6 +14,7 @@ add_executable(ringtire
   cmd_bench.cc
   cmd_contact.cc
   cmd_estimate.cc
+  cmd_fit.cc
   cmd_frf.cc
   cmd_modes.cc
   cmd_report.cc
@@ -21,7 +25,7 @@ add_executable(ringtire
 add_dependencies(ringtire ringtire_version)
 target_include_directories(ringtire PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ringtire PRIVATE ringtire_cli_parsers ringtire_reports ringtire_sweeps
-  ringtire_solver Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  ringtire_fit ringtire_solver Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # `ringtire bench` runs the NumPy baseline of the source tree.
 target_compile_definitions(ringtire PRIVATE RINGTIRE_BENCH_DIR="${CMAKE_SOURCE_DIR}/bench")
 install(TARGETS ringtire RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

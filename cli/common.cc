@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/measured_frf.h"
 #include "ringtire/version.h"
 #include <ringtire/params.h>
 #include "sweeps/files.h"
@@ -101,6 +102,11 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   std::string text = files::read_regular_file(path, what);
   inputs_read().emplace_back(what, path);
   return text;
+}
+
+MeasuredFrf load_measured_frf(const std::string& path, const std::string& function) {
+  // One reader per file format; today every measured FRF file is CSV.
+  return parse_measured_frf_csv(read_text_file(path, "--measured file"), path, function);
 }
 
 std::string cli_error_text(const InputError& e) {

@@ -9,6 +9,7 @@
 set(RINGTIRE_FUZZ_TARGETS
   fuzz_freq_grid
   fuzz_measured
+  fuzz_measured_frf
   fuzz_params_toml
   fuzz_report_diff_csv
   fuzz_sweep_merge
