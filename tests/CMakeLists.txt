@@ -13,6 +13,7 @@ set(RINGTIRE_TESTS
   direct_report_test
   direct_solver_test
   estimate_test
+  fit_test
   frf_block_test
   frf_direct_cli_test
   hardening_test
@@ -69,6 +70,9 @@ foreach(name ${RINGTIRE_TESTS})
     RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     RINGTIRE_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} ringtire)
+  if(name STREQUAL "fit_test")
+    target_link_libraries(${name} PRIVATE ringtire_fit)  # Ceres: only where a fit is tested
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
 
