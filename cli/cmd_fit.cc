@@ -145,10 +145,15 @@ int run_fit(const std::vector<std::string>& args) {
       "of the FRF (the resonance peaks dominate)")(
       "loss", po::value<std::string>()->default_value(to_string(defaults.loss)),
       "robust loss of the weighted residuals: none, huber or cauchy")(
-      "loss-scale", po::value<double>()->default_value(defaults.loss_scale),
+      "loss-scale",
+      po::value<double>()->default_value(defaults.loss_scale,
+                                         output::number_text(defaults.loss_scale, 6)),
       "scale a of --loss huber|cauchy, in weighted residual units [-] (0.1: 10 % relative)")(
+      "no-log-stage",
+      "--residual complex: skip the first stage in log magnitude and phase (and its model "
+      "weights); start the complex residual from the start values with the measured weights")(
       "max-iterations", po::value<int>()->default_value(defaults.max_iterations),
-      "Levenberg-Marquardt iterations, [1, 10000]")(
+      "Levenberg-Marquardt iterations per stage, [1, 10000]")(
       "max-relative-sigma", po::value<double>()->default_value(defaults.max_relative_sigma),
       "a parameter with sigma/value above this is reported not identifiable [-]")(
       "write-params", po::value<std::string>(),
@@ -164,6 +169,8 @@ int run_fit(const std::vector<std::string>& args) {
           "from the misfit), transformed to first order, sigma_p = p sigma_x. A parameter with\n"
           "sigma/value above --max-relative-sigma, one that ends on a bound, and all parameters\n"
           "of a rank-deficient J^T J are reported not identifiable (with a warning on stderr).\n"
+          "With --residual complex the fit first runs in log magnitude and phase from the\n"
+          "start (robust to a start far off), then in the complex residual from there.\n"
           "Formats: table (default) or json.\n\n"
           "Example (synthetic 'measurement' from the model itself):\n"
           "  ringtire frf --functions H22 --freq 20:300:150 --modes 40 --format csv -o h22.csv\n"
@@ -183,6 +190,7 @@ int run_fit(const std::vector<std::string>& args) {
   opt.loss = parse_fit_loss(vm["loss"].as<std::string>(), "--loss");
   opt.loss_scale = vm["loss-scale"].as<double>();
   opt.max_iterations = vm["max-iterations"].as<int>();
+  opt.log_stage = vm.count("no-log-stage") == 0;
   opt.max_relative_sigma = vm["max-relative-sigma"].as<double>();
   try {
     opt.validate();
@@ -261,6 +269,7 @@ int run_fit(const std::vector<std::string>& args) {
       {"weight", to_string(opt.weight)},
       {"loss", to_string(opt.loss)},
       {"loss_scale", num(opt.loss_scale)},
+      {"log_stage", opt.log_stage ? "yes" : "no"},
       {"speed_rad_s", num(model.Omega_rad_s, 12)},
       {"ring", to_string(model.ring)},
       {"damping_model", to_string(model.damping)},
@@ -298,7 +307,10 @@ int run_fit(const std::vector<std::string>& args) {
     }
     os << "Ceres: " << (r.converged ? "converged" : "NOT converged") << " after " << r.iterations
        << " iterations (" << r.message << ")\n"
-       << "  cost 1/2 sum r^2: " << num(r.initial_cost, 4) << " -> " << num(r.final_cost, 4)
+       << "  cost 1/2 sum r^2 ("
+       << (opt.log_stage && opt.residual == FitResidual::complex ? "second stage, complex"
+                                                                 : "one stage")
+       << "): " << num(r.initial_cost, 4) << " -> " << num(r.final_cost, 4)
        << " [-], m = " << r.residuals
        << " residuals, residual variance s^2 = " << num(r.residual_variance, 4) << " [-]\n"
        << "  rms relative misfit |H - H_k|/|H_k| = " << num(100.0 * r.rms_relative_misfit, 3)

@@ -199,7 +199,7 @@ TEST(Cli, ParameterFileErrorsNameTheFileAndLine) {
 }
 
 TEST(Cli, EveryCommandHasHelpWithUnits) {
-  for (const std::string cmd : {"modes", "estimate"}) {
+  for (const std::string cmd : {"modes", "estimate", "fit"}) {
     const auto r = run_cli(cmd + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_THAT(r.out, HasSubstr("usage: ringtire " + cmd));

@@ -115,6 +115,8 @@ TEST_P(FitOfNoisySyntheticFrfs, RecoversTheTrueParametersWithinTwoReportedSigmas
   EXPECT_NEAR(std::sqrt(r.residual_variance), c.noise / std::sqrt(2.0), 0.1 * c.noise);
 }
 
+// Seeds fixed. At 2 sigma each of the 24 checks fails for about one noise sample in 20; that the
+// sigmas are calibrated over many samples is FitUncertainty's check.
 INSTANTIATE_TEST_SUITE_P(
     PresetsAndNoise, FitOfNoisySyntheticFrfs,
     ::testing::Values(NoiseCase{"bohm", 0.01, 11}, NoiseCase{"bohm", 0.05, 12},

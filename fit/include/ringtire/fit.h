@@ -105,7 +105,7 @@ struct FitResult {
   bool usable = false;           ///< Ceres' IsSolutionUsable()
   std::string message;           ///< Ceres' termination message (of the last stage)
   int iterations = 0;            ///< LM iterations taken (both stages)
-  double initial_cost = 0;       ///< 1/2 sum rho(r^2) at the start [-]
+  double initial_cost = 0;       ///< 1/2 sum rho(r^2) at the start of the last stage [-]
   double final_cost = 0;         ///< at the solution [-]
   int residuals = 0;             ///< m: number of scalar residuals (2 per frequency point)
   double residual_variance = 0;  ///< s^2 = 2 cost / (m - p) [-]
