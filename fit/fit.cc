@@ -347,6 +347,8 @@ FitResult fit_frf(const TireParams& start, const FrfOptions& model,
   r.initial_cost = summary.initial_cost;
   r.final_cost = summary.final_cost;
   r.residuals = static_cast<int>(m);
+  // s^2 = 2 cost / (m - p), the unbiased residual variance of nonlinear least squares (Seber &
+  // Wild, Nonlinear Regression, 1989, Sec. 2.1): the noise level estimated from the misfit.
   r.residual_variance = 2.0 * summary.final_cost / static_cast<double>(m - np);
   r.params = start;
   for (std::size_t i = 0; i < np; ++i) r.params.*(keys[i]->field) = p_start[i] * std::exp(x[i]);
@@ -406,6 +408,7 @@ FitResult fit_frf(const TireParams& start, const FrfOptions& model,
       for (std::size_t j = i; j < np; ++j) {
         double cx = 0.0;
         covariance.GetCovarianceBlock(blocks[i], blocks[j], &cx);
+        // cov(p) = s^2 D (J^T J)^-1 D, D = diag(p) = dp/dx (first order; Seber & Wild, Sec. 2.1)
         const double c =
             r.residual_variance * cx * r.params.*(keys[i]->field) * r.params.*(keys[j]->field);
         r.covariance(i, j) = r.covariance(j, i) = c;
