@@ -15,7 +15,8 @@ add_library(ringtire_sweeps STATIC
   quantity_modes.cc
   quantity_patch.cc
   spec.cc
-  table.cc)
+  table.cc
+  uff58.cc)
 target_include_directories(ringtire_sweeps PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # HDF5 is an implementation detail of sweeps/output.cc: no public header includes it.
 target_include_directories(ringtire_sweeps SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
