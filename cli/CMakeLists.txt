@@ -17,6 +17,7 @@ add_executable(ringtire
   cmd_report_diff.cc
   cmd_sweep.cc
   cmd_sweep_merge.cc
+  cmd_uff_read.cc
   cmd_version.cc)
 add_dependencies(ringtire ringtire_version)
 target_include_directories(ringtire PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "cli/command.h"
 #include "cli/common.h"
@@ -116,6 +117,8 @@ int run_estimate(const std::vector<std::string>& args) {
       prov["settings"]["fit"] = fit_line;
       write_csv(out.stream(), t, prov);
       break;
+    case Format::uff58:  // refused by read_common_options: this command has no FRF
+      throw std::logic_error("--format uff58 reached a command without transfer functions");
     case Format::json: {
       const nlohmann::json j = {{"EI", r.EI},
                                 {"kw", r.kw},

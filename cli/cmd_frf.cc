@@ -7,12 +7,15 @@
 //   ringtire frf --ring extensible --set EA=6e5 --functions H22 --quantity mobility
 //   ringtire frf --solver direct --grid 720 --functions H22,Hb1 --freq 10:200:20   (cross-check)
 //   ringtire frf --solver direct --contact-patch auto --deflection 0.02           (finite patch)
+//   ringtire frf --functions Hb1,Hb2 --format uff58 --output hb.uff      (Universal File 58)
+//   ringtire frf --freq 10:200:191:lin --format uff58 --uff-binary --output h.uff   (58b)
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <omp.h>
+#include <ctime>
 #include <optional>
 #include <sstream>
 
@@ -23,7 +26,10 @@
 #include <ringtire/direct.h>
 #include <ringtire/transfer.h>
 #include <ringtire/sweep/memory.h>
+#include <ringtire/sweep/output.h>
 #include <ringtire/sweep/spec.h>
+#include <ringtire/uff58.h>
+#include "ringtire/version.h"
 
 namespace ringtire::cli {
 namespace {
@@ -60,12 +66,67 @@ struct FnMeta {
   std::string name, unit, meaning;
 };
 
+/// How the functions of a run are written as UFF 58 records (--format uff58).
+struct UffChoice {
+  bool binary = false;  ///< --uff-binary: dataset 58b
+  Quantity quantity = Quantity::receptance;
+  bool at_contact_point = true;  ///< T(phi, phi0) at G (phi = phi0 = -90 deg)
+};
+
+/// The text cut to the 80 columns of a UFF ID line.
+std::string id_line(std::string s) {
+  if (s.size() > 80) s.resize(80);
+  return s;
+}
+
+/// One dataset 58 per function: abscissa f [Hz] (even when the grid is linear), the complex
+/// values, nodes/directions/units of describe_function, provenance in ID lines 2-5.
+void write_uff58(std::ostream& os, const ResultTable& table, const std::vector<FnMeta>& metas,
+                 const nlohmann::json& prov, const UffChoice& uff) {
+  std::vector<double> f_hz;
+  for (const auto& row : table.rows) f_hz.push_back(std::get<double>(row[0]));
+  const bool even = uff::is_even_grid(f_hz);
+  std::string params = "preset " + prov.value("preset", "");
+  if (!prov.value("params_file", "").empty()) params += ", params " + prov.value("params_file", "");
+  for (const auto& info : param_table()) {
+    params += std::string(" ") + info.key + "=" +
+              output::number_text(prov["parameters"][info.key].get<double>(), 6);
+  }
+  std::string settings;
+  for (const auto& [k, v] : prov["settings"].items()) {
+    if (k == "contact_patch" || k == "frame" || k == "phi_deg" || k == "phi0_deg") continue;
+    settings += (settings.empty() ? "" : " ") + k + "=" + v.get<std::string>();
+  }
+  const std::string created = sweeps::iso_time_utc(static_cast<std::int64_t>(std::time(nullptr)));
+  for (std::size_t i = 0; i < metas.size(); ++i) {
+    const FunctionInfo* f = find_function(metas[i].name);
+    uff::Record58 r;
+    uff::describe_function(r, *f, uff.quantity, uff.at_contact_point);
+    r.function_id = static_cast<int>(i + 1);
+    r.id = {id_line(metas[i].name + ": " + metas[i].meaning),
+            id_line(std::string("ringtire ") + kVersion + " (" + kGitCommit + ") " +
+                    to_string(uff.quantity) + " [" + metas[i].unit + "]"),
+            id_line("created " + created), id_line(params), id_line(settings)};
+    r.even = even;
+    r.abscissa_min = f_hz.front();
+    r.abscissa_increment =
+        f_hz.size() > 1 ? (f_hz.back() - f_hz.front()) / static_cast<double>(f_hz.size() - 1) : 0.0;
+    if (!even) r.x = f_hz;
+    for (const auto& row : table.rows) {
+      r.y.emplace_back(std::get<double>(row[2 + 2 * i]), std::get<double>(row[3 + 2 * i]));
+    }
+    uff::write_record(os, r, uff.binary ? uff::Encoding::binary : uff::Encoding::ascii);
+  }
+}
+
 void write_frf_output(const CommonOptions& common, const ResultTable& table,
                       const std::vector<FnMeta>& metas, const nlohmann::json& prov,
-                      std::size_t singular, const std::string& title_head) {
+                      std::size_t singular, const std::string& title_head, const UffChoice& uff) {
   OutputFile out(common.output);
   std::ostream& os = out.stream();
-  if (common.format == Format::csv) {
+  if (common.format == Format::uff58) {
+    write_uff58(os, table, metas, prov, uff);
+  } else if (common.format == Format::csv) {
     write_csv(os, table, prov);
   } else if (common.format == Format::json) {
     nlohmann::json fj = nlohmann::json::array();
@@ -332,6 +393,12 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
   const PatchChoice pc = read_patch(vm, common, dopt.Omega_rad_s);
   const std::optional<ContactPatch>& patch = pc.patch;
   const std::string& patch_text = pc.text;
+  if (patch && common.format == Format::uff58) {
+    throw InputError(
+        "--format uff58 writes the point-contact functions (nodes G and O); the "
+        "finite-patch functions of --contact-patch have no node of their own: use "
+        "--format csv or json");
+  }
   const DirectFunctions fns = read_direct_functions(vm, patch.has_value(), quantity);
   const std::vector<FnMeta>& metas = fns.metas;
   const std::vector<const FunctionInfo*>& point_fns = fns.point_fns;
@@ -370,7 +437,8 @@ int run_direct(const po::variables_map& vm, CommonOptions& common, const Grid& g
                        "), direct solver (finite differences, M = " + std::to_string(dopt.grid) +
                        "), extensible ring, Omega = " + text(dopt.Omega_rad_s) +
                        " rad/s, lambda = " + text(common.params.lambda) + " (" +
-                       to_string(damping) + " damping), contact patch: " + patch_text);
+                       to_string(damping) + " damping), contact patch: " + patch_text,
+                   UffChoice{vm.count("uff-binary") != 0, quantity, true});
   return 0;
 }
 
@@ -442,9 +510,8 @@ void add_frf_options(po::options_description& desc) {
       "counterpart of --solver direct; the direct solver's default)")(
       "ring-damping", po::value<double>()->default_value(0.0),
       "--damping-model local: Kelvin-Voigt time constant beta of the ring's bending and "
-      "extension [s]")("freq",
-                                      po::value<std::string>()->default_value("1:500:1000:log"),
-                                      "frequency grid START:STOP:COUNT[:log|lin] in --freq-unit")(
+      "extension [s]")("freq", po::value<std::string>()->default_value("1:500:1000:log"),
+                       "frequency grid START:STOP:COUNT[:log|lin] in --freq-unit")(
       "freq-unit", po::value<std::string>()->default_value("hz"), "unit of --freq: hz or rad/s")(
       "modes", po::value<int>(), "highest order N summed explicitly (default 100), n = 0..N")(
       "tol", po::value<double>(),
@@ -468,7 +535,10 @@ void add_frf_options(po::options_description& desc) {
       "deflection", po::value<double>(),
       "--contact-patch auto: tire deflection d0 [m] of the rolling-contact solution (Ch. 5)")(
       "tangential-tread", po::value<std::string>()->default_value("tied"),
-      "--contact-patch: the tread's tangential motion tied to the road or free");
+      "--contact-patch: the tread's tangential motion tied to the road or free")(
+      "uff-binary",
+      "--format uff58: write dataset 58b (binary IEEE doubles, the values bit for bit) instead of "
+      "the ASCII dataset 58 (13 significant digits)");
 }
 
 /// The help text after the options: the functions with their meaning and units.
@@ -483,6 +553,10 @@ std::string frf_help_details() {
   details +=
       "  T11..T55  T(phi, phi0) of Eq. (6.11): rows v, w, theta_r, x, z; columns p_v, p_w, "
       "T, f_x, f_z\n";
+  details +=
+      "\n--format uff58 --output FILE.uff writes one Universal File Format dataset 58 per "
+      "function (58b with --uff-binary): nodes 1 = contact point G, 2 = wheel centre O, "
+      "abscissa in Hz; docs/exchange.md has the node, direction and unit tables.\n";
   return details;
 }
 
@@ -571,7 +645,8 @@ int run_modal(const po::variables_map& vm, const CommonOptions& common, const Gr
                        to_string(opt.ring) + " ring, Omega = " + text(opt.Omega_rad_s) +
                        " rad/s, lambda = " + text(common.params.lambda) + " (" +
                        to_string(opt.damping) + " damping), N = " + std::to_string(opt.modes) +
-                       (opt.tail ? " + tail" : ""));
+                       (opt.tail ? " + tail" : ""),
+                   UffChoice{vm.count("uff-binary") != 0, quantity, opt.at_contact_point()});
   return 0;
 }
 
@@ -581,7 +656,13 @@ int run_frf(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_command_line(args, desc, vm, "usage: ringtire frf [options]", frf_help_details()))
     return 0;
-  CommonOptions common = read_common_options(vm);
+  CommonOptions common = read_common_options(vm, /*uff58_allowed=*/true);
+  if (common.format == Format::uff58 && (common.output.empty() || common.output == "-")) {
+    throw InputError("--format uff58 needs --output FILE.uff (a UFF file, not standard output)");
+  }
+  if (vm.count("uff-binary") && common.format != Format::uff58) {
+    throw InputError("--uff-binary applies to --format uff58 only");
+  }
   if (vm.count("damping")) {
     set_param(common.params, "lambda", vm["damping"].as<double>());
   }

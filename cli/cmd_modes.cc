@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <stdexcept>
 
 #include "cli/command.h"
 #include "cli/common.h"
@@ -57,6 +58,8 @@ void write_result(const CommonOptions& common, const ResultTable& table, const s
     case Format::csv:
       write_csv(out.stream(), table, prov);
       break;
+    case Format::uff58:  // refused by read_common_options: this command has no FRF
+      throw std::logic_error("--format uff58 reached a command without transfer functions");
     case Format::json: {
       nlohmann::json j = {
           {"provenance", prov}, {"units", units}, {json_key, output::rows_json(table)}};

@@ -97,8 +97,9 @@ std::vector<std::pair<std::string, std::string>>& inputs_read() {
 }
 }  // namespace
 
-std::string read_text_file(const std::string& path, const std::string& what) {
-  std::string text = files::read_regular_file(path, what);
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::size_t max_bytes) {
+  std::string text = files::read_regular_file(path, what, max_bytes);
   inputs_read().emplace_back(what, path);
   return text;
 }
@@ -120,7 +121,7 @@ std::string cli_error_text(const InputError& e) {
   return e.what();
 }
 
-CommonOptions read_common_options(const po::variables_map& vm) {
+CommonOptions read_common_options(const po::variables_map& vm, bool uff58_allowed) {
   CommonOptions c;
   c.preset_name = vm["preset"].as<std::string>();
   ParamSource source;
@@ -142,6 +143,14 @@ CommonOptions read_common_options(const po::variables_map& vm) {
     c.format = Format::csv;
   } else if (fmt == "json") {
     c.format = Format::json;
+  } else if (fmt == "uff58" && uff58_allowed) {
+    c.format = Format::uff58;
+  } else if (fmt == "uff58") {
+    throw InputError(
+        "--format 'uff58' is not one of: table, csv, json (Universal File Format 58 "
+        "is written by ringtire frf and ringtire sweep only)");
+  } else if (uff58_allowed) {
+    throw InputError("--format '" + fmt + "' is not one of: table, csv, json, uff58");
   } else {
     throw InputError("--format '" + fmt + "' is not one of: table, csv, json");
   }

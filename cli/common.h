@@ -1,7 +1,7 @@
 #pragma once
 // Options shared by every subcommand and the writers of its results:
 //   --preset NAME  --params FILE.toml  --set KEY=VALUE (repeatable)
-//   --format table|csv|json  --output FILE (default stdout)
+//   --format table|csv|json (frf also uff58)  --output FILE (default stdout)
 // Parameters are applied in that order: preset, then the file, then each --set.
 
 #include <boost/program_options.hpp>
@@ -23,7 +23,8 @@ namespace ringtire::cli {
 
 namespace po = boost::program_options;
 
-enum class Format { table, csv, json };
+/// uff58: Universal File Format dataset 58 / 58b (<ringtire/uff58.h>), written by `ringtire frf`.
+enum class Format { table, csv, json, uff58 };
 
 struct CommonOptions {
   TireParams params;
@@ -47,7 +48,8 @@ void add_pressure_term_option(po::options_description& desc);
 /// The value of --pressure-term.
 PressureTerm read_pressure_term(const po::variables_map& vm);
 /// Builds the parameters (preset, file, --set) and the output settings; validates everything.
-CommonOptions read_common_options(const po::variables_map& vm);
+/// `uff58_allowed`: whether the command writes --format uff58 (InputError otherwise).
+CommonOptions read_common_options(const po::variables_map& vm, bool uff58_allowed = false);
 
 /// An input error as the command line says it: the library names its parameters ("Omega", "modes"),
 /// the CLI's user typed a flag, so "--speed: " goes before the message of parameter Omega.
@@ -58,8 +60,9 @@ std::string cli_error_text(const InputError& e);
 /// model settings and quantities.
 sweeps::SweepSpec one_point_spec(const CommonOptions& common, const std::string& source_name);
 
-/// Reads a whole file; InputError naming the file when it cannot be read.
-std::string read_text_file(const std::string& path, const std::string& what);
+/// Reads a whole file (at most max_bytes); InputError naming the file when it cannot be read.
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::size_t max_bytes = files::kMaxInputBytes);
 
 /// "1,2.5,3" -> {1, 2.5, 3}; InputError naming the option for anything else.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
