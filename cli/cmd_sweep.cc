@@ -5,6 +5,7 @@
 //   ringtire sweep SPEC.toml --output out.h5 --resume          after Ctrl-C or kill -9
 //   ringtire sweep SPEC.toml --output part0.h5 --shard 0/4     one of four machines
 //   ringtire sweep SPEC.toml --output out.h5 --dry-run         size and work only
+//   ringtire sweep SPEC.toml --output out.uff      [output] format = "uff58": frf as UFF 58
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -96,13 +97,16 @@ class ProgressPrinter {
   std::chrono::steady_clock::time_point last_{};
 };
 
-enum class OutKind { hdf5, csv };
+enum class OutKind { hdf5, csv, uff };
 
 OutKind output_kind(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".h5" || ext == ".hdf5") return OutKind::hdf5;
   if (ext == ".csv") return OutKind::csv;
-  throw InputError("--output '" + path + "' must end in .h5 or .hdf5 (HDF5) or .csv (CSV)");
+  if (ext == ".uff" || ext == ".unv") return OutKind::uff;
+  throw InputError("--output '" + path +
+                   "' must end in .h5 or .hdf5 (HDF5), .csv (CSV) or .uff/.unv (Universal File "
+                   "Format 58, with [output] format = \"uff58\")");
 }
 
 /// Seconds per point, measured on a few points of the first chunk with one thread.
@@ -117,22 +121,21 @@ double measure_seconds_per_point(const Plan& plan) {
 
 int run_sweep(const std::vector<std::string>& args) {
   po::options_description desc("Options");
-  desc.add_options()
-      ("help,h", "show this help")
-      ("spec", po::value<std::string>(), "sweep specification (TOML, see docs/sweeps.md)")
-      ("output,o", po::value<std::string>(), "output file: .h5/.hdf5 (HDF5) or .csv")
-      ("threads", po::value<int>(), "OpenMP threads (default: all cores)")
-      ("resume", "continue an interrupted run from its checkpoint OUTPUT.partial")
-      ("shard", po::value<std::string>(), "compute only shard K/N of the chunks (0 <= K < N)")
-      ("dry-run", "print the number of points, the estimated work and output size; compute nothing")
-      ("quiet,q", "no progress output")
-      ("max-points", po::value<long long>(),
-       ("largest design accepted, in parameter points (default " +
-        std::to_string(kDefaultMaxDesignPoints) + ", at most " + std::to_string(kMaxDesignPoints) +
-        "); a larger design is refused before any work")
-           .c_str())
-      ("stop-after-chunks", po::value<long long>(),
-       "testing aid: stop (resumably) after computing this many chunks (>= 1)");
+  desc.add_options()("help,h", "show this help")("spec", po::value<std::string>(),
+                                                 "sweep specification (TOML, see docs/sweeps.md)")(
+      "output,o", po::value<std::string>(),
+      "output file: .h5/.hdf5 (HDF5), .csv, or .uff with [output] format = \"uff58\"")(
+      "threads", po::value<int>(), "OpenMP threads (default: all cores)")(
+      "resume", "continue an interrupted run from its checkpoint OUTPUT.partial")(
+      "shard", po::value<std::string>(), "compute only shard K/N of the chunks (0 <= K < N)")(
+      "dry-run", "print the number of points, the estimated work and output size; compute nothing")(
+      "quiet,q", "no progress output")(
+      "max-points", po::value<long long>(),
+      ("largest design accepted, in parameter points (default " +
+       std::to_string(kDefaultMaxDesignPoints) + ", at most " + std::to_string(kMaxDesignPoints) +
+       "); a larger design is refused before any work")
+          .c_str())("stop-after-chunks", po::value<long long>(),
+                    "testing aid: stop (resumably) after computing this many chunks (>= 1)");
   po::positional_options_description pos;
   pos.add("spec", 1);
   po::variables_map vm;
@@ -161,7 +164,7 @@ int run_sweep(const std::vector<std::string>& args) {
     }
   }
   const Shard shard = vm.count("shard") ? parse_shard(vm["shard"].as<std::string>()) : Shard{};
-  if (kind == OutKind::csv && shard.count > 1) {
+  if (kind != OutKind::hdf5 && shard.count > 1) {
     throw InputError("--shard needs HDF5 output (sweep-merge combines HDF5 shards)");
   }
   const bool quiet = vm.count("quiet") != 0;
@@ -186,6 +189,14 @@ int run_sweep(const std::vector<std::string>& args) {
 
   SweepSpec spec = parse_sweep_spec(read_text_file(spec_path, "sweep specification"), spec_path);
   spec.max_points = max_points;
+  if ((kind == OutKind::uff) != (spec.output.format == "uff58")) {
+    throw InputError(kind == OutKind::uff
+                         ? "--output '" + out_arg +
+                               "' is a UFF file: the sweep file needs [output] "
+                               "format = \"uff58\""
+                         : "--output '" + out_arg + "': [output] format = \"uff58\" of '" +
+                               spec_path + "' writes a UFF file: name it .uff (or .unv)");
+  }
   const std::string journal_path = out_path + ".partial";
   const std::vector<std::pair<std::string, std::string>> inputs = {
       {"sweep specification", spec_path}, {"parameter file of [base]", spec.params_file}};
@@ -333,6 +344,8 @@ int run_sweep(const std::vector<std::string>& args) {
   try {
     if (kind == OutKind::hdf5) {
       hdf5->finish(prov);
+    } else if (kind == OutKind::uff) {
+      write_uff58(plan, *journal, out_path, prov, spec.output.uff_binary);
     } else {
       write_csv(plan, *journal, out_path, prov);
     }
@@ -351,8 +364,8 @@ int run_sweep(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistrar reg{{"sweep", "parameter sweeps and designs of experiments (HDF5/CSV)",
-                            &run_sweep}};
+const CommandRegistrar reg{
+    {"sweep", "parameter sweeps and designs of experiments (HDF5/CSV/UFF)", &run_sweep}};
 
 }  // namespace
 }  // namespace ringtire::cli

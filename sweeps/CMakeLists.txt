@@ -8,6 +8,7 @@ add_library(ringtire_sweeps STATIC
   files.cc
   memory.cc
   output.cc
+  output_uff.cc
   peaks.cc
   quantity.cc
   quantity_contact.cc

@@ -327,7 +327,8 @@ void parse_model(const Reader& r, const toml::table& root, SweepSpec& spec) {
 void parse_output(const Reader& r, const toml::table& root, SweepSpec& spec) {
   const toml::table* out = r.table(root, "output", "");
   if (out == nullptr) return;
-  r.check_keys(*out, "[output]", {"compression", "compression_level", "precision"});
+  r.check_keys(*out, "[output]",
+               {"compression", "compression_level", "precision", "format", "uff_binary"});
   if (const auto c = r.string(*out, "compression", "output")) {
     if (*c != "none" && *c != "deflate") {
       r.fail(*out->get("compression"),
@@ -348,6 +349,40 @@ void parse_output(const Reader& r, const toml::table& root, SweepSpec& spec) {
              "output.precision '" + *p + "' is not known; use \"float64\" or \"float32\"");
     }
     spec.output.precision = *p;
+  }
+  if (const auto f = r.string(*out, "format", "output")) {
+    if (*f != "uff58") {
+      r.fail(*out->get("format"), "output.format '" + *f +
+                                      "' is not known; use \"uff58\" (Universal File Format 58) "
+                                      "or leave it out (HDF5 or CSV by the --output name)");
+    }
+    spec.output.format = *f;
+  }
+  if (const toml::node* b = out->get("uff_binary")) {
+    if (!b->is_boolean()) r.fail(*b, "output.uff_binary must be true or false");
+    if (spec.output.format != "uff58") {
+      r.fail(*b, "output.uff_binary applies to format = \"uff58\" only");
+    }
+    spec.output.uff_binary = *b->value<bool>();
+  }
+  if (spec.output.format == "uff58") {
+    if (spec.output.compression != "none" || spec.output.precision != "float64") {
+      r.fail(*out->get("format"),
+             "output.format = \"uff58\" writes complex doubles: compression and precision are "
+             "HDF5 settings");
+    }
+    // UFF 58 holds functions of frequency: only the transfer functions have a record layout.
+    for (const QuantitySpec& q : spec.quantities) {
+      if (q.kind != "frf") {
+        throw InputError(spec.source_name + ":" + std::to_string(q.line) + ": [[quantity]] '" +
+                         q.name + "' of kind '" + q.kind +
+                         "' has no UFF 58 record (output.format = \"uff58\" writes kind = \"frf\" "
+                         "quantities only); use HDF5 or CSV output for it");
+      }
+    }
+    if (spec.frequencies_rad_s.empty()) {
+      r.fail(*out->get("format"), "output.format = \"uff58\" needs a [frequency] grid");
+    }
   }
 }
 
@@ -736,10 +771,12 @@ std::string to_toml(const SweepSpec& spec) {
     for (const auto& [k, v] : q.options) os << k << " = " << option_toml(v) << "\n";
   }
   const OutputSpec& o = spec.output;
-  if (o.compression != "none" || o.precision != "float64") {
+  if (o.compression != "none" || o.precision != "float64" || !o.format.empty()) {
     os << "\n[output]\ncompression = " << toml_string(o.compression) << "\n";
     if (o.compression == "deflate") os << "compression_level = " << o.compression_level << "\n";
     os << "precision = " << toml_string(o.precision) << "\n";
+    if (!o.format.empty()) os << "format = " << toml_string(o.format) << "\n";
+    if (o.uff_binary) os << "uff_binary = true\n";
   }
   return os.str();
 }

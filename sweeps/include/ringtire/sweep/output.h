@@ -91,6 +91,11 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
 /// Writes the CSV file of a finished journal.
 void write_csv(const Plan& plan, const Journal& journal, const std::string& path,
                const Provenance& provenance);
+/// Writes the Universal File Format file of a finished journal (output.format = "uff58", every
+/// quantity of kind "frf"): for each design point in order, each function one dataset 58 (58b
+/// when `binary`), load case = the point index, the point's axis values in ID line 4.
+void write_uff58(const Plan& plan, const Journal& journal, const std::string& path,
+                 const Provenance& provenance, bool binary);
 /// Number of CSV data rows the plan would produce.
 std::size_t csv_rows(const Plan& plan);
 

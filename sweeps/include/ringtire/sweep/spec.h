@@ -82,7 +82,8 @@ struct ModelSpec {
   double ring_damping_s = 0.0;
 };
 
-/// [output]: how an HDF5 output stores the quantities (CSV output ignores it).
+/// [output]: how an HDF5 output stores the quantities (CSV output ignores it), or the Universal
+/// File Format output of the transfer functions.
 struct OutputSpec {
   /// "none", or "deflate": each dataset chunk byte-shuffled then deflated (gzip), which h5py and
   /// every HDF5 reader decode without plugins
@@ -91,6 +92,11 @@ struct OutputSpec {
   /// "float64", or "float32": the quantities' values rounded to single precision (7 digits,
   /// half the bytes); the points, axes and statuses stay exact
   std::string precision = "float64";
+  /// empty (the --output name decides: HDF5 or CSV), or "uff58": the finished run's kind = "frf"
+  /// quantities as one Universal File Format file (<ringtire/uff58.h>), one dataset 58 per
+  /// function and design point; the run itself keeps its checkpoint as for CSV output
+  std::string format;
+  bool uff_binary = false;  ///< format "uff58": dataset 58b (binary doubles) instead of ASCII 58
 };
 
 struct SweepSpec {
