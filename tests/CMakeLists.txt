@@ -40,6 +40,7 @@ set(RINGTIRE_TESTS
   table_test
   transfer_cli_test
   transfer_test
+  uff58_test
 )
 # The helpers of tests/test_support.h, compiled once for all the test executables.
 add_library(ringtire_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cc)
