@@ -10,6 +10,7 @@
 //   ringtire frf --functions Hb1,Hb2 --format uff58 --output hb.uff      (Universal File 58)
 //   ringtire frf --freq 10:200:191:lin --format uff58 --uff-binary --output h.uff   (58b)
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -86,16 +87,32 @@ void write_uff58(std::ostream& os, const ResultTable& table, const std::vector<F
   std::vector<double> f_hz;
   for (const auto& row : table.rows) f_hz.push_back(std::get<double>(row[0]));
   const bool even = uff::is_even_grid(f_hz);
-  std::string params = "preset " + prov.value("preset", "");
-  if (!prov.value("params_file", "").empty()) params += ", params " + prov.value("params_file", "");
-  for (const auto& info : param_table()) {
-    params += std::string(" ") + info.key + "=" +
-              output::number_text(prov["parameters"][info.key].get<double>(), 6);
+  // ID lines 4 and 5: the parameter set, word by word (6 significant digits)
+  std::vector<std::string> words{"preset", prov.value("preset", "")};
+  if (!prov.value("params_file", "").empty()) {
+    words.emplace_back("params");
+    words.push_back(prov.value("params_file", ""));
   }
+  for (const auto& info : param_table()) {
+    words.push_back(std::string(info.key) + "=" +
+                    output::number_text(prov["parameters"][info.key].get<double>(), 6));
+  }
+  std::array<std::string, 2> params;
+  std::size_t line = 0;
+  for (const auto& w : words) {
+    if (line == 0 && params[0].size() + 1 + w.size() > 80) line = 1;
+    params[line] += (params[line].empty() ? "" : " ") + w;
+  }
+  // ID line 3: the model settings, the ones that change the values first
   std::string settings;
-  for (const auto& [k, v] : prov["settings"].items()) {
-    if (k == "contact_patch" || k == "frame" || k == "phi_deg" || k == "phi0_deg") continue;
-    settings += (settings.empty() ? "" : " ") + k + "=" + v.get<std::string>();
+  for (const char* k : {"solver", "speed_rad_s", "phi_deg", "phi0_deg", "ring", "modes", "grid",
+                        "tail", "damping_model", "ring_damping", "pressure_term", "truncation"}) {
+    const bool point = std::string_view(k).starts_with("phi");
+    if (point && uff.at_contact_point) continue;  // T(phi, phi0) off G: the points' angles [deg]
+    if (prov["settings"].contains(k)) {
+      settings += (settings.empty() ? "" : " ") + std::string(k) + "=" +
+                  prov["settings"][k].get<std::string>();
+    }
   }
   const std::string created = sweeps::iso_time_utc(static_cast<std::int64_t>(std::time(nullptr)));
   for (std::size_t i = 0; i < metas.size(); ++i) {
@@ -105,8 +122,8 @@ void write_uff58(std::ostream& os, const ResultTable& table, const std::vector<F
     r.function_id = static_cast<int>(i + 1);
     r.id = {id_line(metas[i].name + ": " + metas[i].meaning),
             id_line(std::string("ringtire ") + kVersion + " (" + kGitCommit + ") " +
-                    to_string(uff.quantity) + " [" + metas[i].unit + "]"),
-            id_line("created " + created), id_line(params), id_line(settings)};
+                    to_string(uff.quantity) + " [" + metas[i].unit + "] " + created),
+            id_line(settings), id_line(params[0]), id_line(params[1])};
     r.even = even;
     r.abscissa_min = f_hz.front();
     r.abscissa_increment =

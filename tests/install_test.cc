@@ -1,7 +1,7 @@
 // The installed package as somebody else's project uses it: tests/install/check.cmake installs
 // this build into a fresh prefix and builds tests/install/consumer against it with
 // find_package(ringtire); the consumer's numbers must be Table 3.2's, and the solver call and the
-// sweep engine must give the same bits.
+// sweep engine must give the same bits, and a UFF 58b record must read back to its bits.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -53,6 +53,7 @@ TEST(InstalledPackage, AConsumerProjectFindsItAndReproducesTable32) {
   EXPECT_TRUE(found) << "Table 3.2 has no row Omega = 50, n = 1";
   EXPECT_EQ(printed["sweep n=1 low forward"], printed["solver forward"]);
   EXPECT_EQ(printed["sweep n=1 low backward"], printed["solver backward"]);
+  EXPECT_EQ(printed["uff same bits"], "1");  // <ringtire/uff58.h> installed and linked
   EXPECT_FALSE(printed["version"].empty());
 }
 
