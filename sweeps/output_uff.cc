@@ -61,6 +61,7 @@ void write_uff58(const Plan& plan, const Journal& journal, const std::string& pa
     std::vector<Fn> fns;
     ringtire::Quantity motion = ringtire::Quantity::receptance;
     bool at_g = true;
+    std::string points;  ///< "; points PHI,PHI0 deg" for T(phi, phi0) off the contact point
   };
   std::vector<Layout> layout(qs.size());
   for (std::size_t q = 0; q < qs.size(); ++q) {
@@ -71,6 +72,7 @@ void write_uff58(const Plan& plan, const Journal& journal, const std::string& pa
     }
     layout[q].motion = parse_quantity(option(qspec, "motion", "receptance"));
     layout[q].at_g = at_contact_point(qspec);
+    if (!layout[q].at_g) layout[q].points = "; points " + option(qspec, "points", "") + " deg";
     const std::string prefix = qspec.named ? Qu.name + "_" : "";
     for (const auto& part : Qu.parts) {
       const FunctionInfo* f = find_function(part.name.substr(prefix.size()));
@@ -114,7 +116,7 @@ void write_uff58(const Plan& plan, const Journal& journal, const std::string& pa
                           to_string(layout[q].motion) + " [" + fn.unit + "] status " +
                           to_string(status)),
                   id_line("created " + prov.end_time + " by " + prov.command), id_line(at),
-                  id_line(base)};
+                  id_line(base + layout[q].points)};
           r.even = even;
           r.abscissa_min = f_hz.front();
           r.abscissa_increment =

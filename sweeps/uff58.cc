@@ -322,7 +322,8 @@ class Reader {
     return static_cast<int>(v);
   }
 
-  /// A Fortran E/D field; `blank_ok`: an empty field reads as 0.
+  /// A Fortran E or D field (an exponent letter D reads as E, a leading + is allowed); false for
+  /// an empty field or any other text.
   bool parse_real(std::string_view t, double& v) const {
     t = trim(t);
     if (t.empty()) return false;
@@ -433,10 +434,9 @@ class Reader {
       }
       r.ordinate_type = static_cast<OrdinateType>(t);
       const long long points = int_field(l, 10, 10, p + "2 (number of points)");
-      const std::size_t per =
-          values_per_point(r.ordinate_type, false) * (is_double(r.ordinate_type) ? 8 : 4);
-      // A bound from the bytes left: an absurd count is refused before any allocation.
-      const std::size_t bound = (s_.size() - pos_) / (binary ? per / 3 : 13) + 1;
+      // A bound from the bytes left: an absurd count is refused before any allocation (a point
+      // takes at least one value, 4 bytes in 58b, a 13-column field in ASCII).
+      const std::size_t bound = (s_.size() - pos_) / (binary ? 4 : 13) + 1;
       if (points < 1 || static_cast<unsigned long long>(points) > bound) {
         fail("record 7", "field 2 (number of points) = " + std::to_string(points) +
                              " is not in [1, " + std::to_string(bound) +
