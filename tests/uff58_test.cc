@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -163,6 +164,16 @@ TEST(Uff58Ascii, SinglePrecisionOrdinatesAreWrittenAsTheirFloatValues) {
   for (std::size_t k = 0; k < r.y.size(); ++k) {
     EXPECT_EQ(a.y[k].real(), r.y[k].real());
     EXPECT_EQ(a.y[k].imag(), 0.0);
+  }
+}
+
+TEST(Uff58Ascii, NonFiniteValuesOfASingularPointReadBackAsNanAndInf) {
+  Record58 r = sample_record(2, true);
+  r.y[0] = {std::nan(""), -std::numeric_limits<double>::infinity()};
+  for (const Encoding e : {Encoding::ascii, Encoding::binary}) {
+    const auto b = uff::read_records(written(r, e), "mem").front();
+    EXPECT_TRUE(std::isnan(b.y[0].real()));
+    EXPECT_EQ(b.y[0].imag(), -std::numeric_limits<double>::infinity());
   }
 }
 
