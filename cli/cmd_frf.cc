@@ -12,11 +12,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <omp.h>
-#include <ctime>
 #include <optional>
 #include <sstream>
 
