@@ -184,7 +184,7 @@ void write_record(std::ostream& os, const Record58& r, Encoding encoding, ByteOr
       put(r.y[k].real());
       if (cplx) put(r.y[k].imag());
     }
-    out += '\n';
+    // the delimiter follows the last byte directly: no line end inside or after the binary data
   } else {
     const std::vector<int> widths = data_line_widths(t, r.even);
     std::size_t col = 0;
@@ -376,22 +376,22 @@ class Reader {
     long long n_bytes = 0;
     if (binary) {
       const std::string h = "58b header";
-      byte_order = small_int(head, 7, 6, h + " field 1 (byte ordering)");
+      byte_order = small_int(head, 7, 6, h + " field 3 (byte ordering)");
       if (byte_order != 1 && byte_order != 2) {
-        fail(h, "field 1 (byte ordering) = " + std::to_string(byte_order) +
+        fail(h, "field 3 (byte ordering) = " + std::to_string(byte_order) +
                     " is not 1 (little endian) or 2 (big endian)");
       }
-      const int fp = small_int(head, 13, 6, h + " field 2 (floating-point format)");
+      const int fp = small_int(head, 13, 6, h + " field 4 (floating-point format)");
       if (fp != 2) {
-        fail(h, "field 2 (floating-point format) = " + std::to_string(fp) +
+        fail(h, "field 4 (floating-point format) = " + std::to_string(fp) +
                     " is not 2 (IEEE 754), the only one read");
       }
-      const long long ascii = int_field(head, 19, 12, h + " field 3 (number of ASCII lines)");
+      const long long ascii = int_field(head, 19, 12, h + " field 5 (number of ASCII lines)");
       if (ascii != 11) {
-        fail(h, "field 3 (number of ASCII lines) = " + std::to_string(ascii) +
+        fail(h, "field 5 (number of ASCII lines) = " + std::to_string(ascii) +
                     " is not 11 (records 1-11)");
       }
-      n_bytes = int_field(head, 31, 12, h + " field 4 (number of bytes)");
+      n_bytes = int_field(head, 31, 12, h + " field 6 (number of bytes)");
       r.encoding = Encoding::binary;
       r.byte_order = byte_order == 1 ? ByteOrder::little : ByteOrder::big;
     }
@@ -462,16 +462,18 @@ class Reader {
     if (binary) {
       const std::size_t size = is_double(r.ordinate_type) ? 8 : 4;
       const std::size_t want = n * per * size;
-      if (n_bytes < 0 || static_cast<std::size_t>(n_bytes) != want) {
-        fail("58b header", "field 4 (number of bytes) = " + std::to_string(n_bytes) + " is not " +
-                               std::to_string(want) + " (" + std::to_string(n) + " points of " +
-                               std::to_string(per) + " " + (size == 8 ? "doubles" : "floats") +
-                               " each, record 7)");
-      }
+      // Field 6 repeats what record 7 says; some writers get it wrong. Record 7 decides where the
+      // delimiter must follow; a count that disagrees is reported only when it does not.
+      const bool count_agrees = n_bytes >= 0 && static_cast<std::size_t>(n_bytes) == want;
+      const std::string count_text = "field 6 (number of bytes) = " + std::to_string(n_bytes) +
+                                     " is not " + std::to_string(want) + " (" + std::to_string(n) +
+                                     " points of " + std::to_string(per) + " " +
+                                     (size == 8 ? "doubles" : "floats") + " each, record 7)";
       if (s_.size() - pos_ < want) {
+        if (!count_agrees) fail("58b header", count_text);
         fail("record 12", "(binary data) has " + std::to_string(s_.size() - pos_) +
                               " bytes left in the file, fewer than the " + std::to_string(want) +
-                              " of the 58b header's field 4");
+                              " of the 58b header's field 6");
       }
       const bool swap = (byte_order == 2) == (std::endian::native == std::endian::little);
       const char* p = s_.data() + pos_;
@@ -496,8 +498,9 @@ class Reader {
         ++line_;
       }
       if (at_end() || trim(next_line()) != "-1") {
+        if (!count_agrees) fail("58b header", count_text);
         fail("record 12", "(binary data) is not followed by the delimiter '    -1' after the " +
-                              std::to_string(want) + " bytes of the 58b header's field 4");
+                              std::to_string(want) + " bytes of the 58b header's field 6");
       }
     } else {
       read_ascii_values(r, v, n);

@@ -461,10 +461,12 @@ TEST(Uff58Reader, RejectsMalformed58bHeadersAndTruncatedData) {
     return s;
   };
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {with_header("     3", 7, 6), "58b header field 1 (byte ordering) = 3"},
-      {with_header("     1", 13, 6), "58b header field 2 (floating-point format) = 1"},
-      {with_header("          12", 19, 12), "58b header field 3 (number of ASCII lines) = 12"},
-      {with_header("          63", 31, 12), "58b header field 4 (number of bytes) = 63 is not 64"},
+      {with_header("     3", 7, 6), "58b header field 3 (byte ordering) = 3"},
+      {with_header("     1", 13, 6), "58b header field 4 (floating-point format) = 1"},
+      {with_header("          12", 19, 12), "58b header field 5 (number of ASCII lines) = 12"},
+      // a wrong count is reported where record 7's data are not followed by the delimiter
+      {with_header("          63", 31, 12).substr(0, good.size() - 3),
+       "58b header field 6 (number of bytes) = 63 is not 64"},
       {good.substr(0, good.size() - 30), "record 12 (binary data) has"},
   };
   for (const auto& [text, message] : cases) {
@@ -476,6 +478,36 @@ TEST(Uff58Reader, RejectsMalformed58bHeadersAndTruncatedData) {
       EXPECT_THAT(e.what(), HasSubstr(message));
     }
   }
+}
+
+TEST(Uff58Reader, ReadsA58bWhoseByteCountDisagreesWithRecord7ByRecord7) {
+  // Writers that count 8 bytes a point whatever the layout: record 7 (4 complex double points
+  // uneven, 96 bytes) decides where the data end.
+  const Record58 r = sample_record(4, false);
+  std::string text = written(r, Encoding::binary);
+  const std::size_t at = text.find("58b") - 4 + 31;
+  ASSERT_EQ(text.substr(at, 12), "          96");
+  text.replace(at, 12, "          32");
+  const auto back = uff::read_records(text, "short_count.uff");
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_EQ(back[0].y.size(), r.y.size());
+  for (std::size_t k = 0; k < r.y.size(); ++k) {
+    EXPECT_EQ(back[0].x[k], r.x[k]);
+    EXPECT_EQ(back[0].y[k], r.y[k]);
+  }
+}
+
+TEST(Uff58Writer, Puts58bsClosingDelimiterDirectlyAfterTheLastByte) {
+  const Record58 r = sample_record(3, true);  // 3 complex doubles even: 48 bytes
+  const std::string text = written(r, Encoding::binary);
+  const std::string tail = "    -1\n";
+  ASSERT_GE(text.size(), tail.size() + 48);
+  EXPECT_EQ(text.substr(text.size() - tail.size()), tail);
+  // the byte before the delimiter is the last byte of the last value, not a line end
+  std::complex<double> last = r.y.back();
+  char bytes[8];
+  std::memcpy(bytes, reinterpret_cast<const char*>(&last) + 8, 8);  // its imaginary part
+  EXPECT_EQ(text.substr(text.size() - tail.size() - 8, 8), std::string(bytes, 8));
 }
 
 TEST(Uff58Writer, RefusesFieldsThatDoNotFitTheirColumns) {

@@ -17,10 +17,15 @@
 //   record 12    the data: real single 6E13.5; real double even 4E20.12, uneven 2(E13.5,E20.12);
 //                complex single 6E13.5; complex double even 4E20.12, uneven E13.5,2E20.12
 //
-// 58b: the dataset line reads "    58b" followed by the byte ordering (1 little endian, 2 big
-// endian), the floating-point format (2 IEEE 754), the number of ASCII lines that follow (11)
-// and the number of bytes of binary data after them (format I6,1A1,I6,I6,I12,I12,I6,I6,I12,I12);
-// record 12 is then the values as 4- or 8-byte IEEE numbers in that byte order.
+// 58b: the dataset line reads "    58b" (fields 1, 2) followed by the byte ordering (field 3:
+// 1 little endian, 2 big endian), the floating-point format (field 4: 2 IEEE 754), the number of
+// ASCII lines that follow (field 5: 11) and the number of bytes of binary data after them
+// (field 6; format I6,1A1,I6,I6,I12,I12,I6,I6,I12,I12);
+// record 12 is then the values as 4- or 8-byte IEEE numbers in that byte order, the closing
+// "    -1" directly after the last byte (no line end in or after the binary data; a reader also
+// accepts one line end there). Where field 6 disagrees with the size record 7 implies (some
+// writers count 8 bytes a point whatever the layout), record 7 decides, if the delimiter follows
+// the data it implies.
 //
 // Precision: the ASCII layout keeps 13 significant digits of a double ordinate (E20.12, relative
 // error <= 5e-13) and 6 of the abscissa minimum, increment and an uneven abscissa (E13.5, relative
