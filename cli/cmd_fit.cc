@@ -65,7 +65,7 @@ std::vector<std::string> split(const std::string& list, const std::string& optio
 }
 
 /// --measured FUNCTION=FILE.
-MeasuredFrf read_measured(const std::string& arg) {
+MeasuredFrf read_measured(const std::string& arg, Quantity quantity) {
   const std::size_t eq = arg.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size()) {
     throw InputError("--measured '" + arg +
@@ -79,7 +79,7 @@ MeasuredFrf read_measured(const std::string& arg) {
                      "T11 ... T55, det, det_alpha)");
   }
   try {
-    return load_measured_frf(arg.substr(eq + 1), name);
+    return load_measured_frf(arg.substr(eq + 1), name, quantity);
   } catch (const InputError& e) {
     throw InputError("--measured: " + std::string(e.what()));
   }
@@ -119,8 +119,10 @@ int run_fit(const std::vector<std::string>& args) {
   desc.add_options()(
       "measured", po::value<std::vector<std::string>>()->required(),
       "FUNCTION=FILE (repeatable): a measured FRF of one function of `ringtire frf --help` "
-      "(H22, Hb1, ...), CSV with columns f_hz,re,im [Hz, unit of the function and --quantity] "
-      "or the layout of `ringtire frf --format csv` (f_hz,...,NAME_re,NAME_im)")(
+      "(H22, Hb1, ...): a UFF 58/58b file (FILE#K: its dataset K; FILE: its only dataset, or "
+      "the one with the function's nodes and directions), or CSV with columns f_hz,re,im [Hz, "
+      "unit of the function and --quantity] or the layout of `ringtire frf --format csv` "
+      "(f_hz,...,NAME_re,NAME_im)")(
       "fit", po::value<std::string>()->default_value("EI,kw,kv,lambda"),
       "the parameters varied, any of EI [N m^2], kw [N/m^2], kv [N/m^2], lambda [-]; the "
       "others stay at the tire's values")(
@@ -232,7 +234,7 @@ int run_fit(const std::vector<std::string>& args) {
 
   std::vector<MeasuredFrf> measured;
   for (const auto& m : vm["measured"].as<std::vector<std::string>>()) {
-    measured.push_back(read_measured(m));
+    measured.push_back(read_measured(m, opt.quantity));
   }
   // Open the outputs before the fit: a bad path fails now, not after the work.
   OutputFile out(common.output);

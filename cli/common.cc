@@ -11,6 +11,7 @@
 
 #include "cli/command.h"
 #include "cli/measured_frf.h"
+#include <ringtire/uff58.h>
 #include "ringtire/version.h"
 #include <ringtire/params.h>
 #include "sweeps/files.h"
@@ -105,9 +106,33 @@ std::string read_text_file(const std::string& path, const std::string& what,
   return text;
 }
 
-MeasuredFrf load_measured_frf(const std::string& path, const std::string& function) {
-  // One reader per file format; today every measured FRF file is CSV.
-  return parse_measured_frf_csv(read_text_file(path, "--measured file"), path, function);
+MeasuredFrf load_measured_frf(const std::string& path, const std::string& function,
+                              Quantity quantity) {
+  // FILE#K: dataset K of a UFF file, unless FILE#K is itself the file's name.
+  std::string file = path;
+  std::size_t dataset = 0;
+  const std::size_t hash = path.rfind('#');
+  if (hash != std::string::npos && hash + 1 < path.size() &&
+      path.find_first_not_of("0123456789", hash + 1) == std::string::npos &&
+      !std::filesystem::exists(path)) {
+    file = path.substr(0, hash);
+    const std::string digits = path.substr(hash + 1);
+    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), dataset);
+    if (ec != std::errc() || dataset == 0 || dataset > 1000000000) {
+      throw InputError(
+          "measured", path + ": dataset number '" + digits + "' is out of range: allowed [1, 1e9]");
+    }
+  }
+  const std::string bytes = read_text_file(file, "--measured file", uff::kMaxFileBytes);
+  if (looks_like_uff(bytes)) {
+    return parse_measured_frf_uff(bytes, file, function, quantity, dataset);
+  }
+  if (dataset > 0) {
+    throw InputError("measured", path + ": '#" + std::to_string(dataset) +
+                                     "' names a dataset, but " + file +
+                                     " is not a Universal File Format file");
+  }
+  return parse_measured_frf_csv(bytes, file, function);
 }
 
 std::string cli_error_text(const InputError& e) {

@@ -72,7 +72,7 @@ foreach(name ${RINGTIRE_TESTS})
     RINGTIRE_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} ringtire)
   if(name STREQUAL "fit_test")
-    target_link_libraries(${name} PRIVATE ringtire_fit)  # Ceres: only where a fit is tested
+    target_link_libraries(${name} PRIVATE ringtire_fit ringtire_cli_parsers)  # Ceres: only here
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()

@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <ringtire/fit.h>
 #include <ringtire/frf_functions.h>
+#include <ringtire/uff58.h>
+#include "cli/measured_frf.h"
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -340,6 +342,138 @@ TEST(FitCommand, WarnsAndPrintsNotIdentifiableForABandBelowAllResonances) {
   EXPECT_THAT(r.err, HasSubstr("warning: kv is not identifiable from these data"));
   EXPECT_THAT(r.out, HasSubstr("NO"));
   EXPECT_THAT(r.out, HasSubstr("s^2 = 2 cost/(m - p)"));
+}
+
+}  // namespace
+}  // namespace ringtire
+
+// ---- measured FRFs as Universal File Format dataset 58 ------------------------------------------
+
+namespace ringtire {
+namespace {
+
+TEST(FitCommand, RecoversTheTireFromA58bFileChoosingDatasetsByTheirNodesOrByNumber) {
+  const std::string dir = test::temp_dir("fit_uff");
+  const auto frf = test::run_cli(
+      "frf --preset pirelli-light --functions H11,H22 --freq 20:400:80 --modes 40 "
+      "--format uff58 --uff-binary -o " +
+      dir + "/m.uff");
+  ASSERT_EQ(frf.exit_code, 0) << frf.err;
+  // H22 by the nodes and directions of its record (dataset 2), H11 by its number
+  const auto r = test::run_cli("fit --preset pirelli-light --measured H22=" + dir +
+                               "/m.uff --measured H11=" + dir +
+                               "/m.uff#1 --modes 40 --start EI=3 --start kw=4e5 --start kv=2e5 "
+                               "--start lambda=0.1 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  const TireParams truth = preset("pirelli-light");
+  for (const auto& p : j["parameters"]) {
+    const std::string key = p["key"];
+    // 58b keeps the values and the uneven abscissa bit for bit: the truth to the solver tolerance
+    EXPECT_NEAR(p["value"].get<double>() / get_param(truth, key), 1.0, kExactRelTol) << key;
+  }
+  EXPECT_THAT(r.out, HasSubstr("m.uff#2"));
+  EXPECT_THAT(r.out, HasSubstr("m.uff#1"));
+}
+
+/// A measured accelerance as a test rig writes it: even abscissa from 0 Hz (the DC line),
+/// acceleration over excitation force, complex single precision.
+std::string rig_accelerance_file(uff::Encoding encoding) {
+  uff::Record58 r;
+  r.id[0] = "Point 1 +Z / Point 1 +Z";
+  r.function_type = uff::kFunctionFrf;
+  r.response_node = 101;
+  r.response_direction = uff::kDirZ;
+  r.reference_node = 101;
+  r.reference_direction = uff::kDirZ;
+  r.ordinate_type = uff::OrdinateType::complex_single;
+  r.even = true;
+  r.abscissa_min = 0.0;
+  r.abscissa_increment = 2.5;
+  r.abscissa = {uff::kDataFrequency, 0, 0, 0, "Frequency", "Hz"};
+  r.numerator = {uff::kDataAcceleration, 1, 0, 0, "Acceleration", "m/s^2"};
+  r.denominator = {uff::kDataExcitationForce, 0, 1, 0, "Force", "N"};
+  for (int k = 0; k < 41; ++k) {
+    r.x.push_back(2.5 * k);
+    r.y.emplace_back(1e-3 * (k + 1), -2e-4 * k);
+  }
+  std::ostringstream os;
+  uff::write_record(os, r, encoding);
+  return os.str();
+}
+
+TEST(MeasuredUff, ReadsARigAccelerancesFileAsAccelerancesLeavingOutTheDcLine) {
+  for (const auto enc : {uff::Encoding::ascii, uff::Encoding::binary}) {
+    const std::string bytes = rig_accelerance_file(enc);
+    ASSERT_TRUE(cli::looks_like_uff(bytes));
+    const MeasuredFrf m =
+        cli::parse_measured_frf_uff(bytes, "rig.uff", "H22", Quantity::accelerance, 0);
+    ASSERT_EQ(m.f_hz.size(), 40u);  // 41 points, the 0 Hz line left out
+    EXPECT_EQ(m.f_hz.front(), 2.5);
+    EXPECT_EQ(m.f_hz.back(), 100.0);
+    // single precision ordinates: float rounding is the tolerance
+    constexpr double kFloatRelTol = 1e-7;
+    EXPECT_NEAR(m.value.front().real(), 2e-3, 2e-3 * kFloatRelTol);
+    EXPECT_NEAR(m.value.front().imag(), -2e-4, 2e-4 * kFloatRelTol);
+    EXPECT_EQ(m.source, "rig.uff#1");
+  }
+}
+
+TEST(MeasuredUff, RejectsAccelerancesReadAsReceptancesNamingTheRecordAndTheQuantity) {
+  const std::string bytes = rig_accelerance_file(uff::Encoding::ascii);
+  try {
+    cli::parse_measured_frf_uff(bytes, "rig.uff", "H22", Quantity::receptance, 0);
+    FAIL() << "accelerances accepted as receptances";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("rig.uff: dataset 1"));
+    EXPECT_THAT(e.what(), HasSubstr("record 9 field 1 (ordinate numerator data type) = 12"));
+    EXPECT_THAT(e.what(), HasSubstr("--quantity"));
+  }
+}
+
+TEST(MeasuredUff, RejectsRealOrdinatesOtherFunctionTypesAndAbscissasThatAreNotFrequencies) {
+  auto bytes_of = [](auto edit) {
+    uff::Record58 r;
+    r.function_type = uff::kFunctionFrf;
+    r.ordinate_type = uff::OrdinateType::complex_double;
+    r.abscissa.data_type = uff::kDataFrequency;
+    r.x = {1.0, 2.0, 4.0};
+    r.y = {{1.0, 0.5}, {2.0, 0.5}, {3.0, 0.5}};
+    edit(r);
+    std::ostringstream os;
+    uff::write_record(os, r, uff::Encoding::ascii);
+    return os.str();
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {bytes_of([](uff::Record58& r) { r.ordinate_type = uff::OrdinateType::real_double; }),
+       "record 7 field 1 (ordinate data type) = 4 is real"},
+      {bytes_of([](uff::Record58& r) { r.function_type = 1; }),
+       "record 6 field 1 (function type) = 1"},
+      {bytes_of([](uff::Record58& r) { r.abscissa.data_type = 17; }),
+       "record 8 field 1 (abscissa data type) = 17"},
+      {bytes_of([](uff::Record58& r) { r.x[1] = -2.0; }), "point 2: frequency -2 Hz"},
+  };
+  for (const auto& [bytes, message] : cases) {
+    try {
+      cli::parse_measured_frf_uff(bytes, "m.uff", "H22", Quantity::receptance, 0);
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(message));
+    }
+  }
+  // a CSV is not taken for a UFF file, and a UFF file with two datasets of no matching nodes
+  // needs a number
+  EXPECT_FALSE(cli::looks_like_uff("f_hz,re,im\n1,2,3\n"));
+  const std::string two = bytes_of([](uff::Record58&) {}) + bytes_of([](uff::Record58&) {});
+  try {
+    cli::parse_measured_frf_uff(two, "m.uff", "Hb1", Quantity::receptance, 0);
+    ADD_FAILURE() << "two datasets without a choice accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("name one as FILE#K"));
+  }
+  EXPECT_EQ(cli::parse_measured_frf_uff(two, "m.uff", "Hb1", Quantity::receptance, 2).source,
+            "m.uff#2");
 }
 
 }  // namespace
