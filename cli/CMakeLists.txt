@@ -13,6 +13,7 @@ add_executable(ringtire
   cmd_estimate.cc
   cmd_frf.cc
   cmd_modes.cc
+  cmd_rigid_ring.cc
   cmd_report.cc
   cmd_report_diff.cc
   cmd_sweep.cc

@@ -16,20 +16,20 @@
 
 namespace ringtire::cli {
 
-void add_common_options(po::options_description& desc) {
+void add_common_options(po::options_description& desc, const std::string& formats,
+                        const std::string& default_format) {
   std::string presets;
   for (const auto& n : preset_names()) presets += (presets.empty() ? "" : ", ") + n;
-  desc.add_options()
-      ("help,h", "show this help")
-      ("preset", po::value<std::string>()->default_value(kDefaultPreset),
-       ("tire preset: " + presets).c_str())
-      ("params", po::value<std::string>(),
-       "parameter file (TOML, KEY = VALUE in SI units), applied after the preset")
-      ("set", po::value<std::vector<std::string>>()->composing(),
-       ("override one parameter, KEY=VALUE in SI units, repeatable; keys: " + param_keys_list())
-           .c_str())
-      ("format", po::value<std::string>()->default_value("table"), "output format: table, csv, json")
-      ("output,o", po::value<std::string>(), "output file (default: standard output)");
+  desc.add_options()("help,h", "show this help")(
+      "preset", po::value<std::string>()->default_value(kDefaultPreset),
+      ("tire preset: " + presets).c_str())(
+      "params", po::value<std::string>(),
+      "parameter file (TOML, KEY = VALUE in SI units), applied after the preset")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      ("override one parameter, KEY=VALUE in SI units, repeatable; keys: " + param_keys_list())
+          .c_str())("format", po::value<std::string>()->default_value(default_format),
+                    ("output format: " + formats).c_str())(
+      "output,o", po::value<std::string>(), "output file (default: standard output)");
 }
 
 void add_pressure_term_option(po::options_description& desc) {
@@ -120,7 +120,7 @@ std::string cli_error_text(const InputError& e) {
   return e.what();
 }
 
-CommonOptions read_common_options(const po::variables_map& vm) {
+CommonOptions read_common_options(const po::variables_map& vm, bool table_formats) {
   CommonOptions c;
   c.preset_name = vm["preset"].as<std::string>();
   ParamSource source;
@@ -136,7 +136,9 @@ CommonOptions read_common_options(const po::variables_map& vm) {
   }
   c.params = build_params(source);
   const std::string fmt = vm["format"].as<std::string>();
-  if (fmt == "table") {
+  if (!table_formats) {
+    // the command's own formats
+  } else if (fmt == "table") {
     c.format = Format::table;
   } else if (fmt == "csv") {
     c.format = Format::csv;

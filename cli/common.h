@@ -34,8 +34,11 @@ struct CommonOptions {
   std::string output;  ///< empty or "-": stdout
 };
 
-/// Adds --preset, --params, --set, --format, --output and --help.
-void add_common_options(po::options_description& desc);
+/// Adds --preset, --params, --set, --format, --output and --help. A command with formats of its
+/// own names them and its default (and reads --format itself, read_common_options(vm, false)).
+void add_common_options(po::options_description& desc,
+                        const std::string& formats = "table, csv, json",
+                        const std::string& default_format = "table");
 /// Parses args against desc (positional options allowed), prints help and returns false when
 /// --help was given. `usage` is the first help line, `details` printed after the options.
 bool parse_command_line(const std::vector<std::string>& args, const po::options_description& desc,
@@ -47,7 +50,8 @@ void add_pressure_term_option(po::options_description& desc);
 /// The value of --pressure-term.
 PressureTerm read_pressure_term(const po::variables_map& vm);
 /// Builds the parameters (preset, file, --set) and the output settings; validates everything.
-CommonOptions read_common_options(const po::variables_map& vm);
+/// With table_formats = false --format is left to the command (CommonOptions::format untouched).
+CommonOptions read_common_options(const po::variables_map& vm, bool table_formats = true);
 
 /// An input error as the command line says it: the library names its parameters ("Omega", "modes"),
 /// the CLI's user typed a flag, so "--speed: " goes before the message of parameter Omega.

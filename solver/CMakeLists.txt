@@ -14,6 +14,7 @@ add_library(ringtire_solver STATIC
   params.cc
   params_toml.cc
   presets.cc
+  rigid_ring.cc
   ring_coefficients.cc
   sparse_lu.cc
   synthesis.cc

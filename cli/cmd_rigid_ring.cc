@@ -1,0 +1,195 @@
+// `ringtire rigid-ring`: the in-plane MF-Swift rigid-ring parameters of the flexible ring
+// (solver/include/ringtire/rigid_ring.h), as the [DIMENSION], [INERTIA], [VERTICAL] and
+// [STRUCTURAL] sections of a .tir file or as JSON.
+//
+//   ringtire rigid-ring --preset pirelli-heavy
+//   ringtire rigid-ring --preset pirelli-heavy --load 3500 --speed 59.5 --output heavy.tir
+//   ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json
+//   ringtire rigid-ring --damping-model relative --damping 0.08
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "cli/common.h"
+#include <ringtire/rigid_ring.h>
+
+namespace ringtire::cli {
+namespace {
+
+std::string fmt(double v) { return output::number_text(v, 10); }
+
+/// One line of the .tir output: section, key, value, unit and what it is.
+struct TirEntry {
+  const char* section;
+  std::string key;
+  double value;
+  const char* unit;
+  std::string comment;
+};
+
+std::vector<TirEntry> tir_entries(const RigidRingParams& r) {
+  const TireParams& p = r.tire;
+  const bool ground = r.dampers_to_ground;
+  std::vector<TirEntry> e = {
+      {"DIMENSION", "UNLOADED_RADIUS", p.R + p.tau, "m", "free radius R + tau of the tread"},
+      {"DIMENSION", "WIDTH", p.b, "m", "ring width b"},
+      {"DIMENSION", "RIM_RADIUS", p.Rr, "m", "rim radius Rr of Eq. (8.4)"},
+      {"INERTIA", "BELT_MASS", r.belt_mass_kg, "kg", "ring mass 2 pi R rhoA"},
+      {"INERTIA", "BELT_IYY", r.belt_Iyy_kg_m2, "kg m^2", "ring inertia 2 pi R^3 rhoA"},
+      {"INERTIA", "RINGTIRE_RIM_MASS", r.rim_mass_kg, "kg",
+       std::string("wheel mass m") + (r.options.sidewall_correction ? ", Eq. (8.5)" : "")},
+      {"INERTIA", "RINGTIRE_RIM_IYY", r.rim_Iyy_kg_m2, "kg m^2",
+       std::string("wheel inertia Ir") + (r.options.sidewall_correction ? ", Eq. (8.4)" : "")},
+  };
+  if (p.mt > 0.0) e.push_back({"INERTIA", "MASS", p.mt, "kg", "tire mass mt"});
+  const std::vector<TirEntry> rest = {
+      {"VERTICAL", "FNOMIN", r.Fz_nominal_N, "N", "nominal load"},
+      {"VERTICAL", "VERTICAL_STIFFNESS", r.vertical_stiffness_N_per_m, "N/m",
+       "dFz/dd0 at FNOMIN, Ch. 5 contact (deflection " + fmt(r.d0_nominal_m) + " m)"},
+      {"VERTICAL", "RINGTIRE_POINT_VERTICAL_STIFFNESS", r.point_vertical_stiffness_N_per_m, "N/m",
+       "point input at the contact point, rim fixed: sidewall and residual in series"},
+      {"STRUCTURAL", "LONGITUDINAL_STIFFNESS", r.longitudinal_stiffness_N_per_m, "N/m",
+       "point input at the contact point, rim locked: translation, windup, residual in series"},
+      {"STRUCTURAL", "FREQ_LONG", r.freq_long_hz, "Hz",
+       "= " + fmt(r.omega_long_rad_s) + " rad/s, rim-fixed belt translation (n = 1)"},
+      {"STRUCTURAL", "FREQ_WINDUP", r.freq_windup_hz, "Hz",
+       "= " + fmt(r.omega_windup_rad_s) + " rad/s, rim-fixed belt rotation (n = 0)"},
+      {"STRUCTURAL", "DAMP_LONG", r.damp_long, "-",
+       std::string("damping ratio of FREQ_LONG, Eq. (4.9)") + (ground ? ", damper to ground" : "")},
+      {"STRUCTURAL", "DAMP_WINDUP", r.damp_windup, "-",
+       std::string("damping ratio of FREQ_WINDUP, Eq. (4.9)") +
+           (ground ? ", damper to ground" : "")},
+      {"STRUCTURAL", "DAMP_RESIDUAL",
+       r.residual_damping_vert_N_s_per_m / r.residual_stiffness_vert_N_per_m, "s",
+       "vertical residual damping / residual stiffness"},
+      {"STRUCTURAL", "RINGTIRE_SIDEWALL_STIFFNESS_LONG", r.k_long_N_per_m, "N/m",
+       "belt translation on the rim, pi R (kw + kv)"},
+      {"STRUCTURAL", "RINGTIRE_SIDEWALL_STIFFNESS_WINDUP", r.k_windup_N_m_per_rad, "N m/rad",
+       "belt rotation on the rim, 2 pi R^3 kv"},
+      {"STRUCTURAL", "RINGTIRE_RIM_DAMPING_WINDUP", r.c_rim_N_m_s_per_rad, "N m s/rad",
+       ground ? "rim rotation damper to ground, Eq. (4.9a)" : "none (relative damping)"},
+      {"STRUCTURAL", "RINGTIRE_RESIDUAL_STIFFNESS_VERT", r.residual_stiffness_vert_N_per_m, "N/m",
+       "modes n >= 2 at the contact point, radial"},
+      {"STRUCTURAL", "RINGTIRE_RESIDUAL_STIFFNESS_LONG", r.residual_stiffness_long_N_per_m, "N/m",
+       "modes n >= 2 at the contact point, tangential"},
+      {"STRUCTURAL", "RINGTIRE_RESIDUAL_DAMPING_VERT", r.residual_damping_vert_N_s_per_m, "N s/m",
+       "in series with RINGTIRE_RESIDUAL_STIFFNESS_VERT"},
+      {"STRUCTURAL", "RINGTIRE_RESIDUAL_DAMPING_LONG", r.residual_damping_long_N_s_per_m, "N s/m",
+       "in series with RINGTIRE_RESIDUAL_STIFFNESS_LONG"},
+      {"STRUCTURAL", "RINGTIRE_RESIDUAL_GYRO", r.residual_gyro_m_s_per_N, "m s/N",
+       "n >= 2 at speed: H(v,w) = +j omega GYRO, H(w,v) = -j omega GYRO"},
+  };
+  e.insert(e.end(), rest.begin(), rest.end());
+  return e;
+}
+
+void write_tir(std::ostream& os, const std::vector<TirEntry>& entries, const nlohmann::json& prov) {
+  os << "$---------------------------------------------------------------------ringtire\n"
+        "$ In-plane rigid-ring parameters of the flexible ring (Gong 1993), MF-Swift 6.x keys;\n"
+        "$ keys RINGTIRE_* have no MF-Swift counterpart. Units in the comments, SI.\n";
+  for (const auto& line : provenance_lines(prov)) os << "$ " << line << "\n";
+  const char* section = "";
+  for (const auto& e : entries) {
+    if (std::string(section) != e.section) {
+      section = e.section;
+      os << "$---------------------------------------------------------------------"
+         << "\n[" << section << "]\n";
+    }
+    std::string key = e.key;
+    if (key.size() < 36) key.resize(36, ' ');
+    std::string value = fmt(e.value);
+    if (value.size() < 18) value.resize(18, ' ');
+    os << key << "= " << value << " $[" << e.unit << "] " << e.comment << "\n";
+  }
+}
+
+int run_rigid_ring(const std::vector<std::string>& args) {
+  po::options_description desc("options");
+  add_common_options(desc, "tir (the .tir sections), json", "tir");
+  add_pressure_term_option(desc);
+  desc.add_options()(
+      "load", po::value<double>()->default_value(kDefaultNominalLoad_N),
+      "nominal vertical load FNOMIN [N], (0, 1e7]: VERTICAL_STIFFNESS is dFz/dd0 there")(
+      "speed", po::value<double>()->default_value(0.0),
+      "rotating speed Omega [rad/s], [0, 1e4] (60 km/h at R = 0.28 m: 59.5 rad/s)")(
+      "sidewall-correction", po::value<std::string>()->default_value("off"),
+      "on: the wheel carries the tire mass outside the ring, Eqs. (8.4)/(8.5) (needs mt [kg] "
+      "> 2 pi R rhoA); off: the wheel as given")(
+      "damping-model", po::value<std::string>()->default_value("thesis"),
+      "thesis: dampers to ground, Eq. (4.9); relative: dampers in parallel with the sidewall "
+      "springs")("damping", po::value<double>(),
+                 "damping coefficient lambda [-] (default: the preset's)")(
+      "contact-modes", po::value<int>()->default_value(RigidRingOptions{}.contact_modes),
+      "ring modes N of the Ch. 5 contact solution [-], 2..500");
+  po::variables_map vm;
+  if (!parse_command_line(
+          args, desc, vm, "usage: ringtire rigid-ring [options]",
+          "The in-plane rigid-ring (MF-Swift) equivalent of the in-extensible ring: the belt of\n"
+          "mass 2 pi R rhoA and inertia 2 pi R^3 rhoA on the sidewall springs pi R (kw + kv)\n"
+          "[N/m] and 2 pi R^3 kv [N m/rad] (the orders n = 1, 0), and the residual springs of the\n"
+          "orders n >= 2 at the contact point. VERTICAL_STIFFNESS is dFz/dd0 of the Ch. 5 contact\n"
+          "model at FNOMIN; LONGITUDINAL_STIFFNESS the point-input stiffness with the rim locked.\n"
+          "Frequencies in Hz, with rad/s in the comment. See docs/exchange.md.\n")) {
+    return 0;
+  }
+  CommonOptions common = read_common_options(vm, /*table_formats=*/false);
+  const std::string format = vm["format"].as<std::string>();
+  if (format != "tir" && format != "json") {
+    throw InputError("--format '" + format + "' is not one of: tir, json");
+  }
+  if (vm.count("damping")) set_param(common.params, "lambda", vm["damping"].as<double>());
+  RigidRingOptions opt;
+  opt.Fz_nominal_N = vm["load"].as<double>();
+  if (!(opt.Fz_nominal_N > 0.0) || !(opt.Fz_nominal_N <= kMaxContactLoad_N)) {
+    throw InputError("--load: nominal load FNOMIN = " + fmt(opt.Fz_nominal_N) +
+                     " N is out of range: allowed (0, " + fmt(kMaxContactLoad_N) + "] N");
+  }
+  opt.Omega_rad_s = vm["speed"].as<double>();
+  const std::string sc = vm["sidewall-correction"].as<std::string>();
+  if (sc != "on" && sc != "off") {
+    throw InputError("--sidewall-correction '" + sc + "' is not one of: on, off");
+  }
+  opt.sidewall_correction = sc == "on";
+  opt.damping = parse_damping_model(vm["damping-model"].as<std::string>());
+  opt.pressure = read_pressure_term(vm);
+  opt.contact_modes = vm["contact-modes"].as<int>();
+  const RigidRingParams r = rigid_ring_params(common.params, opt);
+
+  const std::vector<std::pair<std::string, std::string>> settings = {
+      {"ring", "inextensible"},
+      {"Omega_rad_s", fmt(opt.Omega_rad_s)},
+      {"Fz_nominal_N", fmt(r.Fz_nominal_N)},
+      {"sidewall_correction", sc},
+      {"damping_model", to_string(opt.damping)},
+      {"pressure_term", to_string(opt.pressure)},
+      {"contact_modes", std::to_string(opt.contact_modes)}};
+  const nlohmann::json prov = provenance_json(common, settings);
+  const std::vector<TirEntry> entries = tir_entries(r);
+
+  OutputFile out(common.output);
+  std::ostream& os = out.stream();
+  if (format == "json") {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& e : entries) {
+      j[e.section][e.key] = {{"value", e.value}, {"unit", e.unit}, {"meaning", e.comment}};
+    }
+    j["frequencies_rad_s"] = {{"FREQ_LONG", r.omega_long_rad_s},
+                              {"FREQ_WINDUP", r.omega_windup_rad_s}};
+    j["frequencies_hz"] = {{"FREQ_LONG", r.freq_long_hz}, {"FREQ_WINDUP", r.freq_windup_hz}};
+    j["provenance"] = prov;
+    os << j.dump(2) << "\n";
+  } else {
+    write_tir(os, entries, prov);
+  }
+  out.commit();
+  return 0;
+}
+
+const CommandRegistrar reg{{"rigid-ring",
+                            "MF-Swift rigid-ring parameters (.tir sections) of the flexible ring",
+                            &run_rigid_ring}};
+
+}  // namespace
+}  // namespace ringtire::cli

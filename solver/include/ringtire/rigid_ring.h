@@ -1,0 +1,103 @@
+#pragma once
+// The rigid-ring equivalent of the flexible ring (in-plane), as MF-Swift-type tire models and
+// Project Chrono's .tir readers parametrize the belt: a rigid belt (mass, pitch inertia) on the
+// sidewall springs of the rim, and a residual spring between the belt and the contact point that
+// stands for the deformation of the flexible modes.
+//
+// From the thesis's own low orders (Gong 1993, Sections 4.1/4.2, in-extensible ring):
+//   n = 1, a_1 = belt translation:  m'_1 = 2 rhoA, k'_1 = kv + kw on the scale pi R, so
+//          BELT_MASS = 2 pi R rhoA, translational sidewall stiffness pi R (kw + kv)
+//   n = 0, a_0 = R theta_b:         m'_0 = rhoA, k'_0 = kv on the scale 2 pi R, so
+//          BELT_IYY = 2 pi R^3 rhoA, rotational sidewall stiffness 2 pi R^3 kv
+//   (the pressure and speed terms of k'_0, k'_1 cancel in the non-rotating frame, Section 4.2)
+//   rim fixed: FREQ_LONG = sqrt(k'_1/m'_1), FREQ_WINDUP = sqrt(k'_0/m'_0) (the fixed-wheel n = 1, 0
+//   frequencies of Ch. 3 at Omega = 0); Eq. (4.9) c'_n = 2 lambda sqrt(m'_n k'_n): ratio lambda.
+// The orders n >= 2 are reduced to their contact-point receptance (Eq. 6.13, psi = 0) expanded to
+// first order in s = j omega: the static compliance (the residual springs), the damping rate
+// (residual dampers) and, at speed, the antisymmetric gyroscopic rate of g'_n (H12 = -H21).
+//
+// Static stiffnesses at the nominal load FNOMIN: vertical dFz/dd0 of the Ch. 5 contact model
+// (Eqs. 5.12-5.16); longitudinal: the point-input static stiffness of the ring at the contact
+// point with the rim locked (translation and rotation), since the Ch. 5 tread has radial springs
+// only (docs/exchange.md).
+//
+// Pure computation: no I/O. Misuse throws InputError; every field carries its unit.
+
+#include <ringtire/contact.h>
+#include <ringtire/params.h>
+#include <ringtire/transfer.h>
+
+namespace ringtire {
+
+struct RigidRingOptions {
+  double Omega_rad_s = 0.0;  ///< rotating speed [rad/s], [0, 1e4]
+  /// The nominal load FNOMIN [N], (0, kMaxContactLoad_N]; 0 = the default kDefaultNominalLoad_N.
+  double Fz_nominal_N = 0.0;
+  /// Apply the sidewall-mass correction of Eqs. (8.4)/(8.5) to the rim (needs mt > 2 pi R rhoA).
+  bool sidewall_correction = false;
+  /// thesis: dampers to ground (Eq. 4.9); relative: dampers in parallel with the sidewall springs.
+  DampingModel damping = DampingModel::thesis;
+  PressureTerm pressure = PressureTerm::follower;
+  int contact_modes = 100;  ///< N of the Ch. 5 contact expansion [-], 2..500
+  /// Throws InputError naming the option, its value, unit and allowed range.
+  void validate(const TireParams& params) const;
+};
+
+/// The default nominal load of every preset [N]: a passenger-car tire's (the bohm tire carries
+/// it at about 18 mm deflection, docs/contact.md).
+inline constexpr double kDefaultNominalLoad_N = 3000.0;
+/// The highest order summed explicitly in the residual; beyond it the terms of the vertical
+/// compliance, n^2 / k'_n ~ R^2 / (sigma0A n^2), are below 1e-10 of the sum at the presets.
+inline constexpr int kResidualOrders = kTailOrders;
+
+struct RigidRingParams {
+  TireParams tire;  ///< the tire the numbers belong to (with the sidewall correction if asked)
+  RigidRingOptions options;
+
+  // [INERTIA]
+  double belt_mass_kg = 0.0;    ///< BELT_MASS = 2 pi R rhoA [kg]
+  double belt_Iyy_kg_m2 = 0.0;  ///< BELT_IYY = 2 pi R^3 rhoA [kg m^2]
+  double rim_mass_kg = 0.0;     ///< MASS: the wheel m (Eq. 8.5 if corrected) [kg]
+  double rim_Iyy_kg_m2 = 0.0;   ///< IYY: the wheel Ir (Eq. 8.4 if corrected) [kg m^2]
+
+  // the belt on the rim (rim fixed)
+  double k_long_N_per_m = 0.0;          ///< translational sidewall stiffness pi R (kw + kv) [N/m]
+  double k_windup_N_m_per_rad = 0.0;    ///< rotational sidewall stiffness 2 pi R^3 kv [N m/rad]
+  double omega_long_rad_s = 0.0;        ///< sqrt(k_long / belt_mass) [rad/s]
+  double omega_windup_rad_s = 0.0;      ///< sqrt(k_windup / belt_Iyy) [rad/s]
+  double freq_long_hz = 0.0;            ///< FREQ_LONG [Hz]
+  double freq_windup_hz = 0.0;          ///< FREQ_WINDUP [Hz]
+  double damp_long = 0.0;               ///< DAMP_LONG, damping ratio of the n = 1 belt mode [-]
+  double damp_windup = 0.0;             ///< DAMP_WINDUP, damping ratio of the n = 0 mode [-]
+  double c_long_N_s_per_m = 0.0;        ///< belt translation damper 2 zeta sqrt(k m) [N s/m]
+  double c_windup_N_m_s_per_rad = 0.0;  ///< belt rotation damper [N m s/rad]
+  /// thesis: the rim's own rotational damper to ground, 2 lambda sqrt(Ir k_windup) (Eq. 4.9a);
+  /// relative: 0 (the belt dampers act between belt and rim) [N m s/rad]
+  double c_rim_N_m_s_per_rad = 0.0;
+  bool dampers_to_ground = true;  ///< thesis damping: belt and rim dampers act on ground
+
+  // residual of the orders n >= 2 at the contact point (v tangential, w radial)
+  double residual_compliance_long_m_per_N = 0.0;  ///< H11 of n >= 2 at omega = 0 [m/N]
+  double residual_compliance_vert_m_per_N = 0.0;  ///< H22 of n >= 2 at omega = 0 [m/N]
+  double residual_stiffness_long_N_per_m = 0.0;   ///< 1 / residual_compliance_long [N/m]
+  double residual_stiffness_vert_N_per_m = 0.0;   ///< 1 / residual_compliance_vert [N/m]
+  /// dampers in series form: H_ii = C_i + j omega D_i  ->  c_i = -D_i / C_i^2 [N s/m]
+  double residual_damping_long_N_s_per_m = 0.0;
+  double residual_damping_vert_N_s_per_m = 0.0;
+  /// gyroscopic rate of n >= 2 (0 at Omega = 0): H12 = j omega gyro, H21 = -j omega gyro [m s/N]
+  double residual_gyro_m_s_per_N = 0.0;
+
+  // static stiffnesses
+  double Fz_nominal_N = 0.0;                      ///< FNOMIN [N]
+  double d0_nominal_m = 0.0;                      ///< deflection at FNOMIN, Ch. 5 [m]
+  double vertical_stiffness_N_per_m = 0.0;        ///< dFz/dd0 at FNOMIN, Ch. 5 [N/m]
+  double longitudinal_stiffness_N_per_m = 0.0;    ///< rim locked, point input at G [N/m]
+  double point_vertical_stiffness_N_per_m = 0.0;  ///< rim fixed, point input at G [N/m]
+};
+
+/// The rigid-ring parameters of the in-extensible ring; InputError for bad options, an
+/// extensible-ring request is not possible (the numbers are the in-extensible ring's), a failed
+/// contact solution throws Error naming the load.
+RigidRingParams rigid_ring_params(const TireParams& params, const RigidRingOptions& options);
+
+}  // namespace ringtire
