@@ -109,20 +109,22 @@ int run_rigid_ring(const std::vector<std::string>& args) {
   po::options_description desc("options");
   add_common_options(desc, "tir (the .tir sections), json", "tir");
   add_pressure_term_option(desc);
-  desc.add_options()(
-      "load", po::value<double>()->default_value(kDefaultNominalLoad_N),
-      "nominal vertical load FNOMIN [N], (0, 1e7]: VERTICAL_STIFFNESS is dFz/dd0 there")(
-      "speed", po::value<double>()->default_value(0.0),
-      "rotating speed Omega [rad/s], [0, 1e4] (60 km/h at R = 0.28 m: 59.5 rad/s)")(
-      "sidewall-correction", po::value<std::string>()->default_value("off"),
-      "on: the wheel carries the tire mass outside the ring, Eqs. (8.4)/(8.5) (needs mt [kg] "
-      "> 2 pi R rhoA); off: the wheel as given")(
-      "damping-model", po::value<std::string>()->default_value("thesis"),
-      "thesis: dampers to ground, Eq. (4.9); relative: dampers in parallel with the sidewall "
-      "springs")("damping", po::value<double>(),
-                 "damping coefficient lambda [-] (default: the preset's)")(
-      "contact-modes", po::value<int>()->default_value(RigidRingOptions{}.contact_modes),
-      "ring modes N of the Ch. 5 contact solution [-], 2..500");
+  // clang-format off
+  desc.add_options()
+      ("load", po::value<double>()->default_value(kDefaultNominalLoad_N),
+       "nominal vertical load FNOMIN [N], (0, 1e7]: VERTICAL_STIFFNESS is dFz/dd0 there")
+      ("speed", po::value<double>()->default_value(0.0),
+       "rotating speed Omega [rad/s], [0, 1e4] (60 km/h at R = 0.28 m: 59.5 rad/s)")
+      ("sidewall-correction", po::value<std::string>()->default_value("off"),
+       "on: the wheel carries the tire mass outside the ring, Eqs. (8.4)/(8.5) (needs mt [kg] "
+       "> 2 pi R rhoA); off: the wheel as given")
+      ("damping-model", po::value<std::string>()->default_value("thesis"),
+       "thesis: dampers to ground, Eq. (4.9); relative: dampers in parallel with the sidewall "
+       "springs")
+      ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
+      ("contact-modes", po::value<int>()->default_value(RigidRingOptions{}.contact_modes),
+       "ring modes N of the Ch. 5 contact solution [-], 2..500");
+  // clang-format on
   po::variables_map vm;
   if (!parse_command_line(
           args, desc, vm, "usage: ringtire rigid-ring [options]",
@@ -152,9 +154,24 @@ int run_rigid_ring(const std::vector<std::string>& args) {
     throw InputError("--sidewall-correction '" + sc + "' is not one of: on, off");
   }
   opt.sidewall_correction = sc == "on";
-  opt.damping = parse_damping_model(vm["damping-model"].as<std::string>());
+  if (opt.sidewall_correction) {
+    try {
+      (void)with_sidewall_correction(common.params);
+    } catch (const InputError& e) {
+      throw InputError("--sidewall-correction on: " + std::string(e.what()));
+    }
+  }
+  const std::string dm = vm["damping-model"].as<std::string>();
+  if (dm != "thesis" && dm != "relative") {
+    throw InputError("--damping-model '" + dm + "' is not one of: thesis, relative");
+  }
+  opt.damping = parse_damping_model(dm);
   opt.pressure = read_pressure_term(vm);
   opt.contact_modes = vm["contact-modes"].as<int>();
+  if (opt.contact_modes < 2 || opt.contact_modes > 500) {
+    throw InputError("--contact-modes: number of contact modes N = " +
+                     std::to_string(opt.contact_modes) + " is out of range: allowed [2, 500]");
+  }
   const RigidRingParams r = rigid_ring_params(common.params, opt);
 
   const std::vector<std::pair<std::string, std::string>> settings = {

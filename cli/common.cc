@@ -20,16 +20,20 @@ void add_common_options(po::options_description& desc, const std::string& format
                         const std::string& default_format) {
   std::string presets;
   for (const auto& n : preset_names()) presets += (presets.empty() ? "" : ", ") + n;
-  desc.add_options()("help,h", "show this help")(
-      "preset", po::value<std::string>()->default_value(kDefaultPreset),
-      ("tire preset: " + presets).c_str())(
-      "params", po::value<std::string>(),
-      "parameter file (TOML, KEY = VALUE in SI units), applied after the preset")(
-      "set", po::value<std::vector<std::string>>()->composing(),
-      ("override one parameter, KEY=VALUE in SI units, repeatable; keys: " + param_keys_list())
-          .c_str())("format", po::value<std::string>()->default_value(default_format),
-                    ("output format: " + formats).c_str())(
-      "output,o", po::value<std::string>(), "output file (default: standard output)");
+  // clang-format off
+  desc.add_options()
+      ("help,h", "show this help")
+      ("preset", po::value<std::string>()->default_value(kDefaultPreset),
+       ("tire preset: " + presets).c_str())
+      ("params", po::value<std::string>(),
+       "parameter file (TOML, KEY = VALUE in SI units), applied after the preset")
+      ("set", po::value<std::vector<std::string>>()->composing(),
+       ("override one parameter, KEY=VALUE in SI units, repeatable; keys: " + param_keys_list())
+           .c_str())
+      ("format", po::value<std::string>()->default_value(default_format),
+       ("output format: " + formats).c_str())
+      ("output,o", po::value<std::string>(), "output file (default: standard output)");
+  // clang-format on
 }
 
 void add_pressure_term_option(po::options_description& desc) {

@@ -29,10 +29,10 @@ ContactSolution solved(ContactSolution s, const char* what, double value, const 
 }  // namespace
 
 void RigidRingOptions::validate(const TireParams& params) const {
-  check_Omega(Omega_rad_s);
-  if (Omega_rad_s < 0.0) {
+  if (!std::isfinite(Omega_rad_s) || Omega_rad_s < 0.0 || Omega_rad_s > kMaxAbsOmega_rad_s) {
     throw InputError("Omega", "Omega (rotating speed) = " + number_text(Omega_rad_s) +
-                                  " rad/s is out of range: allowed [0, 1e4] rad/s");
+                                  " rad/s is out of range: allowed [0, " +
+                                  number_text(kMaxAbsOmega_rad_s) + "] rad/s");
   }
   const double Fz = Fz_nominal_N;
   if (!std::isfinite(Fz) || Fz < 0.0 || Fz > kMaxContactLoad_N) {
