@@ -1,0 +1,520 @@
+// The rigid-ring parameters (solver/include/ringtire/rigid_ring.h, `ringtire rigid-ring`):
+// closed forms, the natural frequencies of Ch. 3, the synthesis of Ch. 7 as the reference for the
+// static stiffnesses, and a rigid-ring FRF written here from the returned numbers against
+// ringtire's Case II functions Hb1, Hb2 (Eqs. 7.17/7.18) of the flexible ring.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <ringtire/contact.h>
+#include <ringtire/frf_functions.h>
+#include <ringtire/modes.h>
+#include <ringtire/rigid_ring.h>
+#include <ringtire/synthesis.h>
+#include "tests/test_support.h"
+
+namespace ringtire {
+namespace {
+
+using ::testing::HasSubstr;
+constexpr double kPi = std::numbers::pi;
+
+/// Closed forms evaluated in another order of operations: rounding only.
+constexpr double kTolClosedForm = 1e-12;
+/// The natural frequencies of modes.h are polished roots: 1e-10 relative.
+constexpr double kTolRoot = 1e-10;
+/// The residual sum stops at n = kResidualOrders; the static Case II stiffness of ringtire sums
+/// n <= 100 and the tail expansion to n = 16384 as well, at 0.01 Hz: the same numbers to 1e-6.
+constexpr double kTolStatic = 1e-6;
+/// dFz/dd0 by a central difference (1e-3 d0) against a forward one (1e-4 d0): their truncation
+/// errors differ by about half the relative curvature times 1e-4.
+constexpr double kTolVerticalStiffness = 2e-3;
+/// The rigid ring against the flexible ring's Case II: magnitude within 5 % ...
+constexpr double kTolMagnitude = 0.05;
+/// ... from 0.5 Hz up to these frequencies (measured: Hb1 holds to 29.5-38.5 Hz, Hb2 to
+/// 23-25 Hz at the presets for Omega = 0 and 60 km/h; docs/exchange.md).
+constexpr double kHb1AgreesUpToHz = 28.0;
+constexpr double kHb2AgreesUpToHz = 22.0;
+/// First Case II resonance of the rigid ring against the flexible ring's (measured 4.2-6.8 %:
+/// the static residual misses the inertia of the orders n >= 2, so the rigid ring is stiffer).
+constexpr double kTolFirstResonance = 0.075;
+/// Above the flexible ring's second Case II resonance (the first of the orders n >= 2, which
+/// the rigid ring does not have) the magnitudes differ by more than this factor.
+constexpr double kDivergedError = 0.5;
+
+double kmh_to_rad_s(double v_kmh, const TireParams& p) { return v_kmh / 3.6 / p.R; }
+
+/// The rigid-ring model of Case II built from the returned numbers: rim translation fixed, rim
+/// rotation free; belt x_b, z_b (mass, sidewall spring and damper), belt rotation theta_b and rim
+/// rotation theta_r coupled by the windup spring; the contact point G at the bottom sees the belt
+/// through the residual receptance C + j omega (D, gyro). Unknowns (x_b, z_b, theta_b, theta_r,
+/// p_v, p_w) with p_v, p_w the forces at G (v along +x, w radially out = -z at G); input V = 0,
+/// W = 1. Returns (F_z, F_x), the forces that hold the rim in place.
+std::pair<cdouble, cdouble> rigid_case2(const RigidRingParams& r, double w) {
+  const cdouble s{0.0, w};
+  const double R = r.tire.R;
+  const double mb = r.belt_mass_kg, kb = r.k_long_N_per_m, cb = r.c_long_N_s_per_m;
+  const double Ib = r.belt_Iyy_kg_m2, kt = r.k_windup_N_m_per_rad, ct = r.c_windup_N_m_s_per_rad;
+  const double Ir = r.rim_Iyy_kg_m2, cr = r.c_rim_N_m_s_per_rad;
+  const bool ground = r.dampers_to_ground;
+  Eigen::Matrix<cdouble, 6, 6> A = Eigen::Matrix<cdouble, 6, 6>::Zero();
+  Eigen::Matrix<cdouble, 6, 1> b = Eigen::Matrix<cdouble, 6, 1>::Zero();
+  const cdouble translation = kb + s * cb - mb * w * w;
+  A(0, 0) = translation;  // x_b: the force p_v at G acts along +x
+  A(0, 4) = -1.0;
+  A(1, 1) = translation;  // z_b: p_w acts along -z at G
+  A(1, 5) = 1.0;
+  const cdouble coupling = ground ? cdouble{kt} : kt + s * ct;
+  A(2, 2) = kt + s * ct - Ib * w * w;  // theta_b, moment R p_v
+  A(2, 3) = -coupling;
+  A(2, 4) = -R;
+  A(3, 3) = kt + s * (ground ? cr : ct) - Ir * w * w;  // theta_r, free
+  A(3, 2) = -coupling;
+  // G: v = x_b + R theta_b + C_v p_v + j w gyro p_w = V = 0
+  A(4, 0) = 1.0;
+  A(4, 2) = R;
+  A(4, 4) = 1.0 / r.residual_stiffness_long_N_per_m -
+            s * r.residual_damping_long_N_s_per_m / std::pow(r.residual_stiffness_long_N_per_m, 2);
+  A(4, 5) = s * r.residual_gyro_m_s_per_N;
+  // G: w = -z_b - j w gyro p_v + C_w p_w = W = 1
+  A(5, 1) = -1.0;
+  A(5, 4) = -s * r.residual_gyro_m_s_per_N;
+  A(5, 5) = 1.0 / r.residual_stiffness_vert_N_per_m -
+            s * r.residual_damping_vert_N_s_per_m / std::pow(r.residual_stiffness_vert_N_per_m, 2);
+  b(5) = 1.0;
+  const Eigen::Matrix<cdouble, 6, 1> x = A.partialPivLu().solve(b);
+  const cdouble sidewall = ground ? cdouble{kb} : kb + s * cb;
+  return {-sidewall * x(1), -sidewall * x(0)};
+}
+
+/// ringtire's Case II functions Hb1, Hb2 of the flexible ring (same tire, speed, damping).
+struct FlexibleCase2 {
+  FlexibleCase2(const TireParams& p, double Omega, DampingModel d)
+      : model(p,
+              [&] {
+                FrfOptions o;
+                o.Omega_rad_s = Omega;
+                o.damping = d;
+                return o;
+              }()),
+        ws(model),
+        fns(resolve_functions({"Hb1", "Hb2"}, model.options())) {}
+  std::pair<cdouble, cdouble> at(double w) {
+    std::vector<cdouble> v(2);
+    EXPECT_TRUE(evaluate_named(model, ws, w, fns, Quantity::receptance, v));
+    return {v[0], v[1]};
+  }
+  FrfModel model;
+  FrfWorkspace ws;
+  std::vector<const FunctionInfo*> fns;
+};
+
+/// Frequency of the largest |f| on [lo, hi] Hz: a 0.05 Hz scan refined by golden sections.
+template <class F>
+double peak_hz(F f, double lo, double hi) {
+  double best = lo, best_v = -1.0;
+  for (double x = lo; x <= hi; x += 0.05) {
+    const double v = f(2.0 * kPi * x);
+    if (v > best_v) best_v = v, best = x;
+  }
+  double a = best - 0.05, b = best + 0.05;
+  for (int i = 0; i < 60; ++i) {
+    const double c = b - 0.618033988749895 * (b - a), d = a + 0.618033988749895 * (b - a);
+    if (f(2.0 * kPi * c) > f(2.0 * kPi * d)) {
+      b = d;
+    } else {
+      a = c;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+/// Local maxima of |Hb1| of the flexible ring on a 0.25 Hz grid up to hi Hz.
+std::vector<double> flexible_peaks_hz(FlexibleCase2& flex, double hi) {
+  std::vector<double> peaks;
+  double prev2 = 0.0, prev = 0.0;
+  for (double x = 0.25; x <= hi; x += 0.25) {
+    const double v = std::abs(flex.at(2.0 * kPi * x).first);
+    if (prev > prev2 && prev > v) peaks.push_back(x - 0.25);
+    prev2 = prev;
+    prev = v;
+  }
+  return peaks;
+}
+
+RigidRingParams params_of(const TireParams& p, double Omega, DampingModel d = DampingModel::thesis,
+                          bool sidewall = false) {
+  RigidRingOptions o;
+  o.Omega_rad_s = Omega;
+  o.damping = d;
+  o.sidewall_correction = sidewall;
+  return rigid_ring_params(p, o);
+}
+
+TEST(RigidRing, BeltInertiaAndSidewallStiffnessAreTheRingsOwnClosedForms) {
+  for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
+    SCOPED_TRACE(name);
+    const TireParams p = preset(name);
+    const RigidRingParams r = params_of(p, 0.0);
+    const double R = p.R;
+    EXPECT_NEAR(r.belt_mass_kg, 2.0 * kPi * R * p.rhoA, kTolClosedForm * r.belt_mass_kg);
+    EXPECT_NEAR(r.belt_Iyy_kg_m2, 2.0 * kPi * R * R * R * p.rhoA,
+                kTolClosedForm * r.belt_Iyy_kg_m2);
+    EXPECT_NEAR(r.k_long_N_per_m, kPi * R * (p.kw + p.kv), kTolClosedForm * r.k_long_N_per_m);
+    EXPECT_NEAR(r.k_windup_N_m_per_rad, 2.0 * kPi * R * R * R * p.kv,
+                kTolClosedForm * r.k_windup_N_m_per_rad);
+    EXPECT_EQ(r.rim_mass_kg, p.m);
+    EXPECT_EQ(r.rim_Iyy_kg_m2, p.Ir);
+    // Eq. (4.9): the ratio of the rim-fixed modes is lambda
+    EXPECT_EQ(r.damp_long, p.lambda);
+    EXPECT_NEAR(r.c_long_N_s_per_m, 2.0 * p.lambda * r.belt_mass_kg * r.omega_long_rad_s,
+                kTolClosedForm * r.c_long_N_s_per_m);
+  }
+}
+
+TEST(RigidRing, FrequenciesAreTheFixedWheelNaturalFrequenciesOfOrdersOneAndZero) {
+  for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
+    SCOPED_TRACE(name);
+    const TireParams p = preset(name);
+    const RigidRingParams r = params_of(p, 0.0);
+    // closed forms: sqrt(k'_1 / m'_1) = sqrt((kw + kv) / (2 rhoA)), sqrt(kv / rhoA)
+    EXPECT_NEAR(r.omega_long_rad_s, std::sqrt((p.kw + p.kv) / (2.0 * p.rhoA)),
+                kTolClosedForm * r.omega_long_rad_s);
+    EXPECT_NEAR(r.omega_windup_rad_s, std::sqrt(p.kv / p.rhoA),
+                kTolClosedForm * r.omega_windup_rad_s);
+    EXPECT_NEAR(r.freq_long_hz, r.omega_long_rad_s / (2.0 * kPi), kTolClosedForm * r.freq_long_hz);
+    // Ch. 3: the roots of the fixed-wheel orders n = 1, 0 at Omega = 0 (in-extensible ring)
+    ModeOptions mo;
+    mo.wheel = WheelType::fixed;
+    for (int n : {0, 1}) {
+      double forward = 0.0;
+      for (const auto& f : natural_frequencies(p, mo, n, 0.0)) {
+        if (f.set == FrequencySet::low && f.branch == Branch::forward) forward = f.omega_rad_s;
+      }
+      const double expected = n == 1 ? r.omega_long_rad_s : r.omega_windup_rad_s;
+      EXPECT_NEAR(forward, expected, kTolRoot * expected) << "n = " << n;
+    }
+  }
+}
+
+TEST(RigidRing, StaticStiffnessesAreTheFlexibleRingsPointStiffnessesAtTheContactPoint) {
+  for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
+    SCOPED_TRACE(name);
+    const TireParams p = preset(name);
+    const RigidRingParams r = params_of(p, 0.0);
+    const FrfModel m(p, FrfOptions{});
+    FrfWorkspace ws(m);
+    TransferMatrix t;
+    const double w = 2.0 * kPi * 0.01;  // quasi-static: (0.01 Hz / 45 Hz)^2 from the static values
+    evaluate_transfer(m, ws, w, t);
+    // Case II at omega -> 0: the radial point stiffness, rim fixed
+    const CaseValues c = case_functions_generic(t.T);
+    EXPECT_NEAR(c.Hb1.real(), r.point_vertical_stiffness_N_per_m,
+                kTolStatic * r.point_vertical_stiffness_N_per_m);
+    // rim locked (x = z = theta_r = 0), tangential displacement at G, radial force-free
+    const SynthesisResult s =
+        synthesize(t.T,
+                   {Prescribed::displacement, Prescribed::force, Prescribed::displacement,
+                    Prescribed::displacement, Prescribed::displacement},
+                   (Vector5c() << 1.0, 0.0, 0.0, 0.0, 0.0).finished());
+    EXPECT_NEAR(s.f(0).real(), r.longitudinal_stiffness_N_per_m,
+                kTolStatic * r.longitudinal_stiffness_N_per_m);
+  }
+}
+
+TEST(RigidRing, VerticalStiffnessIsTheSlopeOfTheContactLoadAtTheNominalLoad) {
+  const TireParams p = preset("pirelli-heavy");
+  RigidRingOptions o;
+  o.Fz_nominal_N = 3500.0;
+  const RigidRingParams r = rigid_ring_params(p, o);
+  const ContactOptions co;
+  const ContactSolution at = solve_contact_load(p, co, 3500.0);
+  ASSERT_EQ(at.status, ContactStatus::converged);
+  EXPECT_NEAR(r.d0_nominal_m, at.d0_m, 1e-9);
+  const double h = 1e-4 * at.d0_m;
+  const ContactSolution up = solve_contact_deflection(p, co, at.d0_m + h);
+  const double forward = (up.Fz_N - at.Fz_N) / h;
+  EXPECT_NEAR(r.vertical_stiffness_N_per_m, forward, kTolVerticalStiffness * forward);
+  // the load grows faster than linearly (Fig. 5.11): the tangent exceeds the secant
+  EXPECT_GT(r.vertical_stiffness_N_per_m, at.Fz_N / at.d0_m);
+}
+
+/// Largest relative magnitude error of Hb1 (first) and Hb2 (second) on 0.5 Hz steps up to hi,
+/// and the first frequency where each exceeds kTolMagnitude (hi + 1 when never).
+struct Agreement {
+  double hb1_first_exceeds_hz, hb2_first_exceeds_hz;
+};
+Agreement agreement(const RigidRingParams& r, FlexibleCase2& flex, double hi, bool with_hb2) {
+  Agreement a{hi + 1.0, hi + 1.0};
+  for (double f = 0.5; f <= hi; f += 0.5) {
+    const double w = 2.0 * kPi * f;
+    const auto [z1, x1] = flex.at(w);
+    const auto [z2, x2] = rigid_case2(r, w);
+    if (a.hb1_first_exceeds_hz > hi && std::abs(std::abs(z2) / std::abs(z1) - 1.0) > kTolMagnitude)
+      a.hb1_first_exceeds_hz = f;
+    if (with_hb2 && a.hb2_first_exceeds_hz > hi &&
+        std::abs(std::abs(x2) / std::abs(x1) - 1.0) > kTolMagnitude)
+      a.hb2_first_exceeds_hz = f;
+  }
+  return a;
+}
+
+TEST(RigidRingFrf, ReproducesCaseTwoHb1AndHb2AtLowFrequencyForTheThreePresets) {
+  for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
+    const TireParams p = preset(name);
+    for (double v_kmh : {0.0, 60.0}) {
+      SCOPED_TRACE(std::string(name) + " at " + std::to_string(v_kmh) + " km/h");
+      const double Omega = kmh_to_rad_s(v_kmh, p);
+      const RigidRingParams r = params_of(p, Omega);
+      FlexibleCase2 flex(p, Omega, DampingModel::thesis);
+      const Agreement a = agreement(r, flex, 80.0, Omega > 0.0);
+      std::cout << name << ", " << v_kmh << " km/h: |Hb1| within 5 % up to "
+                << a.hb1_first_exceeds_hz - 0.5 << " Hz";
+      if (Omega > 0.0) std::cout << ", |Hb2| up to " << a.hb2_first_exceeds_hz - 0.5 << " Hz";
+      EXPECT_GT(a.hb1_first_exceeds_hz, kHb1AgreesUpToHz);
+      if (Omega > 0.0) {
+        EXPECT_GT(a.hb2_first_exceeds_hz, kHb2AgreesUpToHz);
+      }
+      const double f_flex =
+          peak_hz([&](double w) { return std::abs(flex.at(w).first); }, 60.0, 110.0);
+      const double f_rigid =
+          peak_hz([&](double w) { return std::abs(rigid_case2(r, w).first); }, 60.0, 110.0);
+      std::cout << "; first resonance " << f_flex << " Hz flexible, " << f_rigid << " Hz rigid ("
+                << 100.0 * (f_rigid / f_flex - 1.0) << " %)\n";
+      EXPECT_NEAR(f_rigid, f_flex, kTolFirstResonance * f_flex);
+      EXPECT_GT(f_rigid, f_flex);  // the static residual is stiffer than the dynamic one
+    }
+  }
+}
+
+TEST(RigidRingFrf, RelativeDampingGivesTheSameAgreement) {
+  const TireParams p = preset("pirelli-heavy");
+  const double Omega = kmh_to_rad_s(60.0, p);
+  const RigidRingParams r = params_of(p, Omega, DampingModel::relative);
+  EXPECT_FALSE(r.dampers_to_ground);
+  EXPECT_EQ(r.c_rim_N_m_s_per_rad, 0.0);
+  FlexibleCase2 flex(p, Omega, DampingModel::relative);
+  const Agreement a = agreement(r, flex, 80.0, true);
+  EXPECT_GT(a.hb1_first_exceeds_hz, kHb1AgreesUpToHz);
+  EXPECT_GT(a.hb2_first_exceeds_hz, kHb2AgreesUpToHz);
+}
+
+TEST(RigidRingFrf, DivergesAboveTheFirstCaseTwoResonanceOfTheHigherOrders) {
+  for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
+    SCOPED_TRACE(name);
+    const TireParams p = preset(name);
+    const RigidRingParams r = params_of(p, 0.0);
+    FlexibleCase2 flex(p, 0.0, DampingModel::thesis);
+    const std::vector<double> peaks = flexible_peaks_hz(flex, 200.0);
+    ASSERT_GE(peaks.size(), 2u);
+    const double f2 = peaks[1];  // the first resonance the rigid ring does not have
+    std::cout << name << ": flexible Case II resonances " << peaks[0] << ", " << f2
+              << " Hz; rigid-ring |Hb1| error above " << f2 << " Hz:";
+    double below = 0.0, above = 0.0;
+    for (double f = 0.5; f <= 2.0 * f2; f += 0.5) {
+      const double w = 2.0 * kPi * f;
+      const double e =
+          std::abs(std::abs(rigid_case2(r, w).first) / std::abs(flex.at(w).first) - 1.0);
+      if (f <= kHb1AgreesUpToHz) below = std::max(below, e);
+      if (f > f2) above = std::max(above, e);
+    }
+    std::cout << " up to " << above << " (below " << kHb1AgreesUpToHz << " Hz: " << below << ")\n";
+    EXPECT_LT(below, kTolMagnitude);
+    EXPECT_GT(above, kDivergedError);
+  }
+}
+
+TEST(RigidRing, SidewallCorrectionMovesTheTireMassOutsideTheRingToTheRimOnly) {
+  const TireParams p = preset("pirelli-light");
+  const double Omega = kmh_to_rad_s(60.0, p);
+  const RigidRingParams off = params_of(p, Omega);
+  const RigidRingParams on = params_of(p, Omega, DampingModel::thesis, true);
+  const double extra = p.mt - 2.0 * kPi * p.R * p.rhoA;
+  // Eqs. (8.4)/(8.5)
+  EXPECT_NEAR(on.rim_Iyy_kg_m2, p.Ir + extra * p.Rr * p.Rr, kTolClosedForm);
+  EXPECT_NEAR(on.rim_mass_kg, p.m + extra, kTolClosedForm);
+  EXPECT_NEAR(on.c_rim_N_m_s_per_rad,
+              off.c_rim_N_m_s_per_rad * std::sqrt(on.rim_Iyy_kg_m2 / off.rim_Iyy_kg_m2),
+              kTolClosedForm * on.c_rim_N_m_s_per_rad);
+  // the belt and the residual are the ring's: unchanged
+  EXPECT_EQ(on.belt_mass_kg, off.belt_mass_kg);
+  EXPECT_EQ(on.belt_Iyy_kg_m2, off.belt_Iyy_kg_m2);
+  EXPECT_EQ(on.residual_stiffness_vert_N_per_m, off.residual_stiffness_vert_N_per_m);
+  EXPECT_EQ(on.vertical_stiffness_N_per_m, off.vertical_stiffness_N_per_m);
+  // and the corrected rigid ring follows the corrected flexible ring, whose Hb2 the heavier rim
+  // changes at speed through the free wheel rotation
+  FlexibleCase2 flex(with_sidewall_correction(p), Omega, DampingModel::thesis);
+  const Agreement a = agreement(on, flex, 80.0, true);
+  EXPECT_GT(a.hb1_first_exceeds_hz, kHb1AgreesUpToHz);
+  EXPECT_GT(a.hb2_first_exceeds_hz, kHb2AgreesUpToHz);
+  const double w = 2.0 * kPi * 20.0;
+  EXPECT_GT(std::abs(rigid_case2(on, w).second - rigid_case2(off, w).second),
+            1e-3 * std::abs(rigid_case2(off, w).second));
+  // a tire without mt cannot be corrected
+  EXPECT_THROW(params_of(preset("bohm"), 0.0, DampingModel::thesis, true), InputError);
+}
+
+TEST(RigidRing, ResidualGyroscopicRateVanishesAtRestAndChangesSignWithTheSpeed) {
+  const TireParams p = preset("bohm");
+  EXPECT_EQ(params_of(p, 0.0).residual_gyro_m_s_per_N, 0.0);
+  // g'_n = 2 n rhoA Omega (n^2 - 1) is odd in Omega: compare with a flexible H12 / (j omega)
+  const double Omega = 50.0;
+  const RigidRingParams r = params_of(p, Omega);
+  FrfOptions o;
+  o.Omega_rad_s = Omega;
+  const FrfModel m(p, o);
+  FrfWorkspace ws(m);
+  TransferMatrix t;
+  const double w = 2.0 * kPi * 0.01;
+  evaluate_transfer(m, ws, w, t);
+  // H12 of the free system is the orders n >= 2 only (n = 0, 1 have g' = 0, Section 4.2)
+  EXPECT_NEAR(t.T(0, 1).imag() / w, r.residual_gyro_m_s_per_N,
+              kTolStatic * std::abs(r.residual_gyro_m_s_per_N));
+}
+
+TEST(RigidRing, RejectsBadOptionsNamingTheOptionValueAndRange) {
+  const TireParams p = preset("bohm");
+  RigidRingOptions o;
+  o.Omega_rad_s = -1.0;
+  EXPECT_THROW(rigid_ring_params(p, o), InputError);
+  o = {};
+  o.Fz_nominal_N = -5.0;
+  try {
+    rigid_ring_params(p, o);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("FNOMIN = -5 N"));
+    EXPECT_THAT(e.what(), HasSubstr("allowed (0,"));
+  }
+  o = {};
+  o.damping = DampingModel::local;
+  EXPECT_THROW(rigid_ring_params(p, o), InputError);
+}
+
+// ---- the command --------------------------------------------------------------------------------
+
+/// KEY -> value of a .tir text, with the section and the unit comment of each key; fails on a
+/// line that is neither a comment, a section header nor `KEY = VALUE $[UNIT] ...`.
+struct TirFile {
+  std::map<std::string, double> value;
+  std::map<std::string, std::string> section, unit;
+};
+TirFile parse_tir(const std::string& text) {
+  TirFile t;
+  const std::regex entry(R"(^([A-Z][A-Z0-9_]*)\s*=\s*(\S+)\s*\$\[([^\]]+)\]\s*\S.*$)");
+  const std::regex header(R"(^\[([A-Z_]+)\]$)");
+  std::istringstream in(text);
+  std::string line, current;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '$') continue;
+    if (std::regex_match(line, m, header)) {
+      current = m[1];
+      continue;
+    }
+    if (!std::regex_match(line, m, entry)) {
+      ADD_FAILURE() << "not a .tir line: " << line;
+      continue;
+    }
+    EXPECT_FALSE(current.empty()) << "key outside a section: " << line;
+    EXPECT_EQ(t.value.count(m[1]), 0u) << "repeated key " << m[1];
+    t.value[m[1]] = std::stod(m[2]);
+    t.section[m[1]] = current;
+    t.unit[m[1]] = m[3];
+  }
+  return t;
+}
+
+TEST(RigidRingCli, TirSectionsParseWithUnitsAndJsonHasTheSameNumbers) {
+  const test::RunResult tir = test::run_cli("rigid-ring --preset pirelli-heavy --speed 59.5");
+  ASSERT_EQ(tir.exit_code, 0) << tir.err;
+  EXPECT_THAT(tir.out, HasSubstr("$ ringtire "));
+  EXPECT_THAT(tir.out, HasSubstr("rigid-ring --preset pirelli-heavy --speed 59.5"));
+  const TirFile t = parse_tir(tir.out);
+  const std::map<std::string, std::pair<std::string, std::string>> expected = {
+      {"BELT_MASS", {"INERTIA", "kg"}},
+      {"BELT_IYY", {"INERTIA", "kg m^2"}},
+      {"FNOMIN", {"VERTICAL", "N"}},
+      {"VERTICAL_STIFFNESS", {"VERTICAL", "N/m"}},
+      {"LONGITUDINAL_STIFFNESS", {"STRUCTURAL", "N/m"}},
+      {"FREQ_LONG", {"STRUCTURAL", "Hz"}},
+      {"FREQ_WINDUP", {"STRUCTURAL", "Hz"}},
+      {"DAMP_LONG", {"STRUCTURAL", "-"}},
+      {"DAMP_WINDUP", {"STRUCTURAL", "-"}},
+      {"DAMP_RESIDUAL", {"STRUCTURAL", "s"}},
+      {"UNLOADED_RADIUS", {"DIMENSION", "m"}}};
+  for (const auto& [key, where] : expected) {
+    ASSERT_EQ(t.value.count(key), 1u) << key;
+    EXPECT_EQ(t.section.at(key), where.first) << key;
+    EXPECT_EQ(t.unit.at(key), where.second) << key;
+  }
+  const test::RunResult js =
+      test::run_cli("rigid-ring --preset pirelli-heavy --speed 59.5 --format json");
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  const auto j = nlohmann::json::parse(js.out);
+  std::size_t compared = 0;
+  for (const auto& [key, v] : t.value) {
+    const auto& e = j.at(t.section.at(key)).at(key);
+    // the .tir text carries 10 significant digits
+    EXPECT_NEAR(e.at("value").get<double>(), v, 1e-9 * std::abs(v)) << key;
+    EXPECT_EQ(e.at("unit").get<std::string>(), t.unit.at(key)) << key;
+    ++compared;
+  }
+  EXPECT_EQ(compared, t.value.size());
+  EXPECT_NEAR(j.at("frequencies_rad_s").at("FREQ_LONG").get<double>(),
+              2.0 * kPi * t.value.at("FREQ_LONG"), 1e-8 * t.value.at("FREQ_LONG"));
+  // the library's numbers
+  const TireParams p = preset("pirelli-heavy");
+  const RigidRingParams r = params_of(p, 59.5);
+  EXPECT_NEAR(t.value.at("BELT_MASS"), r.belt_mass_kg, 1e-9 * r.belt_mass_kg);
+  EXPECT_NEAR(t.value.at("VERTICAL_STIFFNESS"), r.vertical_stiffness_N_per_m,
+              1e-9 * r.vertical_stiffness_N_per_m);
+  EXPECT_NEAR(t.value.at("RINGTIRE_RESIDUAL_GYRO"), r.residual_gyro_m_s_per_N,
+              1e-9 * std::abs(r.residual_gyro_m_s_per_N));
+  EXPECT_EQ(j.at("provenance").at("settings").at("sidewall_correction").get<std::string>(), "off");
+}
+
+TEST(RigidRingCli, SidewallCorrectionSwitchChangesTheRimOnly) {
+  const auto off =
+      nlohmann::json::parse(test::run_cli("rigid-ring --preset pirelli-light --format json").out);
+  const auto on = nlohmann::json::parse(
+      test::run_cli("rigid-ring --preset pirelli-light --sidewall-correction on --format json")
+          .out);
+  const TireParams p = preset("pirelli-light");
+  const double extra = p.mt - 2.0 * kPi * p.R * p.rhoA;
+  EXPECT_NEAR(on["INERTIA"]["RINGTIRE_RIM_IYY"]["value"].get<double>(), p.Ir + extra * p.Rr * p.Rr,
+              kTolClosedForm);
+  EXPECT_EQ(off["INERTIA"]["RINGTIRE_RIM_IYY"]["value"].get<double>(), p.Ir);
+  EXPECT_EQ(on["INERTIA"]["BELT_MASS"], off["INERTIA"]["BELT_MASS"]);
+  EXPECT_EQ(on["STRUCTURAL"]["FREQ_LONG"], off["STRUCTURAL"]["FREQ_LONG"]);
+}
+
+TEST(RigidRingCli, OutputFileIsWrittenWholeAndBadInputsExitNonZero) {
+  const std::string dir = test::temp_dir("rigid_ring_cli");
+  const std::string path = dir + "/heavy.tir";
+  const test::RunResult ok = test::run_cli("rigid-ring --preset pirelli-heavy --output " + path);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(parse_tir(ss.str()).value.count("FREQ_WINDUP"), 1u);
+  const test::RunResult bad =
+      test::run_cli("rigid-ring --preset pirelli-heavy --load -3 --output " + dir + "/bad.tir");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.err, HasSubstr("--load"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.tir"));
+}
+
+}  // namespace
+}  // namespace ringtire
