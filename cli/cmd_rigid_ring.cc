@@ -133,7 +133,11 @@ int run_rigid_ring(const std::vector<std::string>& args) {
           "[N/m] and 2 pi R^3 kv [N m/rad] (the orders n = 1, 0), and the residual springs of the\n"
           "orders n >= 2 at the contact point. VERTICAL_STIFFNESS is dFz/dd0 of the Ch. 5 contact\n"
           "model at FNOMIN; LONGITUDINAL_STIFFNESS the point-input stiffness with the rim locked.\n"
-          "Frequencies in Hz, with rad/s in the comment. See docs/exchange.md.\n")) {
+          "Frequencies in Hz, with rad/s in the comment. See docs/exchange.md.\n\n"
+          "Examples:\n"
+          "  ringtire rigid-ring --preset pirelli-heavy\n"
+          "  ringtire rigid-ring --preset pirelli-heavy --load 3500 --speed 59.5 -o heavy.tir\n"
+          "  ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json\n")) {
     return 0;
   }
   CommonOptions common = read_common_options(vm, /*table_formats=*/false);
