@@ -46,8 +46,8 @@ struct RigidRingOptions {
 /// The default nominal load of every preset [N]: a passenger-car tire's (the bohm tire carries
 /// it at about 18 mm deflection, docs/contact.md).
 inline constexpr double kDefaultNominalLoad_N = 3000.0;
-/// The highest order summed explicitly in the residual; beyond it the terms of the vertical
-/// compliance, n^2 / k'_n ~ R^2 / (sigma0A n^2), are below 1e-10 of the sum at the presets.
+/// The highest order summed in the residual; beyond it the terms of the vertical compliance,
+/// n^2 / k'_n ~ R^4 / (EI n^4), add R^4 / (3 EI N^3), about 1e-10 of the sum at the presets.
 inline constexpr int kResidualOrders = kTailOrders;
 
 struct RigidRingParams {
@@ -95,9 +95,9 @@ struct RigidRingParams {
   double point_vertical_stiffness_N_per_m = 0.0;  ///< rim fixed, point input at G [N/m]
 };
 
-/// The rigid-ring parameters of the in-extensible ring; InputError for bad options, an
-/// extensible-ring request is not possible (the numbers are the in-extensible ring's), a failed
-/// contact solution throws Error naming the load.
+/// The rigid-ring parameters of the in-extensible ring (the extensible ring's n = 0, 1 blocks are
+/// not rigid-body blocks, so the ring type is no option). InputError for bad options; a failed
+/// Ch. 5 contact solution throws Error naming the load or deflection.
 RigidRingParams rigid_ring_params(const TireParams& params, const RigidRingOptions& options);
 
 }  // namespace ringtire
