@@ -53,6 +53,9 @@ constexpr double kTolFirstResonance = 0.075;
 /// the rigid ring does not have) the magnitudes differ by more than this factor.
 constexpr double kDivergedError = 0.5;
 
+/// N of the Ch. 5 expansion where VERTICAL_STIFFNESS is not what a test checks.
+constexpr int kContactModes = 20;
+
 double kmh_to_rad_s(double v_kmh, const TireParams& p) { return v_kmh / 3.6 / p.R; }
 
 /// The rigid-ring model of Case II built from the returned numbers: rim translation fixed, rim
@@ -159,6 +162,9 @@ RigidRingParams params_of(const TireParams& p, double Omega, DampingModel d = Da
   o.Omega_rad_s = Omega;
   o.damping = d;
   o.sidewall_correction = sidewall;
+  // only VERTICAL_STIFFNESS reads the Ch. 5 expansion, and no test of these numbers uses it: a
+  // short one keeps the contact solutions at speed fast
+  o.contact_modes = kContactModes;
   return rigid_ring_params(p, o);
 }
 
@@ -437,10 +443,12 @@ TirFile parse_tir(const std::string& text) {
 }
 
 TEST(RigidRingCli, TirSectionsParseWithUnitsAndJsonHasTheSameNumbers) {
-  const test::RunResult tir = test::run_cli("rigid-ring --preset pirelli-heavy --speed 59.5");
+  const test::RunResult tir =
+      test::run_cli("rigid-ring --preset pirelli-heavy --speed 59.5 --contact-modes 20");
   ASSERT_EQ(tir.exit_code, 0) << tir.err;
   EXPECT_THAT(tir.out, HasSubstr("$ ringtire "));
-  EXPECT_THAT(tir.out, HasSubstr("rigid-ring --preset pirelli-heavy --speed 59.5"));
+  EXPECT_THAT(tir.out,
+              HasSubstr("rigid-ring --preset pirelli-heavy --speed 59.5 --contact-modes 20"));
   const TirFile t = parse_tir(tir.out);
   const std::map<std::string, std::pair<std::string, std::string>> expected = {
       {"BELT_MASS", {"INERTIA", "kg"}},
@@ -459,8 +467,8 @@ TEST(RigidRingCli, TirSectionsParseWithUnitsAndJsonHasTheSameNumbers) {
     EXPECT_EQ(t.section.at(key), where.first) << key;
     EXPECT_EQ(t.unit.at(key), where.second) << key;
   }
-  const test::RunResult js =
-      test::run_cli("rigid-ring --preset pirelli-heavy --speed 59.5 --format json");
+  const test::RunResult js = test::run_cli(
+      "rigid-ring --preset pirelli-heavy --speed 59.5 --contact-modes 20 --format json");
   ASSERT_EQ(js.exit_code, 0) << js.err;
   const auto j = nlohmann::json::parse(js.out);
   std::size_t compared = 0;
@@ -486,11 +494,12 @@ TEST(RigidRingCli, TirSectionsParseWithUnitsAndJsonHasTheSameNumbers) {
 }
 
 TEST(RigidRingCli, SidewallCorrectionSwitchChangesTheRimOnly) {
-  const auto off =
-      nlohmann::json::parse(test::run_cli("rigid-ring --preset pirelli-light --format json").out);
-  const auto on = nlohmann::json::parse(
-      test::run_cli("rigid-ring --preset pirelli-light --sidewall-correction on --format json")
-          .out);
+  const auto off = nlohmann::json::parse(
+      test::run_cli("rigid-ring --preset pirelli-light --contact-modes 20 --format json").out);
+  const auto on =
+      nlohmann::json::parse(test::run_cli("rigid-ring --preset pirelli-light --contact-modes 20 "
+                                          "--sidewall-correction on --format json")
+                                .out);
   const TireParams p = preset("pirelli-light");
   const double extra = p.mt - 2.0 * kPi * p.R * p.rhoA;
   EXPECT_NEAR(on["INERTIA"]["RINGTIRE_RIM_IYY"]["value"].get<double>(), p.Ir + extra * p.Rr * p.Rr,
@@ -503,7 +512,8 @@ TEST(RigidRingCli, SidewallCorrectionSwitchChangesTheRimOnly) {
 TEST(RigidRingCli, OutputFileIsWrittenWholeAndBadInputsExitNonZero) {
   const std::string dir = test::temp_dir("rigid_ring_cli");
   const std::string path = dir + "/heavy.tir";
-  const test::RunResult ok = test::run_cli("rigid-ring --preset pirelli-heavy --output " + path);
+  const test::RunResult ok =
+      test::run_cli("rigid-ring --preset pirelli-heavy --contact-modes 20 --output " + path);
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   std::ifstream in(path);
   std::stringstream ss;
