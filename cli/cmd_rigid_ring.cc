@@ -135,9 +135,9 @@ int run_rigid_ring(const std::vector<std::string>& args) {
           "model at FNOMIN; LONGITUDINAL_STIFFNESS the point-input stiffness with the rim locked.\n"
           "Frequencies in Hz, with rad/s in the comment. See docs/exchange.md.\n\n"
           "Examples:\n"
-          "  ringtire rigid-ring --preset pirelli-heavy\n"
+          "  ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json\n"
           "  ringtire rigid-ring --preset pirelli-heavy --load 3500 --speed 59.5 -o heavy.tir\n"
-          "  ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json\n")) {
+          "  ringtire rigid-ring --preset pirelli-heavy\n")) {
     return 0;
   }
   CommonOptions common = read_common_options(vm, /*table_formats=*/false);
