@@ -6,8 +6,10 @@
 //   ringtire rigid-ring --preset pirelli-heavy --load 3500 --speed 59.5 --output heavy.tir
 //   ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json
 //   ringtire rigid-ring --damping-model relative --damping 0.08
+//   ringtire rigid-ring --preset bohm --speed 61.1 --residual static
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,8 @@
 
 namespace ringtire::cli {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 std::string fmt(double v) { return output::number_text(v, 10); }
 
@@ -79,9 +83,25 @@ std::vector<TirEntry> tir_entries(const RigidRingParams& r) {
       {"STRUCTURAL", "RINGTIRE_RESIDUAL_DAMPING_LONG", r.residual_damping_long_N_s_per_m, "N s/m",
        "in series with RINGTIRE_RESIDUAL_STIFFNESS_LONG"},
       {"STRUCTURAL", "RINGTIRE_RESIDUAL_GYRO", r.residual_gyro_m_s_per_N, "m s/N",
-       "n >= 2 at speed: H(v,w) = +j omega GYRO, H(w,v) = -j omega GYRO"},
+       "n >= 2 at speed: H(v,w) = +j omega GYRO, H(w,v) = -j omega GYRO at low frequency"},
   };
   e.insert(e.end(), rest.begin(), rest.end());
+  if (r.options.residual == ResidualModel::dynamic) {
+    const std::vector<TirEntry> mode = {
+        {"STRUCTURAL", "RINGTIRE_RESIDUAL_MASS_VERT", r.residual_mass_vert_kg, "kg",
+         "residual mode of n >= 2, radial: mass on RINGTIRE_RESIDUAL_STIFFNESS_VERT"},
+        {"STRUCTURAL", "RINGTIRE_RESIDUAL_MASS_LONG", r.residual_mass_long_kg, "kg",
+         "residual mode of n >= 2, tangential: mass on RINGTIRE_RESIDUAL_STIFFNESS_LONG"},
+        {"STRUCTURAL", "RINGTIRE_RESIDUAL_GYRO_COUPLING", r.residual_gyro_coupling_N_s_per_m,
+         "N s/m", "-GYRO Kv Kw: force +j omega COUPLING w on v, -j omega COUPLING v on w"},
+        {"STRUCTURAL", "RINGTIRE_RESIDUAL_FREQ_VERT", r.residual_omega_vert_rad_s / (2.0 * kPi),
+         "Hz", "= " + fmt(r.residual_omega_vert_rad_s) + " rad/s, sqrt(stiffness / mass), radial"},
+        {"STRUCTURAL", "RINGTIRE_RESIDUAL_FREQ_LONG", r.residual_omega_long_rad_s / (2.0 * kPi),
+         "Hz",
+         "= " + fmt(r.residual_omega_long_rad_s) + " rad/s, sqrt(stiffness / mass), tangential"},
+    };
+    e.insert(e.end(), mode.begin(), mode.end());
+  }
   return e;
 }
 
@@ -123,7 +143,11 @@ int run_rigid_ring(const std::vector<std::string>& args) {
        "springs")
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("contact-modes", po::value<int>()->default_value(RigidRingOptions{}.contact_modes),
-       "ring modes N of the Ch. 5 contact solution [-], 2..500");
+       "ring modes N of the Ch. 5 contact solution [-], 2..500")
+      ("residual", po::value<std::string>()->default_value("dynamic"),
+       "the orders n >= 2 at the contact point: dynamic (default), one residual mode per "
+       "direction (spring, damper, mass [kg], gyroscopic coupling); static, springs and series "
+       "dampers only");
   // clang-format on
   po::variables_map vm;
   if (!parse_command_line(
@@ -131,12 +155,14 @@ int run_rigid_ring(const std::vector<std::string>& args) {
           "The in-plane rigid-ring (MF-Swift) equivalent of the in-extensible ring: the belt of\n"
           "mass 2 pi R rhoA and inertia 2 pi R^3 rhoA on the sidewall springs pi R (kw + kv)\n"
           "[N/m] and 2 pi R^3 kv [N m/rad] (the orders n = 1, 0), and the residual springs of the\n"
-          "orders n >= 2 at the contact point. VERTICAL_STIFFNESS is dFz/dd0 of the Ch. 5 contact\n"
+          "orders n >= 2 at the contact point, by default with their mass (--residual dynamic,\n"
+          "2 DOF per direction with the belt). VERTICAL_STIFFNESS is dFz/dd0 of the Ch. 5 contact\n"
           "model at FNOMIN; LONGITUDINAL_STIFFNESS the point-input stiffness with the rim locked.\n"
           "Frequencies in Hz, with rad/s in the comment. See docs/exchange.md.\n\n"
           "Examples:\n"
           "  ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json\n"
           "  ringtire rigid-ring --preset pirelli-heavy --load 3500 --speed 59.5 -o heavy.tir\n"
+          "  ringtire rigid-ring --preset bohm --speed 61.1 --residual static\n"
           "  ringtire rigid-ring --preset pirelli-heavy\n")) {
     return 0;
   }
@@ -171,6 +197,11 @@ int run_rigid_ring(const std::vector<std::string>& args) {
   }
   opt.damping = parse_damping_model(dm);
   opt.pressure = read_pressure_term(vm);
+  const std::string res = vm["residual"].as<std::string>();
+  if (res != "dynamic" && res != "static") {
+    throw InputError("--residual '" + res + "' is not one of: dynamic, static");
+  }
+  opt.residual = res == "dynamic" ? ResidualModel::dynamic : ResidualModel::static_;
   opt.contact_modes = vm["contact-modes"].as<int>();
   if (opt.contact_modes < 2 || opt.contact_modes > 500) {
     throw InputError("--contact-modes: number of contact modes N = " +
@@ -185,7 +216,8 @@ int run_rigid_ring(const std::vector<std::string>& args) {
       {"sidewall_correction", sc},
       {"damping_model", to_string(opt.damping)},
       {"pressure_term", to_string(opt.pressure)},
-      {"contact_modes", std::to_string(opt.contact_modes)}};
+      {"contact_modes", std::to_string(opt.contact_modes)},
+      {"residual", to_string(opt.residual)}};
   const nlohmann::json prov = provenance_json(common, settings);
   const std::vector<TirEntry> entries = tir_entries(r);
 
@@ -199,6 +231,12 @@ int run_rigid_ring(const std::vector<std::string>& args) {
     j["frequencies_rad_s"] = {{"FREQ_LONG", r.omega_long_rad_s},
                               {"FREQ_WINDUP", r.omega_windup_rad_s}};
     j["frequencies_hz"] = {{"FREQ_LONG", r.freq_long_hz}, {"FREQ_WINDUP", r.freq_windup_hz}};
+    if (opt.residual == ResidualModel::dynamic) {
+      j["frequencies_rad_s"]["RINGTIRE_RESIDUAL_FREQ_VERT"] = r.residual_omega_vert_rad_s;
+      j["frequencies_rad_s"]["RINGTIRE_RESIDUAL_FREQ_LONG"] = r.residual_omega_long_rad_s;
+      j["frequencies_hz"]["RINGTIRE_RESIDUAL_FREQ_VERT"] = r.residual_omega_vert_rad_s / (2 * kPi);
+      j["frequencies_hz"]["RINGTIRE_RESIDUAL_FREQ_LONG"] = r.residual_omega_long_rad_s / (2 * kPi);
+    }
     j["provenance"] = prov;
     os << j.dump(2) << "\n";
   } else {

@@ -28,6 +28,10 @@ ContactSolution solved(ContactSolution s, const char* what, double value, const 
 
 }  // namespace
 
+const char* to_string(ResidualModel v) {
+  return v == ResidualModel::dynamic ? "dynamic" : "static";
+}
+
 void RigidRingOptions::validate(const TireParams& params) const {
   if (!std::isfinite(Omega_rad_s) || Omega_rad_s < 0.0 || Omega_rad_s > kMaxAbsOmega_rad_s) {
     throw InputError("Omega", "Omega (rotating speed) = " + number_text(Omega_rad_s) +
@@ -90,9 +94,10 @@ RigidRingParams rigid_ring_params(const TireParams& params, const RigidRingOptio
       r.dampers_to_ground ? 2.0 * lam * std::sqrt(p.Ir * r.k_windup_N_m_per_rad) : 0.0;
 
   // The orders n >= 2 at the contact point, Eq. (6.13) with psi = 0, each term of Eq. (6.8)
-  // expanded in s: t11_n = 1/k - (c/k^2) s + O(s^2), t12_n = -(g/k^2) s + O(s^2), k = k'_n,
-  // c = c'_n, g = g'_n (non-rotating frame, Section 4.2, Eq. 4.9)
-  double c11 = 0.0, c22 = 0.0, d11 = 0.0, d22 = 0.0, g12 = 0.0;
+  // expanded in s: t11_n = 1/k - (c/k^2) s + ((c^2 - g^2)/k^3 - m/k^2) s^2 + O(s^3),
+  // t12_n = -(g/k^2) s + O(s^2), k = k'_n, c = c'_n, g = g'_n, m = m'_n (non-rotating frame,
+  // Section 4.2, Eq. 4.9); the residual mode takes the undamped omega^2 term (m + g^2/k)/k^2
+  double c11 = 0.0, c22 = 0.0, d11 = 0.0, d22 = 0.0, g12 = 0.0, e11 = 0.0, e22 = 0.0;
   std::vector<double> m(kResidualOrders - 1), g(kResidualOrders - 1), k(kResidualOrders - 1);
   inextensible_modal_orders(p, options.pressure, 2, kResidualOrders + 1, O, m.data(), g.data(),
                             k.data());
@@ -111,6 +116,9 @@ RigidRingParams rigid_ring_params(const TireParams& params, const RigidRingOptio
     d11 += -c * ik * ik;
     d22 += -nn * nn * c * ik * ik;
     g12 += nn * g[i] * ik * ik;  // Eq. (6.13b): H12 = -S12/(pi R), S12 = sum n t12_n
+    const double e = (m[i] + g[i] * g[i] * ik) * ik * ik;  // -(s^2 term of t11) for c = 0
+    e11 += e;
+    e22 += nn * nn * e;
   }
   r.residual_compliance_long_m_per_N = c11 / piR;
   r.residual_compliance_vert_m_per_N = c22 / piR;
@@ -119,6 +127,23 @@ RigidRingParams rigid_ring_params(const TireParams& params, const RigidRingOptio
   r.residual_damping_long_N_s_per_m = -(d11 / piR) / std::pow(c11 / piR, 2);
   r.residual_damping_vert_N_s_per_m = -(d22 / piR) / std::pow(c22 / piR, 2);
   r.residual_gyro_m_s_per_N = g12 / piR;
+  if (options.residual == ResidualModel::dynamic) {
+    // the matrix Pade [0/1] of the residual receptance (rigid_ring.h): M = K (H1 K H1 - H2) K for
+    // the undamped terms, Gamma = -G Kv Kw
+    const double Kv = r.residual_stiffness_long_N_per_m, Kw = r.residual_stiffness_vert_N_per_m;
+    const double G = r.residual_gyro_m_s_per_N;
+    r.residual_mass_long_kg = Kv * Kv * (e11 / piR - G * G * Kw);
+    r.residual_mass_vert_kg = Kw * Kw * (e22 / piR - G * G * Kv);
+    r.residual_gyro_coupling_N_s_per_m = -G * Kv * Kw;
+    if (!(r.residual_mass_long_kg > 0.0) || !(r.residual_mass_vert_kg > 0.0)) {
+      throw InputError("Omega", "Omega (rotating speed) = " + number_text(O) +
+                                    " rad/s: the dynamic residual of the orders n >= 2 has no "
+                                    "positive mass at this speed; lower the speed or take the "
+                                    "static residual");
+    }
+    r.residual_omega_long_rad_s = std::sqrt(Kv / r.residual_mass_long_kg);
+    r.residual_omega_vert_rad_s = std::sqrt(Kw / r.residual_mass_vert_kg);
+  }
 
   // point-input static stiffnesses at G: the belt springs in series with the residual
   r.point_vertical_stiffness_N_per_m =

@@ -42,13 +42,29 @@ constexpr double kTolStatic = 1e-6;
 constexpr double kTolVerticalStiffness = 2e-3;
 /// The rigid ring against the flexible ring's Case II: magnitude within 5 % ...
 constexpr double kTolMagnitude = 0.05;
-/// ... from 0.5 Hz up to these frequencies (measured: Hb1 holds to 29.5-38.5 Hz, Hb2 to
-/// 23-25 Hz at the presets for Omega = 0 and 60 km/h; docs/exchange.md).
-constexpr double kHb1AgreesUpToHz = 28.0;
-constexpr double kHb2AgreesUpToHz = 22.0;
-/// First Case II resonance of the rigid ring against the flexible ring's (measured 4.2-6.8 %:
-/// the static residual misses the inertia of the orders n >= 2, so the rigid ring is stiffer).
-constexpr double kTolFirstResonance = 0.075;
+/// ... from 0.5 Hz up to these frequencies, static residual (measured: Hb1 holds to 33-38 Hz,
+/// Hb2 to 23-24.5 Hz at the presets for Omega = 0 and 60 km/h; docs/exchange.md) ...
+constexpr double kStaticHb1AgreesUpToHz = 28.0;
+constexpr double kStaticHb2AgreesUpToHz = 22.0;
+/// ... and dynamic residual (measured: Hb1 to 79.5-85.5 Hz, Hb2 to 68.5-73 Hz; the 80 Hz aimed
+/// at is reached by Hb1 except bohm at 60 km/h, by Hb2 nowhere).
+constexpr double kDynamicHb1AgreesUpToHz = 79.0;
+constexpr double kDynamicHb2AgreesUpToHz = 68.0;
+/// First Case II resonance of the rigid ring against the flexible ring's: static residual
+/// (measured +4.2..+6.8 %: it misses the inertia of the orders n >= 2, so the rigid ring is
+/// stiffer) and dynamic residual (measured +1.0..+1.9 %).
+constexpr double kTolStaticFirstResonance = 0.075;
+constexpr double kTolDynamicFirstResonance = 0.02;
+
+/// The bounds a residual model is held to.
+struct Bounds {
+  ResidualModel model;
+  double hb1_up_to_hz, hb2_up_to_hz, tol_first_resonance;
+};
+constexpr Bounds kStatic{ResidualModel::static_, kStaticHb1AgreesUpToHz, kStaticHb2AgreesUpToHz,
+                         kTolStaticFirstResonance};
+constexpr Bounds kDynamic{ResidualModel::dynamic, kDynamicHb1AgreesUpToHz, kDynamicHb2AgreesUpToHz,
+                          kTolDynamicFirstResonance};
 /// Above the flexible ring's second Case II resonance (the first of the orders n >= 2, which
 /// the rigid ring does not have) the magnitudes differ by more than this factor.
 constexpr double kDivergedError = 0.5;
@@ -84,17 +100,33 @@ std::pair<cdouble, cdouble> rigid_case2(const RigidRingParams& r, double w) {
   A(2, 4) = -R;
   A(3, 3) = kt + s * (ground ? cr : ct) - Ir * w * w;  // theta_r, free
   A(3, 2) = -coupling;
-  // G: v = x_b + R theta_b + C_v p_v + j w gyro p_w = V = 0
+  // G: v = x_b + R theta_b + (H p)_v = V = 0, w = -z_b + (H p)_w = W = 1, H the residual
   A(4, 0) = 1.0;
   A(4, 2) = R;
-  A(4, 4) = 1.0 / r.residual_stiffness_long_N_per_m -
-            s * r.residual_damping_long_N_s_per_m / std::pow(r.residual_stiffness_long_N_per_m, 2);
-  A(4, 5) = s * r.residual_gyro_m_s_per_N;
-  // G: w = -z_b - j w gyro p_v + C_w p_w = W = 1
   A(5, 1) = -1.0;
-  A(5, 4) = -s * r.residual_gyro_m_s_per_N;
-  A(5, 5) = 1.0 / r.residual_stiffness_vert_N_per_m -
-            s * r.residual_damping_vert_N_s_per_m / std::pow(r.residual_stiffness_vert_N_per_m, 2);
+  if (r.options.residual == ResidualModel::dynamic) {
+    // the residual modes: H = Z^-1, Z = K + B s + M s^2 with the gyroscopic coupling Gamma
+    const cdouble gyro = s * r.residual_gyro_coupling_N_s_per_m;
+    Eigen::Matrix<cdouble, 2, 2> Z;
+    Z << r.residual_stiffness_long_N_per_m + s * r.residual_damping_long_N_s_per_m -
+             r.residual_mass_long_kg * w * w,
+        gyro, -gyro,
+        r.residual_stiffness_vert_N_per_m + s * r.residual_damping_vert_N_s_per_m -
+            r.residual_mass_vert_kg * w * w;
+    const Eigen::Matrix<cdouble, 2, 2> H = Z.inverse();
+    A.block<2, 2>(4, 4) = H;
+  } else {
+    // G: v = x_b + R theta_b + C_v p_v + j w gyro p_w = V = 0
+    //    w = -z_b - j w gyro p_v + C_w p_w = W = 1
+    A(4, 4) =
+        1.0 / r.residual_stiffness_long_N_per_m -
+        s * r.residual_damping_long_N_s_per_m / std::pow(r.residual_stiffness_long_N_per_m, 2);
+    A(4, 5) = s * r.residual_gyro_m_s_per_N;
+    A(5, 4) = -s * r.residual_gyro_m_s_per_N;
+    A(5, 5) =
+        1.0 / r.residual_stiffness_vert_N_per_m -
+        s * r.residual_damping_vert_N_s_per_m / std::pow(r.residual_stiffness_vert_N_per_m, 2);
+  }
   b(5) = 1.0;
   const Eigen::Matrix<cdouble, 6, 1> x = A.partialPivLu().solve(b);
   const cdouble sidewall = ground ? cdouble{kb} : kb + s * cb;
@@ -157,8 +189,9 @@ std::vector<double> flexible_peaks_hz(FlexibleCase2& flex, double hi) {
 }
 
 RigidRingParams params_of(const TireParams& p, double Omega, DampingModel d = DampingModel::thesis,
-                          bool sidewall = false) {
+                          bool sidewall = false, ResidualModel residual = ResidualModel::dynamic) {
   RigidRingOptions o;
+  o.residual = residual;
   o.Omega_rad_s = Omega;
   o.damping = d;
   o.sidewall_correction = sidewall;
@@ -276,21 +309,21 @@ Agreement agreement(const RigidRingParams& r, FlexibleCase2& flex, double hi, bo
   return a;
 }
 
-TEST(RigidRingFrf, ReproducesCaseTwoHb1AndHb2AtLowFrequencyForTheThreePresets) {
+void expect_case_two_agreement(const Bounds& bounds) {
   for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
     const TireParams p = preset(name);
     for (double v_kmh : {0.0, 60.0}) {
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(v_kmh) + " km/h");
       const double Omega = kmh_to_rad_s(v_kmh, p);
-      const RigidRingParams r = params_of(p, Omega);
+      const RigidRingParams r = params_of(p, Omega, DampingModel::thesis, false, bounds.model);
       FlexibleCase2 flex(p, Omega, DampingModel::thesis);
       const Agreement a = agreement(r, flex, 80.0, Omega > 0.0);
-      std::cout << name << ", " << v_kmh << " km/h: |Hb1| within 5 % up to "
-                << a.hb1_first_exceeds_hz - 0.5 << " Hz";
+      std::cout << to_string(bounds.model) << " residual, " << name << ", " << v_kmh
+                << " km/h: |Hb1| within 5 % up to " << a.hb1_first_exceeds_hz - 0.5 << " Hz";
       if (Omega > 0.0) std::cout << ", |Hb2| up to " << a.hb2_first_exceeds_hz - 0.5 << " Hz";
-      EXPECT_GT(a.hb1_first_exceeds_hz, kHb1AgreesUpToHz);
+      EXPECT_GT(a.hb1_first_exceeds_hz, bounds.hb1_up_to_hz);
       if (Omega > 0.0) {
-        EXPECT_GT(a.hb2_first_exceeds_hz, kHb2AgreesUpToHz);
+        EXPECT_GT(a.hb2_first_exceeds_hz, bounds.hb2_up_to_hz);
       }
       const double f_flex =
           peak_hz([&](double w) { return std::abs(flex.at(w).first); }, 60.0, 110.0);
@@ -298,10 +331,46 @@ TEST(RigidRingFrf, ReproducesCaseTwoHb1AndHb2AtLowFrequencyForTheThreePresets) {
           peak_hz([&](double w) { return std::abs(rigid_case2(r, w).first); }, 60.0, 110.0);
       std::cout << "; first resonance " << f_flex << " Hz flexible, " << f_rigid << " Hz rigid ("
                 << 100.0 * (f_rigid / f_flex - 1.0) << " %)\n";
-      EXPECT_NEAR(f_rigid, f_flex, kTolFirstResonance * f_flex);
-      EXPECT_GT(f_rigid, f_flex);  // the static residual is stiffer than the dynamic one
+      EXPECT_NEAR(f_rigid, f_flex, bounds.tol_first_resonance * f_flex);
+      // both residuals are stiffer than the orders n >= 2: the static one has no inertia, the
+      // residual mode lies above the lowest of them (n = 2)
+      EXPECT_GT(f_rigid, f_flex);
     }
   }
+}
+
+TEST(RigidRingFrf, StaticResidualReproducesCaseTwoHb1AndHb2BelowThirtyHz) {
+  expect_case_two_agreement(kStatic);
+}
+
+TEST(RigidRingFrf, DynamicResidualReproducesCaseTwoHb1ToEightyHzAndTheResonanceToTwoPercent) {
+  expect_case_two_agreement(kDynamic);
+}
+
+TEST(RigidRing, DynamicResidualKeepsTheStaticSpringsDampersAndGyroscopicRate) {
+  const TireParams p = preset("pirelli-heavy");
+  const double Omega = kmh_to_rad_s(60.0, p);
+  const RigidRingParams s = params_of(p, Omega, DampingModel::thesis, false, kStatic.model);
+  const RigidRingParams d = params_of(p, Omega, DampingModel::thesis, false, kDynamic.model);
+  EXPECT_EQ(s.residual_stiffness_vert_N_per_m, d.residual_stiffness_vert_N_per_m);
+  EXPECT_EQ(s.residual_stiffness_long_N_per_m, d.residual_stiffness_long_N_per_m);
+  EXPECT_EQ(s.residual_damping_vert_N_s_per_m, d.residual_damping_vert_N_s_per_m);
+  EXPECT_EQ(s.residual_gyro_m_s_per_N, d.residual_gyro_m_s_per_N);
+  EXPECT_EQ(s.residual_mass_vert_kg, 0.0);
+  EXPECT_EQ(s.residual_gyro_coupling_N_s_per_m, 0.0);
+  // the residual modes lie above the lowest fixed-wheel frequency of the orders n >= 2 (n = 2)
+  ModeOptions mo;
+  mo.wheel = WheelType::fixed;
+  double lowest = 1e300;
+  for (const auto& f : natural_frequencies(p, mo, 2, Omega))
+    lowest = std::min(lowest, f.omega_rad_s);
+  EXPECT_GT(d.residual_omega_vert_rad_s, lowest);
+  EXPECT_GT(d.residual_omega_long_rad_s, lowest);
+  // Gamma = -G Kv Kw (rigid_ring.h)
+  EXPECT_NEAR(d.residual_gyro_coupling_N_s_per_m,
+              -d.residual_gyro_m_s_per_N * d.residual_stiffness_long_N_per_m *
+                  d.residual_stiffness_vert_N_per_m,
+              kTolClosedForm * std::abs(d.residual_gyro_coupling_N_s_per_m));
 }
 
 TEST(RigidRingFrf, RelativeDampingGivesTheSameAgreement) {
@@ -312,32 +381,36 @@ TEST(RigidRingFrf, RelativeDampingGivesTheSameAgreement) {
   EXPECT_EQ(r.c_rim_N_m_s_per_rad, 0.0);
   FlexibleCase2 flex(p, Omega, DampingModel::relative);
   const Agreement a = agreement(r, flex, 80.0, true);
-  EXPECT_GT(a.hb1_first_exceeds_hz, kHb1AgreesUpToHz);
-  EXPECT_GT(a.hb2_first_exceeds_hz, kHb2AgreesUpToHz);
+  EXPECT_GT(a.hb1_first_exceeds_hz, kDynamicHb1AgreesUpToHz);
+  EXPECT_GT(a.hb2_first_exceeds_hz, kDynamicHb2AgreesUpToHz);
 }
 
 TEST(RigidRingFrf, DivergesAboveTheFirstCaseTwoResonanceOfTheHigherOrders) {
-  for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
-    SCOPED_TRACE(name);
-    const TireParams p = preset(name);
-    const RigidRingParams r = params_of(p, 0.0);
-    FlexibleCase2 flex(p, 0.0, DampingModel::thesis);
-    const std::vector<double> peaks = flexible_peaks_hz(flex, 200.0);
-    ASSERT_GE(peaks.size(), 2u);
-    const double f2 = peaks[1];  // the first resonance the rigid ring does not have
-    std::cout << name << ": flexible Case II resonances " << peaks[0] << ", " << f2
-              << " Hz; rigid-ring |Hb1| error above " << f2 << " Hz:";
-    double below = 0.0, above = 0.0;
-    for (double f = 0.5; f <= 2.0 * f2; f += 0.5) {
-      const double w = 2.0 * kPi * f;
-      const double e =
-          std::abs(std::abs(rigid_case2(r, w).first) / std::abs(flex.at(w).first) - 1.0);
-      if (f <= kHb1AgreesUpToHz) below = std::max(below, e);
-      if (f > f2) above = std::max(above, e);
+  for (const Bounds& bounds : {kStatic, kDynamic}) {
+    for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
+      SCOPED_TRACE(std::string(name) + ", " + to_string(bounds.model) + " residual");
+      const TireParams p = preset(name);
+      const RigidRingParams r = params_of(p, 0.0, DampingModel::thesis, false, bounds.model);
+      FlexibleCase2 flex(p, 0.0, DampingModel::thesis);
+      const std::vector<double> peaks = flexible_peaks_hz(flex, 200.0);
+      ASSERT_GE(peaks.size(), 2u);
+      const double f2 = peaks[1];  // the first resonance the rigid ring does not have
+      std::cout << to_string(bounds.model) << " residual, " << name
+                << ": flexible Case II resonances " << peaks[0] << ", " << f2
+                << " Hz; rigid-ring |Hb1| error above " << f2 << " Hz:";
+      double below = 0.0, above = 0.0;
+      for (double f = 0.5; f <= 2.0 * f2; f += 0.5) {
+        const double w = 2.0 * kPi * f;
+        const double e =
+            std::abs(std::abs(rigid_case2(r, w).first) / std::abs(flex.at(w).first) - 1.0);
+        if (f <= bounds.hb1_up_to_hz) below = std::max(below, e);
+        if (f > f2) above = std::max(above, e);
+      }
+      std::cout << " up to " << above << " (below " << bounds.hb1_up_to_hz << " Hz: " << below
+                << ")\n";
+      EXPECT_LT(below, kTolMagnitude);
+      EXPECT_GT(above, kDivergedError);
     }
-    std::cout << " up to " << above << " (below " << kHb1AgreesUpToHz << " Hz: " << below << ")\n";
-    EXPECT_LT(below, kTolMagnitude);
-    EXPECT_GT(above, kDivergedError);
   }
 }
 
@@ -362,8 +435,8 @@ TEST(RigidRing, SidewallCorrectionMovesTheTireMassOutsideTheRingToTheRimOnly) {
   // changes at speed through the free wheel rotation
   FlexibleCase2 flex(with_sidewall_correction(p), Omega, DampingModel::thesis);
   const Agreement a = agreement(on, flex, 80.0, true);
-  EXPECT_GT(a.hb1_first_exceeds_hz, kHb1AgreesUpToHz);
-  EXPECT_GT(a.hb2_first_exceeds_hz, kHb2AgreesUpToHz);
+  EXPECT_GT(a.hb1_first_exceeds_hz, kDynamicHb1AgreesUpToHz);
+  EXPECT_GT(a.hb2_first_exceeds_hz, kDynamicHb2AgreesUpToHz);
   const double w = 2.0 * kPi * 20.0;
   EXPECT_GT(std::abs(rigid_case2(on, w).second - rigid_case2(off, w).second),
             1e-3 * std::abs(rigid_case2(off, w).second));
@@ -461,6 +534,9 @@ TEST(RigidRingCli, TirSectionsParseWithUnitsAndJsonHasTheSameNumbers) {
       {"DAMP_LONG", {"STRUCTURAL", "-"}},
       {"DAMP_WINDUP", {"STRUCTURAL", "-"}},
       {"DAMP_RESIDUAL", {"STRUCTURAL", "s"}},
+      {"RINGTIRE_RESIDUAL_MASS_VERT", {"STRUCTURAL", "kg"}},
+      {"RINGTIRE_RESIDUAL_GYRO_COUPLING", {"STRUCTURAL", "N s/m"}},
+      {"RINGTIRE_RESIDUAL_FREQ_VERT", {"STRUCTURAL", "Hz"}},
       {"UNLOADED_RADIUS", {"DIMENSION", "m"}}};
   for (const auto& [key, where] : expected) {
     ASSERT_EQ(t.value.count(key), 1u) << key;
@@ -490,6 +566,19 @@ TEST(RigidRingCli, TirSectionsParseWithUnitsAndJsonHasTheSameNumbers) {
               1e-9 * r.vertical_stiffness_N_per_m);
   EXPECT_NEAR(t.value.at("RINGTIRE_RESIDUAL_GYRO"), r.residual_gyro_m_s_per_N,
               1e-9 * std::abs(r.residual_gyro_m_s_per_N));
+  EXPECT_NEAR(t.value.at("RINGTIRE_RESIDUAL_MASS_VERT"), r.residual_mass_vert_kg,
+              1e-9 * r.residual_mass_vert_kg);
+  EXPECT_NEAR(2.0 * kPi * t.value.at("RINGTIRE_RESIDUAL_FREQ_VERT"), r.residual_omega_vert_rad_s,
+              1e-9 * r.residual_omega_vert_rad_s);
+  EXPECT_EQ(j.at("provenance").at("settings").at("residual").get<std::string>(), "dynamic");
+  // the static residual has no mode to write
+  const test::RunResult st = test::run_cli(
+      "rigid-ring --preset pirelli-heavy --speed 59.5 --contact-modes 20 --residual static");
+  ASSERT_EQ(st.exit_code, 0) << st.err;
+  const TirFile ts = parse_tir(st.out);
+  EXPECT_EQ(ts.value.count("RINGTIRE_RESIDUAL_MASS_VERT"), 0u);
+  EXPECT_EQ(ts.value.at("RINGTIRE_RESIDUAL_STIFFNESS_VERT"),
+            t.value.at("RINGTIRE_RESIDUAL_STIFFNESS_VERT"));
   EXPECT_EQ(j.at("provenance").at("settings").at("sidewall_correction").get<std::string>(), "off");
 }
 

@@ -12,9 +12,17 @@
 //   (the pressure and speed terms of k'_0, k'_1 cancel in the non-rotating frame, Section 4.2)
 //   rim fixed: FREQ_LONG = sqrt(k'_1/m'_1), FREQ_WINDUP = sqrt(k'_0/m'_0) (the fixed-wheel n = 1, 0
 //   frequencies of Ch. 3 at Omega = 0); Eq. (4.9) c'_n = 2 lambda sqrt(m'_n k'_n): ratio lambda.
-// The orders n >= 2 are reduced to their contact-point receptance (Eq. 6.13, psi = 0) expanded to
-// first order in s = j omega: the static compliance (the residual springs), the damping rate
-// (residual dampers) and, at speed, the antisymmetric gyroscopic rate of g'_n (H12 = -H21).
+// The orders n >= 2 are reduced to their contact-point receptance H(s) (Eq. 6.13, psi = 0),
+// expanded in s = j omega: H = H0 + H1 s + H2 s^2 + O(s^3), H0 = diag(C0v, C0w) the static
+// compliance, H1 = [[Dv, G], [-G, Dw]] the damping and gyroscopic rates, H2 the omega^2 terms.
+//   static residual:  H ~ H0 + H1 s (springs, series dampers, additive gyroscopic rate);
+//   dynamic residual: H ~ (K + B s + M s^2)^-1, the matrix Pade [0/1] in s of the same series:
+//     K = H0^-1, B = -K H1 K (the same dampers, the gyroscopic coupling Gamma = -G Kv Kw),
+//     M = K (H1 K H1 - H2) K taken for the undamped terms: Mv = Kv^2 (C2v - G^2 Kw),
+//     Mw = Kw^2 (C2w - G^2 Kv), C2 = sum of (m'_n + g'_n^2/k'_n)/k'_n^2 (weights 1, n^2);
+//   one residual mode per direction (stiffness K, mass M, damper, gyroscopic coupling) driven by
+//   the contact force in series with the belt: 2 DOF per direction with the belt. Its statics,
+//   damping and gyroscopic rates and its omega^2 terms are those of the flexible ring.
 //
 // Static stiffnesses at the nominal load FNOMIN: vertical dFz/dd0 of the Ch. 5 contact model
 // (Eqs. 5.12-5.16); longitudinal: the point-input static stiffness of the ring at the contact
@@ -29,6 +37,11 @@
 
 namespace ringtire {
 
+/// How the orders n >= 2 enter at the contact point: static, a spring and a series damper per
+/// direction; dynamic, one residual mode per direction (spring, damper, mass, gyroscopic coupling).
+enum class ResidualModel { static_, dynamic };
+const char* to_string(ResidualModel v);  ///< "static", "dynamic"
+
 struct RigidRingOptions {
   double Omega_rad_s = 0.0;  ///< rotating speed [rad/s], [0, 1e4]
   /// The nominal load FNOMIN [N], (0, kMaxContactLoad_N]; 0 = the default kDefaultNominalLoad_N.
@@ -39,6 +52,7 @@ struct RigidRingOptions {
   DampingModel damping = DampingModel::thesis;
   PressureTerm pressure = PressureTerm::follower;
   int contact_modes = 100;  ///< N of the Ch. 5 contact expansion [-], 2..500
+  ResidualModel residual = ResidualModel::dynamic;  ///< the residual of the orders n >= 2
   /// Throws InputError naming the option, its value, unit and allowed range.
   void validate(const TireParams& params) const;
 };
@@ -84,6 +98,15 @@ struct RigidRingParams {
   /// dampers in series form: H_ii = C_i + j omega D_i  ->  c_i = -D_i / C_i^2 [N s/m]
   double residual_damping_long_N_s_per_m = 0.0;
   double residual_damping_vert_N_s_per_m = 0.0;
+  /// dynamic residual: the residual mode masses Mv, Mw (0 for the static residual) [kg]
+  double residual_mass_long_kg = 0.0;
+  double residual_mass_vert_kg = 0.0;
+  /// dynamic residual: Gamma = -G Kv Kw, the mode's force Gamma s w on v and -Gamma s v on w
+  /// (0 for the static residual, which adds G s to the receptance instead) [N s/m]
+  double residual_gyro_coupling_N_s_per_m = 0.0;
+  /// dynamic residual: sqrt(K / M) of each residual mode (0 for the static residual) [rad/s]
+  double residual_omega_long_rad_s = 0.0;
+  double residual_omega_vert_rad_s = 0.0;
   /// gyroscopic rate of n >= 2 (0 at Omega = 0): H12 = j omega gyro, H21 = -j omega gyro [m s/N]
   double residual_gyro_m_s_per_N = 0.0;
 
