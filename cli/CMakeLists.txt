@@ -17,6 +17,7 @@ add_executable(ringtire
   cmd_fit.cc
   cmd_frf.cc
   cmd_modes.cc
+  cmd_rigid_ring.cc
   cmd_report.cc
   cmd_report_diff.cc
   cmd_sweep.cc

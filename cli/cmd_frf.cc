@@ -673,7 +673,7 @@ int run_frf(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_command_line(args, desc, vm, "usage: ringtire frf [options]", frf_help_details()))
     return 0;
-  CommonOptions common = read_common_options(vm, /*uff58_allowed=*/true);
+  CommonOptions common = read_common_options(vm, FormatSet::tables_and_uff58);
   if (common.format == Format::uff58 && (common.output.empty() || common.output == "-")) {
     throw InputError("--format uff58 needs --output FILE.uff (a UFF file, not standard output)");
   }

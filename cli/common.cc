@@ -18,9 +18,11 @@
 
 namespace ringtire::cli {
 
-void add_common_options(po::options_description& desc) {
+void add_common_options(po::options_description& desc, const std::string& formats,
+                        const std::string& default_format) {
   std::string presets;
   for (const auto& n : preset_names()) presets += (presets.empty() ? "" : ", ") + n;
+  // clang-format off
   desc.add_options()
       ("help,h", "show this help")
       ("preset", po::value<std::string>()->default_value(kDefaultPreset),
@@ -30,8 +32,10 @@ void add_common_options(po::options_description& desc) {
       ("set", po::value<std::vector<std::string>>()->composing(),
        ("override one parameter, KEY=VALUE in SI units, repeatable; keys: " + param_keys_list())
            .c_str())
-      ("format", po::value<std::string>()->default_value("table"), "output format: table, csv, json")
+      ("format", po::value<std::string>()->default_value(default_format),
+       ("output format: " + formats).c_str())
       ("output,o", po::value<std::string>(), "output file (default: standard output)");
+  // clang-format on
 }
 
 void add_pressure_term_option(po::options_description& desc) {
@@ -152,7 +156,8 @@ std::string cli_error_text(const InputError& e) {
   return e.what();
 }
 
-CommonOptions read_common_options(const po::variables_map& vm, bool uff58_allowed) {
+CommonOptions read_common_options(const po::variables_map& vm, FormatSet formats) {
+  const bool uff58_allowed = formats == FormatSet::tables_and_uff58;
   CommonOptions c;
   c.preset_name = vm["preset"].as<std::string>();
   ParamSource source;
@@ -168,7 +173,9 @@ CommonOptions read_common_options(const po::variables_map& vm, bool uff58_allowe
   }
   c.params = build_params(source);
   const std::string fmt = vm["format"].as<std::string>();
-  if (fmt == "table") {
+  if (formats == FormatSet::own) {
+    // the command's own formats
+  } else if (fmt == "table") {
     c.format = Format::table;
   } else if (fmt == "csv") {
     c.format = Format::csv;

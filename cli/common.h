@@ -35,8 +35,11 @@ struct CommonOptions {
   std::string output;  ///< empty or "-": stdout
 };
 
-/// Adds --preset, --params, --set, --format, --output and --help.
-void add_common_options(po::options_description& desc);
+/// Adds --preset, --params, --set, --format, --output and --help. A command with formats of its
+/// own names them and its default (and reads --format itself, read_common_options(vm, false)).
+void add_common_options(po::options_description& desc,
+                        const std::string& formats = "table, csv, json",
+                        const std::string& default_format = "table");
 /// Parses args against desc (positional options allowed), prints help and returns false when
 /// --help was given. `usage` is the first help line, `details` printed after the options.
 bool parse_command_line(const std::vector<std::string>& args, const po::options_description& desc,
@@ -48,8 +51,11 @@ void add_pressure_term_option(po::options_description& desc);
 /// The value of --pressure-term.
 PressureTerm read_pressure_term(const po::variables_map& vm);
 /// Builds the parameters (preset, file, --set) and the output settings; validates everything.
-/// `uff58_allowed`: whether the command writes --format uff58 (InputError otherwise).
-CommonOptions read_common_options(const po::variables_map& vm, bool uff58_allowed = false);
+/// The --format values a command takes: table, csv, json; those and uff58 (InputError for uff58
+/// elsewhere); or its own, left to the command (CommonOptions::format untouched).
+enum class FormatSet { tables, tables_and_uff58, own };
+CommonOptions read_common_options(const po::variables_map& vm,
+                                  FormatSet formats = FormatSet::tables);
 
 /// An input error as the command line says it: the library names its parameters ("Omega", "modes"),
 /// the CLI's user typed a flag, so "--speed: " goes before the message of parameter Omega.
