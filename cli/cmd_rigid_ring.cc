@@ -22,7 +22,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::string fmt(double v) { return output::number_text(v, 10); }
+/// 10 significant digits; a zero is written 0, never -0 (-G Kv Kw of a standing tire).
+std::string fmt(double v) { return output::number_text(v == 0.0 ? 0.0 : v, 10); }
 
 /// One line of the .tir output: section, key, value, unit and what it is.
 struct TirEntry {
