@@ -25,12 +25,6 @@ std::vector<MeasuredFrequency> read_measured(const std::string& arg) {
   return parse_measured_csv(read_text_file(arg, "--measured file"), arg);
 }
 
-std::string trim(std::string s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  const auto e = s.find_last_not_of(" \t\r");
-  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
-
 std::string fmt(double v, int digits) { return output::number_text(v, digits); }
 
 int run_estimate(const std::vector<std::string>& args) {

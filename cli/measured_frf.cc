@@ -1,4 +1,5 @@
 #include "cli/measured_frf.h"
+#include "cli/parsers.h"
 
 #include <charconv>
 #include <cmath>
@@ -12,12 +13,6 @@ namespace ringtire::cli {
 namespace {
 
 constexpr double kMaxMeasuredHz = 1e6;  ///< the largest accepted frequency [Hz]
-
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  const auto e = s.find_last_not_of(" \t\r");
-  return b == std::string_view::npos ? "" : std::string(s.substr(b, e - b + 1));
-}
 
 double parse_cell(const std::string& t, const std::string& column, const std::string& where) {
   double v = 0.0;

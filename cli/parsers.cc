@@ -24,12 +24,6 @@ std::string text(double v) {
   return os.str();
 }
 
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  const auto e = s.find_last_not_of(" \t\r");
-  return b == std::string_view::npos ? "" : std::string(s.substr(b, e - b + 1));
-}
-
 double parse_hz(const std::string& t, const std::string& where) {
   double f = 0.0;
   const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), f);
@@ -171,6 +165,12 @@ std::vector<MeasuredFrequency> parse_measured_csv(std::string_view content,
   if (n_col < 0) throw InputError("--measured file '" + source + "' has no header line n,f_hz");
   if (out.empty()) throw InputError("--measured file '" + source + "' holds no measured mode");
   return out;
+}
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  const auto e = s.find_last_not_of(" \t\r");
+  return b == std::string_view::npos ? "" : std::string(s.substr(b, e - b + 1));
 }
 
 }  // namespace ringtire::cli

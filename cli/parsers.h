@@ -11,6 +11,9 @@
 
 namespace ringtire::cli {
 
+/// The text without its leading and trailing blanks, tabs and carriage returns.
+std::string trim(std::string_view s);
+
 struct FrequencyGrid {
   std::vector<double> f_hz;         ///< [Hz]
   std::vector<double> omega_rad_s;  ///< the same points [rad/s]
