@@ -7,6 +7,7 @@
 //   ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json
 //   ringtire rigid-ring --damping-model relative --damping 0.08
 //   ringtire rigid-ring --preset bohm --speed 61.1 --residual static
+#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -100,6 +101,11 @@ std::vector<TirEntry> tir_entries(const RigidRingParams& r) {
         {"STRUCTURAL", "RINGTIRE_RESIDUAL_FREQ_LONG", r.residual_omega_long_rad_s / (2.0 * kPi),
          "Hz",
          "= " + fmt(r.residual_omega_long_rad_s) + " rad/s, sqrt(stiffness / mass), tangential"},
+        {"STRUCTURAL", "RINGTIRE_RESIDUAL_MATCH_FREQ", r.residual_match_omega_rad_s / (2.0 * kPi),
+         "Hz",
+         "= " + fmt(r.residual_match_omega_rad_s) +
+             " rad/s, where the mode's direct receptances are the orders n >= 2 (0: the "
+             "omega^2 moments at 0 Hz)"},
     };
     e.insert(e.end(), mode.begin(), mode.end());
   }
@@ -148,7 +154,11 @@ int run_rigid_ring(const std::vector<std::string>& args) {
       ("residual", po::value<std::string>()->default_value("dynamic"),
        "the orders n >= 2 at the contact point: dynamic (default), one residual mode per "
        "direction (spring, damper, mass [kg], gyroscopic coupling); static, springs and series "
-       "dampers only");
+       "dampers only")
+      ("match-frequency", po::value<std::string>()->default_value("belt"),
+       "where the dynamic residual mode equals the flexible ring's residual of n >= 2: belt "
+       "(default), at FREQ_LONG; a frequency in Hz, up to 0.9 x the lowest frequency of the "
+       "orders n >= 2; moments, the omega^2 moments at 0 Hz");
   // clang-format on
   po::variables_map vm;
   if (!parse_command_line(
@@ -157,13 +167,15 @@ int run_rigid_ring(const std::vector<std::string>& args) {
           "mass 2 pi R rhoA and inertia 2 pi R^3 rhoA on the sidewall springs pi R (kw + kv)\n"
           "[N/m] and 2 pi R^3 kv [N m/rad] (the orders n = 1, 0), and the residual springs of the\n"
           "orders n >= 2 at the contact point, by default with their mass (--residual dynamic,\n"
-          "2 DOF per direction with the belt). VERTICAL_STIFFNESS is dFz/dd0 of the Ch. 5 contact\n"
-          "model at FNOMIN; LONGITUDINAL_STIFFNESS the point-input stiffness with the rim locked.\n"
+          "2 DOF per direction with the belt), matched to n >= 2 at 0 Hz and at FREQ_LONG.\n"
+          "VERTICAL_STIFFNESS is dFz/dd0 of the Ch. 5 contact model at FNOMIN;\n"
+          "LONGITUDINAL_STIFFNESS the point-input stiffness with the rim locked.\n"
           "Frequencies in Hz, with rad/s in the comment. See docs/exchange.md.\n\n"
           "Examples:\n"
           "  ringtire rigid-ring --preset pirelli-light --sidewall-correction on --format json\n"
           "  ringtire rigid-ring --preset pirelli-heavy --load 3500 --speed 59.5 -o heavy.tir\n"
           "  ringtire rigid-ring --preset bohm --speed 61.1 --residual static\n"
+          "  ringtire rigid-ring --preset bohm --match-frequency moments\n"
           "  ringtire rigid-ring --preset pirelli-heavy\n")) {
     return 0;
   }
@@ -203,6 +215,25 @@ int run_rigid_ring(const std::vector<std::string>& args) {
     throw InputError("--residual '" + res + "' is not one of: dynamic, static");
   }
   opt.residual = res == "dynamic" ? ResidualModel::dynamic : ResidualModel::static_;
+  const std::string match = vm["match-frequency"].as<std::string>();
+  if (match == "belt") {
+    opt.match = ResidualMatch::belt_frequency;
+  } else if (match == "moments") {
+    opt.match = ResidualMatch::moments;
+  } else {
+    opt.match = ResidualMatch::frequency;
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(match.data(), match.data() + match.size(), v);
+    if (match.empty() || ec != std::errc() || ptr != match.data() + match.size()) {
+      throw InputError("--match-frequency '" + match +
+                       "' is not one of: belt, moments, or a frequency in Hz such as 85");
+    }
+    opt.match_frequency_hz = v;
+  }
+  if (opt.residual == ResidualModel::static_ && !vm["match-frequency"].defaulted()) {
+    throw InputError("--match-frequency '" + match +
+                     "' needs --residual dynamic: the static residual has no mode to match");
+  }
   opt.contact_modes = vm["contact-modes"].as<int>();
   if (opt.contact_modes < 2 || opt.contact_modes > 500) {
     throw InputError("--contact-modes: number of contact modes N = " +
@@ -218,7 +249,8 @@ int run_rigid_ring(const std::vector<std::string>& args) {
       {"damping_model", to_string(opt.damping)},
       {"pressure_term", to_string(opt.pressure)},
       {"contact_modes", std::to_string(opt.contact_modes)},
-      {"residual", to_string(opt.residual)}};
+      {"residual", to_string(opt.residual)},
+      {"residual_match", opt.residual == ResidualModel::dynamic ? to_string(opt.match) : "none"}};
   const nlohmann::json prov = provenance_json(common, settings);
   const std::vector<TirEntry> entries = tir_entries(r);
 

@@ -141,15 +141,17 @@ MeasuredFrf load_measured_frf(const std::string& path, const std::string& functi
 
 std::string cli_error_text(const InputError& e) {
   // parameter key of the library -> the flag that sets it
-  static const std::pair<const char*, const char*> kFlags[] = {{"Omega", "--speed"},
-                                                               {"modes", "--modes"},
-                                                               {"points", "--points"},
-                                                               {"damping_model", "--damping-model"},
-                                                               {"ring_damping", "--ring-damping"},
-                                                               {"quantity", "--quantity"},
-                                                               {"functions", "--functions"},
-                                                               {"tol", "--tol"},
-                                                               {"set", "--set"}};
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"Omega", "--speed"},
+      {"modes", "--modes"},
+      {"points", "--points"},
+      {"damping_model", "--damping-model"},
+      {"ring_damping", "--ring-damping"},
+      {"quantity", "--quantity"},
+      {"functions", "--functions"},
+      {"tol", "--tol"},
+      {"match_frequency", "--match-frequency"},
+      {"set", "--set"}};
   for (const auto& [key, flag] : kFlags) {
     if (e.parameter() == key) return std::string(flag) + ": " + e.what();
   }

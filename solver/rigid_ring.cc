@@ -1,6 +1,8 @@
 #include <ringtire/rigid_ring.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -32,6 +34,18 @@ const char* to_string(ResidualModel v) {
   return v == ResidualModel::dynamic ? "dynamic" : "static";
 }
 
+const char* to_string(ResidualMatch v) {
+  switch (v) {
+    case ResidualMatch::belt_frequency:
+      return "belt";
+    case ResidualMatch::frequency:
+      return "frequency";
+    case ResidualMatch::moments:
+      return "moments";
+  }
+  return "?";
+}
+
 void RigidRingOptions::validate(const TireParams& params) const {
   if (!std::isfinite(Omega_rad_s) || Omega_rad_s < 0.0 || Omega_rad_s > kMaxAbsOmega_rad_s) {
     throw InputError("Omega", "Omega (rotating speed) = " + number_text(Omega_rad_s) +
@@ -49,6 +63,13 @@ void RigidRingOptions::validate(const TireParams& params) const {
     throw InputError("damping_model",
                      "damping model local applies to the extensible ring only; the rigid ring "
                      "takes thesis or relative");
+  }
+  if (match == ResidualMatch::frequency &&
+      (!std::isfinite(match_frequency_hz) || !(match_frequency_hz > 0.0))) {
+    throw InputError("match_frequency",
+                     "residual match frequency = " + number_text(match_frequency_hz) +
+                         " Hz is out of range: allowed (0, 0.9 x the lowest "
+                         "frequency of the orders n >= 2] Hz");
   }
   if (sidewall_correction) (void)with_sidewall_correction(params);  // throws for mt too small
   ContactOptions c;
@@ -127,14 +148,62 @@ RigidRingParams rigid_ring_params(const TireParams& params, const RigidRingOptio
   r.residual_damping_long_N_s_per_m = -(d11 / piR) / std::pow(c11 / piR, 2);
   r.residual_damping_vert_N_s_per_m = -(d22 / piR) / std::pow(c22 / piR, 2);
   r.residual_gyro_m_s_per_N = g12 / piR;
+  // the lowest undamped frequency of n >= 2: Eq. (6.8)'s d^2 + g^2 s^2 = 0 at s = j omega, so
+  // k - m omega^2 = +-g omega; the smaller positive root of each order
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double ag = std::abs(g[i]);
+    lowest = std::min(lowest, (-ag + std::sqrt(ag * ag + 4.0 * m[i] * k[i])) / (2.0 * m[i]));
+  }
+  r.residual_lowest_omega_rad_s = lowest;
   if (options.residual == ResidualModel::dynamic) {
-    // the matrix Pade [0/1] of the residual receptance (rigid_ring.h): M = K (H1 K H1 - H2) K for
-    // the undamped terms, Gamma = -G Kv Kw
     const double Kv = r.residual_stiffness_long_N_per_m, Kw = r.residual_stiffness_vert_N_per_m;
     const double G = r.residual_gyro_m_s_per_N;
-    r.residual_mass_long_kg = Kv * Kv * (e11 / piR - G * G * Kw);
-    r.residual_mass_vert_kg = Kw * Kw * (e22 / piR - G * G * Kv);
-    r.residual_gyro_coupling_N_s_per_m = -G * Kv * Kw;
+    const double wmax = kMaxMatchFraction * lowest;
+    double wm = 0.0;
+    if (options.match == ResidualMatch::belt_frequency) {
+      wm = std::min(r.omega_long_rad_s, wmax);
+    } else if (options.match == ResidualMatch::frequency) {
+      wm = 2.0 * kPi * options.match_frequency_hz;
+      if (wm > wmax) {
+        throw InputError("match_frequency",
+                         "residual match frequency = " + number_text(options.match_frequency_hz) +
+                             " Hz is out of range: allowed (0, " + number_text(wmax / (2.0 * kPi)) +
+                             "] Hz, 0.9 x the lowest frequency of the orders n >= 2 (" +
+                             number_text(lowest / (2.0 * kPi)) +
+                             " Hz at Omega = " + number_text(O) + " rad/s)");
+      }
+    }
+    r.residual_match_omega_rad_s = wm;
+    if (wm > 0.0) {
+      // the undamped direct residual receptances at omega_m, Eq. (6.13) with psi = 0 and
+      // Eq. (6.8): H11 = A, H22 = D from t11_n = d/(d^2 - g^2 w^2), d = k - m w^2
+      double a = 0.0, dd = 0.0;
+      for (int n = kResidualOrders; n >= 2; --n) {
+        const auto i = static_cast<std::size_t>(n - 2);
+        const double nn = n, d = k[i] - m[i] * wm * wm;
+        const double iq = 1.0 / (d * d - g[i] * g[i] * wm * wm);
+        a += d * iq;             // Eq. (6.13a)
+        dd += nn * nn * d * iq;  // Eq. (6.13f)
+      }
+      a /= piR, dd /= piR;
+      // Gamma keeps the low-frequency rate H12 = G s; the masses put the undamped mode's direct
+      // receptances on A, D: with Z = [[Zv, j w Gamma], [-j w Gamma, Zw]], H = Z^-1 has
+      // H11 = Zw/det, H22 = Zv/det, det = Zv Zw - w^2 Gamma^2, so Zw = A det, Zv = D det and
+      // A D det^2 - det - w^2 Gamma^2 = 0 (the root that is 1/(A D) at Gamma = 0)
+      const double gam = -G * Kv * Kw;
+      const double ad = a * dd;
+      const double det = (1.0 + std::sqrt(1.0 + 4.0 * ad * wm * wm * gam * gam)) / (2.0 * ad);
+      r.residual_mass_long_kg = (Kv - dd * det) / (wm * wm);
+      r.residual_mass_vert_kg = (Kw - a * det) / (wm * wm);
+      r.residual_gyro_coupling_N_s_per_m = gam;
+    } else {
+      // the matrix Pade [0/1] of the residual receptance (rigid_ring.h): M = K (H1 K H1 - H2) K
+      // for the undamped terms, Gamma = -G Kv Kw
+      r.residual_mass_long_kg = Kv * Kv * (e11 / piR - G * G * Kw);
+      r.residual_mass_vert_kg = Kw * Kw * (e22 / piR - G * G * Kv);
+      r.residual_gyro_coupling_N_s_per_m = -G * Kv * Kw;
+    }
     if (!(r.residual_mass_long_kg > 0.0) || !(r.residual_mass_vert_kg > 0.0)) {
       throw InputError("Omega", "Omega (rotating speed) = " + number_text(O) +
                                     " rad/s: the dynamic residual of the orders n >= 2 has no "

@@ -46,25 +46,44 @@ constexpr double kTolMagnitude = 0.05;
 /// Hb2 to 23-24.5 Hz at the presets for Omega = 0 and 60 km/h; docs/exchange.md) ...
 constexpr double kStaticHb1AgreesUpToHz = 28.0;
 constexpr double kStaticHb2AgreesUpToHz = 22.0;
-/// ... and dynamic residual (measured: Hb1 to 79.5-85.5 Hz, Hb2 to 68.5-73 Hz; the 80 Hz aimed
-/// at is reached by Hb1 except bohm at 60 km/h, by Hb2 nowhere).
-constexpr double kDynamicHb1AgreesUpToHz = 79.0;
-constexpr double kDynamicHb2AgreesUpToHz = 68.0;
+/// ... dynamic residual matched at FREQ_LONG, the default (measured: Hb1 holds to 87.5-93.5 Hz,
+/// Hb2 to 95-103 Hz at the presets for Omega = 0 and 60 km/h; the aim is 80 Hz) ...
+constexpr double kDynamicHb1AgreesUpToHz = 80.0;
+constexpr double kDynamicHb2AgreesUpToHz = 80.0;
+/// ... and dynamic residual by the omega^2 moments at 0 Hz (measured: Hb1 to 79.5-85.5 Hz, Hb2
+/// to 68.5-73 Hz).
+constexpr double kMomentsHb1AgreesUpToHz = 79.0;
+constexpr double kMomentsHb2AgreesUpToHz = 68.0;
 /// First Case II resonance of the rigid ring against the flexible ring's: static residual
 /// (measured +4.2..+6.8 %: it misses the inertia of the orders n >= 2, so the rigid ring is
-/// stiffer) and dynamic residual (measured +1.0..+1.9 %).
+/// stiffer), dynamic residual matched at FREQ_LONG (measured +0.28..+0.47 %) and by the moments
+/// (measured +1.0..+1.9 %).
 constexpr double kTolStaticFirstResonance = 0.075;
-constexpr double kTolDynamicFirstResonance = 0.02;
+constexpr double kTolDynamicFirstResonance = 0.01;
+constexpr double kTolMomentsFirstResonance = 0.02;
 
 /// The bounds a residual model is held to.
 struct Bounds {
   ResidualModel model;
+  ResidualMatch match;
   double hb1_up_to_hz, hb2_up_to_hz, tol_first_resonance;
 };
-constexpr Bounds kStatic{ResidualModel::static_, kStaticHb1AgreesUpToHz, kStaticHb2AgreesUpToHz,
-                         kTolStaticFirstResonance};
-constexpr Bounds kDynamic{ResidualModel::dynamic, kDynamicHb1AgreesUpToHz, kDynamicHb2AgreesUpToHz,
+constexpr Bounds kStatic{ResidualModel::static_, ResidualMatch::moments, kStaticHb1AgreesUpToHz,
+                         kStaticHb2AgreesUpToHz, kTolStaticFirstResonance};
+constexpr Bounds kDynamic{ResidualModel::dynamic, ResidualMatch::belt_frequency,
+                          kDynamicHb1AgreesUpToHz, kDynamicHb2AgreesUpToHz,
                           kTolDynamicFirstResonance};
+constexpr Bounds kMoments{ResidualModel::dynamic, ResidualMatch::moments, kMomentsHb1AgreesUpToHz,
+                          kMomentsHb2AgreesUpToHz, kTolMomentsFirstResonance};
+/// The scan of the agreement bands ends here [Hz], above every first Case II resonance (86-95 Hz)
+constexpr double kScanUpToHz = 110.0;
+/// Undamped at rest the matched rigid ring is the flexible ring at 0 Hz and at FREQ_LONG: the
+/// residual sums the orders to 16384, the flexible ring to N = 100 and its tail expansion beyond
+/// (transfer.h), which differ by about 1e-9 (measured 1.1e-9 and 1.3e-9 at FREQ_LONG).
+constexpr double kTolMatchedExactly = 1e-8;
+/// The matched mass tends to the moment mass as omega_m^2: the ratio of the differences at
+/// omega_m and omega_m / 2 is 4 up to the omega_m^4 term (measured 4.057 from 20 to 10 Hz).
+constexpr double kTolSecondOrderRate = 0.1;
 /// Above the flexible ring's second Case II resonance (the first of the orders n >= 2, which
 /// the rigid ring does not have) the magnitudes differ by more than this factor.
 constexpr double kDivergedError = 0.5;
@@ -189,9 +208,11 @@ std::vector<double> flexible_peaks_hz(FlexibleCase2& flex, double hi) {
 }
 
 RigidRingParams params_of(const TireParams& p, double Omega, DampingModel d = DampingModel::thesis,
-                          bool sidewall = false, ResidualModel residual = ResidualModel::dynamic) {
+                          bool sidewall = false, ResidualModel residual = ResidualModel::dynamic,
+                          ResidualMatch match = ResidualMatch::belt_frequency) {
   RigidRingOptions o;
   o.residual = residual;
+  o.match = match;
   o.Omega_rad_s = Omega;
   o.damping = d;
   o.sidewall_correction = sidewall;
@@ -315,11 +336,16 @@ void expect_case_two_agreement(const Bounds& bounds) {
     for (double v_kmh : {0.0, 60.0}) {
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(v_kmh) + " km/h");
       const double Omega = kmh_to_rad_s(v_kmh, p);
-      const RigidRingParams r = params_of(p, Omega, DampingModel::thesis, false, bounds.model);
+      const RigidRingParams r =
+          params_of(p, Omega, DampingModel::thesis, false, bounds.model, bounds.match);
       FlexibleCase2 flex(p, Omega, DampingModel::thesis);
-      const Agreement a = agreement(r, flex, 80.0, Omega > 0.0);
-      std::cout << to_string(bounds.model) << " residual, " << name << ", " << v_kmh
-                << " km/h: |Hb1| within 5 % up to " << a.hb1_first_exceeds_hz - 0.5 << " Hz";
+      const Agreement a = agreement(r, flex, kScanUpToHz, Omega > 0.0);
+      std::cout << to_string(bounds.model) << " residual"
+                << (bounds.model == ResidualModel::dynamic
+                        ? std::string(" (") + to_string(bounds.match) + ")"
+                        : std::string())
+                << ", " << name << ", " << v_kmh << " km/h: |Hb1| within 5 % up to "
+                << a.hb1_first_exceeds_hz - 0.5 << " Hz";
       if (Omega > 0.0) std::cout << ", |Hb2| up to " << a.hb2_first_exceeds_hz - 0.5 << " Hz";
       EXPECT_GT(a.hb1_first_exceeds_hz, bounds.hb1_up_to_hz);
       if (Omega > 0.0) {
@@ -343,34 +369,91 @@ TEST(RigidRingFrf, StaticResidualReproducesCaseTwoHb1AndHb2BelowThirtyHz) {
   expect_case_two_agreement(kStatic);
 }
 
-TEST(RigidRingFrf, DynamicResidualReproducesCaseTwoHb1ToEightyHzAndTheResonanceToTwoPercent) {
+TEST(RigidRingFrf, DynamicResidualReproducesCaseTwoHb1AndHb2ToEightyHzAndTheResonanceToOnePercent) {
   expect_case_two_agreement(kDynamic);
+}
+
+TEST(RigidRingFrf, MomentResidualReproducesCaseTwoHb1ToSeventyNineHzAndTheResonanceToTwoPercent) {
+  expect_case_two_agreement(kMoments);
+}
+
+/// Case II Hb1 of the flexible ring at rest with lambda = 0 (an undamped rim-fixed receptance).
+TEST(RigidRingFrf, UndampedAtRestTheMatchedRigidRingIsTheFlexibleRingAtZeroAndAtTheMatch) {
+  for (const auto& name : {"bohm", "pirelli-heavy"}) {
+    SCOPED_TRACE(name);
+    TireParams p = preset(name);
+    p.lambda = 0.0;
+    const RigidRingParams r = params_of(p, 0.0);
+    FlexibleCase2 flex(p, 0.0, DampingModel::thesis);
+    const double wm = r.residual_match_omega_rad_s;
+    EXPECT_NEAR(wm, r.omega_long_rad_s, kTolClosedForm * wm);  // the default: FREQ_LONG
+    for (double w : {2.0 * kPi * 0.01, wm}) {
+      const cdouble flexible = flex.at(w).first, rigid = rigid_case2(r, w).first;
+      EXPECT_NEAR(std::abs(rigid / flexible - 1.0), 0.0, kTolMatchedExactly) << w << " rad/s";
+    }
+    // and only there: halfway it is the one-mode approximation of the orders n >= 2
+    const double half = 0.5 * wm;
+    EXPECT_GT(std::abs(rigid_case2(r, half).first / flex.at(half).first - 1.0),
+              100.0 * kTolMatchedExactly);
+  }
+}
+
+TEST(RigidRing, MatchFrequencyTowardsZeroGivesTheMomentsAtSecondOrder) {
+  const TireParams p = preset("pirelli-heavy");
+  const double Omega = kmh_to_rad_s(60.0, p);
+  const RigidRingParams mo = params_of(p, Omega, DampingModel::thesis, false,
+                                       ResidualModel::dynamic, ResidualMatch::moments);
+  EXPECT_EQ(mo.residual_match_omega_rad_s, 0.0);
+  auto at = [&](double f_hz) {
+    RigidRingOptions o;
+    o.Omega_rad_s = Omega;
+    o.contact_modes = kContactModes;
+    o.match = ResidualMatch::frequency;
+    o.match_frequency_hz = f_hz;
+    return rigid_ring_params(p, o);
+  };
+  // the matched mass differs from the moment mass by O(omega_m^2): halving omega_m quarters it
+  const double e20 = at(20.0).residual_mass_vert_kg - mo.residual_mass_vert_kg;
+  const double e10 = at(10.0).residual_mass_vert_kg - mo.residual_mass_vert_kg;
+  const double e5 = at(5.0).residual_mass_vert_kg - mo.residual_mass_vert_kg;
+  EXPECT_NEAR(e20 / e10, 4.0, kTolSecondOrderRate);
+  EXPECT_NEAR(e10 / e5, 4.0, kTolSecondOrderRate);
+  EXPECT_LT(std::abs(e10 / e5 - 4.0), std::abs(e20 / e10 - 4.0));  // the omega_m^4 term fades
+  const double l10 = at(10.0).residual_mass_long_kg - mo.residual_mass_long_kg;
+  const double l5 = at(5.0).residual_mass_long_kg - mo.residual_mass_long_kg;
+  EXPECT_NEAR(l10 / l5, 4.0, kTolSecondOrderRate);
+  EXPECT_EQ(at(10.0).residual_gyro_coupling_N_s_per_m, mo.residual_gyro_coupling_N_s_per_m);
+  EXPECT_NEAR(at(10.0).residual_match_omega_rad_s, 2.0 * kPi * 10.0, 1e-12);
 }
 
 TEST(RigidRing, DynamicResidualKeepsTheStaticSpringsDampersAndGyroscopicRate) {
   const TireParams p = preset("pirelli-heavy");
   const double Omega = kmh_to_rad_s(60.0, p);
   const RigidRingParams s = params_of(p, Omega, DampingModel::thesis, false, kStatic.model);
-  const RigidRingParams d = params_of(p, Omega, DampingModel::thesis, false, kDynamic.model);
-  EXPECT_EQ(s.residual_stiffness_vert_N_per_m, d.residual_stiffness_vert_N_per_m);
-  EXPECT_EQ(s.residual_stiffness_long_N_per_m, d.residual_stiffness_long_N_per_m);
-  EXPECT_EQ(s.residual_damping_vert_N_s_per_m, d.residual_damping_vert_N_s_per_m);
-  EXPECT_EQ(s.residual_gyro_m_s_per_N, d.residual_gyro_m_s_per_N);
-  EXPECT_EQ(s.residual_mass_vert_kg, 0.0);
-  EXPECT_EQ(s.residual_gyro_coupling_N_s_per_m, 0.0);
-  // the residual modes lie above the lowest fixed-wheel frequency of the orders n >= 2 (n = 2)
-  ModeOptions mo;
-  mo.wheel = WheelType::fixed;
-  double lowest = 1e300;
-  for (const auto& f : natural_frequencies(p, mo, 2, Omega))
-    lowest = std::min(lowest, f.omega_rad_s);
-  EXPECT_GT(d.residual_omega_vert_rad_s, lowest);
-  EXPECT_GT(d.residual_omega_long_rad_s, lowest);
-  // Gamma = -G Kv Kw (rigid_ring.h)
-  EXPECT_NEAR(d.residual_gyro_coupling_N_s_per_m,
-              -d.residual_gyro_m_s_per_N * d.residual_stiffness_long_N_per_m *
-                  d.residual_stiffness_vert_N_per_m,
-              kTolClosedForm * std::abs(d.residual_gyro_coupling_N_s_per_m));
+  for (ResidualMatch match : {ResidualMatch::belt_frequency, ResidualMatch::moments}) {
+    SCOPED_TRACE(to_string(match));
+    const RigidRingParams d =
+        params_of(p, Omega, DampingModel::thesis, false, ResidualModel::dynamic, match);
+    EXPECT_EQ(s.residual_stiffness_vert_N_per_m, d.residual_stiffness_vert_N_per_m);
+    EXPECT_EQ(s.residual_stiffness_long_N_per_m, d.residual_stiffness_long_N_per_m);
+    EXPECT_EQ(s.residual_damping_vert_N_s_per_m, d.residual_damping_vert_N_s_per_m);
+    EXPECT_EQ(s.residual_gyro_m_s_per_N, d.residual_gyro_m_s_per_N);
+    EXPECT_EQ(s.residual_mass_vert_kg, 0.0);
+    EXPECT_EQ(s.residual_gyro_coupling_N_s_per_m, 0.0);
+    // the residual modes lie above the lowest fixed-wheel frequency of the orders n >= 2 (n = 2)
+    ModeOptions mo;
+    mo.wheel = WheelType::fixed;
+    double lowest = 1e300;
+    for (const auto& f : natural_frequencies(p, mo, 2, Omega))
+      lowest = std::min(lowest, f.omega_rad_s);
+    EXPECT_GT(d.residual_omega_vert_rad_s, lowest);
+    EXPECT_GT(d.residual_omega_long_rad_s, lowest);
+    // Gamma = -G Kv Kw (rigid_ring.h)
+    EXPECT_NEAR(d.residual_gyro_coupling_N_s_per_m,
+                -d.residual_gyro_m_s_per_N * d.residual_stiffness_long_N_per_m *
+                    d.residual_stiffness_vert_N_per_m,
+                kTolClosedForm * std::abs(d.residual_gyro_coupling_N_s_per_m));
+  }
 }
 
 TEST(RigidRingFrf, RelativeDampingGivesTheSameAgreement) {
@@ -380,23 +463,26 @@ TEST(RigidRingFrf, RelativeDampingGivesTheSameAgreement) {
   EXPECT_FALSE(r.dampers_to_ground);
   EXPECT_EQ(r.c_rim_N_m_s_per_rad, 0.0);
   FlexibleCase2 flex(p, Omega, DampingModel::relative);
-  const Agreement a = agreement(r, flex, 80.0, true);
+  const Agreement a = agreement(r, flex, kScanUpToHz, true);
   EXPECT_GT(a.hb1_first_exceeds_hz, kDynamicHb1AgreesUpToHz);
   EXPECT_GT(a.hb2_first_exceeds_hz, kDynamicHb2AgreesUpToHz);
 }
 
 TEST(RigidRingFrf, DivergesAboveTheFirstCaseTwoResonanceOfTheHigherOrders) {
-  for (const Bounds& bounds : {kStatic, kDynamic}) {
+  for (const Bounds& bounds : {kStatic, kDynamic, kMoments}) {
     for (const auto& name : {"bohm", "pirelli-heavy", "pirelli-light"}) {
-      SCOPED_TRACE(std::string(name) + ", " + to_string(bounds.model) + " residual");
+      SCOPED_TRACE(std::string(name) + ", " + to_string(bounds.model) + " residual, " +
+                   to_string(bounds.match));
       const TireParams p = preset(name);
-      const RigidRingParams r = params_of(p, 0.0, DampingModel::thesis, false, bounds.model);
+      const RigidRingParams r =
+          params_of(p, 0.0, DampingModel::thesis, false, bounds.model, bounds.match);
       FlexibleCase2 flex(p, 0.0, DampingModel::thesis);
       const std::vector<double> peaks = flexible_peaks_hz(flex, 200.0);
       ASSERT_GE(peaks.size(), 2u);
       const double f2 = peaks[1];  // the first resonance the rigid ring does not have
-      std::cout << to_string(bounds.model) << " residual, " << name
-                << ": flexible Case II resonances " << peaks[0] << ", " << f2
+      std::cout << to_string(bounds.model) << " residual ("
+                << (bounds.model == ResidualModel::dynamic ? to_string(bounds.match) : "-") << "), "
+                << name << ": flexible Case II resonances " << peaks[0] << ", " << f2
                 << " Hz; rigid-ring |Hb1| error above " << f2 << " Hz:";
       double below = 0.0, above = 0.0;
       for (double f = 0.5; f <= 2.0 * f2; f += 0.5) {
@@ -434,7 +520,7 @@ TEST(RigidRing, SidewallCorrectionMovesTheTireMassOutsideTheRingToTheRimOnly) {
   // and the corrected rigid ring follows the corrected flexible ring, whose Hb2 the heavier rim
   // changes at speed through the free wheel rotation
   FlexibleCase2 flex(with_sidewall_correction(p), Omega, DampingModel::thesis);
-  const Agreement a = agreement(on, flex, 80.0, true);
+  const Agreement a = agreement(on, flex, kScanUpToHz, true);
   EXPECT_GT(a.hb1_first_exceeds_hz, kDynamicHb1AgreesUpToHz);
   EXPECT_GT(a.hb2_first_exceeds_hz, kDynamicHb2AgreesUpToHz);
   const double w = 2.0 * kPi * 20.0;
@@ -479,6 +565,35 @@ TEST(RigidRing, RejectsBadOptionsNamingTheOptionValueAndRange) {
   o = {};
   o.damping = DampingModel::local;
   EXPECT_THROW(rigid_ring_params(p, o), InputError);
+  for (double f : {0.0, -10.0, std::nan("")}) {
+    o = {};
+    o.match = ResidualMatch::frequency;
+    o.match_frequency_hz = f;
+    try {
+      rigid_ring_params(p, o);
+      ADD_FAILURE() << "no InputError for " << f << " Hz";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.parameter(), "match_frequency");
+      EXPECT_THAT(e.what(), HasSubstr(" Hz is out of range: allowed (0, "));
+    }
+  }
+  // above 0.9 x the lowest undamped frequency of n >= 2 (the fixed-wheel n = 2 at rest)
+  o = {};
+  o.match = ResidualMatch::frequency;
+  o.match_frequency_hz = 1000.0;
+  o.contact_modes = kContactModes;
+  try {
+    rigid_ring_params(p, o);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("residual match frequency = 1000 Hz is out of range"));
+    EXPECT_THAT(e.what(), HasSubstr("0.9 x the lowest frequency of the orders n >= 2"));
+  }
+  // that lowest frequency is the fixed-wheel n = 2 frequency at rest (Eq. 3.28, g'_n = 0)
+  ModeOptions mo;
+  mo.wheel = WheelType::fixed;
+  const double n2 = std::abs(natural_frequencies(p, mo, 2, 0.0).front().omega_rad_s);
+  EXPECT_NEAR(params_of(p, 0.0).residual_lowest_omega_rad_s, n2, kTolRoot * n2);
 }
 
 // ---- the command --------------------------------------------------------------------------------
@@ -537,6 +652,7 @@ TEST(RigidRingCli, TirSectionsParseWithUnitsAndJsonHasTheSameNumbers) {
       {"RINGTIRE_RESIDUAL_MASS_VERT", {"STRUCTURAL", "kg"}},
       {"RINGTIRE_RESIDUAL_GYRO_COUPLING", {"STRUCTURAL", "N s/m"}},
       {"RINGTIRE_RESIDUAL_FREQ_VERT", {"STRUCTURAL", "Hz"}},
+      {"RINGTIRE_RESIDUAL_MATCH_FREQ", {"STRUCTURAL", "Hz"}},
       {"UNLOADED_RADIUS", {"DIMENSION", "m"}}};
   for (const auto& [key, where] : expected) {
     ASSERT_EQ(t.value.count(key), 1u) << key;
@@ -613,6 +729,37 @@ TEST(RigidRingCli, OutputFileIsWrittenWholeAndBadInputsExitNonZero) {
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_THAT(bad.err, HasSubstr("--load"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad.tir"));
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"--match-frequency fast",
+       "--match-frequency 'fast' is not one of: belt, moments, or a "
+       "frequency in Hz"},
+      {"--match-frequency 0",
+       "--match-frequency: residual match frequency = 0 Hz is out of range: allowed (0, "},
+      {"--match-frequency 500", "residual match frequency = 500 Hz is out of range: allowed (0, "},
+      {"--residual static --match-frequency 80", "needs --residual dynamic"},
+  };
+  for (const auto& c : cases) {
+    const test::RunResult r = test::run_cli(std::string("rigid-ring --preset bohm ") + c.args +
+                                            " --contact-modes 20 --output " + dir + "/m.tir");
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_THAT(r.err, HasSubstr(c.message)) << c.args;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/m.tir")) << c.args;
+  }
+  // the three matches: FREQ_LONG by default, the given frequency, 0 for the moments
+  auto match_hz = [&](const std::string& args) {
+    const test::RunResult r =
+        test::run_cli("rigid-ring --preset bohm --contact-modes 20 --format json " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["STRUCTURAL"]["RINGTIRE_RESIDUAL_MATCH_FREQ"]["value"]
+        .get<double>();
+  };
+  const RigidRingParams bohm = params_of(preset("bohm"), 0.0);
+  EXPECT_NEAR(match_hz(""), bohm.freq_long_hz, 1e-12 * bohm.freq_long_hz);
+  EXPECT_NEAR(match_hz("--match-frequency 75.5"), 75.5, 1e-12);
+  EXPECT_EQ(match_hz("--match-frequency moments"), 0.0);
 }
 
 }  // namespace

@@ -23,6 +23,15 @@
 //   one residual mode per direction (stiffness K, mass M, damper, gyroscopic coupling) driven by
 //   the contact force in series with the belt: 2 DOF per direction with the belt. Its statics,
 //   damping and gyroscopic rates and its omega^2 terms are those of the flexible ring.
+//   matched at omega_m (the default, omega_m = 2 pi FREQ_LONG, at most 0.9 x the lowest
+//   frequency of n >= 2): K, B and Gamma as above (the statics, dampers and low-frequency
+//   gyroscopic rate), the masses such that the undamped mode's direct receptances equal those of
+//   the undamped flexible residual at omega_m, A = H11(j omega_m), D = H22(j omega_m) of
+//   Eq. (6.13): with det = Zv Zw - omega_m^2 Gamma^2 the positive root of
+//   A D det^2 - det - omega_m^2 Gamma^2 = 0, Mv = (Kv - D det) / omega_m^2 and
+//   Mw = (Kw - A det) / omega_m^2,
+//   which tend to the moments above as omega_m -> 0. Near the first Case II resonance the mode is
+//   then the orders n >= 2 themselves, not their expansion about 0 Hz.
 //
 // Static stiffnesses at the nominal load FNOMIN: vertical dFz/dd0 of the Ch. 5 contact model
 // (Eqs. 5.12-5.16); longitudinal: the point-input static stiffness of the ring at the contact
@@ -42,6 +51,12 @@ namespace ringtire {
 enum class ResidualModel { static_, dynamic };
 const char* to_string(ResidualModel v);  ///< "static", "dynamic"
 
+/// Where the dynamic residual mode takes the flexible ring's residual receptance of n >= 2: at the
+/// rim-fixed belt frequency FREQ_LONG (the default), at a given frequency, or by the omega^2
+/// moments at omega = 0 (the matrix Pade [0/1]; the limit of a match frequency -> 0).
+enum class ResidualMatch { belt_frequency, frequency, moments };
+const char* to_string(ResidualMatch v);  ///< "belt", "frequency", "moments"
+
 struct RigidRingOptions {
   double Omega_rad_s = 0.0;  ///< rotating speed [rad/s], [0, 1e4]
   /// The nominal load FNOMIN [N], (0, kMaxContactLoad_N]; 0 = the default kDefaultNominalLoad_N.
@@ -53,6 +68,10 @@ struct RigidRingOptions {
   PressureTerm pressure = PressureTerm::follower;
   int contact_modes = 100;  ///< N of the Ch. 5 contact expansion [-], 2..500
   ResidualModel residual = ResidualModel::dynamic;  ///< the residual of the orders n >= 2
+  ResidualMatch match = ResidualMatch::belt_frequency;  ///< how the dynamic residual is matched
+  /// ResidualMatch::frequency: the match frequency [Hz], (0, 0.9 x the lowest undamped frequency
+  /// of the orders n >= 2 at the contact point]
+  double match_frequency_hz = 0.0;
   /// Throws InputError naming the option, its value, unit and allowed range.
   void validate(const TireParams& params) const;
 };
@@ -60,6 +79,10 @@ struct RigidRingOptions {
 /// The default nominal load of every preset [N]: a passenger-car tire's (the bohm tire carries
 /// it at about 18 mm deflection, docs/contact.md).
 inline constexpr double kDefaultNominalLoad_N = 3000.0;
+/// The highest match frequency, as a fraction of the lowest undamped frequency of the orders
+/// n >= 2: nearer to that pole the residual receptance, and so the mode's mass, grows without
+/// bound.
+inline constexpr double kMaxMatchFraction = 0.9;
 /// The highest order summed in the residual; beyond it the terms of the vertical compliance,
 /// n^2 / k'_n ~ R^4 / (EI n^4), add R^4 / (3 EI N^3), about 1e-10 of the sum at the presets.
 inline constexpr int kResidualOrders = kTailOrders;
@@ -104,6 +127,12 @@ struct RigidRingParams {
   /// dynamic residual: Gamma = -G Kv Kw, the mode's force Gamma s w on v and -Gamma s v on w
   /// (0 for the static residual, which adds G s to the receptance instead) [N s/m]
   double residual_gyro_coupling_N_s_per_m = 0.0;
+  /// dynamic residual: the frequency where the mode equals the flexible ring's residual
+  /// receptance (0 for the moments and the static residual) [rad/s]
+  double residual_match_omega_rad_s = 0.0;
+  /// the lowest undamped frequency of the orders n >= 2 in the non-rotating frame, min over n of
+  /// the smaller root of k'_n - m'_n omega^2 = +-g'_n omega (Eq. 6.8) [rad/s]
+  double residual_lowest_omega_rad_s = 0.0;
   /// dynamic residual: sqrt(K / M) of each residual mode (0 for the static residual) [rad/s]
   double residual_omega_long_rad_s = 0.0;
   double residual_omega_vert_rad_s = 0.0;
