@@ -1,0 +1,298 @@
+// Parameter derivatives (solver/include/ringtire/sensitivity.h) against Richardson-extrapolated
+// central differences of the production solvers (natural_frequencies, FrfModel), for the three
+// presets of the thesis, both ring models, Omega = 0 and 100 rad/s; the closed forms of the
+// in-extensible ring against the eigenproblem perturbation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include <ringtire/modes.h>
+#include <ringtire/sensitivity.h>
+#include <ringtire/transfer.h>
+
+namespace ringtire {
+namespace {
+
+// Derivatives are compared as elasticities, (p_scale / value_scale) |d - d_ref|: a derivative
+// that vanishes (EA for the in-extensible ring, lambda for the natural frequencies) has no
+// relative error, and the elasticity is what a sensitivity study reads.
+// The assignment's bound on the derivative error, 1e-6 relative.
+constexpr double kDerivativeTol = 1e-6;
+// The reference itself: two Richardson extrapolations (steps h, h/2 and h/2, h/4) must agree to
+// this, so that it is accurate well below kDerivativeTol.
+constexpr double kReferenceTol = 1e-8;
+// The central-difference step relative to the parameter's scale: 1e-3 keeps the rounding of the
+// difference (1e-16 / 1e-3 of the value) near 1e-13, and the extrapolated truncation error
+// (h^4 times the fifth derivative) near 1e-12 even within a resonance 5 % wide (lambda = 0.05).
+constexpr double kRelStep = 1e-3;
+// The transfer functions near the resonances of the high orders (T12 at speed, a difference of the
+// forward and backward terms) vary on a scale of 3 % of a parameter: a step of 2e-4 keeps the
+// extrapolated truncation error below 1e-10 there, the rounding (1e-14 / 2e-4) near 1e-10.
+constexpr double kFrfRelStep = 2e-4;
+// The scale of Omega when it is 0: a speed of the order of the ones studied [rad/s].
+constexpr double kOmegaScale_rad_s = 100.0;
+// The closed forms (3.29)-(3.31) and the perturbation of Eq. (3.11) are two formulations of one
+// derivative in double precision: they agree to near rounding (as elasticities).
+constexpr double kSameDerivativeTol = 1e-9;
+// The dual-number value of T against FrfModel: the same sums in another order of operations.
+constexpr double kSameValueRelTol = 1e-11;
+
+const char* const kPresets[] = {"bohm", "pirelli-heavy", "pirelli-light"};
+constexpr double kSpeeds_rad_s[] = {0.0, 100.0};
+
+double param_scale(const TireParams& p, double Omega, const std::string& key) {
+  if (key == kOmegaKey) return std::max(std::abs(Omega), kOmegaScale_rad_s);
+  return std::abs(get_param(p, key));
+}
+
+/// f evaluated with the key set to value + delta.
+using Probe = std::function<double(double delta)>;
+
+struct Reference {
+  double value;      ///< Richardson extrapolation of steps h, h/2
+  double deviation;  ///< |value - the extrapolation of steps h/2, h/4|
+};
+/// Central differences D(h) = (f(h) - f(-h)) / 2h extrapolated: (4 D(h/2) - D(h)) / 3.
+Reference richardson(const Probe& f, double h) {
+  auto D = [&](double s) { return (f(s) - f(-s)) / (2.0 * s); };
+  const double d1 = D(h), d2 = D(0.5 * h), d4 = D(0.25 * h);
+  const double r1 = (4.0 * d2 - d1) / 3.0;
+  const double r2 = (4.0 * d4 - d2) / 3.0;
+  return {r1, std::abs(r1 - r2)};
+}
+
+TireParams shifted(const TireParams& p, const std::string& key, double delta) {
+  TireParams q = p;
+  if (key != kOmegaKey) set_param(q, key, get_param(p, key) + delta);
+  return q;
+}
+
+void expect_frequency_derivatives_match_differences(const TireParams& p, const ModeOptions& opt,
+                                                    double Omega) {
+  const std::vector<std::string> keys = mode_derivative_keys();
+  for (int n = 0; n <= 6; ++n) {
+    const auto base = natural_frequencies(p, opt, n, Omega);
+    const auto derivs = natural_frequency_derivatives(p, opt, n, Omega, keys);
+    ASSERT_EQ(derivs.size(), base.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      const std::string& key = keys[k];
+      const double scale = param_scale(p, Omega, key);
+      for (std::size_t r = 0; r < base.size(); ++r) {
+        if (base[r].growth_rad_s != 0.0) continue;  // unstable root: its real part only
+        const Probe f = [&](double delta) {
+          const double O = key == kOmegaKey ? Omega + delta : Omega;
+          const auto roots = natural_frequencies(shifted(p, key, delta), opt, n, O);
+          return roots.at(r).omega_rad_s;
+        };
+        const Reference ref = richardson(f, kRelStep * scale);
+        const double value_scale = std::max(std::abs(base[r].omega_rad_s), 1.0);
+        SCOPED_TRACE("n = " + std::to_string(n) + ", root " + std::to_string(r) + " (" +
+                     to_string(base[r].set) + " " + to_string(base[r].branch) + ", " +
+                     to_string(derivs[r].method) + "), d/d" + key);
+        EXPECT_LT(ref.deviation * scale / value_scale, kReferenceTol);
+        EXPECT_NEAR(derivs[r].d_omega[k] * scale / value_scale, ref.value * scale / value_scale,
+                    kDerivativeTol);
+      }
+    }
+  }
+}
+
+TEST(FrequencyDerivatives, MatchExtrapolatedDifferencesForEveryPresetRingWheelAndSpeed) {
+  for (const char* name : kPresets) {
+    const TireParams p = preset(name);
+    for (RingType ring : {RingType::inextensible, RingType::extensible}) {
+      for (WheelType wheel : {WheelType::free, WheelType::fixed}) {
+        for (Frame frame : {Frame::rotating, Frame::nonrotating}) {
+          for (double Omega : kSpeeds_rad_s) {
+            SCOPED_TRACE(std::string(name) + ", " + to_string(ring) + " ring, " + to_string(wheel) +
+                         " wheel, " + to_string(frame) + ", Omega = " + std::to_string(Omega) +
+                         " rad/s");
+            ModeOptions opt;
+            opt.ring = ring;
+            opt.wheel = wheel;
+            opt.frame = frame;
+            expect_frequency_derivatives_match_differences(p, opt, Omega);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(FrequencyDerivatives, MatchDifferencesWithoutTheFollowerPressureTerm) {
+  const TireParams p = preset("bohm");
+  for (RingType ring : {RingType::inextensible, RingType::extensible}) {
+    ModeOptions opt;
+    opt.ring = ring;
+    opt.wheel = WheelType::fixed;
+    opt.pressure = PressureTerm::omitted;
+    for (double Omega : kSpeeds_rad_s)
+      expect_frequency_derivatives_match_differences(p, opt, Omega);
+  }
+}
+
+TEST(FrequencyDerivatives, ClosedFormsOfTheInextensibleRingAgreeWithThePerturbation) {
+  const std::vector<std::string> keys = mode_derivative_keys();
+  for (const char* name : kPresets) {
+    const TireParams p = preset(name);
+    for (WheelType wheel : {WheelType::free, WheelType::fixed}) {
+      for (double Omega : kSpeeds_rad_s) {
+        ModeOptions opt;
+        opt.wheel = wheel;
+        int closed = 0;
+        for (int n = 0; n <= 8; ++n) {
+          const auto a = natural_frequency_derivatives(p, opt, n, Omega, keys);
+          const auto b = natural_frequency_derivatives_by_perturbation(p, opt, n, Omega, keys);
+          ASSERT_EQ(a.size(), b.size());
+          for (std::size_t r = 0; r < a.size(); ++r) {
+            closed += a[r].method == DerivativeMethod::closed_form ? 1 : 0;
+            const double w = std::max(std::abs(a[r].frequency.omega_rad_s), 1.0);
+            for (std::size_t k = 0; k < keys.size(); ++k) {
+              const double s = param_scale(p, Omega, keys[k]) / w;
+              EXPECT_NEAR(a[r].d_omega[k] * s, b[r].d_omega[k] * s, kSameDerivativeTol)
+                  << name << " n = " << n << " root " << r << " d/d" << keys[k];
+            }
+          }
+        }
+        // every flexible root of the in-extensible ring has a closed form (3.29)-(3.31)
+        EXPECT_EQ(closed, 2 * 9);
+      }
+    }
+  }
+}
+
+TEST(FrequencyDerivatives, OfTheNonrotatingDefinitionDifferByMinusNInOmega) {
+  const TireParams p = preset("bohm");
+  const std::vector<std::string> keys = {kOmegaKey};
+  ModeOptions rot;
+  rot.ring = RingType::extensible;
+  ModeOptions non = rot;
+  non.frame = Frame::nonrotating;
+  for (int n = 2; n <= 5; ++n) {
+    const auto a = natural_frequency_derivatives(p, rot, n, 50.0, keys);
+    const auto b = natural_frequency_derivatives(p, non, n, 50.0, keys);
+    ASSERT_EQ(a.size(), b.size());
+    // Eq. (3.24): omega' = omega - n Omega
+    for (std::size_t r = 0; r < a.size(); ++r) {
+      EXPECT_NEAR(b[r].d_omega[0], a[r].d_omega[0] - n, kSameDerivativeTol);
+    }
+  }
+}
+
+TEST(FrequencyDerivatives, RejectAnUnknownOrMissingKeyNamingTheValidOnes) {
+  const TireParams p = preset("bohm");
+  const std::vector<std::string> bad = {"R"};
+  try {
+    natural_frequency_derivatives(p, ModeOptions{}, 2, 0.0, bad);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "wrt");
+    EXPECT_NE(std::string(e.what()).find("'R'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("EI"), std::string::npos);
+  }
+  EXPECT_THROW(natural_frequency_derivatives(p, ModeOptions{}, 2, 0.0, {}), InputError);
+}
+
+// ---- transfer functions -------------------------------------------------------------------------
+
+/// Frequencies between and near the resonances of the three tires [rad/s].
+constexpr double kFrequencies_rad_s[] = {40.0, 230.0, 520.0, 900.0};
+
+void expect_transfer_derivatives_match_differences(const TireParams& p, FrfOptions opt) {
+  const std::vector<std::string> keys = transfer_derivative_keys();
+  const TransferDerivativeModel model(p, opt, keys);
+  for (double w : kFrequencies_rad_s) {
+    const TransferDerivative d = model.evaluate(w);
+    ASSERT_TRUE(d.finite);
+    FrfModel base(p, opt);
+    FrfWorkspace ws(base);
+    TransferMatrix T;
+    evaluate_transfer(base, ws, w, T);
+    const double Tmax = T.T.cwiseAbs().maxCoeff();
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < 5; ++j) {
+        EXPECT_LE(std::abs(d.T(i, j) - T.T(i, j)),
+                  kSameValueRelTol * std::abs(T.T(i, j)) + 1e-15 * Tmax);
+      }
+    }
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      const std::string& key = keys[k];
+      const double scale = param_scale(p, opt.Omega_rad_s, key);
+      // one model per shifted parameter, shared by the 25 elements
+      std::vector<std::pair<double, Matrix5c>> cache;
+      auto at = [&](double delta) -> const Matrix5c& {
+        for (const auto& [dl, M] : cache) {
+          if (dl == delta) return M;
+        }
+        FrfOptions o = opt;
+        if (key == kOmegaKey) o.Omega_rad_s += delta;
+        FrfModel m(shifted(p, key, delta), o);
+        FrfWorkspace mw(m);
+        TransferMatrix t;
+        evaluate_transfer(m, mw, w, t);
+        cache.emplace_back(delta, t.T);
+        return cache.back().second;
+      };
+      for (int i = 0; i < 5; ++i) {
+        for (int j = 0; j < 5; ++j) {
+          const double value_scale = std::abs(T.T(i, j));
+          if (value_scale <= 1e-14 * Tmax) continue;  // an element that vanishes by symmetry
+          for (int part = 0; part < 2; ++part) {
+            const Probe f = [&](double delta) {
+              const cdouble v = at(delta)(i, j);
+              return part == 0 ? v.real() : v.imag();
+            };
+            const Reference ref = richardson(f, kFrfRelStep * scale);
+            const cdouble dv = d.dT[k](i, j);
+            SCOPED_TRACE("omega = " + std::to_string(w) + " rad/s, T(" + std::to_string(i) + "," +
+                         std::to_string(j) + ") " + (part == 0 ? "re" : "im") + ", d/d" + key);
+            EXPECT_LT(ref.deviation * scale / value_scale, kReferenceTol);
+            EXPECT_NEAR((part == 0 ? dv.real() : dv.imag()) * scale / value_scale,
+                        ref.value * scale / value_scale, kDerivativeTol);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(TransferDerivatives, MatchExtrapolatedDifferencesForEveryPresetAndSpeed) {
+  for (const char* name : kPresets) {
+    for (double Omega : kSpeeds_rad_s) {
+      SCOPED_TRACE(std::string(name) + ", Omega = " + std::to_string(Omega) + " rad/s");
+      FrfOptions opt;
+      opt.Omega_rad_s = Omega;
+      expect_transfer_derivatives_match_differences(preset(name), opt);
+    }
+  }
+}
+
+TEST(TransferDerivatives, MatchDifferencesWithRelativeDampingApartPointsAndNoTail) {
+  FrfOptions opt;
+  opt.Omega_rad_s = 100.0;
+  opt.damping = DampingModel::relative;
+  opt.phi_rad = 0.3;
+  opt.modes = 40;
+  opt.tail = false;
+  expect_transfer_derivatives_match_differences(preset("pirelli-light"), opt);
+  opt.tail = true;
+  opt.damping = DampingModel::thesis;
+  expect_transfer_derivatives_match_differences(preset("pirelli-heavy"), opt);
+}
+
+TEST(TransferDerivatives, AreRejectedForTheExtensibleRingNamingTheRing) {
+  FrfOptions opt;
+  opt.ring = RingType::extensible;
+  try {
+    TransferDerivativeModel m(preset("bohm"), opt, {"EI"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "ring");
+  }
+}
+
+}  // namespace
+}  // namespace ringtire
