@@ -1,11 +1,16 @@
-// Transfer-function quantities (thesis Ch. 6 and 7) from solver/include/ringtire/transfer.h and synthesis.h:
+// Transfer-function quantities (thesis Ch. 6 and 7) from solver/include/ringtire/transfer.h and
+// synthesis.h:
 //   frf        any named function of `ringtire frf` (free H.., Case I/II/III Ha1 .. Hg3, and
 //              T11 .. T55 between two treadband points with points = "PHI,PHI0" [deg]) on the
 //              frequency grid, complex; several functions of one model are evaluated together
 //              (one n-series sum per frequency) and written as one dataset each
 //              solver = "direct" (with grid = M) evaluates the same point-contact functions by
-//              the finite-difference solver of solver/include/ringtire/direct.h instead (extensible ring, local
-//              damping): the independent check, at a far higher cost per frequency
+//              the finite-difference solver of solver/include/ringtire/direct.h instead (extensible
+//              ring, local damping): the independent check, at a far higher cost per frequency
+//   frf_derivatives
+//              d H / d p of H and T elements of the in-extensible ring for each parameter of
+//              `wrt` (solver/include/ringtire/sensitivity.h), complex, on the frequency grid: one
+//              dataset per function and parameter
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
 //              interpolation of log|H| (peaks.h): frequency and magnitude of the first `count`
 #include <algorithm>
@@ -18,6 +23,7 @@
 
 #include <ringtire/frf_functions.h>
 #include <ringtire/direct.h>
+#include <ringtire/sensitivity.h>
 #include <ringtire/transfer.h>
 #include "sweeps/peaks.h"
 #include "sweeps/direct_options.h"
@@ -316,6 +322,130 @@ std::unique_ptr<Quantity> build_frf(QuantityOptions& o) {
   return q;
 }
 
+// ---- frf_derivatives: forward-mode d T / d p ---------------------------------------------------
+
+/// The derivative model of a point, built once per point and chunk.
+struct DerivativePointState final : PointState {
+  explicit DerivativePointState(TransferDerivativeModel m) : model(std::move(m)) {}
+  TransferDerivativeModel model;
+};
+
+/// Part f * wrt.size() + k is d(function f)/d(wrt[k]); entry e is frequency e / parts of part
+/// e % parts.
+class FrfDerivatives final : public Quantity {
+ public:
+  FrfDerivatives(FrfOptions opt, std::vector<const FunctionInfo*> fns, Motion motion,
+                 std::vector<std::string> wrt, const std::vector<double>& grid,
+                 const std::string& prefix)
+      : opt_(opt), fns_(std::move(fns)), motion_(motion), wrt_(std::move(wrt)), grid_(grid) {
+    is_complex = true;
+    on_frequency_grid = true;
+    for (const auto* f : fns_) {
+      for (const auto& key : wrt_) {
+        // appended piece by piece: "(" + std::string&& trips GCC 12's -Wrestrict
+        std::string u = "(";
+        u += function_unit(*f, motion_);
+        u += ")/(";
+        u += derivative_key_unit(key);
+        u += ")";
+        parts.push_back({prefix + "d" + f->name + "_d" + key, u,
+                         std::string("d/d") + key + " of " + f->meaning + " (" +
+                             ringtire::to_string(motion_) +
+                             ", in-extensible ring, N = " + std::to_string(opt_.modes) + ")"});
+      }
+    }
+    unit = parts.front().unit;
+    description = parts.front().description;
+  }
+  std::size_t size() const override { return grid_.size() * parts.size(); }
+  std::size_t block_size() const override { return kFrequencyBlock * parts.size(); }
+  // per frequency and parameter the n-series in complex duals, about 300 flops per order
+  double flops_per_entry() const override {
+    return 300.0 * opt_.modes / static_cast<double>(fns_.size());
+  }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<NoDerivativeWorkspace>();
+  }
+  std::unique_ptr<PointState> prepare(const PointContext& pt) const override {
+    FrfOptions o = opt_;
+    o.Omega_rad_s = pt.point->Omega_rad_s;
+    if (tolerance_ > 0.0) o.modes = choose_modes(pt.point->params, o, grid_, tolerance_);
+    return std::make_unique<DerivativePointState>(
+        TransferDerivativeModel(pt.point->params, o, wrt_));
+  }
+  Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
+                  std::span<double> out) const override {
+    const auto& model = static_cast<const DerivativePointState&>(*pt.state).model;
+    const std::size_t np = parts.size();
+    const std::size_t nk = wrt_.size();
+    bool ok = true;
+    std::size_t cached = grid_.size();
+    TransferDerivative d;
+    for (std::size_t e = begin; e < end; ++e) {
+      const std::size_t i = e / np;
+      if (i != cached) {
+        d = model.evaluate(grid_[i]);
+        cached = i;
+        ok = ok && d.finite;
+      }
+      const std::size_t part = e % np;
+      const FunctionInfo& f = *fns_[part / nk];
+      // the motion factor (j omega, -omega^2) does not depend on the parameters
+      const cdouble v = apply_quantity(f, motion_, grid_[i], d.dT[part % nk](f.row, f.col));
+      out[2 * (e - begin)] = v.real();
+      out[2 * (e - begin) + 1] = v.imag();
+    }
+    return ok ? Status::ok : Status::singular;
+  }
+
+ private:
+  class NoDerivativeWorkspace final : public QuantityWorkspace {};
+  FrfOptions opt_;
+  std::vector<const FunctionInfo*> fns_;
+  Motion motion_;
+  std::vector<std::string> wrt_;
+  std::vector<double> grid_;
+
+ public:
+  double tolerance_ = 0.0;
+};
+
+std::unique_ptr<Quantity> build_frf_derivatives(QuantityOptions& o) {
+  const FrfOptions f = frf_options(o);
+  if (f.ring != RingType::inextensible) {
+    o.fail(
+        "transfer-function derivatives are taken for the in-extensible ring only: set ring = "
+        "\"inextensible\" (in [model] or in the quantity)");
+  }
+  if (o.has("function") == o.has("functions")) {
+    o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
+  }
+  const auto names = split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
+  const Motion motion =
+      parse_quantity(o.choice("motion", "receptance", {"receptance", "mobility", "accelerance"}));
+  auto fns = resolve(o, names, f);
+  for (const auto* fn : fns) {
+    if (fn->kind != FunctionKind::free_h && fn->kind != FunctionKind::free_t) {
+      o.fail(std::string("function '") + fn->name +
+             "': derivatives are available for the H and T elements of the free tire (Eqs. "
+             "6.11-6.13) only");
+    }
+  }
+  if (!o.has("wrt"))
+    o.fail("needs wrt = [\"EI\", \"kw\", ...] (the parameters to differentiate by)");
+  const std::vector<std::string> wrt = split(o.text("wrt", ""));
+  try {
+    check_derivative_keys(wrt, transfer_derivative_keys(), "transfer-function derivatives");
+  } catch (const InputError& e) {
+    o.fail(e.what());
+  }
+  const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
+  auto q = std::make_unique<FrfDerivatives>(f, std::move(fns), motion, wrt,
+                                            o.spec().frequencies_rad_s, prefix);
+  q->tolerance_ = o.spec().model.modes_tolerance;
+  return q;
+}
+
 class FrfPeaks final : public Quantity {
  public:
   FrfPeaks(FrfOptions opt, const FunctionInfo* fn, Motion motion, std::size_t count, bool res,
@@ -435,6 +565,9 @@ DirectOptions direct_options_at(const DirectOptions& base, const PointParams& po
 void add_frf_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"frf", "transfer functions of ringtire frf on the frequency grid (complex)",
                       &build_frf, "solver, ring, points, function, functions, motion, grid"});
+  registry.push_back({"frf_derivatives",
+                      "d H / d p of H and T elements (in-extensible ring) on the frequency grid",
+                      &build_frf_derivatives, "ring, points, function, functions, motion, wrt"});
   registry.push_back({"frf_peaks",
                       "resonance/antiresonance frequencies and magnitudes of one function",
                       &build_frf_peaks, "ring, points, function, motion, count, which"});

@@ -5,6 +5,10 @@
 //   mode_shape           the radial and tangential displacement w, v of one natural mode at
 //                        `points` angles around the ring, Eqs. (3.22)/(3.23), normalized as
 //                        natural_mode() (largest ring amplitude 1) [-]
+//   natural_frequency_derivatives
+//                        d omega_n / d p of the chosen roots for each parameter of `wrt`
+//                        (solver/include/ringtire/sensitivity.h), one dataset per parameter
+//                        [rad/s per unit of p]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +16,7 @@
 #include <numbers>
 
 #include <ringtire/modes.h>
+#include <ringtire/sensitivity.h>
 #include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
@@ -332,6 +337,128 @@ std::unique_ptr<Quantity> build_mode_shape(QuantityOptions& o) {
   return std::make_unique<ModeShape>(opt, n, s, b, points, o.quantity().name);
 }
 
+/// d omega / d p of the selected roots: part k is the derivative by wrt[k]; entry e is root
+/// e / parts of part e % parts.
+class FrequencyDerivatives final : public Quantity {
+ public:
+  FrequencyDerivatives(ModeOptions opt, std::vector<Column> cols, std::vector<std::string> wrt,
+                       const std::string& name)
+      : opt_(opt), cols_(std::move(cols)), wrt_(std::move(wrt)) {
+    const std::string what = std::string(" of the natural frequency (") + to_string(opt_.frame) +
+                             " frame, " + to_string(opt_.ring) + " ring, " + to_string(opt_.wheel) +
+                             " wheel)";
+    for (const auto& key : wrt_) {
+      std::string u = "(rad/s)/(";
+      u += derivative_key_unit(key);
+      u += ")";
+      parts.push_back({name + "_" + key, u, "d omega / d " + key + what});
+    }
+    unit = parts.front().unit;
+    description = parts.front().description;
+    for (const auto& c : cols_) columns.push_back(root_label(c));
+    roots = cols_;
+  }
+  std::size_t size() const override { return cols_.size() * wrt_.size(); }
+  // a small eigenproblem and its SVD per root, two blocks per parameter
+  double flops_per_entry() const override { return 4e4; }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<NoWorkspace>();
+  }
+  Status evaluate(const PointContext& pt, QuantityWorkspace&, std::size_t begin, std::size_t end,
+                  std::span<double> out) const override {
+    Status status = Status::ok;
+    const std::size_t np = wrt_.size();
+    int cached_n = -1;
+    std::vector<FrequencyDerivative> derivs;
+    for (std::size_t e = begin; e < end; ++e) {
+      const Column& col = cols_[e / np];
+      if (col.n != cached_n) {
+        cached_n = col.n;
+        try {
+          derivs = natural_frequency_derivatives(pt.point->params, opt_, col.n,
+                                                 pt.point->Omega_rad_s, wrt_);
+        } catch (const std::exception&) {
+          derivs.clear();
+        }
+      }
+      // the rank-th root of the set and branch, as natural_frequencies selects it
+      int found = 0;
+      const FrequencyDerivative* root = nullptr;
+      for (const auto& d : derivs) {
+        if (d.frequency.set == col.set && d.frequency.branch == col.branch) {
+          if (found == col.rank) root = &d;
+          ++found;
+        }
+      }
+      const double v =
+          root != nullptr ? root->d_omega[e % np] : std::numeric_limits<double>::quiet_NaN();
+      out[e - begin] = v;
+      if (root == nullptr) {
+        status = Status::failed;
+      } else if (!std::isfinite(v) && status == Status::ok) {
+        status = Status::singular;  // a double root: the derivative is not defined
+      }
+    }
+    return status;
+  }
+
+ private:
+  ModeOptions opt_;
+  std::vector<Column> cols_;
+  std::vector<std::string> wrt_;
+};
+
+std::vector<std::string> split_keys(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t c = text.find(',', start);
+    out.push_back(text.substr(start, c == std::string::npos ? std::string::npos : c - start));
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  return out;
+}
+
+std::unique_ptr<Quantity> build_frequency_derivatives(QuantityOptions& o) {
+  const ModeOptions opt = mode_options(o);
+  const std::vector<int> ns = o.integer_list("n", {0, 1, 2, 3, 4, 5, 6}, 0, kMaxModeOrder);
+  const std::string set = o.choice("set", "low", {"low", "high", "both", "rigid", "all"});
+  const std::string branch = o.choice("branch", "both", {"forward", "backward", "both"});
+  if (!o.has("wrt"))
+    o.fail("needs wrt = [\"EI\", \"kw\", ...] (the parameters to differentiate by)");
+  const std::vector<std::string> wrt = split_keys(o.text("wrt", ""));
+  try {
+    check_derivative_keys(wrt, mode_derivative_keys(), "natural-frequency derivatives");
+  } catch (const InputError& e) {
+    o.fail(e.what());
+  }
+  if ((set == "high" || set == "both") && opt.ring != RingType::extensible) {
+    o.fail("set = '" + set +
+           "' needs ring = \"extensible\" (the in-extensible ring has no "
+           "high set)");
+  }
+  std::vector<Column> cols;
+  for (int n : ns) {
+    for (const Column& c : selected_roots(o, opt, n, set, branch)) cols.push_back(c);
+  }
+  for (const auto& c : cols) {
+    const auto roots = natural_frequencies(o.spec().base, opt, c.n, o.spec().model.Omega_rad_s);
+    int found = 0;
+    for (const auto& r : roots) found += r.set == c.set && r.branch == c.branch ? 1 : 0;
+    if (found == 0) {
+      o.fail(std::string("the model has no ") + to_string(c.set) + " " + to_string(c.branch) +
+             " root for n = " + std::to_string(c.n));
+    }
+    if (found > 1 && set != "all") {
+      o.fail("the model has " + std::to_string(found) + " " + to_string(c.set) + " " +
+             to_string(c.branch) + " roots for n = " + std::to_string(c.n) +
+             ": use set = \"all\", which tells them apart by rank");
+    }
+  }
+  return std::make_unique<FrequencyDerivatives>(opt, std::move(cols), wrt, o.quantity().name);
+}
+
 }  // namespace
 
 void add_mode_quantities(std::vector<QuantityKind>& registry) {
@@ -344,6 +471,9 @@ void add_mode_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"mode_shape",
                       "w and v of one natural mode at `points` angles around the ring",
                       &build_mode_shape, "ring, wheel, frame, n, set, branch, points"});
+  registry.push_back({"natural_frequency_derivatives",
+                      "d omega / d p of the natural frequencies for the parameters of wrt",
+                      &build_frequency_derivatives, "ring, wheel, frame, n, set, branch, wrt"});
 }
 
 }  // namespace ringtire::sweeps
