@@ -339,4 +339,73 @@ TransferDerivative TransferDerivativeModel::evaluate(double omega_rad_s) const {
   return out;
 }
 
+SynthesisResult synthesis_derivative(const Matrix5c& H, const Matrix5c& dH,
+                                     const std::array<Prescribed, 5>& kind, const Vector5c& value) {
+  const SynthesisResult r = synthesize(H, kind, value);
+  const Vector5c g = dH * r.f;
+  Vector5c prescribed = Vector5c::Zero();
+  for (int i = 0; i < 5; ++i) {
+    if (kind[static_cast<std::size_t>(i)] == Prescribed::displacement) prescribed[i] = -g[i];
+  }
+  // Eq. (7.13) differentiated: dF_b = H_bb^-1 (-g_b), dU_r = H_rb dF_b + g_r
+  SynthesisResult d = synthesize(H, kind, prescribed);
+  for (int i = 0; i < 5; ++i) {
+    if (kind[static_cast<std::size_t>(i)] == Prescribed::displacement) {
+      d.u[i] = 0.0;  // a prescribed displacement does not change with the parameter
+    } else {
+      d.u[i] += g[i];
+      d.f[i] = 0.0;  // nor does a prescribed force
+    }
+  }
+  d.finite = d.finite && r.finite;
+  return d;
+}
+
+CaseValues case_function_derivatives(const Matrix5c& H, const Matrix5c& dH) {
+  // DOF order of Eq. (6.12): u = (v, w, theta_r, x, z)
+  constexpr int kV = 0, kW = 1, kTh = 2, kX = 3, kZ = 4;
+  CaseValues c;
+  Vector5c in = Vector5c::Zero();
+  in[kV] = 0.0;  // V = 0 (Eq. 7.1)
+  in[kW] = 1.0;  // unit displacement input W, all free forces zero
+  const auto r1 = synthesis_derivative(H, dH, case_kinds(BoundaryCase::I), in);
+  c.Ha1 = r1.u[kZ];  // Eq. (7.15)
+  c.Ha2 = r1.u[kX];  // Eq. (7.16)
+  const auto r2 = synthesis_derivative(H, dH, case_kinds(BoundaryCase::II), in);
+  c.Hb1 = r2.f[kZ];   // Eq. (7.17)
+  c.Hb2 = r2.f[kX];   // Eq. (7.18)
+  c.Hb3 = r2.u[kTh];  // Eq. (7.19)
+  Vector5c fz = Vector5c::Zero();
+  fz[kZ] = 1.0;
+  const auto r3 = synthesis_derivative(H, dH, case_kinds(BoundaryCase::III), fz);
+  c.Hg1 = r3.u[kZ];  // Eq. (7.20)
+  c.Hg2 = r3.u[kX];  // Eq. (7.21)
+  Vector5c fx = Vector5c::Zero();
+  fx[kX] = 1.0;
+  const auto r4 = synthesis_derivative(H, dH, case_kinds(BoundaryCase::III), fx);
+  c.Hg3 = r4.u[kX];  // Eq. (7.22)
+  c.finite = r1.finite && r2.finite && r3.finite && r4.finite;
+  return c;
+}
+
+cdouble contact_determinant_derivative(const Matrix5c& H, const Matrix5c& dH) {
+  // d (H11 H22 - H12 H21)
+  return dH(0, 0) * H(1, 1) + H(0, 0) * dH(1, 1) - dH(0, 1) * H(1, 0) - H(0, 1) * dH(1, 0);
+}
+
+cdouble case2_determinant_derivative(const Matrix5c& H, const Matrix5c& dH) {
+  const AlphaMatrix a = alpha_matrix(H);
+  if (!a.finite) return {NAN, NAN};
+  const Eigen::Matrix2cd inv = a.a.topLeftCorner<2, 2>();  // H_bb^-1 (Eq. 7.13)
+  const Eigen::Matrix2cd dinv = -inv * dH.topLeftCorner<2, 2>() * inv;
+  const Eigen::Matrix<cdouble, 3, 2> Hrb = H.bottomLeftCorner<3, 2>();
+  const Eigen::Matrix<cdouble, 2, 3> Hbr = H.topRightCorner<2, 3>();
+  // d (H_rr - H_rb H_bb^-1 H_br)
+  const Eigen::Matrix3cd da = dH.bottomRightCorner<3, 3>() -
+                              dH.bottomLeftCorner<3, 2>() * inv * Hbr - Hrb * dinv * Hbr -
+                              Hrb * inv * dH.topRightCorner<2, 3>();
+  // alpha44 .. alpha55 are the rows/columns x, z (3, 4) of alpha, (1, 2) of the block
+  return da(1, 1) * a(5, 5) + a(4, 4) * da(2, 2) - da(1, 2) * a(5, 4) - a(4, 5) * da(2, 1);
+}
+
 }  // namespace ringtire

@@ -8,9 +8,10 @@
 //              the finite-difference solver of solver/include/ringtire/direct.h instead (extensible
 //              ring, local damping): the independent check, at a far higher cost per frequency
 //   frf_derivatives
-//              d H / d p of H and T elements of the in-extensible ring for each parameter of
-//              `wrt` (solver/include/ringtire/sensitivity.h), complex, on the frequency grid: one
-//              dataset per function and parameter
+//              d F / d p of any function of `frf` (H, T, Case I/II/III, the determinants) of the
+//              in-extensible ring for each parameter of `wrt` (solver/include/ringtire/
+//              sensitivity.h), complex, on the frequency grid: one dataset per function and
+//              parameter
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
 //              interpolation of log|H| (peaks.h): frequency and magnitude of the first `count`
 #include <algorithm>
@@ -390,8 +391,22 @@ class FrfDerivatives final : public Quantity {
       }
       const std::size_t part = e % np;
       const FunctionInfo& f = *fns_[part / nk];
+      const Matrix5c& dT = d.dT[part % nk];
+      cdouble dv;
+      switch (f.kind) {
+        case FunctionKind::case_fn:
+          dv = case_function_derivatives(d.T, dT).get(static_cast<CaseFunction>(f.row));
+          break;
+        case FunctionKind::determinant:
+          dv = f.row == 0 ? contact_determinant_derivative(d.T, dT)
+                          : case2_determinant_derivative(d.T, dT);
+          break;
+        default:
+          dv = dT(f.row, f.col);
+      }
       // the motion factor (j omega, -omega^2) does not depend on the parameters
-      const cdouble v = apply_quantity(f, motion_, grid_[i], d.dT[part % nk](f.row, f.col));
+      const cdouble v = apply_quantity(f, motion_, grid_[i], dv);
+      ok = ok && std::isfinite(v.real()) && std::isfinite(v.imag());
       out[2 * (e - begin)] = v.real();
       out[2 * (e - begin) + 1] = v.imag();
     }
@@ -424,13 +439,6 @@ std::unique_ptr<Quantity> build_frf_derivatives(QuantityOptions& o) {
   const Motion motion =
       parse_quantity(o.choice("motion", "receptance", {"receptance", "mobility", "accelerance"}));
   auto fns = resolve(o, names, f);
-  for (const auto* fn : fns) {
-    if (fn->kind != FunctionKind::free_h && fn->kind != FunctionKind::free_t) {
-      o.fail(std::string("function '") + fn->name +
-             "': derivatives are available for the H and T elements of the free tire (Eqs. "
-             "6.11-6.13) only");
-    }
-  }
   if (!o.has("wrt"))
     o.fail("needs wrt = [\"EI\", \"kw\", ...] (the parameters to differentiate by)");
   const std::vector<std::string> wrt = split(o.text("wrt", ""));
@@ -566,7 +574,7 @@ void add_frf_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"frf", "transfer functions of ringtire frf on the frequency grid (complex)",
                       &build_frf, "solver, ring, points, function, functions, motion, grid"});
   registry.push_back({"frf_derivatives",
-                      "d H / d p of H and T elements (in-extensible ring) on the frequency grid",
+                      "d F / d p of transfer functions (in-extensible ring) on the frequency grid",
                       &build_frf_derivatives, "ring, points, function, functions, motion, wrt"});
   registry.push_back({"frf_peaks",
                       "resonance/antiresonance frequencies and magnitudes of one function",

@@ -1,16 +1,19 @@
 // Parameter derivatives (solver/include/ringtire/sensitivity.h) against Richardson-extrapolated
 // central differences of the production solvers (natural_frequencies, FrfModel), for the three
 // presets of the thesis, both ring models, Omega = 0 and 100 rad/s; the closed forms of the
-// in-extensible ring against the eigenproblem perturbation.
+// in-extensible ring against the eigenproblem perturbation; the derivatives of the Case I/II/III
+// functions (through the generic synthesis) against differences of their closed forms.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <string>
 
 #include <ringtire/modes.h>
 #include <ringtire/sensitivity.h>
+#include <ringtire/synthesis.h>
 #include <ringtire/transfer.h>
 
 namespace ringtire {
@@ -281,6 +284,89 @@ TEST(TransferDerivatives, MatchDifferencesWithRelativeDampingApartPointsAndNoTai
   opt.tail = true;
   opt.damping = DampingModel::thesis;
   expect_transfer_derivatives_match_differences(preset("pirelli-heavy"), opt);
+}
+
+/// The eight case functions and the two determinants of Section 7.5 from H.
+std::array<cdouble, 10> case_values(const Matrix5c& H) {
+  const CaseValues c = case_functions_closed_form(H);  // Eqs. (7.15)-(7.22)
+  return {c.Ha1,
+          c.Ha2,
+          c.Hb1,
+          c.Hb2,
+          c.Hb3,
+          c.Hg1,
+          c.Hg2,
+          c.Hg3,
+          contact_determinant(H),
+          case2_determinant(H)};
+}
+
+TEST(CaseFunctionDerivatives, MatchExtrapolatedDifferencesOfTheClosedFormsForEveryPreset) {
+  const std::vector<std::string> keys = transfer_derivative_keys();
+  for (const char* name : kPresets) {
+    for (double Omega : kSpeeds_rad_s) {
+      const TireParams p = preset(name);
+      FrfOptions opt;
+      opt.Omega_rad_s = Omega;
+      const TransferDerivativeModel model(p, opt, keys);
+      for (double w : kFrequencies_rad_s) {
+        const TransferDerivative d = model.evaluate(w);
+        const auto base = case_values(d.T);
+        for (std::size_t k = 0; k < keys.size(); ++k) {
+          const std::string& key = keys[k];
+          const double scale = param_scale(p, Omega, key);
+          const CaseValues c = case_function_derivatives(d.T, d.dT[k]);
+          const std::array<cdouble, 10> dv = {c.Ha1,
+                                              c.Ha2,
+                                              c.Hb1,
+                                              c.Hb2,
+                                              c.Hb3,
+                                              c.Hg1,
+                                              c.Hg2,
+                                              c.Hg3,
+                                              contact_determinant_derivative(d.T, d.dT[k]),
+                                              case2_determinant_derivative(d.T, d.dT[k])};
+          std::vector<std::pair<double, std::array<cdouble, 10>>> cache;
+          auto at = [&](double delta) {
+            for (const auto& [dl, v] : cache) {
+              if (dl == delta) return v;
+            }
+            FrfOptions o = opt;
+            if (key == kOmegaKey) o.Omega_rad_s += delta;
+            FrfModel m(shifted(p, key, delta), o);
+            FrfWorkspace mw(m);
+            TransferMatrix t;
+            evaluate_transfer(m, mw, w, t);
+            cache.emplace_back(delta, case_values(t.T));
+            return cache.back().second;
+          };
+          for (std::size_t i = 0; i < base.size(); ++i) {
+            // Ha2, Hb2, Hg2 (a longitudinal response to a vertical input) vanish at Omega = 0 by
+            // symmetry, but their Omega-derivative does not: they are scaled by their vertical
+            // partner of the same unit (Ha1, Hb1, Hg1).
+            constexpr std::size_t kPartner[10] = {0, 0, 2, 2, 4, 5, 5, 7, 8, 9};
+            // Hb3 (theta_r / W) vanishes too and has no partner of its unit: where it is exactly
+            // 0 it is scaled by 1/R, the rotation W/R of a rim point lifted by W [rad/m].
+            double value_scale = std::max(std::abs(base[i]), std::abs(base[kPartner[i]]));
+            if (value_scale == 0.0 && i == 4) value_scale = 1.0 / p.R;
+            for (int part = 0; part < 2; ++part) {
+              const Probe f = [&](double delta) {
+                const cdouble v = at(delta)[i];
+                return part == 0 ? v.real() : v.imag();
+              };
+              const Reference ref = richardson(f, kFrfRelStep * scale);
+              SCOPED_TRACE(std::string(name) + ", Omega = " + std::to_string(Omega) +
+                           ", omega = " + std::to_string(w) + " rad/s, function " +
+                           std::to_string(i) + (part == 0 ? " re" : " im") + ", d/d" + key);
+              EXPECT_LT(ref.deviation * scale / value_scale, kReferenceTol);
+              EXPECT_NEAR((part == 0 ? dv[i].real() : dv[i].imag()) * scale / value_scale,
+                          ref.value * scale / value_scale, kDerivativeTol);
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(TransferDerivatives, AreRejectedForTheExtensibleRingNamingTheRing) {

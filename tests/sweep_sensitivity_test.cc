@@ -42,7 +42,7 @@ wrt = ["EI", "kw", "Omega"]
 [[quantity]]
 kind = "frf_derivatives"
 name = "s"
-functions = ["H22", "H55"]
+functions = ["H22", "H55", "Hb1", "det"]
 motion = "mobility"
 wrt = ["kw", "lambda"]
 )";
@@ -75,7 +75,7 @@ TEST(DerivativeQuantities, EqualTheSolverFunctionsAtEveryPoint) {
     }
     // transfer functions: d(j omega H)/dp = j omega dH/dp
     const TransferDerivativeModel model(tp, fo, frf_keys);
-    for (const char* fn : {"H22", "H55"}) {
+    for (const char* fn : {"H22", "H55", "Hb1", "det"}) {
       const FunctionInfo* f = find_function(fn);
       for (std::size_t k = 0; k < frf_keys.size(); ++k) {
         const auto& ds = r.dataset(std::string("s_d") + fn + "_d" + frf_keys[k]);
@@ -83,7 +83,14 @@ TEST(DerivativeQuantities, EqualTheSolverFunctionsAtEveryPoint) {
         EXPECT_EQ(ds.status[p], 0);
         for (std::size_t i = 0; i < r.frequencies_rad_s.size(); ++i) {
           const double w = r.frequencies_rad_s[i];
-          const cdouble ref = cdouble{0.0, w} * model.evaluate(w).dT[k](f->row, f->col);
+          const TransferDerivative d = model.evaluate(w);
+          // mobility: a motion per force times j omega (H22, H55), a force per motion divided by
+          // it (Hb1 = F_z / W), the determinant (two receptances) times (j omega)^2
+          const cdouble jw{0.0, w};
+          const std::string n = fn;
+          const cdouble ref = n == "Hb1"   ? case_function_derivatives(d.T, d.dT[k]).Hb1 / jw
+                              : n == "det" ? contact_determinant_derivative(d.T, d.dT[k]) * jw * jw
+                                           : jw * d.dT[k](f->row, f->col);
           EXPECT_EQ(ds.re(p, i), ref.real()) << ds.name << " at " << w << " rad/s";
           EXPECT_EQ(ds.im(p, i), ref.imag()) << ds.name << " at " << w << " rad/s";
         }
@@ -114,15 +121,8 @@ wrt = ["EI", "R"]
             std::string::npos);
 }
 
-TEST(DerivativeQuantities, RejectACaseFunctionAndTheExtensibleRingForTransferDerivatives) {
+TEST(DerivativeQuantities, RejectTheExtensibleRingForTransferDerivatives) {
   const std::string grid = "[frequency]\nunit = \"Hz\"\nlin = { from = 10, to = 100, count = 5 }\n";
-  const std::string hb = error_of(grid + R"(
-[[quantity]]
-kind = "frf_derivatives"
-function = "Hb1"
-wrt = ["kw"]
-)");
-  EXPECT_NE(hb.find("Hb1"), std::string::npos) << hb;
   const std::string ext = error_of(grid + R"(
 [[quantity]]
 kind = "frf_derivatives"

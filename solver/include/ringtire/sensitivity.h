@@ -8,8 +8,10 @@
 //     in-extensible ring: the closed forms Eqs. (3.29) (n >= 2, and n = 0, 1 of the fixed
 //       wheel), (3.30) (n = 1, free wheel) and (3.31) (n = 0, free wheel, follower pressure
 //       term) differentiated analytically
-//   transfer_derivatives           d T(phi, phi0) / d p of the in-extensible ring's transfer
+//   TransferDerivativeModel        d T(phi, phi0) / d p of the in-extensible ring's transfer
 //     matrix, forward-mode (dual numbers) through the n-series of Eqs. (6.8)-(6.11) and its tail
+//   case_function_derivatives      d/dp of the Case I/II/III functions of Eqs. (7.15)-(7.22)
+//     from H and dH/dp, by the synthesis of Eq. (7.13) differentiated
 //
 // The parameters are named by their keys in param_table() plus "Omega" (the rotating speed);
 // derivatives are per unit of the key's SI unit ([rad/s per N m^2] for EI, ...).
@@ -21,6 +23,7 @@
 
 #include <ringtire/modes.h>
 #include <ringtire/params.h>
+#include <ringtire/synthesis.h>
 #include <ringtire/transfer.h>
 
 namespace ringtire {
@@ -95,5 +98,20 @@ class TransferDerivativeModel {
   FrfOptions options_;
   std::vector<Impl> impl_;  ///< one per key of wrt
 };
+
+/// The derivative of synthesize(H, kind, value) along dH (the prescribed values held fixed):
+/// with f the forces of the synthesis and g = dH f, Eq. (7.13) differentiated is
+///   dF_b = -H_bb^-1 g_b,  dU_r = g_r + H_rb dF_b,
+/// i.e. the synthesis of the prescribed displacements -g_b plus g_r: synthesize() itself.
+SynthesisResult synthesis_derivative(const Matrix5c& H, const Matrix5c& dH,
+                                     const std::array<Prescribed, 5>& kind, const Vector5c& value);
+/// d/dp of the eight functions of Eqs. (7.15)-(7.22), from H and dH = dH/dp at the contact
+/// point: the inputs and outputs of case_functions_generic() through synthesis_derivative().
+CaseValues case_function_derivatives(const Matrix5c& H, const Matrix5c& dH);
+/// d/dp of contact_determinant(H) = H11 H22 - H12 H21 (Section 7.5), by the product rule.
+cdouble contact_determinant_derivative(const Matrix5c& H, const Matrix5c& dH);
+/// d/dp of case2_determinant(H) = alpha44 alpha55 - alpha45 alpha54 (Eq. 7.14), with the alpha
+/// block H_rr - H_rb H_bb^-1 H_br differentiated (d H_bb^-1 = -H_bb^-1 dH_bb H_bb^-1).
+cdouble case2_determinant_derivative(const Matrix5c& H, const Matrix5c& dH);
 
 }  // namespace ringtire
