@@ -13,10 +13,15 @@
 //              sensitivity.h), complex, on the frequency grid: one dataset per function and
 //              parameter
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
-//              interpolation of log|H| (peaks.h): frequency and magnitude of the first `count`
+//              interpolation of log|H| (peaks.h), or with refine = "model" on the function itself
+//              with their half-power damping ratio: frequency and magnitude of the first `count`
+//              extrema
+//   frf_band_rms
+//              the RMS of |F| over a band [F1, F2] Hz, by adaptive quadrature on the model
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -454,23 +459,47 @@ std::unique_ptr<Quantity> build_frf_derivatives(QuantityOptions& o) {
   return q;
 }
 
+/// |F(omega)| of one function of a model at any frequency (the scalar path of evaluate_named).
+MagnitudeFn magnitude_of(const FrfModel& model, FrfWorkspace& ws, const FunctionInfo* fn,
+                         Motion motion) {
+  return [&model, &ws, fn, motion](double w) {
+    cdouble v;
+    const FunctionInfo* const fns[1] = {fn};
+    evaluate_named(model, ws, w, fns, motion, std::span<cdouble>(&v, 1));
+    return std::abs(v);
+  };
+}
+
 class FrfPeaks final : public Quantity {
  public:
   FrfPeaks(FrfOptions opt, const FunctionInfo* fn, Motion motion, std::size_t count, bool res,
-           bool anti, const std::vector<double>& grid, const std::string& prefix)
-      : opt_(opt), fn_(fn), motion_(motion), count_(count), grid_(grid) {
+           bool anti, bool refine_on_model, const std::vector<double>& grid,
+           const std::string& prefix)
+      : opt_(opt),
+        fn_(fn),
+        motion_(motion),
+        count_(count),
+        refine_on_model_(refine_on_model),
+        grid_(grid) {
     nan_is_missing = true;
     const std::string u = function_unit(*fn_, motion_);
     const std::string base = prefix + fn_->name;
-    if (res) {
-      parts.push_back({base + "_resonance_omega", "rad/s",
-                       std::string("resonance frequencies of |") + fn_->name + "|"});
-      parts.push_back({base + "_resonance_peak", u, std::string("peak |") + fn_->name + "|"});
-    }
-    if (anti) {
-      parts.push_back({base + "_antiresonance_omega", "rad/s",
-                       std::string("antiresonance frequencies of |") + fn_->name + "|"});
-      parts.push_back({base + "_antiresonance_min", u, std::string("minimum |") + fn_->name + "|"});
+    const std::string how = refine_on_model_ ? " (refined on the model)" : "";
+    for (const bool want_max : {true, false}) {
+      if ((want_max && !res) || (!want_max && !anti)) continue;
+      const std::string kind = want_max ? "resonance" : "antiresonance";
+      parts.push_back({base + "_" + kind + "_omega", "rad/s",
+                       kind + " frequencies of |" + fn_->name + "|" + how});
+      parts.push_back({base + "_" + kind + (want_max ? "_peak" : "_min"), u,
+                       std::string(want_max ? "peak |" : "minimum |") + fn_->name + "|" + how});
+      if (refine_on_model_) {
+        parts.push_back(
+            {base + "_" + kind + "_hz", "Hz", kind + " frequencies of |" + fn_->name + "|" + how});
+        parts.push_back({base + "_" + kind + "_damping", "1",
+                         "half-power damping ratio (w_upper - w_lower) / (2 w) of the " + kind +
+                             " of |" + fn_->name + "|" +
+                             (want_max ? " (|F| = peak / sqrt 2)" : " (|F| = sqrt 2 min)")});
+      }
     }
     res_ = res;
     anti_ = anti;
@@ -495,13 +524,27 @@ class FrfPeaks final : public Quantity {
     cache.magnitude.resize(grid_.size());
     cache.values.resize(grid_.size());
     const FunctionInfo* const fns[1] = {fn_};
-    const bool ok = evaluate_named_block(model, cache.ws(model), grid_, fns, motion_, cache.values);
+    FrfBlockWorkspace& ws = cache.ws(model);
+    const bool ok = evaluate_named_block(model, ws, grid_, fns, motion_, cache.values);
     for (std::size_t i = 0; i < grid_.size(); ++i) cache.magnitude[i] = std::abs(cache.values[i]);
     const std::size_t np = parts.size();
     std::fill(out.begin(), out.end(), std::numeric_limits<double>::quiet_NaN());
     std::size_t part = 0;
     for (const bool want_max : {true, false}) {
       if ((want_max && !res_) || (!want_max && !anti_)) continue;
+      if (refine_on_model_) {
+        const MagnitudeFn f = magnitude_of(model, ws.scalar, fn_, motion_);
+        const auto idx = extremum_indices(cache.magnitude, want_max, count_);
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+          const RefinedExtremum e = refine_extremum(f, grid_, cache.magnitude, idx[k], want_max);
+          out[k * np + part] = e.omega_rad_s;
+          out[k * np + part + 1] = e.magnitude;
+          out[k * np + part + 2] = e.omega_rad_s / (2.0 * std::numbers::pi);
+          out[k * np + part + 3] = e.damping_ratio;
+        }
+        part += 4;
+        continue;
+      }
       const auto ext = find_extrema(grid_, cache.magnitude, want_max, count_);
       for (std::size_t k = 0; k < ext.size(); ++k) {
         out[k * np + part] = ext[k].omega_rad_s;
@@ -518,6 +561,7 @@ class FrfPeaks final : public Quantity {
   Motion motion_;
   std::size_t count_;
   bool res_ = true, anti_ = true;
+  bool refine_on_model_ = false;
   std::vector<double> grid_;
 
  public:
@@ -533,11 +577,111 @@ std::unique_ptr<Quantity> build_frf_peaks(QuantityOptions& o) {
   const auto fns = resolve(o, {name}, f);
   const int count = o.integer("count", 3, 1, 1000);
   const std::string which = o.choice("which", "both", {"both", "resonance", "antiresonance"});
+  const std::string refine = o.choice("refine", "grid", {"grid", "model"});
   if (o.spec().frequencies_rad_s.size() < 3) o.fail("needs a frequency grid of at least 3 points");
   const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
   auto q = std::make_unique<FrfPeaks>(f, fns.front(), motion, static_cast<std::size_t>(count),
                                       which != "antiresonance", which != "resonance",
-                                      o.spec().frequencies_rad_s, prefix);
+                                      refine == "model", o.spec().frequencies_rad_s, prefix);
+  q->tolerance_ = o.spec().model.modes_tolerance;
+  return q;
+}
+
+// ---- frf_band_rms ------------------------------------------------------------------------------
+
+/// Relative accuracy of the band integral of |F|^2 (adaptive Simpson).
+constexpr double kBandRmsRelTol = 1e-9;
+/// Equal panels the band is first split into, so that no resonance narrower than the band / 256
+/// is stepped over before the adaptive refinement sees it.
+constexpr int kBandRmsPanels = 256;
+
+class FrfBandRms final : public Quantity {
+ public:
+  FrfBandRms(FrfOptions opt, std::vector<const FunctionInfo*> fns, Motion motion, double f1_hz,
+             double f2_hz, const std::string& prefix)
+      : opt_(opt), fns_(std::move(fns)), motion_(motion), f1_hz_(f1_hz), f2_hz_(f2_hz) {
+    char band[96];
+    std::snprintf(band, sizeof band, "%.6g .. %.6g Hz", f1_hz, f2_hz);
+    for (const auto* f : fns_) {
+      parts.push_back({prefix + f->name + "_band_rms", function_unit(*f, motion_),
+                       std::string("RMS of |") + f->name + "| over " + band + " (" +
+                           ringtire::to_string(motion_) + ")"});
+    }
+    columns = {std::string("band=") + band};
+    unit = parts.front().unit;
+    description = parts.front().description;
+    // the grid on which choose_modes checks the series when [model] modes_tolerance is set
+    for (int k = 0; k <= 64; ++k) {
+      check_grid_.push_back(2.0 * std::numbers::pi * (f1_hz + (f2_hz - f1_hz) * k / 64.0));
+    }
+  }
+  std::size_t size() const override { return fns_.size(); }
+  double flops_per_entry() const override { return 100.0 * opt_.modes * 4.0 * kBandRmsPanels; }
+  std::unique_ptr<QuantityWorkspace> make_workspace() const override {
+    return std::make_unique<FrfCache>();
+  }
+  std::unique_ptr<PointState> prepare(const PointContext& pt) const override {
+    return prepare_model(pt, opt_, tolerance_, check_grid_);
+  }
+  Status evaluate(const PointContext& pt, QuantityWorkspace& w, std::size_t begin, std::size_t end,
+                  std::span<double> out) const override {
+    auto& cache = static_cast<FrfCache&>(w);
+    const FrfModel& model = model_of(pt);
+    FrfBlockWorkspace& ws = cache.ws(model);
+    bool ok = true;
+    const double w1 = 2.0 * std::numbers::pi * f1_hz_, w2 = 2.0 * std::numbers::pi * f2_hz_;
+    for (std::size_t e = begin; e < end; ++e) {
+      // the mean over the band in Hz equals the mean over it in rad/s
+      const double v = band_rms(magnitude_of(model, ws.scalar, fns_[e], motion_), w1, w2,
+                                kBandRmsRelTol, kBandRmsPanels);
+      out[e - begin] = v;
+      ok = ok && std::isfinite(v);
+    }
+    return ok ? Status::ok : Status::singular;
+  }
+
+ private:
+  FrfOptions opt_;
+  std::vector<const FunctionInfo*> fns_;
+  Motion motion_;
+  double f1_hz_, f2_hz_;
+  std::vector<double> check_grid_;
+
+ public:
+  double tolerance_ = 0.0;
+};
+
+std::unique_ptr<Quantity> build_frf_band_rms(QuantityOptions& o) {
+  const FrfOptions f = frf_options(o);
+  if (o.has("function") == o.has("functions")) {
+    o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
+  }
+  const auto names = split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
+  const Motion motion =
+      parse_quantity(o.choice("motion", "receptance", {"receptance", "mobility", "accelerance"}));
+  auto fns = resolve(o, names, f);
+  if (!o.has("band")) o.fail("needs band = [F1, F2] (the band's edges in Hz)");
+  const std::string text = o.text("band", "");
+  const auto edges = split(text);
+  double f1 = NAN, f2 = NAN;
+  if (edges.size() == 2) {
+    try {
+      std::size_t used = 0;
+      f1 = std::stod(edges[0], &used);
+      if (used != edges[0].size()) f1 = NAN;
+      f2 = std::stod(edges[1], &used);
+      if (used != edges[1].size()) f2 = NAN;
+    } catch (const std::exception&) {
+      f1 = NAN;
+    }
+  }
+  if (!std::isfinite(f1) || !std::isfinite(f2) || !(f1 >= 0.0) || !(f2 > f1) || f2 > 1e6) {
+    o.fail("band = [" + text +
+           "] must be two frequencies F1 < F2 in Hz, allowed 0 <= F1 < F2 <= "
+           "1e6 Hz");
+  }
+  const std::string prefix = o.quantity().named ? o.quantity().name + "_" : "";
+  auto q = std::make_unique<FrfBandRms>(f, std::move(fns), motion, f1, f2, prefix);
   q->tolerance_ = o.spec().model.modes_tolerance;
   return q;
 }
@@ -578,7 +722,9 @@ void add_frf_quantities(std::vector<QuantityKind>& registry) {
                       &build_frf_derivatives, "ring, points, function, functions, motion, wrt"});
   registry.push_back({"frf_peaks",
                       "resonance/antiresonance frequencies and magnitudes of one function",
-                      &build_frf_peaks, "ring, points, function, motion, count, which"});
+                      &build_frf_peaks, "ring, points, function, motion, count, which, refine"});
+  registry.push_back({"frf_band_rms", "RMS of |F| over a frequency band [F1, F2] Hz",
+                      &build_frf_band_rms, "ring, points, function, functions, motion, band"});
 }
 
 }  // namespace ringtire::sweeps

@@ -37,6 +37,7 @@ set(RINGTIRE_TESTS
   sweep_memory_test
   sweep_mode_shape_test
   sweep_patch_test
+  sweep_response_test
   sweep_sensitivity_test
   sweep_spec_test
   sweep_spec_toml_test
