@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <ringtire/frf_functions.h>
@@ -96,6 +98,24 @@ TEST(DerivativeQuantities, EqualTheSolverFunctionsAtEveryPoint) {
         }
       }
     }
+  }
+}
+
+TEST(DerivativeQuantities, ExampleSpecRunsAndGivesTheClosedFormSpeedDerivative) {
+  std::ifstream in(std::string(RINGTIRE_SOURCE_DIR) + "/sweeps/examples/sensitivity.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const sweeps::SweepResult r = sweeps::run_in_memory(parse(text.str()), 2);
+  const auto& d = r.dataset("dw_Omega");
+  ASSERT_EQ(r.axis(0, r.axis_index("Omega")), 0.0);
+  // Eqs. (3.29), (3.24) at Omega = 0: d omega'/d Omega = 2n / (1 + n^2) - n, forward root
+  constexpr double kClosedFormTol = 1e-12;  // the same closed form, differentiated in the code
+  for (int n = 2; n <= 4; ++n) {
+    const sweeps::RootKey key{n, FrequencySet::low, Branch::forward, 0};
+    EXPECT_NEAR(d.at(0, d.column(key)), 2.0 * n / (1.0 + n * n) - n, kClosedFormTol) << n;
+  }
+  for (const auto& ds : r.datasets) {
+    for (std::uint8_t s : ds.status) EXPECT_EQ(s, 0) << ds.name;
   }
 }
 
