@@ -1,9 +1,10 @@
-// d T(phi, phi0) / d p of the in-extensible ring (solver/include/ringtire/sensitivity.h):
-// forward-mode differentiation with dual numbers a + b eps (eps^2 = 0) through the same steps as
-// FrfModel (solver/transfer.cc): the coefficients of Sections 4.2/4.3, the receptances of Eq.
-// (6.8), the n-series and its tail, and the assembly of Eq. (6.11). A separate implementation:
-// the batched kernels of the fast path are not touched, and the value part of the dual result is
-// an independent check of them.
+// d T(phi, phi0) / d p (solver/include/ringtire/sensitivity.h): forward-mode differentiation
+// with dual numbers a + b eps (eps^2 = 0) through the same steps as FrfModel (solver/
+// transfer.cc): for the in-extensible ring the coefficients of Sections 4.2/4.3, the receptances
+// of Eq. (6.8), the n-series and its tail and the assembly of Eq. (6.11); for the extensible ring
+// the per-order matrices of Eqs. (3.3)-(3.5) with their damping, the orders n = -N..N and the
+// tail with its remainder fit. A separate implementation: the batched kernels of the fast path
+// are not touched, and the value part of the dual result is an independent check of them.
 #include <ringtire/sensitivity.h>
 
 #include <algorithm>
@@ -41,15 +42,15 @@ double re(const Dual& a) { return a.v.real(); }
 
 /// The parameters as duals, the key's derivative seeded with 1.
 struct DualParams {
-  Dual R, b, rhoA, m, Ir, EI, kw, kv, p0, lambda, Omega;
+  Dual R, b, rhoA, m, Ir, EI, EA, kw, kv, p0, lambda, Omega;
 };
 DualParams seed(const TireParams& p, double Omega, std::string_view key) {
   auto v = [&](std::string_view k, double x) {
     return Dual(cdouble{x}, cdouble{key == k ? 1.0 : 0.0});
   };
-  return {v("R", p.R),   v("b", p.b),           v("rhoA", p.rhoA),  v("m", p.m),
-          v("Ir", p.Ir), v("EI", p.EI),         v("kw", p.kw),      v("kv", p.kv),
-          v("p0", p.p0), v("lambda", p.lambda), v(kOmegaKey, Omega)};
+  return {v("R", p.R),   v("b", p.b),   v("rhoA", p.rhoA),     v("m", p.m),
+          v("Ir", p.Ir), v("EI", p.EI), v("EA", p.EA),         v("kw", p.kw),
+          v("kv", p.kv), v("p0", p.p0), v("lambda", p.lambda), v(kOmegaKey, Omega)};
 }
 
 struct DualModal {
@@ -105,6 +106,67 @@ Dual horner(const std::array<Dual, kTailPowers>& c, cdouble s) {
   return v;
 }
 
+/// Small dense matrices of duals.
+template <std::size_t R, std::size_t C>
+using DMat = std::array<std::array<Dual, C>, R>;
+using DMat2 = DMat<2, 2>;
+using DMat3 = DMat<3, 3>;
+template <std::size_t R, std::size_t K, std::size_t C>
+DMat<R, C> operator*(const DMat<R, K>& a, const DMat<K, C>& b) {
+  DMat<R, C> out{};
+  for (std::size_t i = 0; i < R; ++i) {
+    for (std::size_t j = 0; j < C; ++j) {
+      Dual acc = 0.0;
+      for (std::size_t k = 0; k < K; ++k) acc += a[i][k] * b[k][j];
+      out[i][j] = acc;
+    }
+  }
+  return out;
+}
+template <std::size_t R, std::size_t C>
+DMat<R, C> operator+(DMat<R, C> a, const DMat<R, C>& b) {
+  for (std::size_t i = 0; i < R; ++i) {
+    for (std::size_t j = 0; j < C; ++j) a[i][j] = a[i][j] + b[i][j];
+  }
+  return a;
+}
+template <std::size_t R, std::size_t C>
+DMat<R, C> operator*(const Dual& s, DMat<R, C> a) {
+  for (std::size_t i = 0; i < R; ++i) {
+    for (std::size_t j = 0; j < C; ++j) a[i][j] = s * a[i][j];
+  }
+  return a;
+}
+template <std::size_t R, std::size_t C>
+DMat<R, C> operator-(const DMat<R, C>& a, const DMat<R, C>& b) {
+  return a + Dual(-1.0) * b;
+}
+DMat2 top_left(const DMat3& a) { return {{{a[0][0], a[0][1]}, {a[1][0], a[1][1]}}}; }
+DMat2 inverse(const DMat2& a) {
+  const Dual idet = 1.0 / (a[0][0] * a[1][1] - a[0][1] * a[1][0]);
+  return {{{a[1][1] * idet, -a[0][1] * idet}, {-a[1][0] * idet, a[0][0] * idet}}};
+}
+DMat3 inverse(const DMat3& a) {
+  // the adjugate over the determinant
+  DMat3 c{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      c[j][i] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];  // cofactor, transposed
+    }
+  }
+  const Dual idet = 1.0 / (a[0][0] * c[0][0] + a[0][1] * c[1][0] + a[0][2] * c[2][0]);
+  return idet * c;
+}
+
+/// One Fourier order n of the extensible ring (detail::FrfCoefficients::ExtOrder in duals).
+struct DualExtOrder {
+  int n = 0;
+  int size = 2;
+  DMat3 M{}, G{}, K{}, D{};
+  cdouble e_phi{1.0}, e_phi0{1.0};
+};
+
 }  // namespace
 
 /// Everything of one seeded key that does not depend on frequency.
@@ -117,6 +179,10 @@ struct TransferDerivativeModel::Impl {
   DualDeterminant det1;
   std::vector<DualModal> orders;  ///< n = 2 .. N
   std::array<Dual, kTailPowers> s11{}, s12{}, s22{};
+  // extensible ring
+  Dual Omega;
+  std::vector<DualExtOrder> ext;              ///< n = -N .. N
+  std::array<DMat2, kTailPowers> ext_tail{};  ///< ring-ring tail, omega^0 .. omega^6
 };
 
 namespace {
@@ -225,8 +291,260 @@ void build(const TireParams& p, const FrfOptions& opt, std::string_view key,
   }
 }
 
-/// T of Eqs. (6.10)/(6.11) in duals at omega.
+// ---- extensible ring
+// -----------------------------------------------------------------------------
+
+/// The rotating-frame matrices of Eqs. (3.3)-(3.5) for order n (any sign) at speed Om, as
+/// FrfModel::build_extensible forms them (solver/transfer.cc).
+void ext_matrices(const DualParams& q, PressureTerm pressure, int n, const Dual& Om, DMat3& M,
+                  DMat3& G, DMat3& K) {
+  M = {};
+  G = {};
+  K = {};
+  const double nn = n;
+  const Dual R2 = q.R * q.R;
+  const Dual R4 = R2 * R2;
+  const Dual s0 = (q.p0 * q.b * q.R + q.rhoA * R2 * Om * Om) / R2;  // sigma0 A / R^2, Eq. (2.9)
+  const Dual pb = pressure == PressureTerm::follower ? q.p0 * q.b / q.R : Dual(0.0);
+  const Dual rO2 = q.rhoA * Om * Om;
+  // Eq. (3.3): k11, k22, k12
+  const Dual k11 = q.EI / R4 * (nn * nn * nn * nn) + q.EA / R2 + s0 * (nn * nn) - pb + q.kw - rO2;
+  const Dual k22 = (q.EI / R4 + q.EA / R2) * (nn * nn) + s0 - pb + q.kv - rO2;
+  const Dual k12 = q.EI / R4 * (nn * nn * nn) + q.EA / R2 * nn + s0 * nn - pb * nn;
+  const Dual piR = kPi * q.R;
+  M[0][0] = M[1][1] = q.rhoA;    // Eq. (3.3): m11 = m22 = rhoA
+  G[0][1] = -2.0 * q.rhoA * Om;  // Eq. (3.3): g12 = -2 rhoA Omega
+  G[1][0] = 2.0 * q.rhoA * Om;   // g21 = -g12
+  K[0][0] = k11;
+  K[0][1] = kJ * k12;  // Eq. (3.3): K = [[k11, j k12], [-j k12, k22]]
+  K[1][0] = -kJ * k12;
+  K[1][1] = k22;
+  if (n == 0) {
+    M[2][2] = q.Ir / (2.0 * piR);     // Eq. (3.5): m33 = Ir/(2 pi R)
+    K[1][2] = K[2][1] = -q.kv * q.R;  // k23 = k32 = -kv R
+    K[2][2] = q.kv * q.R * q.R;       // k33 = kv R^2
+  } else if (n == 1 || n == -1) {
+    M[2][2] = q.m / (4.0 * piR);                                   // Eq. (3.4): m33 = m/(4 pi R)
+    G[2][2] = kJ * (-nn * 2.0 * Om * q.m / (4.0 * piR));           // j g33
+    K[0][2] = K[2][0] = -0.5 * q.kw;                               // k13 = k31 = -kw/2
+    K[1][2] = kJ * (-0.5 * q.kv * nn);                             // j k23, k23 = -kv n/2
+    K[2][1] = kJ * (0.5 * q.kv * nn);                              // j k32, k32 = -k23
+    K[2][2] = 0.25 * (q.kw + q.kv) - q.m * Om * Om / (4.0 * piR);  // k33
+  }
+}
+
+DualExtOrder ext_order(const DualParams& q, const FrfOptions& opt, int n) {
+  DualExtOrder o;
+  o.n = n;
+  o.size = (n >= -1 && n <= 1) ? 3 : 2;
+  ext_matrices(q, opt.pressure, n, q.Omega, o.M, o.G, o.K);
+  const DualModal a = modal(q, opt.pressure, std::abs(n));  // in-extensible reference order |n|
+  const Dual piR = kPi * q.R;
+  if (opt.damping == DampingModel::relative) {
+    // relative: D = eta_|n| K_n(Omega = 0)
+    DMat3 M0, G0, K0;
+    ext_matrices(q, opt.pressure, n, Dual(0.0), M0, G0, K0);
+    o.D = relative_ratio(q.lambda, a.m, a.k) * K0;
+  } else if (opt.damping == DampingModel::local) {
+    // local: sidewall dashpots c_w = 2 lambda sqrt(rhoA kw), c_v = 2 lambda sqrt(rhoA kv) in the
+    // places of kw, kv in Eqs. (3.3)-(3.5), acting on the material rate (so in G)
+    const Dual cw = 2.0 * q.lambda * sqrt_real(q.rhoA * q.kw);
+    const Dual cv = 2.0 * q.lambda * sqrt_real(q.rhoA * q.kv);
+    const double nn = n;
+    o.G[0][0] += cw;
+    o.G[1][1] += cv;
+    if (n == 0) {
+      o.G[1][2] += -cv * q.R;
+      o.G[2][1] += -cv * q.R;
+      o.G[2][2] += cv * q.R * q.R;
+    } else if (n == 1 || n == -1) {
+      o.G[0][2] += -0.5 * cw;
+      o.G[2][0] += -0.5 * cw;
+      o.G[1][2] += kJ * (-0.5 * cv * nn);
+      o.G[2][1] += kJ * (0.5 * cv * nn);
+      o.G[2][2] += 0.25 * (cw + cv);
+    }
+    const double beta = opt.ring_damping_s;
+    if (beta > 0.0) {
+      // Kelvin-Voigt: beta times the EI/EA part of Eq. (3.3)
+      const Dual ei = q.EI / (q.R * q.R * q.R * q.R), ea = q.EA / (q.R * q.R);
+      o.G[0][0] += beta * (ei * (nn * nn * nn * nn) + ea);
+      o.G[0][1] += beta * kJ * nn * (ei * (nn * nn) + ea);
+      o.G[1][0] += -beta * kJ * nn * (ei * (nn * nn) + ea);
+      o.G[1][1] += beta * (ei + ea) * (nn * nn);
+    }
+  } else {
+    // thesis-like: c'_|n| / (1 + n^2) on w and v; the wheel as Eq. (4.9)
+    const Dual d = a.c / (1.0 + static_cast<double>(n) * n);
+    o.D[0][0] = o.D[1][1] = d;
+    if (n == 0) o.D[2][2] = modal_damper(q.lambda, q.Ir / (2.0 * piR), q.kv * q.R * q.R);
+    if (n == 1 || n == -1) o.D[2][2] = 0.25 * modal_damper(q.lambda, q.m / piR, q.kw + q.kv);
+  }
+  o.e_phi = std::polar(1.0, n * opt.phi_rad);
+  o.e_phi0 = std::polar(1.0, -n * opt.phi0_rad);
+  return o;
+}
+
+void build_extensible(const TireParams& p, const FrfOptions& opt, std::string_view key,
+                      TransferDerivativeModel::Impl& d) {
+  const DualParams q = seed(p, opt.Omega_rad_s, key);
+  d.piR = kPi * q.R;
+  d.Omega = q.Omega;
+  const int N = opt.modes;
+  d.ext.clear();
+  for (int n = -N; n <= N; ++n) d.ext.push_back(ext_order(q, opt, n));
+  for (auto& m : d.ext_tail) m = {};
+  if (!opt.tail) return;
+  // The residual of |n| > N as FrfModel forms it (solver/transfer.cc): X_n = [A0 + omega A1 +
+  // omega^2 A2]^-1 expanded to omega^6, A0 = P_n(n Omega), A1 = -2 n Omega M + j G + j D,
+  // A2 = -M, summed to max(kTailOrders, 2 N) (omega^3 .. omega^6 to min(that, 16 N + 64)), and
+  // at psi = 0 the remainder beyond by a fit in 1/n and Euler-Maclaurin sums.
+  const int n_end = std::max(kTailOrders, 2 * N);
+  const int n_high = std::min(n_end, 16 * N + 64);
+  const double psi = opt.phi_rad - opt.phi0_rad;
+  int fit_orders[3];
+  fit_orders[0] = n_end / 4 > N ? n_end / 4 : N + 1;
+  fit_orders[1] = n_end / 2 > fit_orders[0] ? n_end / 2 : (fit_orders[0] + n_end) / 2;
+  fit_orders[2] = n_end;
+  std::array<std::array<DMat2, 3>, 3> fit{};  // [order][power of omega]
+  std::array<DMat2, kTailPowers> sums{};
+  const Dual two_piR = 2.0 * d.piR;
+  for (int an = N + 1; an <= n_end; ++an) {
+    for (int n : {an, -an}) {
+      // the matrices and damping of the order (|n| >= 2: the 2x2 ring block only)
+      const DualExtOrder full = ext_order(q, opt, n);
+      const Dual wn = static_cast<double>(n) * q.Omega;
+      const DMat2 M = top_left(full.M), G = top_left(full.G), K = top_left(full.K);
+      const DMat2 Dm = top_left(full.D);
+      const DMat2 A0 = (Dual(-1.0) * wn * wn) * M + (kJ * wn) * G + K;
+      const DMat2 A1 = (Dual(-2.0) * wn) * M + Dual(kJ) * G + Dual(kJ) * Dm;
+      const DMat2 B0 = inverse(A0);
+      const DMat2 C = B0 * A1, Dd = B0 * M;
+      const DMat2 B1 = Dual(-1.0) * (C * B0);
+      const DMat2 B2 = Dd * B0 - C * B1;
+      const cdouble e = psi != 0.0 ? std::polar(1.0, n * psi) : cdouble{1.0};
+      auto add = [&](int j, const DMat2& B) {
+        auto& t = sums[static_cast<std::size_t>(j)];
+        t = t + Dual(e) * B;
+      };
+      add(0, B0);
+      add(1, B1);
+      add(2, B2);
+      if (an <= n_high) {
+        DMat2 prev2 = B1, prev1 = B2;
+        for (int j = 3; j < kTailPowers; ++j) {
+          const DMat2 Bj = Dd * prev2 - C * prev1;
+          add(j, Bj);
+          prev2 = prev1;
+          prev1 = Bj;
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        if (an == fit_orders[k]) {
+          auto& fk = fit[static_cast<std::size_t>(k)];
+          fk[0] = fk[0] + (1.0 / two_piR) * B0;
+          fk[1] = fk[1] + (1.0 / two_piR) * B1;
+          fk[2] = fk[2] + (1.0 / two_piR) * B2;
+        }
+      }
+    }
+  }
+  for (int j = 0; j < kTailPowers; ++j) {
+    d.ext_tail[static_cast<std::size_t>(j)] = (1.0 / two_piR) * sums[static_cast<std::size_t>(j)];
+  }
+  if (std::abs(std::sin(0.5 * psi)) > 1e-12) return;
+  const double Mx = n_end;
+  auto zeta_tail = [Mx](int k) {  // sum_{n > M} n^-k, Euler-Maclaurin
+    return std::pow(Mx, 1 - k) / (k - 1) - 0.5 * std::pow(Mx, -k) + k / 12.0 * std::pow(Mx, -k - 1);
+  };
+  const double z2 = zeta_tail(2), z3 = zeta_tail(3), z4 = zeta_tail(4);
+  double x[3];
+  for (int k = 0; k < 3; ++k) x[k] = 1.0 / fit_orders[k];
+  for (int j = 0; j < 3; ++j) {
+    DMat2 rem{};
+    for (int e = 0; e < 4; ++e) {
+      Dual y[3];
+      for (int k = 0; k < 3; ++k) {
+        y[k] = fit[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)][e / 2][e % 2] /
+               (x[k] * x[k]);
+      }
+      // y(x) = a2 + a3 x + a4 x^2 through the three points (Newton's divided differences)
+      const Dual d01 = (y[1] - y[0]) / (x[1] - x[0]), d12 = (y[2] - y[1]) / (x[2] - x[1]);
+      const Dual a4 = (d12 - d01) / (x[2] - x[0]);
+      const Dual a3 = d01 - a4 * (x[0] + x[1]);
+      const Dual a2 = y[0] - a3 * x[0] - a4 * (x[0] * x[0]);
+      rem[e / 2][e % 2] = a2 * z2 + a3 * z3 + a4 * z4;
+    }
+    auto& t = d.ext_tail[static_cast<std::size_t>(j)];
+    t = t + Dual(std::cos(psi)) * rem;
+  }
+}
+
 using DualMatrix = std::array<std::array<Dual, 5>, 5>;
+
+constexpr int kRow[2] = {1, 0};  // local (w, v) -> global rows (w = 1, v = 0)
+constexpr int kCol[2] = {1, 0};  // local (q_w, q_v) -> global columns (p_w = 1, p_v = 0)
+
+/// One order of the extensible ring's n-series added to T at omega w (add_extensible_order of
+/// solver/transfer.cc in duals).
+void add_ext_order(const DualExtOrder& o, double w, const Dual& O, const Dual& piR, DualMatrix& T) {
+  const Dual f_ring = 1.0 / (2.0 * piR);
+  const Dual f_u = 1.0 / (4.0 * piR);
+  // P_n = -w_n^2 M + j w_n G + K + j omega D, w_n = omega + n Omega (rotating frame)
+  const Dual wn = w + static_cast<double>(o.n) * O;
+  DMat3 P = (Dual(-1.0) * wn * wn) * o.M + (kJ * wn) * o.G + o.K + Dual(kJ * w) * o.D;
+  DMat3 X{};
+  if (o.size == 2) {
+    const DMat2 X2 = inverse(top_left(P));
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) X[a][b] = X2[a][b];
+    }
+  } else {
+    X = inverse(P);
+  }
+  const Dual ring = (o.e_phi * o.e_phi0) * f_ring;
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) T[kRow[a]][kCol[b]] += X[a][b] * ring;
+  }
+  if (o.n == 0) {
+    for (int a = 0; a < 2; ++a) {
+      T[kRow[a]][2] += X[a][2] * f_ring;  // ring response to the torque
+      T[2][kCol[a]] += X[2][a] * f_ring;  // theta_r response to the ring forces
+    }
+    T[2][2] += X[2][2] * f_ring;
+  } else if (o.n == 1 || o.n == -1) {
+    const cdouble jn = kJ * static_cast<double>(o.n);
+    // x = (U_1 + U_-1)/2, z = j (U_1 - U_-1)/2; forcing (f_x - j n f_z)/(4 pi R)
+    for (int a = 0; a < 2; ++a) {
+      T[kRow[a]][3] += X[a][2] * o.e_phi * f_u;
+      T[kRow[a]][4] += X[a][2] * (o.e_phi * -jn) * f_u;
+      T[3][kCol[a]] += 0.5 * X[2][a] * o.e_phi0 * f_ring;
+      T[4][kCol[a]] += (0.5 * jn) * X[2][a] * o.e_phi0 * f_ring;
+    }
+    T[3][3] += 0.5 * X[2][2] * f_u;
+    T[3][4] += (0.5 * -jn) * X[2][2] * f_u;
+    T[4][3] += (0.5 * jn) * X[2][2] * f_u;
+    T[4][4] += 0.5 * X[2][2] * f_u;
+  }
+}
+
+DualMatrix transfer_extensible(const TransferDerivativeModel::Impl& d, const FrfOptions& opt,
+                               double w) {
+  DualMatrix T{};
+  for (const auto& o : d.ext) add_ext_order(o, w, d.Omega, d.piR, T);
+  if (opt.tail) {
+    DMat2 tail = d.ext_tail[kTailPowers - 1];
+    for (int j = kTailPowers - 2; j >= 0; --j) {
+      tail = d.ext_tail[static_cast<std::size_t>(j)] + Dual(w) * tail;
+    }
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) T[kRow[a]][kCol[b]] += tail[a][b];
+    }
+  }
+  return T;
+}
+
+/// T of Eqs. (6.10)/(6.11) in duals at omega.
 DualMatrix transfer(const TransferDerivativeModel::Impl& d, const FrfOptions& opt, double w) {
   const cdouble s{0.0, w};
   // Eq. (6.8), n = 0: (a_0, theta_r)
@@ -303,18 +621,14 @@ TransferDerivativeModel::TransferDerivativeModel(const TireParams& params,
   params.validate();
   options_.validate();
   check_derivative_keys(wrt_, transfer_derivative_keys(), "transfer-function derivatives");
-  if (options_.ring != RingType::inextensible) {
-    throw InputError("ring",
-                     "transfer-function derivatives are taken for the in-extensible ring "
-                     "(ring = inextensible) only");
-  }
-  if (options_.damping == DampingModel::local) {
-    throw InputError("damping_model",
-                     "transfer-function derivatives: damping model local applies to the "
-                     "extensible ring only; use thesis or relative");
-  }
   impl_.resize(wrt_.size());
-  for (std::size_t k = 0; k < wrt_.size(); ++k) build(params, options_, wrt_[k], impl_[k]);
+  for (std::size_t k = 0; k < wrt_.size(); ++k) {
+    if (options_.ring == RingType::extensible) {
+      build_extensible(params, options_, wrt_[k], impl_[k]);
+    } else {
+      build(params, options_, wrt_[k], impl_[k]);
+    }
+  }
 }
 
 TransferDerivativeModel::~TransferDerivativeModel() = default;
@@ -326,7 +640,9 @@ TransferDerivative TransferDerivativeModel::evaluate(double omega_rad_s) const {
   TransferDerivative out;
   out.dT.assign(impl_.size(), Matrix5c::Zero());
   for (std::size_t k = 0; k < impl_.size(); ++k) {
-    const DualMatrix T = transfer(impl_[k], options_, omega_rad_s);
+    const DualMatrix T = options_.ring == RingType::extensible
+                             ? transfer_extensible(impl_[k], options_, omega_rad_s)
+                             : transfer(impl_[k], options_, omega_rad_s);
     for (int i = 0; i < 5; ++i) {
       for (int j = 0; j < 5; ++j) {
         const Dual& t = T[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];

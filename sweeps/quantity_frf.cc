@@ -8,10 +8,9 @@
 //              the finite-difference solver of solver/include/ringtire/direct.h instead (extensible
 //              ring, local damping): the independent check, at a far higher cost per frequency
 //   frf_derivatives
-//              d F / d p of any function of `frf` (H, T, Case I/II/III, the determinants) of the
-//              in-extensible ring for each parameter of `wrt` (solver/include/ringtire/
-//              sensitivity.h), complex, on the frequency grid: one dataset per function and
-//              parameter
+//              d F / d p of any function of `frf` (H, T, Case I/II/III, the determinants), either
+//              ring, for each parameter of `wrt` (solver/include/ringtire/sensitivity.h),
+//              complex, on the frequency grid: one dataset per function and parameter
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
 //              interpolation of log|H| (peaks.h), or with refine = "model" on the function itself
 //              with their half-power damping ratio: frequency and magnitude of the first `count`
@@ -356,8 +355,8 @@ class FrfDerivatives final : public Quantity {
         u += ")";
         parts.push_back({prefix + "d" + f->name + "_d" + key, u,
                          std::string("d/d") + key + " of " + f->meaning + " (" +
-                             ringtire::to_string(motion_) +
-                             ", in-extensible ring, N = " + std::to_string(opt_.modes) + ")"});
+                             ringtire::to_string(motion_) + ", " + ringtire::to_string(opt_.ring) +
+                             " ring, N = " + std::to_string(opt_.modes) + ")"});
       }
     }
     unit = parts.front().unit;
@@ -432,11 +431,6 @@ class FrfDerivatives final : public Quantity {
 
 std::unique_ptr<Quantity> build_frf_derivatives(QuantityOptions& o) {
   const FrfOptions f = frf_options(o);
-  if (f.ring != RingType::inextensible) {
-    o.fail(
-        "transfer-function derivatives are taken for the in-extensible ring only: set ring = "
-        "\"inextensible\" (in [model] or in the quantity)");
-  }
   if (o.has("function") == o.has("functions")) {
     o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
   }
@@ -718,7 +712,7 @@ void add_frf_quantities(std::vector<QuantityKind>& registry) {
   registry.push_back({"frf", "transfer functions of ringtire frf on the frequency grid (complex)",
                       &build_frf, "solver, ring, points, function, functions, motion, grid"});
   registry.push_back({"frf_derivatives",
-                      "d F / d p of transfer functions (in-extensible ring) on the frequency grid",
+                      "d F / d p of transfer functions on the frequency grid (complex)",
                       &build_frf_derivatives, "ring, points, function, functions, motion, wrt"});
   registry.push_back({"frf_peaks",
                       "resonance/antiresonance frequencies and magnitudes of one function",

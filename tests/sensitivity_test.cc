@@ -1,6 +1,7 @@
 // Parameter derivatives (solver/include/ringtire/sensitivity.h) against Richardson-extrapolated
 // central differences of the production solvers (natural_frequencies, FrfModel), for the three
-// presets of the thesis, both ring models, Omega = 0 and 100 rad/s; the closed forms of the
+// presets of the thesis, both ring models, Omega = 0 and 100 rad/s, every damping model; the
+// closed forms of the
 // in-extensible ring against the eigenproblem perturbation; the derivatives of the Case I/II/III
 // functions (through the generic synthesis) against differences of their closed forms.
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <span>
 #include <string>
 
 #include <ringtire/modes.h>
@@ -27,19 +29,28 @@ constexpr double kDerivativeTol = 1e-6;
 // The reference itself: two Richardson extrapolations (steps h, h/2 and h/2, h/4) must agree to
 // this, so that it is accurate well below kDerivativeTol.
 constexpr double kReferenceTol = 1e-8;
-// The central-difference step relative to the parameter's scale: 1e-3 keeps the rounding of the
-// difference (1e-16 / 1e-3 of the value) near 1e-13, and the extrapolated truncation error
-// (h^4 times the fifth derivative) near 1e-12 even within a resonance 5 % wide (lambda = 0.05).
+// The same for the transfer functions: where the rounding of T limits the differences (the
+// elements above at 40 rad/s, measured up to 2e-8) and where truncation does (900 rad/s, up to
+// 1.5e-8), the reference is good to this; still 30 times below kDerivativeTol.
+constexpr double kFrfReferenceTol = 3e-8;
+// The central-difference step relative to the parameter's scale. With two extrapolations the
+// truncation error falls as h^6: 1e-3 leaves it near 1e-15 for the natural frequencies, and the
+// rounding of the roots (1e-15) magnified by 1/h near 1e-12.
 constexpr double kRelStep = 1e-3;
-// The transfer functions near the resonances of the high orders (T12 at speed, a difference of the
-// forward and backward terms) vary on a scale of 3 % of a parameter: a step of 2e-4 keeps the
-// extrapolated truncation error below 1e-10 there, the rounding (1e-14 / 2e-4) near 1e-10.
-constexpr double kFrfRelStep = 2e-4;
+// The transfer functions vary on a scale of 3 % of a parameter near the resonances of the high
+// orders (900 rad/s), and some elements of T are exact only to 1e-11 of themselves (formed by
+// cancellation: T12 of the extensible ring at speed and 40 rad/s). 2e-3 balances the two: the
+// extrapolated truncation (h^6) and the magnified rounding (1e-11 / h) are both near 1e-8.
+constexpr double kFrfRelStep = 2e-3;
 // The scale of Omega when it is 0: a speed of the order of the ones studied [rad/s].
 constexpr double kOmegaScale_rad_s = 100.0;
 // The closed forms (3.29)-(3.31) and the perturbation of Eq. (3.11) are two formulations of one
 // derivative in double precision: they agree to near rounding (as elasticities).
 constexpr double kSameDerivativeTol = 1e-9;
+// Elements of T below this fraction of the largest are not compared: formed by cancellation
+// (the orders n = 1 and -1 at low speed), their values are exact only to 1e-16 / this ratio, and
+// the differences would magnify that by 1 / kFrfRelStep above kReferenceTol.
+constexpr double kNegligibleElementRatio = 1e-4;
 // The dual-number value of T against FrfModel: the same sums in another order of operations.
 constexpr double kSameValueRelTol = 1e-11;
 
@@ -55,16 +66,23 @@ double param_scale(const TireParams& p, double Omega, const std::string& key) {
 using Probe = std::function<double(double delta)>;
 
 struct Reference {
-  double value;      ///< Richardson extrapolation of steps h, h/2
-  double deviation;  ///< |value - the extrapolation of steps h/2, h/4|
+  double value;      ///< Richardson extrapolation of the steps h, h/2, h/4
+  double deviation;  ///< |value - the extrapolation of the steps h/2, h/4, h/8|
 };
-/// Central differences D(h) = (f(h) - f(-h)) / 2h extrapolated: (4 D(h/2) - D(h)) / 3.
+/// Central differences D(h) = (f(h) - f(-h)) / 2h extrapolated twice (errors h^2, h^4 removed):
+/// R1 = (4 D(h/2) - D(h)) / 3, R2 = (16 R1(h/2) - R1(h)) / 15. The step can then be large enough
+/// that the rounding of f, magnified by 1/h, stays below kReferenceTol.
 Reference richardson(const Probe& f, double h) {
-  auto D = [&](double s) { return (f(s) - f(-s)) / (2.0 * s); };
-  const double d1 = D(h), d2 = D(0.5 * h), d4 = D(0.25 * h);
-  const double r1 = (4.0 * d2 - d1) / 3.0;
-  const double r2 = (4.0 * d4 - d2) / 3.0;
-  return {r1, std::abs(r1 - r2)};
+  double D[4];
+  for (int k = 0; k < 4; ++k) {
+    const double s = h / (1 << k);
+    D[k] = (f(s) - f(-s)) / (2.0 * s);
+  }
+  double R1[3];
+  for (int k = 0; k < 3; ++k) R1[k] = (4.0 * D[k + 1] - D[k]) / 3.0;
+  const double a = (16.0 * R1[1] - R1[0]) / 15.0;
+  const double b = (16.0 * R1[2] - R1[1]) / 15.0;
+  return {a, std::abs(a - b)};
 }
 
 TireParams shifted(const TireParams& p, const std::string& key, double delta) {
@@ -204,55 +222,71 @@ TEST(FrequencyDerivatives, RejectAnUnknownOrMissingKeyNamingTheValidOnes) {
 /// Frequencies between and near the resonances of the three tires [rad/s].
 constexpr double kFrequencies_rad_s[] = {40.0, 230.0, 520.0, 900.0};
 
+/// T at every frequency of kFrequencies_rad_s.
+std::vector<Matrix5c> transfer_at_frequencies(const TireParams& p, const FrfOptions& opt) {
+  FrfModel m(p, opt);
+  FrfWorkspace ws(m);
+  std::vector<Matrix5c> out;
+  for (double w : kFrequencies_rad_s) {
+    TransferMatrix t;
+    evaluate_transfer(m, ws, w, t);
+    out.push_back(t.T);
+  }
+  return out;
+}
+
 void expect_transfer_derivatives_match_differences(const TireParams& p, FrfOptions opt) {
   const std::vector<std::string> keys = transfer_derivative_keys();
   const TransferDerivativeModel model(p, opt, keys);
+  std::vector<TransferDerivative> d;
   for (double w : kFrequencies_rad_s) {
-    const TransferDerivative d = model.evaluate(w);
-    ASSERT_TRUE(d.finite);
-    FrfModel base(p, opt);
-    FrfWorkspace ws(base);
-    TransferMatrix T;
-    evaluate_transfer(base, ws, w, T);
-    const double Tmax = T.T.cwiseAbs().maxCoeff();
+    d.push_back(model.evaluate(w));
+    ASSERT_TRUE(d.back().finite);
+  }
+  const std::vector<Matrix5c> T = transfer_at_frequencies(p, opt);
+  for (std::size_t f = 0; f < T.size(); ++f) {
+    const double Tmax = T[f].cwiseAbs().maxCoeff();
     for (int i = 0; i < 5; ++i) {
       for (int j = 0; j < 5; ++j) {
-        EXPECT_LE(std::abs(d.T(i, j) - T.T(i, j)),
-                  kSameValueRelTol * std::abs(T.T(i, j)) + 1e-15 * Tmax);
+        EXPECT_LE(std::abs(d[f].T(i, j) - T[f](i, j)),
+                  kSameValueRelTol * std::abs(T[f](i, j)) + 1e-15 * Tmax);
       }
     }
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-      const std::string& key = keys[k];
-      const double scale = param_scale(p, opt.Omega_rad_s, key);
-      // one model per shifted parameter, shared by the 25 elements
-      std::vector<std::pair<double, Matrix5c>> cache;
-      auto at = [&](double delta) -> const Matrix5c& {
-        for (const auto& [dl, M] : cache) {
-          if (dl == delta) return M;
-        }
-        FrfOptions o = opt;
-        if (key == kOmegaKey) o.Omega_rad_s += delta;
-        FrfModel m(shifted(p, key, delta), o);
-        FrfWorkspace mw(m);
-        TransferMatrix t;
-        evaluate_transfer(m, mw, w, t);
-        cache.emplace_back(delta, t.T);
-        return cache.back().second;
-      };
+  }
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const std::string& key = keys[k];
+    const double scale = param_scale(p, opt.Omega_rad_s, key);
+    // one model per shifted parameter, shared by the frequencies and the 25 elements
+    std::vector<std::pair<double, std::vector<Matrix5c>>> cache;
+    auto at = [&](double delta) -> const std::vector<Matrix5c>& {
+      for (const auto& [dl, M] : cache) {
+        if (dl == delta) return M;
+      }
+      FrfOptions o = opt;
+      if (key == kOmegaKey) o.Omega_rad_s += delta;
+      cache.emplace_back(delta, transfer_at_frequencies(shifted(p, key, delta), o));
+      return cache.back().second;
+    };
+    for (std::size_t f = 0; f < T.size(); ++f) {
+      const double Tmax = T[f].cwiseAbs().maxCoeff();
       for (int i = 0; i < 5; ++i) {
         for (int j = 0; j < 5; ++j) {
-          const double value_scale = std::abs(T.T(i, j));
-          if (value_scale <= 1e-14 * Tmax) continue;  // an element that vanishes by symmetry
+          const double value_scale = std::abs(T[f](i, j));
+          // an element that vanishes by symmetry, or is so small against the largest one that it
+          // carries their rounding: the extensible ring's x-z coupling at 40 rad/s and 100 rad/s
+          // is 1e-8 of T11 and its value has 5e-7 relative rounding in either implementation
+          if (value_scale <= kNegligibleElementRatio * Tmax) continue;
           for (int part = 0; part < 2; ++part) {
-            const Probe f = [&](double delta) {
-              const cdouble v = at(delta)(i, j);
+            const Probe fn = [&](double delta) {
+              const cdouble v = at(delta)[f](i, j);
               return part == 0 ? v.real() : v.imag();
             };
-            const Reference ref = richardson(f, kFrfRelStep * scale);
-            const cdouble dv = d.dT[k](i, j);
-            SCOPED_TRACE("omega = " + std::to_string(w) + " rad/s, T(" + std::to_string(i) + "," +
-                         std::to_string(j) + ") " + (part == 0 ? "re" : "im") + ", d/d" + key);
-            EXPECT_LT(ref.deviation * scale / value_scale, kReferenceTol);
+            const Reference ref = richardson(fn, kFrfRelStep * scale);
+            const cdouble dv = d[f].dT[k](i, j);
+            SCOPED_TRACE("omega = " + std::to_string(kFrequencies_rad_s[f]) + " rad/s, T(" +
+                         std::to_string(i) + "," + std::to_string(j) + ") " +
+                         (part == 0 ? "re" : "im") + ", d/d" + key);
+            EXPECT_LT(ref.deviation * scale / value_scale, kFrfReferenceTol);
             EXPECT_NEAR((part == 0 ? dv.real() : dv.imag()) * scale / value_scale,
                         ref.value * scale / value_scale, kDerivativeTol);
           }
@@ -262,15 +296,32 @@ void expect_transfer_derivatives_match_differences(const TireParams& p, FrfOptio
   }
 }
 
-TEST(TransferDerivatives, MatchExtrapolatedDifferencesForEveryPresetAndSpeed) {
+void expect_every_preset_matches(RingType ring, std::span<const double> speeds_rad_s) {
   for (const char* name : kPresets) {
-    for (double Omega : kSpeeds_rad_s) {
+    for (double Omega : speeds_rad_s) {
       SCOPED_TRACE(std::string(name) + ", Omega = " + std::to_string(Omega) + " rad/s");
       FrfOptions opt;
+      opt.ring = ring;
       opt.Omega_rad_s = Omega;
       expect_transfer_derivatives_match_differences(preset(name), opt);
     }
   }
+}
+
+TEST(TransferDerivatives, OfTheInextensibleRingMatchExtrapolatedDifferencesForEveryPreset) {
+  expect_every_preset_matches(RingType::inextensible, kSpeeds_rad_s);
+}
+
+// the extensible ring's models take longer to build (two orders per n and 3x3 blocks): one test
+// per speed
+TEST(TransferDerivatives, OfTheExtensibleRingAtRestMatchExtrapolatedDifferencesForEveryPreset) {
+  const double speeds[] = {0.0};
+  expect_every_preset_matches(RingType::extensible, speeds);
+}
+
+TEST(TransferDerivatives, OfTheExtensibleRingAtSpeedMatchExtrapolatedDifferencesForEveryPreset) {
+  const double speeds[] = {100.0};
+  expect_every_preset_matches(RingType::extensible, speeds);
 }
 
 TEST(TransferDerivatives, MatchDifferencesWithRelativeDampingApartPointsAndNoTail) {
@@ -283,6 +334,18 @@ TEST(TransferDerivatives, MatchDifferencesWithRelativeDampingApartPointsAndNoTai
   expect_transfer_derivatives_match_differences(preset("pirelli-light"), opt);
   opt.tail = true;
   opt.damping = DampingModel::thesis;
+  expect_transfer_derivatives_match_differences(preset("pirelli-heavy"), opt);
+  opt.ring = RingType::extensible;
+  opt.damping = DampingModel::relative;
+  expect_transfer_derivatives_match_differences(preset("bohm"), opt);
+}
+
+TEST(TransferDerivatives, OfTheExtensibleRingWithLocalDampersMatchDifferences) {
+  FrfOptions opt;
+  opt.ring = RingType::extensible;
+  opt.damping = DampingModel::local;
+  opt.ring_damping_s = 1e-4;
+  opt.Omega_rad_s = 100.0;
   expect_transfer_derivatives_match_differences(preset("pirelli-heavy"), opt);
 }
 
@@ -358,7 +421,7 @@ TEST(CaseFunctionDerivatives, MatchExtrapolatedDifferencesOfTheClosedFormsForEve
               SCOPED_TRACE(std::string(name) + ", Omega = " + std::to_string(Omega) +
                            ", omega = " + std::to_string(w) + " rad/s, function " +
                            std::to_string(i) + (part == 0 ? " re" : " im") + ", d/d" + key);
-              EXPECT_LT(ref.deviation * scale / value_scale, kReferenceTol);
+              EXPECT_LT(ref.deviation * scale / value_scale, kFrfReferenceTol);
               EXPECT_NEAR((part == 0 ? dv[i].real() : dv[i].imag()) * scale / value_scale,
                           ref.value * scale / value_scale, kDerivativeTol);
             }
@@ -366,17 +429,6 @@ TEST(CaseFunctionDerivatives, MatchExtrapolatedDifferencesOfTheClosedFormsForEve
         }
       }
     }
-  }
-}
-
-TEST(TransferDerivatives, AreRejectedForTheExtensibleRingNamingTheRing) {
-  FrfOptions opt;
-  opt.ring = RingType::extensible;
-  try {
-    TransferDerivativeModel m(preset("bohm"), opt, {"EI"});
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.parameter(), "ring");
   }
 }
 

@@ -141,16 +141,32 @@ wrt = ["EI", "R"]
             std::string::npos);
 }
 
-TEST(DerivativeQuantities, RejectTheExtensibleRingForTransferDerivatives) {
-  const std::string grid = "[frequency]\nunit = \"Hz\"\nlin = { from = 10, to = 100, count = 5 }\n";
-  const std::string ext = error_of(grid + R"(
+TEST(DerivativeQuantities, OfTheExtensibleRingEqualTheSolverFunction) {
+  const sweeps::SweepSpec spec = parse(R"(
+[model]
+ring = "extensible"
+damping = "local"
+modes = 30
+[frequency]
+unit = "Hz"
+lin = { from = 10, to = 100, count = 5 }
 [[quantity]]
 kind = "frf_derivatives"
-ring = "extensible"
 function = "H22"
-wrt = ["kw"]
+wrt = ["EA"]
 )");
-  EXPECT_NE(ext.find("in-extensible"), std::string::npos) << ext;
+  const sweeps::SweepResult r = sweeps::run_in_memory(spec, 1);
+  FrfOptions fo;
+  fo.ring = RingType::extensible;
+  fo.damping = DampingModel::local;
+  fo.modes = 30;
+  const TransferDerivativeModel model(spec.base, fo, {"EA"});
+  const auto& ds = r.dataset("dH22_dEA");
+  for (std::size_t i = 0; i < r.frequencies_rad_s.size(); ++i) {
+    const cdouble ref = model.evaluate(r.frequencies_rad_s[i]).dT[0](1, 1);
+    EXPECT_EQ(ds.re(0, i), ref.real());
+    EXPECT_EQ(ds.im(0, i), ref.imag());
+  }
 }
 
 }  // namespace

@@ -8,8 +8,9 @@
 //     in-extensible ring: the closed forms Eqs. (3.29) (n >= 2, and n = 0, 1 of the fixed
 //       wheel), (3.30) (n = 1, free wheel) and (3.31) (n = 0, free wheel, follower pressure
 //       term) differentiated analytically
-//   TransferDerivativeModel        d T(phi, phi0) / d p of the in-extensible ring's transfer
-//     matrix, forward-mode (dual numbers) through the n-series of Eqs. (6.8)-(6.11) and its tail
+//   TransferDerivativeModel        d T(phi, phi0) / d p of the transfer matrix, forward-mode (dual
+//     numbers) through the n-series and its tail: the in-extensible ring's Eqs. (6.8)-(6.11), the
+//     extensible ring's Fourier orders of Eqs. (3.3)-(3.5) with every damping model
 //   case_function_derivatives      d/dp of the Case I/II/III functions of Eqs. (7.15)-(7.22)
 //     from H and dH/dp, by the synthesis of Eq. (7.13) differentiated
 //
@@ -34,7 +35,7 @@ inline constexpr const char* kOmegaKey = "Omega";
 /// The keys natural_frequency_derivatives accepts: the parameters of the matrices of Eq. (3.11),
 /// in each of which they are polynomials of degree <= 2 (all but R), and Omega.
 std::vector<std::string> mode_derivative_keys();
-/// The keys transfer_derivatives accepts (the in-extensible ring's parameters but R, and Omega).
+/// The keys TransferDerivativeModel accepts (the parameters of both rings but R, and Omega).
 std::vector<std::string> transfer_derivative_keys();
 /// Throws InputError (parameter "wrt") for a key that is not in `allowed`, listing them.
 void check_derivative_keys(std::span<const std::string> wrt, std::span<const std::string> allowed,
@@ -74,12 +75,13 @@ struct TransferDerivative {
   bool finite = true;             ///< false when any value is not finite
 };
 
-/// The model of transfer_derivatives: the per-order coefficients of Sections 4.2/4.3 with their
-/// derivatives, and the tail sums of the orders n > N with theirs, precomputed once.
+/// The derivative model: the per-order coefficients (in-extensible ring: Sections 4.2/4.3;
+/// extensible ring: the matrices of Eqs. 3.3-3.5 with the damping of FrfOptions::damping) with
+/// their derivatives, and the tail sums of the orders n > N with theirs, precomputed once.
 class TransferDerivativeModel {
  public:
-  /// In-extensible ring, damping thesis or relative (InputError otherwise, or for a key not in
-  /// transfer_derivative_keys()).
+  /// Either ring and damping model; InputError for invalid parameters or options (as FrfModel)
+  /// or a key not in transfer_derivative_keys().
   TransferDerivativeModel(const TireParams& params, const FrfOptions& options,
                           std::vector<std::string> wrt);
   ~TransferDerivativeModel();
