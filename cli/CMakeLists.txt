@@ -22,6 +22,7 @@ add_executable(ringtire
   cmd_report_diff.cc
   cmd_sweep.cc
   cmd_sweep_merge.cc
+  cmd_tire_report.cc
   cmd_uff_read.cc
   cmd_version.cc)
 add_dependencies(ringtire ringtire_version)

@@ -3,7 +3,8 @@
 //
 //   ringtire report                          the full report in report/ (index.html)
 //   ringtire report --out /tmp/r --only 3.1,3.6a,table-3.2 --threads 2
-//   ringtire report --set kw=8e5             every figure with the changed tire
+//   ringtire report --set kw=8e5             the figures of the default tire with kw changed
+//   (another tire's report: ringtire tire-report --params mytire.toml)
 #include <iostream>
 
 #include "cli/command.h"
@@ -38,7 +39,10 @@ int run_report(const std::vector<std::string>& args) {
       "or 'tables'; default: everything")("threads", po::value<int>()->default_value(2),
                                           "worker threads [1, 256]")(
       "set", po::value<std::vector<std::string>>()->composing(),
-      ("override a parameter of every figure's tire, KEY=VALUE in SI units, repeatable; keys: " +
+      ("override a parameter of the default tire (preset bohm, Table 3.1), KEY=VALUE in SI "
+       "units, repeatable; it applies to the figures and tables computed with that tire only "
+       "(Fig. 5.8 and Chapter 8 keep their thesis tire, whose data their checks compare with); "
+       "the report of another tire: ringtire tire-report; keys: " +
        param_keys_list())
           .c_str())("no-plots", "write data, tables and HTML without running gnuplot")(
       "lint",
@@ -46,6 +50,12 @@ int run_report(const std::vector<std::string>& args) {
       "canvas, no curve on the top or bottom border, at most 25 % of an axis span "
       "empty, every axis label with a unit; findings go to stderr and report.json, "
       "and make the exit status 1");
+  // The options common to the other commands that choose a tire: refused with a pointer to
+  // the command that reports on a tire of one's own.
+  po::options_description tire_opts("tire (not taken by report)");
+  tire_opts.add_options()("preset", po::value<std::string>(), "see ringtire tire-report")(
+      "params", po::value<std::string>(), "see ringtire tire-report");
+  desc.add(tire_opts);
   po::variables_map vm;
   if (!parse_command_line(args, desc, vm,
                           "usage: ringtire report [--out DIR] [--only IDS] [--threads N] "
@@ -56,6 +66,15 @@ int run_report(const std::vector<std::string>& args) {
                           "mirror the thesis (Chapters 3, 5-8) plus the section Independent "
                           "check (X.1, X.2, table X.1).")) {
     return 0;
+  }
+  for (const char* opt : {"preset", "params"}) {
+    if (vm.count(opt)) {
+      throw InputError(std::string("--") + opt + " '" + vm[opt].as<std::string>() +
+                       "': ringtire report regenerates the thesis's figures, each with the "
+                       "thesis's own tire, and checks them against the thesis; the same figures "
+                       "for another tire: ringtire tire-report --" + opt + " " +
+                       vm[opt].as<std::string>());
+    }
   }
   report::ReportOptions o;
   o.out_dir = vm["out"].as<std::string>();

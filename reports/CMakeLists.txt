@@ -17,7 +17,8 @@ set(RINGTIRE_REPORTS_SOURCES
   report.cc
   sweep_spec.cc
   tables.cc
-  thesis_tables.cc)
+  thesis_tables.cc
+  tire_report.cc)
 
 # The templates and docs/errata.md are compiled in (reports/embed.cmake).
 file(GLOB_RECURSE RINGTIRE_EMBEDDED_INPUTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*

@@ -38,11 +38,23 @@ std::string figure_sweep_file(const FigureSpec& f, std::size_t k) {
   return name;
 }
 
+bool on_default_tire(const FigureSpec& f) {
+  if (f.preset != kDefaultPreset) return false;
+  for (const auto& s : f.engine_sweeps) {
+    if (s.preset_name != kDefaultPreset || !s.params_file.empty()) return false;
+  }
+  return true;
+}
+
+std::vector<Assignment> applicable_set(const FigureSpec& f, const std::vector<Assignment>& extra) {
+  return on_default_tire(f) ? extra : std::vector<Assignment>{};
+}
+
 sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
                                     const std::vector<Assignment>& extra) {
   sweeps::SweepSpec s = f.engine_sweeps.at(k);
   s.source_name = figure_sweep_file(f, k);
-  for (const auto& [key, v] : extra) set_param(s.base, key, v);
+  for (const auto& [key, v] : applicable_set(f, extra)) set_param(s.base, key, v);
   s.base.validate();
   sweeps::finish_sweep_spec(s);
   return s;
@@ -52,7 +64,7 @@ TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& ext
   if (!f.engine_sweeps.empty()) return figure_sweep_spec(f, 0, extra).base;
   ParamSource source;
   source.preset = f.preset;
-  source.overrides = extra;
+  source.overrides = applicable_set(f, extra);
   return build_params(source);
 }
 

@@ -30,6 +30,9 @@ struct Curve {
   std::string data;       ///< CSV file to read; "" = the figure's own CSV
   bool y2 = false;        ///< against the right-hand axis (a secondary series of another unit)
   std::string with = "";  ///< a gnuplot style instead of lines/points, e.g. "vectors nohead"
+  /// A legend entry only (gnuplot keyentry), e.g. the line style that marks one of two tires;
+  /// using_expr and data are not read.
+  bool key_only = false;
 };
 
 /// One plot (a panel, or one cell of a multiplot).
@@ -125,11 +128,19 @@ void complete_units(DataTable& t);
 /// Computes a figure's data (not for pending figures), its units completed.
 FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads);
 
-/// The parameters a figure is computed with (its preset, overrides and --set).
+/// Whether the figure's thesis tire is the default tire (preset bohm, Table 3.1): only such a
+/// figure takes the report's --set. The others (Fig. 5.8, Ch. 8) keep the tire whose measured or
+/// printed data their checks compare with.
+bool on_default_tire(const FigureSpec& f);
+/// `extra` for a figure on the default tire, else nothing.
+std::vector<Assignment> applicable_set(const FigureSpec& f, const std::vector<Assignment>& extra);
+
+/// The parameters a figure is computed with (its preset, overrides and, on the default tire,
+/// --set).
 TireParams figure_params(const FigureSpec& f, const std::vector<Assignment>& extra);
 
 /// Engine sweep k of a figure as run (source name fig-ID.sweep.toml), with `extra` applied to
-/// the base point. InputError for a bad override.
+/// the base point of a figure on the default tire (applicable_set). InputError for a bad override.
 sweeps::SweepSpec figure_sweep_spec(const FigureSpec& f, std::size_t k,
                                     const std::vector<Assignment>& extra);
 /// The file name of engine sweep k: "fig-3.1a.sweep.toml", "fig-3.1a.sweep-2.toml", ...

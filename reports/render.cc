@@ -96,6 +96,7 @@ std::string gnuplot_script(const std::string& id, const std::string& title, cons
       mu::data cd;
       cd.set("data", gp_quote(c.data.empty() ? csv_path : c.data));
       cd.set("using", c.using_expr);
+      cd.set("key_only", c.key_only);
       cd.set("y2", c.y2);
       // a style's own options ("points pt 6") follow the line style, which would reset them
       const std::string with = !c.with.empty() ? c.with : c.points ? "points" : "lines";

@@ -97,6 +97,8 @@ std::string chapter_heading(int ch) {
   return ch == 10 ? chapter_title(ch) : "Chapter " + std::to_string(ch) + ": " + chapter_title(ch);
 }
 
+}  // namespace
+
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[64];
@@ -105,6 +107,8 @@ std::string utc_now() {
   std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
   return buf;
 }
+
+namespace {
 
 std::string params_text(const TireParams& p) {
   std::string s;
@@ -117,7 +121,8 @@ std::string params_text(const TireParams& p) {
 
 std::vector<std::string> provenance(const ReportOptions& o, const std::string& what,
                                     const std::string& preset_name, const TireParams* p,
-                                    const std::vector<std::pair<std::string, std::string>>& s) {
+                                    const std::vector<std::pair<std::string, std::string>>& s,
+                                    const std::vector<Assignment>& set) {
   std::vector<std::string> lines = {
       std::string("ringtire ") + kVersion + " (" + kGitCommit + "): " + o.command_line, what};
   if (p != nullptr) lines.push_back("preset " + preset_name + "; parameters: " + params_text(*p));
@@ -125,12 +130,14 @@ std::vector<std::string> provenance(const ReportOptions& o, const std::string& w
   for (const auto& [k, v] : s) settings += (settings.empty() ? "" : "; ") + k + ": " + v;
   if (!settings.empty()) lines.push_back("settings: " + settings);
   std::string extra;
-  for (const auto& [k, v] : o.extra) extra += (extra.empty() ? "" : ", ") + k + "=" + fmt(v, 10);
+  for (const auto& [k, v] : set) extra += (extra.empty() ? "" : ", ") + k + "=" + fmt(v, 10);
   if (!extra.empty()) lines.push_back("--set " + extra);
   return lines;
 }
 
 // ---- errata (docs/errata.md) as sections of paragraphs and list items ---------------------------
+
+}  // namespace
 
 /// HTML of a caption, claim or note: escaped, with the report's plain-text sub- and superscripts
 /// typeset as the thesis writes them: ω_ni, H_α1, k_{w}, m^2 -> ω<sub>ni</sub>, ..., m<sup>2</sup>.
@@ -217,6 +224,8 @@ std::string html_text(const std::string& text) {
   }
   return out;
 }
+
+namespace {
 
 /// HTML of one line of Markdown text: `code` (literal), **bold**, *emphasis*, and the sub- and
 /// superscripts of html_text (n^2, K_e) in the rest.
@@ -440,7 +449,7 @@ std::vector<FigureResult> compute_figures(const std::vector<const FigureSpec*>& 
     try {
       r.data = compute_figure(*r.spec, extra, 1);
       if (r.spec->notes) {
-        for (auto& s : r.spec->notes(extra)) r.data.notes.push_back(std::move(s));
+        for (auto& s : r.spec->notes(applicable_set(*r.spec, extra))) r.data.notes.push_back(std::move(s));
       }
       r.status = "computed";
     } catch (const std::exception& e) {
@@ -496,25 +505,19 @@ void check_report_options(const ReportOptions& o) {
   }
 }
 
-/// The report's folders: the final one, the one it is written in, and the previous report's
-/// while it is being replaced.
-struct ReportFolders {
-  fs::path out, work, old;
-};
+}  // namespace
 
-/// Checks that every folder the run will replace is one of ours, then creates the empty work
-/// folder with its marker.
-ReportFolders prepare_folders(const ReportOptions& o) {
-  fs::path out = fs::absolute(fs::path(o.out_dir)).lexically_normal();
+ReportFolders prepare_report_folders(const std::string& out_dir, bool force) {
+  fs::path out = fs::absolute(fs::path(out_dir)).lexically_normal();
   if (!out.has_filename()) out = out.parent_path();  // "report/" names the folder report
   const fs::path work = out.string() + ".partial";
   const fs::path old = out.string() + ".old";
   // Before any work: every folder this run will replace or delete must be one of ours.
-  check_replaceable(out, "--out", o.force);
+  check_replaceable(out, "--out", force);
   check_replaceable(work, "the report's temporary folder", false);
   check_replaceable(old, "the report's previous-version folder", false);
   if (out.has_parent_path() && !fs::is_directory(out.parent_path())) {
-    throw InputError("--out '" + o.out_dir + "': the folder '" + out.parent_path().string() +
+    throw InputError("--out '" + out_dir + "': the folder '" + out.parent_path().string() +
                      "' does not exist");
   }
   std::error_code ec;
@@ -523,6 +526,8 @@ ReportFolders prepare_folders(const ReportOptions& o) {
   write_file(work / kReportMarker, "ringtire report folder: `ringtire report` replaces it\n");
   return {out, work, old};
 }
+
+namespace {
 
 /// The data of every computed figure (CSV with provenance) and the engine sweeps behind it, and
 /// the tables' CSV files.
@@ -539,16 +544,16 @@ void write_data_files(const fs::path& work, const ReportOptions& o, const Report
     write_file(work / (figure_stem(f.id) + ".csv"),
                to_csv(r.data.table, provenance(o, "figure " + f.id + ": " + f.caption +
                                                       (f.panel.empty() ? "" : "; " + f.panel),
-                                               f.preset, &p, s)));
+                                               f.preset, &p, s, applicable_set(f, o.extra))));
     // The engine sweeps behind the figure as run (the --set included), so that `ringtire sweep`
     // reruns them.
     for (std::size_t k = 0; k < f.engine_sweeps.size(); ++k) {
       std::string text = "# The sweep behind figure " + f.id + " of ringtire report ";
       text += kVersion;
       text += ": ringtire sweep " + figure_sweep_file(f, k) + " -o data.h5\n";
-      if (!o.extra.empty()) {
+      if (const auto set = applicable_set(f, o.extra); !set.empty()) {
         text += "# The report ran it with --set";
-        for (const auto& [key, v] : o.extra) {
+        for (const auto& [key, v] : set) {
           text += " " + key + "=" + output::number_text(v, 17);
         }
         text += ", included in [base.set].\n";
@@ -560,7 +565,8 @@ void write_data_files(const fs::path& work, const ReportOptions& o, const Report
   for (const auto& t : res.tables) {
     write_file(work / ("table-" + t.id + ".csv"),
                to_csv(t.data, provenance(o, "Table " + t.id + ": " + t.title, "", nullptr,
-                                         t.settings)));
+                                         t.settings, table_takes_set(t.id) ? o.extra
+                                                                           : std::vector<Assignment>{})));
   }
 }
 
@@ -777,6 +783,7 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
   for (const auto& [k, v] : o.extra)
     extra_text += (extra_text.empty() ? "" : ", ") + k + " = " + fmt(v, 10);
   page.set("overrides", extra_text.empty() ? std::string("none") : extra_text);
+  page.set("has_overrides", !extra_text.empty());
 
   int n_computed = 0, n_pending = 0, n_checks = 0;
   std::string pending_ids;
@@ -833,8 +840,9 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
   return page;
 }
 
-/// Moves the finished report into place, replacing the previous one.
-void publish(const ReportFolders& d) {
+}  // namespace
+
+void publish_report(const ReportFolders& d) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(d.out))) {
     fs::remove_all(d.old, ec);
@@ -846,13 +854,12 @@ void publish(const ReportFolders& d) {
   }
 }
 
-}  // namespace
 
 ReportResult run_report(const ReportOptions& o) {
   const auto t_start = Clock::now();
   check_report_options(o);
   const auto selected = select_figures(o.only);
-  const ReportFolders folders = prepare_folders(o);
+  const ReportFolders folders = prepare_report_folders(o.out_dir, o.force);
   ReportResult res;
   res.figures = compute_figures(selected, o.extra, o.threads);
   for (auto& t : compute_tables(o.extra)) {
@@ -869,7 +876,7 @@ ReportResult run_report(const ReportOptions& o) {
   write_file(folders.work / "index.html", tmpl.render(report_page(o, res)));
   write_file(folders.work / "report.css", std::string(embedded_file("templates/report.css")));
   write_file(folders.work / "report.json", report_manifest(o, res).dump(2) + "\n");
-  publish(folders);
+  publish_report(folders);
   return res;
 }
 

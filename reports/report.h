@@ -5,6 +5,7 @@
 // self-contained folder. The folder is built under a temporary name and moved into place at the
 // end, so an interrupted run never leaves a report that looks complete.
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -70,5 +71,23 @@ ReportResult run_report(const ReportOptions& options);
 
 /// File stem of a figure: "fig-3.1a".
 std::string figure_stem(const std::string& id);
+
+/// The current time, "2026-12-22 01:30:00 UTC".
+std::string utc_now();
+
+/// HTML of a caption, claim or note: escaped, with the report's plain-text sub- and superscripts
+/// (ω_ni, k_{w}, m^2) typeset as <sub>/<sup>.
+std::string html_text(const std::string& text);
+
+/// A report's folders: the final one, the one it is written in (out.partial), and the previous
+/// report's (out.old) while it is being replaced.
+struct ReportFolders {
+  std::filesystem::path out, work, old;
+};
+/// Checks that every folder the run will replace is one ringtire wrote (or, with `force`, any
+/// but the root), then creates the empty work folder with its marker. InputError naming --out.
+ReportFolders prepare_report_folders(const std::string& out_dir, bool force);
+/// Moves the finished report (folders.work) into place, replacing the previous one.
+void publish_report(const ReportFolders& folders);
 
 }  // namespace ringtire::report

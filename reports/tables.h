@@ -35,7 +35,11 @@ EstimateResult pirelli_estimate(const std::vector<Assignment>& extra);
 std::array<double, 4> table_3_2_row(const TireParams& p, int n, double Omega_rad_s);
 
 /// Tables 3.2, 8.3, 8.4, 8.5, 8.6 in that order, then X.1.
+/// The tables; `extra` (the report's --set) changes the tables of the default tire (3.2, X.1)
+/// only.
 std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra);
+/// Whether a table (id "3.2") is computed with the report's --set: the default tire's tables.
+bool table_takes_set(const std::string& id);
 /// Table X.1 of the section "Independent check": convergence of the direct solver with the grid
 /// (reports/figures_check.cc).
 ReportTable independent_check_table(const std::vector<Assignment>& extra);

@@ -28,6 +28,19 @@ std::vector<std::string> preset_names() {
   return {"bohm", "pirelli-heavy", "pirelli-light", "fig-5-8"};
 }
 
+std::string preset_description(std::string_view name) {
+  if (name == "bohm") return "Table 3.1 of the thesis: the tire of Chapters 3-7";
+  if (name == "pirelli-heavy") {
+    return "Pirelli P4 175/70R13 at p0 = 2 bar on the heavy steel wheel, Tables 8.2 and 8.3";
+  }
+  if (name == "pirelli-light") {
+    return "Pirelli P4 175/70R13 at p0 = 2 bar on the light alloy wheel, Tables 8.2 and 8.3";
+  }
+  if (name == "fig-5-8") return "the tire of Fig. 5.8 (contact pressure patterns), docs/contact.md";
+  (void)preset(name);  // InputError listing the presets
+  return "";
+}
+
 TireParams preset(std::string_view name) {
   if (name == "bohm") return TireParams{};  // Table 3.1 (the defaults of TireParams)
   if (name == "pirelli-heavy") {

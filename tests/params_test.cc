@@ -128,7 +128,7 @@ TEST(ParamsToml, ErrorsNameFileLineKeyAndRange) {
               HasSubstr("N/m^2"));
   const std::string unknown = error_of([&] { parse_params_toml("kww = 1\n", "t.toml", base); });
   EXPECT_THAT(unknown, HasSubstr("t.toml:1: unknown parameter 'kww'"));
-  EXPECT_THAT(unknown, HasSubstr("valid keys: preset, R, b"));
+  EXPECT_THAT(unknown, HasSubstr("valid keys: preset, name, description, R, b"));
   EXPECT_THAT(error_of([&] { parse_params_toml("kw = \"stiff\"\n", "t.toml", base); }),
               HasSubstr("must be a number in N/m^2"));
   EXPECT_THAT(error_of([&] { parse_params_toml("kw = = 3\n", "t.toml", base); }),

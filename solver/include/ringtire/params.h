@@ -114,6 +114,9 @@ double get_param(const TireParams& p, std::string_view key);
 /// and 8.3 with the heavy steel or the light alloy wheel).
 TireParams preset(std::string_view name);
 std::vector<std::string> preset_names();
+/// Where a preset comes from, one line ("Table 3.1 of the thesis: ..."); InputError for an unknown
+/// name.
+std::string preset_description(std::string_view name);
 inline constexpr const char* kDefaultPreset = "bohm";
 
 /// The sidewall-mass correction of the wheel, Eqs. (8.4)/(8.5): the part of the tire that is not
@@ -168,10 +171,23 @@ Frame parse_frame(std::string_view s);
 ///   kw = 1.0e6      # N/m^2
 ///   lambda = 0.03
 ///
+/// A file may name itself with the string keys `name` (a short name, shown in legends) and
+/// `description` (one line, shown in reports); they set no parameter.
+///
 /// Parsing only: the caller reads the file. `source_name` (a file path) prefixes every error with
 /// "FILE:LINE:". Unknown keys, non-numeric values and out-of-range values throw InputError naming
 /// key, value, unit and range.
 TireParams parse_params_toml(std::string_view text, std::string_view source_name,
                              const TireParams& base);
+
+/// What a parameter file says about itself: its `name`, `description` and `preset` keys (empty
+/// when absent). InputError for a TOML syntax error; the values are checked by
+/// parse_params_toml().
+struct TireFileInfo {
+  std::string name;
+  std::string description;
+  std::string preset;
+};
+TireFileInfo parse_tire_file_info(std::string_view text, std::string_view source_name);
 
 }  // namespace ringtire
