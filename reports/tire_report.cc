@@ -120,8 +120,8 @@ KeyCell key_cell(std::size_t cell, std::size_t tires) {
 void finish_key_cell(Plot& p, KeyCell key, const std::vector<ReportTire>& tires) {
   if (key == KeyCell::none) p.extra += "\nunset key";
   // two rows of key beneath the axis label (gnuplot's automatic margin lets them touch it)
-  if (key != KeyCell::none) p.extra += "\nset bmargin 7";
-  if (key == KeyCell::curves) p.extra += "\nset key maxrows 2";
+  if (key != KeyCell::none) p.extra += "\nset bmargin 7.5";
+  if (key == KeyCell::curves) p.extra += "\nset key maxcols 3";
   if (key == KeyCell::tires) add_tire_keys(p, tires);
 }
 
@@ -598,17 +598,33 @@ ContactResults contact_figure(const TireReportOptions& o) {
                               : "the vertical load Fz = " + num(o.load_N) + " N") +
               ", the tread k2 and τ of the tire, N = 100 orders, fixed wheel centre, follower "
               "pressure term; one curve per speed.";
+  // every solution of the figure and the summary (per tire: the speeds, then Omega = 0 at the
+  // load or deflection scaled by 1 -+ kStiffnessStep), in parallel, each slot by one thread
+  const std::size_t per_tire = o.speeds.size() + 2;
+  std::vector<ContactSolution> all(o.tires.size() * per_tire);
+  const long n_jobs = static_cast<long>(all.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(o.threads)
+  for (long j = 0; j < n_jobs; ++j) {
+    const std::size_t t = static_cast<std::size_t>(j) / per_tire;
+    const std::size_t k = static_cast<std::size_t>(j) % per_tire;
+    const TireParams& p = o.tires[t].params;
+    all[static_cast<std::size_t>(j)] =
+        k < o.speeds.size()
+            ? solve_contact(o, p, report_Omega_rad_s(p, o.speeds[k], o.speeds_km_h))
+            : solve_contact(o, p, 0.0,
+                            k == o.speeds.size() ? 1.0 - kStiffnessStep : 1.0 + kStiffnessStep);
+  }
   std::vector<std::vector<ContactSolution>> sol(o.tires.size());
   double phi_max = 0.0;
   for (std::size_t t = 0; t < o.tires.size(); ++t) {
-    for (double v : o.speeds) {
-      sol[t].push_back(solve_contact(
-          o, o.tires[t].params, report_Omega_rad_s(o.tires[t].params, v, o.speeds_km_h)));
+    for (std::size_t k = 0; k < o.speeds.size(); ++k) {
+      sol[t].push_back(all[t * per_tire + k]);
       const auto& s = sol[t].back();
       if (s.status == ContactStatus::converged) {
         phi_max = std::max({phi_max, -s.phi_f_rad, s.phi_r_rad});
       } else {
-        f.data.notes.push_back(o.tires[t].name + " at " + speed_label(v, o.speeds_km_h) +
+        f.data.notes.push_back(o.tires[t].name + " at " +
+                               speed_label(o.speeds[k], o.speeds_km_h) +
                                ": no contact solution (" + s.message + ")");
       }
     }
@@ -656,10 +672,13 @@ ContactResults contact_figure(const TireReportOptions& o) {
   f.data.plots.push_back(p);
   if (o.tires.size() > 1) f.data.notes.insert(f.data.notes.begin(), line_styles(o.tires));
   // the static values and the vertical stiffness (Omega = 0)
-  for (const auto& tire : o.tires) {
-    const ContactSolution s0 = solve_contact(o, tire.params, 0.0);
-    const ContactSolution lo = solve_contact(o, tire.params, 0.0, 1.0 - kStiffnessStep);
-    const ContactSolution hi = solve_contact(o, tire.params, 0.0, 1.0 + kStiffnessStep);
+  for (std::size_t t = 0; t < o.tires.size(); ++t) {
+    const auto zero = std::find(o.speeds.begin(), o.speeds.end(), 0.0);
+    const ContactSolution s0 = zero != o.speeds.end()
+                                   ? sol[t][static_cast<std::size_t>(zero - o.speeds.begin())]
+                                   : solve_contact(o, o.tires[t].params, 0.0);
+    const ContactSolution& lo = all[t * per_tire + o.speeds.size()];
+    const ContactSolution& hi = all[t * per_tire + o.speeds.size() + 1];
     const bool ok = s0.status == ContactStatus::converged;
     const bool ok2 = ok && lo.status == ContactStatus::converged &&
                      hi.status == ContactStatus::converged;
@@ -928,8 +947,10 @@ nlohmann::json manifest(const TireReportOptions& o, const TireReportResult& r) {
   }
   j["figures"] = nlohmann::json::array();
   for (const auto& f : r.figures) {
-    j["figures"].push_back({{"id", f.id}, {"csv", figure_stem(f.id) + ".csv"},
-                            {"problem", f.problem}});
+    j["figures"].push_back({{"id", f.id},
+                            {"csv", figure_stem(f.id) + ".csv"},
+                            {"problem", f.problem},
+                            {"compute_s", f.compute_s}});
   }
   j["tables"] = {"table-summary"};
   j["seconds"] = r.seconds;
@@ -998,14 +1019,28 @@ void TireReportOptions::validate() const {
 TireReportResult compute_tire_report(const TireReportOptions& o) {
   o.validate();
   TireReportResult r;
-  r.figures.push_back(speed_figure(o));
-  r.figures.push_back(influence_figure(o));
-  r.figures.push_back(modes_figure(o));
-  FrfResults frf = frf_figure(o);
-  r.figures.push_back(std::move(frf.figure));
-  ContactResults contact = contact_figure(o);
-  r.figures.push_back(std::move(contact.figure));
+  const auto timed = [&](auto make) {
+    const auto t0 = Clock::now();
+    auto out = make();
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return std::make_pair(std::move(out), s);
+  };
+  auto [speed, speed_s] = timed([&] { return speed_figure(o); });
+  auto [influence, influence_s] = timed([&] { return influence_figure(o); });
+  auto [modes, modes_s] = timed([&] { return modes_figure(o); });
+  auto [frf, frf_s] = timed([&] { return frf_figure(o); });
+  auto [contact, contact_s] = timed([&] { return contact_figure(o); });
+  speed.compute_s = speed_s;
+  influence.compute_s = influence_s;
+  modes.compute_s = modes_s;
+  frf.figure.compute_s = frf_s;
+  contact.figure.compute_s = contact_s;
   r.summary = summary_table(o, frf, contact);
+  r.figures.push_back(std::move(speed));
+  r.figures.push_back(std::move(influence));
+  r.figures.push_back(std::move(modes));
+  r.figures.push_back(std::move(frf.figure));
+  r.figures.push_back(std::move(contact.figure));
   return r;
 }
 

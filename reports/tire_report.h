@@ -56,6 +56,7 @@ struct TireFigure {
   std::string caption;  ///< what it shows, its model settings and ranges
   FigureData data;
   std::string problem;  ///< a plotting problem ("" = none)
+  double compute_s = 0.0;  ///< time to compute its data [s]
 };
 
 struct TireReportResult {

@@ -40,6 +40,7 @@ set(RINGTIRE_TESTS
   sweep_spec_toml_test
   synthesis_test
   table_test
+  tire_report_test
   transfer_cli_test
   transfer_test
   uff58_test
