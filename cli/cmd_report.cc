@@ -72,8 +72,8 @@ int run_report(const std::vector<std::string>& args) {
       throw InputError(std::string("--") + opt + " '" + vm[opt].as<std::string>() +
                        "': ringtire report regenerates the thesis's figures, each with the "
                        "thesis's own tire, and checks them against the thesis; the same figures "
-                       "for another tire: ringtire tire-report --" + opt + " " +
-                       vm[opt].as<std::string>());
+                       "for another tire: ringtire tire-report --" +
+                       opt + " " + vm[opt].as<std::string>());
     }
   }
   report::ReportOptions o;

@@ -105,9 +105,9 @@ int run_tire_report(const std::vector<std::string>& args) {
   }
   const std::vector<std::string> sets =
       vm.count("set") ? vm["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
-  o.tires.push_back(vm.count("preset") ? load_tire(vm["preset"].as<std::string>(), "", sets)
-                                       : load_tire(kDefaultPreset, vm["params"].as<std::string>(),
-                                                   sets));
+  o.tires.push_back(vm.count("preset")
+                        ? load_tire(vm["preset"].as<std::string>(), "", sets)
+                        : load_tire(kDefaultPreset, vm["params"].as<std::string>(), sets));
   if (vm.count("compare")) {
     o.tires.push_back(load_tire(kDefaultPreset, vm["compare"].as<std::string>(), {}));
   }

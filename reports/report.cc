@@ -449,7 +449,8 @@ std::vector<FigureResult> compute_figures(const std::vector<const FigureSpec*>& 
     try {
       r.data = compute_figure(*r.spec, extra, 1);
       if (r.spec->notes) {
-        for (auto& s : r.spec->notes(applicable_set(*r.spec, extra))) r.data.notes.push_back(std::move(s));
+        for (auto& s : r.spec->notes(applicable_set(*r.spec, extra)))
+          r.data.notes.push_back(std::move(s));
       }
       r.status = "computed";
     } catch (const std::exception& e) {
@@ -542,8 +543,9 @@ void write_data_files(const fs::path& work, const ReportOptions& o, const Report
     for (const auto& k : f.swept) swept += (swept.empty() ? "" : ", ") + k;
     if (!swept.empty()) s.push_back({"axes", swept});
     write_file(work / (figure_stem(f.id) + ".csv"),
-               to_csv(r.data.table, provenance(o, "figure " + f.id + ": " + f.caption +
-                                                      (f.panel.empty() ? "" : "; " + f.panel),
+               to_csv(r.data.table, provenance(o,
+                                               "figure " + f.id + ": " + f.caption +
+                                                   (f.panel.empty() ? "" : "; " + f.panel),
                                                f.preset, &p, s, applicable_set(f, o.extra))));
     // The engine sweeps behind the figure as run (the --set included), so that `ringtire sweep`
     // reruns them.
@@ -563,10 +565,10 @@ void write_data_files(const fs::path& work, const ReportOptions& o, const Report
     }
   }
   for (const auto& t : res.tables) {
-    write_file(work / ("table-" + t.id + ".csv"),
-               to_csv(t.data, provenance(o, "Table " + t.id + ": " + t.title, "", nullptr,
-                                         t.settings, table_takes_set(t.id) ? o.extra
-                                                                           : std::vector<Assignment>{})));
+    write_file(
+        work / ("table-" + t.id + ".csv"),
+        to_csv(t.data, provenance(o, "Table " + t.id + ": " + t.title, "", nullptr, t.settings,
+                                  table_takes_set(t.id) ? o.extra : std::vector<Assignment>{})));
   }
 }
 
@@ -853,7 +855,6 @@ void publish_report(const ReportFolders& d) {
     fs::rename(d.work, d.out);
   }
 }
-
 
 ReportResult run_report(const ReportOptions& o) {
   const auto t_start = Clock::now();

@@ -214,9 +214,8 @@ bool table_takes_set(const std::string& id) { return id == "3.2" || id == "X.1";
 std::vector<ReportTable> compute_tables(const std::vector<Assignment>& extra) {
   // --set changes the default tire (Table 3.1) only: the Pirelli tables compare with the
   // thesis's measurements of that tire and keep it.
-  return {table_3_2(extra),           table_8_3({}),
-          table_8_4({}),              table_8_5_8_6({}, false),
-          table_8_5_8_6({}, true),    independent_check_table(extra)};
+  return {table_3_2(extra),         table_8_3({}),           table_8_4({}),
+          table_8_5_8_6({}, false), table_8_5_8_6({}, true), independent_check_table(extra)};
 }
 
 }  // namespace ringtire::report

@@ -90,8 +90,7 @@ ModeOptions mode_options(WheelType wheel, RingType ring = RingType::inextensible
   return o;
 }
 
-double root_or_nan(const TireParams& p, const ModeOptions& o, int n, double Omega,
-                   Branch branch) {
+double root_or_nan(const TireParams& p, const ModeOptions& o, int n, double Omega, Branch branch) {
   const auto r = find_root(p, o, n, Omega, FrequencySet::low, branch);
   return r ? r->omega_rad_s : kNaN;
 }
@@ -144,8 +143,8 @@ TireFigure speed_figure(const TireReportOptions& o) {
   double top = 0.0;
   for (const auto& tire : o.tires) {
     const double slowest_top = report_Omega_rad_s(tire.params, kSpeedAxisMinKmh, true);
-    top = std::max({top, slowest_top, report_Omega_rad_s(tire.params, 1.25 * fastest,
-                                                         o.speeds_km_h)});
+    top = std::max(
+        {top, slowest_top, report_Omega_rad_s(tire.params, 1.25 * fastest, o.speeds_km_h)});
   }
   top = 10.0 * std::ceil(top / 10.0);
   const std::vector<double> Omega = linspace(0.0, top, 101);
@@ -154,10 +153,11 @@ TireFigure speed_figure(const TireReportOptions& o) {
   f.title = "Natural frequencies vs rotating speed, fixed and free wheel";
   f.caption =
       "The bifurcation of the natural frequencies ω_ni of the low set by rotation (as Fig. 3.6), "
-      "orders n = 0 .. " + std::to_string(kOrders - 1) +
-      ", rotating frame, in-extensible ring with the follower pressure term, Ω = 0 .. " +
-      num(top) + " rad/s (" + std::string(o.speeds_km_h ? "at least " : "") +
-      num(kSpeedAxisMinKmh) + " km/h at v = Ω (R + τ)). Left: the forward (+) branch; right: "
+      "orders n = 0 .. " +
+      std::to_string(kOrders - 1) +
+      ", rotating frame, in-extensible ring with the follower pressure term, Ω = 0 .. " + num(top) +
+      " rad/s (" + std::string(o.speeds_km_h ? "at least " : "") + num(kSpeedAxisMinKmh) +
+      " km/h at v = Ω (R + τ)). Left: the forward (+) branch; right: "
       "the backward (−) branch as |ω|. Top: free wheel (x, z, θ_r free); bottom: fixed wheel.";
   DataTable& tb = f.data.table;
   tb.columns = {"Omega_rad_s"};
@@ -235,15 +235,16 @@ TireFigure influence_figure(const TireReportOptions& o) {
     const char* title;
     const char* unit;
   };
-  const Param params[3] = {{"EA", "EA", "N"}, {"EI", "EI", "N m^2"}, {"kw", "k_w and k_v", "N/m^2"}};
+  const Param params[3] = {
+      {"EA", "EA", "N"}, {"EI", "EI", "N m^2"}, {"kw", "k_w and k_v", "N/m^2"}};
   TireFigure f;
   f.id = "influence";
   f.title = "Influence of EA, EI and kw/kv on the rim-fixed natural frequencies";
   f.caption = "The forward natural frequencies of the low set, orders n = 0 .. " +
               std::to_string(kOrders - 1) +
               ", fixed wheel, Ω = 0, extensible ring (finite EA, Eq. 3.2) with the follower "
-              "pressure term, as one parameter goes from 1/" + num(kInfluenceSpan) + " to " +
-              num(kInfluenceSpan) +
+              "pressure term, as one parameter goes from 1/" +
+              num(kInfluenceSpan) + " to " + num(kInfluenceSpan) +
               " times the tire's own value (as Figs. 3.1-3.4 around Table 3.1); kw and kv are "
               "scaled together (kv/kw fixed, as the coupling kv = 0.6 kw of Figs. 3.2/3.3).";
   DataTable& tb = f.data.table;
@@ -271,8 +272,8 @@ TireFigure influence_figure(const TireReportOptions& o) {
         if (std::string(q.id) == "EI") p.EI *= s;
         if (std::string(q.id) == "kw") p.kw *= s, p.kv *= s;
         for (int n = 0; n < kOrders; ++n) {
-          row.push_back(root_or_nan(p, mode_options(WheelType::fixed, RingType::extensible), n,
-                                    0.0, Branch::forward));
+          row.push_back(root_or_nan(p, mode_options(WheelType::fixed, RingType::extensible), n, 0.0,
+                                    Branch::forward));
         }
       }
     }
@@ -336,8 +337,8 @@ TireFigure modes_figure(const TireReportOptions& o) {
   for (std::size_t t = 0; t < o.tires.size(); ++t) {
     std::vector<ShapeRequest> req;
     for (int n = 0; n < kOrders; ++n) {
-      req.push_back({n, FrequencySet::low, Branch::forward,
-                     "n" + std::to_string(n) + "_" + tag(t), "n = " + std::to_string(n)});
+      req.push_back({n, FrequencySet::low, Branch::forward, "n" + std::to_string(n) + "_" + tag(t),
+                     "n = " + std::to_string(n)});
     }
     const sweeps::SweepSpec s =
         mode_shape_sweep(kDefaultPreset, all_params(o.tires[t].params), opt, 0.0, req, 181);
@@ -494,7 +495,9 @@ FrfResults frf_figure(const TireReportOptions& o) {
       }() +
       (o.speeds_km_h ? " (Ω = v / (R + τ) per tire)" : "") +
       ", in-extensible ring, damping of Eq. (4.9) with the tire's λ, N = 100 orders and the "
-      "tail, f = " + num(kFrfFirstHz) + " .. " + num(kFrfLastHz) + " Hz (ω = 2π f; the CSV "
+      "tail, f = " +
+      num(kFrfFirstHz) + " .. " + num(kFrfLastHz) +
+      " Hz (ω = 2π f; the CSV "
       "has both).";
   std::vector<const FunctionInfo*> fns;
   for (const auto& c : kFunctions) fns.push_back(find_function(c.name));
@@ -538,9 +541,8 @@ FrfResults frf_figure(const TireReportOptions& o) {
     for (const auto& c : cols) row.push_back(c[i]);
     tb.add_row(std::move(row));
   }
-  res.first.assign(o.tires.size(),
-                   std::vector<std::vector<Resonance>>(o.speeds.size(),
-                                                       std::vector<Resonance>(fns.size())));
+  res.first.assign(o.tires.size(), std::vector<std::vector<Resonance>>(
+                                       o.speeds.size(), std::vector<Resonance>(fns.size())));
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     res.first[jobs[j].t][jobs[j].s][jobs[j].k] = first[j];
   }
@@ -592,12 +594,13 @@ ContactResults contact_figure(const TireReportOptions& o) {
   TireFigure& f = res.figure;
   f.id = "contact";
   f.title = "Contact pressure at the given " + std::string(o.deflection_m ? "deflection" : "load");
-  f.caption = "The contact pressure q(φ) of the rolling tire on a flat road (Eqs. 5.2, 5.12, "
-              "5.15) at " +
-              (o.deflection_m ? "the deflection d0 = " + num(*o.deflection_m) + " m"
-                              : "the vertical load Fz = " + num(o.load_N) + " N") +
-              ", the tread k2 and τ of the tire, N = 100 orders, fixed wheel centre, follower "
-              "pressure term; one curve per speed.";
+  f.caption =
+      "The contact pressure q(φ) of the rolling tire on a flat road (Eqs. 5.2, 5.12, "
+      "5.15) at " +
+      (o.deflection_m ? "the deflection d0 = " + num(*o.deflection_m) + " m"
+                      : "the vertical load Fz = " + num(o.load_N) + " N") +
+      ", the tread k2 and τ of the tire, N = 100 orders, fixed wheel centre, follower "
+      "pressure term; one curve per speed.";
   // every solution of the figure and the summary (per tire: the speeds, then Omega = 0 at the
   // load or deflection scaled by 1 -+ kStiffnessStep), in parallel, each slot by one thread
   const std::size_t per_tire = o.speeds.size() + 2;
@@ -623,8 +626,7 @@ ContactResults contact_figure(const TireReportOptions& o) {
       if (s.status == ContactStatus::converged) {
         phi_max = std::max({phi_max, -s.phi_f_rad, s.phi_r_rad});
       } else {
-        f.data.notes.push_back(o.tires[t].name + " at " +
-                               speed_label(o.speeds[k], o.speeds_km_h) +
+        f.data.notes.push_back(o.tires[t].name + " at " + speed_label(o.speeds[k], o.speeds_km_h) +
                                ": no contact solution (" + s.message + ")");
       }
     }
@@ -680,8 +682,8 @@ ContactResults contact_figure(const TireReportOptions& o) {
     const ContactSolution& lo = all[t * per_tire + o.speeds.size()];
     const ContactSolution& hi = all[t * per_tire + o.speeds.size() + 1];
     const bool ok = s0.status == ContactStatus::converged;
-    const bool ok2 = ok && lo.status == ContactStatus::converged &&
-                     hi.status == ContactStatus::converged;
+    const bool ok2 =
+        ok && lo.status == ContactStatus::converged && hi.status == ContactStatus::converged;
     res.Fz_N.push_back(ok ? s0.Fz_N : kNaN);
     res.d0_m.push_back(ok ? s0.d0_m : kNaN);
     res.length_m.push_back(ok ? s0.contact_length_m : kNaN);
@@ -696,7 +698,7 @@ ContactResults contact_figure(const TireReportOptions& o) {
 struct SummaryRow {
   std::string quantity;
   std::string unit;
-  std::string column;  ///< CSV column, unit in the name
+  std::string column;          ///< CSV column, unit in the name
   std::vector<double> values;  ///< per tire
 };
 
@@ -727,8 +729,8 @@ ReportTable summary_table(const TireReportOptions& o, const FrfResults& frf,
                       per_tire([&](std::size_t t) { return frf.first[t][s][k].zeta; })});
     }
   }
-  const std::string at = o.deflection_m ? "at d0 = " + num(*o.deflection_m) + " m"
-                                        : "at Fz = " + num(o.load_N) + " N";
+  const std::string at =
+      o.deflection_m ? "at d0 = " + num(*o.deflection_m) + " m" : "at Fz = " + num(o.load_N) + " N";
   rows.push_back({"vertical stiffness Fz / d0 " + at + ", Ω = 0 (secant)", "N/m",
                   "kz_secant_N_per_m", contact.k_secant_N_per_m});
   rows.push_back({"vertical stiffness dFz / dd0 " + at + ", Ω = 0 (tangent)", "N/m",
@@ -784,7 +786,8 @@ ReportTable summary_table(const TireReportOptions& o, const FrfResults& frf,
       "(its topographic prominence), refined on a grid of 0.05 % of its frequency; its damping "
       "ratio is the half-power bandwidth (ω2 − ω1) / (2 ω_r), the single degree-of-freedom "
       "estimate, — where another peak lies within the half-power band (overlapping resonances, "
-      "such as the pair of forward and backward waves that rotation splits). The tangent stiffness is the central difference over ±" +
+      "such as the pair of forward and backward waves that rotation splits). The tangent stiffness "
+      "is the central difference over ±" +
       num(100.0 * kStiffnessStep) + " % of the " + (o.deflection_m ? "deflection" : "load") +
       ". The rim-fixed frequencies are the forward roots of the low set, in-extensible ring, "
       "fixed wheel (as Table 8.1).");
@@ -810,9 +813,9 @@ std::vector<std::string> provenance(const TireReportOptions& o, const std::strin
   std::vector<std::string> lines = {
       std::string("ringtire ") + kVersion + " (" + kGitCommit + "): " + o.command_line, what};
   for (std::size_t t = 0; t < o.tires.size(); ++t) {
-    lines.push_back("tire " + std::to_string(t + 1) + " (columns _" + tag(t) + "): " +
-                    o.tires[t].name + " (" + o.tires[t].source + "); parameters: " +
-                    params_line(o.tires[t].params));
+    lines.push_back("tire " + std::to_string(t + 1) + " (columns _" + tag(t) +
+                    "): " + o.tires[t].name + " (" + o.tires[t].source +
+                    "); parameters: " + params_line(o.tires[t].params));
   }
   return lines;
 }
@@ -827,8 +830,8 @@ std::string tire_toml(const ReportTire& tire) {
     }
     return out + "\"";
   };
-  std::string s = "# The tire of a ringtire tire-report (" + std::string(kVersion) +
-                  "), from " + tire.source + "\n";
+  std::string s = "# The tire of a ringtire tire-report (" + std::string(kVersion) + "), from " +
+                  tire.source + "\n";
   s += "name = " + quoted(tire.name) + "\n";
   if (!tire.description.empty()) s += "description = " + quoted(tire.description) + "\n";
   for (const auto& info : param_table()) {
@@ -876,8 +879,8 @@ mu::data page_data(const TireReportOptions& o, const TireReportResult& r) {
     }
     if (o.tires.size() > 1) {
       const double a = o.tires[0].params.*info.field, b = o.tires[1].params.*info.field;
-      vals.push_back(mu::data{"text", a != 0 ? output::fixed_text(100.0 * (b - a) / a, 2)
-                                             : (b == a ? "0" : "—")});
+      vals.push_back(mu::data{
+          "text", a != 0 ? output::fixed_text(100.0 * (b - a) / a, 2) : (b == a ? "0" : "—")});
     }
     pd.set("values", vals);
     params.push_back(pd);
@@ -963,7 +966,9 @@ double report_Omega_rad_s(const TireParams& p, double speed, bool km_h) {
   return km_h ? speed / 3.6 / (p.R + p.tau) : speed;
 }
 
-std::vector<std::string> tire_figure_ids() { return {"speed", "influence", "modes", "frf", "contact"}; }
+std::vector<std::string> tire_figure_ids() {
+  return {"speed", "influence", "modes", "frf", "contact"};
+}
 
 void TireReportOptions::validate() const {
   if (out_dir.empty()) throw InputError("--out: the report folder must not be empty");
@@ -979,8 +984,8 @@ void TireReportOptions::validate() const {
   }
   constexpr std::size_t kMaxSpeeds = 7;  // one colour of the report style each
   if (speeds.empty() || speeds.size() > kMaxSpeeds) {
-    throw InputError("--speeds: " + std::to_string(speeds.size()) +
-                     " speeds given; allowed 1 .. " + std::to_string(kMaxSpeeds));
+    throw InputError("--speeds: " + std::to_string(speeds.size()) + " speeds given; allowed 1 .. " +
+                     std::to_string(kMaxSpeeds));
   }
   const std::string unit = speeds_km_h ? "km/h" : "rad/s";
   for (std::size_t i = 0; i < speeds.size(); ++i) {
@@ -1007,8 +1012,7 @@ void TireReportOptions::validate() const {
   for (const auto& tire : tires) {
     ContactOptions co;
     try {
-      validate_contact_input(tire.params, co, !deflection_m,
-                             deflection_m ? *deflection_m : load_N);
+      validate_contact_input(tire.params, co, !deflection_m, deflection_m ? *deflection_m : load_N);
     } catch (const InputError& e) {
       throw InputError(std::string(deflection_m ? "--deflection" : "--load") + " (tire " +
                        tire.name + "): " + e.what());

@@ -35,8 +35,8 @@ struct TireReportOptions {
   /// [rad/s] (speeds_km_h = false).
   std::vector<double> speeds = {0.0, 60.0, 120.0};
   bool speeds_km_h = true;
-  double load_N = 3000.0;               ///< vertical load of the contact results [N]
-  std::optional<double> deflection_m;   ///< instead of the load: the tire deflection d0 [m]
+  double load_N = 3000.0;              ///< vertical load of the contact results [N]
+  std::optional<double> deflection_m;  ///< instead of the load: the tire deflection d0 [m]
   int threads = 2;
   std::string command_line;  ///< for provenance
   bool plots = true;         ///< false: data and HTML only (no gnuplot)
@@ -55,7 +55,7 @@ struct TireFigure {
   std::string title;    ///< heading
   std::string caption;  ///< what it shows, its model settings and ranges
   FigureData data;
-  std::string problem;  ///< a plotting problem ("" = none)
+  std::string problem;     ///< a plotting problem ("" = none)
   double compute_s = 0.0;  ///< time to compute its data [s]
 };
 

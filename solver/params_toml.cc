@@ -69,8 +69,8 @@ TireFileInfo parse_tire_file_info(std::string_view text, std::string_view source
   try {
     table = toml::parse(text, src);
   } catch (const toml::parse_error& e) {
-    throw InputError(src + ":" + std::to_string(e.source().begin.line) + ": TOML syntax error: " +
-                     std::string(e.description()));
+    throw InputError(src + ":" + std::to_string(e.source().begin.line) +
+                     ": TOML syntax error: " + std::string(e.description()));
   }
   TireFileInfo info;
   info.name = table["name"].value_or(std::string());

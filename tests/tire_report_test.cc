@@ -21,9 +21,9 @@ namespace ringtire::report {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using test::run_cli;
 using test::temp_dir;
+using ::testing::HasSubstr;
 
 const std::string kSource = RINGTIRE_SOURCE_DIR;
 
@@ -169,7 +169,8 @@ TEST(TireReport, FirstCaseIResonanceIsTheMaximumOfTheSolversFunction) {
     cdouble v[1];
     double best = 0, best_f = 0;
     for (double f = 5.0; f <= 30.0; f += 0.001) {
-      ASSERT_TRUE(evaluate_named(model, ws, 2 * std::numbers::pi * f, fns, Quantity::receptance, v));
+      ASSERT_TRUE(
+          evaluate_named(model, ws, 2 * std::numbers::pi * f, fns, Quantity::receptance, v));
       if (std::abs(v[0]) > best) best = std::abs(v[0]), best_f = f;
     }
     EXPECT_NEAR(summary("Ha1_60kmh_f1_hz", t), best_f, kTol * best_f);
