@@ -287,8 +287,9 @@ TireFigure influence_figure(const TireReportOptions& o) {
                 (o.tires.size() > 1 ? gp_literal(tire.name) + ": " : std::string()) +
                 num(v / kInfluenceSpan) + " .. " + num(v * kInfluenceSpan) + " " + q.unit;
     }
-    p.title = std::string(q.title) + " = " + values +
-              (std::string(q.id) == "kw" ? " (k_w; k_v with it)" : "");
+    // the range of kw (kv goes with it, as the abscissa says)
+    p.title = (std::string(q.id) == "kw" ? std::string("k_w") : std::string(q.title)) + " = " +
+              values;
     p.xlabel = std::string(q.title) + " / the tire's value [-]";
     p.ylabel = kOmegaLabel;
     p.logx = true;
