@@ -16,8 +16,8 @@ add_library(ringtire_solver STATIC
   presets.cc
   rigid_ring.cc
   ring_coefficients.cc
-  sensitivity_frf.cc
-  sensitivity_modes.cc
+  derivatives_frf.cc
+  derivatives_modes.cc
   sparse_lu.cc
   synthesis.cc
   transfer.cc)

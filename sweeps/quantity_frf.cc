@@ -9,7 +9,7 @@
 //              ring, local damping): the independent check, at a far higher cost per frequency
 //   frf_derivatives
 //              d F / d p of any function of `frf` (H, T, Case I/II/III, the determinants), either
-//              ring, for each parameter of `wrt` (solver/include/ringtire/sensitivity.h),
+//              ring, for each parameter of `wrt` (solver/include/ringtire/derivatives.h),
 //              complex, on the frequency grid: one dataset per function and parameter
 //   frf_peaks  resonances and antiresonances of one function over the grid, refined by parabolic
 //              interpolation of log|H| (peaks.h), or with refine = "model" on the function itself
@@ -28,7 +28,7 @@
 
 #include <ringtire/frf_functions.h>
 #include <ringtire/direct.h>
-#include <ringtire/sensitivity.h>
+#include <ringtire/derivatives.h>
 #include <ringtire/transfer.h>
 #include "sweeps/peaks.h"
 #include "sweeps/direct_options.h"

@@ -7,7 +7,7 @@
 //                        natural_mode() (largest ring amplitude 1) [-]
 //   natural_frequency_derivatives
 //                        d omega_n / d p of the chosen roots for each parameter of `wrt`
-//                        (solver/include/ringtire/sensitivity.h), one dataset per parameter
+//                        (solver/include/ringtire/derivatives.h), one dataset per parameter
 //                        [rad/s per unit of p]
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@
 #include <numbers>
 
 #include <ringtire/modes.h>
-#include <ringtire/sensitivity.h>
+#include <ringtire/derivatives.h>
 #include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {

@@ -29,7 +29,7 @@ set(RINGTIRE_TESTS
   report_patch_figure_test
   report_tables_test
   rigid_ring_test
-  sensitivity_test
+  derivatives_test
   sweep_contact_test
   sweep_direct_test
   sweep_engine_test
@@ -38,7 +38,7 @@ set(RINGTIRE_TESTS
   sweep_mode_shape_test
   sweep_patch_test
   sweep_response_test
-  sweep_sensitivity_test
+  sweep_derivatives_test
   sweep_spec_test
   sweep_spec_toml_test
   synthesis_test

@@ -1,5 +1,5 @@
-// d omega / d p of the natural frequencies (solver/include/ringtire/sensitivity.h).
-#include <ringtire/sensitivity.h>
+// d omega / d p of the natural frequencies (solver/include/ringtire/derivatives.h).
+#include <ringtire/derivatives.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-// d T(phi, phi0) / d p (solver/include/ringtire/sensitivity.h): forward-mode differentiation
+// d T(phi, phi0) / d p (solver/include/ringtire/derivatives.h): forward-mode differentiation
 // with dual numbers a + b eps (eps^2 = 0) through the same steps as FrfModel (solver/
 // transfer.cc): for the in-extensible ring the coefficients of Sections 4.2/4.3, the receptances
 // of Eq. (6.8), the n-series and its tail and the assembly of Eq. (6.11); for the extensible ring
 // the per-order matrices of Eqs. (3.3)-(3.5) with their damping, the orders n = -N..N and the
 // tail with its remainder fit. A separate implementation: the batched kernels of the fast path
 // are not touched, and the value part of the dual result is an independent check of them.
-#include <ringtire/sensitivity.h>
+#include <ringtire/derivatives.h>
 
 #include <algorithm>
 #include <array>

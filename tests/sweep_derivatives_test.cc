@@ -1,5 +1,5 @@
 // The derivative sweep quantities (natural_frequency_derivatives, frf_derivatives) against the
-// solver functions of solver/include/ringtire/sensitivity.h called directly, and their input
+// solver functions of solver/include/ringtire/derivatives.h called directly, and their input
 // errors.
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 
 #include <ringtire/frf_functions.h>
-#include <ringtire/sensitivity.h>
+#include <ringtire/derivatives.h>
 #include <ringtire/sweep/memory.h>
 #include <ringtire/sweep/spec.h>
 
@@ -102,7 +102,7 @@ TEST(DerivativeQuantities, EqualTheSolverFunctionsAtEveryPoint) {
 }
 
 TEST(DerivativeQuantities, ExampleSpecRunsAndGivesTheClosedFormSpeedDerivative) {
-  std::ifstream in(std::string(RINGTIRE_SOURCE_DIR) + "/sweeps/examples/sensitivity.toml");
+  std::ifstream in(std::string(RINGTIRE_SOURCE_DIR) + "/sweeps/examples/derivatives.toml");
   std::stringstream text;
   text << in.rdbuf();
   const sweeps::SweepResult r = sweeps::run_in_memory(parse(text.str()), 2);

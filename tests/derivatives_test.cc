@@ -1,4 +1,4 @@
-// Parameter derivatives (solver/include/ringtire/sensitivity.h) against Richardson-extrapolated
+// Parameter derivatives (solver/include/ringtire/derivatives.h) against Richardson-extrapolated
 // central differences of the production solvers (natural_frequencies, FrfModel), for the three
 // presets of the thesis, both ring models, Omega = 0 and 100 rad/s, every damping model; the
 // closed forms of the
@@ -14,7 +14,7 @@
 #include <string>
 
 #include <ringtire/modes.h>
-#include <ringtire/sensitivity.h>
+#include <ringtire/derivatives.h>
 #include <ringtire/synthesis.h>
 #include <ringtire/transfer.h>
 
