@@ -21,6 +21,7 @@ add_executable(ringtire
   cmd_report.cc
   cmd_report_diff.cc
   cmd_sweep.cc
+  cmd_sweep_cluster.cc
   cmd_sweep_merge.cc
   cmd_uff_read.cc
   cmd_version.cc)

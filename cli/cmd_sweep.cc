@@ -36,30 +36,6 @@ constexpr std::size_t kMaxCsvRows = 1000000;
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-std::string human_bytes(double b) {
-  const char* units[] = {"B", "kB", "MB", "GB", "TB"};
-  int u = 0;
-  while (b >= 1000.0 && u < 4) {
-    b /= 1000.0;
-    ++u;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", b, units[u]);
-  return buf;
-}
-
-std::string human_seconds(double s) {
-  if (!std::isfinite(s)) return "?";
-  const long long t = static_cast<long long>(s + 0.5);
-  char buf[32];
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", t / 3600, (t / 60) % 60, t % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%lld:%02lld", t / 60, t % 60);
-  }
-  return buf;
-}
-
 /// Progress bar with rate and ETA on a terminal, a line every 10 s (and at the end) in a log.
 class ProgressPrinter {
  public:
@@ -109,16 +85,6 @@ OutKind output_kind(const std::string& path) {
                    "Format 58, with [output] format = \"uff58\")");
 }
 
-/// Seconds per point, measured on a few points of the first chunk with one thread.
-double measure_seconds_per_point(const Plan& plan) {
-  ChunkEvaluator eval(plan, 1);
-  ChunkData data;
-  const auto t0 = std::chrono::steady_clock::now();
-  eval.compute(plan.chunk_begin(), data);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return s / static_cast<double>(std::max<std::size_t>(1, data.points));
-}
-
 int run_sweep(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")("spec", po::value<std::string>(),
@@ -127,7 +93,11 @@ int run_sweep(const std::vector<std::string>& args) {
       "output file: .h5/.hdf5 (HDF5), .csv, or .uff with [output] format = \"uff58\"")(
       "threads", po::value<int>(), "OpenMP threads (default: all cores)")(
       "resume", "continue an interrupted run from its checkpoint OUTPUT.partial")(
-      "shard", po::value<std::string>(), "compute only shard K/N of the chunks (0 <= K < N)")(
+      "shard", po::value<std::string>(),
+      "compute only shard K/N of the chunks (0 <= K < N); 'slurm': the shard of this Slurm "
+      "job-array task, K = SLURM_ARRAY_TASK_ID - _MIN of N = _MAX - _MIN + 1 tasks; 'slurm:N': "
+      "K = SLURM_ARRAY_TASK_ID of N. Written to OUT.shard-K-of-N.h5, and resumed from its "
+      "checkpoint when the task is started again")(
       "dry-run", "print the number of points, the estimated work and output size; compute nothing")(
       "quiet,q", "no progress output")(
       "max-points", po::value<long long>(),
@@ -155,7 +125,20 @@ int run_sweep(const std::vector<std::string>& args) {
   const std::string out_arg = vm["output"].as<std::string>();
   const OutKind kind = output_kind(out_arg);
   // The file that is written (a symbolic link is followed); a folder, device or FIFO is refused.
-  const std::string out_path = files::resolve_output(out_arg, "--output", false).path;
+  const std::string shard_arg = vm.count("shard") ? vm["shard"].as<std::string>() : "";
+  const bool slurm = shard_arg.rfind("slurm", 0) == 0;
+  const Shard shard = shard_arg.empty() ? Shard{}
+                      : slurm ? shard_from_slurm(&std::getenv, parse_slurm_shard(shard_arg))
+                              : parse_shard(shard_arg);
+  if (slurm && kind != OutKind::hdf5) {
+    throw InputError(
+        "--shard slurm needs HDF5 output (sweep-merge combines HDF5 shards): --output '" + out_arg +
+        "'");
+  }
+  // Under --shard slurm every task of the array runs the same command: each writes its own file.
+  const std::string out_path =
+      files::resolve_output(slurm ? shard_file_path(out_arg, shard) : out_arg, "--output", false)
+          .path;
   int threads = omp_get_max_threads();
   if (vm.count("threads")) {
     threads = vm["threads"].as<int>();
@@ -163,7 +146,6 @@ int run_sweep(const std::vector<std::string>& args) {
       throw InputError("--threads " + std::to_string(threads) + " is out of range: allowed [1, 1024]");
     }
   }
-  const Shard shard = vm.count("shard") ? parse_shard(vm["shard"].as<std::string>()) : Shard{};
   if (kind != OutKind::hdf5 && shard.count > 1) {
     throw InputError("--shard needs HDF5 output (sweep-merge combines HDF5 shards)");
   }
@@ -252,7 +234,25 @@ int run_sweep(const std::vector<std::string>& args) {
   const bool store = kind == OutKind::hdf5 && spec.output.compression == "none";
   const JournalMode journal_mode = store ? JournalMode::digests : JournalMode::payload;
   std::optional<Journal> journal;
-  if (vm.count("resume")) {
+  // A Slurm task that is started again (requeued after a node failure or preemption, or the
+  // array resubmitted) continues its shard, or finds it finished.
+  bool resume = vm.count("resume") > 0;
+  if (slurm && !resume) {
+    if (std::filesystem::exists(journal_path)) {
+      resume = true;
+      if (!quiet) {
+        std::cerr << "ringtire sweep: shard " << shard.index << "/" << shard.count
+                  << " continues from its checkpoint '" << journal_path << "'\n";
+      }
+    } else if (std::filesystem::exists(out_path)) {
+      if (!quiet) {
+        std::cerr << "ringtire sweep: shard " << shard.index << "/" << shard.count
+                  << " is complete: '" << out_path << "'\n";
+      }
+      return 0;
+    }
+  }
+  if (resume) {
     if (!std::filesystem::exists(journal_path) && std::filesystem::exists(out_path)) {
       throw InputError("--resume: '" + out_path + "' is already complete (no checkpoint '" +
                        journal_path + "')");
@@ -306,7 +306,7 @@ int run_sweep(const std::vector<std::string>& args) {
   try {
     if (kind == OutKind::hdf5) {
       hdf5.emplace(plan, out_path, store ? Hdf5Writer::Mode::store : Hdf5Writer::Mode::stream,
-                   vm.count("resume") > 0);
+                   resume);
       if (store) {
         options.store = &*hdf5;
       } else {

@@ -1,6 +1,8 @@
 #include "cli/common.h"
 
+#include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "ringtire/version.h"
 #include <ringtire/params.h>
 #include "sweeps/files.h"
+#include <ringtire/sweep/engine.h>
 
 namespace ringtire::cli {
 
@@ -291,5 +294,40 @@ OutputFile::OutputFile(const std::string& path, const std::string& option)
 std::ostream& OutputFile::stream() { return file_.stream(); }
 
 void OutputFile::commit() { file_.commit(); }
+
+// ---- sweeps -------------------------------------------------------------------------------------
+
+std::string human_bytes(double b) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB"};
+  int u = 0;
+  while (b >= 1000.0 && u < 4) {
+    b /= 1000.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", b, units[u]);
+  return buf;
+}
+
+std::string human_seconds(double s) {
+  if (!std::isfinite(s)) return "?";
+  const long long t = static_cast<long long>(s + 0.5);
+  char buf[32];
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", t / 3600, (t / 60) % 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lld:%02lld", t / 60, t % 60);
+  }
+  return buf;
+}
+
+double measure_seconds_per_point(const sweeps::Plan& plan) {
+  sweeps::ChunkEvaluator eval(plan, 1);
+  sweeps::ChunkData data;
+  const auto t0 = std::chrono::steady_clock::now();
+  eval.compute(plan.chunk_begin(), data);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s / static_cast<double>(std::max<std::size_t>(1, data.points));
+}
 
 }  // namespace ringtire::cli

@@ -15,6 +15,10 @@
 
 #include <ringtire/params.h>
 #include <ringtire/sweep/spec.h>
+
+namespace ringtire::sweeps {
+class Plan;
+}
 #include <ringtire/table.h>
 #include <ringtire/table_json.h>
 #include "sweeps/files.h"
@@ -72,6 +76,15 @@ std::string read_text_file(const std::string& path, const std::string& what,
 
 /// "1,2.5,3" -> {1, 2.5, 3}; InputError naming the option for anything else.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+
+// ---- sweeps -------------------------------------------------------------------------------------
+
+/// "3.2 MB": a size in bytes with a decimal prefix.
+std::string human_bytes(double bytes);
+/// "1:02:03" or "2:03": a duration in seconds as h:mm:ss or m:ss ("?" when not finite).
+std::string human_seconds(double seconds);
+/// Seconds per point of a plan, measured on its first chunk with one thread.
+double measure_seconds_per_point(const sweeps::Plan& plan);
 
 // ---- results ------------------------------------------------------------------------------------
 

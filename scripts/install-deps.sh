@@ -24,6 +24,7 @@ packages=(
   clang                      # the fuzz build (scripts/fuzz.sh): Clang 14 with libFuzzer
   libclang-rt-14-dev         # its runtimes: libFuzzer, AddressSanitizer, UBSan
   libomp-14-dev              # OpenMP for Clang (OpenMP::OpenMP_CXX in the fuzz build)
+  slurmctld slurmd slurm-client munge  # the test that runs a sweep-plan job on a local Slurm
 )
 
 missing=()

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <exception>
 #include <fcntl.h>
+#include <filesystem>
 #include <limits>
 #include <mutex>
 #include <omp.h>
@@ -107,6 +108,75 @@ Shard parse_shard(const std::string& text) {
     throw InputError("--shard '" + text + "' must be K/N with 0 <= K < N, e.g. 0/4");
   }
   return s;
+}
+
+std::size_t parse_slurm_shard(const std::string& text) {
+  if (text == "slurm") return 0;
+  std::size_t n = 0;
+  const std::string_view t = std::string_view(text).substr(std::min<std::size_t>(6, text.size()));
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), n);
+  if (text.rfind("slurm:", 0) != 0 || t.empty() || ec != std::errc() ||
+      ptr != t.data() + t.size() || n == 0) {
+    throw InputError("--shard '" + text +
+                     "' must be K/N, slurm (the whole job array) or slurm:N (N tasks, "
+                     "K = SLURM_ARRAY_TASK_ID in [0, N)), e.g. slurm:8");
+  }
+  return n;
+}
+
+Shard shard_from_slurm(const std::function<const char*(const char*)>& getenv, std::size_t count) {
+  auto number = [&](const char* name, bool required, std::size_t& v) {
+    const char* text = getenv(name);
+    if (text == nullptr || *text == '\0') {
+      if (!required) return false;
+      throw InputError(std::string("--shard slurm: the environment variable ") + name +
+                       " is not set: run it as a task of a Slurm job array (sbatch --array=0-N), "
+                       "or give --shard K/N");
+    }
+    const std::string_view t(text);
+    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec != std::errc() || ptr != t.data() + t.size()) {
+      throw InputError(std::string("--shard slurm: ") + name + " = '" + text +
+                       "' is not a non-negative integer");
+    }
+    return true;
+  };
+  std::size_t id = 0, lo = 0, hi = 0, tasks = 0;
+  number("SLURM_ARRAY_TASK_ID", true, id);
+  if (count > 0) {
+    if (id >= count) {
+      throw InputError("--shard slurm:" + std::to_string(count) +
+                       ": SLURM_ARRAY_TASK_ID = " + std::to_string(id) +
+                       " is out of range: allowed [0, " + std::to_string(count - 1) + "]");
+    }
+    return Shard{id, count};
+  }
+  number("SLURM_ARRAY_TASK_MIN", true, lo);
+  number("SLURM_ARRAY_TASK_MAX", true, hi);
+  if (hi < lo || id < lo || id > hi) {
+    throw InputError("--shard slurm: SLURM_ARRAY_TASK_ID = " + std::to_string(id) +
+                     " is out of range: allowed [SLURM_ARRAY_TASK_MIN, SLURM_ARRAY_TASK_MAX] = [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  if (number("SLURM_ARRAY_TASK_COUNT", false, tasks) && tasks != hi - lo + 1) {
+    throw InputError("--shard slurm: the array has " + std::to_string(tasks) + " tasks on [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) +
+                     "] (SLURM_ARRAY_TASK_COUNT, _MIN, _MAX): an array with gaps would leave "
+                     "shards uncomputed; submit a contiguous range such as --array=0-" +
+                     std::to_string(tasks - 1) + ", or give --shard slurm:N");
+  }
+  return Shard{id - lo, hi - lo + 1};
+}
+
+std::string shard_file_path(const std::string& output, Shard shard) {
+  const std::filesystem::path out(output);
+  const std::string width = std::to_string(shard.count - 1);
+  std::string k = std::to_string(shard.index);
+  k.insert(0, width.size() - std::min(width.size(), k.size()), '0');
+  std::filesystem::path p = out;
+  p.replace_filename(out.stem().string() + ".shard-" + k + "-of-" + std::to_string(shard.count) +
+                     out.extension().string());
+  return p.string();
 }
 
 // ---- plan ---------------------------------------------------------------------------------------
@@ -367,6 +437,85 @@ Journal Journal::create(const std::string& path, const Plan& plan, std::int64_t 
   return j;
 }
 
+namespace {
+
+/// Walks the intact records of a checkpoint from its header on and calls on_record(chunk, offset
+/// of the payload, payload) for each; returns the end of the last intact record (a torn or
+/// foreign tail starts there).
+template <class F>
+std::int64_t scan_records(int fd, std::int64_t size, const Plan& plan, JournalMode mode,
+                          F&& on_record) {
+  std::int64_t pos = kHeaderBytes;
+  std::vector<unsigned char> buf;
+  while (true) {
+    std::uint64_t head[3];
+    if (pos + static_cast<std::int64_t>(sizeof head) > size ||
+        !read_at(fd, head, sizeof head, pos) || head[0] != kRecordMagic) {
+      break;
+    }
+    const std::uint64_t chunk = head[1];
+    const std::uint64_t length = head[2];
+    if (chunk < plan.chunk_begin() || chunk >= plan.chunk_end() ||
+        length != payload_bytes(plan, plan.chunk_size(chunk), mode) ||
+        pos + static_cast<std::int64_t>(sizeof head + length + 8) > size) {
+      break;
+    }
+    buf.resize(length + 8);
+    if (!read_at(fd, buf.data(), buf.size(), pos + static_cast<std::int64_t>(sizeof head))) break;
+    std::uint64_t sum;
+    std::memcpy(&sum, buf.data() + length, 8);
+    if (sum != payload_checksum(buf.data(), length, chunk)) break;
+    on_record(chunk, pos + static_cast<std::int64_t>(sizeof head), buf.data());
+    pos += static_cast<std::int64_t>(sizeof head + length + 8);
+  }
+  return pos;
+}
+
+}  // namespace
+
+Journal::State Journal::inspect(const std::string& path, const Plan& plan) {
+  State out;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    out.mismatch = std::string("cannot open it (") + std::strerror(errno) + ")";
+    return out;
+  }
+  struct stat st {};
+  unsigned char header[kHeaderBytes];
+  std::uint64_t fields[6];
+  if (::fstat(fd, &st) != 0 || !read_at(fd, header, sizeof header, 0) ||
+      std::memcmp(header, kJournalMagic, 8) != 0) {
+    ::close(fd);
+    out.mismatch = "not a ringtire sweep checkpoint";
+    return out;
+  }
+  std::memcpy(fields, header + 8, sizeof fields);
+  out.modified_time_s = static_cast<std::int64_t>(st.st_mtime);
+  out.start_time_s = static_cast<std::int64_t>(fields[4]);
+  if (fields[0] != plan.fingerprint() || fields[1] != plan.total_chunks()) {
+    out.mismatch = "written for a different spec, base parameters or ringtire build";
+  } else if (fields[2] != plan.shard().index || fields[3] != plan.shard().count) {
+    out.mismatch =
+        "belongs to shard " + std::to_string(fields[2]) + "/" + std::to_string(fields[3]);
+  } else if (fields[5] > static_cast<std::uint64_t>(JournalMode::digests)) {
+    out.mismatch = "an unknown checkpoint mode";
+  } else {
+    out.matches = true;
+    std::vector<bool> done(plan.chunk_end() - plan.chunk_begin(), false);
+    scan_records(fd, st.st_size, plan, static_cast<JournalMode>(fields[5]),
+                 [&](std::uint64_t chunk, std::int64_t, const unsigned char*) {
+                   done[chunk - plan.chunk_begin()] = true;
+                 });
+    for (std::size_t c = 0; c < done.size(); ++c) {
+      if (!done[c]) continue;
+      ++out.chunks_done;
+      out.points_done += plan.chunk_size(plan.chunk_begin() + c);
+    }
+  }
+  ::close(fd);
+  return out;
+}
+
 Journal Journal::open_for_resume(const std::string& path, const Plan& plan, JournalMode mode) {
   Journal j;
   j.path_ = path;
@@ -407,31 +556,13 @@ Journal Journal::open_for_resume(const std::string& path, const Plan& plan, Jour
 
   struct stat st {};
   if (::fstat(j.fd_, &st) != 0) io_fail("cannot inspect the checkpoint", path);
-  std::int64_t pos = kHeaderBytes;
-  std::vector<unsigned char> buf;
-  while (true) {
-    std::uint64_t head[3];
-    if (pos + static_cast<std::int64_t>(sizeof head) > st.st_size ||
-        !read_at(j.fd_, head, sizeof head, pos) || head[0] != kRecordMagic) {
-      break;
-    }
-    const std::uint64_t chunk = head[1];
-    const std::uint64_t length = head[2];
-    if (chunk < plan.chunk_begin() || chunk >= plan.chunk_end() ||
-        length != payload_bytes(plan, plan.chunk_size(chunk), mode) ||
-        pos + static_cast<std::int64_t>(sizeof head + length + 8) > st.st_size) {
-      break;
-    }
-    buf.resize(length + 8);
-    if (!read_at(j.fd_, buf.data(), buf.size(), pos + static_cast<std::int64_t>(sizeof head))) break;
-    std::uint64_t sum;
-    std::memcpy(&sum, buf.data() + length, 8);
-    if (sum != payload_checksum(buf.data(), length, chunk)) break;
-    j.offset_[chunk - plan.chunk_begin()] = pos + static_cast<std::int64_t>(sizeof head);
-    if (mode == JournalMode::digests)
-      std::memcpy(&j.digest_[chunk - plan.chunk_begin()], buf.data(), 8);
-    pos += static_cast<std::int64_t>(sizeof head + length + 8);
-  }
+  const std::int64_t pos =
+      scan_records(j.fd_, st.st_size, plan, mode,
+                   [&](std::uint64_t chunk, std::int64_t payload, const unsigned char* data) {
+                     j.offset_[chunk - plan.chunk_begin()] = payload;
+                     if (mode == JournalMode::digests)
+                       std::memcpy(&j.digest_[chunk - plan.chunk_begin()], data, 8);
+                   });
   if (pos < st.st_size) {
     // A record torn by a kill during its write: cut it off so appends continue cleanly.
     if (::ftruncate(j.fd_, pos) != 0 || ::fdatasync(j.fd_) != 0) {

@@ -28,6 +28,23 @@ struct Shard {
 };
 /// Parses "K/N" (0 <= K < N); InputError naming --shard otherwise.
 Shard parse_shard(const std::string& text);
+/// The shard of a Slurm job-array task, read through getenv (a parameter, so that tests need not
+/// change the process environment):
+/// - count == 0 (--shard slurm): K = SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN and
+///   N = SLURM_ARRAY_TASK_MAX - MIN + 1, the array being the whole range; an array with gaps
+///   (SLURM_ARRAY_TASK_COUNT != MAX - MIN + 1, e.g. --array=0,4,7) is refused, since its tasks
+///   would not cover the chunks;
+/// - count == N (--shard slurm:N): K = SLURM_ARRAY_TASK_ID in [0, N), so that any subset of the
+///   N tasks can be submitted again (sbatch --array=3,5).
+/// InputError naming the missing or malformed variable, or an ID out of range.
+Shard shard_from_slurm(const std::function<const char*(const char*)>& getenv,
+                       std::size_t count = 0);
+/// "slurm" or "slurm:N" of --shard -> the count for shard_from_slurm (0 for "slurm"); InputError
+/// for "slurm:" with anything but an integer N >= 1.
+std::size_t parse_slurm_shard(const std::string& text);
+/// The file of shard K/N of the output OUT.h5 under --shard slurm: OUT.shard-K-of-N.h5, K padded
+/// with zeros to the width of N - 1 so that the shard files list in order.
+std::string shard_file_path(const std::string& output, Shard shard);
 
 /// Default checkpoint chunk: at most about this many stored doubles (~2 MB) and this much
 /// estimated work (~1 s on one core), at least one point.
@@ -141,6 +158,18 @@ class Journal {
   /// another plan, code version, shard or mode. A torn last record is removed.
   static Journal open_for_resume(const std::string& path, const Plan& plan,
                                  JournalMode mode = JournalMode::payload);
+
+  /// What a checkpoint holds, read without taking its lock or changing it (for a status report
+  /// while its run goes on): the finished chunks of its prefix of intact records.
+  struct State {
+    bool matches = false;  ///< a checkpoint of this plan, shard and code version
+    std::string mismatch;  ///< why not, when !matches
+    std::size_t chunks_done = 0;
+    std::size_t points_done = 0;
+    std::int64_t start_time_s = 0;     ///< the first run's start (UTC seconds)
+    std::int64_t modified_time_s = 0;  ///< the file's last change (UTC seconds)
+  };
+  static State inspect(const std::string& path, const Plan& plan);
 
   Journal(Journal&&) noexcept;
   Journal& operator=(Journal&&) noexcept;
