@@ -5,6 +5,7 @@ set(RINGTIRE_TESTS
   cli_test
   contact_cli_test
   contact_test
+  derivatives_test
   direct_convergence_test
   direct_damped_test
   direct_modal_test
@@ -29,7 +30,7 @@ set(RINGTIRE_TESTS
   report_patch_figure_test
   report_tables_test
   rigid_ring_test
-  derivatives_test
+  slurm_test
   sweep_contact_test
   sweep_direct_test
   sweep_engine_test
