@@ -15,6 +15,7 @@ add_library(ringtire_sweeps STATIC
   quantity_frf.cc
   quantity_modes.cc
   quantity_patch.cc
+  sequences.cc
   spec.cc
   table.cc
   uff58.cc)
@@ -23,4 +24,4 @@ target_include_directories(ringtire_sweeps PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 target_include_directories(ringtire_sweeps SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(ringtire_sweeps PRIVATE ${HDF5_DEFINITIONS})
 target_link_libraries(ringtire_sweeps PUBLIC ringtire_solver OpenMP::OpenMP_CXX
-  PRIVATE ${HDF5_LIBRARIES} tomlplusplus::tomlplusplus)
+  PRIVATE ${HDF5_LIBRARIES} tomlplusplus::tomlplusplus Boost::headers)

@@ -4,20 +4,24 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
+
+#include <ringtire/sweep/sequences.h>
 
 namespace ringtire::sweeps {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
+std::uint64_t mix3(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
+  return stream_hash(seed, stream, index);
 }
 
-std::uint64_t mix3(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-  return splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ index);
-}
+/// Streams of the Morris trajectories (the hypercube uses 0 .. 2 k - 1).
+constexpr std::uint64_t kMorrisLevelStream = 0x4d6f0001;
+constexpr std::uint64_t kMorrisDirectionStream = 0x4d6f0002;
+constexpr std::uint64_t kMorrisOrderStream = 0x4d6f0003;
+
+/// Uniform in [0, n) by multiply-shift on the top 32 bits of a hash (n < 2^32).
+std::uint64_t below(std::uint64_t hash, std::uint64_t n) { return ((hash >> 32) * n) >> 32; }
 
 void apply(PointParams& pt, const std::string& param, double v) {
   if (param == kOmegaKey) {
@@ -78,6 +82,20 @@ Design::Design(const SweepSpec& spec) : spec_(&spec) {
       for (std::size_t a : free_axes_) n += static_cast<long double>(spec.axes[a].values.size());
       how = "one-at-a-time, the base point + " + shape_text(spec, free_axes_);
       break;
+    case DesignType::sobol:
+    case DesignType::halton:
+      n = static_cast<long double>(spec.samples);
+      how = std::string(to_string(spec.design)) + ", design.samples";
+      break;
+    case DesignType::morris:
+      n = static_cast<long double>(spec.trajectories) *
+          static_cast<long double>(free_axes_.size() + 1);
+      how = "morris, design.trajectories x (" + std::to_string(free_axes_.size()) + " axes + 1)";
+      break;
+    case DesignType::saltelli:
+      n = static_cast<long double>(spec.samples) * static_cast<long double>(free_axes_.size() + 2);
+      how = "saltelli, design.samples x (" + std::to_string(free_axes_.size()) + " axes + 2)";
+      break;
   }
   const std::size_t limit = std::min(spec.max_points, kMaxDesignPoints);
   if (n > static_cast<long double>(limit)) {
@@ -121,7 +139,67 @@ Design::Design(const SweepSpec& spec) : spec_(&spec) {
       }
       break;
     }
+    case DesignType::sobol:
+    case DesignType::halton:
+    case DesignType::morris:
+    case DesignType::saltelli:
+      break;  // every point from its index
   }
+}
+
+double Design::unit_value(std::size_t k, std::size_t i) const {
+  const SweepSpec& spec = *spec_;
+  const std::size_t dims = free_axes_.size();
+  switch (spec.design) {
+    case DesignType::latin_hypercube:
+      // Stratum perm[i] of `samples`, uniform position inside it.
+      return (static_cast<double>(perm_[k][i]) + unit_random(spec.seed, 2 * k + 1, i)) /
+             static_cast<double>(size_);
+    case DesignType::sobol:
+      return sobol_point(i, static_cast<unsigned>(k), spec.scramble, spec.seed);
+    case DesignType::halton:
+      return halton_point(i, static_cast<unsigned>(k), spec.scramble, spec.seed);
+    case DesignType::saltelli: {
+      // Blocks of N points: A (dimension k of the 2k-dimensional sample), B (dimension
+      // dims + k), then AB_j: A with column j taken from B (Saltelli et al. 2010, Sec. 3).
+      const std::size_t block = i / spec.samples;
+      const std::size_t row = i % spec.samples;
+      const bool from_b = block == 1 || (block >= 2 && block - 2 == k);
+      return sobol_point(row, static_cast<unsigned>(from_b ? dims + k : k), spec.scramble,
+                         spec.seed);
+    }
+    case DesignType::morris: {
+      // Trajectory t, step j (Morris 1991): each axis starts at a random level l in
+      // [0, p/2) (moving up) or l + p/2 (moving down); the axes move one after another in a
+      // random order, each by delta = p / (2 (p - 1)) of the unit range (Campolongo et al.
+      // 2007), i.e. p/2 levels.
+      const std::size_t t = i / (dims + 1);
+      const std::size_t j = i % (dims + 1);
+      const std::uint64_t p = static_cast<std::uint64_t>(spec.levels);
+      // The order: a Fisher-Yates permutation of the axes, seeded per trajectory.
+      std::vector<std::size_t> order(dims);
+      std::iota(order.begin(), order.end(), std::size_t{0});
+      for (std::size_t m = dims; m > 1; --m) {
+        std::swap(order[m - 1], order[below(mix3(spec.seed, kMorrisOrderStream, t * dims + m), m)]);
+      }
+      const std::size_t rank =
+          static_cast<std::size_t>(std::find(order.begin(), order.end(), k) - order.begin());
+      const std::uint64_t l = below(mix3(spec.seed, kMorrisLevelStream, t * dims + k), p / 2);
+      const bool up = (mix3(spec.seed, kMorrisDirectionStream, t * dims + k) >> 63) != 0;
+      const std::uint64_t start = up ? l : l + p / 2;
+      const std::uint64_t end = up ? l + p / 2 : l;
+      const std::uint64_t level = rank < j ? end : start;
+      return static_cast<double>(level) / static_cast<double>(p - 1);
+    }
+    case DesignType::factorial:
+    case DesignType::one_at_a_time:
+      break;
+  }
+  throw std::logic_error("Design::unit_value: the design samples no ranges");
+}
+
+void Design::unit_values(std::size_t i, std::span<double> out) const {
+  for (std::size_t k = 0; k < free_axes_.size(); ++k) out[k] = unit_value(k, i);
 }
 
 double Design::free_value(std::size_t k, std::size_t i) const {
@@ -133,11 +211,12 @@ double Design::free_value(std::size_t k, std::size_t i) const {
       for (std::size_t m = free_axes_.size(); m-- > k + 1;) rest /= shape_[m];
       return axis.values[rest % shape_[k]];
     }
-    case DesignType::latin_hypercube: {
-      // Stratum perm[i] of `samples`, uniform position inside it.
-      const double u = (static_cast<double>(perm_[k][i]) +
-                        unit_random(spec_->seed, 2 * k + 1, i)) /
-                       static_cast<double>(size_);
+    case DesignType::latin_hypercube:
+    case DesignType::sobol:
+    case DesignType::halton:
+    case DesignType::morris:
+    case DesignType::saltelli: {
+      const double u = unit_value(k, i);
       if (axis.kind == AxisKind::log) {
         return std::exp(std::log(axis.from) + (std::log(axis.to) - std::log(axis.from)) * u);
       }
@@ -175,7 +254,7 @@ std::vector<PointParams> Design::extreme_points() const {
   std::vector<std::pair<double, double>> ends;
   for (std::size_t a : free_axes_) {
     const Axis& axis = spec.axes[a];
-    if (spec.design == DesignType::latin_hypercube) {
+    if (samples_ranges(spec.design)) {
       ends.emplace_back(axis.from, axis.to);
     } else {
       const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());

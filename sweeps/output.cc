@@ -192,6 +192,57 @@ void write_base_parameters(H5::H5File& file, const SweepSpec& spec) {
   attr_int(base, "modes", spec.model.modes);
 }
 
+void attr(H5::H5Object& obj, const std::string& name, const std::vector<double>& values) {
+  const hsize_t n = values.size();
+  H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &n));
+  a.write(H5::PredType::NATIVE_DOUBLE, values.data());
+}
+
+/// The design's structure on /axes (copied by sweep-merge with the group), from which
+/// `ringtire analyze` rebuilds it: design (type), design_k (free axes), design_parameters,
+/// design_from / design_to [SI units] and design_spacing (lin/log) per free axis in the
+/// design's order, and the type's own counts (design_samples = N, design_trajectories = r,
+/// design_levels = p, design_seed, design_scramble).
+void write_design_attributes(H5::Group& axes, const SweepSpec& spec) {
+  std::vector<std::string> names, spacing;
+  std::vector<double> from, to;
+  for (const Axis& a : spec.axes) {
+    if (a.kind == AxisKind::coupled) continue;
+    names.push_back(a.param);
+    spacing.push_back(a.kind == AxisKind::log ? "log" : a.kind == AxisKind::lin ? "lin" : "list");
+    from.push_back(a.values.empty() ? a.from : *std::min_element(a.values.begin(), a.values.end()));
+    to.push_back(a.values.empty() ? a.to : *std::max_element(a.values.begin(), a.values.end()));
+    if (samples_ranges(spec.design)) {
+      from.back() = a.from;
+      to.back() = a.to;
+    }
+  }
+  const DesignType d = spec.design;
+  attr(axes, "design", to_string(d));
+  attr_int(axes, "design_k", static_cast<long long>(names.size()));
+  if (!names.empty()) {
+    attr(axes, "design_parameters", names);
+    attr(axes, "design_spacing", spacing);
+    attr(axes, "design_from", from);
+    attr(axes, "design_to", to);
+  }
+  if (d == DesignType::latin_hypercube || d == DesignType::sobol || d == DesignType::halton ||
+      d == DesignType::saltelli) {
+    attr_int(axes, "design_samples", static_cast<long long>(spec.samples));
+  }
+  if (d == DesignType::morris) {
+    attr_int(axes, "design_trajectories", static_cast<long long>(spec.trajectories));
+    attr_int(axes, "design_levels", spec.levels);
+  }
+  if (samples_ranges(d)) {
+    // As text: a seed may use all 64 bits.
+    attr(axes, "design_seed", std::to_string(spec.seed));
+  }
+  if (d == DesignType::sobol || d == DesignType::halton || d == DesignType::saltelli) {
+    attr_int(axes, "design_scramble", spec.scramble ? 1 : 0);
+  }
+}
+
 /// /axes: the frequency grid and each free axis; the factorial layout as root attributes.
 void write_axes(H5::H5File& file, const Plan& plan) {
   const SweepSpec& spec = plan.spec();
@@ -204,13 +255,15 @@ void write_axes(H5::H5File& file, const Plan& plan) {
   }
   for (const Axis& a : spec.axes) {
     if (a.kind == AxisKind::coupled) continue;
-    const bool range_only = spec.design == DesignType::latin_hypercube;
+    const bool range_only = samples_ranges(spec.design);
     write_vector(axes, a.param, range_only ? std::vector<double>{a.from, a.to} : a.values,
                  axis_unit(a.param), help_of(a.param));
     H5::DataSet ds = axes.openDataSet(a.param);
     attr(ds, "spacing", a.kind == AxisKind::log ? "log" : a.kind == AxisKind::lin ? "lin" : "list");
-    if (range_only) attr(ds, "role", "range [from, to] of the latin hypercube");
+    if (range_only)
+      attr(ds, "role", "range [from, to] of the " + std::string(to_string(spec.design)));
   }
+  write_design_attributes(axes, spec);
   const auto& shape = plan.design().factorial_shape();
   if (spec.design == DesignType::factorial && !shape.empty()) {
     std::vector<std::string> order;
@@ -1215,6 +1268,9 @@ namespace {
 H5::Attribute open_attribute(H5::H5File& file, const std::string& object,
                              const std::string& attribute) {
   if (object == "/") return file.openAttribute(attribute);
+  if (file.childObjType(object) == H5O_TYPE_GROUP) {
+    return file.openGroup(object).openAttribute(attribute);
+  }
   return file.openDataSet(object).openAttribute(attribute);
 }
 }  // namespace

@@ -389,31 +389,85 @@ void parse_output(const Reader& r, const toml::table& root, SweepSpec& spec) {
 void parse_design(const Reader& r, const toml::table& root, SweepSpec& spec) {
   const toml::table* design = r.table(root, "design", "");
   if (design == nullptr) return;
-  r.check_keys(*design, "[design]", {"type", "samples", "seed", "chunk_points"});
+  r.check_keys(*design, "[design]",
+               {"type", "samples", "seed", "scramble", "trajectories", "levels", "chunk_points"});
   if (const auto t = r.string(*design, "type", "design")) {
-    if (*t == "factorial") {
-      spec.design = DesignType::factorial;
-    } else if (*t == "latin-hypercube") {
-      spec.design = DesignType::latin_hypercube;
-    } else if (*t == "one-at-a-time") {
-      spec.design = DesignType::one_at_a_time;
-    } else {
+    bool known = false;
+    for (DesignType d :
+         {DesignType::factorial, DesignType::latin_hypercube, DesignType::one_at_a_time,
+          DesignType::sobol, DesignType::halton, DesignType::morris, DesignType::saltelli}) {
+      if (*t == to_string(d)) {
+        spec.design = d;
+        known = true;
+      }
+    }
+    if (!known) {
       r.fail(*design->get("type"), "design.type '" + *t +
-                                       "' is not one of: factorial, latin-hypercube, one-at-a-time");
+                                       "' is not one of: factorial, latin-hypercube, "
+                                       "one-at-a-time, sobol, halton, morris, saltelli");
     }
   }
+  const DesignType d = spec.design;
+  const std::string type = to_string(d);
+  const bool sampled = d == DesignType::latin_hypercube || d == DesignType::sobol ||
+                       d == DesignType::halton || d == DesignType::saltelli;
   const auto samples = r.integer(*design, "samples", "design", 2, 1000000000);
-  if (spec.design == DesignType::latin_hypercube) {
-    if (!samples) r.fail(*design, "design.samples (number of points) is required for latin-hypercube");
-    spec.samples = static_cast<std::size_t>(*samples);
+  if (sampled) {
+    if (!samples) {
+      r.fail(*design, "design.samples (number of points" +
+                          std::string(d == DesignType::saltelli ? " N of each base matrix" : "") +
+                          ") is required for " + type);
+    }
+    const auto n = static_cast<std::uint64_t>(*samples);
+    if ((d == DesignType::sobol || d == DesignType::saltelli) && (n & (n - 1)) != 0) {
+      std::uint64_t lower = 1;
+      while (lower * 2 < n) lower *= 2;
+      r.fail(
+          *design->get("samples"),
+          "design.samples = " + std::to_string(n) + " is not a power of two, which " + type +
+              " needs: only N = 2^m Sobol' points are balanced (each interval [j/2^m, (j+1)/2^m) "
+              "of every axis holds exactly one point); use " +
+              std::to_string(lower) + " or " + std::to_string(2 * lower));
+    }
+    spec.samples = static_cast<std::size_t>(n);
   } else if (samples) {
-    r.fail(*design->get("samples"), "design.samples applies to latin-hypercube only");
+    r.fail(*design->get("samples"),
+           "design.samples applies to latin-hypercube, sobol, halton and saltelli only");
   }
   if (const auto seed = r.integer(*design, "seed", "design", 0, std::numeric_limits<long long>::max())) {
-    if (spec.design != DesignType::latin_hypercube) {
-      r.fail(*design->get("seed"), "design.seed applies to latin-hypercube only");
+    if (d == DesignType::factorial || d == DesignType::one_at_a_time) {
+      r.fail(*design->get("seed"),
+             "design.seed applies to the random designs only "
+             "(latin-hypercube, sobol, halton, morris, saltelli)");
     }
     spec.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (const toml::node* sc = design->get("scramble")) {
+    if (!sc->is_boolean()) r.fail(*sc, "design.scramble must be true or false");
+    if (d != DesignType::sobol && d != DesignType::halton && d != DesignType::saltelli) {
+      r.fail(*sc, "design.scramble applies to sobol, halton and saltelli only");
+    }
+    spec.scramble = *sc->value<bool>();
+  }
+  const auto trajectories = r.integer(*design, "trajectories", "design", 1, 100000000);
+  const auto levels = r.integer(*design, "levels", "design", 2, 1000);
+  if (d == DesignType::morris) {
+    if (!trajectories)
+      r.fail(*design, "design.trajectories (number r of trajectories) is required for morris");
+    spec.trajectories = static_cast<std::size_t>(*trajectories);
+    if (levels) {
+      if (*levels % 2 != 0) {
+        r.fail(*design->get("levels"),
+               "design.levels = " + std::to_string(*levels) +
+                   " is odd; morris needs an even number of levels p (allowed 2, 4, ..., 1000), "
+                   "so that the step p / (2 (p - 1)) joins two levels");
+      }
+      spec.levels = static_cast<int>(*levels);
+    }
+  } else if (trajectories || levels) {
+    r.fail(*design->get(trajectories ? "trajectories" : "levels"),
+           std::string("design.") + (trajectories ? "trajectories" : "levels") +
+               " applies to morris only");
   }
   if (const auto c = r.integer(*design, "chunk_points", "design", 1, 100000000)) {
     spec.chunk_points = static_cast<std::size_t>(*c);
@@ -496,7 +550,7 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
     }
     const std::string unit = axis_unit(*param);
     const std::string ctx = "axis '" + *param + "'";
-    const bool lhs = spec.design == DesignType::latin_hypercube;
+    const bool lhs = samples_ranges(spec.design);
     const auto [room, why] = axis_room(budget, spec.design);
     GridText g = read_grid(r, t, ctx, unit, !lhs, true, el, room, why);
     if (g.kind != AxisKind::coupled) {
@@ -516,10 +570,14 @@ void parse_axes(const Reader& r, const toml::table& root, SweepSpec& spec) {
       continue;
     }
     if (lhs && g.kind == AxisKind::list) {
-      r.fail(el, ctx + ": a latin-hypercube axis needs a range (lin or log), not a list");
+      r.fail(el, ctx + ": a " + std::string(to_string(spec.design)) +
+                     " axis needs a range (lin or log), not a list");
     }
     if (lhs && g.count != 0) {
-      r.fail(el, ctx + ": 'count' does not apply to latin-hypercube (design.samples sets it)");
+      r.fail(el, ctx + ": 'count' does not apply to " + std::string(to_string(spec.design)) +
+                     (spec.design == DesignType::morris
+                          ? " (design.levels and design.trajectories set the points)"
+                          : " (design.samples sets the points)"));
     }
     a.values = std::move(g.values);
     a.from = g.kind == AxisKind::list ? 0.0 : g.from;
@@ -727,8 +785,17 @@ std::string to_toml(const SweepSpec& spec) {
   if (m.modes_tolerance > 0.0) os << "modes_tolerance = " << toml_float(m.modes_tolerance) << "\n";
   if (m.ring_damping_s > 0.0) os << "ring_damping = " << toml_float(m.ring_damping_s) << "\n";
   os << "\n[design]\ntype = " << toml_string(to_string(spec.design)) << "\n";
-  if (spec.design == DesignType::latin_hypercube) {
-    os << "samples = " << spec.samples << "\nseed = " << spec.seed << "\n";
+  const DesignType d = spec.design;
+  if (d == DesignType::latin_hypercube || d == DesignType::sobol || d == DesignType::halton ||
+      d == DesignType::saltelli) {
+    os << "samples = " << spec.samples << "\n";
+  }
+  if (d == DesignType::morris) {
+    os << "trajectories = " << spec.trajectories << "\nlevels = " << spec.levels << "\n";
+  }
+  if (samples_ranges(d)) os << "seed = " << spec.seed << "\n";
+  if (d == DesignType::sobol || d == DesignType::halton || d == DesignType::saltelli) {
+    os << "scramble = " << (spec.scramble ? "true" : "false") << "\n";
   }
   if (spec.chunk_points > 0) os << "chunk_points = " << spec.chunk_points << "\n";
   for (const Axis& a : spec.axes) {
@@ -741,7 +808,7 @@ std::string to_toml(const SweepSpec& spec) {
       case AxisKind::log:
         os << (a.kind == AxisKind::lin ? "lin" : "log") << " = { from = " << toml_float(a.from)
            << ", to = " << toml_float(a.to);
-        if (spec.design != DesignType::latin_hypercube) os << ", count = " << a.count;
+        if (!samples_ranges(spec.design)) os << ", count = " << a.count;
         os << " }\n";
         break;
       case AxisKind::coupled:
@@ -786,8 +853,20 @@ const char* to_string(DesignType d) {
     case DesignType::factorial: return "factorial";
     case DesignType::latin_hypercube: return "latin-hypercube";
     case DesignType::one_at_a_time: return "one-at-a-time";
+    case DesignType::sobol:
+      return "sobol";
+    case DesignType::halton:
+      return "halton";
+    case DesignType::morris:
+      return "morris";
+    case DesignType::saltelli:
+      return "saltelli";
   }
   return "?";
+}
+
+bool samples_ranges(DesignType d) {
+  return d != DesignType::factorial && d != DesignType::one_at_a_time;
 }
 
 std::string axis_unit(const std::string& param) {
@@ -817,10 +896,13 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name
   parse_frequency(r, root, spec);
   parse_quantities(r, root, spec);
   parse_output(r, root, spec);
-  if (spec.design == DesignType::latin_hypercube) {
+  if (samples_ranges(spec.design)) {
     const bool any_free = std::any_of(spec.axes.begin(), spec.axes.end(),
                                       [](const Axis& a) { return a.kind != AxisKind::coupled; });
-    if (!any_free) throw InputError(source_name + ": latin-hypercube needs at least one [[axis]] range");
+    if (!any_free) {
+      throw InputError(source_name + ": " + to_string(spec.design) +
+                       " needs at least one [[axis]] range");
+    }
   }
   return spec;
 }

@@ -36,6 +36,7 @@ set(RINGTIRE_TESTS
   sweep_memory_test
   sweep_mode_shape_test
   sweep_patch_test
+  sweep_sequence_design_test
   sweep_spec_test
   sweep_spec_toml_test
   synthesis_test

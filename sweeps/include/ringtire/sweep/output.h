@@ -8,7 +8,11 @@
 //                           ringtire_commit, command_line, start_time, end_time, fingerprint;
 //                           a shard file also shard_index, shard_count, point_begin, point_end
 //   /axes/frequency         [F] rad/s, /axes/frequency_hz [F] Hz (when a grid is given)
-//   /axes/PARAM             the values of each free axis (lin/log ranges of a hypercube: from, to)
+//   /axes/PARAM             the values of each free axis (lin/log ranges of a range design:
+//                           from, to); /axes attributes: the design's structure (design,
+//                           design_k, design_parameters, design_spacing, design_from,
+//                           design_to, design_samples, design_trajectories, design_levels,
+//                           design_seed, design_scramble) for `ringtire analyze`
 //   /points/PARAM           [points] the value of every swept parameter at each point (the
 //                           parameter table of a DOE design)
 //   /quantities/NAME        [points, entries] float64, or complex (compound r, i: numpy
@@ -116,7 +120,7 @@ struct DatasetValues {
 };
 DatasetValues read_dataset(const std::string& path, const std::string& name);
 std::vector<std::uint8_t> read_status(const std::string& path, const std::string& name);
-/// A string attribute of an object ("/" or a dataset path); empty when missing.
+/// A string attribute of an object ("/", a group or a dataset path); empty when missing.
 std::string read_string_attribute(const std::string& path, const std::string& object,
                                   const std::string& attribute);
 std::vector<std::string> read_string_list_attribute(const std::string& path,

@@ -5,7 +5,8 @@
 //
 //   [base]        preset = "bohm", params = "tire.toml" (relative to the sweep file), [base.set]
 //   [model]       ring, wheel, pressure, frame, Omega [rad/s], modes (number of ring modes N)
-//   [design]      type = "factorial" | "latin-hypercube" | "one-at-a-time", samples, seed,
+//   [design]      type = "factorial" | "latin-hypercube" | "one-at-a-time" | "sobol" | "halton"
+//                 | "morris" | "saltelli", samples, seed, scramble, trajectories, levels,
 //                 chunk_points
 //   [[axis]]      param = KEY and one of values = [...], lin = {from, to, count},
 //                 log = {from, to, count}, or coupled = {param = OTHER, factor, offset}
@@ -51,8 +52,18 @@ struct Axis {
   int line = 0;                 ///< line of the [[axis]] table in the spec file
 };
 
-enum class DesignType { factorial, latin_hypercube, one_at_a_time };
+enum class DesignType {
+  factorial,
+  latin_hypercube,
+  one_at_a_time,
+  sobol,
+  halton,
+  morris,
+  saltelli
+};
 const char* to_string(DesignType d);
+/// The designs that sample the axes' ranges [from, to] (axes given as lin/log without count).
+bool samples_ranges(DesignType d);
 
 /// One requested output, as written in the spec (validated; built into a Quantity by the engine).
 struct QuantitySpec {
@@ -108,8 +119,13 @@ struct SweepSpec {
   TireParams base;             ///< preset + params file + [base.set]
   ModelSpec model;
   DesignType design = DesignType::factorial;
-  std::size_t samples = 0;     ///< latin-hypercube: number of points
-  std::uint64_t seed = 1;      ///< latin-hypercube: random seed
+  /// latin-hypercube, sobol, halton: number of points; saltelli: the base sample N (the design
+  /// has N (k + 2) points for k free axes)
+  std::size_t samples = 0;
+  std::uint64_t seed = 1;        ///< latin-hypercube, sobol, halton, morris, saltelli: random seed
+  bool scramble = true;          ///< sobol, halton, saltelli: scrambled (false: the plain sequence)
+  std::size_t trajectories = 0;  ///< morris: number of trajectories r (r (k + 1) points)
+  int levels = 4;                ///< morris: number of levels p of each axis (even)
   std::size_t chunk_points = 0;  ///< points per checkpoint chunk; 0: chosen from the work size
   std::vector<Axis> axes;      ///< free axes first, then coupled axes (in file order)
   std::vector<double> frequencies_rad_s;  ///< the frequency grid (may be empty) [rad/s]
