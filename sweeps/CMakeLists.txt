@@ -15,6 +15,7 @@ add_library(ringtire_sweeps STATIC
   quantity_frf.cc
   quantity_modes.cc
   quantity_patch.cc
+  sensitivity.cc
   sequences.cc
   spec.cc
   table.cc

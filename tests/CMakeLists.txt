@@ -29,6 +29,7 @@ set(RINGTIRE_TESTS
   report_patch_figure_test
   report_tables_test
   rigid_ring_test
+  sensitivity_test
   sweep_contact_test
   sweep_direct_test
   sweep_engine_test
