@@ -11,6 +11,7 @@ target_link_libraries(ringtire_cli_parsers PUBLIC ringtire_solver ringtire_sweep
 add_executable(ringtire
   main.cc
   common.cc
+  cmd_analyze.cc
   cmd_bench.cc
   cmd_contact.cc
   cmd_estimate.cc

@@ -2,6 +2,7 @@
 # headers are include/ringtire/sweep.h and include/ringtire/sweep/*.h.
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 add_library(ringtire_sweeps STATIC
+  analysis.cc
   build.cc
   design.cc
   engine.cc

@@ -38,7 +38,10 @@ void estimate(std::span<const double> y, std::size_t N, std::size_t k,
     double s1 = 0.0, st = 0.0;
     for (std::size_t r : rows) {
       const double fa = y[r], fb = y[N + r], fab = y[ab + r];
-      s1 += fb * (fab - fa);          // Saltelli et al. (2010) Table 2 (b)
+      // Saltelli et al. (2010) Table 2 (b), f_B centred on the mean f0: the same expectation
+      // (E[f_AB - f_A] = 0), but without the variance f0^2 var(f_AB - f_A) that an offset of
+      // the response (a frequency of 500 rad/s varying by 10) adds (Sobol' 2001).
+      s1 += (fb - mean) * (fab - fa);
       st += (fa - fab) * (fa - fab);  // Jansen (1999), Saltelli et al. (2010) Table 2 (f)
     }
     S1[i] = s1 / static_cast<double>(n) / variance;

@@ -1,6 +1,7 @@
 # One GoogleTest executable per tests/NAME.cc of this list; ctest discovers the individual tests.
 include(GoogleTest)
 set(RINGTIRE_TESTS
+  analyze_cli_test
   bad_input_catalog_test
   cli_test
   contact_cli_test

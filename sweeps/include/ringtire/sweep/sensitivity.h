@@ -4,7 +4,8 @@
 //   Morris (1991) elementary effects of the trajectories of a `morris` design: mu, mu* (the mean
 //   of |EE|, Campolongo, Cariboni & Saltelli 2007) and sigma;
 //   Sobol' indices of a `saltelli` design: first order S_i by Saltelli et al. (2010), Comput.
-//   Phys. Commun. 181:259, Table 2 (b), total ST_i by Jansen (1999), Table 2 (f), with
+//   Phys. Commun. 181:259, Table 2 (b) (with f_B centred on the mean response, Sobol' 2001),
+//   total ST_i by Jansen (1999), Table 2 (f), with
 //   percentile bootstrap confidence intervals (Efron & Tibshirani 1993; Archer, Saltelli &
 //   Sobol' 1997), seeded and the same on every platform;
 //   a linear or quadratic response surface fitted by least squares, with R^2.

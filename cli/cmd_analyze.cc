@@ -1,0 +1,159 @@
+// `ringtire analyze OUT.h5`: the sensitivity indices of a finished sweep's responses, from the
+// design recorded in the file (sweeps/include/ringtire/sweep/analysis.h, docs/sensitivity.md).
+//
+//   ringtire analyze doe.h5                              every real response, the design's method
+//   ringtire analyze doe.h5 --response natural_frequencies --bootstrap 2000 --confidence 0.9
+//   ringtire analyze doe.h5 --method surface --output table.csv
+#include <iostream>
+
+#include "cli/command.h"
+#include "cli/common.h"
+#include "ringtire/version.h"
+#include <ringtire/sweep/analysis.h>
+
+namespace ringtire::cli {
+namespace {
+
+using namespace ringtire::sweeps;
+
+constexpr long long kMaxBootstrap = 100000;
+
+std::string response_name(const ResponseAnalysis& r) { return r.quantity + "[" + r.label + "]"; }
+
+ResultTable result_table(const SweepAnalysis& a) {
+  ResultTable t;
+  if (a.method == "sobol") {
+    t.columns = {{"response"},   {"unit"},           {"parameter"},
+                 {"S1", 4, "-"}, {"S1_low", 4, "-"}, {"S1_high", 4, "-"},
+                 {"ST", 4, "-"}, {"ST_low", 4, "-"}, {"ST_high", 4, "-"}};
+  } else if (a.method == "morris") {
+    t.columns = {
+        {"response"},        {"unit"},   {"parameter"}, {"mu_star_per_range"}, {"mu_per_range"},
+        {"sigma_per_range"}, {"effects"}};
+  } else {
+    t.columns = {{"response"},          {"unit"},
+                 {"parameter"},         {"linear_coefficient_per_range"},
+                 {"r2_linear", 4, "-"}, {"r2_quadratic", 4, "-"}};
+  }
+  for (const ResponseAnalysis& r : a.responses) {
+    for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+      const std::string name = response_name(r);
+      if (a.method == "sobol") {
+        const SobolIndices& s = r.sobol;
+        t.add_row({name, r.unit, a.parameters[i], s.S1[i], s.S1_low[i], s.S1_high[i], s.ST[i],
+                   s.ST_low[i], s.ST_high[i]});
+      } else if (a.method == "morris") {
+        const MorrisIndices& m = r.morris;
+        t.add_row({name, r.unit, a.parameters[i], m.mu_star[i], m.mu[i], m.sigma[i],
+                   static_cast<long long>(m.effects[i])});
+      } else {
+        t.add_row({name, r.unit, a.parameters[i], r.linear.coefficients[1 + i], r.linear.r2,
+                   r.has_quadratic ? r.quadratic.r2 : std::numeric_limits<double>::quiet_NaN()});
+      }
+    }
+  }
+  return t;
+}
+
+int run_analyze(const std::vector<std::string>& args) {
+  po::options_description desc("Options");
+  // clang-format off
+  desc.add_options()
+      ("help,h", "show this help")
+      ("file", po::value<std::string>(), "the finished sweep file (HDF5)")
+      ("response", po::value<std::string>()->default_value(""),
+       "a quantity name (all its columns) or NAME[column label]; default: every real quantity")
+      ("method", po::value<std::string>()->default_value("auto"),
+       "auto (morris design: morris, saltelli design: sobol, others: surface), morris, sobol, "
+       "surface")
+      ("bootstrap", po::value<long long>()->default_value(1000),
+       "sobol: number B of bootstrap resamples of the confidence intervals, 0 .. 100000")
+      ("confidence", po::value<double>()->default_value(0.95, "0.95"),
+       "sobol: level of the percentile intervals, in (0, 1)")
+      ("seed", po::value<long long>()->default_value(1), "sobol: seed of the bootstrap, >= 0")
+      ("output,o", po::value<std::string>()->default_value(""),
+       "also write the table as CSV to this file");
+  // clang-format on
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  po::variables_map vm;
+  if (!parse_command_line(
+          args, desc, vm,
+          "usage: ringtire analyze OUT.h5 [--response NAME] [--method auto|morris|sobol|surface]\n"
+          "                        [--bootstrap B] [--confidence 0.95] [--output table.csv]",
+          "Morris: mu*, mu and sigma of the elementary effects, per unit range of each "
+          "parameter (the response's change over the whole range). Sobol': first-order S1 "
+          "(Saltelli et al. 2010) and total ST (Jansen 1999) indices with percentile bootstrap "
+          "intervals. Surface: least-squares linear and quadratic fits in unit coordinates, "
+          "with R^2. The results are also written into the file as /analysis/METHOD.",
+          &pos)) {
+    return 0;
+  }
+  if (!vm.count("file")) throw InputError("no sweep file given (ringtire analyze OUT.h5)");
+  const std::string path = vm["file"].as<std::string>();
+  AnalysisOptions opt;
+  opt.response = vm["response"].as<std::string>();
+  opt.method = vm["method"].as<std::string>();
+  const long long B = vm["bootstrap"].as<long long>();
+  if (B < 0 || B > kMaxBootstrap) {
+    throw InputError("--bootstrap = " + std::to_string(B) +
+                     " resamples is out of range: allowed [0, " + std::to_string(kMaxBootstrap) +
+                     "]");
+  }
+  opt.bootstrap.resamples = static_cast<std::size_t>(B);
+  opt.bootstrap.confidence = vm["confidence"].as<double>();
+  if (!(opt.bootstrap.confidence > 0.0 && opt.bootstrap.confidence < 1.0)) {
+    throw InputError("--confidence = " + output::number_text(opt.bootstrap.confidence, 6) +
+                     " is out of range: allowed (0, 1), e.g. 0.95");
+  }
+  const long long seed = vm["seed"].as<long long>();
+  if (seed < 0) {
+    throw InputError("--seed = " + std::to_string(seed) + " is out of range: allowed >= 0");
+  }
+  opt.bootstrap.seed = static_cast<std::uint64_t>(seed);
+  const std::string csv = vm["output"].as<std::string>();
+  std::optional<OutputFile> csv_out;
+  if (!csv.empty()) {
+    files::require_not_an_input(csv, "--output", {{"sweep file", path}});
+    csv_out.emplace(csv);
+  }
+
+  const SweepAnalysis a = analyze_sweep_file(path, opt);
+  ResultTable t = result_table(a);
+  std::string title = "Sensitivity (" + a.method +
+                      "), responses: " + std::to_string(a.responses.size()) +
+                      ", parameters: " + std::to_string(a.parameters.size()) + ", " + a.design +
+                      " design of " + std::to_string(a.points) + " points";
+  if (a.method == "sobol") {
+    title += "; " + output::number_text(100.0 * opt.bootstrap.confidence, 6) +
+             " % percentile intervals of " + std::to_string(opt.bootstrap.resamples) +
+             " bootstrap resamples";
+  } else {
+    title += "; per range: the change of the response over the parameter's whole range";
+  }
+  std::cout << "Parameter ranges:";
+  for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+    std::cout << (i ? "," : "") << " " << a.parameters[i] << " "
+              << output::number_text(a.from[i], 6) << " .. " << output::number_text(a.to[i], 6)
+              << " " << a.units[i];
+  }
+  std::cout << "\n\n";
+  output::write_text(std::cout, t, title);
+  write_analysis(path, a, opt, invocation());
+  std::cerr << "ringtire analyze: /analysis/" << a.method << " written into " << path << "\n";
+  if (csv_out) {
+    t.provenance = {"ringtire " + std::string(kVersion) + " (" + kGitCommit + "): " + invocation(),
+                    "sweep file: " + path + ", " + a.design + " design, method " + a.method};
+    output::write_csv(csv_out->stream(), t);
+    csv_out->commit();
+  }
+  return 0;
+}
+
+const CommandRegistrar reg{{"analyze",
+                            "sensitivity indices (Morris, Sobol', response surface) "
+                            "of a finished sweep file",
+                            &run_analyze}};
+
+}  // namespace
+}  // namespace ringtire::cli

@@ -1,0 +1,54 @@
+#pragma once
+// The sensitivity analysis of a finished sweep file (`ringtire analyze`): reads the design's
+// structure (the /axes attributes), the points and every real quantity column, computes the
+// estimators of <ringtire/sweep/sensitivity.h> and writes them back into the file as the group
+// /analysis/METHOD/QUANTITY/COLUMN (the file is copied, written and renamed into place, so that
+// it is never left half-written).
+
+#include <string>
+#include <vector>
+
+#include <ringtire/sweep/sensitivity.h>
+
+namespace ringtire::sweeps {
+
+struct AnalysisOptions {
+  std::string response;         ///< a quantity name, or "NAME[column label]"; empty: every one
+  std::string method = "auto";  ///< auto | morris | sobol | surface
+  BootstrapOptions bootstrap;   ///< sobol: the intervals
+};
+
+/// One scalar response: a column of a real quantity dataset.
+struct ResponseAnalysis {
+  std::string quantity;               ///< the dataset under /quantities
+  std::size_t column = 0;             ///< its column
+  std::string label;                  ///< the column's label (attribute columns)
+  std::string unit;                   ///< the quantity's unit
+  MorrisIndices morris;               ///< method morris
+  SobolIndices sobol;                 ///< method sobol
+  ResponseSurface linear, quadratic;  ///< method surface (quadratic: when enough points)
+  bool has_quadratic = false;
+};
+
+struct SweepAnalysis {
+  std::string method;                   ///< morris | sobol | surface
+  std::string design;                   ///< the file's design type
+  std::vector<std::string> parameters;  ///< the design's factors in order
+  std::vector<std::string> units;       ///< their units
+  std::vector<double> from, to;         ///< their ranges [SI units]
+  std::size_t points = 0;
+  std::vector<ResponseAnalysis> responses;
+};
+
+/// Reads the complete (unsharded or merged) sweep file `path` and analyses its responses.
+/// InputError naming the file, option or response for: a file that is not a complete ringtire
+/// sweep, a method the design does not support (morris needs a morris design, sobol a saltelli
+/// design), an unknown response, or no real response at all.
+SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions& options);
+
+/// Writes `a` into the file as /analysis/METHOD (replacing an earlier analysis of that method):
+/// on a copy beside the file, renamed onto it when complete. `command` is recorded.
+void write_analysis(const std::string& path, const SweepAnalysis& a, const AnalysisOptions& options,
+                    const std::string& command);
+
+}  // namespace ringtire::sweeps

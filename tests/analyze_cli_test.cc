@@ -1,0 +1,161 @@
+// `ringtire analyze` on sweep files of the model: the design read back from the file, the
+// Sobol' indices of the natural frequencies against the thesis's statement of which stiffness
+// governs which order (Section 3.5, Figs. 3.4/3.5), Morris effects recomputed from the file's
+// raw points, the results written into the file atomically, and bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <ringtire/sweep/output.h>
+#include "tests/test_support.h"
+
+namespace ringtire::sweeps {
+namespace {
+
+using ::testing::HasSubstr;
+
+/// Sweeps `design` over EI, kw, kv, p0, rhoA (the ranges of the thesis's Figs. 3.2-3.5 about
+/// the bohm tire) for the forward natural frequencies of n = 2, 4, 6, 8; returns the file.
+std::string model_sweep(const std::string& dir, const std::string& design) {
+  const std::string spec = dir + "/s.toml";
+  std::ofstream(spec) << "[base]\npreset = \"bohm\"\n[design]\n"
+                      << design
+                      << "\n[[axis]]\nparam = \"EI\"\nlin = { from = 0.3, to = 3.0 }\n"
+                         "[[axis]]\nparam = \"kw\"\nlin = { from = 4e5, to = 1.5e6 }\n"
+                         "[[axis]]\nparam = \"kv\"\nlin = { from = 0.5e5, to = 3e5 }\n"
+                         "[[axis]]\nparam = \"p0\"\nlin = { from = 1.5e5, to = 2.5e5 }\n"
+                         "[[axis]]\nparam = \"rhoA\"\nlin = { from = 0.8, to = 1.2 }\n"
+                         "[[quantity]]\nkind = \"natural_frequencies\"\nn = [2, 4, 6, 8]\n"
+                         "branch = \"forward\"\n";
+  const std::string out = dir + "/o.h5";
+  const auto r = test::run_cli("sweep " + spec + " -o " + out + " -q");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return out;
+}
+
+/// Factor order of the sweep above.
+constexpr std::size_t kEI = 0, kKw = 1;
+
+TEST(AnalyzeCli, TotalIndexOfKwDominatesEIForNTwoAndEIsIndexGrowsWithTheOrder) {
+  // Thesis Section 3.5: the low orders are governed by the foundation stiffness kw, the bending
+  // stiffness EI (its n^4 term in k_n) takes over as n grows (Figs. 3.4, 3.5).
+  const std::string dir = test::temp_dir("analyze-sobol");
+  const std::string file = model_sweep(dir, "type = \"saltelli\"\nsamples = 128\nseed = 5");
+  const auto r = test::run_cli("analyze " + file + " --bootstrap 200 --output " + dir + "/t.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("saltelli design of 896 points"));
+  EXPECT_THAT(r.out, HasSubstr("natural_frequencies[n=2 low forward]"));
+  double previous_ei = -1.0;
+  for (int c = 0; c < 4; ++c) {
+    const std::string g = "analysis/sobol/natural_frequencies/" + std::to_string(c) + "/";
+    const auto st = read_dataset(file, g + "ST").values;
+    const auto low = read_dataset(file, g + "ST_low").values;
+    const auto high = read_dataset(file, g + "ST_high").values;
+    ASSERT_EQ(st.size(), 5u);
+    if (c == 0) {
+      EXPECT_GT(low[kKw], high[kEI]);  // n = 2: kw above EI beyond the intervals
+    }
+    EXPECT_GT(st[kEI], previous_ei) << "column " << c;
+    previous_ei = st[kEI];
+  }
+  // The file is still the complete sweep, with the analysis beside it.
+  EXPECT_EQ(read_string_attribute(file, "/", "format"), "ringtire-sweep");
+  EXPECT_EQ(read_number_attribute(file, "/", "complete"), 1.0);
+  EXPECT_EQ(read_string_attribute(file, "analysis/sobol/natural_frequencies/0", "column"),
+            "n=2 low forward");
+  const auto csv = test::parse_csv([&] {
+    std::ifstream in(dir + "/t.csv");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  EXPECT_EQ(csv.rows.size(), 4u * 5u);
+  // A second analysis replaces the first.
+  ASSERT_EQ(test::run_cli("analyze " + file + " --bootstrap 0").exit_code, 0);
+  EXPECT_TRUE(
+      std::isnan(read_dataset(file, "analysis/sobol/natural_frequencies/0/ST_low").values[0]));
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
+}
+
+TEST(AnalyzeCli, MorrisEffectsAreTheFileResponsesDifferencesOverTheUnitSteps) {
+  const std::string dir = test::temp_dir("analyze-morris");
+  const std::string file = model_sweep(dir, "type = \"morris\"\ntrajectories = 6\nlevels = 4");
+  const auto r = test::run_cli("analyze " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Sensitivity (morris)"));
+  // The effects recomputed here from /points and /quantities: per trajectory and step, the one
+  // parameter that moved, (y_j - y_(j-1)) / (du), du its change over its range.
+  const char* names[5] = {"EI", "kw", "kv", "p0", "rhoA"};
+  const double from[5] = {0.3, 4e5, 0.5e5, 1.5e5, 0.8}, to[5] = {3.0, 1.5e6, 3e5, 2.5e5, 1.2};
+  std::vector<std::vector<double>> x;
+  for (const char* n : names) x.push_back(read_dataset(file, std::string("points/") + n).values);
+  const auto y = read_dataset(file, "quantities/natural_frequencies").values;  // [48, 4]
+  double sum_abs[5] = {0, 0, 0, 0, 0};
+  for (std::size_t t = 0; t < 6; ++t) {
+    for (std::size_t j = 1; j <= 5; ++j) {
+      const std::size_t p = t * 6 + j;
+      for (std::size_t i = 0; i < 5; ++i) {
+        if (x[i][p] == x[i][p - 1]) continue;
+        const double du = (x[i][p] - x[i][p - 1]) / (to[i] - from[i]);
+        sum_abs[i] += std::abs((y[p * 4] - y[(p - 1) * 4]) / du);  // column 0: n = 2
+      }
+    }
+  }
+  const auto mu_star = read_dataset(file, "analysis/morris/natural_frequencies/0/mu_star").values;
+  constexpr double kTolRelative = 1e-9;  // the unit step from the stored values, two ways
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_NEAR(mu_star[i], sum_abs[i] / 6.0, kTolRelative * (1.0 + sum_abs[i])) << names[i];
+  }
+  EXPECT_GT(mu_star[kKw], mu_star[kEI]);
+}
+
+TEST(AnalyzeCli, SurfaceOfAQuasiRandomDesignReportsRSquared) {
+  const std::string dir = test::temp_dir("analyze-surface");
+  const std::string file = model_sweep(dir, "type = \"sobol\"\nsamples = 64");
+  const auto r = test::run_cli("analyze " + file + " --response natural_frequencies");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Sensitivity (surface)"));
+  EXPECT_THAT(r.out, HasSubstr("r2_quadratic"));
+  const double r2 =
+      read_number_attribute(file, "analysis/surface/natural_frequencies/0", "r2_quadratic");
+  // omega_2 is smooth in the five parameters: a quadratic explains it to well above 0.99.
+  constexpr double kMinR2 = 0.99;
+  EXPECT_GT(r2, kMinR2);
+}
+
+TEST(AnalyzeCli, BadOptionsAndFilesAreRefusedNamingWhatIsWrong) {
+  const std::string dir = test::temp_dir("analyze-bad");
+  const std::string file = model_sweep(dir, "type = \"morris\"\ntrajectories = 2");
+  auto r = test::run_cli("analyze " + file + " --method sobol");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--method sobol needs a saltelli design"));
+  r = test::run_cli("analyze " + file + " --method anova");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--method 'anova' is not one of: auto, morris, sobol, surface"));
+  r = test::run_cli("analyze " + file + " --confidence 1.5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--confidence = 1.5 is out of range: allowed (0, 1)"));
+  r = test::run_cli("analyze " + file + " --bootstrap -3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--bootstrap = -3 resamples is out of range: allowed [0, 100000]"));
+  r = test::run_cli("analyze " + file + " --response omega_9");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--response 'omega_9' is not a real quantity"));
+  EXPECT_THAT(r.err, HasSubstr("natural_frequencies[n=2 low forward]"));
+  std::ofstream(dir + "/x.h5") << "not hdf5";
+  r = test::run_cli("analyze " + dir + "/x.h5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("is not an HDF5 file"));
+  r = test::run_cli("analyze " + dir + "/missing.h5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("missing.h5"));
+  // A failed analysis leaves the file as it was.
+  EXPECT_ANY_THROW(read_dataset(file, "analysis/sobol/natural_frequencies/0/ST"));
+}
+
+}  // namespace
+}  // namespace ringtire::sweeps
