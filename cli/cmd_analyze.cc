@@ -5,6 +5,8 @@
 //   ringtire analyze doe.h5 --response natural_frequencies --bootstrap 2000 --confidence 0.9
 //   ringtire analyze doe.h5 --method surface --output table.csv
 #include <iostream>
+#include <limits>
+#include <numbers>
 
 #include "cli/command.h"
 #include "cli/common.h"
@@ -20,6 +22,11 @@ constexpr long long kMaxBootstrap = 100000;
 
 std::string response_name(const ResponseAnalysis& r) { return r.quantity + "[" + r.label + "]"; }
 
+/// A change of a response in rad/s, in Hz; NaN for a response of another unit.
+double in_hz(double v, const std::string& unit) {
+  return unit == "rad/s" ? v / (2.0 * std::numbers::pi) : std::numeric_limits<double>::quiet_NaN();
+}
+
 ResultTable result_table(const SweepAnalysis& a) {
   ResultTable t;
   if (a.method == "sobol") {
@@ -27,13 +34,18 @@ ResultTable result_table(const SweepAnalysis& a) {
                  {"S1", 4, "-"}, {"S1_low", 4, "-"}, {"S1_high", 4, "-"},
                  {"ST", 4, "-"}, {"ST_low", 4, "-"}, {"ST_high", 4, "-"}};
   } else if (a.method == "morris") {
-    t.columns = {
-        {"response"},        {"unit"},   {"parameter"}, {"mu_star_per_range"}, {"mu_per_range"},
-        {"sigma_per_range"}, {"effects"}};
+    t.columns = {{"response"},        {"unit"},
+                 {"parameter"},       {"mu_star_per_range", 4},
+                 {"mu_per_range", 4}, {"sigma_per_range", 4},
+                 {"effects"},         {"mu_star_per_range_hz", 4, "Hz"}};
   } else {
-    t.columns = {{"response"},          {"unit"},
-                 {"parameter"},         {"linear_coefficient_per_range"},
-                 {"r2_linear", 4, "-"}, {"r2_quadratic", 4, "-"}};
+    t.columns = {{"response"},
+                 {"unit"},
+                 {"parameter"},
+                 {"linear_coefficient_per_range", 4},
+                 {"linear_coefficient_per_range_hz", 4, "Hz"},
+                 {"r2_linear", 4, "-"},
+                 {"r2_quadratic", 4, "-"}};
   }
   for (const ResponseAnalysis& r : a.responses) {
     for (std::size_t i = 0; i < a.parameters.size(); ++i) {
@@ -45,9 +57,10 @@ ResultTable result_table(const SweepAnalysis& a) {
       } else if (a.method == "morris") {
         const MorrisIndices& m = r.morris;
         t.add_row({name, r.unit, a.parameters[i], m.mu_star[i], m.mu[i], m.sigma[i],
-                   static_cast<long long>(m.effects[i])});
+                   static_cast<long long>(m.effects[i]), in_hz(m.mu_star[i], r.unit)});
       } else {
-        t.add_row({name, r.unit, a.parameters[i], r.linear.coefficients[1 + i], r.linear.r2,
+        t.add_row({name, r.unit, a.parameters[i], r.linear.coefficients[1 + i],
+                   in_hz(r.linear.coefficients[1 + i], r.unit), r.linear.r2,
                    r.has_quadratic ? r.quadratic.r2 : std::numeric_limits<double>::quiet_NaN()});
       }
     }
