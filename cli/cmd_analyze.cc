@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "cli/analyze.h"
 #include "cli/command.h"
 #include "cli/common.h"
 #include "ringtire/version.h"
@@ -67,6 +68,43 @@ ResultTable result_table(const SweepAnalysis& a) {
   }
   return t;
 }
+
+}  // namespace
+
+void analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& opt,
+                       OutputFile* csv_out, const std::string& program) {
+  const SweepAnalysis a = analyze_sweep_file(path, opt);
+  ResultTable t = result_table(a);
+  std::string title = "Sensitivity (" + a.method +
+                      "), responses: " + std::to_string(a.responses.size()) +
+                      ", parameters: " + std::to_string(a.parameters.size()) + ", " + a.design +
+                      " design of " + std::to_string(a.points) + " points";
+  if (a.method == "sobol") {
+    title += "; " + output::number_text(100.0 * opt.bootstrap.confidence, 6) +
+             " % percentile intervals of " + std::to_string(opt.bootstrap.resamples) +
+             " bootstrap resamples";
+  } else {
+    title += "; per range: the change of the response over the parameter's whole range";
+  }
+  std::cout << "Parameter ranges:";
+  for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+    std::cout << (i ? "," : "") << " " << a.parameters[i] << " "
+              << output::number_text(a.from[i], 6) << " .. " << output::number_text(a.to[i], 6)
+              << " " << a.units[i];
+  }
+  std::cout << "\n\n";
+  output::write_text(std::cout, t, title);
+  write_analysis(path, a, opt, invocation());
+  std::cerr << program << ": /analysis/" << a.method << " written into " << path << "\n";
+  if (csv_out) {
+    t.provenance = {"ringtire " + std::string(kVersion) + " (" + kGitCommit + "): " + invocation(),
+                    "sweep file: " + path + ", " + a.design + " design, method " + a.method};
+    output::write_csv(csv_out->stream(), t);
+    csv_out->commit();
+  }
+}
+
+namespace {
 
 int run_analyze(const std::vector<std::string>& args) {
   po::options_description desc("Options");
@@ -131,35 +169,7 @@ int run_analyze(const std::vector<std::string>& args) {
     csv_out.emplace(csv);
   }
 
-  const SweepAnalysis a = analyze_sweep_file(path, opt);
-  ResultTable t = result_table(a);
-  std::string title = "Sensitivity (" + a.method +
-                      "), responses: " + std::to_string(a.responses.size()) +
-                      ", parameters: " + std::to_string(a.parameters.size()) + ", " + a.design +
-                      " design of " + std::to_string(a.points) + " points";
-  if (a.method == "sobol") {
-    title += "; " + output::number_text(100.0 * opt.bootstrap.confidence, 6) +
-             " % percentile intervals of " + std::to_string(opt.bootstrap.resamples) +
-             " bootstrap resamples";
-  } else {
-    title += "; per range: the change of the response over the parameter's whole range";
-  }
-  std::cout << "Parameter ranges:";
-  for (std::size_t i = 0; i < a.parameters.size(); ++i) {
-    std::cout << (i ? "," : "") << " " << a.parameters[i] << " "
-              << output::number_text(a.from[i], 6) << " .. " << output::number_text(a.to[i], 6)
-              << " " << a.units[i];
-  }
-  std::cout << "\n\n";
-  output::write_text(std::cout, t, title);
-  write_analysis(path, a, opt, invocation());
-  std::cerr << "ringtire analyze: /analysis/" << a.method << " written into " << path << "\n";
-  if (csv_out) {
-    t.provenance = {"ringtire " + std::string(kVersion) + " (" + kGitCommit + "): " + invocation(),
-                    "sweep file: " + path + ", " + a.design + " design, method " + a.method};
-    output::write_csv(csv_out->stream(), t);
-    csv_out->commit();
-  }
+  analyze_and_print(path, opt, csv_out ? &*csv_out : nullptr, "ringtire analyze");
   return 0;
 }
 

@@ -17,11 +17,13 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "cli/analyze.h"
 #include "cli/command.h"
 #include "cli/common.h"
 #include "ringtire/version.h"
 #include <ringtire/sweep/engine.h>
 #include "sweeps/files.h"
+#include <ringtire/sweep/analysis.h>
 #include <ringtire/sweep/output.h>
 #include <ringtire/sweep/spec.h>
 
@@ -197,6 +199,10 @@ int run_sweep(const std::vector<std::string>& args) {
                          : "--output '" + out_arg + "': [output] format = \"uff58\" of '" +
                                spec_path + "' writes a UFF file: name it .uff (or .unv)");
   }
+  if (spec.analysis.enabled && kind != OutKind::hdf5) {
+    throw InputError("--output '" + out_arg + "': the [analysis] of '" + spec_path +
+                     "' reads the sweep's HDF5 file; name the output .h5 (or .hdf5)");
+  }
   const std::string journal_path = out_path + ".partial";
   const std::vector<std::pair<std::string, std::string>> inputs = {
       {"sweep specification", spec_path}, {"parameter file of [base]", spec.params_file}};
@@ -360,6 +366,20 @@ int run_sweep(const std::vector<std::string>& args) {
               << " chunks computed, " << outcome.chunks_reused << " from the checkpoint) in "
               << human_seconds(seconds) << " on " << threads << " threads -> " << out_path
               << "\n";
+  }
+  if (spec.analysis.enabled) {
+    if (shard.count > 1) {
+      if (!quiet) {
+        std::cerr << "ringtire sweep: [analysis] skipped for a shard: run ringtire analyze on "
+                     "the file of ringtire sweep-merge\n";
+      }
+    } else {
+      AnalysisOptions opt;
+      opt.method = spec.analysis.method;
+      opt.response = spec.analysis.response;
+      opt.bootstrap = {spec.analysis.bootstrap, spec.analysis.confidence, spec.analysis.seed};
+      analyze_and_print(out_path, opt, nullptr, "ringtire sweep");
+    }
   }
   return 0;
 }

@@ -474,6 +474,54 @@ void parse_design(const Reader& r, const toml::table& root, SweepSpec& spec) {
   }
 }
 
+void parse_analysis(const Reader& r, const toml::table& root, SweepSpec& spec) {
+  const toml::table* t = r.table(root, "analysis", "");
+  if (t == nullptr) return;
+  r.check_keys(*t, "[analysis]", {"method", "response", "bootstrap", "confidence", "seed"});
+  AnalysisSpec& a = spec.analysis;
+  a.enabled = true;
+  if (const auto m = r.string(*t, "method", "analysis")) {
+    if (*m != "auto" && *m != "morris" && *m != "sobol" && *m != "surface") {
+      r.fail(*t->get("method"),
+             "analysis.method '" + *m + "' is not one of: auto, morris, sobol, surface");
+    }
+    // Checked now, not after an overnight run.
+    if (*m == "morris" && spec.design != DesignType::morris) {
+      r.fail(*t->get("method"), "analysis.method = \"morris\" needs [design] type = \"morris\"");
+    }
+    if (*m == "sobol" && spec.design != DesignType::saltelli) {
+      r.fail(*t->get("method"), "analysis.method = \"sobol\" needs [design] type = \"saltelli\"");
+    }
+    a.method = *m;
+  }
+  if (const auto resp = r.string(*t, "response", "analysis")) {
+    const std::string name = resp->substr(0, resp->find('['));
+    const bool known = std::any_of(spec.quantities.begin(), spec.quantities.end(),
+                                   [&](const QuantitySpec& q) { return q.name == name; });
+    if (!known) {
+      std::string names;
+      for (const auto& q : spec.quantities) names += (names.empty() ? "" : ", ") + q.name;
+      r.fail(*t->get("response"), "analysis.response '" + *resp +
+                                      "' names no [[quantity]] of this file; valid: " + names);
+    }
+    a.response = *resp;
+  }
+  if (const auto b = r.integer(*t, "bootstrap", "analysis", 0, 100000)) {
+    a.bootstrap = static_cast<std::size_t>(*b);
+  }
+  if (const auto c = r.number(*t, "confidence", "analysis", "-")) {
+    if (!(*c > 0.0 && *c < 1.0)) {
+      r.fail(*t->get("confidence"), "analysis.confidence = " + number_text(*c) +
+                                        " is out of range: allowed (0, 1), e.g. 0.95");
+    }
+    a.confidence = *c;
+  }
+  if (const auto seed =
+          r.integer(*t, "seed", "analysis", 0, std::numeric_limits<long long>::max())) {
+    a.seed = static_cast<std::uint64_t>(*seed);
+  }
+}
+
 /// What the axes read so far hold, so that no axis builds values that the design could never use
 /// (8 axes of 1e7 values would otherwise take seconds and gigabytes before the design's size is
 /// refused).
@@ -845,6 +893,13 @@ std::string to_toml(const SweepSpec& spec) {
     if (!o.format.empty()) os << "format = " << toml_string(o.format) << "\n";
     if (o.uff_binary) os << "uff_binary = true\n";
   }
+  const AnalysisSpec& an = spec.analysis;
+  if (an.enabled) {
+    os << "\n[analysis]\nmethod = " << toml_string(an.method) << "\n";
+    if (!an.response.empty()) os << "response = " << toml_string(an.response) << "\n";
+    os << "bootstrap = " << an.bootstrap << "\nconfidence = " << toml_float(an.confidence)
+       << "\nseed = " << an.seed << "\n";
+  }
   return os.str();
 }
 
@@ -885,7 +940,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name
                      ": TOML syntax error: " + std::string(e.description()));
   }
   r.check_keys(root, "the sweep file",
-               {"base", "model", "design", "axis", "frequency", "quantity", "output"});
+               {"base", "model", "design", "axis", "frequency", "quantity", "output", "analysis"});
   SweepSpec spec;
   spec.source_name = source_name;
   spec.text = std::string(text);
@@ -896,6 +951,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& source_name
   parse_frequency(r, root, spec);
   parse_quantities(r, root, spec);
   parse_output(r, root, spec);
+  parse_analysis(r, root, spec);
   if (samples_ranges(spec.design)) {
     const bool any_free = std::any_of(spec.axes.begin(), spec.axes.end(),
                                       [](const Axis& a) { return a.kind != AxisKind::coupled; });

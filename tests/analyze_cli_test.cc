@@ -157,5 +157,48 @@ TEST(AnalyzeCli, BadOptionsAndFilesAreRefusedNamingWhatIsWrong) {
   EXPECT_ANY_THROW(read_dataset(file, "analysis/sobol/natural_frequencies/0/ST"));
 }
 
+TEST(AnalyzeCli, SweepWithAnAnalysisTableAnalysesItsFileWhenFinished) {
+  const std::string dir = test::temp_dir("analyze-in-sweep");
+  const std::string file =
+      model_sweep(dir,
+                  "type = \"morris\"\ntrajectories = 3\n[analysis]\nresponse = "
+                  "\"natural_frequencies[n=4 low forward]\"");
+  EXPECT_EQ(read_string_attribute(file, "analysis/morris/natural_frequencies/1", "column"),
+            "n=4 low forward");
+  EXPECT_ANY_THROW(read_dataset(file, "analysis/morris/natural_frequencies/0/mu_star"));
+  // The [analysis] table reads back from the spec the run stores.
+  const std::string spec = read_string_attribute(file, "/", "spec");
+  EXPECT_THAT(spec, HasSubstr("[analysis]"));
+}
+
+TEST(AnalyzeCli, AnalysisTableIsCheckedBeforeTheRun) {
+  const std::string dir = test::temp_dir("analyze-spec-bad");
+  const std::string base =
+      "[design]\ntype = \"morris\"\ntrajectories = 3\n[[axis]]\nparam = \"kw\"\n"
+      "lin = { from = 4e5, to = 1e6 }\n[[quantity]]\nkind = \"natural_frequencies\"\nn = [2]\n"
+      "[analysis]\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"method = \"sobol\"",
+       "s.toml:11: analysis.method = \"sobol\" needs [design] type = "
+       "\"saltelli\""},
+      {"response = \"omega\"",
+       "analysis.response 'omega' names no [[quantity]] of this file; "
+       "valid: natural_frequencies"},
+      {"confidence = 2.0", "analysis.confidence = 2 is out of range: allowed (0, 1)"},
+      {"bootstrap = -1", "analysis.bootstrap = -1 is out of range: allowed [0, 100000]"},
+      {"methd = \"auto\"", "unknown key 'methd' in [analysis]"}};
+  for (const auto& [line, message] : cases) {
+    std::ofstream(dir + "/s.toml") << base << line << "\n";
+    const auto r = test::run_cli("sweep " + dir + "/s.toml -o " + dir + "/o.h5");
+    EXPECT_EQ(r.exit_code, 2) << line;
+    EXPECT_THAT(r.err, HasSubstr(message));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/o.h5"));
+  }
+  std::ofstream(dir + "/s.toml") << base;
+  const auto r = test::run_cli("sweep " + dir + "/s.toml -o " + dir + "/o.csv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("reads the sweep's HDF5 file; name the output .h5"));
+}
+
 }  // namespace
 }  // namespace ringtire::sweeps

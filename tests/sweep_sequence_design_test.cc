@@ -291,7 +291,8 @@ TEST(SweepDesign, NewDesignsReadBackFromTheirTomlUnchanged) {
            {"halton", "samples = 10\nseed = 4"},
            {"morris", "trajectories = 3\nlevels = 8\nseed = 4"},
            {"saltelli", "samples = 8\nseed = 4"}}) {
-    const SweepSpec a = design_spec(type, keys);
+    SweepSpec a = design_spec(type, keys);
+    a.analysis = {true, "surface", "natural_frequencies", 250, 0.9, 17};
     const SweepSpec b = parse_sweep_spec(to_toml(a), "again.toml");
     EXPECT_EQ(b.design, a.design);
     EXPECT_EQ(b.samples, a.samples);
@@ -299,6 +300,12 @@ TEST(SweepDesign, NewDesignsReadBackFromTheirTomlUnchanged) {
     EXPECT_EQ(b.scramble, a.scramble);
     EXPECT_EQ(b.trajectories, a.trajectories);
     EXPECT_EQ(b.levels, a.levels);
+    EXPECT_TRUE(b.analysis.enabled);
+    EXPECT_EQ(b.analysis.method, "surface");
+    EXPECT_EQ(b.analysis.response, "natural_frequencies");
+    EXPECT_EQ(b.analysis.bootstrap, 250u);
+    EXPECT_EQ(b.analysis.confidence, 0.9);
+    EXPECT_EQ(b.analysis.seed, 17u);
     const Design da(a), db(b);
     ASSERT_EQ(da.size(), db.size());
     for (std::size_t i = 0; i < da.size(); ++i)

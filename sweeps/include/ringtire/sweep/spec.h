@@ -12,6 +12,7 @@
 //                 log = {from, to, count}, or coupled = {param = OTHER, factor, offset}
 //   [frequency]   unit = "Hz" | "rad/s" and values / lin / log (the grid of every point)
 //   [[quantity]]  kind = "natural_frequencies" | "lowest_high_set" | ... (see quantity.h)
+//   [analysis]    method, response, bootstrap, confidence, seed (ringtire analyze at the end)
 //
 // parse_sweep_spec() validates everything (keys, ranges, quantities, every point's parameters)
 // before any work starts; each error names the key and the file line.
@@ -110,6 +111,16 @@ struct OutputSpec {
   bool uff_binary = false;  ///< format "uff58": dataset 58b (binary doubles) instead of ASCII 58
 };
 
+/// [analysis]: `ringtire sweep` analyses its finished HDF5 file as `ringtire analyze` does.
+struct AnalysisSpec {
+  bool enabled = false;          ///< the table is present
+  std::string method = "auto";   ///< auto | morris | sobol | surface
+  std::string response;          ///< a quantity name or "NAME[column label]"; empty: every one
+  std::size_t bootstrap = 1000;  ///< sobol: bootstrap resamples B, 0 .. 100000
+  double confidence = 0.95;      ///< sobol: level of the intervals, in (0, 1)
+  std::uint64_t seed = 1;        ///< sobol: seed of the bootstrap
+};
+
 struct SweepSpec {
   std::string source_name;     ///< the file path, for messages
   std::string text;            ///< the spec text as read (provenance)
@@ -132,6 +143,7 @@ struct SweepSpec {
   std::string frequency_unit = "rad/s";   ///< the unit the grid was given in
   std::vector<QuantitySpec> quantities;
   OutputSpec output;
+  AnalysisSpec analysis;
   /// Largest design accepted (a run setting, not part of the spec text or its fingerprint):
   /// a larger design is refused before any memory or work is spent on it [points].
   std::size_t max_points = kDefaultMaxDesignPoints;
