@@ -92,8 +92,8 @@ TEST(SobolIndicesEstimator, GFunctionIndicesLieInTheirBootstrapIntervals) {
   const std::size_t k = a_coef.size();
   std::vector<double> Vi;
   double prod = 1.0;
-  for (double ai : a_coef) {
-    Vi.push_back(1.0 / (3.0 * (1.0 + ai) * (1.0 + ai)));
+  for (double a_i : a_coef) {
+    Vi.push_back(1.0 / (3.0 * (1.0 + a_i) * (1.0 + a_i)));
     prod *= 1.0 + Vi.back();
   }
   const double V = prod - 1.0;
