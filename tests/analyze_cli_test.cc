@@ -171,6 +171,32 @@ TEST(AnalyzeCli, SweepWithAnAnalysisTableAnalysesItsFileWhenFinished) {
   EXPECT_THAT(spec, HasSubstr("[analysis]"));
 }
 
+TEST(AnalyzeCli, ShardsAreRefusedAndTheirMergedFileGivesTheUnshardedIndices) {
+  const std::string dir = test::temp_dir("analyze-shards");
+  const std::string whole =
+      model_sweep(dir, "type = \"morris\"\ntrajectories = 8\nchunk_points = 12");
+  const std::string spec = dir + "/s.toml";
+  for (int k = 0; k < 2; ++k) {
+    const std::string part = dir + "/p" + std::to_string(k) + ".h5";
+    ASSERT_EQ(
+        test::run_cli("sweep " + spec + " -o " + part + " --shard " + std::to_string(k) + "/2 -q")
+            .exit_code,
+        0);
+  }
+  const auto refused = test::run_cli("analyze " + dir + "/p0.h5");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.err, HasSubstr("is one shard of a sweep: join the shards"));
+  ASSERT_EQ(test::run_cli("sweep-merge -o " + dir + "/m.h5 " + dir + "/p1.h5 " + dir + "/p0.h5")
+                .exit_code,
+            0);
+  ASSERT_EQ(test::run_cli("analyze " + whole).exit_code, 0);
+  ASSERT_EQ(test::run_cli("analyze " + dir + "/m.h5").exit_code, 0);
+  for (const char* d : {"mu_star", "mu", "sigma"}) {
+    const std::string name = std::string("analysis/morris/natural_frequencies/2/") + d;
+    EXPECT_EQ(read_dataset(whole, name).values, read_dataset(dir + "/m.h5", name).values) << d;
+  }
+}
+
 TEST(AnalyzeCli, AnalysisTableIsCheckedBeforeTheRun) {
   const std::string dir = test::temp_dir("analyze-spec-bad");
   const std::string base =
