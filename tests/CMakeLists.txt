@@ -1,6 +1,7 @@
 # One GoogleTest executable per tests/NAME.cc of this list; ctest discovers the individual tests.
 include(GoogleTest)
 set(RINGTIRE_TESTS
+  analyze_cli_test
   bad_input_catalog_test
   cli_test
   contact_cli_test
@@ -30,6 +31,7 @@ set(RINGTIRE_TESTS
   report_patch_figure_test
   report_tables_test
   rigid_ring_test
+  sensitivity_test
   slurm_test
   sweep_contact_test
   sweep_direct_test
@@ -40,6 +42,7 @@ set(RINGTIRE_TESTS
   sweep_patch_test
   sweep_response_test
   sweep_derivatives_test
+  sweep_sequence_design_test
   sweep_spec_test
   sweep_spec_toml_test
   synthesis_test
