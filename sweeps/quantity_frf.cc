@@ -144,6 +144,20 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+/// The names of `function = "H22"` or `functions = [...]` (exactly one of them).
+std::vector<std::string> function_names(QuantityOptions& o) {
+  if (o.has("function") == o.has("functions")) {
+    o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
+  }
+  return split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
+}
+
+/// `motion` = receptance (default), mobility or accelerance.
+Motion motion_of(QuantityOptions& o) {
+  return parse_quantity(
+      o.choice("motion", "receptance", {"receptance", "mobility", "accelerance"}));
+}
+
 class FrfQuantity final : public Quantity {
  public:
   FrfQuantity(FrfOptions opt, std::vector<const FunctionInfo*> fns, Motion motion,
@@ -310,12 +324,8 @@ std::unique_ptr<Quantity> build_frf(QuantityOptions& o) {
   const std::string solver = o.choice("solver", "modal", {"modal", "direct"});
   const FrfOptions f = solver == "direct" ? FrfOptions{} : frf_options(o);
   std::vector<std::string> names;
-  if (o.has("function") == o.has("functions")) {
-    o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
-  }
-  names = split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
-  const Motion motion = parse_quantity(o.choice("motion", "receptance",
-                                                {"receptance", "mobility", "accelerance"}));
+  names = function_names(o);
+  const Motion motion = motion_of(o);
   if (solver == "direct") return build_frf_direct(o, names, motion);
   if (o.has("grid")) o.fail("grid (number of grid points M) applies to solver = \"direct\" only");
   auto fns = resolve(o, names, f);
@@ -431,12 +441,8 @@ class FrfDerivatives final : public Quantity {
 
 std::unique_ptr<Quantity> build_frf_derivatives(QuantityOptions& o) {
   const FrfOptions f = frf_options(o);
-  if (o.has("function") == o.has("functions")) {
-    o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
-  }
-  const auto names = split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
-  const Motion motion =
-      parse_quantity(o.choice("motion", "receptance", {"receptance", "mobility", "accelerance"}));
+  const auto names = function_names(o);
+  const Motion motion = motion_of(o);
   auto fns = resolve(o, names, f);
   if (!o.has("wrt"))
     o.fail("needs wrt = [\"EI\", \"kw\", ...] (the parameters to differentiate by)");
@@ -566,8 +572,7 @@ std::unique_ptr<Quantity> build_frf_peaks(QuantityOptions& o) {
   const FrfOptions f = frf_options(o);
   const std::string name = o.text("function", "");
   if (name.empty()) o.fail("needs function = \"H22\" (any function of ringtire frf)");
-  const Motion motion = parse_quantity(o.choice("motion", "receptance",
-                                                {"receptance", "mobility", "accelerance"}));
+  const Motion motion = motion_of(o);
   const auto fns = resolve(o, {name}, f);
   const int count = o.integer("count", 3, 1, 1000);
   const std::string which = o.choice("which", "both", {"both", "resonance", "antiresonance"});
@@ -647,12 +652,8 @@ class FrfBandRms final : public Quantity {
 
 std::unique_ptr<Quantity> build_frf_band_rms(QuantityOptions& o) {
   const FrfOptions f = frf_options(o);
-  if (o.has("function") == o.has("functions")) {
-    o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
-  }
-  const auto names = split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
-  const Motion motion =
-      parse_quantity(o.choice("motion", "receptance", {"receptance", "mobility", "accelerance"}));
+  const auto names = function_names(o);
+  const Motion motion = motion_of(o);
   auto fns = resolve(o, names, f);
   if (!o.has("band")) o.fail("needs band = [F1, F2] (the band's edges in Hz)");
   const std::string text = o.text("band", "");
