@@ -18,6 +18,7 @@
 #include <thread>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <ringtire/sweep/engine.h>
@@ -439,10 +440,20 @@ class LocalSlurm {
   }
   const std::string& env() const { return env_; }
   void stop() {
+    std::vector<pid_t> stopped;
     for (const char* pid_file : {"slurmd.pid", "slurmctld.pid"}) {
       std::ifstream in(dir_ + "/" + pid_file);
       long pid = 0;
-      if (in >> pid && pid > 0) ::kill(static_cast<pid_t>(pid), SIGTERM);
+      if (in >> pid && pid > 0 && ::kill(static_cast<pid_t>(pid), SIGTERM) == 0) {
+        stopped.push_back(static_cast<pid_t>(pid));
+      }
+    }
+    // wait (up to 10 s) until they are gone, so that their folder can be removed after them
+    for (int i = 0; i < 100; ++i) {
+      bool alive = false;
+      for (pid_t pid : stopped) alive = alive || ::kill(pid, 0) == 0;
+      if (!alive) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     if (started_munge_) {
       for (const char* f : {"/run/munge/munged.pid", "/var/run/munge/munged.pid"}) {
@@ -472,7 +483,10 @@ TEST_F(SlurmJob, ARealSlurmRunsTheArrayAndTheMergeToTheSerialResult) {
   ASSERT_NE(::mkdtemp(short_dir), nullptr);
   struct Remove {
     std::string path;
-    ~Remove() { fs::remove_all(path); }
+    ~Remove() {
+      std::error_code ec;  // never throw from here: a daemon may still be removing its files
+      fs::remove_all(path, ec);
+    }
   } remove_later{short_dir};
   LocalSlurm slurm(short_dir);
   const std::string why = slurm.start();
