@@ -81,6 +81,38 @@ TEST(AnalyzeCli, TotalIndexOfKwDominatesEIForNTwoAndEIsIndexGrowsWithTheOrder) {
   }
 }
 
+/// In Case II the axle is fixed (Eq. 7.17): the wheel mass cannot move the resonance, so its
+/// indices vanish up to the refinement's 1e-8 of omega, which bounds the first-order estimate by
+/// about f^2 1e-8 / Var(f) = 90^2 1e-8 / 116 = 7e-7 (measured 6.9e-10; the total index, a mean of
+/// squared differences, 6.7e-17).
+constexpr double kTolIndexOfAnAbsentParameter = 1e-6;
+/// The first Case II resonance is a belt mode on the foundation: the stiffness kw and the ring
+/// mass rhoA hold nearly all of its variance (measured 0.58 + 0.40 of the total indices).
+constexpr double kFoundationAndMassShare = 0.9;
+
+TEST(AnalyzeCli, CaseTwoResonanceExampleIsGovernedByKwAndRhoAAndNotByTheFixedAxlesMass) {
+  const std::string dir = test::temp_dir("analyze-case2");
+  const std::string file = dir + "/case2.h5";
+  const auto sweep =
+      test::run_cli("sweep " + std::string(RINGTIRE_SOURCE_DIR) +
+                    "/sweeps/examples/sobol_case2_resonance.toml -o " + file + " -q");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const auto r = test::run_cli("analyze " + file + " --response Hb1_resonance_hz");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("saltelli design of 4096 points"));
+  const std::string g = "analysis/sobol/Hb1_resonance_hz/0/";
+  const auto st = read_dataset(file, g + "ST").values;
+  const auto s1 = read_dataset(file, g + "S1").values;
+  const auto low = read_dataset(file, g + "ST_low").values;
+  const auto high = read_dataset(file, g + "ST_high").values;
+  ASSERT_EQ(st.size(), 6u);  // EI, kw, kv, p0, rhoA, m
+  constexpr std::size_t kw = 1, rhoA = 4, m = 5;
+  EXPECT_LT(std::abs(st[m]), kTolIndexOfAnAbsentParameter);
+  EXPECT_LT(std::abs(s1[m]), kTolIndexOfAnAbsentParameter);
+  EXPECT_GT(st[kw] + st[rhoA], kFoundationAndMassShare);
+  for (std::size_t p : {0u, 2u, 3u}) EXPECT_GT(low[kw], high[p]) << "parameter " << p;
+}
+
 TEST(AnalyzeCli, MorrisEffectsAreTheFileResponsesDifferencesOverTheUnitSteps) {
   const std::string dir = test::temp_dir("analyze-morris");
   const std::string file = model_sweep(dir, "type = \"morris\"\ntrajectories = 6\nlevels = 4");
