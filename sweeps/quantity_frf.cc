@@ -32,6 +32,7 @@
 #include <ringtire/transfer.h>
 #include "sweeps/peaks.h"
 #include "sweeps/direct_options.h"
+#include "sweeps/list_text.h"
 #include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
@@ -132,24 +133,12 @@ std::vector<const FunctionInfo*> resolve(QuantityOptions& o, const std::vector<s
   }
 }
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t c = text.find(',', start);
-    out.push_back(text.substr(start, c == std::string::npos ? std::string::npos : c - start));
-    if (c == std::string::npos) break;
-    start = c + 1;
-  }
-  return out;
-}
-
 /// The names of `function = "H22"` or `functions = [...]` (exactly one of them).
 std::vector<std::string> function_names(QuantityOptions& o) {
   if (o.has("function") == o.has("functions")) {
     o.fail("give either function = \"H22\" or functions = [\"H11\", \"H22\", ...]");
   }
-  return split(o.has("function") ? o.text("function", "") : o.text("functions", ""));
+  return split_list(o.has("function") ? o.text("function", "") : o.text("functions", ""));
 }
 
 /// `motion` = receptance (default), mobility or accelerance.
@@ -446,7 +435,7 @@ std::unique_ptr<Quantity> build_frf_derivatives(QuantityOptions& o) {
   auto fns = resolve(o, names, f);
   if (!o.has("wrt"))
     o.fail("needs wrt = [\"EI\", \"kw\", ...] (the parameters to differentiate by)");
-  const std::vector<std::string> wrt = split(o.text("wrt", ""));
+  const std::vector<std::string> wrt = split_list(o.text("wrt", ""));
   try {
     check_derivative_keys(wrt, transfer_derivative_keys(), "transfer-function derivatives");
   } catch (const InputError& e) {
@@ -657,7 +646,7 @@ std::unique_ptr<Quantity> build_frf_band_rms(QuantityOptions& o) {
   auto fns = resolve(o, names, f);
   if (!o.has("band")) o.fail("needs band = [F1, F2] (the band's edges in Hz)");
   const std::string text = o.text("band", "");
-  const auto edges = split(text);
+  const auto edges = split_list(text);
   double f1 = NAN, f2 = NAN;
   if (edges.size() == 2) {
     try {

@@ -17,6 +17,7 @@
 
 #include <ringtire/modes.h>
 #include <ringtire/derivatives.h>
+#include "sweeps/list_text.h"
 #include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
@@ -144,25 +145,16 @@ std::vector<Column> selected_roots(const QuantityOptions& o, const ModeOptions& 
   return cols;
 }
 
-std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
-  const ModeOptions opt = mode_options(o);
-  const std::vector<int> ns = o.integer_list("n", {0, 1, 2, 3, 4, 5, 6}, 0, kMaxModeOrder);
-  const std::string set = o.choice("set", "low", {"low", "high", "both", "rigid", "all"});
-  const std::string branch = o.choice("branch", "both", {"forward", "backward", "both"});
-  const std::string value = o.choice("value", "omega", {"omega", "growth", "D", "E"});
-  if ((set == "high" || set == "both") && opt.ring != RingType::extensible) {
-    o.fail("set = '" + set + "' needs ring = \"extensible\" (the in-extensible ring has no "
-           "high set)");
-  }
-  if (set == "rigid" && opt.wheel != WheelType::free) {
-    o.fail("set = 'rigid' needs wheel = \"free\" (a fixed wheel has no rigid-body roots)");
-  }
+/// The roots of `set` and `branch` for the orders ns. Every requested root must exist for this
+/// model, once (set = "all" ranks duplicates): checked on the base point, so a wrong request is an
+/// input error rather than a sweep of NaN.
+std::vector<Column> checked_roots(const QuantityOptions& o, const ModeOptions& opt,
+                                  const std::vector<int>& ns, const std::string& set,
+                                  const std::string& branch) {
   std::vector<Column> cols;
   for (int n : ns) {
     for (const Column& c : selected_roots(o, opt, n, set, branch)) cols.push_back(c);
   }
-  // Every requested root must exist for this model, once (set = "all" ranks duplicates):
-  // checked on the base point, so a wrong request is an input error rather than a sweep of NaN.
   for (const auto& c : cols) {
     const auto roots = natural_frequencies(o.spec().base, opt, c.n, o.spec().model.Omega_rad_s);
     int found = 0;
@@ -178,6 +170,24 @@ std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
              "use set = \"all\", which tells them apart by rank");
     }
   }
+  return cols;
+}
+
+std::unique_ptr<Quantity> build_natural_frequencies(QuantityOptions& o) {
+  const ModeOptions opt = mode_options(o);
+  const std::vector<int> ns = o.integer_list("n", {0, 1, 2, 3, 4, 5, 6}, 0, kMaxModeOrder);
+  const std::string set = o.choice("set", "low", {"low", "high", "both", "rigid", "all"});
+  const std::string branch = o.choice("branch", "both", {"forward", "backward", "both"});
+  const std::string value = o.choice("value", "omega", {"omega", "growth", "D", "E"});
+  if ((set == "high" || set == "both") && opt.ring != RingType::extensible) {
+    o.fail("set = '" + set +
+           "' needs ring = \"extensible\" (the in-extensible ring has no "
+           "high set)");
+  }
+  if (set == "rigid" && opt.wheel != WheelType::free) {
+    o.fail("set = 'rigid' needs wheel = \"free\" (a fixed wheel has no rigid-body roots)");
+  }
+  std::vector<Column> cols = checked_roots(o, opt, ns, set, branch);
   const bool has_n0 = std::find(ns.begin(), ns.end(), 0) != ns.end();
   const bool only_n0 = has_n0 && ns.size() == 1;
   const RootValue v = value == "omega"    ? RootValue::omega
@@ -408,18 +418,6 @@ class FrequencyDerivatives final : public Quantity {
   std::vector<std::string> wrt_;
 };
 
-std::vector<std::string> split_keys(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t c = text.find(',', start);
-    out.push_back(text.substr(start, c == std::string::npos ? std::string::npos : c - start));
-    if (c == std::string::npos) break;
-    start = c + 1;
-  }
-  return out;
-}
-
 std::unique_ptr<Quantity> build_frequency_derivatives(QuantityOptions& o) {
   const ModeOptions opt = mode_options(o);
   const std::vector<int> ns = o.integer_list("n", {0, 1, 2, 3, 4, 5, 6}, 0, kMaxModeOrder);
@@ -427,7 +425,7 @@ std::unique_ptr<Quantity> build_frequency_derivatives(QuantityOptions& o) {
   const std::string branch = o.choice("branch", "both", {"forward", "backward", "both"});
   if (!o.has("wrt"))
     o.fail("needs wrt = [\"EI\", \"kw\", ...] (the parameters to differentiate by)");
-  const std::vector<std::string> wrt = split_keys(o.text("wrt", ""));
+  const std::vector<std::string> wrt = split_list(o.text("wrt", ""));
   try {
     check_derivative_keys(wrt, mode_derivative_keys(), "natural-frequency derivatives");
   } catch (const InputError& e) {
@@ -438,24 +436,7 @@ std::unique_ptr<Quantity> build_frequency_derivatives(QuantityOptions& o) {
            "' needs ring = \"extensible\" (the in-extensible ring has no "
            "high set)");
   }
-  std::vector<Column> cols;
-  for (int n : ns) {
-    for (const Column& c : selected_roots(o, opt, n, set, branch)) cols.push_back(c);
-  }
-  for (const auto& c : cols) {
-    const auto roots = natural_frequencies(o.spec().base, opt, c.n, o.spec().model.Omega_rad_s);
-    int found = 0;
-    for (const auto& r : roots) found += r.set == c.set && r.branch == c.branch ? 1 : 0;
-    if (found == 0) {
-      o.fail(std::string("the model has no ") + to_string(c.set) + " " + to_string(c.branch) +
-             " root for n = " + std::to_string(c.n));
-    }
-    if (found > 1 && set != "all") {
-      o.fail("the model has " + std::to_string(found) + " " + to_string(c.set) + " " +
-             to_string(c.branch) + " roots for n = " + std::to_string(c.n) +
-             ": use set = \"all\", which tells them apart by rank");
-    }
-  }
+  std::vector<Column> cols = checked_roots(o, opt, ns, set, branch);
   return std::make_unique<FrequencyDerivatives>(opt, std::move(cols), wrt, o.quantity().name);
 }
 

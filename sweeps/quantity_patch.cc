@@ -22,6 +22,7 @@
 #include <ringtire/direct.h>
 #include <ringtire/frf_functions.h>
 #include "sweeps/direct_options.h"
+#include "sweeps/list_text.h"
 #include <ringtire/sweep/quantity.h>
 
 namespace ringtire::sweeps {
@@ -31,18 +32,6 @@ constexpr double kPi = std::numbers::pi;
 using Motion = ringtire::Quantity;  // receptance / mobility / accelerance
 /// Frequencies of one work item: each costs two sparse factorizations (free and fixed axle).
 constexpr std::size_t kPatchFrequencyBlock = 8;
-
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t c = text.find(',', start);
-    out.push_back(text.substr(start, c == std::string::npos ? std::string::npos : c - start));
-    if (c == std::string::npos) break;
-    start = c + 1;
-  }
-  return out;
-}
 
 /// A finite number, or NaN.
 double number_or_nan(const std::string& item) {
@@ -217,7 +206,7 @@ std::unique_ptr<Quantity> build_frf_patch(QuantityOptions& o) {
     patch_text = "of the rolling contact at d0 = " + o.text("deflection", "") + " m";
   } else if (o.has("patch")) {
     const std::string text = o.text("patch", "");
-    const auto items = split(text);
+    const auto items = split_list(text);
     const double f = items.size() == 2 ? number_or_nan(items[0]) : NAN;
     const double b = items.size() == 2 ? number_or_nan(items[1]) : NAN;
     if (std::isnan(f) || std::isnan(b)) {
@@ -255,7 +244,7 @@ std::unique_ptr<Quantity> build_frf_patch(QuantityOptions& o) {
   o.text("functions", "");
   if (o.has("function") || o.has("functions")) {
     const std::string key = o.has("function") ? "function" : "functions";
-    for (const auto& n : split(o.text(key, ""))) {
+    for (const auto& n : split_list(o.text(key, ""))) {
       const PatchFnInfo* found = find_patch_function(n);
       if (!found) {
         o.fail("function '" + n + "' is not a finite-patch function; valid: " + valid_names());
