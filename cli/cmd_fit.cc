@@ -151,6 +151,10 @@ int run_fit(const std::vector<std::string>& args) {
       po::value<double>()->default_value(defaults.loss_scale,
                                          output::number_text(defaults.loss_scale, 6)),
       "scale a of --loss huber|cauchy, in weighted residual units [-] (0.1: 10 % relative)")(
+      "jacobian", po::value<std::string>()->default_value(to_string(defaults.jacobian)),
+      "Jacobian of the iterations: central (differences of the batched kernel, default) or "
+      "analytic (dH/dp by forward mode through the n-series, exact, several times slower); "
+      "the covariance is from the analytic Jacobian either way")(
       "no-log-stage",
       "--residual complex: skip the first stage in log magnitude and phase (and its model "
       "weights); start the complex residual from the start values with the measured weights")(
@@ -191,6 +195,7 @@ int run_fit(const std::vector<std::string>& args) {
   opt.weight = parse_fit_weight(vm["weight"].as<std::string>(), "--weight");
   opt.loss = parse_fit_loss(vm["loss"].as<std::string>(), "--loss");
   opt.loss_scale = vm["loss-scale"].as<double>();
+  opt.jacobian = parse_fit_jacobian(vm["jacobian"].as<std::string>(), "--jacobian");
   opt.max_iterations = vm["max-iterations"].as<int>();
   opt.log_stage = vm.count("no-log-stage") == 0;
   opt.max_relative_sigma = vm["max-relative-sigma"].as<double>();
@@ -272,6 +277,7 @@ int run_fit(const std::vector<std::string>& args) {
       {"loss", to_string(opt.loss)},
       {"loss_scale", num(opt.loss_scale)},
       {"log_stage", opt.log_stage ? "yes" : "no"},
+      {"jacobian", to_string(opt.jacobian)},
       {"speed_rad_s", num(model.Omega_rad_s, 12)},
       {"ring", to_string(model.ring)},
       {"damping_model", to_string(model.damping)},

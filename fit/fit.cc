@@ -3,7 +3,7 @@
 #include <ringtire/fit.h>
 
 #include <ceres/ceres.h>
-#include <ceres/covariance.h>
+#include <ceres/dynamic_cost_function.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
 
 #include <algorithm>
@@ -13,17 +13,20 @@
 #include <numbers>
 #include <set>
 
+#include <ringtire/derivatives.h>
+
 #include "solver/number_text.h"
 
 namespace ringtire {
 namespace {
 
-/// Ceres' derivative steps reach max(sqrt(eps), 1e-6 |x|) beyond x; the upper bounds of x are
-/// pulled in by this much (log space, i.e. relative) so that every evaluated tire stays valid.
+/// The central differences' steps reach max(sqrt(eps), 1e-6 |x|) beyond x, and exp(x) rounds;
+/// the bounds of x are pulled in by this much (log space, i.e. relative) so that every evaluated
+/// tire stays valid.
 constexpr double kBoundMargin = 1e-4;
 /// A fitted value within this relative distance of a bound counts as on the bound [-].
 constexpr double kAtBoundTolerance = 1e-3;
-/// Ceres' default bound on the reciprocal condition number of J^T J for its covariance [-].
+/// Ceres' default bound on the reciprocal condition number of J^T J for a covariance [-].
 constexpr double kMinReciprocalCondition = 1e-14;
 
 std::string allowed_keys() {
@@ -80,6 +83,11 @@ class FrfFunctor {
   bool operator()(double const* const* x, double* r) const {
     std::vector<cdouble> h;
     if (!model_values(tire(x), h)) return false;
+    return residuals(h, r);
+  }
+
+  /// The residuals of the model values h into r; false when one is not finite.
+  bool residuals(const std::vector<cdouble>& h, double* r) const {
     for (std::size_t k = 0; k < h.size(); ++k) {
       const cdouble hk = data_.measured[k];
       cdouble e;
@@ -96,6 +104,37 @@ class FrfFunctor {
     return true;
   }
 
+  /// d r / d x_i into jac[i] (the rows of the residuals, NULL blocks skipped) for the tire p of
+  /// model values h: dr_k/dx_i = w_k p_i dH/dp_i (complex) or w_k |H_k| p_i (dH/dp_i) / H
+  /// (log magnitude and phase), with dH/dp from the forward-mode derivative model.
+  bool jacobian(const TireParams& p, const std::vector<cdouble>& h, double** jac) const {
+    std::vector<std::string> wrt;
+    for (const auto* k : keys_) wrt.emplace_back(k->key);
+    try {
+      const TransferDerivativeModel dmodel(p, model_, wrt);
+      for (std::size_t k = 0; k < h.size(); ++k) {
+        const double omega = data_.omega_rad_s[k];
+        const TransferDerivative d = dmodel.evaluate(omega);
+        if (!d.finite) return false;
+        const cdouble scale = residual_ == FitResidual::complex
+                                  ? cdouble(data_.weight[k])
+                                  : data_.weight[k] * std::abs(data_.measured[k]) / h[k];
+        for (std::size_t i = 0; i < keys_.size(); ++i) {
+          if (jac[i] == nullptr) continue;
+          const cdouble dh = apply_quantity(*data_.fn, quantity_, omega,
+                                            function_derivative(*data_.fn, d.T, d.dT[i]));
+          const cdouble dr = scale * (p.*(keys_[i]->field)) * dh;  // dp_i/dx_i = p_i
+          if (!std::isfinite(dr.real()) || !std::isfinite(dr.imag())) return false;
+          jac[i][2 * k] = dr.real();
+          jac[i][2 * k + 1] = dr.imag();
+        }
+      }
+    } catch (const InputError&) {
+      return false;
+    }
+    return true;
+  }
+
  private:
   TireParams base_;
   FrfOptions model_;
@@ -104,6 +143,21 @@ class FrfFunctor {
   const PreparedFrf& data_;
   Quantity quantity_;
   FitResidual residual_;
+};
+
+/// The residual block of one measured FRF with the analytic Jacobian of FrfFunctor::jacobian.
+class AnalyticFrfCost final : public ceres::DynamicCostFunction {
+ public:
+  explicit AnalyticFrfCost(const FrfFunctor& f) : f_(f) {}
+  bool Evaluate(double const* const* x, double* r, double** jac) const override {
+    const TireParams p = f_.tire(x);
+    std::vector<cdouble> h;
+    if (!f_.model_values(p, h) || !f_.residuals(h, r)) return false;
+    return jac == nullptr || f_.jacobian(p, h, jac);
+  }
+
+ private:
+  const FrfFunctor& f_;
 };
 
 PreparedFrf prepare(const MeasuredFrf& m, const FrfOptions& model, FitWeight weight) {
@@ -164,6 +218,7 @@ const char* to_string(FitLoss v) {
   return "?";
 }
 const char* to_string(FitWeight v) { return v == FitWeight::relative ? "relative" : "uniform"; }
+const char* to_string(FitJacobian v) { return v == FitJacobian::analytic ? "analytic" : "central"; }
 
 FitResidual parse_fit_residual(std::string_view s, const std::string& option) {
   if (s == "complex") return FitResidual::complex;
@@ -177,6 +232,12 @@ FitLoss parse_fit_loss(std::string_view s, const std::string& option) {
   if (s == "cauchy") return FitLoss::cauchy;
   throw InputError(option,
                    option + ": unknown loss '" + std::string(s) + "': allowed none, huber, cauchy");
+}
+FitJacobian parse_fit_jacobian(std::string_view s, const std::string& option) {
+  if (s == "analytic") return FitJacobian::analytic;
+  if (s == "central") return FitJacobian::central;
+  throw InputError(
+      option, option + ": unknown Jacobian '" + std::string(s) + "': allowed analytic, central");
 }
 FitWeight parse_fit_weight(std::string_view s, const std::string& option) {
   if (s == "relative") return FitWeight::relative;
@@ -275,12 +336,17 @@ FitResult fit_frf(const TireParams& start, const FrfOptions& model,
                                                     options.quantity, options.residual));
   }
   // One problem per stage, over the same x: one residual block (cost function) per measured FRF.
-  const auto make_problem = [&](FitResidual residual) {
+  const auto make_problem = [&](FitResidual residual, FitJacobian jacobian) {
     auto problem = std::make_unique<ceres::Problem>();
     for (std::size_t j = 0; j < data.size(); ++j) {
       functors[j]->set_residual(residual);
-      auto* cost = new ceres::DynamicNumericDiffCostFunction<FrfFunctor, ceres::CENTRAL>(
-          functors[j].get(), ceres::DO_NOT_TAKE_OWNERSHIP);
+      ceres::DynamicCostFunction* cost = nullptr;
+      if (jacobian == FitJacobian::analytic) {
+        cost = new AnalyticFrfCost(*functors[j]);
+      } else {
+        cost = new ceres::DynamicNumericDiffCostFunction<FrfFunctor, ceres::CENTRAL>(
+            functors[j].get(), ceres::DO_NOT_TAKE_OWNERSHIP);
+      }
       for (std::size_t i = 0; i < np; ++i) cost->AddParameterBlock(1);
       cost->SetNumResiduals(static_cast<int>(2 * data[j].omega_rad_s.size()));
       ceres::LossFunction* loss = nullptr;
@@ -316,7 +382,7 @@ FitResult fit_frf(const TireParams& start, const FrfOptions& model,
   if (options.log_stage && options.residual == FitResidual::complex) {
     // Stage 1 in log magnitude and phase: a resonance that the start tire puts at the wrong
     // frequency costs a bounded misfit there, where the complex residual has local minima.
-    problem = make_problem(FitResidual::logmag_phase);
+    problem = make_problem(FitResidual::logmag_phase, options.jacobian);
     ceres::Solve(so, problem.get(), &summary);
     iterations += static_cast<int>(summary.iterations.size()) - 1;
     if (options.weight == FitWeight::relative) {
@@ -335,7 +401,7 @@ FitResult fit_frf(const TireParams& start, const FrfOptions& model,
       }
     }
   }
-  problem = make_problem(options.residual);
+  problem = make_problem(options.residual, options.jacobian);
   ceres::Solve(so, problem.get(), &summary);
   iterations += static_cast<int>(summary.iterations.size()) - 1;
 
@@ -370,54 +436,55 @@ FitResult fit_frf(const TireParams& start, const FrfOptions& model,
   r.rms_relative_misfit =
       std::sqrt(misfit2 / static_cast<double>(std::max<std::size_t>(points, 1)));
 
-  // J^T J of the log-space problem: its conditioning, reported beside the covariance.
+  // J of the log-space problem at the solution, analytic: the reciprocal condition number of
+  // J^T J is compared with 1e-14, below the rounding of central differences (about 1e-10
+  // relative in J). Problem::Evaluate gives J with the robust loss's correction, as Ceres'
+  // covariance uses it.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.covariance = Eigen::MatrixXd::Constant(np, np, nan);
+  r.correlation = Eigen::MatrixXd::Constant(np, np, nan);
   {
     ceres::CRSMatrix jac;
     ceres::Problem::EvaluateOptions eo;
     eo.parameter_blocks = blocks;
-    problem->Evaluate(eo, nullptr, nullptr, nullptr, &jac);
+    bool have_jacobian = false;
+    if (options.jacobian != FitJacobian::analytic) {
+      have_jacobian = make_problem(options.residual, FitJacobian::analytic)
+                          ->Evaluate(eo, nullptr, nullptr, nullptr, &jac);
+    }
+    if (!have_jacobian) have_jacobian = problem->Evaluate(eo, nullptr, nullptr, nullptr, &jac);
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
     for (int row = 0; row < jac.num_rows; ++row) {
       for (int k = jac.rows[row]; k < jac.rows[row + 1]; ++k) J(row, jac.cols[k]) = jac.values[k];
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J.transpose() * J);
-    const double hi = eig.eigenvalues().maxCoeff();
-    r.reciprocal_condition = hi > 0.0 ? std::max(0.0, eig.eigenvalues().minCoeff()) / hi : 0.0;
-  }
-
-  // Covariance of x: Ceres' (J^T J)^-1 by dense SVD, scaled by s^2; then
-  // cov(p_i, p_j) = p_i p_j cov(x_i, x_j) (first order). A J^T J whose reciprocal condition
-  // number is below Ceres' own threshold is rank-deficient: no covariance, every parameter
-  // flagged, instead of a pseudo-inverse's confident numbers.
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.min_reciprocal_condition_number = kMinReciprocalCondition;
-  co.num_threads = 1;
-  ceres::Covariance covariance(co);
-  std::vector<std::pair<const double*, const double*>> pairs;
-  for (std::size_t i = 0; i < np; ++i) {
-    for (std::size_t j = i; j < np; ++j) pairs.emplace_back(blocks[i], blocks[j]);
-  }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  r.covariance = Eigen::MatrixXd::Constant(np, np, nan);
-  r.correlation = Eigen::MatrixXd::Constant(np, np, nan);
-  r.covariance_ok =
-      r.reciprocal_condition >= kMinReciprocalCondition && covariance.Compute(pairs, problem.get());
-  if (r.covariance_ok) {
-    for (std::size_t i = 0; i < np; ++i) {
-      for (std::size_t j = i; j < np; ++j) {
-        double cx = 0.0;
-        covariance.GetCovarianceBlock(blocks[i], blocks[j], &cx);
-        // cov(p) = s^2 D (J^T J)^-1 D, D = diag(p) = dp/dx (first order; Seber & Wild, Sec. 2.1)
-        const double c =
-            r.residual_variance * cx * r.params.*(keys[i]->field) * r.params.*(keys[j]->field);
-        r.covariance(i, j) = r.covariance(j, i) = c;
+    // (J^T J)^-1 = V S^-2 V^T from the SVD J = U S V^T, as Ceres' DENSE_SVD covariance forms it;
+    // the reciprocal condition number of J^T J is (s_min / s_max)^2.
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
+    const Eigen::VectorXd& sv = svd.singularValues();
+    const double smax = sv.size() > 0 ? sv.maxCoeff() : 0.0;
+    r.reciprocal_condition =
+        have_jacobian && smax > 0.0 ? (sv.minCoeff() / smax) * (sv.minCoeff() / smax) : 0.0;
+    // A J^T J whose reciprocal condition number is below Ceres' threshold is rank-deficient: no
+    // covariance, every parameter flagged, instead of a pseudo-inverse's confident numbers.
+    r.covariance_ok = r.reciprocal_condition >= kMinReciprocalCondition;
+    if (r.covariance_ok) {
+      const Eigen::MatrixXd V = svd.matrixV();
+      const Eigen::MatrixXd cov_x =
+          V * sv.array().square().inverse().matrix().asDiagonal() * V.transpose();
+      for (std::size_t i = 0; i < np; ++i) {
+        for (std::size_t j = 0; j < np; ++j) {
+          const auto ii = static_cast<Eigen::Index>(i), jj = static_cast<Eigen::Index>(j);
+          // cov(p) = s^2 D (J^T J)^-1 D, D = diag(p) = dp/dx (first order; Seber & Wild,
+          // Sec. 2.1)
+          r.covariance(ii, jj) = r.residual_variance * cov_x(ii, jj) * r.params.*(keys[i]->field) *
+                                 r.params.*(keys[j]->field);
+        }
       }
-    }
-    for (std::size_t i = 0; i < np; ++i) {
-      for (std::size_t j = 0; j < np; ++j) {
-        r.correlation(i, j) =
-            r.covariance(i, j) / std::sqrt(r.covariance(i, i) * r.covariance(j, j));
+      for (Eigen::Index i = 0; i < r.covariance.rows(); ++i) {
+        for (Eigen::Index j = 0; j < r.covariance.cols(); ++j) {
+          r.correlation(i, j) =
+              r.covariance(i, j) / std::sqrt(r.covariance(i, i) * r.covariance(j, j));
+        }
       }
     }
   }

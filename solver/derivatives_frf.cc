@@ -724,4 +724,18 @@ cdouble case2_determinant_derivative(const Matrix5c& H, const Matrix5c& dH) {
   return da(1, 1) * a(5, 5) + a(4, 4) * da(2, 2) - da(1, 2) * a(5, 4) - a(4, 5) * da(2, 1);
 }
 
+cdouble function_derivative(const FunctionInfo& f, const Matrix5c& T, const Matrix5c& dT) {
+  switch (f.kind) {
+    case FunctionKind::case_fn:
+      return case_function_derivatives(T, dT).get(static_cast<CaseFunction>(f.row));
+    case FunctionKind::determinant:
+      return f.row == 0 ? contact_determinant_derivative(T, dT)
+                        : case2_determinant_derivative(T, dT);
+    case FunctionKind::free_h:
+    case FunctionKind::free_t:
+      break;
+  }
+  return dT(f.row, f.col);
+}
+
 }  // namespace ringtire

@@ -394,19 +394,7 @@ class FrfDerivatives final : public Quantity {
       }
       const std::size_t part = e % np;
       const FunctionInfo& f = *fns_[part / nk];
-      const Matrix5c& dT = d.dT[part % nk];
-      cdouble dv;
-      switch (f.kind) {
-        case FunctionKind::case_fn:
-          dv = case_function_derivatives(d.T, dT).get(static_cast<CaseFunction>(f.row));
-          break;
-        case FunctionKind::determinant:
-          dv = f.row == 0 ? contact_determinant_derivative(d.T, dT)
-                          : case2_determinant_derivative(d.T, dT);
-          break;
-        default:
-          dv = dT(f.row, f.col);
-      }
+      const cdouble dv = function_derivative(f, d.T, d.dT[part % nk]);
       // the motion factor (j omega, -omega^2) does not depend on the parameters
       const cdouble v = apply_quantity(f, motion_, grid_[i], dv);
       ok = ok && std::isfinite(v.real()) && std::isfinite(v.imag());

@@ -234,6 +234,102 @@ TEST(FitWithARobustLoss, KeepsTheTruthWithinTwoSigmasWhereGrossOutliersPullAPlai
   EXPECT_GT(worst_z, kSigmaBand);
 }
 
+// Both Jacobians minimise the same cost; Ceres stops at |cost change|/cost <= 1e-12, which leaves
+// the parameters within about 1e-6 (the square root) of the exact minimum.
+constexpr double kSameMinimumRelTol = 1e-6;
+// The fit's covariance (analytic J) against s^2 (J^T J)^-1 of twice-Richardson central differences:
+// their truncation is O(h^6), h = 1e-3 relative, far below this; the rest is rounding.
+constexpr double kCovarianceRelTol = 1e-6;
+
+TEST(FitJacobians, AnalyticAndCentralDifferenceIterationsReachTheSameParameters) {
+  const TireParams truth = preset("pirelli-light");
+  const auto data = two_point_frfs(truth, 0.02, 71);
+  const TireParams start = scaled(truth, 1.6, 0.7, 1.4, 0.6);
+  FitOptions central;
+  central.jacobian = FitJacobian::central;
+  FitOptions analytic;
+  analytic.jacobian = FitJacobian::analytic;
+  const auto a = fit_frf(start, fast_model(), data, analytic);
+  const auto c = fit_frf(start, fast_model(), data, central);
+  ASSERT_TRUE(a.converged) << a.message;
+  ASSERT_TRUE(c.converged) << c.message;
+  for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+    EXPECT_NEAR(a.parameters[i].value / c.parameters[i].value, 1.0, kSameMinimumRelTol)
+        << a.parameters[i].key;
+  }
+}
+
+TEST(FitCovariance, EqualsTheInverseOfAnIndependentRichardsonDifferenceJacobian) {
+  // Complex residual, uniform weights w = 1/rms|H_k| and no log stage: the weights are fixed by
+  // the data, so the residuals r_k = w (H(omega_k; p) - H_k) are computed here without the fit.
+  const TireParams truth = preset("bohm");
+  const auto data = two_point_frfs(truth, 0.02, 81);
+  FitOptions o;
+  o.weight = FitWeight::uniform;
+  o.log_stage = false;
+  const auto r = fit_frf(truth, fast_model(), data, o);
+  ASSERT_TRUE(r.converged) << r.message;
+  ASSERT_TRUE(r.covariance_ok);
+  const auto residuals = [&](const std::array<double, 4>& x) {
+    TireParams p = r.params;
+    p.EI *= std::exp(x[0]);
+    p.kw *= std::exp(x[1]);
+    p.kv *= std::exp(x[2]);
+    p.lambda *= std::exp(x[3]);
+    const FrfModel m(p, fast_model());
+    FrfWorkspace ws(m);
+    std::vector<double> out;
+    for (const auto& d : data) {
+      double sum2 = 0.0;
+      for (const cdouble v : d.value) sum2 += std::norm(v);
+      const double w = 1.0 / std::sqrt(sum2 / static_cast<double>(d.value.size()));
+      const FunctionInfo* fns[] = {find_function(d.function)};
+      for (std::size_t k = 0; k < d.f_hz.size(); ++k) {
+        cdouble h[1];
+        EXPECT_TRUE(evaluate_named(m, ws, 2.0 * std::numbers::pi * d.f_hz[k], fns,
+                                   Quantity::receptance, h));
+        out.push_back(w * (h[0] - d.value[k]).real());
+        out.push_back(w * (h[0] - d.value[k]).imag());
+      }
+    }
+    return out;
+  };
+  const std::vector<double> r0 = residuals({0, 0, 0, 0});
+  const auto rows = static_cast<Eigen::Index>(r0.size());
+  Eigen::MatrixXd J(rows, 4);
+  for (int i = 0; i < 4; ++i) {
+    // D(h) = (r(x + h e_i) - r(x - h e_i)) / 2h, twice Richardson-extrapolated in h, h/2, h/4
+    const auto central = [&](double h) {
+      std::array<double, 4> xp{}, xm{};
+      xp[static_cast<std::size_t>(i)] = h;
+      xm[static_cast<std::size_t>(i)] = -h;
+      const auto rp = residuals(xp), rm = residuals(xm);
+      Eigen::VectorXd d(rows);
+      for (Eigen::Index k = 0; k < rows; ++k) {
+        d(k) = (rp[static_cast<std::size_t>(k)] - rm[static_cast<std::size_t>(k)]) / (2.0 * h);
+      }
+      return d;
+    };
+    const double h = 1e-3;
+    const Eigen::VectorXd d1 = central(h), d2 = central(h / 2), d4 = central(h / 4);
+    const Eigen::VectorXd e1 = (4.0 * d2 - d1) / 3.0, e2 = (4.0 * d4 - d2) / 3.0;
+    J.col(i) = (16.0 * e2 - e1) / 15.0;
+  }
+  double sum2 = 0.0;
+  for (const double v : r0) sum2 += v * v;
+  const double s2 = sum2 / static_cast<double>(r0.size() - 4);  // s^2 = 2 cost / (m - p)
+  const Eigen::MatrixXd cov_x = s2 * (J.transpose() * J).inverse();
+  const double p[4] = {r.params.EI, r.params.kw, r.params.kv, r.params.lambda};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const double expected = cov_x(i, j) * p[i] * p[j];  // cov(p) = D cov(x) D, D = diag(p)
+      EXPECT_NEAR(r.covariance(i, j) / expected, 1.0, kCovarianceRelTol)
+          << r.parameters[static_cast<std::size_t>(i)].key << ", "
+          << r.parameters[static_cast<std::size_t>(j)].key;
+    }
+  }
+}
+
 TEST(FitOptions, RejectBadValuesNamingFieldValueAndRange) {
   const auto message = [](FitOptions o) {
     try {
@@ -256,6 +352,13 @@ TEST(FitOptions, RejectBadValuesNamingFieldValueAndRange) {
   o = FitOptions{};
   o.max_iterations = 0;
   EXPECT_THAT(message(o), HasSubstr("max_iterations = 0 is out of range: allowed [1, 10000]"));
+  try {
+    parse_fit_jacobian("forward", "--jacobian");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("--jacobian: unknown Jacobian 'forward': allowed analytic, central"));
+  }
 }
 
 TEST(FitInput, RejectsAFrequencyAtOrBelowZeroAndTooFewResiduals) {

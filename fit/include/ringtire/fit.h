@@ -21,6 +21,16 @@
 // is estimated from the misfit; it is transformed to the parameters to first order, cov(p_i, p_j) =
 // p_i p_j cov(x_i, x_j).
 //
+// The Jacobian of the residuals: analytic from dH/dp of TransferDerivativeModel (derivatives.h,
+// forward mode through the n-series) with dp/dx = p,
+//   complex:        dr_k/dx_i = w_k p_i dH/dp_i
+//   logmag-phase:   dr_k/dx_i = w_k |H_k| p_i (dH/dp_i) / H
+// or central differences of the residuals. The Levenberg-Marquardt iterations use central
+// differences by default (FitOptions::jacobian): 2 p + 1 evaluations of the batched kernel
+// (frf_functions.h) cost less than one forward-mode pass, which is not batched. The covariance
+// and the condition number of J^T J always come from the analytic Jacobian at the solution, free
+// of the differences' rounding (about 1e-10 relative in J, above the rank threshold 1e-14).
+//
 // Identifiability: a parameter whose relative standard deviation sigma_p / p exceeds
 // FitOptions::max_relative_sigma, a parameter that ends on a bound, and every parameter of a
 // rank-deficient J^T J (Ceres' covariance fails) are flagged not identifiable.
@@ -52,13 +62,16 @@ inline constexpr const char* kFitParameterKeys[] = {"EI", "kw", "kv", "lambda"};
 enum class FitResidual { complex, logmag_phase };
 enum class FitLoss { none, huber, cauchy };
 enum class FitWeight { relative, uniform };
+enum class FitJacobian { analytic, central };
 const char* to_string(FitResidual v);
 const char* to_string(FitLoss v);
 const char* to_string(FitWeight v);
+const char* to_string(FitJacobian v);
 /// InputError naming `option` and the allowed names.
 FitResidual parse_fit_residual(std::string_view s, const std::string& option = "residual");
 FitLoss parse_fit_loss(std::string_view s, const std::string& option = "loss");
 FitWeight parse_fit_weight(std::string_view s, const std::string& option = "weight");
+FitJacobian parse_fit_jacobian(std::string_view s, const std::string& option = "jacobian");
 
 struct FitOptions {
   /// Keys of kFitParameterKeys to vary, each once; the others stay at the start tire's values.
@@ -67,6 +80,9 @@ struct FitOptions {
   FitResidual residual = FitResidual::complex;
   FitWeight weight = FitWeight::relative;
   FitLoss loss = FitLoss::none;
+  /// The Jacobian of the iterations: central differences (faster) or analytic (dH/dp, forward
+  /// mode). The covariance is from the analytic Jacobian either way.
+  FitJacobian jacobian = FitJacobian::central;
   /// Scale a of the robust loss (Huber, Cauchy), in units of the weighted residual [-], > 0.
   double loss_scale = 0.1;
   /// With the complex residual: first fit in log magnitude and phase from the start (fewer local

@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include <ringtire/frf_functions.h>
 #include <ringtire/modes.h>
 #include <ringtire/params.h>
 #include <ringtire/synthesis.h>
@@ -115,5 +116,10 @@ cdouble contact_determinant_derivative(const Matrix5c& H, const Matrix5c& dH);
 /// d/dp of case2_determinant(H) = alpha44 alpha55 - alpha45 alpha54 (Eq. 7.14), with the alpha
 /// block H_rr - H_rb H_bb^-1 H_br differentiated (d H_bb^-1 = -H_bb^-1 dH_bb H_bb^-1).
 cdouble case2_determinant_derivative(const Matrix5c& H, const Matrix5c& dH);
+/// d/dp of the receptance of the named function f (function_table()), from T and dT = dT/dp of
+/// TransferDerivativeModel::evaluate: an element of dT, or the case function or determinant
+/// derivative above. The motion factors of apply_quantity() do not depend on p, so
+/// apply_quantity(f, q, omega, function_derivative(f, T, dT)) is d/dp of the quantity q.
+cdouble function_derivative(const FunctionInfo& f, const Matrix5c& T, const Matrix5c& dT);
 
 }  // namespace ringtire
