@@ -288,8 +288,8 @@ TireFigure influence_figure(const TireReportOptions& o) {
                 num(v / kInfluenceSpan) + " .. " + num(v * kInfluenceSpan) + " " + q.unit;
     }
     // the range of kw (kv goes with it, as the abscissa says)
-    p.title = (std::string(q.id) == "kw" ? std::string("k_w") : std::string(q.title)) + " = " +
-              values;
+    p.title = (std::string(q.id) == "kw" ? std::string("k_w") : std::string(q.title)) +
+              " varied over " + values;
     p.xlabel = std::string(q.title) + " / the tire's value [-]";
     p.ylabel = kOmegaLabel;
     p.logx = true;
