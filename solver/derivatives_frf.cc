@@ -40,40 +40,68 @@ Dual sqrt_real(Dual a) {
 }
 double re(const Dual& a) { return a.v.real(); }
 
-/// The parameters as duals, the key's derivative seeded with 1.
-struct DualParams {
-  Dual R, b, rhoA, m, Ir, EI, EA, kw, kv, p0, lambda, Omega;
+/// A real dual number v + d eps: the tail's coefficients of Eq. (6.8) expanded in s are real, and
+/// real arithmetic is several times cheaper than complex over its thousands of orders.
+struct RDual {
+  double v = 0.0;
+  double d = 0.0;
+  RDual() = default;
+  RDual(double x) : v(x) {}  // NOLINT(google-explicit-constructor): constants
+  RDual(double x, double dx) : v(x), d(dx) {}
 };
-DualParams seed(const TireParams& p, double Omega, std::string_view key) {
-  auto v = [&](std::string_view k, double x) {
-    return Dual(cdouble{x}, cdouble{key == k ? 1.0 : 0.0});
-  };
+RDual operator+(RDual a, RDual b) { return {a.v + b.v, a.d + b.d}; }
+RDual operator-(RDual a, RDual b) { return {a.v - b.v, a.d - b.d}; }
+RDual operator-(RDual a) { return {-a.v, -a.d}; }
+RDual operator*(RDual a, RDual b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
+RDual operator/(RDual a, RDual b) { return {a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
+RDual& operator+=(RDual& a, RDual b) { return a = a + b; }
+RDual sqrt_real(RDual a) {
+  const double s = std::sqrt(a.v);
+  return {s, s > 0.0 ? a.d / (2.0 * s) : 0.0};
+}
+double re(const RDual& a) { return a.v; }
+Dual to_dual(RDual a) { return {cdouble{a.v}, cdouble{a.d}}; }
+
+/// The parameters as duals, the key's derivative seeded with 1.
+template <class D>
+struct ParamsT {
+  D R, b, rhoA, m, Ir, EI, EA, kw, kv, p0, lambda, Omega;
+};
+using DualParams = ParamsT<Dual>;
+template <class D = Dual>
+ParamsT<D> seed(const TireParams& p, double Omega, std::string_view key) {
+  auto v = [&](std::string_view k, double x) { return D(x, key == k ? 1.0 : 0.0); };
   return {v("R", p.R),   v("b", p.b),   v("rhoA", p.rhoA),     v("m", p.m),
           v("Ir", p.Ir), v("EI", p.EI), v("EA", p.EA),         v("kw", p.kw),
           v("kv", p.kv), v("p0", p.p0), v("lambda", p.lambda), v(kOmegaKey, Omega)};
 }
 
-struct DualModal {
-  Dual m, g, k, c;
+template <class D>
+struct ModalT {
+  D m, g, k, c;
 };
+using DualModal = ModalT<Dual>;
 
 // Eq. (4.9): c'_n = 2 lambda sqrt(m'_n k'_n), k clipped at 0 as FrfModel does
-Dual modal_damper(const Dual& lambda, const Dual& m, const Dual& k) {
-  return re(k) > 0.0 ? 2.0 * lambda * sqrt_real(m * k) : Dual(0.0);
+template <class D>
+D modal_damper(const D& lambda, const D& m, const D& k) {
+  return re(k) > 0.0 ? 2.0 * lambda * sqrt_real(m * k) : D(0.0);
 }
 // the relative model's eta = 2 lambda sqrt(m / k)
-Dual relative_ratio(const Dual& lambda, const Dual& m, const Dual& k) {
-  return re(k) > 0.0 ? 2.0 * lambda * sqrt_real(m / k) : Dual(0.0);
+template <class D>
+D relative_ratio(const D& lambda, const D& m, const D& k) {
+  return re(k) > 0.0 ? 2.0 * lambda * sqrt_real(m / k) : D(0.0);
 }
 
 /// Section 4.2 (non-rotating frame), order n, with the damper of Eq. (4.9).
-DualModal modal(const DualParams& q, PressureTerm pressure, int n) {
+template <class D>
+ModalT<D> modal(const ParamsT<D>& q, PressureTerm pressure, int n) {
   const double nn = n;
   const double a = 1.0 - nn * nn;
-  const Dual R2 = q.R * q.R;
-  const Dual s0 = (q.p0 * q.b * q.R + q.rhoA * R2 * q.Omega * q.Omega) / R2;  // Eq. (2.9) / R^2
-  const Dual pb = pressure == PressureTerm::follower ? q.p0 * q.b / q.R : Dual(0.0);
-  DualModal c;
+  const D R2 = q.R * q.R;
+  const D s0 = (q.p0 * q.b * q.R + q.rhoA * R2 * q.Omega * q.Omega) / R2;  // Eq. (2.9) / R^2
+  const D pb = pressure == PressureTerm::follower ? q.p0 * q.b / q.R : D(0.0);
+  ModalT<D> c;
   c.m = q.rhoA * (1.0 + nn * nn);                       // m'_n = rhoA (1 + n^2)
   c.g = 2.0 * nn * q.rhoA * q.Omega * (nn * nn - 1.0);  // g'_n = 2 n rhoA Omega (n^2 - 1)
   c.k = (q.EI / (R2 * R2) * (nn * nn) + s0) * (a * a) - pb * a + q.kv + q.kw * (nn * nn) -
@@ -248,13 +276,15 @@ void build(const TireParams& p, const FrfOptions& opt, std::string_view key,
   const double psi = opt.phi_rad - opt.phi0_rad;
   const int n_end = std::max(kTailOrders, 2 * N);
   const int n_high = std::min(n_end, 16 * N + 64);
+  const ParamsT<RDual> qr = seed<RDual>(p, opt.Omega_rad_s, key);
+  std::array<RDual, kTailPowers> s11{}, s12{}, s22{};
   for (int n = N + 1; n <= n_end; ++n) {
     const double nn = n;
-    const DualModal a = modal(q, opt.pressure, n);
+    const ModalT<RDual> a = modal(qr, opt.pressure, n);
     const double co = psi == 0.0 ? 1.0 : std::cos(nn * psi);
     const double si = psi == 0.0 ? 0.0 : std::sin(nn * psi);
-    std::array<Dual, kTailPowers> t11{}, t12{};
-    const Dual ik = 1.0 / a.k;
+    std::array<RDual, kTailPowers> t11{}, t12{};
+    const RDual ik = 1.0 / a.k;
     t11[0] = ik;
     t11[1] = -a.c * ik * ik;
     t11[2] = (a.c * a.c - a.g * a.g) * ik * ik * ik - a.m * ik * ik;
@@ -262,18 +292,18 @@ void build(const TireParams& p, const FrfOptions& opt, std::string_view key,
     t12[2] = 2.0 * a.g * a.c * ik * ik * ik;
     int top = 3;
     if (n <= n_high) {
-      const Dual qc[5] = {a.k * a.k, 2.0 * a.k * a.c, a.c * a.c + 2.0 * a.k * a.m + a.g * a.g,
-                          2.0 * a.c * a.m, a.m * a.m};
-      const Dual dd[3] = {a.k, a.c, a.m};
-      Dual inv[kTailPowers];
+      const RDual qc[5] = {a.k * a.k, 2.0 * a.k * a.c, a.c * a.c + 2.0 * a.k * a.m + a.g * a.g,
+                           2.0 * a.c * a.m, a.m * a.m};
+      const RDual dd[3] = {a.k, a.c, a.m};
+      RDual inv[kTailPowers];
       inv[0] = 1.0 / qc[0];
       for (int j = 1; j < kTailPowers; ++j) {
-        Dual acc = 0.0;
+        RDual acc = 0.0;
         for (int l = 1; l <= std::min(j, 4); ++l) acc += qc[l] * inv[j - l];
         inv[j] = -acc * inv[0];
       }
       for (int j = 3; j < kTailPowers; ++j) {
-        Dual t = 0.0;
+        RDual t = 0.0;
         for (int l = 0; l <= 2; ++l) t += dd[l] * inv[j - l];
         t11[static_cast<std::size_t>(j)] = t;
         t12[static_cast<std::size_t>(j)] = -a.g * inv[j - 1];
@@ -283,11 +313,16 @@ void build(const TireParams& p, const FrfOptions& opt, std::string_view key,
     for (int j = 0; j < top; ++j) {
       const auto u = static_cast<std::size_t>(j);
       // Eq. (6.11a,b,g): S11 += t11 cos - t12 sin, S12 += n (t11 sin + t12 cos), S22 += n^2 (..)
-      const Dual w11 = t11[u] * co - t12[u] * si;
-      d.s11[u] += w11;
-      d.s12[u] += nn * (t11[u] * si + t12[u] * co);
-      d.s22[u] += (nn * nn) * w11;
+      const RDual w11 = t11[u] * co - t12[u] * si;
+      s11[u] += w11;
+      s12[u] += nn * (t11[u] * si + t12[u] * co);
+      s22[u] += (nn * nn) * w11;
     }
+  }
+  for (std::size_t u = 0; u < kTailPowers; ++u) {
+    d.s11[u] = to_dual(s11[u]);
+    d.s12[u] = to_dual(s12[u]);
+    d.s22[u] = to_dual(s22[u]);
   }
 }
 
