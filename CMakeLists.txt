@@ -25,6 +25,12 @@ if(RINGTIRE_SANITIZE)
   add_compile_options(-fsanitize=${ringtire_sanitizers} -fno-sanitize-recover=all
     -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${ringtire_sanitizers} -fno-sanitize-recover=all)
+  # GCC's manual (Instrumentation Options): "sanitizers tend to increase the rate of false
+  # positive warnings, most notably those around -Wmaybe-uninitialized"; GCC 12 gives them in
+  # libstdc++'s <regex> (std::function in its NFA states) under -fsanitize=address.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # libFuzzer harnesses of the input parsers (tests/fuzz, scripts/fuzz.sh): Clang only. Every target
