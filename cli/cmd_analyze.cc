@@ -4,6 +4,7 @@
 //   ringtire analyze doe.h5                              every real response, the design's method
 //   ringtire analyze doe.h5 --response natural_frequencies --bootstrap 2000 --confidence 0.9
 //   ringtire analyze doe.h5 --method surface --output table.csv
+//   ringtire analyze qmc.h5 --method dgsm --response natural_frequencies
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -34,6 +35,18 @@ ResultTable result_table(const SweepAnalysis& a) {
     t.columns = {{"response"},   {"unit"},           {"parameter"},
                  {"S1", 4, "-"}, {"S1_low", 4, "-"}, {"S1_high", 4, "-"},
                  {"ST", 4, "-"}, {"ST_low", 4, "-"}, {"ST_high", 4, "-"}};
+  } else if (a.method == "dgsm") {
+    // nu spans many decades between parameters of different units: general format
+    t.columns = {{"response"},
+                 {"unit"},
+                 {"parameter"},
+                 {"nu_unit"},
+                 {"nu"},
+                 {"nu_low"},
+                 {"nu_high"},
+                 {"ST_bound", 4, "-"},
+                 {"ST_bound_low", 4, "-"},
+                 {"ST_bound_high", 4, "-"}};
   } else if (a.method == "morris") {
     t.columns = {{"response"},        {"unit"},
                  {"parameter"},       {"mu_star_per_range", 4},
@@ -55,6 +68,12 @@ ResultTable result_table(const SweepAnalysis& a) {
         const SobolIndices& s = r.sobol;
         t.add_row({name, r.unit, a.parameters[i], s.S1[i], s.S1_low[i], s.S1_high[i], s.ST[i],
                    s.ST_low[i], s.ST_high[i]});
+      } else if (a.method == "dgsm") {
+        const DgsmIndices& d = r.dgsm;
+        // nu is per unit of the parameter, or of its logarithm on a log axis
+        const std::string per = a.spacing[i] == "log" ? "1" : a.units[i];
+        t.add_row({name, r.unit, a.parameters[i], "(" + r.unit + ")^2/(" + per + ")^2", d.nu[i],
+                   d.nu_low[i], d.nu_high[i], d.bound[i], d.bound_low[i], d.bound_high[i]});
       } else if (a.method == "morris") {
         const MorrisIndices& m = r.morris;
         t.add_row({name, r.unit, a.parameters[i], m.mu_star[i], m.mu[i], m.sigma[i],
@@ -79,10 +98,13 @@ void analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& o
                       "), responses: " + std::to_string(a.responses.size()) +
                       ", parameters: " + std::to_string(a.parameters.size()) + ", " + a.design +
                       " design of " + std::to_string(a.points) + " points";
-  if (a.method == "sobol") {
+  if (a.method == "sobol" || a.method == "dgsm") {
     title += "; " + output::number_text(100.0 * opt.bootstrap.confidence, 6) +
              " % percentile intervals of " + std::to_string(opt.bootstrap.resamples) +
              " bootstrap resamples";
+    if (a.method == "dgsm") {
+      title += "; nu = E[(df/dp)^2], ST_bound = (b - a)^2 nu / (pi^2 D) >= ST";
+    }
   } else {
     title += "; per range: the change of the response over the parameter's whole range";
   }
@@ -116,12 +138,13 @@ int run_analyze(const std::vector<std::string>& args) {
        "a quantity name (all its columns) or NAME[column label]; default: every real quantity")
       ("method", po::value<std::string>()->default_value("auto"),
        "auto (morris design: morris, saltelli design: sobol, others: surface), morris, sobol, "
-       "surface")
+       "surface, dgsm (sobol, halton, latin-hypercube or saltelli design with the derivative "
+       "datasets d_QUANTITY_P)")
       ("bootstrap", po::value<long long>()->default_value(1000),
-       "sobol: number B of bootstrap resamples of the confidence intervals, 0 .. 100000")
+       "sobol, dgsm: number B of bootstrap resamples of the confidence intervals, 0 .. 100000")
       ("confidence", po::value<double>()->default_value(0.95, "0.95"),
-       "sobol: level of the percentile intervals, in (0, 1)")
-      ("seed", po::value<long long>()->default_value(1), "sobol: seed of the bootstrap, >= 0")
+       "sobol, dgsm: level of the percentile intervals, in (0, 1)")
+      ("seed", po::value<long long>()->default_value(1), "sobol, dgsm: seed of the bootstrap, >= 0")
       ("output,o", po::value<std::string>()->default_value(""),
        "also write the table as CSV to this file");
   // clang-format on
@@ -130,13 +153,16 @@ int run_analyze(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_command_line(
           args, desc, vm,
-          "usage: ringtire analyze OUT.h5 [--response NAME] [--method auto|morris|sobol|surface]\n"
+          "usage: ringtire analyze OUT.h5 [--response NAME]\n"
+          "                        [--method auto|morris|sobol|surface|dgsm]\n"
           "                        [--bootstrap B] [--confidence 0.95] [--output table.csv]",
           "Morris: mu*, mu and sigma of the elementary effects, per unit range of each "
           "parameter (the response's change over the whole range). Sobol': first-order S1 "
           "(Saltelli et al. 2010) and total ST (Jansen 1999) indices with percentile bootstrap "
           "intervals. Surface: least-squares linear and quadratic fits in unit coordinates, "
-          "with R^2. The results are also written into the file as /analysis/METHOD.",
+          "with R^2. DGSM: nu = E[(df/dp)^2] from the derivative datasets d_QUANTITY_P (Sobol' & "
+          "Kucherenko 2009) and the upper bound (b - a)^2 nu / (pi^2 D) of ST. The results are "
+          "also written into the file as /analysis/METHOD.",
           &pos)) {
     return 0;
   }
@@ -174,7 +200,7 @@ int run_analyze(const std::vector<std::string>& args) {
 }
 
 const CommandRegistrar reg{{"analyze",
-                            "sensitivity indices (Morris, Sobol', response surface) "
+                            "sensitivity indices (Morris, Sobol', response surface, DGSM) "
                             "of a finished sweep file",
                             &run_analyze}};
 

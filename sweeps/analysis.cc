@@ -2,6 +2,7 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -63,6 +64,15 @@ void vector_dataset(H5::Group& g, const std::string& name, const std::vector<dou
 
 std::string unit_of(const std::string& param) { return axis_unit(param); }
 
+/// The designs whose points sample each range uniformly (the expectation of the DGSM).
+bool uniform_design(const std::string& design) {
+  return design == "sobol" || design == "halton" || design == "latin-hypercube" ||
+         design == "saltelli";
+}
+
+/// The prefix of the derivative datasets of a response quantity (analysis.h).
+std::string derivative_prefix(const std::string& quantity) { return "d_" + quantity + "_"; }
+
 }  // namespace
 
 SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions& options) {
@@ -99,7 +109,8 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
   const auto k = static_cast<std::size_t>(read_number_attribute(path, "axes", "design_k"));
   if (k == 0) throw InputError("'" + path + "': the design has no free axis to analyse");
   a.parameters = read_string_list_attribute(path, "axes", "design_parameters");
-  const auto spacing = read_string_list_attribute(path, "axes", "design_spacing");
+  a.spacing = read_string_list_attribute(path, "axes", "design_spacing");
+  const auto& spacing = a.spacing;
   {
     // design_from / design_to are numeric list attributes.
     H5::H5File file(path, H5F_ACC_RDONLY);
@@ -115,8 +126,8 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
 
   // The method: the design decides (auto), or the user asks for one the design supports.
   const std::string& m = options.method;
-  if (m != "auto" && m != "morris" && m != "sobol" && m != "surface") {
-    throw InputError("--method '" + m + "' is not one of: auto, morris, sobol, surface");
+  if (m != "auto" && m != "morris" && m != "sobol" && m != "surface" && m != "dgsm") {
+    throw InputError("--method '" + m + "' is not one of: auto, morris, sobol, surface, dgsm");
   }
   a.method = m;
   if (m == "auto") {
@@ -129,6 +140,13 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
   if (a.method == "sobol" && a.design != "saltelli") {
     throw InputError("--method sobol needs a saltelli design; '" + path + "' holds a " + a.design +
                      " design (use --method surface, or sweep with [design] type = \"saltelli\")");
+  }
+
+  if (a.method == "dgsm" && !uniform_design(a.design)) {
+    throw InputError(
+        "--method dgsm needs a random or quasi-random design (sobol, halton, "
+        "latin-hypercube, saltelli); '" +
+        path + "' holds a " + a.design + " design");
   }
 
   // The points in unit coordinates: u = (v - from) / (to - from), log axes in log space.
@@ -156,7 +174,22 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
 
   bool matched = options.response.empty();
   std::vector<std::string> available;
-  for (const std::string& q : members(path, "quantities")) {
+  const std::vector<std::string> quantities = members(path, "quantities");
+  const auto exists = [&](const std::string& name) {
+    return std::find(quantities.begin(), quantities.end(), name) != quantities.end();
+  };
+  // dgsm: the derivative datasets are no responses of their own; a response without them is
+  // left out unless it was asked for by name.
+  const auto is_derivative = [&](const std::string& q) {
+    for (const auto& other : quantities) {
+      const std::string prefix = derivative_prefix(other);
+      if (q.size() > prefix.size() && q.compare(0, prefix.size(), prefix) == 0) return true;
+    }
+    return false;
+  };
+  std::size_t without_derivatives = 0;
+  for (const std::string& q : quantities) {
+    if (a.method == "dgsm" && is_derivative(q)) continue;
     const DatasetValues d = read_dataset(path, "quantities/" + q);
     if (d.is_complex || d.dims.empty() || d.dims[0] != a.points) continue;
     const std::size_t cols = d.dims.size() > 1 ? static_cast<std::size_t>(d.dims[1]) : 1;
@@ -189,6 +222,49 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
               " points are not design_samples x (k + 2) = " + std::to_string(samples * (k + 2)));
         }
         r.sobol = sobol_indices(y, k, options.bootstrap);
+      } else if (a.method == "dgsm") {
+        std::vector<std::string> missing;
+        for (const auto& p : a.parameters) {
+          if (!exists(derivative_prefix(q) + p)) missing.push_back(derivative_prefix(q) + p);
+        }
+        if (!missing.empty()) {
+          ++without_derivatives;
+          if (options.response.empty()) continue;
+          std::string list;
+          for (const auto& s : missing) list += (list.empty() ? "" : ", ") + s;
+          throw InputError("--method dgsm: response '" + full + "' of '" + path +
+                           "' has no derivative datasets " + list +
+                           " (sweep a natural_frequency_derivatives quantity named \"d_" + q +
+                           "\" with wrt = the design's parameters)");
+        }
+        // d f / d x_i per unit of x_i; a log axis is uniform in ln x_i, so its derivative is
+        // x_i d f / d x_i and its range ln(b_i / a_i).
+        std::vector<double> gradient(a.points * k), range(k);
+        for (std::size_t i = 0; i < k; ++i) {
+          const std::string name = derivative_prefix(q) + a.parameters[i];
+          const DatasetValues dd = read_dataset(path, "quantities/" + name);
+          const std::size_t dcols = dd.dims.size() > 1 ? static_cast<std::size_t>(dd.dims[1]) : 1;
+          std::vector<std::string> dlabels;
+          try {
+            dlabels = read_string_list_attribute(path, "quantities/" + name, "columns");
+          } catch (const H5::Exception&) {
+          }
+          const auto at = std::find(dlabels.begin(), dlabels.end(), label);
+          if (dd.is_complex || dd.dims.empty() || dd.dims[0] != a.points || at == dlabels.end()) {
+            throw InputError("--method dgsm: the derivative dataset '" + name + "' of '" + path +
+                             "' has no real column '" + label + "' of " + std::to_string(a.points) +
+                             " points");
+          }
+          const auto dc = static_cast<std::size_t>(at - dlabels.begin());
+          const bool log = spacing[i] == "log";
+          range[i] = log ? std::log(a.to[i] / a.from[i]) : a.to[i] - a.from[i];
+          for (std::size_t p = 0; p < a.points; ++p) {
+            const double g = dd.values[p * dcols + dc];
+            gradient[p * k + i] = log ? values[i][p] * g : g;
+          }
+          r.derivatives.push_back(name);
+        }
+        r.dgsm = dgsm_indices(gradient, y, range, options.bootstrap);
       } else {
         std::size_t finite = 0;
         for (double v : y) finite += std::isfinite(v) ? 1 : 0;
@@ -207,6 +283,12 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
     for (const auto& s : available) list += (list.empty() ? "" : ", ") + s;
     throw InputError("--response '" + options.response + "' is not a real quantity of '" + path +
                      "'; valid: a quantity name or one of " + list);
+  }
+  if (a.responses.empty() && a.method == "dgsm" && without_derivatives > 0) {
+    throw InputError("--method dgsm: no response of '" + path +
+                     "' has its derivative datasets d_QUANTITY_P for every design parameter P "
+                     "(sweep a natural_frequency_derivatives quantity named \"d_QUANTITY\" with "
+                     "wrt = the design's parameters)");
   }
   if (a.responses.empty()) {
     throw InputError("'" + path + "' holds no real scalar quantity to analyse");
@@ -247,6 +329,13 @@ void write_analysis(const std::string& path, const SweepAnalysis& a, const Analy
       attr(g, "estimators",
            "elementary effects per unit range: Morris 1991; mu*: Campolongo et "
            "al. 2007");
+    } else if (a.method == "dgsm") {
+      attr(g, "estimators",
+           "nu = E[(df/dx)^2]: Sobol' & Kucherenko 2009; bound of ST: (b - a)^2 nu / (pi^2 D), "
+           "Lamboni et al. 2013; log axes in ln x");
+      attr(g, "bootstrap_resamples", static_cast<double>(options.bootstrap.resamples));
+      attr(g, "confidence", options.bootstrap.confidence);
+      attr(g, "bootstrap_seed", std::to_string(options.bootstrap.seed));
     } else {
       attr(g, "estimators", "least squares in unit coordinates (0..1 over each range)");
     }
@@ -266,6 +355,16 @@ void write_analysis(const std::string& path, const SweepAnalysis& a, const Analy
         vector_dataset(c, "ST_high", r.sobol.ST_high, "bootstrap percentile, upper");
         attr(c, "variance", r.sobol.variance);
         attr(c, "rows", static_cast<double>(r.sobol.rows));
+      } else if (a.method == "dgsm") {
+        vector_dataset(c, "nu", r.dgsm.nu, "E[(df/dx)^2], x the parameter (log axis: ln of it)");
+        vector_dataset(c, "nu_low", r.dgsm.nu_low, "bootstrap percentile, lower");
+        vector_dataset(c, "nu_high", r.dgsm.nu_high, "bootstrap percentile, upper");
+        vector_dataset(c, "bound", r.dgsm.bound, "upper bound of the total index");
+        vector_dataset(c, "bound_low", r.dgsm.bound_low, "bootstrap percentile, lower");
+        vector_dataset(c, "bound_high", r.dgsm.bound_high, "bootstrap percentile, upper");
+        attr(c, "derivatives", r.derivatives);
+        attr(c, "variance", r.dgsm.variance);
+        attr(c, "points", static_cast<double>(r.dgsm.points));
       } else if (a.method == "morris") {
         vector_dataset(c, "mu_star", r.morris.mu_star, "mean |elementary effect| per range");
         vector_dataset(c, "mu", r.morris.mu, "mean elementary effect per range");

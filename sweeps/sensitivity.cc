@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -15,6 +16,34 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// The bootstrap's stream of stream_hash().
 constexpr std::uint64_t kBootstrapStream = 0xb0075;
+/// The DGSM bootstrap's stream (independent of the Sobol' one).
+constexpr std::uint64_t kDgsmBootstrapStream = 0xd65a;
+
+/// nu_i and the bound of the points `rows` (with repetition for a bootstrap resample).
+void estimate_dgsm(std::span<const double> gradient, std::span<const double> y,
+                   std::span<const double> range, const std::vector<std::size_t>& rows,
+                   std::vector<double>& nu, std::vector<double>& bound, double& variance) {
+  const std::size_t k = range.size();
+  const double n = static_cast<double>(rows.size());
+  double mean = 0.0;
+  for (std::size_t r : rows) mean += y[r];
+  mean /= n;
+  double v = 0.0;
+  for (std::size_t r : rows) v += (y[r] - mean) * (y[r] - mean);
+  variance = v / (n - 1.0);
+  nu.assign(k, 0.0);
+  for (std::size_t r : rows) {
+    for (std::size_t i = 0; i < k; ++i) nu[i] += gradient[r * k + i] * gradient[r * k + i];
+  }
+  bound.assign(k, kNaN);
+  for (std::size_t i = 0; i < k; ++i) {
+    nu[i] /= n;  // Sobol' & Kucherenko (2009): nu_i = E[(df/dx_i)^2]
+    if (variance > 0.0) {
+      // Sobol' & Kucherenko (2009), Lamboni et al. (2013): D_i^tot <= (b_i - a_i)^2 nu_i / pi^2
+      bound[i] = range[i] * range[i] * nu[i] / (std::numbers::pi * std::numbers::pi * variance);
+    }
+  }
+}
 
 /// The indices of the rows `rows` of the blocks (with repetition for a bootstrap resample).
 void estimate(std::span<const double> y, std::size_t N, std::size_t k,
@@ -167,6 +196,71 @@ SobolIndices sobol_indices(std::span<const double> y, std::size_t k,
     out.S1_high[i] = percentile(s1[i], hi);
     out.ST_low[i] = percentile(st[i], lo);
     out.ST_high[i] = percentile(st[i], hi);
+  }
+  return out;
+}
+
+DgsmIndices dgsm_indices(std::span<const double> gradient, std::span<const double> y,
+                         std::span<const double> range, const BootstrapOptions& bootstrap) {
+  const std::size_t k = range.size();
+  if (k == 0 || gradient.size() != y.size() * k) {
+    throw std::invalid_argument("dgsm_indices: " + std::to_string(gradient.size()) +
+                                " derivatives are not " + std::to_string(y.size()) + " points x " +
+                                std::to_string(k) + " factors");
+  }
+  if (!(bootstrap.confidence > 0.0 && bootstrap.confidence < 1.0)) {
+    throw std::invalid_argument(
+        "dgsm_indices: confidence = " + std::to_string(bootstrap.confidence) + " is not in (0, 1)");
+  }
+  for (std::size_t i = 0; i < k; ++i) {
+    if (!(range[i] > 0.0) || !std::isfinite(range[i])) {
+      throw std::invalid_argument("dgsm_indices: the range of factor " + std::to_string(i + 1) +
+                                  " = " + std::to_string(range[i]) + " is not positive");
+    }
+  }
+  std::vector<std::size_t> rows;
+  for (std::size_t p = 0; p < y.size(); ++p) {
+    bool finite = std::isfinite(y[p]);
+    for (std::size_t i = 0; i < k; ++i) finite = finite && std::isfinite(gradient[p * k + i]);
+    if (finite) rows.push_back(p);
+  }
+  DgsmIndices out;
+  out.points = rows.size();
+  out.nu_low.assign(k, kNaN);
+  out.nu_high.assign(k, kNaN);
+  out.bound_low.assign(k, kNaN);
+  out.bound_high.assign(k, kNaN);
+  if (rows.size() < 2) {
+    out.nu.assign(k, kNaN);
+    out.bound.assign(k, kNaN);
+    out.variance = kNaN;
+    return out;
+  }
+  estimate_dgsm(gradient, y, range, rows, out.nu, out.bound, out.variance);
+  if (bootstrap.resamples == 0) return out;
+  // B resamples of the points with replacement, as for the Sobol' indices.
+  const std::size_t n = rows.size();
+  std::vector<std::vector<double>> nu(k), bound(k);
+  std::vector<std::size_t> resample(n);
+  std::vector<double> b_nu, b_bound;
+  double b_var = 0.0;
+  for (std::size_t b = 0; b < bootstrap.resamples; ++b) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::uint64_t h = stream_hash(bootstrap.seed, kDgsmBootstrapStream, b * n + j);
+      resample[j] = rows[static_cast<std::size_t>(((h >> 32) * n) >> 32)];
+    }
+    estimate_dgsm(gradient, y, range, resample, b_nu, b_bound, b_var);
+    for (std::size_t i = 0; i < k; ++i) {
+      nu[i].push_back(b_nu[i]);
+      if (std::isfinite(b_bound[i])) bound[i].push_back(b_bound[i]);
+    }
+  }
+  const double lo = (1.0 - bootstrap.confidence) / 2.0, hi = (1.0 + bootstrap.confidence) / 2.0;
+  for (std::size_t i = 0; i < k; ++i) {
+    out.nu_low[i] = percentile(nu[i], lo);
+    out.nu_high[i] = percentile(nu[i], hi);
+    out.bound_low[i] = percentile(bound[i], lo);
+    out.bound_high[i] = percentile(bound[i], hi);
   }
   return out;
 }

@@ -481,9 +481,9 @@ void parse_analysis(const Reader& r, const toml::table& root, SweepSpec& spec) {
   AnalysisSpec& a = spec.analysis;
   a.enabled = true;
   if (const auto m = r.string(*t, "method", "analysis")) {
-    if (*m != "auto" && *m != "morris" && *m != "sobol" && *m != "surface") {
+    if (*m != "auto" && *m != "morris" && *m != "sobol" && *m != "surface" && *m != "dgsm") {
       r.fail(*t->get("method"),
-             "analysis.method '" + *m + "' is not one of: auto, morris, sobol, surface");
+             "analysis.method '" + *m + "' is not one of: auto, morris, sobol, surface, dgsm");
     }
     // Checked now, not after an overnight run.
     if (*m == "morris" && spec.design != DesignType::morris) {
@@ -491,6 +491,27 @@ void parse_analysis(const Reader& r, const toml::table& root, SweepSpec& spec) {
     }
     if (*m == "sobol" && spec.design != DesignType::saltelli) {
       r.fail(*t->get("method"), "analysis.method = \"sobol\" needs [design] type = \"saltelli\"");
+    }
+    if (*m == "dgsm") {
+      const DesignType d = spec.design;
+      if (d != DesignType::sobol && d != DesignType::halton && d != DesignType::latin_hypercube &&
+          d != DesignType::saltelli) {
+        r.fail(*t->get("method"),
+               "analysis.method = \"dgsm\" needs a random or quasi-random [design] type: "
+               "\"sobol\", \"halton\", \"latin-hypercube\" or \"saltelli\"");
+      }
+      // The derivative quantity of a response is named d_RESPONSE (sweep/analysis.h).
+      const bool paired =
+          std::any_of(spec.quantities.begin(), spec.quantities.end(), [&](const QuantitySpec& dq) {
+            return std::any_of(spec.quantities.begin(), spec.quantities.end(),
+                               [&](const QuantitySpec& q) { return dq.name == "d_" + q.name; });
+          });
+      if (!paired) {
+        r.fail(*t->get("method"),
+               "analysis.method = \"dgsm\" needs a [[quantity]] of kind "
+               "natural_frequency_derivatives named \"d_NAME\" beside the [[quantity]] NAME "
+               "that it differentiates");
+      }
     }
     a.method = *m;
   }

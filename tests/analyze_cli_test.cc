@@ -1,10 +1,12 @@
 // `ringtire analyze` on sweep files of the model: the design read back from the file, the
 // Sobol' indices of the natural frequencies against the thesis's statement of which stiffness
 // governs which order (Section 3.5, Figs. 3.4/3.5), Morris effects recomputed from the file's
-// raw points, the results written into the file atomically, and bad input.
+// raw points, the DGSM of the derivative example against the Sobol' indices of the Saltelli
+// example, the results written into the file atomically, and bad input.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -159,6 +161,91 @@ TEST(AnalyzeCli, SurfaceOfAQuasiRandomDesignReportsRSquared) {
   EXPECT_GT(r2, kMinR2);
 }
 
+/// The parameters in the order of decreasing `v`.
+std::vector<std::size_t> ranking(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return v[a] > v[b]; });
+  return order;
+}
+
+TEST(AnalyzeCli, DgsmExampleRanksTheParametersAsTheSobolTotalIndicesAndBoundsThem) {
+  // dgsm_sensitivity.toml: 1024 Sobol' points with the derivatives; sobol_sensitivity.toml: the
+  // same ranges in a Saltelli design of 7168 points. The DGSM bound (b - a)^2 nu / (pi^2 D) is
+  // an upper bound of ST (Sobol' & Kucherenko 2009) and, for these nearly monotone responses,
+  // orders the parameters as ST does.
+  const std::string dir = test::temp_dir("analyze-dgsm");
+  const std::string examples = std::string(RINGTIRE_SOURCE_DIR) + "/sweeps/examples/";
+  const std::string dgsm = dir + "/dgsm.h5", sobol = dir + "/sobol.h5";
+  auto r = test::run_cli("sweep " + examples + "dgsm_sensitivity.toml -o " + dgsm + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("sweep " + examples + "sobol_sensitivity.toml -o " + sobol + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_cli("analyze " + sobol + " --bootstrap 200");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The [analysis] of the example wrote /analysis/dgsm when the sweep finished.
+  EXPECT_EQ(read_string_attribute(dgsm, "analysis/dgsm", "method"), "dgsm");
+  for (int c = 0; c < 4; ++c) {
+    const std::string col = std::to_string(c);
+    const auto bound = read_dataset(dgsm, "analysis/dgsm/natural_frequencies/" + col + "/bound");
+    const auto high =
+        read_dataset(dgsm, "analysis/dgsm/natural_frequencies/" + col + "/bound_high");
+    const auto st = read_dataset(sobol, "analysis/sobol/natural_frequencies/" + col + "/ST");
+    const auto st_low =
+        read_dataset(sobol, "analysis/sobol/natural_frequencies/" + col + "/ST_low");
+    ASSERT_EQ(bound.values.size(), 5u);
+    for (std::size_t i = 0; i < 5; ++i) {
+      // the bound's interval lies above the interval of ST
+      EXPECT_GT(high.values[i], st_low.values[i]) << "column " << c << " parameter " << i;
+      EXPECT_GE(bound.values[i], st.values[i]) << "column " << c << " parameter " << i;
+    }
+    EXPECT_EQ(ranking(bound.values), ranking(st.values)) << "column " << c;
+  }
+  EXPECT_EQ(read_string_attribute(dgsm, "analysis/dgsm/natural_frequencies/0", "column"),
+            "n=2 low forward");
+  // The table of `ringtire analyze --method dgsm`, as CSV.
+  r = test::run_cli("analyze " + dgsm + " --method dgsm --bootstrap 100 --output " + dir +
+                    "/t.csv --response \"natural_frequencies[n=8 low forward]\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("sobol design of 1024 points"));
+  EXPECT_THAT(r.out, HasSubstr("(rad/s)^2/(N m^2)^2"));
+  const auto csv = test::parse_csv([&] {
+    std::ifstream in(dir + "/t.csv");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  EXPECT_EQ(csv.rows.size(), 5u);
+}
+
+TEST(AnalyzeCli, DgsmNeedsAUniformDesignAndTheDerivativeDatasetsOfItsResponse) {
+  const std::string dir = test::temp_dir("analyze-dgsm-bad");
+  const std::string morris = model_sweep(dir, "type = \"morris\"\ntrajectories = 2");
+  auto r = test::run_cli("analyze " + morris + " --method dgsm");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--method dgsm needs a random or quasi-random design"));
+  const std::string plain = model_sweep(dir, "type = \"sobol\"\nsamples = 16");
+  r = test::run_cli("analyze " + plain + " --method dgsm");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("no response of"));
+  EXPECT_THAT(r.err, HasSubstr("named \"d_QUANTITY\""));
+  r = test::run_cli("analyze " + plain + " --method dgsm --response natural_frequencies");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("has no derivative datasets d_natural_frequencies_EI, "
+                               "d_natural_frequencies_kw"));
+  // The spec's [analysis] is checked before the run.
+  const std::string base =
+      "[[axis]]\nparam = \"kw\"\nlin = { from = 4e5, to = 1e6 }\n[[quantity]]\n"
+      "kind = \"natural_frequencies\"\nn = [2]\n[analysis]\nmethod = \"dgsm\"\n";
+  std::ofstream(dir + "/s.toml") << "[design]\ntype = \"morris\"\ntrajectories = 3\n" << base;
+  r = test::run_cli("sweep " + dir + "/s.toml -o " + dir + "/spec-check.h5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("analysis.method = \"dgsm\" needs a random or quasi-random"));
+  std::ofstream(dir + "/s.toml") << "[design]\ntype = \"sobol\"\nsamples = 8\n" << base;
+  r = test::run_cli("sweep " + dir + "/s.toml -o " + dir + "/spec-check.h5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("named \"d_NAME\" beside the [[quantity]] NAME"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/spec-check.h5"));
+}
+
 TEST(AnalyzeCli, BadOptionsAndFilesAreRefusedNamingWhatIsWrong) {
   const std::string dir = test::temp_dir("analyze-bad");
   const std::string file = model_sweep(dir, "type = \"morris\"\ntrajectories = 2");
@@ -167,7 +254,8 @@ TEST(AnalyzeCli, BadOptionsAndFilesAreRefusedNamingWhatIsWrong) {
   EXPECT_THAT(r.err, HasSubstr("--method sobol needs a saltelli design"));
   r = test::run_cli("analyze " + file + " --method anova");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("--method 'anova' is not one of: auto, morris, sobol, surface"));
+  EXPECT_THAT(r.err,
+              HasSubstr("--method 'anova' is not one of: auto, morris, sobol, surface, dgsm"));
   r = test::run_cli("analyze " + file + " --confidence 1.5");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--confidence = 1.5 is out of range: allowed (0, 1)"));

@@ -1,7 +1,9 @@
 // The sensitivity estimators against closed forms: the Sobol' indices of the Ishigami function
 // (Ishigami & Homma 1990; indices as in Saltelli et al. 2000, Sensitivity Analysis, Sec. 2.9)
 // and of the Sobol' G function (Saltelli & Sobol' 1995), the elementary effects of a linear
-// model on a morris design, and response surfaces of exactly representable functions.
+// model on a morris design, response surfaces of exactly representable functions, and the
+// derivative-based measures (DGSM, Sobol' & Kucherenko 2009) of a linear function and of the
+// Ishigami function, derived in closed form below, with their bound of the total index.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -230,6 +232,114 @@ TEST(ResponseSurfaceFit, LinearFitOfASquareHasTheRSquaredOfTheClosedForm) {
   EXPECT_NEAR(s.coefficients[1], 1.0, kTolQmc);  // slope cov / var = 1
   EXPECT_NEAR(s.coefficients[0], -1.0 / 6.0, kTolQmc);
   EXPECT_THROW(fit_response_surface(u, y, 1, 3), std::invalid_argument);
+}
+
+/// The gradient of `grad` at the points of a k-dimensional scrambled Halton or Sobol' sample,
+/// mapped to x = a + (b - a) u.
+template <class F, class G>
+void qmc_sample(std::size_t n, const std::vector<double>& a, const std::vector<double>& b,
+                bool halton, F f, G grad, std::vector<double>& y, std::vector<double>& gradient) {
+  const std::size_t k = a.size();
+  std::vector<double> x(k), g(k);
+  for (std::size_t p = 0; p < n; ++p) {
+    for (std::size_t i = 0; i < k; ++i) {
+      const auto d = static_cast<unsigned>(i);
+      const double u = halton ? halton_point(p, d, true, 7) : sobol_point(p, d, true, 7);
+      x[i] = a[i] + (b[i] - a[i]) * u;
+    }
+    y.push_back(f(x));
+    grad(x, g);
+    gradient.insert(gradient.end(), g.begin(), g.end());
+  }
+}
+
+TEST(DgsmEstimator, LinearFunctionHasTheSquaredCoefficientsExactlyAndBoundsItsTotalIndices) {
+  // f = sum c_i x_i: df/dx_i = c_i everywhere, so nu_i = c_i^2 on any design and every
+  // bootstrap resample; with x_i uniform on [a_i, b_i], D = sum c_i^2 (b_i - a_i)^2 / 12 and
+  // S_T,i = c_i^2 (b_i - a_i)^2 / (12 D), so the bound (b_i - a_i)^2 nu_i / (pi^2 D) is 12 / pi^2
+  // times S_T,i.
+  const std::vector<double> c = {2.0, -0.5, 10.0}, a = {0.0, 1.0, -3.0}, b = {1.0, 5.0, -2.5};
+  std::vector<double> y, gradient, range;
+  qmc_sample(
+      1024, a, b, true,
+      [&](const std::vector<double>& x) { return c[0] * x[0] + c[1] * x[1] + c[2] * x[2]; },
+      [&](const std::vector<double>&, std::vector<double>& g) { g = c; }, y, gradient);
+  for (std::size_t i = 0; i < 3; ++i) range.push_back(b[i] - a[i]);
+  const DgsmIndices d = dgsm_indices(gradient, y, range, {200, 0.95, 3});
+  double D = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) D += c[i] * c[i] * range[i] * range[i] / 12.0;
+  // A mean of 1024 equal squares: exact up to the rounding of the sum.
+  constexpr double kTolRounding = 1e-13;
+  // The sample variance of 1024 Halton points against D: the QMC error of a quadratic.
+  constexpr double kTolQmcVariance = 0.01;
+  EXPECT_EQ(d.points, 1024u);
+  EXPECT_NEAR(d.variance / D, 1.0, kTolQmcVariance);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(d.nu[i] / (c[i] * c[i]), 1.0, kTolRounding) << "x" << i + 1;
+    EXPECT_NEAR(d.nu_low[i] / (c[i] * c[i]), 1.0, kTolRounding) << "x" << i + 1;
+    EXPECT_NEAR(d.nu_high[i] / (c[i] * c[i]), 1.0, kTolRounding) << "x" << i + 1;
+    const double st = c[i] * c[i] * range[i] * range[i] / (12.0 * D);
+    EXPECT_GT(d.bound[i], st) << "x" << i + 1;
+    EXPECT_NEAR(d.bound[i] / st, 12.0 / (pi * pi), kTolQmcVariance) << "x" << i + 1;
+  }
+}
+
+TEST(DgsmEstimator, IshigamiMeasuresMatchTheirClosedFormsAndBoundTheTotalIndices) {
+  // f = sin x1 + a sin^2 x2 + b x3^4 sin x1 on [-pi, pi]^3 (Ishigami & Homma 1990):
+  //   df/dx1 = cos x1 (1 + b x3^4), df/dx2 = a sin 2 x2, df/dx3 = 4 b x3^3 sin x1.
+  // With E[cos^2] = E[sin^2] = 1/2 and E[x^m] = pi^m / (m + 1) for even m on [-pi, pi]:
+  //   nu1 = 1/2 (1 + 2 b pi^4 / 5 + b^2 pi^8 / 9), nu2 = a^2 / 2, nu3 = 16 b^2 pi^6 / 7 / 2.
+  constexpr double A = 7.0, B = 0.1;
+  const double pi4 = std::pow(pi, 4), pi6 = std::pow(pi, 6), pi8 = std::pow(pi, 8);
+  const std::vector<double> nu = {0.5 * (1.0 + 2.0 * B * pi4 / 5.0 + B * B * pi8 / 9.0),
+                                  A * A / 2.0, 8.0 * B * B * pi6 / 7.0};
+  // The total indices of the Sobol' test above (Saltelli et al. 2000, Sec. 2.9).
+  const double V1 = 0.5 * std::pow(1.0 + B * pi4 / 5.0, 2), V2 = A * A / 8.0;
+  const double V13 = 8.0 * B * B * pi8 / 225.0;
+  const double V = A * A / 8.0 + B * pi4 / 5.0 + B * B * pi8 / 18.0 + 0.5;
+  const std::vector<double> ST = {(V1 + V13) / V, V2 / V, V13 / V};
+  std::vector<double> y, gradient;
+  const std::vector<double> lo(3, -pi), hi(3, pi);
+  qmc_sample(
+      4096, lo, hi, false,
+      [&](const std::vector<double>& x) {
+        return std::sin(x[0]) + A * std::pow(std::sin(x[1]), 2) +
+               B * std::pow(x[2], 4) * std::sin(x[0]);
+      },
+      [&](const std::vector<double>& x, std::vector<double>& g) {
+        g = {std::cos(x[0]) * (1.0 + B * std::pow(x[2], 4)), A * std::sin(2.0 * x[1]),
+             4.0 * B * std::pow(x[2], 3) * std::sin(x[0])};
+      },
+      y, gradient);
+  const std::vector<double> range(3, 2.0 * pi);
+  const DgsmIndices d = dgsm_indices(gradient, y, range, {1000, 0.95, 1});
+  // Scrambled Sobol' integration of these smooth integrands at N = 2^12: a relative error of
+  // order 1e-3 (the x3^8 term of nu1 is the roughest).
+  constexpr double kTolQmc = 5e-3;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(d.nu[i] / nu[i], 1.0, kTolQmc) << "x" << i + 1;
+    EXPECT_LE(d.nu_low[i], nu[i]) << "x" << i + 1;
+    EXPECT_GE(d.nu_high[i], nu[i]) << "x" << i + 1;
+    EXPECT_LT(d.nu_low[i], d.nu_high[i]) << "x" << i + 1;
+    // The bound with the exact D and nu, and the estimate, both above the exact S_T.
+    EXPECT_GE(range[i] * range[i] * nu[i] / (pi * pi * V), ST[i]) << "x" << i + 1;
+    EXPECT_GE(d.bound_low[i], ST[i]) << "x" << i + 1;
+  }
+  EXPECT_NEAR(d.variance / V, 1.0, kTolQmc);
+}
+
+TEST(DgsmEstimator, PointsWithANonFiniteValueAreLeftOutAndBadSizesAreRefused) {
+  const std::vector<double> y = {1.0, 2.0, NAN, 4.0, 3.0};
+  const std::vector<double> g = {1.0, 2.0, INFINITY, 1.0, 1.0, 2.0, 3.0, 4.0, 1.0, 1.0};
+  const std::vector<double> range = {1.0, 2.0};
+  const DgsmIndices d = dgsm_indices(g, y, range, {0, 0.95, 1});
+  EXPECT_EQ(d.points, 3u);  // points 0, 3, 4
+  EXPECT_DOUBLE_EQ(d.nu[0], (1.0 + 9.0 + 1.0) / 3.0);
+  EXPECT_DOUBLE_EQ(d.nu[1], (4.0 + 16.0 + 1.0) / 3.0);
+  EXPECT_TRUE(std::isnan(d.nu_low[0]));  // no resamples, no interval
+  EXPECT_THROW(dgsm_indices(std::vector<double>(3), y, range), std::invalid_argument);
+  EXPECT_THROW(dgsm_indices(g, y, std::vector<double>{1.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(dgsm_indices(g, y, range, {10, 1.5, 1}), std::invalid_argument);
 }
 
 TEST(Percentile, InterpolatesBetweenOrderStatistics) {

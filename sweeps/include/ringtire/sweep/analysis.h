@@ -4,6 +4,11 @@
 // estimators of <ringtire/sweep/sensitivity.h> and writes them back into the file as the group
 // /analysis/METHOD/QUANTITY/COLUMN (the file is copied, written and renamed into place, so that
 // it is never left half-written).
+//
+// The DGSM (method dgsm) pairs each response column QUANTITY[label] with the derivative datasets
+// d_QUANTITY_P of every design parameter P, column `label`: the datasets that a
+// natural_frequency_derivatives quantity named "d_QUANTITY" with wrt = the design's parameters
+// writes (e.g. natural_frequencies and d_natural_frequencies_EI, d_natural_frequencies_kw).
 
 #include <string>
 #include <vector>
@@ -14,8 +19,8 @@ namespace ringtire::sweeps {
 
 struct AnalysisOptions {
   std::string response;         ///< a quantity name, or "NAME[column label]"; empty: every one
-  std::string method = "auto";  ///< auto | morris | sobol | surface
-  BootstrapOptions bootstrap;   ///< sobol: the intervals
+  std::string method = "auto";  ///< auto | morris | sobol | surface | dgsm
+  BootstrapOptions bootstrap;   ///< sobol, dgsm: the intervals
 };
 
 /// One scalar response: a column of a real quantity dataset.
@@ -28,13 +33,16 @@ struct ResponseAnalysis {
   SobolIndices sobol;                 ///< method sobol
   ResponseSurface linear, quadratic;  ///< method surface (quadratic: when enough points)
   bool has_quadratic = false;
+  DgsmIndices dgsm;  ///< method dgsm (per unit of each parameter, or of its log)
+  std::vector<std::string> derivatives;  ///< method dgsm: the derivative datasets, per parameter
 };
 
 struct SweepAnalysis {
-  std::string method;                   ///< morris | sobol | surface
+  std::string method;                   ///< morris | sobol | surface | dgsm
   std::string design;                   ///< the file's design type
   std::vector<std::string> parameters;  ///< the design's factors in order
   std::vector<std::string> units;       ///< their units
+  std::vector<std::string> spacing;     ///< lin | log per parameter (the unit coordinates)
   std::vector<double> from, to;         ///< their ranges [SI units]
   std::size_t points = 0;
   std::vector<ResponseAnalysis> responses;
@@ -43,7 +51,8 @@ struct SweepAnalysis {
 /// Reads the complete (unsharded or merged) sweep file `path` and analyses its responses.
 /// InputError naming the file, option or response for: a file that is not a complete ringtire
 /// sweep, a method the design does not support (morris needs a morris design, sobol a saltelli
-/// design), an unknown response, or no real response at all.
+/// design, dgsm a random or quasi-random one: sobol, halton, latin-hypercube or saltelli), an
+/// unknown response, a dgsm response without its derivative datasets, or no real response.
 SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions& options);
 
 /// Writes `a` into the file as /analysis/METHOD (replacing an earlier analysis of that method):

@@ -8,7 +8,11 @@
 //   total ST_i by Jansen (1999), Table 2 (f), with
 //   percentile bootstrap confidence intervals (Efron & Tibshirani 1993; Archer, Saltelli &
 //   Sobol' 1997), seeded and the same on every platform;
-//   a linear or quadratic response surface fitted by least squares, with R^2.
+//   a linear or quadratic response surface fitted by least squares, with R^2;
+//   derivative-based global sensitivity measures nu_i = E[(df/dx_i)^2] (Sobol' & Kucherenko
+//   2009, Math. Comput. Simul. 79:3009) with the upper bound of the total index they give for a
+//   uniform input, S_T,i <= (b_i - a_i)^2 nu_i / (pi^2 D) (ibid.; Lamboni et al. 2013, Math.
+//   Comput. Simul. 87:45, with the Poincare constant (b - a)^2 / pi^2 of the uniform law).
 // The inputs are unit coordinates u in [0, 1] per factor (Design::unit_values), so that an
 // elementary effect or a linear coefficient is the change of the response over a factor's whole
 // range. Responses that are not finite (a singular point) are left out: a trajectory step, or a
@@ -73,6 +77,23 @@ struct ResponseSurface {
 /// finite points than terms.
 ResponseSurface fit_response_surface(std::span<const double> unit_x, std::span<const double> y,
                                      std::size_t k, int order);
+
+struct DgsmIndices {
+  std::vector<double> nu;                     ///< E[(df/dx_i)^2] [(response unit / x unit)^2]
+  std::vector<double> nu_low, nu_high;        ///< percentile bootstrap interval of nu (NaN: none)
+  std::vector<double> bound;                  ///< (b_i - a_i)^2 nu_i / (pi^2 D) >= S_T,i [-]
+  std::vector<double> bound_low, bound_high;  ///< the same for the bound
+  double variance = 0.0;                      ///< D of the responses [response unit^2]
+  std::size_t points = 0;                     ///< points used (response and gradient finite)
+};
+
+/// The DGSM of a random or quasi-random design of n points: `gradient` row-major [n, k] holds
+/// df/dx_i at each point, `y` the response, `range` the width b_i - a_i of each factor's
+/// uniform law (in the units of x_i). Points with a non-finite response or derivative are left
+/// out. std::invalid_argument for sizes that do not match or bad options; with fewer than 2
+/// finite points, or zero variance, the bound is NaN.
+DgsmIndices dgsm_indices(std::span<const double> gradient, std::span<const double> y,
+                         std::span<const double> range, const BootstrapOptions& bootstrap = {});
 
 /// The percentile q in [0, 1] of `values` (sorted in place), linearly interpolated between
 /// order statistics (Hyndman & Fan 1996, definition 7).

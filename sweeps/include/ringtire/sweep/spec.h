@@ -114,11 +114,11 @@ struct OutputSpec {
 /// [analysis]: `ringtire sweep` analyses its finished HDF5 file as `ringtire analyze` does.
 struct AnalysisSpec {
   bool enabled = false;          ///< the table is present
-  std::string method = "auto";   ///< auto | morris | sobol | surface
+  std::string method = "auto";   ///< auto | morris | sobol | surface | dgsm
   std::string response;          ///< a quantity name or "NAME[column label]"; empty: every one
-  std::size_t bootstrap = 1000;  ///< sobol: bootstrap resamples B, 0 .. 100000
-  double confidence = 0.95;      ///< sobol: level of the intervals, in (0, 1)
-  std::uint64_t seed = 1;        ///< sobol: seed of the bootstrap
+  std::size_t bootstrap = 1000;  ///< sobol, dgsm: bootstrap resamples B, 0 .. 100000
+  double confidence = 0.95;      ///< sobol, dgsm: level of the intervals, in (0, 1)
+  std::uint64_t seed = 1;        ///< sobol, dgsm: seed of the bootstrap
 };
 
 struct SweepSpec {
