@@ -5,6 +5,7 @@
 //   ringtire analyze doe.h5 --response natural_frequencies --bootstrap 2000 --confidence 0.9
 //   ringtire analyze doe.h5 --method surface --output table.csv
 //   ringtire analyze qmc.h5 --method dgsm --response natural_frequencies
+//   ringtire analyze doe.h5 --report sensitivity-report
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include "cli/analyze.h"
 #include "cli/command.h"
 #include "cli/common.h"
+#include "reports/sweep_report.h"
 #include "ringtire/version.h"
 #include <ringtire/sweep/analysis.h>
 
@@ -90,8 +92,8 @@ ResultTable result_table(const SweepAnalysis& a) {
 
 }  // namespace
 
-void analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& opt,
-                       OutputFile* csv_out, const std::string& program) {
+sweeps::SweepAnalysis analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& opt,
+                                        OutputFile* csv_out, const std::string& program) {
   const SweepAnalysis a = analyze_sweep_file(path, opt);
   ResultTable t = result_table(a);
   std::string title = "Sensitivity (" + a.method +
@@ -124,6 +126,7 @@ void analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& o
     output::write_csv(csv_out->stream(), t);
     csv_out->commit();
   }
+  return a;
 }
 
 namespace {
@@ -146,7 +149,13 @@ int run_analyze(const std::vector<std::string>& args) {
        "sobol, dgsm: level of the percentile intervals, in (0, 1)")
       ("seed", po::value<long long>()->default_value(1), "sobol, dgsm: seed of the bootstrap, >= 0")
       ("output,o", po::value<std::string>()->default_value(""),
-       "also write the table as CSV to this file");
+       "also write the table as CSV to this file")
+      ("report", po::value<std::string>()->default_value(""),
+       "also write the sensitivity report page (index.html, figures, data) into this folder: "
+       "per response a tornado plot of every analysis stored in the file and the response "
+       "against each parameter")
+      ("force", "--report: replace the folder even when ringtire did not write it")
+      ("no-plots", "--report: data and HTML only, no gnuplot figures");
   // clang-format on
   po::positional_options_description pos;
   pos.add("file", 1);
@@ -154,7 +163,7 @@ int run_analyze(const std::vector<std::string>& args) {
   if (!parse_command_line(
           args, desc, vm,
           "usage: ringtire analyze OUT.h5 [--response NAME]\n"
-          "                        [--method auto|morris|sobol|surface|dgsm]\n"
+          "                        [--method auto|morris|sobol|surface|dgsm] [--report DIR]\n"
           "                        [--bootstrap B] [--confidence 0.95] [--output table.csv]",
           "Morris: mu*, mu and sigma of the elementary effects, per unit range of each "
           "parameter (the response's change over the whole range). Sobol': first-order S1 "
@@ -195,7 +204,36 @@ int run_analyze(const std::vector<std::string>& args) {
     csv_out.emplace(csv);
   }
 
-  analyze_and_print(path, opt, csv_out ? &*csv_out : nullptr, "ringtire analyze");
+  report::SweepReportOptions ro;
+  ro.out_dir = vm["report"].as<std::string>();
+  if (!ro.out_dir.empty()) {
+    // checked before the analysis is written into the file
+    ro.sweep_file = path;
+    ro.command_line = invocation();
+    ro.force = vm.count("force") > 0;
+    ro.plots = vm.count("no-plots") == 0;
+    files::require_not_an_input(ro.out_dir, "--report", {{"sweep file", path}});
+    ro.check_folder();
+  } else if (vm.count("force") || vm.count("no-plots")) {
+    throw InputError(std::string(vm.count("force") ? "--force" : "--no-plots") +
+                     " applies to --report only");
+  }
+
+  const SweepAnalysis a =
+      analyze_and_print(path, opt, csv_out ? &*csv_out : nullptr, "ringtire analyze");
+  if (!ro.out_dir.empty()) {
+    const report::SweepReportResult r = report::run_sweep_report(ro, a);
+    int failed = 0;
+    for (const auto& f : r.figures) {
+      if (!f.problem.empty()) {
+        std::cerr << "ringtire analyze: figure " << f.id << ": " << f.problem << "\n";
+        ++failed;
+      }
+    }
+    std::cerr << "ringtire analyze: report of " << r.figures.size() << " figures written to "
+              << ro.out_dir << "/index.html\n";
+    if (failed > 0) return 1;
+  }
   return 0;
 }
 

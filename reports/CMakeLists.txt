@@ -18,6 +18,7 @@ set(RINGTIRE_REPORTS_SOURCES
   sweep_spec.cc
   tables.cc
   thesis_tables.cc
+  sweep_report.cc
   tire_report.cc)
 
 # The templates and docs/errata.md are compiled in (reports/embed.cmake).

@@ -508,17 +508,18 @@ void check_report_options(const ReportOptions& o) {
 
 }  // namespace
 
-ReportFolders prepare_report_folders(const std::string& out_dir, bool force) {
+ReportFolders prepare_report_folders(const std::string& out_dir, bool force,
+                                     const std::string& option) {
   fs::path out = fs::absolute(fs::path(out_dir)).lexically_normal();
   if (!out.has_filename()) out = out.parent_path();  // "report/" names the folder report
   const fs::path work = out.string() + ".partial";
   const fs::path old = out.string() + ".old";
   // Before any work: every folder this run will replace or delete must be one of ours.
-  check_replaceable(out, "--out", force);
+  check_replaceable(out, option, force);
   check_replaceable(work, "the report's temporary folder", false);
   check_replaceable(old, "the report's previous-version folder", false);
   if (out.has_parent_path() && !fs::is_directory(out.parent_path())) {
-    throw InputError("--out '" + out_dir + "': the folder '" + out.parent_path().string() +
+    throw InputError(option + " '" + out_dir + "': the folder '" + out.parent_path().string() +
                      "' does not exist");
   }
   std::error_code ec;

@@ -85,8 +85,10 @@ struct ReportFolders {
   std::filesystem::path out, work, old;
 };
 /// Checks that every folder the run will replace is one ringtire wrote (or, with `force`, any
-/// but the root), then creates the empty work folder with its marker. InputError naming --out.
-ReportFolders prepare_report_folders(const std::string& out_dir, bool force);
+/// but the root), then creates the empty work folder with its marker. InputError naming `option`
+/// (the command's name of the folder option).
+ReportFolders prepare_report_folders(const std::string& out_dir, bool force,
+                                     const std::string& option = "--out");
 /// Moves the finished report (folders.work) into place, replacing the previous one.
 void publish_report(const ReportFolders& folders);
 

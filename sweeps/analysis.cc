@@ -75,9 +75,8 @@ std::string derivative_prefix(const std::string& quantity) { return "d_" + quant
 
 }  // namespace
 
-SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions& options) {
+std::size_t read_design(const std::string& path, SweepAnalysis& a) {
   files::require_regular_file(path, "sweep file");
-  SweepAnalysis a;
   try {
     H5::Exception::dontPrint();
     if (!H5::H5File::isHdf5(path)) throw InputError("'" + path + "' is not an HDF5 file");
@@ -110,7 +109,6 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
   if (k == 0) throw InputError("'" + path + "': the design has no free axis to analyse");
   a.parameters = read_string_list_attribute(path, "axes", "design_parameters");
   a.spacing = read_string_list_attribute(path, "axes", "design_spacing");
-  const auto& spacing = a.spacing;
   {
     // design_from / design_to are numeric list attributes.
     H5::H5File file(path, H5F_ACC_RDONLY);
@@ -123,6 +121,14 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
     }
   }
   for (const auto& p : a.parameters) a.units.push_back(unit_of(p));
+  a.points = read_dataset(path, "points/" + a.parameters.front()).dims.front();
+  return k;
+}
+
+SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions& options) {
+  SweepAnalysis a;
+  const std::size_t k = read_design(path, a);
+  const auto& spacing = a.spacing;
 
   // The method: the design decides (auto), or the user asks for one the design supports.
   const std::string& m = options.method;
@@ -388,6 +394,71 @@ void write_analysis(const std::string& path, const SweepAnalysis& a, const Analy
   files::sync_file(tmp, path);
   files::commit_temp(tmp, path);
   guard.keep = true;
+}
+
+std::vector<SweepAnalysis> read_analyses(const std::string& path) {
+  SweepAnalysis design;
+  read_design(path, design);
+  std::vector<SweepAnalysis> out;
+  const std::size_t k = design.parameters.size();
+  const auto vec = [&](const std::string& name) {
+    std::vector<double> v = read_dataset(path, name).values;
+    if (v.size() != k) {
+      throw InputError("'" + path + "': " + name + " holds " + std::to_string(v.size()) +
+                       " values, not one per design parameter (" + std::to_string(k) + ")");
+    }
+    return v;
+  };
+  for (const std::string& method : members(path, "analysis")) {
+    if (method != "sobol" && method != "morris" && method != "dgsm" && method != "surface") {
+      continue;
+    }
+    SweepAnalysis a = design;
+    a.method = method;
+    const std::string base = "analysis/" + method;
+    for (const std::string& q : members(path, base)) {
+      for (const std::string& col : members(path, base + "/" + q)) {
+        const std::string g = base + "/" + q + "/" + col;
+        ResponseAnalysis r;
+        r.quantity = q;
+        r.column = static_cast<std::size_t>(std::stoul(col));
+        r.label = read_string_attribute(path, g, "column");
+        r.unit = read_string_attribute(path, g, "unit");
+        if (method == "sobol") {
+          r.sobol.S1 = vec(g + "/S1");
+          r.sobol.S1_low = vec(g + "/S1_low");
+          r.sobol.S1_high = vec(g + "/S1_high");
+          r.sobol.ST = vec(g + "/ST");
+          r.sobol.ST_low = vec(g + "/ST_low");
+          r.sobol.ST_high = vec(g + "/ST_high");
+          r.sobol.variance = read_number_attribute(path, g, "variance");
+        } else if (method == "morris") {
+          r.morris.mu_star = vec(g + "/mu_star");
+          r.morris.mu = vec(g + "/mu");
+          r.morris.sigma = vec(g + "/sigma");
+        } else if (method == "dgsm") {
+          r.dgsm.nu = vec(g + "/nu");
+          r.dgsm.nu_low = vec(g + "/nu_low");
+          r.dgsm.nu_high = vec(g + "/nu_high");
+          r.dgsm.bound = vec(g + "/bound");
+          r.dgsm.bound_low = vec(g + "/bound_low");
+          r.dgsm.bound_high = vec(g + "/bound_high");
+          r.dgsm.variance = read_number_attribute(path, g, "variance");
+          r.derivatives = read_string_list_attribute(path, g, "derivatives");
+        } else {
+          r.linear.coefficients = read_dataset(path, g + "/linear").values;
+          r.linear.r2 = read_number_attribute(path, g, "r2_linear");
+        }
+        a.responses.push_back(std::move(r));
+      }
+    }
+    // columns in their dataset order (HDF5 lists "10" before "2")
+    std::stable_sort(a.responses.begin(), a.responses.end(), [](const auto& x, const auto& y) {
+      return x.quantity != y.quantity ? x.quantity < y.quantity : x.column < y.column;
+    });
+    out.push_back(std::move(a));
+  }
+  return out;
 }
 
 }  // namespace ringtire::sweeps

@@ -38,6 +38,7 @@ set(RINGTIRE_TESTS
   sweep_engine_test
   sweep_h5py_test
   sweep_memory_test
+  sweep_report_test
   sweep_mode_shape_test
   sweep_patch_test
   sweep_response_test

@@ -48,6 +48,11 @@ struct SweepAnalysis {
   std::vector<ResponseAnalysis> responses;
 };
 
+/// The design of a complete sweep file: type, parameters, units, ranges, spacing and the number
+/// of points (a.responses stays empty); returns the number of factors k. InputError naming the
+/// file for a file that is not a complete, unsharded ringtire sweep with a design structure.
+std::size_t read_design(const std::string& path, SweepAnalysis& a);
+
 /// Reads the complete (unsharded or merged) sweep file `path` and analyses its responses.
 /// InputError naming the file, option or response for: a file that is not a complete ringtire
 /// sweep, a method the design does not support (morris needs a morris design, sobol a saltelli
@@ -59,5 +64,10 @@ SweepAnalysis analyze_sweep_file(const std::string& path, const AnalysisOptions&
 /// on a copy beside the file, renamed onto it when complete. `command` is recorded.
 void write_analysis(const std::string& path, const SweepAnalysis& a, const AnalysisOptions& options,
                     const std::string& command);
+
+/// The analyses stored in a sweep file by write_analysis, one per method (in the order of the
+/// group names: dgsm, morris, sobol, surface), each with the file's design; empty when there is
+/// none. Surface: the linear coefficients and R^2 only.
+std::vector<SweepAnalysis> read_analyses(const std::string& path);
 
 }  // namespace ringtire::sweeps
