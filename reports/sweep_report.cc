@@ -294,9 +294,18 @@ SweepFigure scatter_figure(const std::string& path, const SweepAnalysis& a,
   return f;
 }
 
-std::vector<std::string> provenance(const SweepReportOptions& o, const std::string& what) {
+std::vector<std::string> provenance(const SweepReportOptions& o, const SweepAnalysis& a,
+                                    const std::string& what) {
+  // built with append (GCC 12 warns falsely, -Wrestrict, on " " + std::string)
+  std::string params = "parameter numbers:";
+  for (std::size_t i = 0; i < a.parameters.size(); ++i) {
+    params.append(" ").append(std::to_string(i + 1)).append(" = ").append(a.parameters[i]);
+    if (i + 1 < a.parameters.size()) params.append(",");
+  }
   return {std::string("ringtire ") + kVersion + " (" + kGitCommit + "): " + o.command_line,
-          "sweep file: " + o.sweep_file, what};
+          "sweep file: " + o.sweep_file + ", " + a.design + " design of " +
+              std::to_string(a.points) + " points",
+          what, params};
 }
 
 void write_file(const fs::path& p, const std::string& content) {
@@ -444,7 +453,7 @@ SweepReportResult run_sweep_report(const SweepReportOptions& o, const SweepAnaly
   SweepReportResult r = compute_sweep_report(o, current);
   for (const auto& f : r.figures) {
     write_file(folders.work / (figure_stem(f.id) + ".csv"),
-               to_csv(f.data.table, provenance(o, "figure " + f.id + ": " + f.title)));
+               to_csv(f.data.table, provenance(o, current, "figure " + f.id + ": " + f.title)));
   }
   if (o.plots) {
     const long n = static_cast<long>(r.figures.size());
