@@ -73,9 +73,11 @@ ResultTable result_table(const SweepAnalysis& a) {
       } else if (a.method == "dgsm") {
         const DgsmIndices& d = r.dgsm;
         // nu is per unit of the parameter, or of its logarithm on a log axis
-        const std::string per = a.spacing[i] == "log" ? "1" : a.units[i];
-        t.add_row({name, r.unit, a.parameters[i], "(" + r.unit + ")^2/(" + per + ")^2", d.nu[i],
-                   d.nu_low[i], d.nu_high[i], d.bound[i], d.bound_low[i], d.bound_high[i]});
+        const std::string nu_unit = a.spacing[i] == "log"
+                                        ? "(" + r.unit + ")^2/(ln " + a.parameters[i] + ")^2"
+                                        : "(" + r.unit + ")^2/(" + a.units[i] + ")^2";
+        t.add_row({name, r.unit, a.parameters[i], nu_unit, d.nu[i], d.nu_low[i], d.nu_high[i],
+                   d.bound[i], d.bound_low[i], d.bound_high[i]});
       } else if (a.method == "morris") {
         const MorrisIndices& m = r.morris;
         t.add_row({name, r.unit, a.parameters[i], m.mu_star[i], m.mu[i], m.sigma[i],

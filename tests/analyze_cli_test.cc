@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include <ringtire/sweep/output.h>
@@ -214,6 +215,49 @@ TEST(AnalyzeCli, DgsmExampleRanksTheParametersAsTheSobolTotalIndicesAndBoundsThe
     return std::string(std::istreambuf_iterator<char>(in), {});
   }());
   EXPECT_EQ(csv.rows.size(), 5u);
+}
+
+TEST(AnalyzeCli, DgsmOfALogAxisIsTakenInTheLogarithmOfItsParameter) {
+  // EI on a log axis 0.3 .. 3 N m^2 is uniform in ln EI: the measure is of d omega / d ln EI =
+  // EI d omega / d EI over the range ln 10. Recomputed here from the file's points and datasets.
+  const std::string dir = test::temp_dir("analyze-dgsm-log");
+  std::ofstream(dir + "/s.toml")
+      << "[base]\npreset = \"bohm\"\n[design]\ntype = \"halton\"\nsamples = 200\n"
+         "[[axis]]\nparam = \"EI\"\nlog = { from = 0.3, to = 3.0 }\n"
+         "[[axis]]\nparam = \"kw\"\nlin = { from = 4e5, to = 1.5e6 }\n"
+         "[[quantity]]\nkind = \"natural_frequencies\"\nn = [6]\nbranch = \"forward\"\n"
+         "[[quantity]]\nkind = \"natural_frequency_derivatives\"\n"
+         "name = \"d_natural_frequencies\"\nn = [6]\nbranch = \"forward\"\n"
+         "wrt = [\"EI\", \"kw\"]\n";
+  const std::string file = dir + "/o.h5";
+  ASSERT_EQ(test::run_cli("sweep " + dir + "/s.toml -o " + file + " -q").exit_code, 0);
+  const auto r = test::run_cli("analyze " + file + " --method dgsm --bootstrap 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("(rad/s)^2/(ln EI)^2"));  // per unit of ln EI
+  const auto ei = read_dataset(file, "points/EI").values;
+  const auto y = read_dataset(file, "quantities/natural_frequencies").values;
+  const auto g_ei = read_dataset(file, "quantities/d_natural_frequencies_EI").values;
+  const auto g_kw = read_dataset(file, "quantities/d_natural_frequencies_kw").values;
+  const double n = static_cast<double>(y.size());
+  double mean = 0.0, nu_ei = 0.0, nu_kw = 0.0;
+  for (std::size_t p = 0; p < y.size(); ++p) {
+    mean += y[p] / n;
+    nu_ei += (ei[p] * g_ei[p]) * (ei[p] * g_ei[p]) / n;
+    nu_kw += g_kw[p] * g_kw[p] / n;
+  }
+  double D = 0.0;
+  for (double v : y) D += (v - mean) * (v - mean) / (n - 1.0);
+  const double pi2 = std::numbers::pi * std::numbers::pi;
+  const double bound_ei = std::pow(std::log(10.0), 2) * nu_ei / (pi2 * D);
+  const double bound_kw = std::pow(1.1e6, 2) * nu_kw / (pi2 * D);
+  const std::string g = "analysis/dgsm/natural_frequencies/0/";
+  const auto nu = read_dataset(file, g + "nu").values;
+  const auto bound = read_dataset(file, g + "bound").values;
+  constexpr double kTolSummation = 1e-12;  // the same sums in another order
+  EXPECT_NEAR(nu[0] / nu_ei, 1.0, kTolSummation);
+  EXPECT_NEAR(nu[1] / nu_kw, 1.0, kTolSummation);
+  EXPECT_NEAR(bound[0] / bound_ei, 1.0, kTolSummation);
+  EXPECT_NEAR(bound[1] / bound_kw, 1.0, kTolSummation);
 }
 
 TEST(AnalyzeCli, DgsmNeedsAUniformDesignAndTheDerivativeDatasetsOfItsResponse) {
