@@ -4,6 +4,8 @@
 //   ringtire analyze doe.h5                              every real response, the design's method
 //   ringtire analyze doe.h5 --response natural_frequencies --bootstrap 2000 --confidence 0.9
 //   ringtire analyze doe.h5 --method surface --output table.csv
+//   ringtire analyze qmc.h5 --method dgsm --response natural_frequencies
+//   ringtire analyze doe.h5 --report sensitivity-report
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -11,6 +13,7 @@
 #include "cli/analyze.h"
 #include "cli/command.h"
 #include "cli/common.h"
+#include "reports/sweep_report.h"
 #include "ringtire/version.h"
 #include <ringtire/sweep/analysis.h>
 
@@ -34,6 +37,18 @@ ResultTable result_table(const SweepAnalysis& a) {
     t.columns = {{"response"},   {"unit"},           {"parameter"},
                  {"S1", 4, "-"}, {"S1_low", 4, "-"}, {"S1_high", 4, "-"},
                  {"ST", 4, "-"}, {"ST_low", 4, "-"}, {"ST_high", 4, "-"}};
+  } else if (a.method == "dgsm") {
+    // nu spans many decades between parameters of different units: general format
+    t.columns = {{"response"},
+                 {"unit"},
+                 {"parameter"},
+                 {"nu_unit"},
+                 {"nu"},
+                 {"nu_low"},
+                 {"nu_high"},
+                 {"ST_bound", 4, "-"},
+                 {"ST_bound_low", 4, "-"},
+                 {"ST_bound_high", 4, "-"}};
   } else if (a.method == "morris") {
     t.columns = {{"response"},        {"unit"},
                  {"parameter"},       {"mu_star_per_range", 4},
@@ -55,6 +70,14 @@ ResultTable result_table(const SweepAnalysis& a) {
         const SobolIndices& s = r.sobol;
         t.add_row({name, r.unit, a.parameters[i], s.S1[i], s.S1_low[i], s.S1_high[i], s.ST[i],
                    s.ST_low[i], s.ST_high[i]});
+      } else if (a.method == "dgsm") {
+        const DgsmIndices& d = r.dgsm;
+        // nu is per unit of the parameter, or of its logarithm on a log axis
+        const std::string nu_unit = a.spacing[i] == "log"
+                                        ? "(" + r.unit + ")^2/(ln " + a.parameters[i] + ")^2"
+                                        : "(" + r.unit + ")^2/(" + a.units[i] + ")^2";
+        t.add_row({name, r.unit, a.parameters[i], nu_unit, d.nu[i], d.nu_low[i], d.nu_high[i],
+                   d.bound[i], d.bound_low[i], d.bound_high[i]});
       } else if (a.method == "morris") {
         const MorrisIndices& m = r.morris;
         t.add_row({name, r.unit, a.parameters[i], m.mu_star[i], m.mu[i], m.sigma[i],
@@ -71,18 +94,21 @@ ResultTable result_table(const SweepAnalysis& a) {
 
 }  // namespace
 
-void analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& opt,
-                       OutputFile* csv_out, const std::string& program) {
+sweeps::SweepAnalysis analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& opt,
+                                        OutputFile* csv_out, const std::string& program) {
   const SweepAnalysis a = analyze_sweep_file(path, opt);
   ResultTable t = result_table(a);
   std::string title = "Sensitivity (" + a.method +
                       "), responses: " + std::to_string(a.responses.size()) +
                       ", parameters: " + std::to_string(a.parameters.size()) + ", " + a.design +
                       " design of " + std::to_string(a.points) + " points";
-  if (a.method == "sobol") {
+  if (a.method == "sobol" || a.method == "dgsm") {
     title += "; " + output::number_text(100.0 * opt.bootstrap.confidence, 6) +
              " % percentile intervals of " + std::to_string(opt.bootstrap.resamples) +
              " bootstrap resamples";
+    if (a.method == "dgsm") {
+      title += "; nu = E[(df/dp)^2], ST_bound = (b - a)^2 nu / (pi^2 D) >= ST";
+    }
   } else {
     title += "; per range: the change of the response over the parameter's whole range";
   }
@@ -102,6 +128,7 @@ void analyze_and_print(const std::string& path, const sweeps::AnalysisOptions& o
     output::write_csv(csv_out->stream(), t);
     csv_out->commit();
   }
+  return a;
 }
 
 namespace {
@@ -116,27 +143,37 @@ int run_analyze(const std::vector<std::string>& args) {
        "a quantity name (all its columns) or NAME[column label]; default: every real quantity")
       ("method", po::value<std::string>()->default_value("auto"),
        "auto (morris design: morris, saltelli design: sobol, others: surface), morris, sobol, "
-       "surface")
+       "surface, dgsm (sobol, halton, latin-hypercube or saltelli design with the derivative "
+       "datasets d_QUANTITY_P)")
       ("bootstrap", po::value<long long>()->default_value(1000),
-       "sobol: number B of bootstrap resamples of the confidence intervals, 0 .. 100000")
+       "sobol, dgsm: number B of bootstrap resamples of the confidence intervals, 0 .. 100000")
       ("confidence", po::value<double>()->default_value(0.95, "0.95"),
-       "sobol: level of the percentile intervals, in (0, 1)")
-      ("seed", po::value<long long>()->default_value(1), "sobol: seed of the bootstrap, >= 0")
+       "sobol, dgsm: level of the percentile intervals, in (0, 1)")
+      ("seed", po::value<long long>()->default_value(1), "sobol, dgsm: seed of the bootstrap, >= 0")
       ("output,o", po::value<std::string>()->default_value(""),
-       "also write the table as CSV to this file");
+       "also write the table as CSV to this file")
+      ("report", po::value<std::string>()->default_value(""),
+       "also write the sensitivity report page (index.html, figures, data) into this folder: "
+       "per response a tornado plot of every analysis stored in the file and the response "
+       "against each parameter")
+      ("force", "--report: replace the folder even when ringtire did not write it")
+      ("no-plots", "--report: data and HTML only, no gnuplot figures");
   // clang-format on
   po::positional_options_description pos;
   pos.add("file", 1);
   po::variables_map vm;
   if (!parse_command_line(
           args, desc, vm,
-          "usage: ringtire analyze OUT.h5 [--response NAME] [--method auto|morris|sobol|surface]\n"
+          "usage: ringtire analyze OUT.h5 [--response NAME]\n"
+          "                        [--method auto|morris|sobol|surface|dgsm] [--report DIR]\n"
           "                        [--bootstrap B] [--confidence 0.95] [--output table.csv]",
           "Morris: mu*, mu and sigma of the elementary effects, per unit range of each "
           "parameter (the response's change over the whole range). Sobol': first-order S1 "
           "(Saltelli et al. 2010) and total ST (Jansen 1999) indices with percentile bootstrap "
           "intervals. Surface: least-squares linear and quadratic fits in unit coordinates, "
-          "with R^2. The results are also written into the file as /analysis/METHOD.",
+          "with R^2. DGSM: nu = E[(df/dp)^2] from the derivative datasets d_QUANTITY_P (Sobol' & "
+          "Kucherenko 2009) and the upper bound (b - a)^2 nu / (pi^2 D) of ST. The results are "
+          "also written into the file as /analysis/METHOD.",
           &pos)) {
     return 0;
   }
@@ -169,12 +206,41 @@ int run_analyze(const std::vector<std::string>& args) {
     csv_out.emplace(csv);
   }
 
-  analyze_and_print(path, opt, csv_out ? &*csv_out : nullptr, "ringtire analyze");
+  report::SweepReportOptions ro;
+  ro.out_dir = vm["report"].as<std::string>();
+  if (!ro.out_dir.empty()) {
+    // checked before the analysis is written into the file
+    ro.sweep_file = path;
+    ro.command_line = invocation();
+    ro.force = vm.count("force") > 0;
+    ro.plots = vm.count("no-plots") == 0;
+    files::require_not_an_input(ro.out_dir, "--report", {{"sweep file", path}});
+    ro.check_folder();
+  } else if (vm.count("force") || vm.count("no-plots")) {
+    throw InputError(std::string(vm.count("force") ? "--force" : "--no-plots") +
+                     " applies to --report only");
+  }
+
+  const SweepAnalysis a =
+      analyze_and_print(path, opt, csv_out ? &*csv_out : nullptr, "ringtire analyze");
+  if (!ro.out_dir.empty()) {
+    const report::SweepReportResult r = report::run_sweep_report(ro, a);
+    int failed = 0;
+    for (const auto& f : r.figures) {
+      if (!f.problem.empty()) {
+        std::cerr << "ringtire analyze: figure " << f.id << ": " << f.problem << "\n";
+        ++failed;
+      }
+    }
+    std::cerr << "ringtire analyze: report of " << r.figures.size() << " figures written to "
+              << ro.out_dir << "/index.html\n";
+    if (failed > 0) return 1;
+  }
   return 0;
 }
 
 const CommandRegistrar reg{{"analyze",
-                            "sensitivity indices (Morris, Sobol', response surface) "
+                            "sensitivity indices (Morris, Sobol', response surface, DGSM) "
                             "of a finished sweep file",
                             &run_analyze}};
 
