@@ -13,6 +13,7 @@ add_executable(ringtire
   common.cc
   cmd_analyze.cc
   cmd_bench.cc
+  cmd_cleat.cc
   cmd_contact.cc
   cmd_estimate.cc
   cmd_fit.cc

@@ -2,6 +2,7 @@
 # include/ringtire/*.h (installed as <ringtire/NAME.h>); the .cc files and the headers beside them
 # are internal.
 add_library(ringtire_solver STATIC
+  cleat.cc
   contact.cc
   direct.cc
   estimate.cc
@@ -15,6 +16,7 @@ add_library(ringtire_solver STATIC
   params_toml.cc
   presets.cc
   rigid_ring.cc
+  road.cc
   ring_coefficients.cc
   derivatives_frf.cc
   derivatives_modes.cc

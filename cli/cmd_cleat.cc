@@ -1,0 +1,228 @@
+// `ringtire cleat`: the cleat test of Section 7.3.2 (Case II, fixed axle, point contact): a cleat
+// or a road profile passes the contact point at the drum speed v; the axle forces F_z(t), F_x(t)
+// and the wheel's angular speed change by the FFT of the Case II functions (Eqs. 7.17-7.19).
+//
+//   ringtire cleat --preset bohm --height 0.01 --length 0.02 --speed 10
+//   ringtire cleat --shape half-cosine --height 0.02 --length 0.5 --speed 2 --history bump.csv
+//   ringtire cleat --profile road.csv --taper 0.1 --speed 20 --spectra road_spectra.csv
+#include <cmath>
+#include <iostream>
+#include <numbers>
+
+#include "cli/command.h"
+#include "cli/common.h"
+#include <ringtire/cleat.h>
+#include <ringtire/road.h>
+
+namespace ringtire::cli {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+std::string fmt(double v) { return output::number_text(v, 6); }
+
+/// The largest value and its time.
+struct Peak {
+  double max = 0.0, t_max = 0.0, min = 0.0, t_min = 0.0;
+};
+Peak peak_of(const std::vector<double>& t, const std::vector<double>& y) {
+  Peak p;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (y[i] > p.max) p = {y[i], t[i], p.min, p.t_min};
+    if (y[i] < p.min) p = {p.max, p.t_max, y[i], t[i]};
+  }
+  return p;
+}
+
+int run_cleat(const std::vector<std::string>& args) {
+  po::options_description desc("options");
+  add_common_options(desc);
+  add_pressure_term_option(desc);
+  const CleatSpec dc;
+  const CleatOptions doo;
+  desc.add_options()("shape", po::value<std::string>()->default_value("rectangular"),
+                     "cleat shape: rectangular, trapezoidal, half-cosine")(
+      "height", po::value<double>()->default_value(dc.height_m), "cleat height h [m], (0, 0.5]")(
+      "length", po::value<double>()->default_value(dc.length_m),
+      "cleat (base) length L [m], (0, 100]")(
+      "edge-radius", po::value<double>()->default_value(dc.edge_radius_m),
+      "corner radius of the rectangular cleat [m], [0, min(h, L/2)]")(
+      "ramp", po::value<double>()->default_value(dc.ramp_m),
+      "ramp length of the trapezoidal cleat [m], (0, L/2]")(
+      "profile", po::value<std::string>(),
+      "road profile file of 'x_m,z_m' lines (z upward) instead of a cleat")(
+      "taper", po::value<double>()->default_value(0.0),
+      "cosine taper of the profile file at both ends [m], [0, half its length]")(
+      "speed", po::value<double>()->default_value(doo.speed_m_s),
+      "drum (road) speed v [m/s], (0, 100]; Omega = v / R_eff")(
+      "rolling-radius", po::value<double>()->default_value(0.0),
+      "effective rolling radius R_eff [m], (0, 5]; 0: the ring radius R")(
+      "f-max", po::value<double>()->default_value(0.0),
+      "highest frequency of the record [Hz]; 0: max(--f-resonance, 8 v / shortest feature)")(
+      "f-resonance", po::value<double>()->default_value(doo.f_resonance_hz),
+      "highest resonance the default f_max covers [Hz]")(
+      "modes", po::value<int>()->default_value(doo.frf.modes), "orders n = 0..N of the n-series")(
+      "damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")(
+      "history", po::value<std::string>()->default_value("cleat.csv"),
+      "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s)")(
+      "spectra", po::value<std::string>(),
+      "CSV of the amplitude spectra (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s)");
+  po::variables_map vm;
+  if (!parse_command_line(
+          args, desc, vm, "usage: ringtire cleat [options]",
+          "Cleat test (Gong 1993, Section 7.3.2): the tire rolls at the drum speed v over a cleat\n"
+          "or a road profile with its axle fixed (Case II of Table 7.1, point contact). The road\n"
+          "height z under the contact point G is the input W = -z (W outward at G). F_z, F_x are\n"
+          "the forces of the tire on the axle, minus the reactions H_beta1 W, H_beta2 W of\n"
+          "Eqs. (7.17)/(7.18) (F_z > 0: the wheel load rises), dOmega the change of the wheel's\n"
+          "angular speed j omega H_beta3 W (Eq. 7.19), by the FFT of a record that starts and\n"
+          "ends at rest. Dynamic parts only: the static load is not included.\n")) {
+    return 0;
+  }
+  CommonOptions common = read_common_options(vm);
+  if (vm.count("damping")) set_param(common.params, "lambda", vm["damping"].as<double>());
+  CleatOptions opt;
+  opt.speed_m_s = vm["speed"].as<double>();
+  opt.rolling_radius_m = vm["rolling-radius"].as<double>();
+  opt.f_max_hz = vm["f-max"].as<double>();
+  opt.f_resonance_hz = vm["f-resonance"].as<double>();
+  opt.frf.modes = vm["modes"].as<int>();
+  opt.frf.pressure = read_pressure_term(vm);
+  const double taper = vm["taper"].as<double>();
+  auto road = [&] {
+    if (vm.count("profile")) {
+      const std::string path = vm["profile"].as<std::string>();
+      return RoadProfile::from_csv_text(read_text_file(path, "--profile"), path, taper);
+    }
+    CleatSpec c;
+    c.shape = parse_cleat_shape(vm["shape"].as<std::string>());
+    c.height_m = vm["height"].as<double>();
+    c.length_m = vm["length"].as<double>();
+    c.edge_radius_m = vm["edge-radius"].as<double>();
+    c.ramp_m = vm["ramp"].as<double>();
+    return RoadProfile::cleat(c);
+  }();
+  try {
+    opt.validate(common.params);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--speed / --rolling-radius / --f-max: ") + e.what());
+  }
+
+  const CleatResponse r = cleat_point_contact(common.params, road, opt);
+  if (!r.finite) {
+    std::cerr << "ringtire cleat: a Case II function is not finite on the frequency grid (an "
+                 "undamped resonance on a grid point): give --damping > 0 or another --f-max\n";
+    return 1;
+  }
+  const CleatGrid& g = r.grid;
+  const std::vector<std::pair<std::string, std::string>> settings = {
+      {"road", road.description()},
+      {"speed_m_s", fmt(opt.speed_m_s)},
+      {"Omega_rad_s", fmt(r.Omega_rad_s)},
+      {"contact", "point (Case II, fixed axle)"},
+      {"n_modes", std::to_string(opt.frf.modes)},
+      {"samples", std::to_string(g.samples)},
+      {"dt_s", fmt(g.dt_s)},
+      {"f_max_hz", fmt(g.f_max_hz)},
+      {"df_hz", fmt(g.df_hz)}};
+  const nlohmann::json prov = provenance_json(common, settings);
+
+  {
+    ResultTable t;
+    t.columns = {{"t_s"}, {"road_m"}, {"Fz_N"}, {"Fx_N"}, {"dOmega_rad_s"}};
+    for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+      t.add_row({r.t_s[i], r.road_m[i], r.Fz_N[i], r.Fx_N[i], r.dOmega_rad_s[i]});
+    }
+    OutputFile f(vm["history"].as<std::string>(), "--history");
+    write_csv(f.stream(), t, prov);
+    f.commit();
+  }
+  if (vm.count("spectra")) {
+    ResultTable t;
+    t.columns = {{"f_hz"}, {"omega_rad_s"}, {"road_m_s"}, {"Fz_N_s"}, {"Fx_N_s"}};
+    for (std::size_t k = 0; k < r.f_hz.size(); ++k) {
+      t.add_row({r.f_hz[k], kTwoPi * r.f_hz[k], r.road_spectrum_m_s[k], r.Fz_spectrum_N_s[k],
+                 r.Fx_spectrum_N_s[k]});
+    }
+    OutputFile f(vm["spectra"].as<std::string>(), "--spectra");
+    write_csv(f.stream(), t, prov);
+    f.commit();
+  }
+
+  const Peak fz = peak_of(r.t_s, r.Fz_N);
+  const Peak fx = peak_of(r.t_s, r.Fx_N);
+  const Peak om = peak_of(r.t_s, r.dOmega_rad_s);
+  struct Row {
+    const char* text;
+    const char* key;
+    double value;
+  };
+  const std::vector<Row> rows = {
+      {"largest F_z [N]", "Fz_max_N", fz.max},
+      {"  at t [s]", "Fz_max_t_s", fz.t_max},
+      {"smallest F_z [N]", "Fz_min_N", fz.min},
+      {"  at t [s]", "Fz_min_t_s", fz.t_min},
+      {"largest F_x [N]", "Fx_max_N", fx.max},
+      {"  at t [s]", "Fx_max_t_s", fx.t_max},
+      {"smallest F_x [N]", "Fx_min_N", fx.min},
+      {"  at t [s]", "Fx_min_t_s", fx.t_min},
+      {"largest angular speed change [rad/s]", "dOmega_max_rad_s", om.max},
+      {"smallest angular speed change [rad/s]", "dOmega_min_rad_s", om.min},
+      {"wheel speed Omega [rad/s]", "Omega_rad_s", r.Omega_rad_s},
+      {"wheel speed Omega [Hz]", "Omega_hz", r.Omega_rad_s / kTwoPi},
+      {"highest frequency f_max [Hz]", "f_max_hz", g.f_max_hz},
+      {"highest frequency f_max [rad/s]", "omega_max_rad_s", kTwoPi * g.f_max_hz},
+      {"resolution df [Hz]", "df_hz", g.df_hz},
+      {"resolution d omega [rad/s]", "domega_rad_s", kTwoPi * g.df_hz},
+      {"samples N", "samples", static_cast<double>(g.samples)},
+      {"sampling interval dt [s]", "dt_s", g.dt_s},
+      {"record length [s]", "duration_s", g.duration_s},
+      {"road reaches the contact point at t [s]", "t_arrival_s", g.t_arrival_s},
+      {"road has passed the contact point at t [s]", "t_passed_s", g.t_passed_s},
+      {"response in the last tenth / peak [-]", "settle_residual", g.settle_residual},
+  };
+  if (g.settle_residual > opt.settle_tolerance) {
+    std::cerr << "ringtire cleat: warning: the record of " << g.samples
+              << " samples does not end at rest (last tenth / peak = " << fmt(g.settle_residual)
+              << " > " << fmt(opt.settle_tolerance)
+              << "): the response is periodic, wrapped over the record\n";
+  }
+  OutputFile out(common.output);
+  std::ostream& os = out.stream();
+  if (common.format == Format::json) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& row : rows) j[row.key] = row.value;
+    j["history"] = vm["history"].as<std::string>();
+    j["provenance"] = prov;
+    os << j.dump(2) << "\n";
+  } else if (common.format == Format::csv) {
+    ResultTable t;
+    std::vector<Cell> values;
+    for (const auto& row : rows) {
+      t.columns.push_back({row.key});
+      values.push_back(row.value);
+    }
+    t.add_row(values);
+    write_csv(os, t, prov);
+  } else {
+    ResultTable t;
+    t.columns = {{"quantity"}, {"value"}, {"key"}};
+    for (const auto& row : rows) {
+      t.add_row({std::string(row.text), fmt(row.value), std::string(row.key)});
+    }
+    output::write_text(os, t,
+                       "cleat test (Case II, fixed axle, point contact), preset " +
+                           common.preset_name + ", " + road.description() +
+                           ", v = " + fmt(opt.speed_m_s) + " m/s; time histories in " +
+                           vm["history"].as<std::string>());
+  }
+  out.commit();
+  return 0;
+}
+
+const CommandRegistrar reg{
+    {"cleat", "axle forces of a cleat or road profile on a fixed axle (Case II, Sec. 7.3.2)",
+     &run_cleat}};
+
+}  // namespace
+}  // namespace ringtire::cli

@@ -1,0 +1,179 @@
+// The cleat test by the FFT of the Case II functions (solver/include/ringtire/cleat.h).
+#include <ringtire/cleat.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include <unsupported/Eigen/FFT>
+
+#include <ringtire/frf_functions.h>
+#include "solver/number_text.h"
+
+namespace ringtire {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+/// The omega = 0 bin is evaluated at this fraction of the resolution: the free system's rigid-body
+/// modes make omega = 0 itself a singular point of the synthesis, and the Case II functions are
+/// flat there (their change over 1e-6 df is below 1e-12 relative).
+constexpr double kZeroBinFraction = 1e-6;
+/// The largest effective rolling radius accepted [m].
+constexpr double kMaxRollingRadius_m = 5.0;
+constexpr double kMaxSpeed_m_s = 100.0;
+
+std::string num(double v) { return number_text(v, 6); }
+
+void check(const char* field, double v, const char* unit, double lo, double hi, bool lo_open) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (!ok) {
+    throw InputError(std::string(field) + " = " + num(v) + " " + unit +
+                     " is out of range: allowed " + (lo_open ? "(" : "[") + num(lo) + ", " +
+                     num(hi) + "] " + unit);
+  }
+}
+
+int next_power_of_two(double n) {
+  int p = 1;
+  while (p < n && p < kMaxCleatSamples) p *= 2;
+  return p;
+}
+
+double max_abs(const std::vector<double>& v, std::size_t from, std::size_t to) {
+  double m = 0.0;
+  for (std::size_t i = from; i < to; ++i) m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+}  // namespace
+
+void CleatOptions::validate(const TireParams& p) const {
+  check("speed", speed_m_s, "m/s", 0.0, kMaxSpeed_m_s, true);
+  if (rolling_radius_m != 0.0) {
+    check("rolling radius", rolling_radius_m, "m", 0.0, kMaxRollingRadius_m, true);
+  }
+  if (f_max_hz != 0.0) check("f_max", f_max_hz, "Hz", 0.0, kMaxCleatFrequency_Hz, true);
+  check("resonance frequency", f_resonance_hz, "Hz", 0.0, kMaxCleatFrequency_Hz, true);
+  check("road harmonics", road_harmonics, "-", 1.0, 100.0, false);
+  check("settle tolerance", settle_tolerance, "-", 0.0, 0.1, true);
+  check("settle time", settle_s, "s", 0.0, 100.0, true);
+  check_Omega(Omega_rad_s(p));
+  FrfOptions f = frf;
+  f.Omega_rad_s = Omega_rad_s(p);
+  f.validate();
+}
+
+double CleatOptions::Omega_rad_s(const TireParams& p) const {
+  return speed_m_s / (rolling_radius_m > 0.0 ? rolling_radius_m : p.R);  // v = Omega R_eff
+}
+
+double case2_static_stiffness_N_per_m(const TireParams& p, double Omega_rad_s, int n_max) {
+  FrfOptions o;
+  o.Omega_rad_s = Omega_rad_s;
+  o.modes = 8;
+  const FrfModel model(p, o);
+  // Eq. (6.13f) at omega = 0, axle fixed: W / P_w = (1 / pi R) sum_{n >= 1} n^2 / k'_n
+  double compliance = 0.0;
+  for (int n = n_max; n >= 1; --n) {  // smallest terms first
+    compliance += static_cast<double>(n) * n / model.modal(n).k;
+  }
+  compliance /= kPi * p.R;
+  return 1.0 / compliance;
+}
+
+CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
+                                  const CleatOptions& options) {
+  options.validate(p);
+  CleatResponse r;
+  const double v = options.speed_m_s;
+  r.Omega_rad_s = options.Omega_rad_s(p);
+  FrfOptions fo = options.frf;
+  fo.Omega_rad_s = r.Omega_rad_s;
+  const FrfModel model(p, fo);
+  FrfBlockWorkspace ws(model);
+  const std::array<const FunctionInfo*, 3> fns = {find_function("Hb1"), find_function("Hb2"),
+                                                  find_function("Hb3")};
+
+  const double f_max =
+      options.f_max_hz > 0.0
+          ? options.f_max_hz
+          : std::min(kMaxCleatFrequency_Hz,
+                     std::max(options.f_resonance_hz,
+                              options.road_harmonics * v / road.shortest_feature_m()));
+  const double dt = 0.5 / f_max;
+  const double t_arrival = kLeadSamples * dt;
+  const double t_passed = t_arrival + (road.end_m() - road.start_m()) / v;
+  int n = next_power_of_two((t_passed + options.settle_s) / dt);
+  Eigen::FFT<double> fft;
+  for (int doublings = 0;; ++doublings) {
+    const int half = n / 2;
+    const double T = n * dt;
+    const double df = 1.0 / T;
+    // road under the contact point: the mean over each sample's interval v dt
+    r.t_s.assign(n, 0.0);
+    r.road_m.assign(n, 0.0);
+    for (int i = 0; i < n; ++i) {
+      const double t = i * dt;
+      const double x = road.start_m() + v * (t - t_arrival);
+      r.t_s[i] = t;
+      r.road_m[i] = road.mean_height_m(x - 0.5 * v * dt, x + 0.5 * v * dt);
+    }
+    std::vector<std::complex<double>> Zk;  // the road's spectrum; W = -z (W outward, down, at G)
+    fft.fwd(Zk, r.road_m);
+    std::vector<double> omega(half + 1);
+    for (int k = 0; k <= half; ++k) omega[k] = 2.0 * kPi * df * (k == 0 ? kZeroBinFraction : k);
+    std::vector<cdouble> H((half + 1) * fns.size());
+    r.finite = evaluate_named_block(model, ws, omega, fns, Quantity::receptance, H);
+    std::vector<std::complex<double>> Fz(n), Fx(n), dO(n);
+    for (int k = 0; k <= half; ++k) {
+      const cdouble s(0.0, omega[k]);
+      // the forces on the axle are minus the reactions of Eqs. (7.17)/(7.18): -H W = H z
+      Fz[k] = H[k * 3 + 0] * Zk[k];       // Eq. (7.17)
+      Fx[k] = H[k * 3 + 1] * Zk[k];       // Eq. (7.18)
+      dO[k] = -s * H[k * 3 + 2] * Zk[k];  // Eq. (7.19), Theta_r = H_beta3 W, times j omega
+      if (k == half) {                    // the Nyquist bin of a real signal is real
+        Fz[k] = Fz[k].real();
+        Fx[k] = Fx[k].real();
+        dO[k] = dO[k].real();
+      }
+    }
+    for (int k = 1; k < half; ++k) {
+      Fz[n - k] = std::conj(Fz[k]);
+      Fx[n - k] = std::conj(Fx[k]);
+      dO[n - k] = std::conj(dO[k]);
+    }
+    fft.inv(r.Fz_N, Fz);
+    fft.inv(r.Fx_N, Fx);
+    fft.inv(r.dOmega_rad_s, dO);
+
+    // the record must end at rest: the last tenth of each signal against its peak; F_x against
+    // at least 1e-9 of the F_z peak (at Omega = 0 it is rounding only)
+    const std::size_t tail = static_cast<std::size_t>(n) - static_cast<std::size_t>(n) / 10;
+    const double peak_z = max_abs(r.Fz_N, 0, n);
+    const double peak_x = std::max(max_abs(r.Fx_N, 0, n), 1e-9 * peak_z);
+    const double peak_o = max_abs(r.dOmega_rad_s, 0, n);
+    double residual = 0.0;
+    if (peak_z > 0.0) residual = std::max(residual, max_abs(r.Fz_N, tail, n) / peak_z);
+    if (peak_x > 0.0) residual = std::max(residual, max_abs(r.Fx_N, tail, n) / peak_x);
+    if (peak_o > 0.0) residual = std::max(residual, max_abs(r.dOmega_rad_s, tail, n) / peak_o);
+    r.grid = {n, dt, T, f_max, df, t_arrival, t_passed, residual, doublings};
+    if (!r.finite || residual <= options.settle_tolerance || n >= kMaxCleatSamples) {
+      r.f_hz.resize(half + 1);
+      r.road_spectrum_m_s.resize(half + 1);
+      r.Fz_spectrum_N_s.resize(half + 1);
+      r.Fx_spectrum_N_s.resize(half + 1);
+      for (int k = 0; k <= half; ++k) {
+        r.f_hz[k] = k * df;
+        r.road_spectrum_m_s[k] = std::abs(Zk[k]) * dt;
+        r.Fz_spectrum_N_s[k] = std::abs(Fz[k]) * dt;
+        r.Fx_spectrum_N_s[k] = std::abs(Fx[k]) * dt;
+      }
+      return r;
+    }
+    n *= 2;
+  }
+}
+
+}  // namespace ringtire

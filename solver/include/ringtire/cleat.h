@@ -1,0 +1,101 @@
+#pragma once
+// The cleat test of Gong 1993, Section 7.3.2: the tire rolls at the drum (road) speed v over a
+// road profile z(x) with its axle fixed (Case II of Table 7.1, V = X = Z = 0); the road input is
+// the radial displacement W at the contact point G (point contact), W(t) = -z(v t) (W points
+// outwards, i.e. down, at G). The axle forces and the wheel's angular speed follow from the
+// Case II functions by the FFT:
+//   Eq. (7.17): F_z(omega) = H_beta1(omega) W(omega)
+//   Eq. (7.18): F_x(omega) = H_beta2(omega) W(omega)
+//   Eq. (7.19): Theta_r(omega) = H_beta3(omega) W(omega), the angular speed j omega Theta_r
+// F_z, F_x there are the reactions that hold the axle; the results here are the forces the tire
+// exerts on the axle, -F = H_beta z: F_z > 0 is a rise of the wheel load (a road rising by z
+// gives H_beta1(0) z > 0, the static stiffness times z).
+// with the transfer functions of the rotating tire at Omega = v / R_eff.
+//
+// Record (docs/cleat.md): the road arrives after a lead of kLeadSamples samples; the record is
+// doubled until the response in its last tenth is below settle_tolerance of its peak, so the
+// periodic (FFT) response equals the transient one: the record starts and ends at rest and no
+// window is needed on a cleat (a sampled profile is tapered to the level road by RoadProfile).
+// Each road sample is the profile's mean over its interval v dt (a box filter against aliasing of
+// the cleat's edges). The sampling frequency is 2 f_max, f_max from v, the profile's shortest
+// feature and the resonances.
+
+#include <string>
+#include <vector>
+
+#include <ringtire/params.h>
+#include <ringtire/road.h>
+#include <ringtire/transfer.h>
+
+namespace ringtire {
+
+/// Samples of the level road before the profile arrives [-].
+inline constexpr int kLeadSamples = 64;
+/// The longest record [samples] (2^24: 16 M samples, ~0.8 GB of spectra).
+inline constexpr int kMaxCleatSamples = 1 << 24;
+/// The highest frequency the default f_max rule goes to [Hz].
+inline constexpr double kMaxCleatFrequency_Hz = 20000.0;
+
+struct CleatOptions {
+  double speed_m_s = 10.0;  ///< drum (road) speed v [m/s], (0, 100]
+  /// Effective rolling radius R_eff [m], Omega = v / R_eff; 0: the ring radius R.
+  double rolling_radius_m = 0.0;
+  /// Highest frequency of the record [Hz]; 0: max(f_resonance_hz, road_harmonics v / feature),
+  /// up to kMaxCleatFrequency_Hz.
+  double f_max_hz = 0.0;
+  /// The highest resonance the record must resolve with its harmonics [Hz] (the default f_max
+  /// covers it), (0, 20000].
+  double f_resonance_hz = 600.0;
+  /// Road harmonics v / (shortest feature) that the default f_max covers [-], [1, 100].
+  double road_harmonics = 8.0;
+  /// The response in the last tenth of the record must be below this fraction of its peak
+  /// [-], (0, 0.1].
+  double settle_tolerance = 1e-4;
+  /// The shortest record after the profile has passed [s], (0, 100].
+  double settle_s = 0.25;
+  FrfOptions frf;  ///< model of the transfer functions (Omega is set from v)
+  /// Throws InputError naming the field, its value, unit and allowed range.
+  void validate(const TireParams& p) const;
+  /// Omega = v / R_eff [rad/s].
+  [[nodiscard]] double Omega_rad_s(const TireParams& p) const;
+};
+
+/// The record as chosen (printed by the CLI).
+struct CleatGrid {
+  int samples = 0;               ///< N, a power of two [-]
+  double dt_s = 0.0;             ///< sampling interval 1 / (2 f_max) [s]
+  double duration_s = 0.0;       ///< N dt [s]
+  double f_max_hz = 0.0;         ///< Nyquist frequency [Hz]
+  double df_hz = 0.0;            ///< resolution 1 / (N dt) [Hz]
+  double t_arrival_s = 0.0;      ///< the profile's start reaches the contact point [s]
+  double t_passed_s = 0.0;       ///< the profile's end has passed the contact point [s]
+  double settle_residual = 0.0;  ///< max |response| in the last tenth / peak [-]
+  int doublings = 0;             ///< times the record was doubled to end at rest [-]
+};
+
+struct CleatResponse {
+  CleatGrid grid;
+  double Omega_rad_s = 0.0;    ///< wheel speed v / R_eff [rad/s]
+  std::vector<double> t_s;     ///< time [s]
+  std::vector<double> road_m;  ///< road height under the contact point z(v t) [m]
+  std::vector<double> Fz_N;    ///< dynamic vertical force of the tire on the axle, H_beta1 z [N]
+  std::vector<double> Fx_N;    ///< dynamic longitudinal force on the axle, H_beta2 z [N]
+  std::vector<double> dOmega_rad_s;  ///< change of the wheel's angular speed, j omega H_beta3 W
+                                     ///< [rad/s]
+  /// One-sided spectra at f_k = k df, k = 0..N/2: |FFT| dt, the amplitude densities [unit s].
+  std::vector<double> f_hz;
+  std::vector<double> road_spectrum_m_s, Fz_spectrum_N_s, Fx_spectrum_N_s;
+  bool finite = true;  ///< false when a transfer function was not finite on the grid
+};
+
+/// The Case II response to the profile with point contact (Eqs. 7.17-7.19).
+CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
+                                  const CleatOptions& options);
+
+/// The static stiffness of Case II at the contact point, F_z / W at omega -> 0 [N/m], from the
+/// modal sums (independent of the synthesis): 1 / k = (1 / pi R) (1 / k_1 + sum_{n>=2} n^2 / k_n),
+/// the in-extensible ring's w = -dv/dphi (Eq. 6.13f) with the axle fixed (k_1: the ring's order-1
+/// stiffness on its foundation), orders 2..n_max.
+double case2_static_stiffness_N_per_m(const TireParams& p, double Omega_rad_s, int n_max);
+
+}  // namespace ringtire

@@ -1,0 +1,228 @@
+// Road profiles: cleats and sampled profiles (solver/include/ringtire/road.h).
+#include <ringtire/road.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <ringtire/params.h>
+#include "solver/number_text.h"
+
+namespace ringtire {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+/// Sub-intervals of mean_height_m: a sample of width dt v of a cleat edge is averaged over 32
+/// points, so the sampled road keeps the cleat's area to 1/32 of one sample's.
+constexpr int kMeanPoints = 32;
+
+std::string num(double v) { return number_text(v, 6); }
+
+void check_range(const char* field, double v, const char* unit, double lo, double hi,
+                 bool lo_open) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (!ok) {
+    throw InputError(std::string(field) + " = " + num(v) + " " + unit +
+                     " is out of range: allowed " + (lo_open ? "(" : "[") + num(lo) + ", " +
+                     num(hi) + "] " + unit);
+  }
+}
+
+}  // namespace
+
+const char* to_string(CleatShape s) {
+  switch (s) {
+    case CleatShape::rectangular:
+      return "rectangular";
+    case CleatShape::trapezoidal:
+      return "trapezoidal";
+    case CleatShape::half_cosine:
+      return "half-cosine";
+  }
+  return "?";
+}
+
+CleatShape parse_cleat_shape(std::string_view name) {
+  for (CleatShape s : {CleatShape::rectangular, CleatShape::trapezoidal, CleatShape::half_cosine}) {
+    if (name == to_string(s)) return s;
+  }
+  throw InputError("--shape '" + std::string(name) +
+                   "' is not a cleat shape: valid are rectangular, trapezoidal, half-cosine");
+}
+
+void CleatSpec::validate() const {
+  check_range("cleat height", height_m, "m", 0.0, kMaxCleatHeight_m, true);
+  check_range("cleat length", length_m, "m", 0.0, kMaxCleatLength_m, true);
+  if (shape == CleatShape::rectangular) {
+    check_range("cleat edge radius", edge_radius_m, "m", 0.0, std::min(height_m, 0.5 * length_m),
+                false);
+  }
+  if (shape == CleatShape::trapezoidal) {
+    check_range("cleat ramp length", ramp_m, "m", 0.0, 0.5 * length_m, true);
+  }
+}
+
+RoadProfile RoadProfile::cleat(const CleatSpec& spec) {
+  spec.validate();
+  RoadProfile p;
+  p.kind_ = Kind::cleat;
+  p.spec_ = spec;
+  p.start_ = 0.0;
+  p.end_ = spec.length_m;
+  p.max_height_ = spec.height_m;
+  switch (spec.shape) {
+    case CleatShape::rectangular:
+      p.feature_ = spec.edge_radius_m > 0.0 ? spec.edge_radius_m : spec.length_m;
+      break;
+    case CleatShape::trapezoidal:
+      p.feature_ = spec.ramp_m;
+      break;
+    case CleatShape::half_cosine:
+      p.feature_ = spec.length_m;
+      break;
+  }
+  p.description_ = std::string(to_string(spec.shape)) + " cleat " + num(spec.height_m) + " m x " +
+                   num(spec.length_m) + " m";
+  return p;
+}
+
+RoadProfile RoadProfile::samples(std::vector<double> x_m, std::vector<double> z_m, double taper_m) {
+  if (x_m.size() < 2 || x_m.size() != z_m.size()) {
+    throw InputError("road profile: " + std::to_string(x_m.size()) + " x and " +
+                     std::to_string(z_m.size()) +
+                     " z samples: allowed at least 2 of each, as many");
+  }
+  double spacing = INFINITY;
+  for (std::size_t i = 0; i < x_m.size(); ++i) {
+    if (!std::isfinite(x_m[i]) || !std::isfinite(z_m[i]) || std::abs(z_m[i]) > kMaxCleatHeight_m) {
+      throw InputError("road profile sample " + std::to_string(i + 1) + ": (" + num(x_m[i]) +
+                       " m, " + num(z_m[i]) +
+                       " m): allowed finite x and |z| <= " + num(kMaxCleatHeight_m) + " m");
+    }
+    if (i > 0) {
+      if (!(x_m[i] > x_m[i - 1])) {
+        throw InputError("road profile sample " + std::to_string(i + 1) + ": x = " + num(x_m[i]) +
+                         " m is not above the previous x = " + num(x_m[i - 1]) +
+                         " m: x must increase strictly");
+      }
+      spacing = std::min(spacing, x_m[i] - x_m[i - 1]);
+    }
+  }
+  const double span = x_m.back() - x_m.front();
+  check_range("--taper", taper_m, "m", 0.0, 0.5 * span, false);
+  RoadProfile p;
+  p.kind_ = Kind::samples;
+  p.start_ = x_m.front();
+  p.end_ = x_m.back();
+  p.feature_ = spacing;
+  p.taper_ = taper_m;
+  p.x_ = std::move(x_m);
+  p.z_ = std::move(z_m);
+  double hmax = 0.0;
+  for (double z : p.z_) hmax = std::max(hmax, z);
+  p.max_height_ = hmax;
+  p.description_ =
+      "road profile of " + std::to_string(p.x_.size()) + " samples over " + num(span) + " m";
+  return p;
+}
+
+RoadProfile RoadProfile::from_csv_text(const std::string& text, const std::string& name,
+                                       double taper_m) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<double> x, z;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const auto comma = line.find(',');
+    const std::string a = comma == std::string::npos ? line : line.substr(0, comma);
+    const std::string b = comma == std::string::npos ? "" : line.substr(comma + 1);
+    char* end_a = nullptr;
+    char* end_b = nullptr;
+    const double xv = std::strtod(a.c_str(), &end_a);
+    const double zv = std::strtod(b.c_str(), &end_b);
+    const auto rest_blank = [](const char* p) {
+      while (*p == ' ' || *p == '\t') ++p;
+      return *p == '\0';
+    };
+    const bool ok = comma != std::string::npos && end_a != a.c_str() && rest_blank(end_a) &&
+                    end_b != b.c_str() && rest_blank(end_b);
+    if (!ok) {
+      if (x.empty() && line.find("x") != std::string::npos) continue;  // the header line
+      throw InputError(name + " line " + std::to_string(line_no) + ": '" + line +
+                       "' is not 'x_m,z_m' (two numbers in m)");
+    }
+    x.push_back(xv);
+    z.push_back(zv);
+  }
+  try {
+    return samples(std::move(x), std::move(z), taper_m);
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
+}
+
+double RoadProfile::raw_height(double x) const {
+  if (x <= start_ || x >= end_) return 0.0;
+  if (kind_ == Kind::samples) {
+    const auto it = std::upper_bound(x_.begin(), x_.end(), x);
+    const std::size_t i = static_cast<std::size_t>(it - x_.begin());  // x_[i-1] <= x < x_[i]
+    const double t = (x - x_[i - 1]) / (x_[i] - x_[i - 1]);
+    double z = z_[i - 1] + t * (z_[i] - z_[i - 1]);
+    if (taper_ > 0.0) {
+      // cosine (Tukey) taper: the measured profile fades in and out over taper_m
+      const double d = std::min(x - start_, end_ - x);
+      if (d < taper_) z *= 0.5 * (1.0 - std::cos(kPi * d / taper_));
+    }
+    return z;
+  }
+  const double h = spec_.height_m, L = spec_.length_m;
+  switch (spec_.shape) {
+    case CleatShape::rectangular: {
+      const double r = spec_.edge_radius_m;
+      const double d = std::min(x, L - x);  // distance from the nearer edge
+      if (r <= 0.0 || d >= r) return h;
+      // a quarter circle of radius r at the corner: z = h - r + sqrt(r^2 - (r - d)^2)
+      return h - r + std::sqrt(std::max(0.0, r * r - (r - d) * (r - d)));
+    }
+    case CleatShape::trapezoidal: {
+      const double d = std::min(x, L - x);
+      return d >= spec_.ramp_m ? h : h * d / spec_.ramp_m;
+    }
+    case CleatShape::half_cosine:
+      return 0.5 * h * (1.0 - std::cos(2.0 * kPi * x / L));
+  }
+  return 0.0;
+}
+
+double RoadProfile::height_m(double x) const {
+  return scale_ * raw_height(reversed_ ? start_ + end_ - x : x);
+}
+
+double RoadProfile::mean_height_m(double a, double b) const {
+  if (b <= start_ || a >= end_) return 0.0;
+  // midpoint rule on kMeanPoints sub-intervals
+  double sum = 0.0;
+  const double w = (b - a) / kMeanPoints;
+  for (int k = 0; k < kMeanPoints; ++k) sum += height_m(a + (k + 0.5) * w);
+  return sum / kMeanPoints;
+}
+
+RoadProfile RoadProfile::reversed() const {
+  RoadProfile p = *this;
+  p.reversed_ = !reversed_;
+  return p;
+}
+
+RoadProfile RoadProfile::scaled(double factor) const {
+  RoadProfile p = *this;
+  p.scale_ *= factor;
+  p.max_height_ *= factor;
+  return p;
+}
+
+}  // namespace ringtire

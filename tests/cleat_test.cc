@@ -1,0 +1,247 @@
+// The cleat test (Case II, point contact) by the FFT of Eqs. (7.17)-(7.19), and the road profiles:
+// checked against closed forms (profile areas, the static stiffness from the modal sums), the
+// quasi-static limit, linearity and the record's rest at both ends.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include <ringtire/cleat.h>
+#include <ringtire/frf_functions.h>
+#include <ringtire/road.h>
+#include "tests/test_support.h"
+
+namespace ringtire {
+namespace {
+
+using ::testing::HasSubstr;
+constexpr double kPi = std::numbers::pi;
+
+/// The area of a profile by the midpoint rule on n intervals of its support [m^2].
+double area(const RoadProfile& p, int n) {
+  const double w = (p.end_m() - p.start_m()) / n;
+  double s = 0.0;
+  for (int i = 0; i < n; ++i) s += p.height_m(p.start_m() + (i + 0.5) * w) * w;
+  return s;
+}
+
+// The midpoint rule on 2e5 intervals of a profile with kinks (ramps, quarter circles) errs by
+// O(h^2 + h^1.5 at the circle's vertical tangent) ~ 1e-8 of h L.
+constexpr double kAreaTol = 1e-7;
+
+TEST(RoadProfile, CleatAreasAreTheClosedFormsOfTheirShapes) {
+  CleatSpec c;
+  c.height_m = 0.01;
+  c.length_m = 0.05;
+  const double hL = c.height_m * c.length_m;
+  c.shape = CleatShape::rectangular;
+  c.edge_radius_m = 0.004;
+  // each rounded corner removes r^2 - pi r^2 / 4
+  EXPECT_NEAR(area(RoadProfile::cleat(c), 200000),
+              hL - 2.0 * (1.0 - kPi / 4.0) * c.edge_radius_m * c.edge_radius_m, kAreaTol * hL);
+  c.shape = CleatShape::trapezoidal;
+  c.ramp_m = 0.01;
+  EXPECT_NEAR(area(RoadProfile::cleat(c), 200000), c.height_m * (c.length_m - c.ramp_m),
+              kAreaTol * hL);
+  c.shape = CleatShape::half_cosine;
+  EXPECT_NEAR(area(RoadProfile::cleat(c), 200000), 0.5 * hL, kAreaTol * hL);
+}
+
+TEST(RoadProfile, MirroredProfileReadsTheSameHeightsFromTheOtherEnd) {
+  const RoadProfile s = RoadProfile::samples({0.0, 0.1, 0.3, 0.4}, {0.0, 0.02, 0.005, 0.0}, 0.0);
+  const RoadProfile r = s.reversed();
+  for (double x : {0.05, 0.1, 0.2, 0.33}) {
+    EXPECT_DOUBLE_EQ(r.height_m(x), s.height_m(0.4 - x)) << "x = " << x;
+  }
+  EXPECT_DOUBLE_EQ(s.height_m(0.2), 0.5 * (0.02 + 0.005));  // linear between the samples
+}
+
+TEST(RoadProfile, TaperBringsASampledProfileToTheLevelRoadAtBothEnds) {
+  const RoadProfile s = RoadProfile::samples({0.0, 1.0}, {0.01, 0.01}, 0.25);
+  EXPECT_NEAR(s.height_m(1e-9), 0.0, 1e-12);
+  EXPECT_NEAR(s.height_m(0.125), 0.005, 1e-15);  // half way up the cosine taper
+  EXPECT_DOUBLE_EQ(s.height_m(0.5), 0.01);
+  EXPECT_NEAR(s.height_m(1.0 - 1e-9), 0.0, 1e-12);
+}
+
+TEST(RoadProfile, BadInputNamesTheFieldItsValueAndTheRange) {
+  CleatSpec c;
+  c.height_m = -0.01;
+  try {
+    RoadProfile::cleat(c);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cleat height = -0.01 m is out of range: allowed (0, 0.5] m"));
+  }
+  c = CleatSpec{};
+  c.edge_radius_m = 0.02;  // above min(h, L/2) = 0.01
+  EXPECT_THROW(RoadProfile::cleat(c), InputError);
+  try {
+    RoadProfile::from_csv_text("x_m,z_m\n0,0\n0.1,abc\n", "road.csv", 0.0);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("road.csv line 3"));
+  }
+  EXPECT_THROW(RoadProfile::from_csv_text("0,0\n0.1,0.01\n0.1,0\n", "r.csv", 0.0), InputError);
+}
+
+TEST(CleatPointContact, StaticCaseTwoStiffnessIsTheModalSumOfTheFixedAxleRing) {
+  // H_beta1 at a low frequency from the synthesis (Eqs. 7.13, 7.14, 7.17 on H) against
+  // 1/k = (1/pi R) sum n^2 / k_n (Eq. 6.13f at omega = 0, axle fixed), summed to n = 20000.
+  const TireParams p = preset("bohm");
+  for (double Omega : {0.0, 36.63}) {
+    FrfOptions o;
+    o.Omega_rad_s = Omega;
+    const FrfModel model(p, o);
+    FrfWorkspace ws(model);
+    const FunctionInfo* f = find_function("Hb1");
+    std::array<cdouble, 1> out{};
+    // at 1e-3 rad/s the damping term j omega c is 1e-8 of k and the inertia term 1e-11
+    ASSERT_TRUE(evaluate_named(model, ws, 1e-3, std::span(&f, 1), Quantity::receptance, out));
+    const double k = case2_static_stiffness_N_per_m(p, Omega, 20000);
+    // the n-series' tail correction of the orders above 100 is exact to ~1e-9 of the sum
+    constexpr double kStaticTol = 1e-7;
+    EXPECT_NEAR(out[0].real(), k, kStaticTol * k) << "Omega = " << Omega;
+  }
+}
+
+CleatOptions slow_options(double v) {
+  CleatOptions o;
+  o.speed_m_s = v;
+  return o;
+}
+
+TEST(CleatPointContact, LongSmoothBumpAtLowSpeedGivesTheStaticStiffnessTimesTheHeight) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 2.0;
+  const RoadProfile road = RoadProfile::cleat(c);
+  const CleatOptions o = slow_options(0.2);
+  const CleatResponse r = cleat_point_contact(p, road, o);
+  ASSERT_TRUE(r.finite);
+  const double k = case2_static_stiffness_N_per_m(p, r.Omega_rad_s, 20000);
+  // The bump's 0.1 Hz against the first Case II resonance near 80 Hz: inertia (0.1/80)^2 ~ 2e-6,
+  // damping 2 lambda (0.1/80) ~ 1e-4 of the static force.
+  constexpr double kQuasiStaticTol = 3e-4;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    worst = std::max(worst, std::abs(r.Fz_N[i] - k * r.road_m[i]));
+  }
+  EXPECT_LT(worst, kQuasiStaticTol * k * c.height_m);
+  // and the longitudinal force and the speed change vanish with the rate of the input
+  EXPECT_LT(*std::max_element(r.Fx_N.begin(), r.Fx_N.end()), 1e-2 * k * c.height_m);
+}
+
+TEST(CleatPointContact, ResponseIsLinearInTheCleatHeight) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.height_m = 0.005;
+  c.length_m = 0.02;
+  const CleatOptions o = slow_options(10.0);
+  const CleatResponse a = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  c.height_m = 0.015;
+  const CleatResponse b = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  ASSERT_EQ(a.t_s.size(), b.t_s.size());
+  double peak = 0.0, worst = 0.0, worst_x = 0.0;
+  for (std::size_t i = 0; i < a.t_s.size(); ++i) {
+    peak = std::max(peak, std::abs(b.Fz_N[i]));
+    worst = std::max(worst, std::abs(b.Fz_N[i] - 3.0 * a.Fz_N[i]));
+    worst_x = std::max(worst_x, std::abs(b.Fx_N[i] - 3.0 * a.Fx_N[i]));
+  }
+  constexpr double kLinearTol = 1e-12;  // the same FFT on scaled inputs: rounding only
+  EXPECT_LT(worst, kLinearTol * peak);
+  EXPECT_LT(worst_x, kLinearTol * peak);
+}
+
+TEST(CleatPointContact, RecordStartsAndEndsAtRest) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;  // 10 x 20 mm
+  const CleatOptions o = slow_options(10.0);
+  const CleatResponse r = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  ASSERT_TRUE(r.finite);
+  constexpr double kRingingSamples = 16.0;  // 8 periods of f_max
+  double peak = 0.0, before = 0.0, end = 0.0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    peak = std::max(peak, std::abs(r.Fz_N[i]));
+    if (r.t_s[i] < r.grid.t_arrival_s - kRingingSamples * r.grid.dt_s) {
+      before = std::max(before, std::abs(r.Fz_N[i]));
+    }
+    if (i + r.t_s.size() / 10 >= r.t_s.size()) end = std::max(end, std::abs(r.Fz_N[i]));
+  }
+  EXPECT_LE(end, o.settle_tolerance * peak);
+  // before the road arrives only the ringing of the band limit f_max is left (the point-contact
+  // H_beta1 falls slowly with frequency, so a sharp edge rings like a sinc, decaying as 1/t):
+  // below 1e-4 of the peak from kRingingSamples before the arrival
+  constexpr double kPreArrivalTol = 1e-4;
+  EXPECT_LE(before, kPreArrivalTol * peak);
+  // the grid follows the rule: f_max = 8 v / L, resolution 1 / record
+  EXPECT_DOUBLE_EQ(r.grid.f_max_hz, 8.0 * 10.0 / 0.02);
+  EXPECT_DOUBLE_EQ(r.grid.df_hz, 1.0 / (r.grid.samples * r.grid.dt_s));
+}
+
+TEST(CleatPointContact, SpectrumOfTheForceIsTheCaseTwoFunctionTimesTheRoadSpectrum) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  const CleatOptions o = slow_options(10.0);
+  const CleatResponse r = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  FrfOptions fo;
+  fo.Omega_rad_s = r.Omega_rad_s;
+  const FrfModel model(p, fo);
+  FrfWorkspace ws(model);
+  const FunctionInfo* f = find_function("Hb1");
+  for (std::size_t k : {std::size_t{50}, std::size_t{200}, std::size_t{1000}}) {
+    std::array<cdouble, 1> out{};
+    ASSERT_TRUE(evaluate_named(model, ws, 2.0 * kPi * r.f_hz[k], std::span(&f, 1),
+                               Quantity::receptance, out));
+    constexpr double kSpectrumTol = 1e-10;  // the batched kernel against the scalar path
+    EXPECT_NEAR(r.Fz_spectrum_N_s[k], std::abs(out[0]) * r.road_spectrum_m_s[k],
+                kSpectrumTol * r.Fz_spectrum_N_s[k])
+        << "f = " << r.f_hz[k] << " Hz";
+  }
+}
+
+TEST(CleatCli, PrintsThePeakForcesAndWritesTheTimeHistories) {
+  const std::string dir = test::temp_dir("cleat_cli");
+  const std::string hist = dir + "/h.csv";
+  const std::string spec = dir + "/s.csv";
+  const test::RunResult r =
+      test::run_cli("cleat --preset bohm --height 0.01 --length 0.02 --speed 10 --history " + hist +
+                    " --spectra " + spec + " --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const CleatResponse ref =
+      cleat_point_contact(preset("bohm"), RoadProfile::cleat(CleatSpec{}), slow_options(10.0));
+  EXPECT_DOUBLE_EQ(j.at("Fz_max_N").get<double>(),
+                   *std::max_element(ref.Fz_N.begin(), ref.Fz_N.end()));
+  EXPECT_DOUBLE_EQ(j.at("samples").get<double>(), ref.grid.samples);
+  const test::CsvTable h = test::parse_csv([&] {
+    std::ifstream in(hist);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  EXPECT_EQ(h.rows.size(), ref.t_s.size());
+  h.col("Fz_N");
+  h.col("dOmega_rad_s");
+  EXPECT_TRUE(std::filesystem::exists(spec));
+}
+
+TEST(CleatCli, BadInputNamesTheOptionValueAndRangeAndExitsTwo) {
+  const test::RunResult a = test::run_cli("cleat --height 0.7 --history /dev/null");
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_THAT(a.err, HasSubstr("cleat height = 0.7 m is out of range: allowed (0, 0.5] m"));
+  const test::RunResult b = test::run_cli("cleat --speed -3 --history /dev/null");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_THAT(b.err, HasSubstr("speed = -3 m/s is out of range: allowed (0, 100] m/s"));
+  const test::RunResult c = test::run_cli("cleat --shape round --history /dev/null");
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_THAT(c.err, HasSubstr("valid are rectangular, trapezoidal, half-cosine"));
+}
+
+}  // namespace
+}  // namespace ringtire
