@@ -5,6 +5,7 @@
 //   ringtire cleat --preset bohm --height 0.01 --length 0.02 --speed 10
 //   ringtire cleat --shape half-cosine --height 0.02 --length 0.5 --speed 2 --history bump.csv
 //   ringtire cleat --profile road.csv --taper 0.1 --speed 20 --spectra road_spectra.csv
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -40,33 +41,45 @@ int run_cleat(const std::vector<std::string>& args) {
   add_pressure_term_option(desc);
   const CleatSpec dc;
   const CleatOptions doo;
-  desc.add_options()("shape", po::value<std::string>()->default_value("rectangular"),
-                     "cleat shape: rectangular, trapezoidal, half-cosine")(
-      "height", po::value<double>()->default_value(dc.height_m), "cleat height h [m], (0, 0.5]")(
-      "length", po::value<double>()->default_value(dc.length_m),
-      "cleat (base) length L [m], (0, 100]")(
-      "edge-radius", po::value<double>()->default_value(dc.edge_radius_m),
-      "corner radius of the rectangular cleat [m], [0, min(h, L/2)]")(
-      "ramp", po::value<double>()->default_value(dc.ramp_m),
-      "ramp length of the trapezoidal cleat [m], (0, L/2]")(
-      "profile", po::value<std::string>(),
-      "road profile file of 'x_m,z_m' lines (z upward) instead of a cleat")(
-      "taper", po::value<double>()->default_value(0.0),
-      "cosine taper of the profile file at both ends [m], [0, half its length]")(
-      "speed", po::value<double>()->default_value(doo.speed_m_s),
-      "drum (road) speed v [m/s], (0, 100]; Omega = v / R_eff")(
-      "rolling-radius", po::value<double>()->default_value(0.0),
-      "effective rolling radius R_eff [m], (0, 5]; 0: the ring radius R")(
-      "f-max", po::value<double>()->default_value(0.0),
-      "highest frequency of the record [Hz]; 0: max(--f-resonance, 8 v / shortest feature)")(
-      "f-resonance", po::value<double>()->default_value(doo.f_resonance_hz),
-      "highest resonance the default f_max covers [Hz]")(
-      "modes", po::value<int>()->default_value(doo.frf.modes), "orders n = 0..N of the n-series")(
-      "damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")(
-      "history", po::value<std::string>()->default_value("cleat.csv"),
-      "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s)")(
-      "spectra", po::value<std::string>(),
-      "CSV of the amplitude spectra (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s)");
+  // clang-format off
+  desc.add_options()
+      ("shape", po::value<std::string>()->default_value("rectangular"),
+       "cleat shape: rectangular, trapezoidal, half-cosine")
+      ("height", po::value<double>()->default_value(dc.height_m), "cleat height h [m], (0, 0.5]")
+      ("length", po::value<double>()->default_value(dc.length_m),
+       "cleat (base) length L [m], (0, 100]")
+      ("edge-radius", po::value<double>()->default_value(dc.edge_radius_m),
+       "corner radius of the rectangular cleat [m], [0, min(h, L/2)]")
+      ("ramp", po::value<double>()->default_value(dc.ramp_m),
+       "ramp length of the trapezoidal cleat [m], (0, L/2]")
+      ("profile", po::value<std::string>(),
+       "road profile file of 'x_m,z_m' lines (z upward) instead of a cleat")
+      ("iso-class", po::value<std::string>(),
+       "an ISO 8608 road of class A..H (a random realisation) instead of a cleat")
+      ("road-length", po::value<double>()->default_value(IsoRoadSpec{}.length_m),
+       "--iso-class: length of the road [m], (0, 1e5]")
+      ("road-spacing", po::value<double>()->default_value(IsoRoadSpec{}.spacing_m),
+       "--iso-class: sample spacing [m]")
+      ("seed", po::value<unsigned long long>()->default_value(IsoRoadSpec{}.seed),
+       "--iso-class: seed of the random phases [-]")
+      ("taper", po::value<double>(),
+       "cosine taper of the profile file or ISO road at both ends [m], [0, half its length] "
+       "(default 0 for a file; for an ISO road 1 m, at most a tenth of its length)")
+      ("speed", po::value<double>()->default_value(doo.speed_m_s),
+       "drum (road) speed v [m/s], (0, 100]; Omega = v / R_eff")
+      ("rolling-radius", po::value<double>()->default_value(0.0),
+       "effective rolling radius R_eff [m], (0, 5]; 0: the ring radius R")
+      ("f-max", po::value<double>()->default_value(0.0),
+       "highest frequency of the record [Hz]; 0: max(--f-resonance, 8 v / shortest feature)")
+      ("f-resonance", po::value<double>()->default_value(doo.f_resonance_hz),
+       "highest resonance the default f_max covers [Hz]")
+      ("modes", po::value<int>()->default_value(doo.frf.modes), "orders n = 0..N of the n-series")
+      ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
+      ("history", po::value<std::string>()->default_value("cleat.csv"),
+       "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s)")
+      ("spectra", po::value<std::string>(),
+       "CSV of the amplitude spectra (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s)");
+  // clang-format on
   po::variables_map vm;
   if (!parse_command_line(
           args, desc, vm, "usage: ringtire cleat [options]",
@@ -88,8 +101,20 @@ int run_cleat(const std::vector<std::string>& args) {
   opt.f_resonance_hz = vm["f-resonance"].as<double>();
   opt.frf.modes = vm["modes"].as<int>();
   opt.frf.pressure = read_pressure_term(vm);
-  const double taper = vm["taper"].as<double>();
   auto road = [&] {
+    if (vm.count("iso-class")) {
+      IsoRoadSpec iso;
+      const std::string cls = vm["iso-class"].as<std::string>();
+      iso.road_class = cls.size() == 1 ? cls[0] : '?';
+      iso.length_m = vm["road-length"].as<double>();
+      iso.spacing_m = vm["road-spacing"].as<double>();
+      iso.seed = vm["seed"].as<unsigned long long>();
+      iso.validate();
+      const double taper =
+          vm.count("taper") ? vm["taper"].as<double>() : std::min(1.0, 0.1 * iso.length_m);
+      return iso8608_profile(iso, taper);
+    }
+    const double taper = vm.count("taper") ? vm["taper"].as<double>() : 0.0;
     if (vm.count("profile")) {
       const std::string path = vm["profile"].as<std::string>();
       return RoadProfile::from_csv_text(read_text_file(path, "--profile"), path, taper);

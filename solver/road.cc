@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include <ringtire/params.h>
@@ -218,11 +219,80 @@ RoadProfile RoadProfile::reversed() const {
   return p;
 }
 
+RoadProfile RoadProfile::described(std::string text) const {
+  RoadProfile p = *this;
+  p.description_ = std::move(text);
+  return p;
+}
+
 RoadProfile RoadProfile::scaled(double factor) const {
   RoadProfile p = *this;
   p.scale_ *= factor;
   p.max_height_ *= factor;
   return p;
+}
+
+double iso8608_gd0_m3(char road_class) {
+  if (road_class < 'A' || road_class > 'H') {
+    throw InputError(std::string("ISO 8608 road class '") + road_class +
+                     "' is not a class: allowed A, B, C, D, E, F, G, H");
+  }
+  return 16e-6 * std::pow(4.0, road_class - 'A');  // ISO 8608 Table 1, geometric means
+}
+
+double iso8608_psd_m3(char road_class, double n) {
+  const double r = n / kIsoN0_cycles_per_m;
+  return iso8608_gd0_m3(road_class) / (r * r);  // G_d(n) = G_d(n0) (n / n0)^-2
+}
+
+void IsoRoadSpec::validate() const {
+  iso8608_gd0_m3(road_class);
+  check_range("road length", length_m, "m", 0.0, 1e5, true);
+  check_range("road sample spacing", spacing_m, "m", 0.0, 0.25 * length_m, true);
+  check_range("n_min", n_min_cycles_per_m, "cycles/m", 0.0, 1e3, true);
+  check_range("n_max", n_max_cycles_per_m, "cycles/m", n_min_cycles_per_m,
+              std::nextafter(0.5 / spacing_m, 0.0), true);
+  if (length_m / spacing_m > 5e7) {
+    throw InputError("road length / sample spacing = " + num(length_m / spacing_m) +
+                     " samples is out of range: allowed at most 5e7");
+  }
+}
+
+namespace {
+/// The harmonics i of an ISO road: n_i = i / length in [n_min, n_max].
+std::pair<long, long> iso_harmonics(const IsoRoadSpec& s) {
+  return {std::max(1L, static_cast<long>(std::ceil(s.n_min_cycles_per_m * s.length_m))),
+          static_cast<long>(std::floor(s.n_max_cycles_per_m * s.length_m))};
+}
+}  // namespace
+
+double iso8608_mean_square_m2(const IsoRoadSpec& spec) {
+  spec.validate();
+  const auto [i0, i1] = iso_harmonics(spec);
+  const double dn = 1.0 / spec.length_m;
+  double ms = 0.0;
+  for (long i = i1; i >= i0; --i) ms += iso8608_psd_m3(spec.road_class, i * dn) * dn;
+  return ms;
+}
+
+RoadProfile iso8608_profile(const IsoRoadSpec& spec, double taper_m) {
+  spec.validate();
+  const auto [i0, i1] = iso_harmonics(spec);
+  const double dn = 1.0 / spec.length_m;
+  const long n_samples = static_cast<long>(std::floor(spec.length_m / spec.spacing_m)) + 1;
+  std::vector<double> x(n_samples), z(n_samples, 0.0);
+  for (long k = 0; k < n_samples; ++k) x[k] = k * spec.spacing_m;
+  std::mt19937_64 rng(spec.seed);
+  for (long i = i0; i <= i1; ++i) {
+    // a phase in [0, 2 pi) from the top 53 bits: the same numbers on every platform
+    const double phase = 2.0 * kPi * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    const double n = i * dn;
+    const double amp = std::sqrt(2.0 * iso8608_psd_m3(spec.road_class, n) * dn);
+    for (long k = 0; k < n_samples; ++k) z[k] += amp * std::cos(2.0 * kPi * n * x[k] + phase);
+  }
+  return RoadProfile::samples(std::move(x), std::move(z), taper_m)
+      .described(std::string("ISO 8608 class ") + spec.road_class + " road of " +
+                 num(spec.length_m) + " m, seed " + std::to_string(spec.seed));
 }
 
 }  // namespace ringtire

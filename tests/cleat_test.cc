@@ -69,6 +69,36 @@ TEST(RoadProfile, TaperBringsASampledProfileToTheLevelRoadAtBothEnds) {
   EXPECT_NEAR(s.height_m(1.0 - 1e-9), 0.0, 1e-12);
 }
 
+TEST(RoadProfile, IsoRoadHasTheMeanSquareOfItsPsdAndTheClassesStepByFour) {
+  IsoRoadSpec s;
+  s.road_class = 'C';
+  s.length_m = 1000.0;
+  s.spacing_m = 0.1;
+  const RoadProfile p = iso8608_profile(s, 0.0);
+  // whole periods on a grid below Nyquist: the sampled cosines are orthogonal, so the mean square
+  // of the samples over one period of the road is the PSD's sum, to rounding
+  double ms = 0.0;
+  const long n = static_cast<long>(s.length_m / s.spacing_m);
+  for (long k = 0; k < n; ++k) ms += std::pow(p.height_m(k * s.spacing_m + 1e-12), 2);
+  ms /= n;
+  // x + 1e-12 m (z = 0 at the support's ends by definition): an error of 1e-12 m times the slope
+  constexpr double kOrthogonalityTol = 1e-9;
+  EXPECT_NEAR(ms, iso8608_mean_square_m2(s), kOrthogonalityTol * ms);
+  // the sum against the integral G_d(n0) n0^2 (1/n_lo - 1/n_hi) of G_d over the cells of the
+  // harmonics n_i = i dn, [n_lo, n_hi] = [(i_0 - 1/2) dn, (i_1 + 1/2) dn]: the midpoint rule on
+  // n^-2 from i_0 = 11 errs by ~ (1/4) sum_i i^-4 / i_0^-1 ~ 0.2 %
+  const double dn = 1.0 / s.length_m;
+  const double n_lo = (std::ceil(s.n_min_cycles_per_m * s.length_m) - 0.5) * dn;
+  const double n_hi = (std::floor(s.n_max_cycles_per_m * s.length_m) + 0.5) * dn;
+  const double n0 = kIsoN0_cycles_per_m;
+  const double integral = iso8608_gd0_m3('C') * n0 * n0 * (1.0 / n_lo - 1.0 / n_hi);
+  constexpr double kRectangleRuleTol = 0.01;
+  EXPECT_NEAR(iso8608_mean_square_m2(s), integral, kRectangleRuleTol * integral);
+  EXPECT_DOUBLE_EQ(iso8608_gd0_m3('A'), 16e-6);
+  EXPECT_DOUBLE_EQ(iso8608_gd0_m3('H') / iso8608_gd0_m3('G'), 4.0);
+  EXPECT_THROW(iso8608_gd0_m3('I'), InputError);
+}
+
 TEST(RoadProfile, BadInputNamesTheFieldItsValueAndTheRange) {
   CleatSpec c;
   c.height_m = -0.01;

@@ -35,6 +35,33 @@ struct CleatSpec {
   void validate() const;
 };
 
+/// ISO 8608 road classes A..H: the displacement PSD G_d(n) = G_d(n0) (n / n0)^-2, n0 = 0.1
+/// cycles/m, G_d(n0) = 16e-6 4^k m^3 for class k = 0 (A) .. 7 (H) (the geometric means of the
+/// classes, ISO 8608:2016 Table 1).
+inline constexpr double kIsoN0_cycles_per_m = 0.1;
+/// G_d(n0) of class 'A'..'H' [m^3]; InputError naming the class otherwise.
+double iso8608_gd0_m3(char road_class);
+/// G_d(n) of a class [m^3] at spatial frequency n [cycles/m] > 0.
+double iso8608_psd_m3(char road_class, double n_cycles_per_m);
+
+/// A realisation of an ISO 8608 road: z(x) = sum_i sqrt(2 G_d(n_i) dn) cos(2 pi n_i x + phi_i)
+/// with n_i = i / length in [n_min, n_max] (dn = 1 / length, whole periods over the length) and
+/// phases phi_i uniform in [0, 2 pi) from a 64-bit Mersenne twister of the seed.
+struct IsoRoadSpec {
+  char road_class = 'B';
+  double length_m = 100.0;            ///< (0, 1e5] [m]
+  double spacing_m = 0.01;            ///< sample spacing, (0, length / 4] [m], below 1 / (2 n_max)
+  double n_min_cycles_per_m = 0.011;  ///< (0, n_max) [cycles/m] (ISO 8608's lowest band)
+  double n_max_cycles_per_m = 2.83;   ///< (n_min, 1 / (2 spacing)) [cycles/m] (its highest)
+  unsigned long long seed = 1;        ///< the phases' seed [-]
+  void validate() const;
+};
+/// The realisation's samples (x_i = i spacing, i = 0..length / spacing), with the cosine taper.
+class RoadProfile;
+RoadProfile iso8608_profile(const IsoRoadSpec& spec, double taper_m);
+/// The mean square of the realisation without taper, sum_i G_d(n_i) dn [m^2].
+double iso8608_mean_square_m2(const IsoRoadSpec& spec);
+
 /// An immutable road profile z(x): a cleat, or samples.
 class RoadProfile {
  public:
@@ -64,6 +91,8 @@ class RoadProfile {
   /// The profile scaled in height.
   [[nodiscard]] RoadProfile scaled(double factor) const;
   [[nodiscard]] const std::string& description() const { return description_; }
+  /// The same profile with another description (for the output's provenance).
+  [[nodiscard]] RoadProfile described(std::string text) const;
 
  private:
   enum class Kind { cleat, samples };
