@@ -3,6 +3,7 @@
 # are internal.
 add_library(ringtire_solver STATIC
   cleat.cc
+  cleat_newmark.cc
   contact.cc
   direct.cc
   estimate.cc

@@ -5,6 +5,9 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <functional>
+#include <memory>
+#include <span>
 #include <numbers>
 
 #include <unsupported/Eigen/FFT>
@@ -83,19 +86,17 @@ double case2_static_stiffness_N_per_m(const TireParams& p, double Omega_rad_s, i
   return 1.0 / compliance;
 }
 
-CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
-                                  const CleatOptions& options) {
-  options.validate(p);
+namespace {
+
+/// The Case II functions (H_beta1, H_beta2, H_beta3) at each frequency: out[3 k + i].
+using CaseTwoSource =
+    std::function<bool(std::span<const double> omega_rad_s, std::vector<cdouble>& out)>;
+
+CleatResponse respond(const RoadProfile& road, const CleatOptions& options, double Omega_rad_s,
+                      const CaseTwoSource& source) {
   CleatResponse r;
   const double v = options.speed_m_s;
-  r.Omega_rad_s = options.Omega_rad_s(p);
-  FrfOptions fo = options.frf;
-  fo.Omega_rad_s = r.Omega_rad_s;
-  const FrfModel model(p, fo);
-  FrfBlockWorkspace ws(model);
-  const std::array<const FunctionInfo*, 3> fns = {find_function("Hb1"), find_function("Hb2"),
-                                                  find_function("Hb3")};
-
+  r.Omega_rad_s = Omega_rad_s;
   const double f_max =
       options.f_max_hz > 0.0
           ? options.f_max_hz
@@ -124,8 +125,8 @@ CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
     fft.fwd(Zk, r.road_m);
     std::vector<double> omega(half + 1);
     for (int k = 0; k <= half; ++k) omega[k] = 2.0 * kPi * df * (k == 0 ? kZeroBinFraction : k);
-    std::vector<cdouble> H((half + 1) * fns.size());
-    r.finite = evaluate_named_block(model, ws, omega, fns, Quantity::receptance, H);
+    std::vector<cdouble> H((half + 1) * 3);
+    r.finite = source(omega, H);
     std::vector<std::complex<double>> Fz(n), Fx(n), dO(n);
     for (int k = 0; k <= half; ++k) {
       const cdouble s(0.0, omega[k]);
@@ -174,6 +175,46 @@ CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
     }
     n *= 2;
   }
+}
+
+}  // namespace
+
+CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
+                                  const CleatOptions& options) {
+  options.validate(p);
+  FrfOptions fo = options.frf;
+  fo.Omega_rad_s = options.Omega_rad_s(p);
+  const FrfModel model(p, fo);
+  FrfBlockWorkspace ws(model);
+  const std::array<const FunctionInfo*, 3> fns = {find_function("Hb1"), find_function("Hb2"),
+                                                  find_function("Hb3")};
+  return respond(road, options, fo.Omega_rad_s,
+                 [&](std::span<const double> omega, std::vector<cdouble>& out) {
+                   return evaluate_named_block(model, ws, omega, fns, Quantity::receptance, out);
+                 });
+}
+
+CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile& road,
+                                         const CleatOptions& options, DirectOptions direct) {
+  options.validate(p);
+  direct.Omega_rad_s = options.Omega_rad_s(p);
+  auto model = std::make_shared<const DirectModel>(p, direct);
+  DirectWorkspace ws(model);
+  DirectSelection sel;
+  sel.free = false;
+  sel.contact = false;
+  return respond(road, options, direct.Omega_rad_s,
+                 [&](std::span<const double> omega, std::vector<cdouble>& out) {
+                   bool ok = true;
+                   for (std::size_t k = 0; k < omega.size(); ++k) {
+                     const DirectPoint pt = evaluate_point_contact(ws, omega[k], sel);
+                     ok = ok && pt.case2_status.ok();
+                     out[3 * k + 0] = pt.Hb1;  // Eq. (7.17), the direct solver's reaction
+                     out[3 * k + 1] = pt.Hb2;
+                     out[3 * k + 2] = pt.Hb3;
+                   }
+                   return ok;
+                 });
 }
 
 }  // namespace ringtire

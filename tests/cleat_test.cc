@@ -275,3 +275,60 @@ TEST(CleatCli, BadInputNamesTheOptionValueAndRangeAndExitsTwo) {
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// The FFT route on the direct solver's Case II functions against Newmark on its matrices, a
+/// half-cosine bump at a speed; returns max |F_fft - F_newmark| / max |F_fft| over the record for
+/// F_z and F_x (the F_x difference relative to the F_z peak).
+std::pair<double, double> fft_against_newmark(double v) {
+  TireParams p = preset("bohm");
+  DirectOptions d;
+  d.grid = 120;  // both routes on the same discrete model: its accuracy is not the question
+  d.damping = relative_damping(p);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = v;
+  o.f_resonance_hz = 1500.0;  // covers the bump's spectrum to 1e-5 of its peak at both speeds
+  const CleatResponse f = cleat_point_contact_direct(p, road, o, d);
+  EXPECT_TRUE(f.finite);
+  d.Omega_rad_s = o.Omega_rad_s(p);
+  const DirectModel model(p, d);
+  // Newmark's period error (omega dt)^2 / 12 at 8 steps per FFT sample: 1e-4 at 200 Hz
+  constexpr int kSubSteps = 8;
+  const double dt = f.grid.dt_s / kSubSteps;
+  const NewmarkHistory h = integrate_cleat_newmark(
+      model, road, v, f.grid.t_arrival_s, dt, kSubSteps * (static_cast<int>(f.t_s.size()) - 1));
+  double peak = 0.0, dz = 0.0, dx = 0.0;
+  for (std::size_t i = 0; i < f.t_s.size(); ++i) {
+    const std::size_t j = i * kSubSteps;
+    peak = std::max(peak, std::abs(f.Fz_N[i]));
+    dz = std::max(dz, std::abs(f.Fz_N[i] - h.Fz_N[j]));
+    dx = std::max(dx, std::abs(f.Fx_N[i] - h.Fx_N[j]));
+  }
+  return {dz / peak, dx / peak};
+}
+
+// "within 1 % of the peak force": the FFT's band limit and Newmark's period error are each well
+// below it for a smooth bump
+constexpr double kNewmarkTol = 0.01;
+
+TEST(CleatNewmark, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFiveMetresPerSecond) {
+  const auto [dz, dx] = fft_against_newmark(5.0);
+  EXPECT_LT(dz, kNewmarkTol);
+  EXPECT_LT(dx, kNewmarkTol);
+}
+
+TEST(CleatNewmark, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFifteenMetresPerSecond) {
+  const auto [dz, dx] = fft_against_newmark(15.0);
+  EXPECT_LT(dz, kNewmarkTol);
+  EXPECT_LT(dx, kNewmarkTol);
+}
+
+}  // namespace
+}  // namespace ringtire

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include <ringtire/direct.h>
 #include <ringtire/params.h>
 #include <ringtire/road.h>
 #include <ringtire/transfer.h>
@@ -91,6 +92,26 @@ struct CleatResponse {
 /// The Case II response to the profile with point contact (Eqs. 7.17-7.19).
 CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options);
+
+/// The same with the Case II functions of the direct solver (the finite-difference extensible
+/// ring, DirectOptions, its Omega set from v): the frequency-domain counterpart of
+/// integrate_cleat_newmark on the same discrete model. One sparse factorization per frequency.
+CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile& road,
+                                         const CleatOptions& options, DirectOptions direct);
+
+/// The time histories of integrate_cleat_newmark.
+struct NewmarkHistory {
+  std::vector<double> t_s, road_m, Fz_N, Fx_N;  ///< as CleatResponse (forces on the axle)
+};
+/// An independent time integration of the cleat test: the direct solver's finite-difference
+/// model as M u'' + (G + C) u' + K u = 0 with M = -A2, G + C = A1 / j, K = A0 of its
+/// A(omega) = A0 + omega A1 + omega^2 A2, Case II (v, w at the contact node, x, z prescribed:
+/// w = -z(v (t - t_arrival) + start), the rest 0), by Newmark's average-acceleration rule
+/// (gamma = 1/2, beta = 1/4: unconditionally stable, no numerical damping), from rest. The
+/// forces on the axle are minus the reactions at x, z. The road's height is its point value.
+NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfile& road,
+                                       double speed_m_s, double t_arrival_s, double dt_s,
+                                       int steps);
 
 /// The static stiffness of Case II at the contact point, F_z / W at omega -> 0 [N/m], from the
 /// modal sums (independent of the synthesis): 1 / k = (1 / pi R) (1 / k_1 + sum_{n>=2} n^2 / k_n),
