@@ -73,6 +73,17 @@ int run_cleat(const std::vector<std::string>& args) {
        "highest frequency of the record [Hz]; 0: max(--f-resonance, 8 v / shortest feature)")
       ("f-resonance", po::value<double>()->default_value(doo.f_resonance_hz),
        "highest resonance the default f_max covers [Hz]")
+      ("contact", po::value<std::string>()->default_value("point"),
+       "point (the thesis's point contact, Eqs. 7.17-7.19) or patch (enveloping: the direct "
+       "solver's tread springs on the static patch of --load, each cell with its own road "
+       "height and delay)")
+      ("solver", po::value<std::string>()->default_value("modal"),
+       "point contact: modal (n-series, in-extensible ring) or direct (finite differences, "
+       "extensible ring, relative damping); patch contact is always direct")
+      ("load", po::value<double>()->default_value(3000.0),
+       "--contact patch: static vertical load that sets the patch (Ch. 5) [N], (0, 1e7]")
+      ("grid", po::value<int>()->default_value(360),
+       "--solver direct / --contact patch: grid points M around the ring [-], 16..2000000")
       ("modes", po::value<int>()->default_value(doo.frf.modes), "orders n = 0..N of the n-series")
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("history", po::value<std::string>()->default_value("cleat.csv"),
@@ -133,7 +144,36 @@ int run_cleat(const std::vector<std::string>& args) {
     throw InputError(std::string("--speed / --rolling-radius / --f-max: ") + e.what());
   }
 
-  const CleatResponse r = cleat_point_contact(common.params, road, opt);
+  const std::string contact = vm["contact"].as<std::string>();
+  const std::string solver = vm["solver"].as<std::string>();
+  if (contact != "point" && contact != "patch") {
+    throw InputError("--contact '" + contact + "' is not a contact model: valid are point, patch");
+  }
+  if (solver != "modal" && solver != "direct") {
+    throw InputError("--solver '" + solver + "' is not a solver: valid are modal, direct");
+  }
+  DirectOptions direct;
+  direct.grid = vm["grid"].as<int>();
+  direct.damping = relative_damping(common.params);
+  direct.pressure = opt.frf.pressure;
+  direct.validate();
+  std::string contact_text = "point (Case II, fixed axle, modal n-series)";
+  CleatResponse r;
+  if (contact == "patch") {
+    const double load = vm["load"].as<double>();
+    const ContactPatch patch =
+        contact_patch_from_load(common.params, opt.Omega_rad_s(common.params), load);
+    contact_text = "patch of " + fmt(load) + " N, [" + fmt(patch.phi_f_rad) + ", " +
+                   fmt(patch.phi_r_rad) + "] rad (Case II, fixed axle, direct solver, grid " +
+                   std::to_string(direct.grid) + ")";
+    r = cleat_patch_contact(common.params, road, opt, direct, patch);
+  } else if (solver == "direct") {
+    contact_text =
+        "point (Case II, fixed axle, direct solver, grid " + std::to_string(direct.grid) + ")";
+    r = cleat_point_contact_direct(common.params, road, opt, direct);
+  } else {
+    r = cleat_point_contact(common.params, road, opt);
+  }
   if (!r.finite) {
     std::cerr << "ringtire cleat: a Case II function is not finite on the frequency grid (an "
                  "undamped resonance on a grid point): give --damping > 0 or another --f-max\n";
@@ -144,7 +184,7 @@ int run_cleat(const std::vector<std::string>& args) {
       {"road", road.description()},
       {"speed_m_s", fmt(opt.speed_m_s)},
       {"Omega_rad_s", fmt(r.Omega_rad_s)},
-      {"contact", "point (Case II, fixed axle)"},
+      {"contact", contact_text},
       {"n_modes", std::to_string(opt.frf.modes)},
       {"samples", std::to_string(g.samples)},
       {"dt_s", fmt(g.dt_s)},
@@ -236,10 +276,9 @@ int run_cleat(const std::vector<std::string>& args) {
       t.add_row({std::string(row.text), fmt(row.value), std::string(row.key)});
     }
     output::write_text(os, t,
-                       "cleat test (Case II, fixed axle, point contact), preset " +
-                           common.preset_name + ", " + road.description() +
-                           ", v = " + fmt(opt.speed_m_s) + " m/s; time histories in " +
-                           vm["history"].as<std::string>());
+                       "cleat test, " + contact_text + ", preset " + common.preset_name + ", " +
+                           road.description() + ", v = " + fmt(opt.speed_m_s) +
+                           " m/s; time histories in " + vm["history"].as<std::string>());
   }
   out.commit();
   return 0;

@@ -12,6 +12,7 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include <ringtire/contact.h>
 #include <ringtire/frf_functions.h>
 #include "solver/number_text.h"
 
@@ -62,6 +63,7 @@ void CleatOptions::validate(const TireParams& p) const {
   check("road harmonics", road_harmonics, "-", 1.0, 100.0, false);
   check("settle tolerance", settle_tolerance, "-", 0.0, 0.1, true);
   check("settle time", settle_s, "s", 0.0, 100.0, true);
+  check("max samples", max_samples, "-", 1024, kMaxCleatSamples, false);
   check_Omega(Omega_rad_s(p));
   FrfOptions f = frf;
   f.Omega_rad_s = Omega_rad_s(p);
@@ -92,8 +94,10 @@ namespace {
 using CaseTwoSource =
     std::function<bool(std::span<const double> omega_rad_s, std::vector<cdouble>& out)>;
 
+/// ahead_m, behind_m: how far the contact reaches ahead of and behind the contact point [m] (the
+/// patch's edges; 0 for point contact): the record leads and trails by that much more.
 CleatResponse respond(const RoadProfile& road, const CleatOptions& options, double Omega_rad_s,
-                      const CaseTwoSource& source) {
+                      const CaseTwoSource& source, double ahead_m = 0.0, double behind_m = 0.0) {
   CleatResponse r;
   const double v = options.speed_m_s;
   r.Omega_rad_s = Omega_rad_s;
@@ -104,8 +108,8 @@ CleatResponse respond(const RoadProfile& road, const CleatOptions& options, doub
                      std::max(options.f_resonance_hz,
                               options.road_harmonics * v / road.shortest_feature_m()));
   const double dt = 0.5 / f_max;
-  const double t_arrival = kLeadSamples * dt;
-  const double t_passed = t_arrival + (road.end_m() - road.start_m()) / v;
+  const double t_arrival = kLeadSamples * dt + ahead_m / v;
+  const double t_passed = t_arrival + (road.end_m() - road.start_m() + behind_m) / v;
   int n = next_power_of_two((t_passed + options.settle_s) / dt);
   Eigen::FFT<double> fft;
   for (int doublings = 0;; ++doublings) {
@@ -160,7 +164,7 @@ CleatResponse respond(const RoadProfile& road, const CleatOptions& options, doub
     if (peak_x > 0.0) residual = std::max(residual, max_abs(r.Fx_N, tail, n) / peak_x);
     if (peak_o > 0.0) residual = std::max(residual, max_abs(r.dOmega_rad_s, tail, n) / peak_o);
     r.grid = {n, dt, T, f_max, df, t_arrival, t_passed, residual, doublings};
-    if (!r.finite || residual <= options.settle_tolerance || n >= kMaxCleatSamples) {
+    if (!r.finite || residual <= options.settle_tolerance || n >= options.max_samples) {
       r.f_hz.resize(half + 1);
       r.road_spectrum_m_s.resize(half + 1);
       r.Fz_spectrum_N_s.resize(half + 1);
@@ -215,6 +219,84 @@ CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile&
                    }
                    return ok;
                  });
+}
+
+ContactPatch contact_patch_from_load(const TireParams& p, double Omega_rad_s, double Fz_N) {
+  ContactOptions co;
+  co.Omega_rad_s = Omega_rad_s;
+  validate_contact_input(p, co, true, Fz_N);
+  const ContactSolution s = solve_contact_load(p, co, Fz_N);  // Eqs. (5.12)-(5.18)
+  if (s.status != ContactStatus::converged) {
+    throw InputError("load = " + num(Fz_N) +
+                     " N: the contact solution for the patch did not converge (" + s.message + ")");
+  }
+  ContactPatch patch;
+  patch.phi_f_rad = s.phi_f_rad;
+  patch.phi_r_rad = s.phi_r_rad;
+  patch.k2 = p.k2;
+  patch.kt = p.k2;
+  patch.tangential_tied = true;
+  return patch;
+}
+
+CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
+                                  const CleatOptions& options, DirectOptions direct,
+                                  const ContactPatch& patch) {
+  options.validate(p);
+  direct.Omega_rad_s = options.Omega_rad_s(p);
+  auto model = std::make_shared<const DirectModel>(p, direct, patch);
+  PatchWorkspace ws(model);
+  const DirectDofs& d = model->dofs();
+  // the patch cells: the nodes that carry a share of the road load, and their positions ahead
+  struct Cell {
+    int node;
+    double delay_s;  ///< x_i / v [s]
+  };
+  std::vector<Cell> cells;
+  for (int i = 0; i < d.M; ++i) {
+    const auto w = static_cast<std::size_t>(d.w(i));
+    const auto vv = static_cast<std::size_t>(d.v(i));
+    if (model->road_load[w] == 0.0 && model->road_load[vv] == 0.0) continue;
+    double psi = i * model->h_rad();  // from the patch centre (node 0), positive to the rear
+    if (psi > kPi) psi -= 2.0 * kPi;
+    const double x_ahead = -(p.R + p.tau) * std::sin(psi);
+    cells.push_back({i, x_ahead / options.speed_m_s});
+  }
+  const std::size_t n = static_cast<std::size_t>(d.size());
+  std::vector<cdouble> load(n);
+  double ahead = 0.0, behind = 0.0;
+  for (const Cell& c : cells) {
+    ahead = std::max(ahead, c.delay_s * options.speed_m_s);
+    behind = std::max(behind, -c.delay_s * options.speed_m_s);
+  }
+  return respond(
+      road, options, direct.Omega_rad_s,
+      [&](std::span<const double> omega, std::vector<cdouble>& out) {
+        bool ok = true;
+        for (std::size_t k = 0; k < omega.size(); ++k) {
+          const DirectStatus st = ws.fixed_axle().factorize(omega[k]);
+          ok = ok && st.ok();
+          cdouble fz = 0.0, fx = 0.0, th = 0.0;
+          for (const Cell& c : cells) {
+            std::fill(load.begin(), load.end(), cdouble{0.0});
+            const auto w = static_cast<std::size_t>(d.w(c.node));
+            const auto vv = static_cast<std::size_t>(d.v(c.node));
+            load[w] = model->road_load[w];
+            load[vv] = model->road_load[vv];
+            ws.fixed_axle().solve(load, {cdouble{0.0}, cdouble{0.0}}, ws.u, ws.reactions);
+            // F = sum_i H_i e^{j omega x_i / v} Z: cell i sees the road x_i / v earlier
+            const cdouble shift = std::exp(cdouble(0.0, omega[k] * c.delay_s));
+            fz += ws.reactions[1] * shift;
+            fx += ws.reactions[0] * shift;
+            th += ws.u[static_cast<std::size_t>(d.theta())] * shift;
+          }
+          out[3 * k + 0] = fz;
+          out[3 * k + 1] = fx;
+          out[3 * k + 2] = th;
+        }
+        return ok;
+      },
+      ahead, behind);
 }
 
 }  // namespace ringtire

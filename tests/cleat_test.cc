@@ -332,3 +332,113 @@ TEST(CleatNewmark, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFifteenMetre
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// The direct model of the enveloping tests: grid 180 (a cell of 9.5 mm, 14 cells on the patch of
+/// 3000 N), relative damping.
+DirectOptions patch_direct(const TireParams& p) {
+  DirectOptions d;
+  d.grid = 180;
+  d.damping = relative_damping(p);
+  return d;
+}
+
+/// The length over which |F_z| exceeds a fraction of its peak, times v [m].
+double loaded_length(const CleatResponse& r, double v, double fraction) {
+  const double peak = *std::max_element(r.Fz_N.begin(), r.Fz_N.end());
+  double first = NAN, last = NAN;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    if (r.Fz_N[i] > fraction * peak) {
+      if (std::isnan(first)) first = r.t_s[i];
+      last = r.t_s[i];
+    }
+  }
+  return (last - first) * v;
+}
+
+/// The road coordinate under the contact point at sample i [m] (the profile starts at x = 0).
+double v_position(const CleatResponse& r, std::size_t i, double v) {
+  return v * (r.t_s[i] - r.grid.t_arrival_s);
+}
+
+TEST(CleatEnveloping, LongSmoothBumpAtLowSpeedGivesThePatchStaticStiffnessTimesTheHeight) {
+  const TireParams p = preset("bohm");
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 2.0;
+  CleatOptions o;
+  o.speed_m_s = 0.2;
+  o.f_resonance_hz = 25.0;  // quasi-static: the bump's spectrum ends near 1 Hz
+  o.max_samples = 4096;
+  const CleatResponse r = cleat_patch_contact(p, RoadProfile::cleat(c), o, patch_direct(p), patch);
+  ASSERT_TRUE(r.finite);
+  EXPECT_LE(r.grid.settle_residual, o.settle_tolerance) << r.grid.samples << " samples";
+  // the static stiffness of the same model: the patch functions at omega = 0 (the tread holds
+  // the wheel), road displacement W down, so F on the axle per road rise is +Fz/W
+  DirectOptions d = patch_direct(p);
+  d.Omega_rad_s = r.Omega_rad_s;
+  PatchWorkspace ws(std::make_shared<const DirectModel>(p, d, patch));
+  const double k = evaluate_patch(ws, 0.0).Fz.real();
+  ASSERT_GT(k, 0.0);
+  // The effective (enveloped) height: the road averaged over the patch [x - a_r, x + a_f]
+  // ahead/behind the contact point, closed form for the cosine: the patch's curvature averaging
+  // lowers the peak by (2 pi a / L)^2 / 6 ~ 7e-3 (a = 0.065 m), which k z alone would miss.
+  // The tread's load over the patch is not uniform (it peaks at the centre, so the true weights
+  // average less curvature than the uniform ones: the 3e-3 measured) and damping at 0.1 Hz adds
+  // ~1e-4.
+  const double a_f = -(p.R + p.tau) * std::sin(patch.phi_f_rad);
+  const double a_r = (p.R + p.tau) * std::sin(patch.phi_r_rad);
+  const double kw = 2.0 * kPi / c.length_m;
+  double worst = 0.0, worst_point = 0.0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const double x = v_position(r, i, 0.2);
+    // mean of h/2 (1 - cos kw s) over s in [x - a_r, x + a_f], the bump only on [0, L]
+    const double lo = std::clamp(x - a_r, 0.0, c.length_m),
+                 hi = std::clamp(x + a_f, 0.0, c.length_m);
+    const double integral =
+        0.5 * c.height_m * ((hi - lo) - (std::sin(kw * hi) - std::sin(kw * lo)) / kw);
+    const double z_eff = integral / (a_f + a_r);
+    worst = std::max(worst, std::abs(r.Fz_N[i] - k * z_eff));
+    worst_point = std::max(worst_point, std::abs(r.Fz_N[i] - k * r.road_m[i]));
+  }
+  constexpr double kEnvelopedTol = 4e-3;
+  EXPECT_LT(worst, kEnvelopedTol * k * c.height_m);
+  EXPECT_GT(worst_point, 2.0 * worst);  // the enveloped height is the better description
+}
+
+TEST(CleatEnveloping, CleatShorterThanThePatchGivesALowerPeakOverTheLengthOfPatchPlusCleat) {
+  const TireParams p = preset("bohm");
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  const double patch_length =
+      (p.R + p.tau) * (std::sin(patch.phi_r_rad) - std::sin(patch.phi_f_rad));
+  CleatSpec c;
+  c.shape = CleatShape::trapezoidal;
+  c.height_m = 0.005;
+  c.length_m = 0.02;
+  c.ramp_m = 0.005;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = 0.5;   // quasi-static: the passage of patch + cleat takes 0.3 s
+  o.f_max_hz = 400.0;  // the 5 mm ramps pass in 10 ms
+  o.max_samples = 4096;
+  const CleatResponse env = cleat_patch_contact(p, road, o, patch_direct(p), patch);
+  const CleatResponse point = cleat_point_contact_direct(p, road, o, patch_direct(p));
+  ASSERT_TRUE(env.finite && point.finite);
+  EXPECT_LE(env.grid.settle_residual, o.settle_tolerance) << env.grid.samples << " samples";
+  const double peak_env = *std::max_element(env.Fz_N.begin(), env.Fz_N.end());
+  const double peak_point = *std::max_element(point.Fz_N.begin(), point.Fz_N.end());
+  EXPECT_LT(peak_env, 0.5 * peak_point)
+      << "enveloping " << peak_env << " N, point " << peak_point << " N";
+  // the effective profile: nonzero while any cell is on the cleat, patch + cleat long; at 5 % of
+  // its peak (above the ringing of the band limit) the ends are cut by about a cell each
+  constexpr double kLengthTol_m = 0.02;  // two cells of 9.5 mm
+  EXPECT_NEAR(loaded_length(env, o.speed_m_s, 0.05), patch_length + c.length_m, kLengthTol_m);
+  EXPECT_NEAR(loaded_length(point, o.speed_m_s, 0.05), c.length_m, kLengthTol_m);
+}
+
+}  // namespace
+}  // namespace ringtire

@@ -52,6 +52,9 @@ struct CleatOptions {
   /// The response in the last tenth of the record must be below this fraction of its peak
   /// [-], (0, 0.1].
   double settle_tolerance = 1e-4;
+  /// The longest record the doubling may reach [samples], [1024, kMaxCleatSamples]: beyond it the
+  /// record is kept and its settle_residual reported.
+  int max_samples = kMaxCleatSamples;
   /// The shortest record after the profile has passed [s], (0, 100].
   double settle_s = 0.25;
   FrfOptions frf;  ///< model of the transfer functions (Omega is set from v)
@@ -98,6 +101,22 @@ CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
 /// integrate_cleat_newmark on the same discrete model. One sparse factorization per frequency.
 CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile& road,
                                          const CleatOptions& options, DirectOptions direct);
+
+/// Enveloping through the finite contact patch of the direct solver (its tread springs on the
+/// patch cells, DirectModel with a ContactPatch; Section 9.2): every cell i sees the road height
+/// at its own position, x_i = -(R + tau) sin psi_i ahead of the contact point (psi_i the cell's
+/// angle from the patch centre, positive towards the rear), so with the fixed axle
+///   F(omega) = sum_i H_i(omega) Z(omega) e^{j omega x_i / v},
+/// H_i the axle force per unit road displacement under cell i alone. The outputs are as
+/// CleatResponse's (dOmega from the fixed-axle Theta_r of the cells). One factorization and one
+/// solve per cell per frequency.
+CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
+                                  const CleatOptions& options, DirectOptions direct,
+                                  const ContactPatch& patch);
+/// The static patch of a vertical load (Ch. 5, solve_contact_load at Omega): the edges of the
+/// rolling contact, the tread k2 = kt = p.k2, tied. InputError naming the load when the contact
+/// iterations do not converge.
+ContactPatch contact_patch_from_load(const TireParams& p, double Omega_rad_s, double Fz_N);
 
 /// The time histories of integrate_cleat_newmark.
 struct NewmarkHistory {
