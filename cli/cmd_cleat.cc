@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <optional>
 
 #include "cli/command.h"
 #include "cli/common.h"
@@ -88,6 +89,11 @@ int run_cleat(const std::vector<std::string>& args) {
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("history", po::value<std::string>()->default_value("cleat.csv"),
        "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s)")
+      ("psd", po::value<std::string>(),
+       "--iso-class: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, omega_rad_s, "
+       "road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); the RMS are printed")
+      ("bands", po::value<std::string>(),
+       "--iso-class: CSV of the 1/3-octave band RMS of the PSD route")
       ("spectra", po::value<std::string>(),
        "CSV of the amplitude spectra (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s)");
   // clang-format on
@@ -112,18 +118,19 @@ int run_cleat(const std::vector<std::string>& args) {
   opt.f_resonance_hz = vm["f-resonance"].as<double>();
   opt.frf.modes = vm["modes"].as<int>();
   opt.frf.pressure = read_pressure_term(vm);
+  std::optional<IsoRoadSpec> iso;
   auto road = [&] {
     if (vm.count("iso-class")) {
-      IsoRoadSpec iso;
+      iso.emplace();
       const std::string cls = vm["iso-class"].as<std::string>();
-      iso.road_class = cls.size() == 1 ? cls[0] : '?';
-      iso.length_m = vm["road-length"].as<double>();
-      iso.spacing_m = vm["road-spacing"].as<double>();
-      iso.seed = vm["seed"].as<unsigned long long>();
-      iso.validate();
+      iso->road_class = cls.size() == 1 ? cls[0] : '?';
+      iso->length_m = vm["road-length"].as<double>();
+      iso->spacing_m = vm["road-spacing"].as<double>();
+      iso->seed = vm["seed"].as<unsigned long long>();
+      iso->validate();
       const double taper =
-          vm.count("taper") ? vm["taper"].as<double>() : std::min(1.0, 0.1 * iso.length_m);
-      return iso8608_profile(iso, taper);
+          vm.count("taper") ? vm["taper"].as<double>() : std::min(1.0, 0.1 * iso->length_m);
+      return iso8608_profile(*iso, taper);
     }
     const double taper = vm.count("taper") ? vm["taper"].as<double>() : 0.0;
     if (vm.count("profile")) {
@@ -214,6 +221,35 @@ int run_cleat(const std::vector<std::string>& args) {
     f.commit();
   }
 
+  // the PSD route of a random road (point contact, modal)
+  std::optional<RoadForcePsd> psd;
+  if (vm.count("psd") || vm.count("bands")) {
+    if (!iso) throw InputError("--psd / --bands need an ISO 8608 road (--iso-class)");
+    psd = random_road_force_psd(common.params, opt, *iso, 200);
+    if (vm.count("psd")) {
+      ResultTable t;
+      t.columns = {
+          {"f_hz"}, {"omega_rad_s"}, {"road_m2_per_hz"}, {"Fz_N2_per_hz"}, {"Fx_N2_per_hz"}};
+      for (std::size_t k = 0; k < psd->f_hz.size(); ++k) {
+        t.add_row({psd->f_hz[k], kTwoPi * psd->f_hz[k], psd->road_m2_per_hz[k],
+                   psd->Fz_N2_per_hz[k], psd->Fx_N2_per_hz[k]});
+      }
+      OutputFile f(vm["psd"].as<std::string>(), "--psd");
+      write_csv(f.stream(), t, prov);
+      f.commit();
+    }
+    if (vm.count("bands")) {
+      ResultTable t;
+      t.columns = {{"f_center_hz"}, {"f_lo_hz"},  {"f_hi_hz"},
+                   {"road_rms_m"},  {"Fz_rms_N"}, {"Fx_rms_N"}};
+      for (const BandRms& b : third_octave_rms(*psd)) {
+        t.add_row({b.f_center_hz, b.f_lo_hz, b.f_hi_hz, b.road_rms_m, b.Fz_rms_N, b.Fx_rms_N});
+      }
+      OutputFile f(vm["bands"].as<std::string>(), "--bands");
+      write_csv(f.stream(), t, prov);
+      f.commit();
+    }
+  }
   const Peak fz = peak_of(r.t_s, r.Fz_N);
   const Peak fx = peak_of(r.t_s, r.Fx_N);
   const Peak om = peak_of(r.t_s, r.dOmega_rad_s);
@@ -222,7 +258,7 @@ int run_cleat(const std::vector<std::string>& args) {
     const char* key;
     double value;
   };
-  const std::vector<Row> rows = {
+  std::vector<Row> rows = {
       {"largest F_z [N]", "Fz_max_N", fz.max},
       {"  at t [s]", "Fz_max_t_s", fz.t_max},
       {"smallest F_z [N]", "Fz_min_N", fz.min},
@@ -246,6 +282,11 @@ int run_cleat(const std::vector<std::string>& args) {
       {"road has passed the contact point at t [s]", "t_passed_s", g.t_passed_s},
       {"response in the last tenth / peak [-]", "settle_residual", g.settle_residual},
   };
+  if (psd) {
+    rows.push_back({"RMS road height, PSD route [m]", "road_rms_m", psd->road_rms_m});
+    rows.push_back({"RMS F_z, PSD route [N]", "Fz_rms_N", psd->Fz_rms_N});
+    rows.push_back({"RMS F_x, PSD route [N]", "Fx_rms_N", psd->Fx_rms_N});
+  }
   if (g.settle_residual > opt.settle_tolerance) {
     std::cerr << "ringtire cleat: warning: the record of " << g.samples
               << " samples does not end at rest (last tenth / peak = " << fmt(g.settle_residual)

@@ -299,4 +299,80 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
       ahead, behind);
 }
 
+RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
+                                   const IsoRoadSpec& road, int points_per_decade) {
+  options.validate(p);
+  road.validate();
+  check("points per decade", points_per_decade, "-", 10, 10000, false);
+  const double v = options.speed_m_s;
+  FrfOptions fo = options.frf;
+  fo.Omega_rad_s = options.Omega_rad_s(p);
+  const FrfModel model(p, fo);
+  FrfBlockWorkspace ws(model);
+  const std::array<const FunctionInfo*, 3> fns = {find_function("Hb1"), find_function("Hb2"),
+                                                  find_function("Hb3")};
+  const double f_lo = v * road.n_min_cycles_per_m, f_hi = v * road.n_max_cycles_per_m;
+  const int n =
+      std::max(2, static_cast<int>(std::ceil(points_per_decade * std::log10(f_hi / f_lo))) + 1);
+  RoadForcePsd r;
+  r.f_hz.resize(n);
+  std::vector<double> omega(n);
+  for (int k = 0; k < n; ++k) {
+    r.f_hz[k] = f_lo * std::pow(f_hi / f_lo, static_cast<double>(k) / (n - 1));
+    omega[k] = 2.0 * kPi * r.f_hz[k];
+  }
+  std::vector<cdouble> H(3 * static_cast<std::size_t>(n));
+  r.finite = evaluate_named_block(model, ws, omega, fns, Quantity::receptance, H);
+  r.road_m2_per_hz.resize(n);
+  r.Fz_N2_per_hz.resize(n);
+  r.Fx_N2_per_hz.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const double gz = iso8608_psd_m3(road.road_class, r.f_hz[k] / v) / v;  // G_d(f/v) / v
+    r.road_m2_per_hz[k] = gz;
+    r.Fz_N2_per_hz[k] = std::norm(H[3 * k + 0]) * gz;  // S_F = |H|^2 G_z
+    r.Fx_N2_per_hz[k] = std::norm(H[3 * k + 1]) * gz;
+  }
+  double mz = 0.0, mf = 0.0, mx = 0.0;
+  for (int k = 1; k < n; ++k) {
+    const double df = r.f_hz[k] - r.f_hz[k - 1];
+    mz += 0.5 * df * (r.road_m2_per_hz[k] + r.road_m2_per_hz[k - 1]);
+    mf += 0.5 * df * (r.Fz_N2_per_hz[k] + r.Fz_N2_per_hz[k - 1]);
+    mx += 0.5 * df * (r.Fx_N2_per_hz[k] + r.Fx_N2_per_hz[k - 1]);
+  }
+  r.road_rms_m = std::sqrt(mz);
+  r.Fz_rms_N = std::sqrt(mf);
+  r.Fx_rms_N = std::sqrt(mx);
+  return r;
+}
+
+std::vector<BandRms> third_octave_rms(const RoadForcePsd& psd) {
+  std::vector<BandRms> bands;
+  if (psd.f_hz.size() < 2) return bands;
+  auto band_of = [](double f) {
+    return static_cast<int>(std::lround(3.0 * std::log2(f / 1000.0)));
+  };
+  const int k0 = band_of(psd.f_hz.front()), k1 = band_of(psd.f_hz.back());
+  for (int k = k0; k <= k1; ++k) {
+    BandRms b;
+    b.f_center_hz = 1000.0 * std::pow(2.0, k / 3.0);
+    b.f_lo_hz = b.f_center_hz * std::pow(2.0, -1.0 / 6.0);
+    b.f_hi_hz = b.f_center_hz * std::pow(2.0, 1.0 / 6.0);
+    bands.push_back(b);
+  }
+  for (std::size_t i = 1; i < psd.f_hz.size(); ++i) {
+    const double df = psd.f_hz[i] - psd.f_hz[i - 1];
+    const double mid = std::sqrt(psd.f_hz[i] * psd.f_hz[i - 1]);
+    BandRms& b = bands[static_cast<std::size_t>(band_of(mid) - k0)];
+    b.road_rms_m += 0.5 * df * (psd.road_m2_per_hz[i] + psd.road_m2_per_hz[i - 1]);
+    b.Fz_rms_N += 0.5 * df * (psd.Fz_N2_per_hz[i] + psd.Fz_N2_per_hz[i - 1]);
+    b.Fx_rms_N += 0.5 * df * (psd.Fx_N2_per_hz[i] + psd.Fx_N2_per_hz[i - 1]);
+  }
+  for (BandRms& b : bands) {  // mean squares to RMS
+    b.road_rms_m = std::sqrt(b.road_rms_m);
+    b.Fz_rms_N = std::sqrt(b.Fz_rms_N);
+    b.Fx_rms_N = std::sqrt(b.Fx_rms_N);
+  }
+  return bands;
+}
+
 }  // namespace ringtire

@@ -442,3 +442,51 @@ TEST(CleatEnveloping, CleatShorterThanThePatchGivesALowerPeakOverTheLengthOfPatc
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+TEST(RandomRoad, PsdRouteAndTimeRouteGiveTheSameForceRmsOnAnIsoRoad) {
+  const TireParams p = preset("bohm");
+  IsoRoadSpec iso;
+  iso.road_class = 'C';
+  iso.length_m = 300.0;
+  // the profile is linear between its samples: at 0.01 m that attenuates the top of the band
+  // (2.83 cycles/m) by sinc^2(n dx) ~ 0.3 %; at 0.05 m by 6.5 %, which F_x (its PSD grows as f^2
+  // up to the band's top) would show as a 4 % lower RMS
+  iso.spacing_m = 0.01;
+  // from 0.1 cycles/m: the lowest harmonic has 28 periods in the window below, so one
+  // realisation's mean square is the harmonics' sum to ~1 / (2 pi 28) ~ 0.6 %
+  iso.n_min_cycles_per_m = 0.1;
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 200.0;  // the road band ends at v n_max = 28.3 Hz
+  const RoadForcePsd psd = random_road_force_psd(p, o, iso, 400);
+  ASSERT_TRUE(psd.finite);
+  const CleatResponse r = cleat_point_contact(p, iso8608_profile(iso, 1.0), o);
+  ASSERT_TRUE(r.finite);
+  // the time route's mean square over the road without its tapers and the start-up: [10, 290] m
+  double mz = 0.0, mf = 0.0, mx = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const double x = o.speed_m_s * (r.t_s[i] - r.grid.t_arrival_s);
+    if (x < 10.0 || x > 290.0) continue;
+    mz += r.road_m[i] * r.road_m[i];
+    mf += r.Fz_N[i] * r.Fz_N[i];
+    mx += r.Fx_N[i] * r.Fx_N[i];
+    ++count;
+  }
+  // Parseval within 2 %: the harmonics' sum against the PSD integral, and the 280 m window of the
+  // road's 300 m period
+  constexpr double kParsevalTol = 0.02;
+  EXPECT_NEAR(std::sqrt(mz / count), psd.road_rms_m, kParsevalTol * psd.road_rms_m);
+  EXPECT_NEAR(std::sqrt(mf / count), psd.Fz_rms_N, kParsevalTol * psd.Fz_rms_N);
+  EXPECT_NEAR(std::sqrt(mx / count), psd.Fx_rms_N, kParsevalTol * psd.Fx_rms_N);
+  // the 1/3-octave bands partition the mean square
+  double sum = 0.0;
+  for (const BandRms& b : third_octave_rms(psd)) sum += b.Fz_rms_N * b.Fz_rms_N;
+  EXPECT_NEAR(std::sqrt(sum), psd.Fz_rms_N, 1e-12 * psd.Fz_rms_N);
+}
+
+}  // namespace
+}  // namespace ringtire

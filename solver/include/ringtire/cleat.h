@@ -132,6 +132,27 @@ NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfi
                                        double speed_m_s, double t_arrival_s, double dt_s,
                                        int steps);
 
+/// Random road input (ISO 8608) to the axle forces, point contact, fixed axle: the one-sided
+/// temporal PSD of the road G_z(f) = G_d(f / v) / v [m^2/Hz] and
+///   S_F(f) = |H_beta(2 pi f)|^2 G_d(f / v) / v,   F_rms^2 = int S_F df
+/// on a logarithmic grid from v n_min to v n_max (the road band), trapezoidal rule.
+struct RoadForcePsd {
+  std::vector<double> f_hz;
+  std::vector<double> road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz;
+  double road_rms_m = 0.0, Fz_rms_N = 0.0, Fx_rms_N = 0.0;
+  bool finite = true;
+};
+/// points_per_decade in [10, 10000].
+RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
+                                   const IsoRoadSpec& road, int points_per_decade);
+/// The RMS in the 1/3-octave bands (centres 1000 * 2^(k/3) Hz, edges * 2^(-+1/6)) that the PSD
+/// grid reaches; a grid interval counts in the band of its midpoint.
+struct BandRms {
+  double f_center_hz = 0.0, f_lo_hz = 0.0, f_hi_hz = 0.0;
+  double road_rms_m = 0.0, Fz_rms_N = 0.0, Fx_rms_N = 0.0;
+};
+std::vector<BandRms> third_octave_rms(const RoadForcePsd& psd);
+
 /// The static stiffness of Case II at the contact point, F_z / W at omega -> 0 [N/m], from the
 /// modal sums (independent of the synthesis): 1 / k = (1 / pi R) (1 / k_1 + sum_{n>=2} n^2 / k_n),
 /// the in-extensible ring's w = -dv/dphi (Eq. 6.13f) with the axle fixed (k_1: the ring's order-1
