@@ -1,0 +1,162 @@
+#pragma once
+// The cleat test of Gong 1993, Section 7.3.2: the tire rolls at the drum (road) speed v over a
+// road profile z(x) with its axle fixed (Case II of Table 7.1, V = X = Z = 0); the road input is
+// the radial displacement W at the contact point G (point contact), W(t) = -z(v t) (W points
+// outwards, i.e. down, at G). The axle forces and the wheel's angular speed follow from the
+// Case II functions by the FFT:
+//   Eq. (7.17): F_z(omega) = H_beta1(omega) W(omega)
+//   Eq. (7.18): F_x(omega) = H_beta2(omega) W(omega)
+//   Eq. (7.19): Theta_r(omega) = H_beta3(omega) W(omega), the angular speed j omega Theta_r
+// F_z, F_x there are the reactions that hold the axle; the results here are the forces the tire
+// exerts on the axle, -F = H_beta z: F_z > 0 is a rise of the wheel load (a road rising by z
+// gives H_beta1(0) z > 0, the static stiffness times z).
+// with the transfer functions of the rotating tire at Omega = v / R_eff.
+//
+// Record (docs/cleat.md): the road arrives after a lead of kLeadSamples samples; the record is
+// doubled until the response in its last tenth is below settle_tolerance of its peak, so the
+// periodic (FFT) response equals the transient one: the record starts and ends at rest and no
+// window is needed on a cleat (a sampled profile is tapered to the level road by RoadProfile).
+// Each road sample is the profile's mean over its interval v dt (a box filter against aliasing of
+// the cleat's edges). The sampling frequency is 2 f_max, f_max from v, the profile's shortest
+// feature and the resonances.
+
+#include <string>
+#include <vector>
+
+#include <ringtire/direct.h>
+#include <ringtire/params.h>
+#include <ringtire/road.h>
+#include <ringtire/transfer.h>
+
+namespace ringtire {
+
+/// Samples of the level road before the profile arrives [-].
+inline constexpr int kLeadSamples = 64;
+/// The longest record [samples] (2^24: 16 M samples, ~0.8 GB of spectra).
+inline constexpr int kMaxCleatSamples = 1 << 24;
+/// The highest frequency the default f_max rule goes to [Hz].
+inline constexpr double kMaxCleatFrequency_Hz = 20000.0;
+
+struct CleatOptions {
+  double speed_m_s = 10.0;  ///< drum (road) speed v [m/s], (0, 100]
+  /// Effective rolling radius R_eff [m], Omega = v / R_eff; 0: the ring radius R.
+  double rolling_radius_m = 0.0;
+  /// Highest frequency of the record [Hz]; 0: max(f_resonance_hz, road_harmonics v / feature),
+  /// up to kMaxCleatFrequency_Hz.
+  double f_max_hz = 0.0;
+  /// The highest resonance the record must resolve with its harmonics [Hz] (the default f_max
+  /// covers it), (0, 20000].
+  double f_resonance_hz = 600.0;
+  /// Road harmonics v / (shortest feature) that the default f_max covers [-], [1, 100].
+  double road_harmonics = 8.0;
+  /// The response in the last tenth of the record must be below this fraction of its peak
+  /// [-], (0, 0.1].
+  double settle_tolerance = 1e-4;
+  /// The longest record the doubling may reach [samples], [1024, kMaxCleatSamples]: beyond it the
+  /// record is kept and its settle_residual reported.
+  int max_samples = kMaxCleatSamples;
+  /// The shortest record after the profile has passed [s], (0, 100].
+  double settle_s = 0.25;
+  FrfOptions frf;  ///< model of the transfer functions (Omega is set from v)
+  /// Throws InputError naming the field, its value, unit and allowed range.
+  void validate(const TireParams& p) const;
+  /// Omega = v / R_eff [rad/s].
+  [[nodiscard]] double Omega_rad_s(const TireParams& p) const;
+};
+
+/// The record as chosen (printed by the CLI).
+struct CleatGrid {
+  int samples = 0;               ///< N, a power of two [-]
+  double dt_s = 0.0;             ///< sampling interval 1 / (2 f_max) [s]
+  double duration_s = 0.0;       ///< N dt [s]
+  double f_max_hz = 0.0;         ///< Nyquist frequency [Hz]
+  double df_hz = 0.0;            ///< resolution 1 / (N dt) [Hz]
+  double t_arrival_s = 0.0;      ///< the profile's start reaches the contact point [s]
+  double t_passed_s = 0.0;       ///< the profile's end has passed the contact point [s]
+  double settle_residual = 0.0;  ///< max |response| in the last tenth / peak [-]
+  int doublings = 0;             ///< times the record was doubled to end at rest [-]
+};
+
+struct CleatResponse {
+  CleatGrid grid;
+  double Omega_rad_s = 0.0;    ///< wheel speed v / R_eff [rad/s]
+  std::vector<double> t_s;     ///< time [s]
+  std::vector<double> road_m;  ///< road height under the contact point z(v t) [m]
+  std::vector<double> Fz_N;    ///< dynamic vertical force of the tire on the axle, H_beta1 z [N]
+  std::vector<double> Fx_N;    ///< dynamic longitudinal force on the axle, H_beta2 z [N]
+  std::vector<double> dOmega_rad_s;  ///< change of the wheel's angular speed, j omega H_beta3 W
+                                     ///< [rad/s]
+  /// One-sided spectra at f_k = k df, k = 0..N/2: |FFT| dt, the amplitude densities [unit s].
+  std::vector<double> f_hz;
+  std::vector<double> road_spectrum_m_s, Fz_spectrum_N_s, Fx_spectrum_N_s;
+  bool finite = true;  ///< false when a transfer function was not finite on the grid
+};
+
+/// The Case II response to the profile with point contact (Eqs. 7.17-7.19).
+CleatResponse cleat_point_contact(const TireParams& p, const RoadProfile& road,
+                                  const CleatOptions& options);
+
+/// The same with the Case II functions of the direct solver (the finite-difference extensible
+/// ring, DirectOptions, its Omega set from v): the frequency-domain counterpart of
+/// integrate_cleat_newmark on the same discrete model. One sparse factorization per frequency.
+CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile& road,
+                                         const CleatOptions& options, DirectOptions direct);
+
+/// Enveloping through the finite contact patch of the direct solver (its tread springs on the
+/// patch cells, DirectModel with a ContactPatch; Section 9.2): every cell i sees the road height
+/// at its own position, x_i = -(R + tau) sin psi_i ahead of the contact point (psi_i the cell's
+/// angle from the patch centre, positive towards the rear), so with the fixed axle
+///   F(omega) = sum_i H_i(omega) Z(omega) e^{j omega x_i / v},
+/// H_i the axle force per unit road displacement under cell i alone. The outputs are as
+/// CleatResponse's (dOmega from the fixed-axle Theta_r of the cells). One factorization and one
+/// solve per cell per frequency.
+CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
+                                  const CleatOptions& options, DirectOptions direct,
+                                  const ContactPatch& patch);
+/// The static patch of a vertical load (Ch. 5, solve_contact_load at Omega): the edges of the
+/// rolling contact, the tread k2 = kt = p.k2, tied. InputError naming the load when the contact
+/// iterations do not converge.
+ContactPatch contact_patch_from_load(const TireParams& p, double Omega_rad_s, double Fz_N);
+
+/// The time histories of integrate_cleat_newmark.
+struct NewmarkHistory {
+  std::vector<double> t_s, road_m, Fz_N, Fx_N;  ///< as CleatResponse (forces on the axle)
+};
+/// An independent time integration of the cleat test: the direct solver's finite-difference
+/// model as M u'' + (G + C) u' + K u = 0 with M = -A2, G + C = A1 / j, K = A0 of its
+/// A(omega) = A0 + omega A1 + omega^2 A2, Case II (v, w at the contact node, x, z prescribed:
+/// w = -z(v (t - t_arrival) + start), the rest 0), by Newmark's average-acceleration rule
+/// (gamma = 1/2, beta = 1/4: unconditionally stable, no numerical damping), from rest. The
+/// forces on the axle are minus the reactions at x, z. The road's height is its point value.
+NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfile& road,
+                                       double speed_m_s, double t_arrival_s, double dt_s,
+                                       int steps);
+
+/// Random road input (ISO 8608) to the axle forces, point contact, fixed axle: the one-sided
+/// temporal PSD of the road G_z(f) = G_d(f / v) / v [m^2/Hz] and
+///   S_F(f) = |H_beta(2 pi f)|^2 G_d(f / v) / v,   F_rms^2 = int S_F df
+/// on a logarithmic grid from v n_min to v n_max (the road band), trapezoidal rule.
+struct RoadForcePsd {
+  std::vector<double> f_hz;
+  std::vector<double> road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz;
+  double road_rms_m = 0.0, Fz_rms_N = 0.0, Fx_rms_N = 0.0;
+  bool finite = true;
+};
+/// points_per_decade in [10, 10000].
+RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
+                                   const IsoRoadSpec& road, int points_per_decade);
+/// The RMS in the 1/3-octave bands (centres 1000 * 2^(k/3) Hz, edges * 2^(-+1/6)) that the PSD
+/// grid reaches; a grid interval counts in the band of its midpoint.
+struct BandRms {
+  double f_center_hz = 0.0, f_lo_hz = 0.0, f_hi_hz = 0.0;
+  double road_rms_m = 0.0, Fz_rms_N = 0.0, Fx_rms_N = 0.0;
+};
+std::vector<BandRms> third_octave_rms(const RoadForcePsd& psd);
+
+/// The static stiffness of Case II at the contact point, F_z / W at omega -> 0 [N/m], from the
+/// modal sums (independent of the synthesis): 1 / k = (1 / pi R) (1 / k_1 + sum_{n>=2} n^2 / k_n),
+/// the in-extensible ring's w = -dv/dphi (Eq. 6.13f) with the axle fixed (k_1: the ring's order-1
+/// stiffness on its foundation), orders 2..n_max.
+double case2_static_stiffness_N_per_m(const TireParams& p, double Omega_rad_s, int n_max);
+
+}  // namespace ringtire

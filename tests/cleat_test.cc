@@ -1,0 +1,492 @@
+// The cleat test (Case II, point contact) by the FFT of Eqs. (7.17)-(7.19), and the road profiles:
+// checked against closed forms (profile areas, the static stiffness from the modal sums), the
+// quasi-static limit, linearity and the record's rest at both ends.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include <ringtire/cleat.h>
+#include <ringtire/frf_functions.h>
+#include <ringtire/road.h>
+#include "tests/test_support.h"
+
+namespace ringtire {
+namespace {
+
+using ::testing::HasSubstr;
+constexpr double kPi = std::numbers::pi;
+
+/// The area of a profile by the midpoint rule on n intervals of its support [m^2].
+double area(const RoadProfile& p, int n) {
+  const double w = (p.end_m() - p.start_m()) / n;
+  double s = 0.0;
+  for (int i = 0; i < n; ++i) s += p.height_m(p.start_m() + (i + 0.5) * w) * w;
+  return s;
+}
+
+// The midpoint rule on 2e5 intervals of a profile with kinks (ramps, quarter circles) errs by
+// O(h^2 + h^1.5 at the circle's vertical tangent) ~ 1e-8 of h L.
+constexpr double kAreaTol = 1e-7;
+
+TEST(RoadProfile, CleatAreasAreTheClosedFormsOfTheirShapes) {
+  CleatSpec c;
+  c.height_m = 0.01;
+  c.length_m = 0.05;
+  const double hL = c.height_m * c.length_m;
+  c.shape = CleatShape::rectangular;
+  c.edge_radius_m = 0.004;
+  // each rounded corner removes r^2 - pi r^2 / 4
+  EXPECT_NEAR(area(RoadProfile::cleat(c), 200000),
+              hL - 2.0 * (1.0 - kPi / 4.0) * c.edge_radius_m * c.edge_radius_m, kAreaTol * hL);
+  c.shape = CleatShape::trapezoidal;
+  c.ramp_m = 0.01;
+  EXPECT_NEAR(area(RoadProfile::cleat(c), 200000), c.height_m * (c.length_m - c.ramp_m),
+              kAreaTol * hL);
+  c.shape = CleatShape::half_cosine;
+  EXPECT_NEAR(area(RoadProfile::cleat(c), 200000), 0.5 * hL, kAreaTol * hL);
+}
+
+TEST(RoadProfile, MirroredProfileReadsTheSameHeightsFromTheOtherEnd) {
+  const RoadProfile s = RoadProfile::samples({0.0, 0.1, 0.3, 0.4}, {0.0, 0.02, 0.005, 0.0}, 0.0);
+  const RoadProfile r = s.reversed();
+  for (double x : {0.05, 0.1, 0.2, 0.33}) {
+    EXPECT_DOUBLE_EQ(r.height_m(x), s.height_m(0.4 - x)) << "x = " << x;
+  }
+  EXPECT_DOUBLE_EQ(s.height_m(0.2), 0.5 * (0.02 + 0.005));  // linear between the samples
+}
+
+TEST(RoadProfile, TaperBringsASampledProfileToTheLevelRoadAtBothEnds) {
+  const RoadProfile s = RoadProfile::samples({0.0, 1.0}, {0.01, 0.01}, 0.25);
+  EXPECT_NEAR(s.height_m(1e-9), 0.0, 1e-12);
+  EXPECT_NEAR(s.height_m(0.125), 0.005, 1e-15);  // half way up the cosine taper
+  EXPECT_DOUBLE_EQ(s.height_m(0.5), 0.01);
+  EXPECT_NEAR(s.height_m(1.0 - 1e-9), 0.0, 1e-12);
+}
+
+TEST(RoadProfile, IsoRoadHasTheMeanSquareOfItsPsdAndTheClassesStepByFour) {
+  IsoRoadSpec s;
+  s.road_class = 'C';
+  s.length_m = 1000.0;
+  s.spacing_m = 0.1;
+  const RoadProfile p = iso8608_profile(s, 0.0);
+  // whole periods on a grid below Nyquist: the sampled cosines are orthogonal, so the mean square
+  // of the samples over one period of the road is the PSD's sum, to rounding
+  double ms = 0.0;
+  const long n = static_cast<long>(s.length_m / s.spacing_m);
+  for (long k = 0; k < n; ++k) ms += std::pow(p.height_m(k * s.spacing_m + 1e-12), 2);
+  ms /= n;
+  // x + 1e-12 m (z = 0 at the support's ends by definition): an error of 1e-12 m times the slope
+  constexpr double kOrthogonalityTol = 1e-9;
+  EXPECT_NEAR(ms, iso8608_mean_square_m2(s), kOrthogonalityTol * ms);
+  // the sum against the integral G_d(n0) n0^2 (1/n_lo - 1/n_hi) of G_d over the cells of the
+  // harmonics n_i = i dn, [n_lo, n_hi] = [(i_0 - 1/2) dn, (i_1 + 1/2) dn]: the midpoint rule on
+  // n^-2 from i_0 = 11 errs by ~ (1/4) sum_i i^-4 / i_0^-1 ~ 0.2 %
+  const double dn = 1.0 / s.length_m;
+  const double n_lo = (std::ceil(s.n_min_cycles_per_m * s.length_m) - 0.5) * dn;
+  const double n_hi = (std::floor(s.n_max_cycles_per_m * s.length_m) + 0.5) * dn;
+  const double n0 = kIsoN0_cycles_per_m;
+  const double integral = iso8608_gd0_m3('C') * n0 * n0 * (1.0 / n_lo - 1.0 / n_hi);
+  constexpr double kRectangleRuleTol = 0.01;
+  EXPECT_NEAR(iso8608_mean_square_m2(s), integral, kRectangleRuleTol * integral);
+  EXPECT_DOUBLE_EQ(iso8608_gd0_m3('A'), 16e-6);
+  EXPECT_DOUBLE_EQ(iso8608_gd0_m3('H') / iso8608_gd0_m3('G'), 4.0);
+  EXPECT_THROW(iso8608_gd0_m3('I'), InputError);
+}
+
+TEST(RoadProfile, BadInputNamesTheFieldItsValueAndTheRange) {
+  CleatSpec c;
+  c.height_m = -0.01;
+  try {
+    RoadProfile::cleat(c);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cleat height = -0.01 m is out of range: allowed (0, 0.5] m"));
+  }
+  c = CleatSpec{};
+  c.edge_radius_m = 0.02;  // above min(h, L/2) = 0.01
+  EXPECT_THROW(RoadProfile::cleat(c), InputError);
+  try {
+    RoadProfile::from_csv_text("x_m,z_m\n0,0\n0.1,abc\n", "road.csv", 0.0);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("road.csv line 3"));
+  }
+  EXPECT_THROW(RoadProfile::from_csv_text("0,0\n0.1,0.01\n0.1,0\n", "r.csv", 0.0), InputError);
+}
+
+TEST(CleatPointContact, StaticCaseTwoStiffnessIsTheModalSumOfTheFixedAxleRing) {
+  // H_beta1 at a low frequency from the synthesis (Eqs. 7.13, 7.14, 7.17 on H) against
+  // 1/k = (1/pi R) sum n^2 / k_n (Eq. 6.13f at omega = 0, axle fixed), summed to n = 20000.
+  const TireParams p = preset("bohm");
+  for (double Omega : {0.0, 36.63}) {
+    FrfOptions o;
+    o.Omega_rad_s = Omega;
+    const FrfModel model(p, o);
+    FrfWorkspace ws(model);
+    const FunctionInfo* f = find_function("Hb1");
+    std::array<cdouble, 1> out{};
+    // at 1e-3 rad/s the damping term j omega c is 1e-8 of k and the inertia term 1e-11
+    ASSERT_TRUE(evaluate_named(model, ws, 1e-3, std::span(&f, 1), Quantity::receptance, out));
+    const double k = case2_static_stiffness_N_per_m(p, Omega, 20000);
+    // the n-series' tail correction of the orders above 100 is exact to ~1e-9 of the sum
+    constexpr double kStaticTol = 1e-7;
+    EXPECT_NEAR(out[0].real(), k, kStaticTol * k) << "Omega = " << Omega;
+  }
+}
+
+CleatOptions slow_options(double v) {
+  CleatOptions o;
+  o.speed_m_s = v;
+  return o;
+}
+
+TEST(CleatPointContact, LongSmoothBumpAtLowSpeedGivesTheStaticStiffnessTimesTheHeight) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 2.0;
+  const RoadProfile road = RoadProfile::cleat(c);
+  const CleatOptions o = slow_options(0.2);
+  const CleatResponse r = cleat_point_contact(p, road, o);
+  ASSERT_TRUE(r.finite);
+  const double k = case2_static_stiffness_N_per_m(p, r.Omega_rad_s, 20000);
+  // The bump's 0.1 Hz against the first Case II resonance near 80 Hz: inertia (0.1/80)^2 ~ 2e-6,
+  // damping 2 lambda (0.1/80) ~ 1e-4 of the static force.
+  constexpr double kQuasiStaticTol = 3e-4;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    worst = std::max(worst, std::abs(r.Fz_N[i] - k * r.road_m[i]));
+  }
+  EXPECT_LT(worst, kQuasiStaticTol * k * c.height_m);
+  // and the longitudinal force and the speed change vanish with the rate of the input
+  EXPECT_LT(*std::max_element(r.Fx_N.begin(), r.Fx_N.end()), 1e-2 * k * c.height_m);
+}
+
+TEST(CleatPointContact, ResponseIsLinearInTheCleatHeight) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.height_m = 0.005;
+  c.length_m = 0.02;
+  const CleatOptions o = slow_options(10.0);
+  const CleatResponse a = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  c.height_m = 0.015;
+  const CleatResponse b = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  ASSERT_EQ(a.t_s.size(), b.t_s.size());
+  double peak = 0.0, worst = 0.0, worst_x = 0.0;
+  for (std::size_t i = 0; i < a.t_s.size(); ++i) {
+    peak = std::max(peak, std::abs(b.Fz_N[i]));
+    worst = std::max(worst, std::abs(b.Fz_N[i] - 3.0 * a.Fz_N[i]));
+    worst_x = std::max(worst_x, std::abs(b.Fx_N[i] - 3.0 * a.Fx_N[i]));
+  }
+  constexpr double kLinearTol = 1e-12;  // the same FFT on scaled inputs: rounding only
+  EXPECT_LT(worst, kLinearTol * peak);
+  EXPECT_LT(worst_x, kLinearTol * peak);
+}
+
+TEST(CleatPointContact, RecordStartsAndEndsAtRest) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;  // 10 x 20 mm
+  const CleatOptions o = slow_options(10.0);
+  const CleatResponse r = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  ASSERT_TRUE(r.finite);
+  constexpr double kRingingSamples = 16.0;  // 8 periods of f_max
+  double peak = 0.0, before = 0.0, end = 0.0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    peak = std::max(peak, std::abs(r.Fz_N[i]));
+    if (r.t_s[i] < r.grid.t_arrival_s - kRingingSamples * r.grid.dt_s) {
+      before = std::max(before, std::abs(r.Fz_N[i]));
+    }
+    if (i + r.t_s.size() / 10 >= r.t_s.size()) end = std::max(end, std::abs(r.Fz_N[i]));
+  }
+  EXPECT_LE(end, o.settle_tolerance * peak);
+  // before the road arrives only the ringing of the band limit f_max is left (the point-contact
+  // H_beta1 falls slowly with frequency, so a sharp edge rings like a sinc, decaying as 1/t):
+  // below 1e-4 of the peak from kRingingSamples before the arrival
+  constexpr double kPreArrivalTol = 1e-4;
+  EXPECT_LE(before, kPreArrivalTol * peak);
+  // the grid follows the rule: f_max = 8 v / L, resolution 1 / record
+  EXPECT_DOUBLE_EQ(r.grid.f_max_hz, 8.0 * 10.0 / 0.02);
+  EXPECT_DOUBLE_EQ(r.grid.df_hz, 1.0 / (r.grid.samples * r.grid.dt_s));
+}
+
+TEST(CleatPointContact, SpectrumOfTheForceIsTheCaseTwoFunctionTimesTheRoadSpectrum) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  const CleatOptions o = slow_options(10.0);
+  const CleatResponse r = cleat_point_contact(p, RoadProfile::cleat(c), o);
+  FrfOptions fo;
+  fo.Omega_rad_s = r.Omega_rad_s;
+  const FrfModel model(p, fo);
+  FrfWorkspace ws(model);
+  const FunctionInfo* f = find_function("Hb1");
+  for (std::size_t k : {std::size_t{50}, std::size_t{200}, std::size_t{1000}}) {
+    std::array<cdouble, 1> out{};
+    ASSERT_TRUE(evaluate_named(model, ws, 2.0 * kPi * r.f_hz[k], std::span(&f, 1),
+                               Quantity::receptance, out));
+    constexpr double kSpectrumTol = 1e-10;  // the batched kernel against the scalar path
+    EXPECT_NEAR(r.Fz_spectrum_N_s[k], std::abs(out[0]) * r.road_spectrum_m_s[k],
+                kSpectrumTol * r.Fz_spectrum_N_s[k])
+        << "f = " << r.f_hz[k] << " Hz";
+  }
+}
+
+TEST(CleatCli, PrintsThePeakForcesAndWritesTheTimeHistories) {
+  const std::string dir = test::temp_dir("cleat_cli");
+  const std::string hist = dir + "/h.csv";
+  const std::string spec = dir + "/s.csv";
+  const test::RunResult r =
+      test::run_cli("cleat --preset bohm --height 0.01 --length 0.02 --speed 10 --history " + hist +
+                    " --spectra " + spec + " --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const CleatResponse ref =
+      cleat_point_contact(preset("bohm"), RoadProfile::cleat(CleatSpec{}), slow_options(10.0));
+  EXPECT_DOUBLE_EQ(j.at("Fz_max_N").get<double>(),
+                   *std::max_element(ref.Fz_N.begin(), ref.Fz_N.end()));
+  EXPECT_DOUBLE_EQ(j.at("samples").get<double>(), ref.grid.samples);
+  const test::CsvTable h = test::parse_csv([&] {
+    std::ifstream in(hist);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  EXPECT_EQ(h.rows.size(), ref.t_s.size());
+  h.col("Fz_N");
+  h.col("dOmega_rad_s");
+  EXPECT_TRUE(std::filesystem::exists(spec));
+}
+
+TEST(CleatCli, BadInputNamesTheOptionValueAndRangeAndExitsTwo) {
+  const test::RunResult a = test::run_cli("cleat --height 0.7 --history /dev/null");
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_THAT(a.err, HasSubstr("cleat height = 0.7 m is out of range: allowed (0, 0.5] m"));
+  const test::RunResult b = test::run_cli("cleat --speed -3 --history /dev/null");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_THAT(b.err, HasSubstr("speed = -3 m/s is out of range: allowed (0, 100] m/s"));
+  const test::RunResult c = test::run_cli("cleat --shape round --history /dev/null");
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_THAT(c.err, HasSubstr("valid are rectangular, trapezoidal, half-cosine"));
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// The FFT route on the direct solver's Case II functions against Newmark on its matrices, a
+/// half-cosine bump at a speed; returns max |F_fft - F_newmark| / max |F_fft| over the record for
+/// F_z and F_x (the F_x difference relative to the F_z peak).
+std::pair<double, double> fft_against_newmark(double v) {
+  TireParams p = preset("bohm");
+  DirectOptions d;
+  d.grid = 120;  // both routes on the same discrete model: its accuracy is not the question
+  d.damping = relative_damping(p);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = v;
+  o.f_resonance_hz = 1500.0;  // covers the bump's spectrum to 1e-5 of its peak at both speeds
+  const CleatResponse f = cleat_point_contact_direct(p, road, o, d);
+  EXPECT_TRUE(f.finite);
+  d.Omega_rad_s = o.Omega_rad_s(p);
+  const DirectModel model(p, d);
+  // Newmark's period error (omega dt)^2 / 12 at 8 steps per FFT sample: 1e-4 at 200 Hz
+  constexpr int kSubSteps = 8;
+  const double dt = f.grid.dt_s / kSubSteps;
+  const NewmarkHistory h = integrate_cleat_newmark(
+      model, road, v, f.grid.t_arrival_s, dt, kSubSteps * (static_cast<int>(f.t_s.size()) - 1));
+  double peak = 0.0, dz = 0.0, dx = 0.0;
+  for (std::size_t i = 0; i < f.t_s.size(); ++i) {
+    const std::size_t j = i * kSubSteps;
+    peak = std::max(peak, std::abs(f.Fz_N[i]));
+    dz = std::max(dz, std::abs(f.Fz_N[i] - h.Fz_N[j]));
+    dx = std::max(dx, std::abs(f.Fx_N[i] - h.Fx_N[j]));
+  }
+  return {dz / peak, dx / peak};
+}
+
+// "within 1 % of the peak force": the FFT's band limit and Newmark's period error are each well
+// below it for a smooth bump
+constexpr double kNewmarkTol = 0.01;
+
+TEST(CleatNewmark, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFiveMetresPerSecond) {
+  const auto [dz, dx] = fft_against_newmark(5.0);
+  EXPECT_LT(dz, kNewmarkTol);
+  EXPECT_LT(dx, kNewmarkTol);
+}
+
+TEST(CleatNewmark, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFifteenMetresPerSecond) {
+  const auto [dz, dx] = fft_against_newmark(15.0);
+  EXPECT_LT(dz, kNewmarkTol);
+  EXPECT_LT(dx, kNewmarkTol);
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// The direct model of the enveloping tests: grid 180 (a cell of 9.5 mm, 14 cells on the patch of
+/// 3000 N), relative damping.
+DirectOptions patch_direct(const TireParams& p) {
+  DirectOptions d;
+  d.grid = 180;
+  d.damping = relative_damping(p);
+  return d;
+}
+
+/// The length over which |F_z| exceeds a fraction of its peak, times v [m].
+double loaded_length(const CleatResponse& r, double v, double fraction) {
+  const double peak = *std::max_element(r.Fz_N.begin(), r.Fz_N.end());
+  double first = NAN, last = NAN;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    if (r.Fz_N[i] > fraction * peak) {
+      if (std::isnan(first)) first = r.t_s[i];
+      last = r.t_s[i];
+    }
+  }
+  return (last - first) * v;
+}
+
+/// The road coordinate under the contact point at sample i [m] (the profile starts at x = 0).
+double v_position(const CleatResponse& r, std::size_t i, double v) {
+  return v * (r.t_s[i] - r.grid.t_arrival_s);
+}
+
+TEST(CleatEnveloping, LongSmoothBumpAtLowSpeedGivesThePatchStaticStiffnessTimesTheHeight) {
+  const TireParams p = preset("bohm");
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 2.0;
+  CleatOptions o;
+  o.speed_m_s = 0.2;
+  o.f_resonance_hz = 25.0;  // quasi-static: the bump's spectrum ends near 1 Hz
+  o.max_samples = 4096;
+  const CleatResponse r = cleat_patch_contact(p, RoadProfile::cleat(c), o, patch_direct(p), patch);
+  ASSERT_TRUE(r.finite);
+  EXPECT_LE(r.grid.settle_residual, o.settle_tolerance) << r.grid.samples << " samples";
+  // the static stiffness of the same model: the patch functions at omega = 0 (the tread holds
+  // the wheel), road displacement W down, so F on the axle per road rise is +Fz/W
+  DirectOptions d = patch_direct(p);
+  d.Omega_rad_s = r.Omega_rad_s;
+  PatchWorkspace ws(std::make_shared<const DirectModel>(p, d, patch));
+  const double k = evaluate_patch(ws, 0.0).Fz.real();
+  ASSERT_GT(k, 0.0);
+  // The effective (enveloped) height: the road averaged over the patch [x - a_r, x + a_f]
+  // ahead/behind the contact point, closed form for the cosine: the patch's curvature averaging
+  // lowers the peak by (2 pi a / L)^2 / 6 ~ 7e-3 (a = 0.065 m), which k z alone would miss.
+  // The tread's load over the patch is not uniform (it peaks at the centre, so the true weights
+  // average less curvature than the uniform ones: the 3e-3 measured) and damping at 0.1 Hz adds
+  // ~1e-4.
+  const double a_f = -(p.R + p.tau) * std::sin(patch.phi_f_rad);
+  const double a_r = (p.R + p.tau) * std::sin(patch.phi_r_rad);
+  const double kw = 2.0 * kPi / c.length_m;
+  double worst = 0.0, worst_point = 0.0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const double x = v_position(r, i, 0.2);
+    // mean of h/2 (1 - cos kw s) over s in [x - a_r, x + a_f], the bump only on [0, L]
+    const double lo = std::clamp(x - a_r, 0.0, c.length_m),
+                 hi = std::clamp(x + a_f, 0.0, c.length_m);
+    const double integral =
+        0.5 * c.height_m * ((hi - lo) - (std::sin(kw * hi) - std::sin(kw * lo)) / kw);
+    const double z_eff = integral / (a_f + a_r);
+    worst = std::max(worst, std::abs(r.Fz_N[i] - k * z_eff));
+    worst_point = std::max(worst_point, std::abs(r.Fz_N[i] - k * r.road_m[i]));
+  }
+  constexpr double kEnvelopedTol = 4e-3;
+  EXPECT_LT(worst, kEnvelopedTol * k * c.height_m);
+  EXPECT_GT(worst_point, 2.0 * worst);  // the enveloped height is the better description
+}
+
+TEST(CleatEnveloping, CleatShorterThanThePatchGivesALowerPeakOverTheLengthOfPatchPlusCleat) {
+  const TireParams p = preset("bohm");
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  const double patch_length =
+      (p.R + p.tau) * (std::sin(patch.phi_r_rad) - std::sin(patch.phi_f_rad));
+  CleatSpec c;
+  c.shape = CleatShape::trapezoidal;
+  c.height_m = 0.005;
+  c.length_m = 0.02;
+  c.ramp_m = 0.005;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = 0.5;   // quasi-static: the passage of patch + cleat takes 0.3 s
+  o.f_max_hz = 400.0;  // the 5 mm ramps pass in 10 ms
+  o.max_samples = 4096;
+  const CleatResponse env = cleat_patch_contact(p, road, o, patch_direct(p), patch);
+  const CleatResponse point = cleat_point_contact_direct(p, road, o, patch_direct(p));
+  ASSERT_TRUE(env.finite && point.finite);
+  EXPECT_LE(env.grid.settle_residual, o.settle_tolerance) << env.grid.samples << " samples";
+  const double peak_env = *std::max_element(env.Fz_N.begin(), env.Fz_N.end());
+  const double peak_point = *std::max_element(point.Fz_N.begin(), point.Fz_N.end());
+  EXPECT_LT(peak_env, 0.5 * peak_point)
+      << "enveloping " << peak_env << " N, point " << peak_point << " N";
+  // the effective profile: nonzero while any cell is on the cleat, patch + cleat long; at 5 % of
+  // its peak (above the ringing of the band limit) the ends are cut by about a cell each
+  constexpr double kLengthTol_m = 0.02;  // two cells of 9.5 mm
+  EXPECT_NEAR(loaded_length(env, o.speed_m_s, 0.05), patch_length + c.length_m, kLengthTol_m);
+  EXPECT_NEAR(loaded_length(point, o.speed_m_s, 0.05), c.length_m, kLengthTol_m);
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+TEST(RandomRoad, PsdRouteAndTimeRouteGiveTheSameForceRmsOnAnIsoRoad) {
+  const TireParams p = preset("bohm");
+  IsoRoadSpec iso;
+  iso.road_class = 'C';
+  iso.length_m = 300.0;
+  // the profile is linear between its samples: at 0.01 m that attenuates the top of the band
+  // (2.83 cycles/m) by sinc^2(n dx) ~ 0.3 %; at 0.05 m by 6.5 %, which F_x (its PSD grows as f^2
+  // up to the band's top) would show as a 4 % lower RMS
+  iso.spacing_m = 0.01;
+  // from 0.1 cycles/m: the lowest harmonic has 28 periods in the window below, so one
+  // realisation's mean square is the harmonics' sum to ~1 / (2 pi 28) ~ 0.6 %
+  iso.n_min_cycles_per_m = 0.1;
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 200.0;  // the road band ends at v n_max = 28.3 Hz
+  const RoadForcePsd psd = random_road_force_psd(p, o, iso, 400);
+  ASSERT_TRUE(psd.finite);
+  const CleatResponse r = cleat_point_contact(p, iso8608_profile(iso, 1.0), o);
+  ASSERT_TRUE(r.finite);
+  // the time route's mean square over the road without its tapers and the start-up: [10, 290] m
+  double mz = 0.0, mf = 0.0, mx = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const double x = o.speed_m_s * (r.t_s[i] - r.grid.t_arrival_s);
+    if (x < 10.0 || x > 290.0) continue;
+    mz += r.road_m[i] * r.road_m[i];
+    mf += r.Fz_N[i] * r.Fz_N[i];
+    mx += r.Fx_N[i] * r.Fx_N[i];
+    ++count;
+  }
+  // Parseval within 2 %: the harmonics' sum against the PSD integral, and the 280 m window of the
+  // road's 300 m period
+  constexpr double kParsevalTol = 0.02;
+  EXPECT_NEAR(std::sqrt(mz / count), psd.road_rms_m, kParsevalTol * psd.road_rms_m);
+  EXPECT_NEAR(std::sqrt(mf / count), psd.Fz_rms_N, kParsevalTol * psd.Fz_rms_N);
+  EXPECT_NEAR(std::sqrt(mx / count), psd.Fx_rms_N, kParsevalTol * psd.Fx_rms_N);
+  // the 1/3-octave bands partition the mean square
+  double sum = 0.0;
+  for (const BandRms& b : third_octave_rms(psd)) sum += b.Fz_rms_N * b.Fz_rms_N;
+  EXPECT_NEAR(std::sqrt(sum), psd.Fz_rms_N, 1e-12 * psd.Fz_rms_N);
+}
+
+}  // namespace
+}  // namespace ringtire
