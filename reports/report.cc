@@ -108,6 +108,19 @@ std::string utc_now() {
   return buf;
 }
 
+nlohmann::json manifest_header(const std::string& command_line, const std::string& kind) {
+  nlohmann::json j;
+  j["ringtire_version"] = kVersion;
+  j["commit"] = kGitCommit;
+  j["command"] = command_line;
+  j["generated"] = utc_now();
+  if (!kind.empty()) {
+    j["kind"] = kind;
+    j["complete"] = true;
+  }
+  return j;
+}
+
 namespace {
 
 std::string params_text(const TireParams& p) {
@@ -617,11 +630,7 @@ void count_failures(const fs::path& work, const ReportOptions& o, ReportResult& 
 }
 
 nlohmann::json report_manifest(const ReportOptions& o, const ReportResult& res) {
-  nlohmann::json manifest;
-  manifest["ringtire_version"] = kVersion;
-  manifest["commit"] = kGitCommit;
-  manifest["command"] = o.command_line;
-  manifest["generated"] = utc_now();
+  nlohmann::json manifest = manifest_header(o.command_line, "");
   manifest["threads"] = o.threads;
   manifest["complete"] = o.only.empty();
   manifest["only"] = o.only;

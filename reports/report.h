@@ -75,6 +75,10 @@ std::string figure_stem(const std::string& id);
 /// The current time, "2026-12-22 01:30:00 UTC".
 std::string utc_now();
 
+/// The fields every report.json starts with: ringtire_version, commit, command, generated (now)
+/// and, when kind is not empty, kind and complete = true.
+nlohmann::json manifest_header(const std::string& command_line, const std::string& kind);
+
 /// HTML of a caption, claim or note: escaped, with the report's plain-text sub- and superscripts
 /// (ω_ni, k_{w}, m^2) typeset as <sub>/<sup>.
 std::string html_text(const std::string& text);

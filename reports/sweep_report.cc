@@ -374,13 +374,7 @@ mu::data page_data(const SweepReportOptions& o, const SweepAnalysis& design,
 }
 
 nlohmann::json manifest(const SweepReportOptions& o, const SweepReportResult& r) {
-  nlohmann::json j;
-  j["ringtire_version"] = kVersion;
-  j["commit"] = kGitCommit;
-  j["command"] = o.command_line;
-  j["generated"] = utc_now();
-  j["kind"] = "sweep-report";
-  j["complete"] = true;
+  nlohmann::json j = manifest_header(o.command_line, "sweep-report");
   j["sweep_file"] = o.sweep_file;
   j["methods"] = r.methods;
   j["figures"] = nlohmann::json::array();

@@ -926,13 +926,7 @@ mu::data page_data(const TireReportOptions& o, const TireReportResult& r) {
 }
 
 nlohmann::json manifest(const TireReportOptions& o, const TireReportResult& r) {
-  nlohmann::json j;
-  j["ringtire_version"] = kVersion;
-  j["commit"] = kGitCommit;
-  j["command"] = o.command_line;
-  j["generated"] = utc_now();
-  j["kind"] = "tire-report";
-  j["complete"] = true;
+  nlohmann::json j = manifest_header(o.command_line, "tire-report");
   j["tires"] = nlohmann::json::array();
   for (const auto& tire : o.tires) {
     nlohmann::json tj;

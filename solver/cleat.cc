@@ -221,24 +221,6 @@ CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile&
                  });
 }
 
-ContactPatch contact_patch_from_load(const TireParams& p, double Omega_rad_s, double Fz_N) {
-  ContactOptions co;
-  co.Omega_rad_s = Omega_rad_s;
-  validate_contact_input(p, co, true, Fz_N);
-  const ContactSolution s = solve_contact_load(p, co, Fz_N);  // Eqs. (5.12)-(5.18)
-  if (s.status != ContactStatus::converged) {
-    throw InputError("load = " + num(Fz_N) +
-                     " N: the contact solution for the patch did not converge (" + s.message + ")");
-  }
-  ContactPatch patch;
-  patch.phi_f_rad = s.phi_f_rad;
-  patch.phi_r_rad = s.phi_r_rad;
-  patch.k2 = p.k2;
-  patch.kt = p.k2;
-  patch.tangential_tied = true;
-  return patch;
-}
-
 CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch) {

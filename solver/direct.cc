@@ -158,6 +158,19 @@ void ContactPatch::validate() const {
   }
 }
 
+namespace {
+/// The patch of a converged rolling-contact solution: its edges, the tread k2 = kt = p.k2, tied.
+ContactPatch patch_of(const TireParams& p, const ContactSolution& s) {
+  ContactPatch patch;
+  patch.phi_f_rad = s.phi_f_rad;
+  patch.phi_r_rad = s.phi_r_rad;
+  patch.k2 = p.k2;
+  patch.kt = p.k2;
+  patch.tangential_tied = true;
+  return patch;
+}
+}  // namespace
+
 ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad_s, double d0_m) {
   ContactOptions co;
   co.Omega_rad_s = Omega_rad_s;
@@ -166,13 +179,19 @@ ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad
     throw InputError("option 'deflection' = " + number_text(d0_m) +
                      " m: the contact solution for the patch did not converge (" + s.message + ")");
   }
-  ContactPatch patch;
-  patch.phi_f_rad = s.phi_f_rad;
-  patch.phi_r_rad = s.phi_r_rad;
-  patch.k2 = p.k2;
-  patch.kt = p.k2;
-  patch.tangential_tied = true;
-  return patch;
+  return patch_of(p, s);
+}
+
+ContactPatch contact_patch_from_load(const TireParams& p, double Omega_rad_s, double Fz_N) {
+  ContactOptions co;
+  co.Omega_rad_s = Omega_rad_s;
+  validate_contact_input(p, co, true, Fz_N);
+  const ContactSolution s = solve_contact_load(p, co, Fz_N);  // Eqs. (5.12)-(5.18)
+  if (s.status != ContactStatus::converged) {
+    throw InputError("load = " + number_text(Fz_N) +
+                     " N: the contact solution for the patch did not converge (" + s.message + ")");
+  }
+  return patch_of(p, s);
 }
 
 // ---- model assembly

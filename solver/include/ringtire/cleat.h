@@ -113,10 +113,6 @@ CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile&
 CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch);
-/// The static patch of a vertical load (Ch. 5, solve_contact_load at Omega): the edges of the
-/// rolling contact, the tread k2 = kt = p.k2, tied. InputError naming the load when the contact
-/// iterations do not converge.
-ContactPatch contact_patch_from_load(const TireParams& p, double Omega_rad_s, double Fz_N);
 
 /// The time histories of integrate_cleat_newmark.
 struct NewmarkHistory {

@@ -98,6 +98,10 @@ struct ContactPatch {
 /// at deflection d0 and speed Omega, with the tread k2 = kt = p.k2, tangential tread tied. Throws
 /// InputError naming d0 when the contact iterations do not converge.
 ContactPatch contact_patch_from_deflection(const TireParams& p, double Omega_rad_s, double d0_m);
+/// The same for a vertical load: the static patch of a vertical load (Ch. 5, solve_contact_load at
+/// Omega): the edges of the rolling contact, the tread k2 = kt = p.k2, tied. InputError naming the
+/// load when the contact iterations do not converge.
+ContactPatch contact_patch_from_load(const TireParams& p, double Omega_rad_s, double Fz_N);
 
 /// The immutable model: parameters, options and the frequency-independent matrices
 /// A(omega) = A0 + omega A1 + omega^2 A2 on one CSC pattern over all DOFs (the full, free system),
