@@ -47,6 +47,21 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
+# MPI for `mpirun -n K ringtire sweep` (cli/mpi_run.cc, the only code that calls it): on by default
+# when an MPI library is found; without it the build is the same and mpirun is refused.
+# Only the C API is called; the C++ bindings (deprecated) are left out. The CXX component, since
+# the project compiles no C.
+set(MPI_CXX_SKIP_MPICXX TRUE)
+if(NOT DEFINED RINGTIRE_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  set(ringtire_mpi_default ${MPI_CXX_FOUND})
+else()
+  set(ringtire_mpi_default OFF)
+endif()
+option(RINGTIRE_MPI "Build the MPI path of ringtire sweep (mpirun)" ${ringtire_mpi_default})
+if(RINGTIRE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # Version and commit for the provenance of every output file, refreshed on every build.
 add_custom_target(ringtire_version

@@ -26,8 +26,13 @@ add_executable(ringtire
   cmd_sweep_merge.cc
   cmd_tire_report.cc
   cmd_uff_read.cc
-  cmd_version.cc)
+  cmd_version.cc
+  mpi_run.cc)
 add_dependencies(ringtire ringtire_version)
+if(RINGTIRE_MPI)
+  set_source_files_properties(mpi_run.cc PROPERTIES COMPILE_DEFINITIONS RINGTIRE_WITH_MPI)
+  target_link_libraries(ringtire PRIVATE MPI::MPI_CXX)
+endif()
 target_include_directories(ringtire PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ringtire PRIVATE ringtire_cli_parsers ringtire_reports ringtire_sweeps
   ringtire_fit ringtire_solver Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

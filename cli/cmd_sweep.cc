@@ -6,6 +6,7 @@
 //   ringtire sweep SPEC.toml --output part0.h5 --shard 0/4     one of four machines
 //   ringtire sweep SPEC.toml --output out.h5 --dry-run         size and work only
 //   ringtire sweep SPEC.toml --output out.uff      [output] format = "uff58": frf as UFF 58
+//   mpirun -n 4 ringtire sweep SPEC.toml --output out.h5 --threads 2   rank 0 writes, 1..3 compute
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -20,6 +21,7 @@
 #include "cli/analyze.h"
 #include "cli/command.h"
 #include "cli/common.h"
+#include "cli/mpi_run.h"
 #include "ringtire/version.h"
 #include <ringtire/sweep/engine.h>
 #include "sweeps/files.h"
@@ -36,7 +38,16 @@ using namespace ringtire::sweeps;
 constexpr std::size_t kMaxCsvRows = 1000000;
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
+/// Rank 0 of an MPI job: written by the signal handler itself, since mpirun, which stops every
+/// rank with SIGTERM when one of them dies, kills rank 0 soon after and may stop forwarding its
+/// output before an orderly message would come out.
+std::string g_mpi_stop_note;
+extern "C" void on_signal(int) {
+  if (!g_stop.exchange(true) && !g_mpi_stop_note.empty()) {
+    [[maybe_unused]] const ssize_t n =
+        ::write(STDERR_FILENO, g_mpi_stop_note.data(), g_mpi_stop_note.size());
+  }
+}
 
 /// Progress bar with rate and ETA on a terminal, a line every 10 s (and at the end) in a log.
 class ProgressPrinter {
@@ -117,7 +128,11 @@ int run_sweep(const std::vector<std::string>& args) {
                           "The checkpoint OUT.partial records every finished chunk (an HDF5 "
                           "output keeps their values in OUT.partial.data, the file that becomes "
                           "the output); after Ctrl-C or a kill, run the same command with "
-                          "--resume.\nThe output file appears only when the sweep is complete.",
+                          "--resume.\nThe output file appears only when the sweep is complete."
+                          "\nUnder mpirun -n K (K >= 2) rank 0 hands out the chunks to ranks "
+                          "1..K-1, which compute them with --threads threads each, and writes "
+                          "the output (the same bytes as one process); a killed job resumes "
+                          "with --resume on any number of ranks (docs/cluster.md).",
                           &pos)) {
     return 0;
   }
@@ -192,6 +207,15 @@ int run_sweep(const std::vector<std::string>& args) {
   files::require_not_an_input(journal_path, "the checkpoint of --output", inputs);
   files::resolve_output(journal_path, "the checkpoint of --output", false);
   const Plan plan(spec, shard, std::string(kVersion) + " " + kGitCommit);
+  // Under mpirun -n K >= 2 (the launcher's environment says so) rank 0 coordinates and writes,
+  // ranks 1..K-1 compute; with -n 1, or without mpirun, the run is the serial one.
+  std::optional<mpi::Job> job;
+  if (mpi::world_size_from_env() > 1) job.emplace();
+  if (job && job->rank() > 0) {
+    if (!vm.count("dry-run")) mpi::work(plan, *job, threads);
+    job->finalize();
+    return 0;
+  }
   const std::size_t points = plan.point_end() - plan.point_begin();
   if (kind == OutKind::csv && csv_rows(plan) > kMaxCsvRows) {
     throw InputError("--output '" + out_path + "': the sweep has " + std::to_string(csv_rows(plan)) +
@@ -229,6 +253,7 @@ int run_sweep(const std::vector<std::string>& args) {
               << "  chunks                " << plan.chunk_end() - plan.chunk_begin() << " of "
               << plan.chunk_points() << " points\n"
               << "  output size           " << human_bytes(out_bytes) << " (" << out_path << ")\n";
+    if (job) job->finalize();
     return 0;
   }
 
@@ -293,6 +318,15 @@ int run_sweep(const std::vector<std::string>& args) {
   // writing are stale.
   files::remove_stale_temps(out_path);
 
+  if (job) {
+    g_mpi_stop_note =
+        "\nringtire sweep: rank 0 of the MPI job got a signal to stop (mpirun stops "
+        "every rank when one of them exits early or is killed, and names it); the "
+        "checkpoint '" +
+        journal_path +
+        "' keeps the finished chunks: run the same "
+        "command with --resume, on any number of ranks, to continue\n";
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   ProgressPrinter printer(quiet);
@@ -307,6 +341,11 @@ int run_sweep(const std::vector<std::string>& args) {
             : "the checkpoint '" + journal_path + "'";
   // The HDF5 file is written while the chunks are computed; CSV from the finished checkpoint.
   std::optional<Hdf5Writer> hdf5;
+  std::optional<mpi::Coordinator> coordinator;
+  if (job) {
+    coordinator.emplace(plan, *job, &g_stop);
+    options.source = &*coordinator;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome;
   try {
@@ -320,6 +359,7 @@ int run_sweep(const std::vector<std::string>& args) {
       }
     }
     outcome = run_chunks(plan, *journal, options);
+    if (coordinator) coordinator->finish();
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {
@@ -336,6 +376,8 @@ int run_sweep(const std::vector<std::string>& args) {
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  // Every rank has been told to stop: the job ends cleanly whatever follows.
+  if (job) job->finalize();
   if (!outcome.complete) {
     if (!quiet) std::fprintf(stderr, "\n");
     std::cerr << "ringtire sweep: stopped after " << journal->chunks_done() << " of "
@@ -364,8 +406,24 @@ int run_sweep(const std::vector<std::string>& args) {
   if (!quiet) {
     std::cerr << "ringtire sweep: " << points << " points (" << outcome.chunks_computed
               << " chunks computed, " << outcome.chunks_reused << " from the checkpoint) in "
-              << human_seconds(seconds) << " on " << threads << " threads -> " << out_path
-              << "\n";
+              << human_seconds(seconds) << " on "
+              << (job ? std::to_string(job->size() - 1) + " MPI worker ranks of " : "") << threads
+              << " threads -> " << out_path << "\n";
+    if (coordinator && coordinator->stats().chunks > 0) {
+      // The claim of docs/cluster.md: rank 0's work per chunk is small against a chunk's compute.
+      const mpi::Stats& st = coordinator->stats();
+      const double n = static_cast<double>(st.chunks);
+      const double computed =
+          static_cast<double>(std::max<std::size_t>(1, outcome.chunks_computed));
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "ringtire sweep: per chunk: compute %.4g ms on a worker rank; on rank 0: "
+                    "receive %.4g ms (%s), write %.4g ms\n",
+                    1e3 * st.compute_s / n, 1e3 * st.receive_s / n,
+                    human_bytes(static_cast<double>(st.bytes) / n).c_str(),
+                    1e3 * outcome.writer_s / computed);
+      std::cerr << line;
+    }
   }
   if (spec.analysis.enabled) {
     if (shard.count > 1) {

@@ -25,6 +25,7 @@ packages=(
   libclang-rt-14-dev         # its runtimes: libFuzzer, AddressSanitizer, UBSan
   libomp-14-dev              # OpenMP for Clang (OpenMP::OpenMP_CXX in the fuzz build)
   slurmctld slurmd slurm-client munge  # the test that runs a sweep-plan job on a local Slurm
+  libopenmpi-dev openmpi-bin  # mpirun -n K ringtire sweep (cli/mpi_run.cc) and its test (mpi_test)
 )
 
 missing=()

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <omp.h>
 #include <stdexcept>
 #include <sys/stat.h>
@@ -752,6 +753,11 @@ class ChunkWriter {
     std::lock_guard lock(mutex_);
     return last_busy_s_;
   }
+  /// The writer's time on all computed chunks it wrote [s].
+  double total_busy_s() {
+    std::lock_guard lock(mutex_);
+    return total_busy_s_;
+  }
   /// Waits until every submitted chunk is written and durable; rethrows a write error.
   void drain() {
     std::unique_lock lock(mutex_);
@@ -813,7 +819,10 @@ class ChunkWriter {
       const double busy =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard lock(mutex_);
-      if (computed) last_busy_s_ = busy;
+      if (computed) {
+        last_busy_s_ = busy;
+        total_busy_s_ += busy;
+      }
       busy_ = false;
       cv_.notify_all();
     }
@@ -826,7 +835,7 @@ class ChunkWriter {
   std::condition_variable cv_;
   ChunkData slot_;
   bool pending_ = false, pending_computed_ = false, busy_ = false, closing_ = false;
-  double last_busy_s_ = 0.0;
+  double last_busy_s_ = 0.0, total_busy_s_ = 0.0;
   std::exception_ptr error_;
   std::thread thread_;  // last: started when everything above exists
 };
@@ -849,7 +858,9 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
       }
     }
   }
-  ChunkEvaluator evaluator(plan, options.threads);
+  // A run whose chunks are computed elsewhere needs no workspaces here.
+  std::optional<ChunkEvaluator> evaluator;
+  if (options.source == nullptr) evaluator.emplace(plan, options.threads);
   ChunkData data;
   Progress progress;
   progress.chunks_total = plan.chunk_end() - plan.chunk_begin();
@@ -861,6 +872,13 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
       progress.points_done += plan.chunk_size(c);
     }
   }
+  if (options.source != nullptr) {
+    std::vector<std::size_t> todo;
+    for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
+      if (!journal.has(c)) todo.push_back(c);
+    }
+    options.source->begin(todo);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   if (options.progress) options.progress(progress);
   ChunkWriter writer(journal, options.sink, options.store);
@@ -871,7 +889,8 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
   // compute time per chunk on all of them, the next chunk is computed on one core fewer: the run
   // is bound by its writer either way (the results do not depend on the number of threads).
   const int threads = std::max(1, options.threads);
-  const bool writer_shares_cores = threads >= 2 && threads >= omp_get_num_procs() &&
+  const bool writer_shares_cores = options.source == nullptr && threads >= 2 &&
+                                   threads >= omp_get_num_procs() &&
                                    (options.sink != nullptr || options.store != nullptr);
   int active = threads;
   double compute_cpu_s = 0.0;  // of the last chunk: wall time x threads
@@ -886,10 +905,19 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
     if ((options.stop != nullptr && options.stop->load()) ||
         (options.stop_after_chunks != 0 && outcome.chunks_computed >= options.stop_after_chunks)) {
       writer.drain();
+      outcome.writer_s = writer.total_busy_s();
       return outcome;
     }
     const auto tc = std::chrono::steady_clock::now();
-    evaluator.compute(c, data, active);
+    if (options.source != nullptr) {
+      options.source->next(data);
+      if (data.chunk != c) {
+        throw std::logic_error("run_chunks: the chunk source returned chunk " +
+                               std::to_string(data.chunk) + " for chunk " + std::to_string(c));
+      }
+    } else {
+      evaluator->compute(c, data, active);
+    }
     compute_cpu_s =
         active * std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
     const std::size_t points = data.points;
@@ -907,6 +935,7 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
   }
   writer.drain();
   outcome.complete = true;
+  outcome.writer_s = writer.total_busy_s();
   return outcome;
 }
 

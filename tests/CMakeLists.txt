@@ -21,6 +21,7 @@ set(RINGTIRE_TESTS
   hardening_test
   install_test
   modes_test
+  mpi_test
   params_test
   report_ch5_test
   report_cli_test
@@ -83,7 +84,17 @@ foreach(name ${RINGTIRE_TESTS})
   if(name STREQUAL "fit_test")
     target_link_libraries(${name} PRIVATE ringtire_fit ringtire_cli_parsers)  # Ceres: only here
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  set(labels "")
+  if(name STREQUAL "mpi_test")
+    # mpirun of the build's MPI; empty without it (the tests then skip, saying why).
+    if(RINGTIRE_MPI)
+      target_compile_definitions(${name} PRIVATE RINGTIRE_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+    else()
+      target_compile_definitions(${name} PRIVATE RINGTIRE_TEST_MPIEXEC="")
+    endif()
+    set(labels LABELS mpi)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ${labels})
 endforeach()
 
 # The bad-input catalog: its main() registers one test per case of tests/data/bad_inputs.json,

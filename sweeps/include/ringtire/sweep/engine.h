@@ -248,8 +248,23 @@ class ChunkStore {
   virtual std::uint64_t stored_digest(std::size_t chunk) = 0;
 };
 
+/// Computes the chunks of a run elsewhere (the ranks of an MPI job, cli/mpi_run.cc) instead of
+/// on this process's threads: it may compute them in any order and on any number of workers, but
+/// returns them in the order of begin()'s list, so that the journal and the output are written
+/// exactly as by a run on one process. Called on the run's thread; an exception stops the run.
+class ChunkSource {
+ public:
+  virtual ~ChunkSource() = default;
+  /// Called once before next(): the chunks to compute (those not in the journal), in order.
+  virtual void begin(const std::vector<std::size_t>& chunks) = 0;
+  /// The next chunk of begin()'s list, computed (waits until it is).
+  virtual void next(ChunkData& out) = 0;
+};
+
 struct RunOptions {
   int threads = 1;
+  /// Computes the chunks instead of this process (null: its own threads compute them).
+  ChunkSource* source = nullptr;
   /// Where the chunks go besides the journal (the output file); may be null.
   ChunkSink* sink = nullptr;
   /// The data store of a journal in digests mode (required then; null otherwise).
@@ -267,6 +282,8 @@ struct RunOutcome {
   std::size_t chunks_reused = 0;    ///< found finished in the journal
   /// digests mode: journaled chunks that their store did not hold intact, computed again
   std::size_t chunks_redone = 0;
+  /// The writer thread's time on the computed chunks of this run (journal, store or sink) [s].
+  double writer_s = 0.0;
 };
 
 /// Computes every chunk of the shard that the journal does not hold yet, in order. A writer
