@@ -104,7 +104,8 @@ int run_sweep(const std::vector<std::string>& args) {
                                                  "sweep specification (TOML, see docs/sweeps.md)")(
       "output,o", po::value<std::string>(),
       "output file: .h5/.hdf5 (HDF5), .csv, or .uff with [output] format = \"uff58\"")(
-      "threads", po::value<int>(), "OpenMP threads (default: all cores)")(
+      "threads", po::value<int>(),
+      "OpenMP threads (default: all cores; under mpirun: of each rank)")(
       "resume", "continue an interrupted run from its checkpoint OUTPUT.partial")(
       "shard", po::value<std::string>(),
       "compute only shard K/N of the chunks (0 <= K < N); 'slurm': the shard of this Slurm "
@@ -407,8 +408,10 @@ int run_sweep(const std::vector<std::string>& args) {
     std::cerr << "ringtire sweep: " << points << " points (" << outcome.chunks_computed
               << " chunks computed, " << outcome.chunks_reused << " from the checkpoint) in "
               << human_seconds(seconds) << " on "
-              << (job ? std::to_string(job->size() - 1) + " MPI worker ranks of " : "") << threads
-              << " threads -> " << out_path << "\n";
+              << (job ? std::to_string(job->size() - 1) +
+                            (job->size() == 2 ? " MPI worker rank of " : " MPI worker ranks of ")
+                      : "")
+              << threads << " threads -> " << out_path << "\n";
     if (coordinator && coordinator->stats().chunks > 0) {
       // The claim of docs/cluster.md: rank 0's work per chunk is small against a chunk's compute.
       const mpi::Stats& st = coordinator->stats();

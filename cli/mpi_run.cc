@@ -203,9 +203,9 @@ struct Coordinator::State {
   const sweeps::Plan& plan;
   int size;
   const std::atomic<bool>* stop;
-  std::vector<std::size_t> todo;
-  std::size_t next_assign = 0;  ///< index in todo of the next chunk to hand out
-  std::size_t next_out = 0;     ///< index in todo of the next chunk next() returns
+  std::vector<std::size_t> to_compute;
+  std::size_t next_assign = 0;  ///< index in to_compute of the next chunk to hand out
+  std::size_t next_out = 0;     ///< index in to_compute of the next chunk next() returns
   bool begun = false, finishing = false;
   std::map<std::size_t, sweeps::ChunkData> done;  ///< received, not yet returned
   std::vector<long long> held;                    ///< per rank: its chunk, -1: none
@@ -228,9 +228,9 @@ struct Coordinator::State {
     const std::size_t window = kLookahead * static_cast<std::size_t>(size - 1);
     while (!idle.empty()) {
       const int r = idle.front();
-      if (begun && !finishing && next_assign < todo.size()) {
+      if (begun && !finishing && next_assign < to_compute.size()) {
         if (next_assign >= next_out + window) return;
-        held[r] = static_cast<long long>(todo[next_assign++]);
+        held[r] = static_cast<long long>(to_compute[next_assign++]);
         send_assign(r, held[r]);
       } else if (begun || finishing) {
         send_assign(r, -1);
@@ -311,15 +311,16 @@ Coordinator::~Coordinator() = default;
 const Stats& Coordinator::stats() const { return s_->stats; }
 
 void Coordinator::begin(const std::vector<std::size_t>& chunks) {
-  s_->todo = chunks;
+  s_->to_compute = chunks;
   s_->begun = true;
   s_->serve();
 }
 
 void Coordinator::next(sweeps::ChunkData& out) {
   State& s = *s_;
-  if (s.next_out >= s.todo.size()) throw std::logic_error("Coordinator::next past the last chunk");
-  const std::size_t wanted = s.todo[s.next_out];
+  if (s.next_out >= s.to_compute.size())
+    throw std::logic_error("Coordinator::next past the last chunk");
+  const std::size_t wanted = s.to_compute[s.next_out];
   for (;;) {
     s.serve();
     if (const auto it = s.done.find(wanted); it != s.done.end()) {

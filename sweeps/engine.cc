@@ -873,11 +873,11 @@ RunOutcome run_chunks(const Plan& plan, Journal& journal, const RunOptions& opti
     }
   }
   if (options.source != nullptr) {
-    std::vector<std::size_t> todo;
+    std::vector<std::size_t> to_compute;
     for (std::size_t c = plan.chunk_begin(); c < plan.chunk_end(); ++c) {
-      if (!journal.has(c)) todo.push_back(c);
+      if (!journal.has(c)) to_compute.push_back(c);
     }
-    options.source->begin(todo);
+    options.source->begin(to_compute);
   }
   const auto t0 = std::chrono::steady_clock::now();
   if (options.progress) options.progress(progress);
