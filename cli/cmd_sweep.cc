@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <omp.h>
@@ -254,9 +255,27 @@ int run_sweep(const std::vector<std::string>& args) {
               << "  chunks                " << plan.chunk_end() - plan.chunk_begin() << " of "
               << plan.chunk_points() << " points\n"
               << "  output size           " << human_bytes(out_bytes) << " (" << out_path << ")\n";
-    if (job) job->finalize();
+    if (job) job->finalize();  // the workers skip the dry run
     return 0;
   }
+  // Rank 0 of an MPI job: the workers wait for its word from here on. Every way out without an
+  // exception tells them to stop and ends the job cleanly (a complete output found at a restart
+  // too); on an exception rank 0 exits non-zero and mpirun stops the others.
+  std::optional<mpi::Coordinator> coordinator;
+  if (job) coordinator.emplace(plan, *job, &g_stop);
+  struct EndJob {
+    std::optional<mpi::Coordinator>& coordinator;
+    std::optional<mpi::Job>& job;
+    ~EndJob() {
+      if (!job || std::uncaught_exceptions() > 0) return;
+      try {
+        coordinator->finish();
+        job->finalize();
+      } catch (const std::exception& e) {
+        std::cerr << "ringtire sweep: " << e.what() << "\n";
+      }
+    }
+  } end_job{coordinator, job};
 
   // Before any work: the output's folder must take a new file (read-only, missing, no permission).
   files::check_writable_location(out_path, "--output");
@@ -342,11 +361,7 @@ int run_sweep(const std::vector<std::string>& args) {
             : "the checkpoint '" + journal_path + "'";
   // The HDF5 file is written while the chunks are computed; CSV from the finished checkpoint.
   std::optional<Hdf5Writer> hdf5;
-  std::optional<mpi::Coordinator> coordinator;
-  if (job) {
-    coordinator.emplace(plan, *job, &g_stop);
-    options.source = &*coordinator;
-  }
+  if (coordinator) options.source = &*coordinator;
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome;
   try {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <deque>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -72,6 +73,7 @@ class Packer {
  public:
   explicit Packer(std::vector<unsigned char>& buf) : buf_(buf) { buf_.clear(); }
   void put(const void* p, std::size_t n) {
+    if (n == 0) return;  // p may be null (an empty vector)
     const auto* c = static_cast<const unsigned char*>(p);
     buf_.insert(buf_.end(), c, c + n);
   }
@@ -85,6 +87,7 @@ class Unpacker {
  public:
   Unpacker(const std::vector<unsigned char>& buf, int rank) : buf_(buf), rank_(rank) {}
   void get(void* p, std::size_t n) {
+    if (n == 0) return;  // p may be null (an empty vector)
     if (n > buf_.size() - pos_) {
       throw std::runtime_error("the result message of rank " + std::to_string(rank_) +
                                " is truncated (" + std::to_string(buf_.size()) + " bytes)");
@@ -383,6 +386,12 @@ void work(const sweeps::Plan& plan, const Job& job, int threads) {
     const double compute_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pack_chunk(data, compute_s, buf);
+    if (buf.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      throw std::runtime_error("chunk " + std::to_string(chunk) + " is " +
+                               std::to_string(buf.size()) +
+                               " bytes, more than one MPI message takes (2^31 - 1): set a "
+                               "smaller [design] chunk_points");
+    }
     MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_BYTE, 0, kTagResult, MPI_COMM_WORLD);
     ++computed;
   }

@@ -122,9 +122,9 @@ TEST_F(MpiSweep, OneTwoAndThreeRanksWriteTheBytesOfTheSerialRunForAModalAndADire
       ASSERT_EQ(r.exit_code, 0) << spec << " on " << ranks << " ranks:\n" << r.err;
       EXPECT_EQ(dataset_difference(reference, out), "") << spec << " on " << ranks << " ranks";
       if (ranks > 1) {
-        EXPECT_THAT(r.err, HasSubstr("on " + std::to_string(ranks - 1) + " MPI worker ranks"));
+        EXPECT_THAT(r.err, HasSubstr("on " + std::to_string(ranks - 1) + " MPI worker rank"));
       } else {
-        EXPECT_THAT(r.err, ::testing::Not(HasSubstr("MPI worker ranks")));  // the serial path
+        EXPECT_THAT(r.err, ::testing::Not(HasSubstr("MPI worker rank")));  // the serial path
       }
       fs::remove(out);
     }
@@ -194,6 +194,18 @@ TEST_F(MpiSweep, ARankThatExitsEarlyFailsTheJobNamingItWithoutOutputAndTheCheckp
   const auto resumed = run_mpi(2, kDirect + " --output " + out + " --threads 1 --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(dataset_difference(reference, out), "");
+}
+
+TEST_F(MpiSweep, AJobThatFindsItsOutputCompleteStopsItsWorkersAndExitsWithStatusZero) {
+  // A Slurm task started again finds its shard file complete: rank 0 returns before any chunk is
+  // handed out, and the waiting workers must be told to stop (timeout: a hang fails the test).
+  const std::string out = dir_ + "/again.h5";
+  const std::string args = kModal + " --output " + out + " --shard slurm:1 --threads 1";
+  ASSERT_EQ(run_mpi(2, args, "SLURM_ARRAY_TASK_ID=0").exit_code, 0);
+  const auto r = test::run_cli_shell(mpi_env() + " SLURM_ARRAY_TASK_ID=0", "sweep " + args, "",
+                                     "timeout 60 " + mpirun(3));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("is complete"));
 }
 
 TEST_F(MpiSweep, AMalformedTestHookIsAnErrorNamingTheVariable) {
