@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -131,6 +132,27 @@ TEST_F(MpiSweep, OneTwoAndThreeRanksWriteTheBytesOfTheSerialRunForAModalAndADire
   }
 }
 
+/// The processes of session `sid` (field 6 of /proc/PID/stat, after the parenthesised name).
+std::vector<pid_t> session_members(pid_t sid) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "stat");
+    std::string stat;
+    if (!std::getline(in, stat)) continue;  // the process has ended
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream fields(stat.substr(close + 1));
+    std::string state;
+    long ppid = 0, pgrp = 0, session = 0;
+    if (fields >> state >> ppid >> pgrp >> session && session == sid && state != "Z") {
+      out.push_back(static_cast<pid_t>(std::stol(name)));
+    }
+  }
+  return out;
+}
+
 /// The finished chunks of the checkpoint `journal` of the direct example.
 std::size_t chunks_done(const sweeps::Plan& plan, const std::string& journal) {
   return sweeps::Journal::inspect(journal, plan).chunks_done;
@@ -143,29 +165,31 @@ TEST_F(MpiSweep, AJobKilledWithSigkillResumesOnAnotherNumberOfRanksToTheSerialRe
   ASSERT_GE(plan.total_chunks(), 8u) << "the example needs chunks enough to be killed mid-run";
   const std::string out = dir_ + "/killed.h5";
   const std::string journal = out + ".partial";
-  // mpirun and its ranks in a process group of their own, killed together with kill -9.
+  // mpirun and its ranks in a session of their own, every process of it killed with kill -9, as
+  // a batch system ends a job (mpirun puts each rank in a process group of its own, and a rank
+  // may outlive its mpirun long enough to finish the sweep).
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::setpgid(0, 0);
+    ::setsid();
     const std::string cmd = mpi_env() + " exec " + mpirun(3) + " " + test::ringtire_exe() +
                             " sweep " + kDirect + " --output " + out +
                             " --threads 1 -q >/dev/null 2>&1 </dev/null";
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  ::setpgid(pid, pid);
   // Killed once a few chunks are journaled and before the last.
   const auto t0 = std::chrono::steady_clock::now();
   while (!fs::exists(journal) || chunks_done(plan, journal) < 3) {
     ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60));
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ::kill(-pid, SIGKILL);
+  const auto members = session_members(pid);
+  ASSERT_GE(members.size(), 4u) << "mpirun and its 3 ranks";
+  for (const pid_t p : members) ::kill(p, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
-  // The ranks that mpirun started in groups of their own end with their mpirun (SIGKILL of the
-  // group; OpenMPI's ranks also die when they lose their launcher): wait for the lock.
+  // The killed ranks let go of the checkpoint's lock once they are gone.
   const auto t1 = std::chrono::steady_clock::now();
   while (sweeps::Journal::lock_holder(journal) != 0) {
     ASSERT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(),
