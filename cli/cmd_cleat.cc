@@ -14,12 +14,15 @@
 #include "cli/command.h"
 #include "cli/common.h"
 #include <ringtire/cleat.h>
+#include <ringtire/contact.h>
 #include <ringtire/road.h>
 
 namespace ringtire::cli {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+/// The intervals not valid that the summary and the warning list one by one (the JSON lists all).
+constexpr std::size_t kListedIntervals = 10;
 
 std::string fmt(double v) { return output::number_text(v, 6); }
 
@@ -82,13 +85,16 @@ int run_cleat(const std::vector<std::string>& args) {
        "point contact: modal (n-series, in-extensible ring) or direct (finite differences, "
        "extensible ring, relative damping); patch contact is always direct")
       ("load", po::value<double>()->default_value(3000.0),
-       "--contact patch: static vertical load that sets the patch (Ch. 5) [N], (0, 1e7]")
+       "static vertical wheel load [N], (0, 1e7]: with its static deflection (Ch. 5) it sets the "
+       "validity flags (loss of contact, road above the deflection) and, with --contact patch, "
+       "the patch")
       ("grid", po::value<int>()->default_value(360),
        "--solver direct / --contact patch: grid points M around the ring [-], 16..2000000")
       ("modes", po::value<int>()->default_value(doo.frf.modes), "orders n = 0..N of the n-series")
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("history", po::value<std::string>()->default_value("cleat.csv"),
-       "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s)")
+       "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s, valid: 1 where the "
+       "linear model holds, 0 where not)")
       ("psd", po::value<std::string>(),
        "--iso-class: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, omega_rad_s, "
        "road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); the RMS are printed")
@@ -106,7 +112,9 @@ int run_cleat(const std::vector<std::string>& args) {
           "the forces of the tire on the axle, minus the reactions H_beta1 W, H_beta2 W of\n"
           "Eqs. (7.17)/(7.18) (F_z > 0: the wheel load rises), dOmega the change of the wheel's\n"
           "angular speed j omega H_beta3 W (Eq. 7.19), by the FFT of a record that starts and\n"
-          "ends at rest. Dynamic parts only: the static load is not included.\n")) {
+          "ends at rest. Dynamic parts only: the static load is not included. Where the\n"
+          "total wheel load --load + F_z would be below zero (loss of contact) or the road height\n"
+          "exceeds the static deflection at --load, the samples are marked not valid.\n")) {
     return 0;
   }
   CommonOptions common = read_common_options(vm);
@@ -187,6 +195,25 @@ int run_cleat(const std::vector<std::string>& args) {
     return 1;
   }
   const CleatGrid& g = r.grid;
+  // validity about the static contact of --load (Ch. 5, Eqs. 5.13-5.18: its deflection)
+  const double load = vm["load"].as<double>();
+  double d0 = 0.0;
+  {
+    ContactOptions co;
+    co.Omega_rad_s = r.Omega_rad_s;
+    try {
+      validate_contact_input(common.params, co, true, load);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--load: ") + e.what());
+    }
+    const ContactSolution s = solve_contact_load(common.params, co, load);
+    if (s.status != ContactStatus::converged) {
+      throw InputError("--load = " + fmt(load) +
+                       " N: the static contact solution did not converge (" + s.message + ")");
+    }
+    d0 = s.d0_m;
+  }
+  const CleatValidity validity = cleat_validity(r, load, d0);
   const std::vector<std::pair<std::string, std::string>> settings = {
       {"road", road.description()},
       {"speed_m_s", fmt(opt.speed_m_s)},
@@ -201,9 +228,10 @@ int run_cleat(const std::vector<std::string>& args) {
 
   {
     ResultTable t;
-    t.columns = {{"t_s"}, {"road_m"}, {"Fz_N"}, {"Fx_N"}, {"dOmega_rad_s"}};
+    t.columns = {{"t_s"}, {"road_m"}, {"Fz_N"}, {"Fx_N"}, {"dOmega_rad_s"}, {"valid"}};
     for (std::size_t i = 0; i < r.t_s.size(); ++i) {
-      t.add_row({r.t_s[i], r.road_m[i], r.Fz_N[i], r.Fx_N[i], r.dOmega_rad_s[i]});
+      t.add_row({r.t_s[i], r.road_m[i], r.Fz_N[i], r.Fx_N[i], r.dOmega_rad_s[i],
+                 static_cast<double>(validity.valid[i])});
     }
     OutputFile f(vm["history"].as<std::string>(), "--history");
     write_csv(f.stream(), t, prov);
@@ -226,6 +254,15 @@ int run_cleat(const std::vector<std::string>& args) {
   if (vm.count("psd") || vm.count("bands")) {
     if (!iso) throw InputError("--psd / --bands need an ISO 8608 road (--iso-class)");
     psd = random_road_force_psd(common.params, opt, *iso, 200);
+    std::vector<std::pair<std::string, std::string>> psd_settings = settings;
+    psd_settings.emplace_back("validity",
+                              psd_contact_loss(*psd, load)
+                                  ? "3 x RMS F_z = " + fmt(kContactLossSigmas * psd->Fz_rms_N) +
+                                        " N exceeds the static load " + fmt(load) +
+                                        " N: loss of contact, the linear model does not hold"
+                                  : "3 x RMS F_z = " + fmt(kContactLossSigmas * psd->Fz_rms_N) +
+                                        " N is below the static load " + fmt(load) + " N");
+    const nlohmann::json psd_prov = provenance_json(common, psd_settings);
     if (vm.count("psd")) {
       ResultTable t;
       t.columns = {
@@ -235,7 +272,7 @@ int run_cleat(const std::vector<std::string>& args) {
                    psd->Fz_N2_per_hz[k], psd->Fx_N2_per_hz[k]});
       }
       OutputFile f(vm["psd"].as<std::string>(), "--psd");
-      write_csv(f.stream(), t, prov);
+      write_csv(f.stream(), t, psd_prov);
       f.commit();
     }
     if (vm.count("bands")) {
@@ -246,7 +283,7 @@ int run_cleat(const std::vector<std::string>& args) {
         t.add_row({b.f_center_hz, b.f_lo_hz, b.f_hi_hz, b.road_rms_m, b.Fz_rms_N, b.Fx_rms_N});
       }
       OutputFile f(vm["bands"].as<std::string>(), "--bands");
-      write_csv(f.stream(), t, prov);
+      write_csv(f.stream(), t, psd_prov);
       f.commit();
     }
   }
@@ -254,8 +291,8 @@ int run_cleat(const std::vector<std::string>& args) {
   const Peak fx = peak_of(r.t_s, r.Fx_N);
   const Peak om = peak_of(r.t_s, r.dOmega_rad_s);
   struct Row {
-    const char* text;
-    const char* key;
+    std::string text;
+    std::string key;
     double value;
   };
   std::vector<Row> rows = {
@@ -282,10 +319,48 @@ int run_cleat(const std::vector<std::string>& args) {
       {"road has passed the contact point at t [s]", "t_passed_s", g.t_passed_s},
       {"response in the last tenth / peak [-]", "settle_residual", g.settle_residual},
   };
+  rows.push_back({"static wheel load [N]", "static_load_N", load});
+  rows.push_back({"static deflection at that load [m]", "static_deflection_m", d0});
+  rows.push_back({"smallest total wheel load [N]", "Fz_total_min_N", validity.min_total_load_N});
+  rows.push_back({"largest |road height| [m]", "road_abs_max_m", validity.max_abs_road_m});
+  const auto invalid_samples = static_cast<double>(
+      std::count(validity.valid.begin(), validity.valid.end(), static_cast<unsigned char>(0)));
+  rows.push_back({"samples not valid", "invalid_samples", invalid_samples});
+  rows.push_back(
+      {"intervals not valid", "invalid_intervals", static_cast<double>(validity.intervals.size())});
+  for (std::size_t k = 0; k < validity.intervals.size() && k < kListedIntervals; ++k) {
+    const std::string i = std::to_string(k + 1);
+    rows.push_back(
+        {"  not valid " + i + " from t1 [s]", "invalid" + i + "_t1_s", validity.intervals[k].t1_s});
+    rows.push_back(
+        {"  not valid " + i + " to t2 [s]", "invalid" + i + "_t2_s", validity.intervals[k].t2_s});
+  }
   if (psd) {
     rows.push_back({"RMS road height, PSD route [m]", "road_rms_m", psd->road_rms_m});
     rows.push_back({"RMS F_z, PSD route [N]", "Fz_rms_N", psd->Fz_rms_N});
     rows.push_back({"RMS F_x, PSD route [N]", "Fx_rms_N", psd->Fx_rms_N});
+    rows.push_back({"3 x RMS F_z / static load [-]", "Fz_3sigma_per_load",
+                    kContactLossSigmas * psd->Fz_rms_N / load});
+    if (psd_contact_loss(*psd, load)) {
+      std::cerr << "ringtire cleat: warning: 3 x the RMS F_z of the PSD route, "
+                << fmt(kContactLossSigmas * psd->Fz_rms_N) << " N, exceeds the static load "
+                << fmt(load)
+                << " N: the wheel would lose contact (3 sigma), the linear model does not hold\n";
+    }
+  }
+  if (!validity.all_valid()) {
+    std::cerr << "ringtire cleat: warning: the linear model about the static contact of "
+              << fmt(load) << " N (deflection " << fmt(d0) << " m) does not hold in "
+              << validity.intervals.size() << " interval(s):";
+    for (std::size_t k = 0; k < validity.intervals.size() && k < kListedIntervals; ++k) {
+      const CleatValidity::Interval& iv = validity.intervals[k];
+      std::cerr << " [" << fmt(iv.t1_s) << ", " << fmt(iv.t2_s) << "] s ("
+                << (iv.contact_loss ? "loss of contact" : "")
+                << (iv.contact_loss && iv.above_deflection ? ", " : "")
+                << (iv.above_deflection ? "road above the static deflection" : "") << ")";
+    }
+    if (validity.intervals.size() > kListedIntervals) std::cerr << " ...";
+    std::cerr << "; the history marks them valid = 0\n";
   }
   if (g.settle_residual > opt.settle_tolerance) {
     std::cerr << "ringtire cleat: warning: the record of " << g.samples
@@ -298,6 +373,14 @@ int run_cleat(const std::vector<std::string>& args) {
   if (common.format == Format::json) {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& row : rows) j[row.key] = row.value;
+    nlohmann::json iv = nlohmann::json::array();
+    for (const CleatValidity::Interval& x : validity.intervals) {
+      iv.push_back({{"t1_s", x.t1_s},
+                    {"t2_s", x.t2_s},
+                    {"contact_loss", x.contact_loss},
+                    {"above_deflection", x.above_deflection}});
+    }
+    j["invalid_intervals_list"] = iv;
     j["history"] = vm["history"].as<std::string>();
     j["provenance"] = prov;
     os << j.dump(2) << "\n";
@@ -314,7 +397,7 @@ int run_cleat(const std::vector<std::string>& args) {
     ResultTable t;
     t.columns = {{"quantity"}, {"value"}, {"key"}};
     for (const auto& row : rows) {
-      t.add_row({std::string(row.text), fmt(row.value), std::string(row.key)});
+      t.add_row({row.text, fmt(row.value), row.key});
     }
     output::write_text(os, t,
                        "cleat test, " + contact_text + ", preset " + common.preset_name + ", " +

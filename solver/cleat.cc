@@ -357,4 +357,38 @@ std::vector<BandRms> third_octave_rms(const RoadForcePsd& psd) {
   return bands;
 }
 
+CleatValidity cleat_validity(const CleatResponse& r, double static_load_N,
+                             double static_deflection_m) {
+  check("static load", static_load_N, "N", 0.0, kMaxContactLoad_N, true);
+  check("static deflection", static_deflection_m, "m", 0.0, 1.0, true);
+  CleatValidity v;
+  v.static_load_N = static_load_N;
+  v.static_deflection_m = static_deflection_m;
+  const std::size_t n = r.Fz_N.size();
+  v.valid.assign(n, 1);
+  v.min_total_load_N = static_load_N;
+  CleatValidity::Interval run;
+  bool in_run = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double total = static_load_N + r.Fz_N[i];  // the wheel load about the static contact
+    v.min_total_load_N = std::min(v.min_total_load_N, total);
+    v.max_abs_road_m = std::max(v.max_abs_road_m, std::abs(r.road_m[i]));
+    const bool lifts = total < 0.0;
+    const bool deep = std::abs(r.road_m[i]) > static_deflection_m;
+    if (lifts || deep) {
+      v.valid[i] = 0;
+      if (!in_run) run = {r.t_s[i], r.t_s[i], false, false};
+      in_run = true;
+      run.t2_s = r.t_s[i];
+      run.contact_loss = run.contact_loss || lifts;
+      run.above_deflection = run.above_deflection || deep;
+    } else if (in_run) {
+      v.intervals.push_back(run);
+      in_run = false;
+    }
+  }
+  if (in_run) v.intervals.push_back(run);
+  return v;
+}
+
 }  // namespace ringtire

@@ -490,3 +490,171 @@ TEST(RandomRoad, PsdRouteAndTimeRouteGiveTheSameForceRmsOnAnIsoRoad) {
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// A response built by hand: F_z = -a sin(pi t / T) on [0, T], the road h on [t_r1, t_r2], on
+/// samples dt apart.
+CleatResponse constructed_response(double a_N, double T_s, double h_m, double t_r1_s, double t_r2_s,
+                                   double dt_s, int n) {
+  CleatResponse r;
+  for (int i = 0; i < n; ++i) {
+    const double t = i * dt_s;
+    r.t_s.push_back(t);
+    r.Fz_N.push_back(t <= T_s ? -a_N * std::sin(kPi * t / T_s) : 0.0);
+    r.road_m.push_back(t >= t_r1_s && t <= t_r2_s ? h_m : 0.0);
+  }
+  return r;
+}
+
+TEST(CleatValidity, MarksLossOfContactWhereTheDynamicForceExceedsTheStaticLoad) {
+  // 1000 N static load, a dip of 2000 N: the total is below zero where sin(pi t / T) > 1/2, on
+  // (T / 6, 5 T / 6) in closed form
+  constexpr double kT = 0.6, kDt = 1e-4;
+  const CleatResponse r = constructed_response(2000.0, kT, 0.0, 0.0, 0.0, kDt, 10000);
+  const CleatValidity v = cleat_validity(r, 1000.0, 0.02);
+  ASSERT_EQ(v.intervals.size(), 1u);
+  // the first and last flagged samples lie within one sample of the closed-form edges (an edge
+  // that falls on a sample, where the total is zero to rounding, may or may not be flagged)
+  constexpr double kEdgeTol = 1.01 * kDt;
+  EXPECT_NEAR(v.intervals[0].t1_s, kT / 6.0, kEdgeTol);
+  EXPECT_NEAR(v.intervals[0].t2_s, 5.0 * kT / 6.0, kEdgeTol);
+  EXPECT_TRUE(v.intervals[0].contact_loss);
+  EXPECT_FALSE(v.intervals[0].above_deflection);
+  EXPECT_NEAR(v.min_total_load_N, -1000.0, 1e-6);  // the sine's peak falls on a sample
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const bool inside = r.t_s[i] > kT / 6.0 + kDt && r.t_s[i] < 5.0 * kT / 6.0 - kDt;
+    const bool outside = r.t_s[i] < kT / 6.0 - kDt || r.t_s[i] > 5.0 * kT / 6.0 + kDt;
+    if (inside) {
+      EXPECT_EQ(v.valid[i], 0) << "t = " << r.t_s[i];
+    }
+    if (outside) {
+      EXPECT_EQ(v.valid[i], 1) << "t = " << r.t_s[i];
+    }
+  }
+}
+
+TEST(CleatValidity, MarksARoadAboveTheStaticDeflectionAsItsOwnInterval) {
+  // a 30 mm step on [0.7, 0.8] s against a 20 mm deflection, after a 500 N dip (load 1000 N)
+  const CleatResponse r = constructed_response(500.0, 0.6, 0.03, 0.7, 0.8, 1e-3, 1000);
+  const CleatValidity v = cleat_validity(r, 1000.0, 0.02);
+  ASSERT_EQ(v.intervals.size(), 1u);
+  EXPECT_DOUBLE_EQ(v.intervals[0].t1_s, r.t_s[700]);
+  EXPECT_DOUBLE_EQ(v.intervals[0].t2_s, r.t_s[800]);
+  EXPECT_FALSE(v.intervals[0].contact_loss);
+  EXPECT_TRUE(v.intervals[0].above_deflection);
+  EXPECT_DOUBLE_EQ(v.max_abs_road_m, 0.03);
+  // the same road below the deflection is valid throughout
+  EXPECT_TRUE(cleat_validity(r, 1000.0, 0.031).all_valid());
+}
+
+TEST(CleatValidity, BadStaticLoadOrDeflectionNamesTheFieldItsValueAndTheRange) {
+  const CleatResponse r = constructed_response(1.0, 0.1, 0.0, 0.0, 0.0, 1e-3, 10);
+  try {
+    (void)cleat_validity(r, -5.0, 0.02);
+    ADD_FAILURE() << "a negative load was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("static load = -5 N is out of range: allowed (0, "));
+  }
+  try {
+    (void)cleat_validity(r, 1000.0, 0.0);
+    ADD_FAILURE() << "a zero deflection was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("static deflection = 0 m is out of range: allowed (0, 1] m"));
+  }
+}
+
+TEST(CleatCli, LightLoadOnACleatWarnsAndMarksTheLossOfContactInTheHistory) {
+  const std::string dir = test::temp_dir("cleat_valid");
+  const std::string hist = dir + "/h.csv";
+  // the 10 x 20 mm cleat at 10 m/s takes F_z about 510 N below its static value: a 300 N wheel
+  // load lifts off
+  constexpr double kLoad_N = 300.0;
+  const test::RunResult r = test::run_cli(
+      "cleat --height 0.01 --length 0.02 --speed 10 --load 300 --format json --history " + hist);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: the linear model about the static contact of 300 N"));
+  EXPECT_THAT(r.err, HasSubstr("loss of contact"));
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GE(j.at("invalid_intervals").get<double>(), 1.0);
+  EXPECT_LT(j.at("Fz_total_min_N").get<double>(), 0.0);
+  const test::CsvTable h = test::parse_csv([&] {
+    std::ifstream in(hist);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  const double d0 = j.at("static_deflection_m").get<double>();
+  int flagged = 0;
+  bool minimum_flagged = false;
+  for (std::size_t i = 0; i < h.rows.size(); ++i) {
+    // the rule from the file's own columns: valid = 0 exactly where the load lifts or the road
+    // departs by more than the deflection
+    const bool lifts = kLoad_N + h.num(i, "Fz_N") < 0.0 || std::abs(h.num(i, "road_m")) > d0;
+    EXPECT_EQ(h.num(i, "valid"), lifts ? 0.0 : 1.0) << "t = " << h.num(i, "t_s");
+    flagged += lifts ? 1 : 0;
+    const double fz_min = j.at("Fz_min_N").get<double>();
+    if (std::abs(h.num(i, "Fz_N") - fz_min) <= 1e-9 * std::abs(fz_min)) {
+      minimum_flagged = h.num(i, "valid") == 0.0;
+    }
+  }
+  EXPECT_TRUE(minimum_flagged);
+  EXPECT_EQ(flagged, j.at("invalid_samples").get<double>());
+  const auto& list = j.at("invalid_intervals_list");
+  ASSERT_FALSE(list.empty());
+  EXPECT_DOUBLE_EQ(list[0].at("t1_s").get<double>(), j.at("invalid1_t1_s").get<double>());
+  // at the default 3000 N the same cleat is valid, and no warning is printed
+  const test::RunResult ok =
+      test::run_cli("cleat --height 0.01 --length 0.02 --speed 10 --format json --history " + hist);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(nlohmann::json::parse(ok.out).at("invalid_intervals").get<double>(), 0.0);
+  EXPECT_THAT(ok.err, ::testing::Not(HasSubstr("warning")));
+}
+
+TEST(CleatCli, CleatHigherThanTheStaticDeflectionIsMarkedWhileItIsUnderTheContactPoint) {
+  const std::string dir = test::temp_dir("cleat_high");
+  const test::RunResult r = test::run_cli(
+      "cleat --height 0.05 --length 0.1 --speed 5 --load 3000 --format json --history " + dir +
+      "/h.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_LT(j.at("static_deflection_m").get<double>(), 0.05);
+  EXPECT_THAT(r.err, HasSubstr("road above the static deflection"));
+  // the rectangular cleat is under the contact point from t_arrival to t_passed: the first
+  // interval with that reason lies within it (one sample of the box-filtered edges)
+  const double dt = j.at("dt_s").get<double>();
+  bool found = false;
+  for (const auto& iv : j.at("invalid_intervals_list")) {
+    if (!iv.at("above_deflection").get<bool>()) continue;
+    EXPECT_GE(iv.at("t1_s").get<double>(), j.at("t_arrival_s").get<double>() - dt);
+    EXPECT_LE(iv.at("t2_s").get<double>(), j.at("t_passed_s").get<double>() + dt);
+    found = true;
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(CleatCli, PsdRouteSaysWhenThreeTimesTheRmsForceExceedsTheStaticLoad) {
+  const std::string dir = test::temp_dir("cleat_psd_valid");
+  const std::string args =
+      "cleat --iso-class C --road-length 60 --road-spacing 0.05 --speed 10 --f-max 100 "
+      "--format json --history " +
+      dir + "/h.csv --psd " + dir + "/psd.csv";
+  const test::RunResult light = test::run_cli(args + " --load 3000");
+  ASSERT_EQ(light.exit_code, 0) << light.err;
+  const auto j = nlohmann::json::parse(light.out);
+  const double rms = j.at("Fz_rms_N").get<double>();
+  ASSERT_GT(3.0 * rms, 3000.0);  // a class C road at 10 m/s: about 1.9 kN RMS, docs/cleat.md
+  EXPECT_DOUBLE_EQ(j.at("Fz_3sigma_per_load").get<double>(), 3.0 * rms / 3000.0);
+  EXPECT_THAT(light.err, HasSubstr("exceeds the static load 3000 N"));
+  const std::string psd = [&] {
+    std::ifstream in(dir + "/psd.csv");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  EXPECT_THAT(psd, HasSubstr("loss of contact"));
+  // a load above 3 x RMS: no 3-sigma warning
+  const test::RunResult heavy = test::run_cli(args + " --load 8000");
+  ASSERT_EQ(heavy.exit_code, 0) << heavy.err;
+  EXPECT_THAT(heavy.err, ::testing::Not(HasSubstr("exceeds the static load")));
+}
+
+}  // namespace
+}  // namespace ringtire

@@ -114,6 +114,32 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch);
 
+/// Validity of the linear model about the static contact (docs/cleat.md). A sample is not valid
+/// when the total wheel load, the static load plus the dynamic F_z, is below zero (the tire would
+/// lift off the road: loss of contact), or when the road height under the contact point departs
+/// from the level road by more than the static deflection (the change of the deflection exceeds
+/// the deflection the model is linearised about).
+struct CleatValidity {
+  double static_load_N = 0.0;        ///< static wheel load [N]
+  double static_deflection_m = 0.0;  ///< static tire deflection at that load, Ch. 5 [m]
+  double min_total_load_N = 0.0;     ///< smallest static load + F_z over the record [N]
+  double max_abs_road_m = 0.0;       ///< largest |road height| under the contact point [m]
+  /// 1 where the sample is valid, 0 where not, one per sample of the response [-].
+  std::vector<unsigned char> valid;
+  /// A run of samples that are not valid, from the first (t1) to the last (t2) of the run.
+  struct Interval {
+    double t1_s = 0.0, t2_s = 0.0;  ///< [s]
+    bool contact_loss = false;      ///< static load + F_z < 0 somewhere in the run
+    bool above_deflection = false;  ///< |road| > static deflection somewhere in the run
+  };
+  std::vector<Interval> intervals;
+  [[nodiscard]] bool all_valid() const { return intervals.empty(); }
+};
+/// The flags of a response at a static load [N], (0, kMaxContactLoad_N], and static deflection
+/// [m], (0, 1]. Throws InputError naming the field, its value, unit and range.
+CleatValidity cleat_validity(const CleatResponse& r, double static_load_N,
+                             double static_deflection_m);
+
 /// The time histories of integrate_cleat_newmark.
 struct NewmarkHistory {
   std::vector<double> t_s, road_m, Fz_N, Fx_N;  ///< as CleatResponse (forces on the axle)
@@ -138,6 +164,14 @@ struct RoadForcePsd {
   double road_rms_m = 0.0, Fz_rms_N = 0.0, Fx_rms_N = 0.0;
   bool finite = true;
 };
+/// The random-road counterpart of CleatValidity: a Gaussian dynamic F_z exceeds
+/// kContactLossSigmas times its RMS with a probability of 0.27 %, so an RMS above the static load
+/// / kContactLossSigmas means the wheel lifts off the road more often than that [-].
+inline constexpr double kContactLossSigmas = 3.0;
+/// True when kContactLossSigmas x the RMS dynamic F_z of the PSD route exceeds the static load.
+[[nodiscard]] inline bool psd_contact_loss(const RoadForcePsd& psd, double static_load_N) {
+  return kContactLossSigmas * psd.Fz_rms_N > static_load_N;
+}
 /// points_per_decade in [10, 10000].
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
                                    const IsoRoadSpec& road, int points_per_decade);
