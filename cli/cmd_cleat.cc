@@ -30,6 +30,23 @@ std::string fmt(double v) { return output::number_text(v, 6); }
 struct Peak {
   double max = 0.0, t_max = 0.0, min = 0.0, t_min = 0.0;
 };
+/// The static deflection at the wheel load (Ch. 5, Eqs. 5.13-5.18) [m].
+double static_deflection_m(const TireParams& p, double Omega_rad_s, double load_N) {
+  ContactOptions co;
+  co.Omega_rad_s = Omega_rad_s;
+  try {
+    validate_contact_input(p, co, true, load_N);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--load: ") + e.what());
+  }
+  const ContactSolution s = solve_contact_load(p, co, load_N);
+  if (s.status != ContactStatus::converged) {
+    throw InputError("--load = " + fmt(load_N) +
+                     " N: the static contact solution did not converge (" + s.message + ")");
+  }
+  return s.d0_m;
+}
+
 Peak peak_of(const std::vector<double>& t, const std::vector<double>& y) {
   Peak p;
   for (std::size_t i = 0; i < y.size(); ++i) {
@@ -37,6 +54,194 @@ Peak peak_of(const std::vector<double>& t, const std::vector<double>& y) {
     if (y[i] < p.min) p = {p.max, p.t_max, y[i], t[i]};
   }
   return p;
+}
+
+/// The stderr warning of the intervals not valid.
+void warn_validity(const CleatValidity& validity, std::size_t listed) {
+  if (validity.all_valid()) return;
+  std::cerr << "ringtire cleat: warning: the linear model about the static contact of "
+            << fmt(validity.static_load_N) << " N (deflection " << fmt(validity.static_deflection_m)
+            << " m) does not hold in " << validity.intervals.size() << " interval(s):";
+  for (std::size_t k = 0; k < validity.intervals.size() && k < listed; ++k) {
+    const CleatValidity::Interval& iv = validity.intervals[k];
+    std::cerr << " [" << fmt(iv.t1_s) << ", " << fmt(iv.t2_s) << "] s ("
+              << (iv.contact_loss ? "loss of contact" : "")
+              << (iv.contact_loss && iv.above_deflection ? ", " : "")
+              << (iv.above_deflection ? "road above the static deflection" : "") << ")";
+  }
+  if (validity.intervals.size() > listed) std::cerr << " ...";
+  std::cerr << "; the history marks them valid = 0\n";
+}
+
+/// One line of the summary.
+struct Row {
+  std::string text;
+  std::string key;
+  double value;
+};
+
+/// The summary in the --format of the command line.
+void write_summary(const CommonOptions& common, const std::vector<Row>& rows,
+                   const CleatValidity& validity, const std::string& history,
+                   const nlohmann::json& prov, const std::string& title) {
+  OutputFile out(common.output);
+  std::ostream& os = out.stream();
+  if (common.format == Format::json) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& row : rows) j[row.key] = row.value;
+    nlohmann::json iv = nlohmann::json::array();
+    for (const CleatValidity::Interval& x : validity.intervals) {
+      iv.push_back({{"t1_s", x.t1_s},
+                    {"t2_s", x.t2_s},
+                    {"contact_loss", x.contact_loss},
+                    {"above_deflection", x.above_deflection}});
+    }
+    j["invalid_intervals_list"] = iv;
+    j["history"] = history;
+    j["provenance"] = prov;
+    os << j.dump(2) << "\n";
+  } else if (common.format == Format::csv) {
+    ResultTable t;
+    std::vector<Cell> values;
+    for (const auto& row : rows) {
+      t.columns.push_back({row.key});
+      values.push_back(row.value);
+    }
+    t.add_row(values);
+    write_csv(os, t, prov);
+  } else {
+    ResultTable t;
+    t.columns = {{"quantity"}, {"value"}, {"key"}};
+    for (const auto& row : rows) t.add_row({row.text, fmt(row.value), row.key});
+    output::write_text(os, t, title);
+  }
+  out.commit();
+}
+
+/// The validity rows of the summary.
+void add_validity_rows(std::vector<Row>& rows, const CleatValidity& validity) {
+  rows.push_back({"static wheel load [N]", "static_load_N", validity.static_load_N});
+  rows.push_back(
+      {"static deflection at that load [m]", "static_deflection_m", validity.static_deflection_m});
+  rows.push_back({"smallest total wheel load [N]", "Fz_total_min_N", validity.min_total_load_N});
+  rows.push_back({"largest |road height| [m]", "road_abs_max_m", validity.max_abs_road_m});
+  rows.push_back({"samples not valid", "invalid_samples",
+                  static_cast<double>(std::count(validity.valid.begin(), validity.valid.end(),
+                                                 static_cast<unsigned char>(0)))});
+  rows.push_back(
+      {"intervals not valid", "invalid_intervals", static_cast<double>(validity.intervals.size())});
+  for (std::size_t k = 0; k < validity.intervals.size() && k < kListedIntervals; ++k) {
+    const std::string i = std::to_string(k + 1);
+    rows.push_back(
+        {"  not valid " + i + " from t1 [s]", "invalid" + i + "_t1_s", validity.intervals[k].t1_s});
+    rows.push_back(
+        {"  not valid " + i + " to t2 [s]", "invalid" + i + "_t2_s", validity.intervals[k].t2_s});
+  }
+}
+
+/// --case 3: the quarter car (Case III with the suspension at the wheel centre).
+int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
+                    const CleatOptions& opt, const RoadProfile& road, bool direct_solver,
+                    const DirectOptions& direct) {
+  QuarterCar car;
+  car.sprung_mass_kg = vm["sprung-mass"].as<double>();
+  car.stiffness_N_per_m = vm["suspension-stiffness"].as<double>();
+  car.damping_N_s_per_m = vm["suspension-damping"].as<double>();
+  try {
+    car.validate();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    const char* option = m.rfind("sprung mass", 0) == 0            ? "--sprung-mass"
+                         : m.rfind("suspension stiffness", 0) == 0 ? "--suspension-stiffness"
+                                                                   : "--suspension-damping";
+    throw InputError(std::string(option) + ": " + m);
+  }
+  const std::string contact_text =
+      std::string("point (Case III quarter car, m_b = ") + fmt(car.sprung_mass_kg) +
+      " kg, k_s = " + fmt(car.stiffness_N_per_m) + " N/m, c_s = " + fmt(car.damping_N_s_per_m) +
+      " N s/m, " +
+      (direct_solver ? "direct solver, grid " + std::to_string(direct.grid) : "modal n-series") +
+      ")";
+  const QuarterCarResponse r =
+      direct_solver ? quarter_car_point_contact_direct(common.params, road, opt, direct, car)
+                    : quarter_car_point_contact(common.params, road, opt, car);
+  if (!r.finite) {
+    std::cerr << "ringtire cleat: a transfer function is not finite on the frequency grid (an "
+                 "undamped resonance on a grid point): give --damping > 0 or another --f-max\n";
+    return 1;
+  }
+  const double load = vm["load"].as<double>();
+  const double d0 = static_deflection_m(common.params, r.Omega_rad_s, load);
+  const CleatValidity validity = cleat_validity(r.t_s, r.road_m, r.Fz_road_N, load, d0);
+  const CleatGrid& g = r.grid;
+  const std::vector<std::pair<std::string, std::string>> settings = {
+      {"road", road.description()},
+      {"speed_m_s", fmt(opt.speed_m_s)},
+      {"Omega_rad_s", fmt(r.Omega_rad_s)},
+      {"contact", contact_text},
+      {"n_modes", std::to_string(opt.frf.modes)},
+      {"samples", std::to_string(g.samples)},
+      {"dt_s", fmt(g.dt_s)},
+      {"f_max_hz", fmt(g.f_max_hz)},
+      {"df_hz", fmt(g.df_hz)}};
+  const nlohmann::json prov = provenance_json(common, settings);
+  const std::string history = vm["history"].as<std::string>();
+  {
+    ResultTable t;
+    t.columns = {{"t_s"},  {"road_m"},   {"Fz_road_N"}, {"Fz_suspension_N"},
+                 {"Fx_N"}, {"z_axle_m"}, {"z_body_m"},  {"valid"}};
+    for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+      t.add_row({r.t_s[i], r.road_m[i], r.Fz_road_N[i], r.Fz_suspension_N[i], r.Fx_N[i],
+                 r.z_axle_m[i], r.z_body_m[i], static_cast<double>(validity.valid[i])});
+    }
+    OutputFile f(history, "--history");
+    write_csv(f.stream(), t, prov);
+    f.commit();
+  }
+  const Peak fr = peak_of(r.t_s, r.Fz_road_N);
+  const Peak fs = peak_of(r.t_s, r.Fz_suspension_N);
+  const Peak fx = peak_of(r.t_s, r.Fx_N);
+  const Peak za = peak_of(r.t_s, r.z_axle_m);
+  const Peak zb = peak_of(r.t_s, r.z_body_m);
+  std::vector<Row> rows = {
+      {"largest road force on the tire F_z [N]", "Fz_road_max_N", fr.max},
+      {"  at t [s]", "Fz_road_max_t_s", fr.t_max},
+      {"smallest road force on the tire F_z [N]", "Fz_road_min_N", fr.min},
+      {"  at t [s]", "Fz_road_min_t_s", fr.t_min},
+      {"largest suspension force on the body [N]", "Fz_suspension_max_N", fs.max},
+      {"smallest suspension force on the body [N]", "Fz_suspension_min_N", fs.min},
+      {"largest F_x on the link [N]", "Fx_max_N", fx.max},
+      {"smallest F_x on the link [N]", "Fx_min_N", fx.min},
+      {"largest axle displacement [m]", "z_axle_max_m", za.max},
+      {"smallest axle displacement [m]", "z_axle_min_m", za.min},
+      {"largest body displacement [m]", "z_body_max_m", zb.max},
+      {"smallest body displacement [m]", "z_body_min_m", zb.min},
+      {"wheel speed Omega [rad/s]", "Omega_rad_s", r.Omega_rad_s},
+      {"wheel speed Omega [Hz]", "Omega_hz", r.Omega_rad_s / kTwoPi},
+      {"highest frequency f_max [Hz]", "f_max_hz", g.f_max_hz},
+      {"highest frequency f_max [rad/s]", "omega_max_rad_s", kTwoPi * g.f_max_hz},
+      {"resolution df [Hz]", "df_hz", g.df_hz},
+      {"resolution d omega [rad/s]", "domega_rad_s", kTwoPi * g.df_hz},
+      {"samples N", "samples", static_cast<double>(g.samples)},
+      {"sampling interval dt [s]", "dt_s", g.dt_s},
+      {"record length [s]", "duration_s", g.duration_s},
+      {"road reaches the contact point at t [s]", "t_arrival_s", g.t_arrival_s},
+      {"road has passed the contact point at t [s]", "t_passed_s", g.t_passed_s},
+      {"response in the last tenth / peak [-]", "settle_residual", g.settle_residual},
+  };
+  add_validity_rows(rows, validity);
+  if (g.settle_residual > opt.settle_tolerance) {
+    std::cerr << "ringtire cleat: warning: the record of " << g.samples
+              << " samples does not end at rest (last tenth / peak = " << fmt(g.settle_residual)
+              << " > " << fmt(opt.settle_tolerance)
+              << "): the response is periodic, wrapped over the record\n";
+  }
+  warn_validity(validity, kListedIntervals);
+  write_summary(common, rows, validity, history, prov,
+                "cleat test, " + contact_text + ", preset " + common.preset_name + ", " +
+                    road.description() + ", v = " + fmt(opt.speed_m_s) +
+                    " m/s; time histories in " + history);
+  return 0;
 }
 
 int run_cleat(const std::vector<std::string>& args) {
@@ -77,6 +282,16 @@ int run_cleat(const std::vector<std::string>& args) {
        "highest frequency of the record [Hz]; 0: max(--f-resonance, 8 v / shortest feature)")
       ("f-resonance", po::value<double>()->default_value(doo.f_resonance_hz),
        "highest resonance the default f_max covers [Hz]")
+      ("case", po::value<int>()->default_value(2),
+       "2: the fixed axle (Case II, Eqs. 7.17-7.19); 3: the quarter car, the axle free "
+       "vertically under a sprung mass (Case III, Eqs. 7.13-7.22, the suspension an impedance "
+       "at the wheel centre), point contact")
+      ("sprung-mass", po::value<double>()->default_value(QuarterCar{}.sprung_mass_kg),
+       "--case 3: sprung (body) mass m_b [kg], (0, 1e6]")
+      ("suspension-stiffness", po::value<double>()->default_value(QuarterCar{}.stiffness_N_per_m),
+       "--case 3: suspension spring k_s [N/m], (0, 1e13]")
+      ("suspension-damping", po::value<double>()->default_value(QuarterCar{}.damping_N_s_per_m),
+       "--case 3: suspension damper c_s [N s/m], [0, 1e9]")
       ("contact", po::value<std::string>()->default_value("point"),
        "point (the thesis's point contact, Eqs. 7.17-7.19) or patch (enveloping: the direct "
        "solver's tread springs on the static patch of --load, each cell with its own road "
@@ -159,6 +374,11 @@ int run_cleat(const std::vector<std::string>& args) {
     throw InputError(std::string("--speed / --rolling-radius / --f-max: ") + e.what());
   }
 
+  const int case_number = vm["case"].as<int>();
+  if (case_number != 2 && case_number != 3) {
+    throw InputError("--case = " + std::to_string(case_number) +
+                     " is not a boundary condition: valid are 2 (fixed axle), 3 (quarter car)");
+  }
   const std::string contact = vm["contact"].as<std::string>();
   const std::string solver = vm["solver"].as<std::string>();
   if (contact != "point" && contact != "patch") {
@@ -172,6 +392,13 @@ int run_cleat(const std::vector<std::string>& args) {
   direct.damping = relative_damping(common.params);
   direct.pressure = opt.frf.pressure;
   direct.validate();
+  if (case_number == 3) {
+    if (contact != "point") throw InputError("--case 3 takes --contact point only");
+    for (const char* o : {"psd", "bands", "spectra"}) {
+      if (vm.count(o)) throw InputError(std::string("--") + o + " is for --case 2 only");
+    }
+    return run_quarter_car(vm, common, opt, road, solver == "direct", direct);
+  }
   std::string contact_text = "point (Case II, fixed axle, modal n-series)";
   CleatResponse r;
   if (contact == "patch") {
@@ -197,22 +424,7 @@ int run_cleat(const std::vector<std::string>& args) {
   const CleatGrid& g = r.grid;
   // validity about the static contact of --load (Ch. 5, Eqs. 5.13-5.18: its deflection)
   const double load = vm["load"].as<double>();
-  double d0 = 0.0;
-  {
-    ContactOptions co;
-    co.Omega_rad_s = r.Omega_rad_s;
-    try {
-      validate_contact_input(common.params, co, true, load);
-    } catch (const InputError& e) {
-      throw InputError(std::string("--load: ") + e.what());
-    }
-    const ContactSolution s = solve_contact_load(common.params, co, load);
-    if (s.status != ContactStatus::converged) {
-      throw InputError("--load = " + fmt(load) +
-                       " N: the static contact solution did not converge (" + s.message + ")");
-    }
-    d0 = s.d0_m;
-  }
+  const double d0 = static_deflection_m(common.params, r.Omega_rad_s, load);
   const CleatValidity validity = cleat_validity(r, load, d0);
   const std::vector<std::pair<std::string, std::string>> settings = {
       {"road", road.description()},
@@ -290,11 +502,7 @@ int run_cleat(const std::vector<std::string>& args) {
   const Peak fz = peak_of(r.t_s, r.Fz_N);
   const Peak fx = peak_of(r.t_s, r.Fx_N);
   const Peak om = peak_of(r.t_s, r.dOmega_rad_s);
-  struct Row {
-    std::string text;
-    std::string key;
-    double value;
-  };
+
   std::vector<Row> rows = {
       {"largest F_z [N]", "Fz_max_N", fz.max},
       {"  at t [s]", "Fz_max_t_s", fz.t_max},
@@ -319,22 +527,7 @@ int run_cleat(const std::vector<std::string>& args) {
       {"road has passed the contact point at t [s]", "t_passed_s", g.t_passed_s},
       {"response in the last tenth / peak [-]", "settle_residual", g.settle_residual},
   };
-  rows.push_back({"static wheel load [N]", "static_load_N", load});
-  rows.push_back({"static deflection at that load [m]", "static_deflection_m", d0});
-  rows.push_back({"smallest total wheel load [N]", "Fz_total_min_N", validity.min_total_load_N});
-  rows.push_back({"largest |road height| [m]", "road_abs_max_m", validity.max_abs_road_m});
-  const auto invalid_samples = static_cast<double>(
-      std::count(validity.valid.begin(), validity.valid.end(), static_cast<unsigned char>(0)));
-  rows.push_back({"samples not valid", "invalid_samples", invalid_samples});
-  rows.push_back(
-      {"intervals not valid", "invalid_intervals", static_cast<double>(validity.intervals.size())});
-  for (std::size_t k = 0; k < validity.intervals.size() && k < kListedIntervals; ++k) {
-    const std::string i = std::to_string(k + 1);
-    rows.push_back(
-        {"  not valid " + i + " from t1 [s]", "invalid" + i + "_t1_s", validity.intervals[k].t1_s});
-    rows.push_back(
-        {"  not valid " + i + " to t2 [s]", "invalid" + i + "_t2_s", validity.intervals[k].t2_s});
-  }
+  add_validity_rows(rows, validity);
   if (psd) {
     rows.push_back({"RMS road height, PSD route [m]", "road_rms_m", psd->road_rms_m});
     rows.push_back({"RMS F_z, PSD route [N]", "Fz_rms_N", psd->Fz_rms_N});
@@ -348,63 +541,17 @@ int run_cleat(const std::vector<std::string>& args) {
                 << " N: the wheel would lose contact (3 sigma), the linear model does not hold\n";
     }
   }
-  if (!validity.all_valid()) {
-    std::cerr << "ringtire cleat: warning: the linear model about the static contact of "
-              << fmt(load) << " N (deflection " << fmt(d0) << " m) does not hold in "
-              << validity.intervals.size() << " interval(s):";
-    for (std::size_t k = 0; k < validity.intervals.size() && k < kListedIntervals; ++k) {
-      const CleatValidity::Interval& iv = validity.intervals[k];
-      std::cerr << " [" << fmt(iv.t1_s) << ", " << fmt(iv.t2_s) << "] s ("
-                << (iv.contact_loss ? "loss of contact" : "")
-                << (iv.contact_loss && iv.above_deflection ? ", " : "")
-                << (iv.above_deflection ? "road above the static deflection" : "") << ")";
-    }
-    if (validity.intervals.size() > kListedIntervals) std::cerr << " ...";
-    std::cerr << "; the history marks them valid = 0\n";
-  }
+  warn_validity(validity, kListedIntervals);
   if (g.settle_residual > opt.settle_tolerance) {
     std::cerr << "ringtire cleat: warning: the record of " << g.samples
               << " samples does not end at rest (last tenth / peak = " << fmt(g.settle_residual)
               << " > " << fmt(opt.settle_tolerance)
               << "): the response is periodic, wrapped over the record\n";
   }
-  OutputFile out(common.output);
-  std::ostream& os = out.stream();
-  if (common.format == Format::json) {
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& row : rows) j[row.key] = row.value;
-    nlohmann::json iv = nlohmann::json::array();
-    for (const CleatValidity::Interval& x : validity.intervals) {
-      iv.push_back({{"t1_s", x.t1_s},
-                    {"t2_s", x.t2_s},
-                    {"contact_loss", x.contact_loss},
-                    {"above_deflection", x.above_deflection}});
-    }
-    j["invalid_intervals_list"] = iv;
-    j["history"] = vm["history"].as<std::string>();
-    j["provenance"] = prov;
-    os << j.dump(2) << "\n";
-  } else if (common.format == Format::csv) {
-    ResultTable t;
-    std::vector<Cell> values;
-    for (const auto& row : rows) {
-      t.columns.push_back({row.key});
-      values.push_back(row.value);
-    }
-    t.add_row(values);
-    write_csv(os, t, prov);
-  } else {
-    ResultTable t;
-    t.columns = {{"quantity"}, {"value"}, {"key"}};
-    for (const auto& row : rows) {
-      t.add_row({row.text, fmt(row.value), row.key});
-    }
-    output::write_text(os, t,
-                       "cleat test, " + contact_text + ", preset " + common.preset_name + ", " +
-                           road.description() + ", v = " + fmt(opt.speed_m_s) +
-                           " m/s; time histories in " + vm["history"].as<std::string>());
-  }
-  out.commit();
+  write_summary(common, rows, validity, vm["history"].as<std::string>(), prov,
+                "cleat test, " + contact_text + ", preset " + common.preset_name + ", " +
+                    road.description() + ", v = " + fmt(opt.speed_m_s) +
+                    " m/s; time histories in " + vm["history"].as<std::string>());
   return 0;
 }
 

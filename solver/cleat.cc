@@ -90,17 +90,30 @@ double case2_static_stiffness_N_per_m(const TireParams& p, double Omega_rad_s, i
 
 namespace {
 
-/// The Case II functions (H_beta1, H_beta2, H_beta3) at each frequency: out[3 k + i].
-using CaseTwoSource =
+/// The transfer functions of the output channels per unit road height z at each frequency:
+/// out[channels k + c] for channel c at omega_k.
+using ChannelSource =
     std::function<bool(std::span<const double> omega_rad_s, std::vector<cdouble>& out)>;
+
+/// The record of several channels by the FFT (docs/cleat.md, "Record").
+struct ChannelRecord {
+  CleatGrid grid;
+  std::vector<double> t_s, road_m;
+  std::vector<std::vector<double>> y;  ///< y[c][i]: channel c at t_i
+  std::vector<double> f_hz, road_spectrum_m_s;
+  std::vector<std::vector<double>> spectra;  ///< |FFT| dt of each channel
+  bool finite = true;
+};
 
 /// ahead_m, behind_m: how far the contact reaches ahead of and behind the contact point [m] (the
 /// patch's edges; 0 for point contact): the record leads and trails by that much more.
-CleatResponse respond(const RoadProfile& road, const CleatOptions& options, double Omega_rad_s,
-                      const CaseTwoSource& source, double ahead_m = 0.0, double behind_m = 0.0) {
-  CleatResponse r;
+/// floor_of_first[c]: the settle check measures channel c against at least 1e-9 of channel 0's
+/// peak (a channel that vanishes by symmetry, F_x at Omega = 0, is rounding only).
+ChannelRecord record_channels(const RoadProfile& road, const CleatOptions& options, int channels,
+                              const std::vector<bool>& floor_of_first, const ChannelSource& source,
+                              double ahead_m, double behind_m) {
+  ChannelRecord r;
   const double v = options.speed_m_s;
-  r.Omega_rad_s = Omega_rad_s;
   const double f_max =
       options.f_max_hz > 0.0
           ? options.f_max_hz
@@ -111,6 +124,7 @@ CleatResponse respond(const RoadProfile& road, const CleatOptions& options, doub
   const double t_arrival = kLeadSamples * dt + ahead_m / v;
   const double t_passed = t_arrival + (road.end_m() - road.start_m() + behind_m) / v;
   int n = next_power_of_two((t_passed + options.settle_s) / dt);
+  const auto nc = static_cast<std::size_t>(channels);
   Eigen::FFT<double> fft;
   for (int doublings = 0;; ++doublings) {
     const int half = n / 2;
@@ -129,56 +143,72 @@ CleatResponse respond(const RoadProfile& road, const CleatOptions& options, doub
     fft.fwd(Zk, r.road_m);
     std::vector<double> omega(half + 1);
     for (int k = 0; k <= half; ++k) omega[k] = 2.0 * kPi * df * (k == 0 ? kZeroBinFraction : k);
-    std::vector<cdouble> H((half + 1) * 3);
+    std::vector<cdouble> H((half + 1) * nc);
     r.finite = source(omega, H);
-    std::vector<std::complex<double>> Fz(n), Fx(n), dO(n);
-    for (int k = 0; k <= half; ++k) {
-      const cdouble s(0.0, omega[k]);
-      // the forces on the axle are minus the reactions of Eqs. (7.17)/(7.18): -H W = H z
-      Fz[k] = H[k * 3 + 0] * Zk[k];       // Eq. (7.17)
-      Fx[k] = H[k * 3 + 1] * Zk[k];       // Eq. (7.18)
-      dO[k] = -s * H[k * 3 + 2] * Zk[k];  // Eq. (7.19), Theta_r = H_beta3 W, times j omega
-      if (k == half) {                    // the Nyquist bin of a real signal is real
-        Fz[k] = Fz[k].real();
-        Fx[k] = Fx[k].real();
-        dO[k] = dO[k].real();
+    std::vector<std::vector<std::complex<double>>> Y(nc, std::vector<std::complex<double>>(n));
+    r.y.assign(nc, {});
+    for (std::size_t c = 0; c < nc; ++c) {
+      for (int k = 0; k <= half; ++k) {
+        Y[c][k] = H[k * nc + c] * Zk[k];
+        if (k == half) Y[c][k] = Y[c][k].real();  // the Nyquist bin of a real signal is real
       }
+      for (int k = 1; k < half; ++k) Y[c][n - k] = std::conj(Y[c][k]);
+      fft.inv(r.y[c], Y[c]);
     }
-    for (int k = 1; k < half; ++k) {
-      Fz[n - k] = std::conj(Fz[k]);
-      Fx[n - k] = std::conj(Fx[k]);
-      dO[n - k] = std::conj(dO[k]);
-    }
-    fft.inv(r.Fz_N, Fz);
-    fft.inv(r.Fx_N, Fx);
-    fft.inv(r.dOmega_rad_s, dO);
-
-    // the record must end at rest: the last tenth of each signal against its peak; F_x against
-    // at least 1e-9 of the F_z peak (at Omega = 0 it is rounding only)
+    // the record must end at rest: the last tenth of each signal against its peak
     const std::size_t tail = static_cast<std::size_t>(n) - static_cast<std::size_t>(n) / 10;
-    const double peak_z = max_abs(r.Fz_N, 0, n);
-    const double peak_x = std::max(max_abs(r.Fx_N, 0, n), 1e-9 * peak_z);
-    const double peak_o = max_abs(r.dOmega_rad_s, 0, n);
+    const double peak0 = max_abs(r.y[0], 0, n);
     double residual = 0.0;
-    if (peak_z > 0.0) residual = std::max(residual, max_abs(r.Fz_N, tail, n) / peak_z);
-    if (peak_x > 0.0) residual = std::max(residual, max_abs(r.Fx_N, tail, n) / peak_x);
-    if (peak_o > 0.0) residual = std::max(residual, max_abs(r.dOmega_rad_s, tail, n) / peak_o);
+    for (std::size_t c = 0; c < nc; ++c) {
+      double peak = max_abs(r.y[c], 0, n);
+      if (c < floor_of_first.size() && floor_of_first[c]) peak = std::max(peak, 1e-9 * peak0);
+      if (peak > 0.0) residual = std::max(residual, max_abs(r.y[c], tail, n) / peak);
+    }
     r.grid = {n, dt, T, f_max, df, t_arrival, t_passed, residual, doublings};
     if (!r.finite || residual <= options.settle_tolerance || n >= options.max_samples) {
       r.f_hz.resize(half + 1);
       r.road_spectrum_m_s.resize(half + 1);
-      r.Fz_spectrum_N_s.resize(half + 1);
-      r.Fx_spectrum_N_s.resize(half + 1);
+      r.spectra.assign(nc, std::vector<double>(half + 1));
       for (int k = 0; k <= half; ++k) {
         r.f_hz[k] = k * df;
         r.road_spectrum_m_s[k] = std::abs(Zk[k]) * dt;
-        r.Fz_spectrum_N_s[k] = std::abs(Fz[k]) * dt;
-        r.Fx_spectrum_N_s[k] = std::abs(Fx[k]) * dt;
+        for (std::size_t c = 0; c < nc; ++c) r.spectra[c][k] = std::abs(Y[c][k]) * dt;
       }
       return r;
     }
     n *= 2;
   }
+}
+
+/// The Case II functions (H_beta1, H_beta2, H_beta3) at each frequency: out[3 k + i].
+using CaseTwoSource =
+    std::function<bool(std::span<const double> omega_rad_s, std::vector<cdouble>& out)>;
+
+CleatResponse respond(const RoadProfile& road, const CleatOptions& options, double Omega_rad_s,
+                      const CaseTwoSource& source, double ahead_m = 0.0, double behind_m = 0.0) {
+  // the channels per unit road height z: the forces on the axle are minus the reactions of
+  // Eqs. (7.17)/(7.18), -H W = H z; Eq. (7.19), Theta_r = H_beta3 W, times j omega
+  const ChannelSource channels = [&](std::span<const double> omega, std::vector<cdouble>& out) {
+    const bool ok = source(omega, out);
+    for (std::size_t k = 0; k < omega.size(); ++k) out[3 * k + 2] *= -cdouble(0.0, omega[k]);
+    return ok;
+  };
+  ChannelRecord c =
+      record_channels(road, options, 3, {false, true, false}, channels, ahead_m, behind_m);
+  CleatResponse r;
+  r.Omega_rad_s = Omega_rad_s;
+  r.grid = c.grid;
+  r.t_s = std::move(c.t_s);
+  r.road_m = std::move(c.road_m);
+  r.Fz_N = std::move(c.y[0]);
+  r.Fx_N = std::move(c.y[1]);
+  r.dOmega_rad_s = std::move(c.y[2]);
+  r.f_hz = std::move(c.f_hz);
+  r.road_spectrum_m_s = std::move(c.road_spectrum_m_s);
+  r.Fz_spectrum_N_s = std::move(c.spectra[0]);
+  r.Fx_spectrum_N_s = std::move(c.spectra[1]);
+  r.finite = c.finite;
+  return r;
 }
 
 }  // namespace
@@ -281,6 +311,143 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
       ahead, behind);
 }
 
+void QuarterCar::validate() const {
+  check("sprung mass", sprung_mass_kg, "kg", 0.0, 1e6, true);
+  check("suspension stiffness", stiffness_N_per_m, "N/m", 0.0, 1e13, true);
+  check("suspension damping", damping_N_s_per_m, "N s/m", 0.0, 1e9, false);
+}
+
+namespace {
+
+/// The free-system receptances of Eq. (6.12): H[i][k], i of (V, W, Theta_r, X, Z), k of
+/// (P_v, P_w, T, F_x, F_z).
+using FreeH = std::array<std::array<cdouble, 5>, 5>;
+
+/// The quarter car's channels per unit road height z at omega (QuarterCar, docs/cleat.md):
+/// Fz_road, Fz_suspension, Fx, z_axle, z_body.
+std::array<cdouble, 5> quarter_car_channels(const FreeH& H, double omega, const QuarterCar& car) {
+  constexpr int kV = 0, kW = 1, kX = 3, kZ = 4;  // rows / columns of H
+  const cdouble W = -1.0;                        // W = -z per unit z
+  // Eq. (7.13): the boundary block (V, W) inverted
+  const cdouble det = H[kV][kV] * H[kW][kW] - H[kV][kW] * H[kW][kV];
+  const std::array<std::array<cdouble, 2>, 2> inv = {
+      {{H[kW][kW] / det, -H[kV][kW] / det}, {-H[kW][kV] / det, H[kV][kV] / det}}};
+  // Eq. (7.14): alpha_{r,b} = H_rb H_bb^-1 (column W), alpha_rr = H_rr - H_rb H_bb^-1 H_br
+  auto a_w = [&](int r) { return H[r][kV] * inv[0][1] + H[r][kW] * inv[1][1]; };
+  auto a_f = [&](int r, int f) {
+    return H[r][f] - (H[r][kV] * (inv[0][0] * H[kV][f] + inv[0][1] * H[kW][f]) +
+                      H[r][kW] * (inv[1][0] * H[kV][f] + inv[1][1] * H[kW][f]));
+  };
+  const cdouble a42 = a_w(kX), a52 = a_w(kZ);          // Eqs. (7.16), (7.15)
+  const cdouble a44 = a_f(kX, kX), a45 = a_f(kX, kZ);  // Eqs. (7.22), (7.21)
+  const cdouble a54 = a_f(kZ, kX), a55 = a_f(kZ, kZ);  // a55: Eq. (7.20)
+  // the suspension as an impedance at the wheel centre: F_z = -D_s Z
+  const cdouble Ks(car.stiffness_N_per_m, omega * car.damping_N_s_per_m);
+  const cdouble mb_w2 = omega * omega * car.sprung_mass_kg;
+  const cdouble Ds = -mb_w2 * Ks / (Ks - mb_w2);
+  // X = a42 W + a44 F_x + a45 F_z = 0 and Z = a52 W + a54 F_x + a55 F_z with F_z = -D_s Z:
+  //   a44 F_x - a45 D_s Z = -a42 W,   a54 F_x - (1 + a55 D_s) Z = -a52 W   (Cramer)
+  const cdouble m11 = a44, m12 = -a45 * Ds, m21 = a54, m22 = -(1.0 + a55 * Ds);
+  const cdouble b1 = -a42 * W, b2 = -a52 * W;
+  const cdouble dm = m11 * m22 - m12 * m21;
+  const cdouble Fx = (b1 * m22 - m12 * b2) / dm;
+  const cdouble Z = (m11 * b2 - m21 * b1) / dm;
+  const cdouble Fz = -Ds * Z;
+  const cdouble Zb = Ks * Z / (Ks - mb_w2);
+  // Eq. (7.13), first block row: P_w = [H_bb^-1 ((V, W) - H_br (T, F_x, F_z))]_W, V = T = 0
+  const cdouble rv = -(H[kV][kX] * Fx + H[kV][kZ] * Fz);
+  const cdouble rw = W - (H[kW][kX] * Fx + H[kW][kZ] * Fz);
+  const cdouble Pw = inv[1][0] * rv + inv[1][1] * rw;
+  // road on the tire (-P_w: P_w is outward, down), suspension on the body (-F_z), tire on the
+  // link (-F_x), axle, body
+  return {-Pw, -Fz, -Fx, Z, Zb};
+}
+
+QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOptions& options,
+                                      double Omega_rad_s, const QuarterCar& car,
+                                      const std::function<bool(double, FreeH&)>& free_h) {
+  const ChannelSource source = [&](std::span<const double> omega, std::vector<cdouble>& out) {
+    bool ok = true;
+    FreeH H{};
+    for (std::size_t k = 0; k < omega.size(); ++k) {
+      // the zero bin (record_channels' first frequency): at omega = 0 the quarter car, free
+      // above the road, follows it as a rigid body (Z = Z_b = z, no dynamic force), where the
+      // free system H itself is singular (its rigid-body modes)
+      std::array<cdouble, 5> c = {0.0, 0.0, 0.0, 1.0, 1.0};
+      if (k > 0) {
+        ok = free_h(omega[k], H) && ok;
+        c = quarter_car_channels(H, omega[k], car);
+      }
+      for (std::size_t i = 0; i < 5; ++i) {
+        ok = ok && std::isfinite(c[i].real()) && std::isfinite(c[i].imag());
+        out[5 * k + i] = c[i];
+      }
+    }
+    return ok;
+  };
+  // F_x vanishes by symmetry at Omega = 0: measured against 1e-9 of the road force's peak; the
+  // displacements against their own peaks
+  ChannelRecord c =
+      record_channels(road, options, 5, {false, false, true, false, false}, source, 0.0, 0.0);
+  QuarterCarResponse r;
+  r.grid = c.grid;
+  r.Omega_rad_s = Omega_rad_s;
+  r.t_s = std::move(c.t_s);
+  r.road_m = std::move(c.road_m);
+  r.Fz_road_N = std::move(c.y[0]);
+  r.Fz_suspension_N = std::move(c.y[1]);
+  r.Fx_N = std::move(c.y[2]);
+  r.z_axle_m = std::move(c.y[3]);
+  r.z_body_m = std::move(c.y[4]);
+  r.finite = c.finite;
+  return r;
+}
+
+}  // namespace
+
+QuarterCarResponse quarter_car_point_contact(const TireParams& p, const RoadProfile& road,
+                                             const CleatOptions& options, const QuarterCar& car) {
+  options.validate(p);
+  car.validate();
+  FrfOptions fo = options.frf;
+  fo.Omega_rad_s = options.Omega_rad_s(p);
+  const FrfModel model(p, fo);
+  FrfBlockWorkspace ws(model);
+  // the free-system elements of Eq. (6.12) that V = T = 0, X = 0 involve (the others vanish)
+  constexpr std::array<std::array<int, 2>, 10> kElements = {
+      {{0, 0}, {0, 1}, {0, 3}, {1, 0}, {1, 1}, {1, 4}, {3, 0}, {3, 3}, {4, 1}, {4, 4}}};
+  constexpr std::array<const char*, 10> kNames = {"H11", "H12", "H14", "H21", "H22",
+                                                  "H25", "H41", "H44", "H52", "H55"};
+  std::vector<const FunctionInfo*> fns;
+  for (const char* name : kNames) fns.push_back(find_function(name));
+  std::vector<cdouble> h(kElements.size());
+  return quarter_car_record(road, options, fo.Omega_rad_s, car, [&](double omega, FreeH& H) {
+    const std::array<double, 1> om = {omega};
+    const bool ok = evaluate_named_block(model, ws, om, fns, Quantity::receptance, h);
+    H = FreeH{};
+    for (std::size_t i = 0; i < kElements.size(); ++i) H[kElements[i][0]][kElements[i][1]] = h[i];
+    return ok;
+  });
+}
+
+QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const RoadProfile& road,
+                                                    const CleatOptions& options,
+                                                    DirectOptions direct, const QuarterCar& car) {
+  options.validate(p);
+  car.validate();
+  direct.Omega_rad_s = options.Omega_rad_s(p);
+  auto model = std::make_shared<const DirectModel>(p, direct);
+  DirectWorkspace ws(model);
+  DirectSelection sel;
+  sel.contact = false;
+  sel.case2 = false;
+  return quarter_car_record(road, options, direct.Omega_rad_s, car, [&](double omega, FreeH& H) {
+    const DirectPoint pt = evaluate_point_contact(ws, omega, sel);
+    H = pt.H;
+    return pt.free_status.ok();
+  });
+}
+
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
                                    const IsoRoadSpec& road, int points_per_decade) {
   options.validate(p);
@@ -359,27 +526,38 @@ std::vector<BandRms> third_octave_rms(const RoadForcePsd& psd) {
 
 CleatValidity cleat_validity(const CleatResponse& r, double static_load_N,
                              double static_deflection_m) {
+  return cleat_validity(r.t_s, r.road_m, r.Fz_N, static_load_N, static_deflection_m);
+}
+
+CleatValidity cleat_validity(const std::vector<double>& t_s, const std::vector<double>& road_m,
+                             const std::vector<double>& Fz_N, double static_load_N,
+                             double static_deflection_m) {
   check("static load", static_load_N, "N", 0.0, kMaxContactLoad_N, true);
   check("static deflection", static_deflection_m, "m", 0.0, 1.0, true);
   CleatValidity v;
   v.static_load_N = static_load_N;
   v.static_deflection_m = static_deflection_m;
-  const std::size_t n = r.Fz_N.size();
+  if (road_m.size() != t_s.size() || Fz_N.size() != t_s.size()) {
+    throw InputError("cleat_validity: " + std::to_string(t_s.size()) + " times, " +
+                     std::to_string(road_m.size()) + " road heights, " +
+                     std::to_string(Fz_N.size()) + " forces: allowed equal lengths");
+  }
+  const std::size_t n = Fz_N.size();
   v.valid.assign(n, 1);
   v.min_total_load_N = static_load_N;
   CleatValidity::Interval run;
   bool in_run = false;
   for (std::size_t i = 0; i < n; ++i) {
-    const double total = static_load_N + r.Fz_N[i];  // the wheel load about the static contact
+    const double total = static_load_N + Fz_N[i];  // the wheel load about the static contact
     v.min_total_load_N = std::min(v.min_total_load_N, total);
-    v.max_abs_road_m = std::max(v.max_abs_road_m, std::abs(r.road_m[i]));
+    v.max_abs_road_m = std::max(v.max_abs_road_m, std::abs(road_m[i]));
     const bool lifts = total < 0.0;
-    const bool deep = std::abs(r.road_m[i]) > static_deflection_m;
+    const bool deep = std::abs(road_m[i]) > static_deflection_m;
     if (lifts || deep) {
       v.valid[i] = 0;
-      if (!in_run) run = {r.t_s[i], r.t_s[i], false, false};
+      if (!in_run) run = {t_s[i], t_s[i], false, false};
       in_run = true;
-      run.t2_s = r.t_s[i];
+      run.t2_s = t_s[i];
       run.contact_loss = run.contact_loss || lifts;
       run.above_deflection = run.above_deflection || deep;
     } else if (in_run) {

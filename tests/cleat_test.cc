@@ -658,3 +658,183 @@ TEST(CleatCli, PsdRouteSaysWhenThreeTimesTheRmsForceExceedsTheStaticLoad) {
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+TEST(QuarterCar, HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces) {
+  const TireParams p = preset("bohm");
+  const RoadProfile road = RoadProfile::cleat(CleatSpec{});  // 10 x 20 mm
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  const CleatResponse fixed = cleat_point_contact(p, road, o);  // Eq. (7.17), Case II
+  QuarterCar car;
+  car.sprung_mass_kg = 1e6;
+  car.stiffness_N_per_m = 1e13;
+  // the body bounces on the tire at sqrt(k / m_b) = 0.35 rad/s and does not settle: the same
+  // record as the fixed axle's, periodic
+  o.max_samples = fixed.grid.samples;
+  const QuarterCarResponse qc = quarter_car_point_contact(p, road, o, car);
+  ASSERT_TRUE(qc.finite);
+  ASSERT_EQ(qc.t_s.size(), fixed.t_s.size());
+  // a free body carries no static force: the fixed axle's zero-frequency bin, H_beta1(0) times
+  // the record's mean road height, is absent from the quarter car's
+  double mean_road = 0.0;
+  for (double z : fixed.road_m) mean_road += z / static_cast<double>(fixed.road_m.size());
+  const double k = case2_static_stiffness_N_per_m(p, fixed.Omega_rad_s, 20000);
+  double peak = 0.0, dz = 0.0, dx = 0.0, za = 0.0;
+  for (std::size_t i = 0; i < fixed.t_s.size(); ++i) {
+    peak = std::max(peak, std::abs(fixed.Fz_N[i]));
+    dz = std::max(dz, std::abs(qc.Fz_suspension_N[i] - (fixed.Fz_N[i] - k * mean_road)));
+    dx = std::max(dx, std::abs(qc.Fx_N[i] - fixed.Fx_N[i]));
+    za = std::max(za, std::abs(qc.z_axle_m[i] - mean_road));
+  }
+  // the body's bounce: the cleat's impulse k h L / v = 2.4 N s gives it a force amplitude of at
+  // most sqrt(k / m_b) x 2.4 N s = 0.8 N, 8e-4 of the 1000 N peak (measured: 3e-5); the link
+  // keeps X = 0 as the fixed axle does, so F_x follows Eq. (7.18) as closely (measured: 5e-7)
+  constexpr double kFixedAxleTol = 1e-3;
+  EXPECT_LT(dz, kFixedAxleTol * peak);
+  EXPECT_LT(dx, kFixedAxleTol * peak);
+  // the axle stays at the mean road level (the zero bin) to the spring's F / k_s = 1e-10 m and
+  // the bounce's amplitude, at most 0.8 N / k = 7 micrometres (measured: 0.2 micrometres)
+  constexpr double kAxleTol_m = 1e-5;
+  EXPECT_LT(za, kAxleTol_m);
+}
+
+TEST(QuarterCar, LongSmoothBumpAtLowSpeedCarriesTheBodyAlongWithNoDynamicTireForce) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 2.0;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = 0.2;  // the bump at 0.1 Hz
+  QuarterCar car;
+  car.sprung_mass_kg = 300.0;
+  car.stiffness_N_per_m = 20000.0;
+  car.damping_N_s_per_m = 300.0;
+  const QuarterCarResponse qc = quarter_car_point_contact(p, road, o, car);
+  ASSERT_TRUE(qc.finite);
+  const double k = case2_static_stiffness_N_per_m(p, qc.Omega_rad_s, 20000);
+  double body = 0.0, axle = 0.0, tire = 0.0, susp = 0.0;
+  for (std::size_t i = 0; i < qc.t_s.size(); ++i) {
+    body = std::max(body, std::abs(qc.z_body_m[i] - qc.road_m[i]));
+    axle = std::max(axle, std::abs(qc.z_axle_m[i] - qc.road_m[i]));
+    tire = std::max(tire, std::abs(qc.Fz_road_N[i]));
+    susp = std::max(susp, std::abs(qc.Fz_suspension_N[i]));
+  }
+  // at omega = 0.63 rad/s against the body's sqrt(k_s / m_b) = 8.2 rad/s: the body lags the road
+  // by (omega / omega_b)^2 = 0.6 % and c_s omega / k_s = 0.9 % of h
+  constexpr double kFollowTol = 0.02;
+  EXPECT_LT(body, kFollowTol * c.height_m);
+  EXPECT_LT(axle, kFollowTol * c.height_m);
+  // the tire and the spring carry only the inertia of the masses, (m_b + m_wheel) omega^2 h
+  // ~ 1.3 N, 1e-3 of the k h the fixed axle would carry
+  constexpr double kQuasiStaticForceTol = 3e-3;
+  EXPECT_LT(tire, kQuasiStaticForceTol * k * c.height_m);
+  EXPECT_LT(susp, kQuasiStaticForceTol * k * c.height_m);
+}
+
+/// The FFT route of the quarter car on the direct solver's free H against Newmark on its
+/// matrices with the suspension, a half-cosine bump at a speed: max differences over the record
+/// relative to the FFT peaks of the road force, the suspension force and the axle displacement.
+std::array<double, 3> quarter_car_fft_against_newmark(double v) {
+  TireParams p = preset("bohm");
+  DirectOptions d;
+  d.grid = 120;
+  d.damping = relative_damping(p);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = v;
+  o.f_resonance_hz = 1500.0;
+  const QuarterCar car;
+  const QuarterCarResponse f = quarter_car_point_contact_direct(p, road, o, d, car);
+  EXPECT_TRUE(f.finite);
+  d.Omega_rad_s = o.Omega_rad_s(p);
+  const DirectModel model(p, d);
+  constexpr int kSubSteps = 8;
+  const double dt = f.grid.dt_s / kSubSteps;
+  const QuarterCarHistory h =
+      integrate_quarter_car_newmark(model, car, road, v, f.grid.t_arrival_s, dt,
+                                    kSubSteps * (static_cast<int>(f.t_s.size()) - 1));
+  std::array<double, 3> peak{}, diff{};
+  for (std::size_t i = 0; i < f.t_s.size(); ++i) {
+    const std::size_t j = i * kSubSteps;
+    const std::array<double, 3> a = {f.Fz_road_N[i], f.Fz_suspension_N[i], f.z_axle_m[i]};
+    const std::array<double, 3> b = {h.Fz_road_N[j], h.Fz_suspension_N[j], h.z_axle_m[j]};
+    for (std::size_t k = 0; k < 3; ++k) {
+      peak[k] = std::max(peak[k], std::abs(a[k]));
+      diff[k] = std::max(diff[k], std::abs(a[k] - b[k]));
+    }
+  }
+  return {diff[0] / peak[0], diff[1] / peak[1], diff[2] / peak[2]};
+}
+
+TEST(QuarterCar, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFiveMetresPerSecond) {
+  const auto e = quarter_car_fft_against_newmark(5.0);
+  // "within 1 % of the peak", as for the fixed axle
+  constexpr double kQuarterCarNewmarkTol = 0.01;
+  EXPECT_LT(e[0], kQuarterCarNewmarkTol) << "road force";
+  EXPECT_LT(e[1], kQuarterCarNewmarkTol) << "suspension force";
+  EXPECT_LT(e[2], kQuarterCarNewmarkTol) << "axle displacement";
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+TEST(QuarterCarCli, CaseThreeWritesTheForcesAndDisplacementsOfAxleAndBody) {
+  const std::string dir = test::temp_dir("cleat_qc");
+  const std::string hist = dir + "/q.csv";
+  const test::RunResult r = test::run_cli(
+      "cleat --case 3 --sprung-mass 400 --suspension-stiffness 20000 --suspension-damping 1500 "
+      "--shape half-cosine --height 0.01 --length 0.5 --speed 5 --format json --history " +
+      hist);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  QuarterCar car;  // the same values as the command line
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.length_m = 0.5;
+  CleatOptions o;
+  o.speed_m_s = 5.0;
+  const QuarterCarResponse ref =
+      quarter_car_point_contact(preset("bohm"), RoadProfile::cleat(c), o, car);
+  EXPECT_DOUBLE_EQ(j.at("Fz_suspension_max_N").get<double>(),
+                   *std::max_element(ref.Fz_suspension_N.begin(), ref.Fz_suspension_N.end()));
+  EXPECT_DOUBLE_EQ(j.at("z_body_max_m").get<double>(),
+                   *std::max_element(ref.z_body_m.begin(), ref.z_body_m.end()));
+  const test::CsvTable h = test::parse_csv([&] {
+    std::ifstream in(hist);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  EXPECT_EQ(h.rows.size(), ref.t_s.size());
+  for (const char* col :
+       {"Fz_road_N", "Fz_suspension_N", "Fx_N", "z_axle_m", "z_body_m", "valid"}) {
+    h.col(col);
+  }
+}
+
+TEST(QuarterCarCli, BadSuspensionNamesTheOptionValueAndRangeAndExitsTwo) {
+  const test::RunResult a = test::run_cli("cleat --case 3 --sprung-mass -1 --history /dev/null");
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_THAT(
+      a.err,
+      HasSubstr("--sprung-mass: sprung mass = -1 kg is out of range: allowed (0, 1e+06] kg"));
+  const test::RunResult b = test::run_cli("cleat --case 4 --history /dev/null");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_THAT(b.err, HasSubstr("--case = 4 is not a boundary condition"));
+  const test::RunResult c = test::run_cli("cleat --case 3 --contact patch --history /dev/null");
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_THAT(c.err, HasSubstr("--case 3 takes --contact point only"));
+}
+
+}  // namespace
+}  // namespace ringtire

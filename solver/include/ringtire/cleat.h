@@ -139,6 +139,53 @@ struct CleatValidity {
 /// [m], (0, 1]. Throws InputError naming the field, its value, unit and range.
 CleatValidity cleat_validity(const CleatResponse& r, double static_load_N,
                              double static_deflection_m);
+/// The same on time histories: t [s], road under the contact point [m], the dynamic wheel load
+/// (the force of the road on the tire, > 0 a rise) [N].
+CleatValidity cleat_validity(const std::vector<double>& t_s, const std::vector<double>& road_m,
+                             const std::vector<double>& Fz_N, double static_load_N,
+                             double static_deflection_m);
+
+/// Case III on a quarter car (Section 7.3.3, Table 7.1): the axle is free vertically and carries
+/// a sprung mass m_b on a spring k_s and damper c_s; the longitudinal link holds it at X = 0 and
+/// the wheel turns freely (T = 0). With V = 0 at the contact point and the road input W = -z,
+/// Eq. (7.14) (the free-system H of Eq. 6.12 partitioned as in Eq. 7.13) gives
+///   X = a42 W + a44 F_x + a45 F_z = 0,   Z = a52 W + a54 F_x + a55 F_z,
+/// (a52 = H_alpha1, Eq. 7.15; a55 = H_gamma1, Eq. 7.20; a45 = H_gamma2, Eq. 7.21; a44 = H_gamma3,
+/// Eq. 7.22), and the suspension is an added impedance at the wheel centre,
+///   F_z = -D_s Z,  D_s = -omega^2 m_b K_s / (K_s - omega^2 m_b),  K_s = k_s + j omega c_s,
+///   Z_b = K_s Z / (K_s - omega^2 m_b),
+/// with the contact force P_w from the first block row of Eq. (7.13). docs/cleat.md derives it;
+/// D_s -> infinity (a huge m_b on a stiff spring) gives Z = 0 and F_z = H_beta1 W (Eq. 7.17).
+struct QuarterCar {
+  double sprung_mass_kg = 400.0;       ///< m_b [kg], (0, 1e6]
+  double stiffness_N_per_m = 20000.0;  ///< k_s [N/m], (0, 1e13]
+  double damping_N_s_per_m = 1500.0;   ///< c_s [N s/m], [0, 1e9]
+  /// Throws InputError naming the field, its value, unit and allowed range.
+  void validate() const;
+};
+
+/// The quarter car's responses to the road (time histories and the record, as CleatResponse).
+struct QuarterCarResponse {
+  CleatGrid grid;
+  double Omega_rad_s = 0.0;             ///< wheel speed v / R_eff [rad/s]
+  std::vector<double> t_s, road_m;      ///< [s], road height under the contact point [m]
+  std::vector<double> Fz_road_N;        ///< dynamic vertical force of the road on the tire, -P_w
+                                        ///< (> 0: the wheel load rises) [N]
+  std::vector<double> Fz_suspension_N;  ///< dynamic force of the suspension on the body, up [N]
+  std::vector<double> Fx_N;             ///< longitudinal force of the tire on the link at X = 0 [N]
+  std::vector<double> z_axle_m;         ///< vertical displacement of the axle, up [m]
+  std::vector<double> z_body_m;         ///< vertical displacement of the sprung mass, up [m]
+  bool finite = true;
+};
+
+/// The quarter car with point contact from the modal free-system H (Eq. 6.12).
+QuarterCarResponse quarter_car_point_contact(const TireParams& p, const RoadProfile& road,
+                                             const CleatOptions& options, const QuarterCar& car);
+/// The same synthesis on the free-system H of the direct solver (finite differences, extensible
+/// ring): the frequency-domain counterpart of integrate_quarter_car_newmark.
+QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const RoadProfile& road,
+                                                    const CleatOptions& options,
+                                                    DirectOptions direct, const QuarterCar& car);
 
 /// The time histories of integrate_cleat_newmark.
 struct NewmarkHistory {
@@ -153,6 +200,19 @@ struct NewmarkHistory {
 NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfile& road,
                                        double speed_m_s, double t_arrival_s, double dt_s,
                                        int steps);
+
+/// The time histories of integrate_quarter_car_newmark.
+struct QuarterCarHistory {
+  std::vector<double> t_s, road_m, Fz_road_N, Fz_suspension_N, Fx_N, z_axle_m, z_body_m;
+};
+/// integrate_cleat_newmark's model with the axle free vertically on the quarter car: v, w at the
+/// contact node and x prescribed, the sprung mass a further degree of freedom,
+///   m_b z_b'' + c_s (z_b' - z') + k_s (z_b - z) = 0,
+/// and the suspension's c_s, k_s added on the axle's z; Newmark's average-acceleration rule from
+/// rest. The outputs as QuarterCarResponse's (the road force minus the reaction at w).
+QuarterCarHistory integrate_quarter_car_newmark(const DirectModel& model, const QuarterCar& car,
+                                                const RoadProfile& road, double speed_m_s,
+                                                double t_arrival_s, double dt_s, int steps);
 
 /// Random road input (ISO 8608) to the axle forces, point contact, fixed axle: the one-sided
 /// temporal PSD of the road G_z(f) = G_d(f / v) / v [m^2/Hz] and
