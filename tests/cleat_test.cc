@@ -838,3 +838,54 @@ TEST(QuarterCarCli, BadSuspensionNamesTheOptionValueAndRangeAndExitsTwo) {
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// Linear interpolation of a record at t [s] (0 outside it).
+double at_time(const CleatResponse& r, const std::vector<double>& y, double t) {
+  const double s = t / r.grid.dt_s;
+  const auto i = static_cast<std::ptrdiff_t>(std::floor(s));
+  if (i < 0 || i + 1 >= static_cast<std::ptrdiff_t>(y.size())) return 0.0;
+  const double w = s - static_cast<double>(i);
+  return (1.0 - w) * y[static_cast<std::size_t>(i)] + w * y[static_cast<std::size_t>(i + 1)];
+}
+
+TEST(CleatEnveloping, ReversedCleatOnTheStandingTireMirrorsTheLongitudinalForce) {
+  const TireParams p = preset("bohm");
+  // the patch of the standing tire is symmetric fore and aft (Omega = 0 in Ch. 5)
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  // an asymmetric bump: up over 50 mm, down over 150 mm, 5 mm high
+  const RoadProfile road = RoadProfile::samples({0.0, 0.05, 0.2}, {0.0, 0.005, 0.0}, 0.0);
+  const RoadProfile reversed = road.reversed();
+  CleatOptions o;
+  o.speed_m_s = 0.05;       // Omega = 0.18 rad/s: the standing tire's limit
+  o.f_resonance_hz = 25.0;  // quasi-static: the ramps' spectrum ends near 3 Hz
+  o.max_samples = 4096;
+  const CleatResponse a = cleat_patch_contact(p, road, o, patch_direct(p), patch);
+  const CleatResponse b = cleat_patch_contact(p, reversed, o, patch_direct(p), patch);
+  ASSERT_TRUE(a.finite && b.finite);
+  ASSERT_EQ(a.grid.t_arrival_s, b.grid.t_arrival_s);
+  // the mirror image of t about the passage of the bump's middle under the contact point
+  const double t_mid = a.grid.t_arrival_s + 0.5 * (road.end_m() - road.start_m()) / o.speed_m_s;
+  double peak_x = 0.0, peak_z = 0.0, dx = 0.0, dz = 0.0;
+  for (std::size_t i = 0; i < a.t_s.size(); ++i) {
+    const double t = a.t_s[i];
+    peak_x = std::max(peak_x, std::abs(a.Fx_N[i]));
+    peak_z = std::max(peak_z, std::abs(a.Fz_N[i]));
+    // the reversed road under the mirrored tire: F_x changes sign, F_z does not
+    dx = std::max(dx, std::abs(a.Fx_N[i] + at_time(b, b.Fx_N, 2.0 * t_mid - t)));
+    dz = std::max(dz, std::abs(a.Fz_N[i] - at_time(b, b.Fz_N, 2.0 * t_mid - t)));
+  }
+  ASSERT_GT(peak_x, 1e-3 * peak_z);  // the patch's F_x is there to be mirrored
+  // the symmetry holds for the quasi-static response; damping lags the response by
+  // 2 lambda f / f_1 ~ 2 x 0.05 x 1 / 80 ~ 1.3e-3 of the peak (odd under reversal; the ramps
+  // take 1 s and 3 s), rotation at Omega = 0.18 rad/s and the linear interpolation of the
+  // mirrored samples add less (measured: 6e-4 for F_x, 3e-4 for F_z)
+  constexpr double kMirrorTol = 3e-3;
+  EXPECT_LT(dx, kMirrorTol * peak_x);
+  EXPECT_LT(dz, kMirrorTol * peak_z);
+}
+
+}  // namespace
+}  // namespace ringtire
