@@ -5,6 +5,8 @@
 //   ringtire cleat --preset bohm --height 0.01 --length 0.02 --speed 10
 //   ringtire cleat --shape half-cosine --height 0.02 --length 0.5 --speed 2 --history bump.csv
 //   ringtire cleat --profile road.csv --taper 0.1 --speed 20 --spectra road_spectra.csv
+//   ringtire cleat --case 3 --sprung-mass 400 --suspension-stiffness 20000 --speed 5
+//   ringtire cleat --height 0.01 --length 0.02 --speed 10 --load 300   (marks the loss of contact)
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -67,7 +69,8 @@ void warn_validity(const CleatValidity& validity, std::size_t listed) {
     std::cerr << " [" << fmt(iv.t1_s) << ", " << fmt(iv.t2_s) << "] s ("
               << (iv.contact_loss ? "loss of contact" : "")
               << (iv.contact_loss && iv.above_deflection ? ", " : "")
-              << (iv.above_deflection ? "road above the static deflection" : "") << ")";
+              << (iv.above_deflection ? "deflection change beyond the static deflection" : "")
+              << ")";
   }
   if (validity.intervals.size() > listed) std::cerr << " ...";
   std::cerr << "; the history marks them valid = 0\n";
@@ -124,7 +127,8 @@ void add_validity_rows(std::vector<Row>& rows, const CleatValidity& validity) {
   rows.push_back(
       {"static deflection at that load [m]", "static_deflection_m", validity.static_deflection_m});
   rows.push_back({"smallest total wheel load [N]", "Fz_total_min_N", validity.min_total_load_N});
-  rows.push_back({"largest |road height| [m]", "road_abs_max_m", validity.max_abs_road_m});
+  rows.push_back({"largest |deflection change| [m]", "deflection_change_abs_max_m",
+                  validity.max_abs_deflection_change_m});
   rows.push_back({"samples not valid", "invalid_samples",
                   static_cast<double>(std::count(validity.valid.begin(), validity.valid.end(),
                                                  static_cast<unsigned char>(0)))});
@@ -172,7 +176,10 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
   }
   const double load = vm["load"].as<double>();
   const double d0 = static_deflection_m(common.params, r.Omega_rad_s, load);
-  const CleatValidity validity = cleat_validity(r.t_s, r.road_m, r.Fz_road_N, load, d0);
+  // the tire's deflection changes by the road height less the axle's rise
+  std::vector<double> deflection_change(r.t_s.size());
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) deflection_change[i] = r.road_m[i] - r.z_axle_m[i];
+  const CleatValidity validity = cleat_validity(r.t_s, deflection_change, r.Fz_road_N, load, d0);
   const CleatGrid& g = r.grid;
   const std::vector<std::pair<std::string, std::string>> settings = {
       {"road", road.description()},
@@ -328,8 +335,10 @@ int run_cleat(const std::vector<std::string>& args) {
           "Eqs. (7.17)/(7.18) (F_z > 0: the wheel load rises), dOmega the change of the wheel's\n"
           "angular speed j omega H_beta3 W (Eq. 7.19), by the FFT of a record that starts and\n"
           "ends at rest. Dynamic parts only: the static load is not included. Where the\n"
-          "total wheel load --load + F_z would be below zero (loss of contact) or the road height\n"
-          "exceeds the static deflection at --load, the samples are marked not valid.\n")) {
+          "total wheel load --load + F_z would be below zero (loss of contact) or the tire's\n"
+          "deflection changes by more than its static deflection at --load (the road height on\n"
+          "the fixed axle, road less axle on the quarter car), the samples are marked not "
+          "valid.\n")) {
     return 0;
   }
   CommonOptions common = read_common_options(vm);

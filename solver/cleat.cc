@@ -529,7 +529,8 @@ CleatValidity cleat_validity(const CleatResponse& r, double static_load_N,
   return cleat_validity(r.t_s, r.road_m, r.Fz_N, static_load_N, static_deflection_m);
 }
 
-CleatValidity cleat_validity(const std::vector<double>& t_s, const std::vector<double>& road_m,
+CleatValidity cleat_validity(const std::vector<double>& t_s,
+                             const std::vector<double>& deflection_change_m,
                              const std::vector<double>& Fz_N, double static_load_N,
                              double static_deflection_m) {
   check("static load", static_load_N, "N", 0.0, kMaxContactLoad_N, true);
@@ -537,9 +538,9 @@ CleatValidity cleat_validity(const std::vector<double>& t_s, const std::vector<d
   CleatValidity v;
   v.static_load_N = static_load_N;
   v.static_deflection_m = static_deflection_m;
-  if (road_m.size() != t_s.size() || Fz_N.size() != t_s.size()) {
+  if (deflection_change_m.size() != t_s.size() || Fz_N.size() != t_s.size()) {
     throw InputError("cleat_validity: " + std::to_string(t_s.size()) + " times, " +
-                     std::to_string(road_m.size()) + " road heights, " +
+                     std::to_string(deflection_change_m.size()) + " deflection changes, " +
                      std::to_string(Fz_N.size()) + " forces: allowed equal lengths");
   }
   const std::size_t n = Fz_N.size();
@@ -550,9 +551,10 @@ CleatValidity cleat_validity(const std::vector<double>& t_s, const std::vector<d
   for (std::size_t i = 0; i < n; ++i) {
     const double total = static_load_N + Fz_N[i];  // the wheel load about the static contact
     v.min_total_load_N = std::min(v.min_total_load_N, total);
-    v.max_abs_road_m = std::max(v.max_abs_road_m, std::abs(road_m[i]));
+    v.max_abs_deflection_change_m =
+        std::max(v.max_abs_deflection_change_m, std::abs(deflection_change_m[i]));
     const bool lifts = total < 0.0;
-    const bool deep = std::abs(road_m[i]) > static_deflection_m;
+    const bool deep = std::abs(deflection_change_m[i]) > static_deflection_m;
     if (lifts || deep) {
       v.valid[i] = 0;
       if (!in_run) run = {t_s[i], t_s[i], false, false};

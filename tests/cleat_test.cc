@@ -544,7 +544,7 @@ TEST(CleatValidity, MarksARoadAboveTheStaticDeflectionAsItsOwnInterval) {
   EXPECT_DOUBLE_EQ(v.intervals[0].t2_s, r.t_s[800]);
   EXPECT_FALSE(v.intervals[0].contact_loss);
   EXPECT_TRUE(v.intervals[0].above_deflection);
-  EXPECT_DOUBLE_EQ(v.max_abs_road_m, 0.03);
+  EXPECT_DOUBLE_EQ(v.max_abs_deflection_change_m, 0.03);
   // the same road below the deflection is valid throughout
   EXPECT_TRUE(cleat_validity(r, 1000.0, 0.031).all_valid());
 }
@@ -618,7 +618,7 @@ TEST(CleatCli, CleatHigherThanTheStaticDeflectionIsMarkedWhileItIsUnderTheContac
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_LT(j.at("static_deflection_m").get<double>(), 0.05);
-  EXPECT_THAT(r.err, HasSubstr("road above the static deflection"));
+  EXPECT_THAT(r.err, HasSubstr("deflection change beyond the static deflection"));
   // the rectangular cleat is under the contact point from t_arrival to t_passed: the first
   // interval with that reason lies within it (one sample of the box-filtered edges)
   const double dt = j.at("dt_s").get<double>();

@@ -116,21 +116,21 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
 
 /// Validity of the linear model about the static contact (docs/cleat.md). A sample is not valid
 /// when the total wheel load, the static load plus the dynamic F_z, is below zero (the tire would
-/// lift off the road: loss of contact), or when the road height under the contact point departs
-/// from the level road by more than the static deflection (the change of the deflection exceeds
-/// the deflection the model is linearised about).
+/// lift off the road: loss of contact), or when the tire's deflection changes by more than the
+/// static deflection it is linearised about (on the fixed axle the road height under the contact
+/// point; on the quarter car the road height less the axle's rise).
 struct CleatValidity {
   double static_load_N = 0.0;        ///< static wheel load [N]
   double static_deflection_m = 0.0;  ///< static tire deflection at that load, Ch. 5 [m]
   double min_total_load_N = 0.0;     ///< smallest static load + F_z over the record [N]
-  double max_abs_road_m = 0.0;       ///< largest |road height| under the contact point [m]
+  double max_abs_deflection_change_m = 0.0;  ///< largest |deflection change| [m]
   /// 1 where the sample is valid, 0 where not, one per sample of the response [-].
   std::vector<unsigned char> valid;
   /// A run of samples that are not valid, from the first (t1) to the last (t2) of the run.
   struct Interval {
     double t1_s = 0.0, t2_s = 0.0;  ///< [s]
     bool contact_loss = false;      ///< static load + F_z < 0 somewhere in the run
-    bool above_deflection = false;  ///< |road| > static deflection somewhere in the run
+    bool above_deflection = false;  ///< |deflection change| > static deflection in the run
   };
   std::vector<Interval> intervals;
   [[nodiscard]] bool all_valid() const { return intervals.empty(); }
@@ -139,9 +139,10 @@ struct CleatValidity {
 /// [m], (0, 1]. Throws InputError naming the field, its value, unit and range.
 CleatValidity cleat_validity(const CleatResponse& r, double static_load_N,
                              double static_deflection_m);
-/// The same on time histories: t [s], road under the contact point [m], the dynamic wheel load
-/// (the force of the road on the tire, > 0 a rise) [N].
-CleatValidity cleat_validity(const std::vector<double>& t_s, const std::vector<double>& road_m,
+/// The same on time histories: t [s], the change of the tire's deflection [m], the dynamic wheel
+/// load (the force of the road on the tire, > 0 a rise) [N].
+CleatValidity cleat_validity(const std::vector<double>& t_s,
+                             const std::vector<double>& deflection_change_m,
                              const std::vector<double>& Fz_N, double static_load_N,
                              double static_deflection_m);
 
