@@ -490,3 +490,402 @@ TEST(RandomRoad, PsdRouteAndTimeRouteGiveTheSameForceRmsOnAnIsoRoad) {
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// A response built by hand: F_z = -a sin(pi t / T) on [0, T], the road h on [t_r1, t_r2], on
+/// samples dt apart.
+CleatResponse constructed_response(double a_N, double T_s, double h_m, double t_r1_s, double t_r2_s,
+                                   double dt_s, int n) {
+  CleatResponse r;
+  for (int i = 0; i < n; ++i) {
+    const double t = i * dt_s;
+    r.t_s.push_back(t);
+    r.Fz_N.push_back(t <= T_s ? -a_N * std::sin(kPi * t / T_s) : 0.0);
+    r.road_m.push_back(t >= t_r1_s && t <= t_r2_s ? h_m : 0.0);
+  }
+  return r;
+}
+
+TEST(CleatValidity, MarksLossOfContactWhereTheDynamicForceExceedsTheStaticLoad) {
+  // 1000 N static load, a dip of 2000 N: the total is below zero where sin(pi t / T) > 1/2, on
+  // (T / 6, 5 T / 6) in closed form
+  constexpr double kT = 0.6, kDt = 1e-4;
+  const CleatResponse r = constructed_response(2000.0, kT, 0.0, 0.0, 0.0, kDt, 10000);
+  const CleatValidity v = cleat_validity(r, 1000.0, 0.02);
+  ASSERT_EQ(v.intervals.size(), 1u);
+  // the first and last flagged samples lie within one sample of the closed-form edges (an edge
+  // that falls on a sample, where the total is zero to rounding, may or may not be flagged)
+  constexpr double kEdgeTol = 1.01 * kDt;
+  EXPECT_NEAR(v.intervals[0].t1_s, kT / 6.0, kEdgeTol);
+  EXPECT_NEAR(v.intervals[0].t2_s, 5.0 * kT / 6.0, kEdgeTol);
+  EXPECT_TRUE(v.intervals[0].contact_loss);
+  EXPECT_FALSE(v.intervals[0].above_deflection);
+  EXPECT_NEAR(v.min_total_load_N, -1000.0, 1e-6);  // the sine's peak falls on a sample
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const bool inside = r.t_s[i] > kT / 6.0 + kDt && r.t_s[i] < 5.0 * kT / 6.0 - kDt;
+    const bool outside = r.t_s[i] < kT / 6.0 - kDt || r.t_s[i] > 5.0 * kT / 6.0 + kDt;
+    if (inside) {
+      EXPECT_EQ(v.valid[i], 0) << "t = " << r.t_s[i];
+    }
+    if (outside) {
+      EXPECT_EQ(v.valid[i], 1) << "t = " << r.t_s[i];
+    }
+  }
+}
+
+TEST(CleatValidity, MarksARoadAboveTheStaticDeflectionAsItsOwnInterval) {
+  // a 30 mm step on [0.7, 0.8] s against a 20 mm deflection, after a 500 N dip (load 1000 N)
+  const CleatResponse r = constructed_response(500.0, 0.6, 0.03, 0.7, 0.8, 1e-3, 1000);
+  const CleatValidity v = cleat_validity(r, 1000.0, 0.02);
+  ASSERT_EQ(v.intervals.size(), 1u);
+  EXPECT_DOUBLE_EQ(v.intervals[0].t1_s, r.t_s[700]);
+  EXPECT_DOUBLE_EQ(v.intervals[0].t2_s, r.t_s[800]);
+  EXPECT_FALSE(v.intervals[0].contact_loss);
+  EXPECT_TRUE(v.intervals[0].above_deflection);
+  EXPECT_DOUBLE_EQ(v.max_abs_deflection_change_m, 0.03);
+  // the same road below the deflection is valid throughout
+  EXPECT_TRUE(cleat_validity(r, 1000.0, 0.031).all_valid());
+}
+
+TEST(CleatValidity, BadStaticLoadOrDeflectionNamesTheFieldItsValueAndTheRange) {
+  const CleatResponse r = constructed_response(1.0, 0.1, 0.0, 0.0, 0.0, 1e-3, 10);
+  try {
+    (void)cleat_validity(r, -5.0, 0.02);
+    ADD_FAILURE() << "a negative load was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("static load = -5 N is out of range: allowed (0, "));
+  }
+  try {
+    (void)cleat_validity(r, 1000.0, 0.0);
+    ADD_FAILURE() << "a zero deflection was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("static deflection = 0 m is out of range: allowed (0, 1] m"));
+  }
+}
+
+TEST(CleatCli, LightLoadOnACleatWarnsAndMarksTheLossOfContactInTheHistory) {
+  const std::string dir = test::temp_dir("cleat_valid");
+  const std::string hist = dir + "/h.csv";
+  // the 10 x 20 mm cleat at 10 m/s takes F_z about 510 N below its static value: a 300 N wheel
+  // load lifts off
+  constexpr double kLoad_N = 300.0;
+  const test::RunResult r = test::run_cli(
+      "cleat --height 0.01 --length 0.02 --speed 10 --load 300 --format json --history " + hist);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: the linear model about the static contact of 300 N"));
+  EXPECT_THAT(r.err, HasSubstr("loss of contact"));
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GE(j.at("invalid_intervals").get<double>(), 1.0);
+  EXPECT_LT(j.at("Fz_total_min_N").get<double>(), 0.0);
+  const test::CsvTable h = test::parse_csv([&] {
+    std::ifstream in(hist);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  const double d0 = j.at("static_deflection_m").get<double>();
+  int flagged = 0;
+  bool minimum_flagged = false;
+  for (std::size_t i = 0; i < h.rows.size(); ++i) {
+    // the rule from the file's own columns: valid = 0 exactly where the load lifts or the road
+    // departs by more than the deflection
+    const bool lifts = kLoad_N + h.num(i, "Fz_N") < 0.0 || std::abs(h.num(i, "road_m")) > d0;
+    EXPECT_EQ(h.num(i, "valid"), lifts ? 0.0 : 1.0) << "t = " << h.num(i, "t_s");
+    flagged += lifts ? 1 : 0;
+    const double fz_min = j.at("Fz_min_N").get<double>();
+    if (std::abs(h.num(i, "Fz_N") - fz_min) <= 1e-9 * std::abs(fz_min)) {
+      minimum_flagged = h.num(i, "valid") == 0.0;
+    }
+  }
+  EXPECT_TRUE(minimum_flagged);
+  EXPECT_EQ(flagged, j.at("invalid_samples").get<double>());
+  const auto& list = j.at("invalid_intervals_list");
+  ASSERT_FALSE(list.empty());
+  EXPECT_DOUBLE_EQ(list[0].at("t1_s").get<double>(), j.at("invalid1_t1_s").get<double>());
+  // at the default 3000 N the same cleat is valid, and no warning is printed
+  const test::RunResult ok =
+      test::run_cli("cleat --height 0.01 --length 0.02 --speed 10 --format json --history " + hist);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(nlohmann::json::parse(ok.out).at("invalid_intervals").get<double>(), 0.0);
+  EXPECT_THAT(ok.err, ::testing::Not(HasSubstr("warning")));
+}
+
+TEST(CleatCli, CleatHigherThanTheStaticDeflectionIsMarkedWhileItIsUnderTheContactPoint) {
+  const std::string dir = test::temp_dir("cleat_high");
+  const test::RunResult r = test::run_cli(
+      "cleat --height 0.05 --length 0.1 --speed 5 --load 3000 --format json --history " + dir +
+      "/h.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_LT(j.at("static_deflection_m").get<double>(), 0.05);
+  EXPECT_THAT(r.err, HasSubstr("deflection change beyond the static deflection"));
+  // the rectangular cleat is under the contact point from t_arrival to t_passed: the first
+  // interval with that reason lies within it (one sample of the box-filtered edges)
+  const double dt = j.at("dt_s").get<double>();
+  bool found = false;
+  for (const auto& iv : j.at("invalid_intervals_list")) {
+    if (!iv.at("above_deflection").get<bool>()) continue;
+    EXPECT_GE(iv.at("t1_s").get<double>(), j.at("t_arrival_s").get<double>() - dt);
+    EXPECT_LE(iv.at("t2_s").get<double>(), j.at("t_passed_s").get<double>() + dt);
+    found = true;
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(CleatCli, PsdRouteSaysWhenThreeTimesTheRmsForceExceedsTheStaticLoad) {
+  const std::string dir = test::temp_dir("cleat_psd_valid");
+  const std::string args =
+      "cleat --iso-class C --road-length 60 --road-spacing 0.05 --speed 10 --f-max 100 "
+      "--format json --history " +
+      dir + "/h.csv --psd " + dir + "/psd.csv";
+  const test::RunResult light = test::run_cli(args + " --load 3000");
+  ASSERT_EQ(light.exit_code, 0) << light.err;
+  const auto j = nlohmann::json::parse(light.out);
+  const double rms = j.at("Fz_rms_N").get<double>();
+  ASSERT_GT(3.0 * rms, 3000.0);  // a class C road at 10 m/s: about 1.9 kN RMS, docs/cleat.md
+  EXPECT_DOUBLE_EQ(j.at("Fz_3sigma_per_load").get<double>(), 3.0 * rms / 3000.0);
+  EXPECT_THAT(light.err, HasSubstr("exceeds the static load 3000 N"));
+  const std::string psd = [&] {
+    std::ifstream in(dir + "/psd.csv");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  EXPECT_THAT(psd, HasSubstr("loss of contact"));
+  // a load above 3 x RMS: no 3-sigma warning
+  const test::RunResult heavy = test::run_cli(args + " --load 8000");
+  ASSERT_EQ(heavy.exit_code, 0) << heavy.err;
+  EXPECT_THAT(heavy.err, ::testing::Not(HasSubstr("exceeds the static load")));
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+TEST(QuarterCar, HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces) {
+  const TireParams p = preset("bohm");
+  const RoadProfile road = RoadProfile::cleat(CleatSpec{});  // 10 x 20 mm
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  const CleatResponse fixed = cleat_point_contact(p, road, o);  // Eq. (7.17), Case II
+  QuarterCar car;
+  car.sprung_mass_kg = 1e6;
+  car.stiffness_N_per_m = 1e13;
+  // the body bounces on the tire at sqrt(k / m_b) = 0.35 rad/s and does not settle: the same
+  // record as the fixed axle's, periodic
+  o.max_samples = fixed.grid.samples;
+  const QuarterCarResponse qc = quarter_car_point_contact(p, road, o, car);
+  ASSERT_TRUE(qc.finite);
+  ASSERT_EQ(qc.t_s.size(), fixed.t_s.size());
+  // a free body carries no static force: the fixed axle's zero-frequency bin, H_beta1(0) times
+  // the record's mean road height, is absent from the quarter car's
+  double mean_road = 0.0;
+  for (double z : fixed.road_m) mean_road += z / static_cast<double>(fixed.road_m.size());
+  const double k = case2_static_stiffness_N_per_m(p, fixed.Omega_rad_s, 20000);
+  double peak = 0.0, dz = 0.0, dx = 0.0, za = 0.0;
+  for (std::size_t i = 0; i < fixed.t_s.size(); ++i) {
+    peak = std::max(peak, std::abs(fixed.Fz_N[i]));
+    dz = std::max(dz, std::abs(qc.Fz_suspension_N[i] - (fixed.Fz_N[i] - k * mean_road)));
+    dx = std::max(dx, std::abs(qc.Fx_N[i] - fixed.Fx_N[i]));
+    za = std::max(za, std::abs(qc.z_axle_m[i] - mean_road));
+  }
+  // the body's bounce: the cleat's impulse k h L / v = 2.4 N s gives it a force amplitude of at
+  // most sqrt(k / m_b) x 2.4 N s = 0.8 N, 8e-4 of the 1000 N peak (measured: 3e-5); the link
+  // keeps X = 0 as the fixed axle does, so F_x follows Eq. (7.18) as closely (measured: 5e-7)
+  constexpr double kFixedAxleTol = 1e-3;
+  EXPECT_LT(dz, kFixedAxleTol * peak);
+  EXPECT_LT(dx, kFixedAxleTol * peak);
+  // the axle stays at the mean road level (the zero bin) to the spring's F / k_s = 1e-10 m and
+  // the bounce's amplitude, at most 0.8 N / k = 7 micrometres (measured: 0.2 micrometres)
+  constexpr double kAxleTol_m = 1e-5;
+  EXPECT_LT(za, kAxleTol_m);
+}
+
+TEST(QuarterCar, LongSmoothBumpAtLowSpeedCarriesTheBodyAlongWithNoDynamicTireForce) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 2.0;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = 0.2;  // the bump at 0.1 Hz
+  QuarterCar car;
+  car.sprung_mass_kg = 300.0;
+  car.stiffness_N_per_m = 20000.0;
+  car.damping_N_s_per_m = 300.0;
+  const QuarterCarResponse qc = quarter_car_point_contact(p, road, o, car);
+  ASSERT_TRUE(qc.finite);
+  const double k = case2_static_stiffness_N_per_m(p, qc.Omega_rad_s, 20000);
+  double body = 0.0, axle = 0.0, tire = 0.0, susp = 0.0;
+  for (std::size_t i = 0; i < qc.t_s.size(); ++i) {
+    body = std::max(body, std::abs(qc.z_body_m[i] - qc.road_m[i]));
+    axle = std::max(axle, std::abs(qc.z_axle_m[i] - qc.road_m[i]));
+    tire = std::max(tire, std::abs(qc.Fz_road_N[i]));
+    susp = std::max(susp, std::abs(qc.Fz_suspension_N[i]));
+  }
+  // at omega = 0.63 rad/s against the body's sqrt(k_s / m_b) = 8.2 rad/s: the body lags the road
+  // by (omega / omega_b)^2 = 0.6 % and c_s omega / k_s = 0.9 % of h
+  constexpr double kFollowTol = 0.02;
+  EXPECT_LT(body, kFollowTol * c.height_m);
+  EXPECT_LT(axle, kFollowTol * c.height_m);
+  // the tire and the spring carry only the inertia of the masses, (m_b + m_wheel) omega^2 h
+  // ~ 1.3 N, 1e-3 of the k h the fixed axle would carry
+  constexpr double kQuasiStaticForceTol = 3e-3;
+  EXPECT_LT(tire, kQuasiStaticForceTol * k * c.height_m);
+  EXPECT_LT(susp, kQuasiStaticForceTol * k * c.height_m);
+}
+
+/// The FFT route of the quarter car on the direct solver's free H against Newmark on its
+/// matrices with the suspension, a half-cosine bump at a speed: max differences over the record
+/// relative to the FFT peaks of the road force, the suspension force and the axle displacement.
+std::array<double, 3> quarter_car_fft_against_newmark(double v) {
+  TireParams p = preset("bohm");
+  DirectOptions d;
+  d.grid = 120;
+  d.damping = relative_damping(p);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = v;
+  o.f_resonance_hz = 1500.0;
+  const QuarterCar car;
+  const QuarterCarResponse f = quarter_car_point_contact_direct(p, road, o, d, car);
+  EXPECT_TRUE(f.finite);
+  d.Omega_rad_s = o.Omega_rad_s(p);
+  const DirectModel model(p, d);
+  constexpr int kSubSteps = 8;
+  const double dt = f.grid.dt_s / kSubSteps;
+  const QuarterCarHistory h =
+      integrate_quarter_car_newmark(model, car, road, v, f.grid.t_arrival_s, dt,
+                                    kSubSteps * (static_cast<int>(f.t_s.size()) - 1));
+  std::array<double, 3> peak{}, diff{};
+  for (std::size_t i = 0; i < f.t_s.size(); ++i) {
+    const std::size_t j = i * kSubSteps;
+    const std::array<double, 3> a = {f.Fz_road_N[i], f.Fz_suspension_N[i], f.z_axle_m[i]};
+    const std::array<double, 3> b = {h.Fz_road_N[j], h.Fz_suspension_N[j], h.z_axle_m[j]};
+    for (std::size_t k = 0; k < 3; ++k) {
+      peak[k] = std::max(peak[k], std::abs(a[k]));
+      diff[k] = std::max(diff[k], std::abs(a[k] - b[k]));
+    }
+  }
+  return {diff[0] / peak[0], diff[1] / peak[1], diff[2] / peak[2]};
+}
+
+TEST(QuarterCar, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFiveMetresPerSecond) {
+  const auto e = quarter_car_fft_against_newmark(5.0);
+  // "within 1 % of the peak", as for the fixed axle
+  constexpr double kQuarterCarNewmarkTol = 0.01;
+  EXPECT_LT(e[0], kQuarterCarNewmarkTol) << "road force";
+  EXPECT_LT(e[1], kQuarterCarNewmarkTol) << "suspension force";
+  EXPECT_LT(e[2], kQuarterCarNewmarkTol) << "axle displacement";
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+TEST(QuarterCarCli, CaseThreeWritesTheForcesAndDisplacementsOfAxleAndBody) {
+  const std::string dir = test::temp_dir("cleat_qc");
+  const std::string hist = dir + "/q.csv";
+  const test::RunResult r = test::run_cli(
+      "cleat --case 3 --sprung-mass 400 --suspension-stiffness 20000 --suspension-damping 1500 "
+      "--shape half-cosine --height 0.01 --length 0.5 --speed 5 --format json --history " +
+      hist);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  QuarterCar car;  // the same values as the command line
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.length_m = 0.5;
+  CleatOptions o;
+  o.speed_m_s = 5.0;
+  const QuarterCarResponse ref =
+      quarter_car_point_contact(preset("bohm"), RoadProfile::cleat(c), o, car);
+  EXPECT_DOUBLE_EQ(j.at("Fz_suspension_max_N").get<double>(),
+                   *std::max_element(ref.Fz_suspension_N.begin(), ref.Fz_suspension_N.end()));
+  EXPECT_DOUBLE_EQ(j.at("z_body_max_m").get<double>(),
+                   *std::max_element(ref.z_body_m.begin(), ref.z_body_m.end()));
+  const test::CsvTable h = test::parse_csv([&] {
+    std::ifstream in(hist);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  EXPECT_EQ(h.rows.size(), ref.t_s.size());
+  for (const char* col :
+       {"Fz_road_N", "Fz_suspension_N", "Fx_N", "z_axle_m", "z_body_m", "valid"}) {
+    h.col(col);
+  }
+}
+
+TEST(QuarterCarCli, BadSuspensionNamesTheOptionValueAndRangeAndExitsTwo) {
+  const test::RunResult a = test::run_cli("cleat --case 3 --sprung-mass -1 --history /dev/null");
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_THAT(
+      a.err,
+      HasSubstr("--sprung-mass: sprung mass = -1 kg is out of range: allowed (0, 1e+06] kg"));
+  const test::RunResult b = test::run_cli("cleat --case 4 --history /dev/null");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_THAT(b.err, HasSubstr("--case = 4 is not a boundary condition"));
+  const test::RunResult c = test::run_cli("cleat --case 3 --contact patch --history /dev/null");
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_THAT(c.err, HasSubstr("--case 3 takes --contact point only"));
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// Linear interpolation of a record at t [s] (0 outside it).
+double at_time(const CleatResponse& r, const std::vector<double>& y, double t) {
+  const double s = t / r.grid.dt_s;
+  const auto i = static_cast<std::ptrdiff_t>(std::floor(s));
+  if (i < 0 || i + 1 >= static_cast<std::ptrdiff_t>(y.size())) return 0.0;
+  const double w = s - static_cast<double>(i);
+  return (1.0 - w) * y[static_cast<std::size_t>(i)] + w * y[static_cast<std::size_t>(i + 1)];
+}
+
+TEST(CleatEnveloping, ReversedCleatOnTheStandingTireMirrorsTheLongitudinalForce) {
+  const TireParams p = preset("bohm");
+  // the patch of the standing tire is symmetric fore and aft (Omega = 0 in Ch. 5)
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  // an asymmetric bump: up over 50 mm, down over 150 mm, 5 mm high
+  const RoadProfile road = RoadProfile::samples({0.0, 0.05, 0.2}, {0.0, 0.005, 0.0}, 0.0);
+  const RoadProfile reversed = road.reversed();
+  CleatOptions o;
+  o.speed_m_s = 0.05;       // Omega = 0.18 rad/s: the standing tire's limit
+  o.f_resonance_hz = 25.0;  // quasi-static: the ramps' spectrum ends near 3 Hz
+  o.max_samples = 4096;
+  const CleatResponse a = cleat_patch_contact(p, road, o, patch_direct(p), patch);
+  const CleatResponse b = cleat_patch_contact(p, reversed, o, patch_direct(p), patch);
+  ASSERT_TRUE(a.finite && b.finite);
+  ASSERT_EQ(a.grid.t_arrival_s, b.grid.t_arrival_s);
+  // the mirror image of t about the passage of the bump's middle under the contact point
+  const double t_mid = a.grid.t_arrival_s + 0.5 * (road.end_m() - road.start_m()) / o.speed_m_s;
+  double peak_x = 0.0, peak_z = 0.0, dx = 0.0, dz = 0.0;
+  for (std::size_t i = 0; i < a.t_s.size(); ++i) {
+    const double t = a.t_s[i];
+    peak_x = std::max(peak_x, std::abs(a.Fx_N[i]));
+    peak_z = std::max(peak_z, std::abs(a.Fz_N[i]));
+    // the reversed road under the mirrored tire: F_x changes sign, F_z does not
+    dx = std::max(dx, std::abs(a.Fx_N[i] + at_time(b, b.Fx_N, 2.0 * t_mid - t)));
+    dz = std::max(dz, std::abs(a.Fz_N[i] - at_time(b, b.Fz_N, 2.0 * t_mid - t)));
+  }
+  ASSERT_GT(peak_x, 1e-3 * peak_z);  // the patch's F_x is there to be mirrored
+  // the symmetry holds for the quasi-static response; damping lags the response by
+  // 2 lambda f / f_1 ~ 2 x 0.05 x 1 / 80 ~ 1.3e-3 of the peak (odd under reversal; the ramps
+  // take 1 s and 3 s), rotation at Omega = 0.18 rad/s and the linear interpolation of the
+  // mirrored samples add less (measured: 6e-4 for F_x, 3e-4 for F_z)
+  constexpr double kMirrorTol = 3e-3;
+  EXPECT_LT(dx, kMirrorTol * peak_x);
+  EXPECT_LT(dz, kMirrorTol * peak_z);
+}
+
+}  // namespace
+}  // namespace ringtire

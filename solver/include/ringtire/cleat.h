@@ -114,6 +114,80 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch);
 
+/// Validity of the linear model about the static contact (docs/cleat.md). A sample is not valid
+/// when the total wheel load, the static load plus the dynamic F_z, is below zero (the tire would
+/// lift off the road: loss of contact), or when the tire's deflection changes by more than the
+/// static deflection it is linearised about (on the fixed axle the road height under the contact
+/// point; on the quarter car the road height less the axle's rise).
+struct CleatValidity {
+  double static_load_N = 0.0;        ///< static wheel load [N]
+  double static_deflection_m = 0.0;  ///< static tire deflection at that load, Ch. 5 [m]
+  double min_total_load_N = 0.0;     ///< smallest static load + F_z over the record [N]
+  double max_abs_deflection_change_m = 0.0;  ///< largest |deflection change| [m]
+  /// 1 where the sample is valid, 0 where not, one per sample of the response [-].
+  std::vector<unsigned char> valid;
+  /// A run of samples that are not valid, from the first (t1) to the last (t2) of the run.
+  struct Interval {
+    double t1_s = 0.0, t2_s = 0.0;  ///< [s]
+    bool contact_loss = false;      ///< static load + F_z < 0 somewhere in the run
+    bool above_deflection = false;  ///< |deflection change| > static deflection in the run
+  };
+  std::vector<Interval> intervals;
+  [[nodiscard]] bool all_valid() const { return intervals.empty(); }
+};
+/// The flags of a response at a static load [N], (0, kMaxContactLoad_N], and static deflection
+/// [m], (0, 1]. Throws InputError naming the field, its value, unit and range.
+CleatValidity cleat_validity(const CleatResponse& r, double static_load_N,
+                             double static_deflection_m);
+/// The same on time histories: t [s], the change of the tire's deflection [m], the dynamic wheel
+/// load (the force of the road on the tire, > 0 a rise) [N].
+CleatValidity cleat_validity(const std::vector<double>& t_s,
+                             const std::vector<double>& deflection_change_m,
+                             const std::vector<double>& Fz_N, double static_load_N,
+                             double static_deflection_m);
+
+/// Case III on a quarter car (Section 7.3.3, Table 7.1): the axle is free vertically and carries
+/// a sprung mass m_b on a spring k_s and damper c_s; the longitudinal link holds it at X = 0 and
+/// the wheel turns freely (T = 0). With V = 0 at the contact point and the road input W = -z,
+/// Eq. (7.14) (the free-system H of Eq. 6.12 partitioned as in Eq. 7.13) gives
+///   X = a42 W + a44 F_x + a45 F_z = 0,   Z = a52 W + a54 F_x + a55 F_z,
+/// (a52 = H_alpha1, Eq. 7.15; a55 = H_gamma1, Eq. 7.20; a45 = H_gamma2, Eq. 7.21; a44 = H_gamma3,
+/// Eq. 7.22), and the suspension is an added impedance at the wheel centre,
+///   F_z = -D_s Z,  D_s = -omega^2 m_b K_s / (K_s - omega^2 m_b),  K_s = k_s + j omega c_s,
+///   Z_b = K_s Z / (K_s - omega^2 m_b),
+/// with the contact force P_w from the first block row of Eq. (7.13). docs/cleat.md derives it;
+/// D_s -> infinity (a huge m_b on a stiff spring) gives Z = 0 and F_z = H_beta1 W (Eq. 7.17).
+struct QuarterCar {
+  double sprung_mass_kg = 400.0;       ///< m_b [kg], (0, 1e6]
+  double stiffness_N_per_m = 20000.0;  ///< k_s [N/m], (0, 1e13]
+  double damping_N_s_per_m = 1500.0;   ///< c_s [N s/m], [0, 1e9]
+  /// Throws InputError naming the field, its value, unit and allowed range.
+  void validate() const;
+};
+
+/// The quarter car's responses to the road (time histories and the record, as CleatResponse).
+struct QuarterCarResponse {
+  CleatGrid grid;
+  double Omega_rad_s = 0.0;             ///< wheel speed v / R_eff [rad/s]
+  std::vector<double> t_s, road_m;      ///< [s], road height under the contact point [m]
+  std::vector<double> Fz_road_N;        ///< dynamic vertical force of the road on the tire, -P_w
+                                        ///< (> 0: the wheel load rises) [N]
+  std::vector<double> Fz_suspension_N;  ///< dynamic force of the suspension on the body, up [N]
+  std::vector<double> Fx_N;             ///< longitudinal force of the tire on the link at X = 0 [N]
+  std::vector<double> z_axle_m;         ///< vertical displacement of the axle, up [m]
+  std::vector<double> z_body_m;         ///< vertical displacement of the sprung mass, up [m]
+  bool finite = true;
+};
+
+/// The quarter car with point contact from the modal free-system H (Eq. 6.12).
+QuarterCarResponse quarter_car_point_contact(const TireParams& p, const RoadProfile& road,
+                                             const CleatOptions& options, const QuarterCar& car);
+/// The same synthesis on the free-system H of the direct solver (finite differences, extensible
+/// ring): the frequency-domain counterpart of integrate_quarter_car_newmark.
+QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const RoadProfile& road,
+                                                    const CleatOptions& options,
+                                                    DirectOptions direct, const QuarterCar& car);
+
 /// The time histories of integrate_cleat_newmark.
 struct NewmarkHistory {
   std::vector<double> t_s, road_m, Fz_N, Fx_N;  ///< as CleatResponse (forces on the axle)
@@ -128,6 +202,19 @@ NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfi
                                        double speed_m_s, double t_arrival_s, double dt_s,
                                        int steps);
 
+/// The time histories of integrate_quarter_car_newmark.
+struct QuarterCarHistory {
+  std::vector<double> t_s, road_m, Fz_road_N, Fz_suspension_N, Fx_N, z_axle_m, z_body_m;
+};
+/// integrate_cleat_newmark's model with the axle free vertically on the quarter car: v, w at the
+/// contact node and x prescribed, the sprung mass a further degree of freedom,
+///   m_b z_b'' + c_s (z_b' - z') + k_s (z_b - z) = 0,
+/// and the suspension's c_s, k_s added on the axle's z; Newmark's average-acceleration rule from
+/// rest. The outputs as QuarterCarResponse's (the road force minus the reaction at w).
+QuarterCarHistory integrate_quarter_car_newmark(const DirectModel& model, const QuarterCar& car,
+                                                const RoadProfile& road, double speed_m_s,
+                                                double t_arrival_s, double dt_s, int steps);
+
 /// Random road input (ISO 8608) to the axle forces, point contact, fixed axle: the one-sided
 /// temporal PSD of the road G_z(f) = G_d(f / v) / v [m^2/Hz] and
 ///   S_F(f) = |H_beta(2 pi f)|^2 G_d(f / v) / v,   F_rms^2 = int S_F df
@@ -138,6 +225,14 @@ struct RoadForcePsd {
   double road_rms_m = 0.0, Fz_rms_N = 0.0, Fx_rms_N = 0.0;
   bool finite = true;
 };
+/// The random-road counterpart of CleatValidity: a Gaussian dynamic F_z exceeds
+/// kContactLossSigmas times its RMS with a probability of 0.27 %, so an RMS above the static load
+/// / kContactLossSigmas means the wheel lifts off the road more often than that [-].
+inline constexpr double kContactLossSigmas = 3.0;
+/// True when kContactLossSigmas x the RMS dynamic F_z of the PSD route exceeds the static load.
+[[nodiscard]] inline bool psd_contact_loss(const RoadForcePsd& psd, double static_load_N) {
+  return kContactLossSigmas * psd.Fz_rms_N > static_load_N;
+}
 /// points_per_decade in [10, 10000].
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
                                    const IsoRoadSpec& road, int points_per_decade);
