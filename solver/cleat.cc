@@ -251,6 +251,22 @@ CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile&
                  });
 }
 
+std::vector<PatchCell> patch_cells(const DirectModel& model) {
+  std::vector<PatchCell> cells;
+  if (model.road_load.empty()) return cells;
+  const DirectDofs& d = model.dofs();
+  const TireParams& p = model.params();
+  for (int i = 0; i < d.M; ++i) {
+    const auto w = static_cast<std::size_t>(d.w(i));
+    const auto vv = static_cast<std::size_t>(d.v(i));
+    if (model.road_load[w] == 0.0 && model.road_load[vv] == 0.0) continue;
+    double psi = i * model.h_rad();  // from the patch centre (node 0), positive to the rear
+    if (psi > kPi) psi -= 2.0 * kPi;
+    cells.push_back({i, -(p.R + p.tau) * std::sin(psi)});
+  }
+  return cells;
+}
+
 CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch) {
@@ -259,20 +275,14 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
   auto model = std::make_shared<const DirectModel>(p, direct, patch);
   PatchWorkspace ws(model);
   const DirectDofs& d = model->dofs();
-  // the patch cells: the nodes that carry a share of the road load, and their positions ahead
+  // the patch cells and their delays x_i / v [s]
   struct Cell {
     int node;
-    double delay_s;  ///< x_i / v [s]
+    double delay_s;
   };
   std::vector<Cell> cells;
-  for (int i = 0; i < d.M; ++i) {
-    const auto w = static_cast<std::size_t>(d.w(i));
-    const auto vv = static_cast<std::size_t>(d.v(i));
-    if (model->road_load[w] == 0.0 && model->road_load[vv] == 0.0) continue;
-    double psi = i * model->h_rad();  // from the patch centre (node 0), positive to the rear
-    if (psi > kPi) psi -= 2.0 * kPi;
-    const double x_ahead = -(p.R + p.tau) * std::sin(psi);
-    cells.push_back({i, x_ahead / options.speed_m_s});
+  for (const PatchCell& c : patch_cells(*model)) {
+    cells.push_back({c.node, c.x_ahead_m / options.speed_m_s});
   }
   const std::size_t n = static_cast<std::size_t>(d.size());
   std::vector<cdouble> load(n);

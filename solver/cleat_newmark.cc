@@ -42,16 +42,75 @@ SpMat real_matrix(const DirectModel& m, const std::vector<std::complex<double>>&
   return s;
 }
 
+/// Keff of the average-acceleration rule split into its free and prescribed dofs: the free block
+/// factorized once, and u_{n+1} on all dofs from the right-hand side and the prescribed values.
+class Partition {
+ public:
+  Partition(const SpMat& keff, std::vector<int> fixed) : fixed_(std::move(fixed)) {
+    const int n = static_cast<int>(keff.rows());
+    reduced_.assign(static_cast<std::size_t>(n), 0);
+    for (int f : fixed_) reduced_[f] = -1;
+    for (int i = 0; i < n; ++i) {
+      if (reduced_[i] == 0) reduced_[i] = nf_++;
+    }
+    std::vector<Eigen::Triplet<double>> tff, tfp;
+    for (int c = 0; c < n; ++c) {
+      for (SpMat::InnerIterator it(keff, c); it; ++it) {
+        const int r = static_cast<int>(it.row());
+        if (reduced_[r] < 0) continue;
+        if (reduced_[c] >= 0) {
+          tff.emplace_back(reduced_[r], reduced_[c], it.value());
+        } else {
+          for (std::size_t k = 0; k < fixed_.size(); ++k) {
+            if (fixed_[k] == c) tfp.emplace_back(reduced_[r], static_cast<int>(k), it.value());
+          }
+        }
+      }
+    }
+    SpMat kff(nf_, nf_);
+    kff.setFromTriplets(tff.begin(), tff.end());
+    kfp_.resize(nf_, static_cast<int>(fixed_.size()));
+    kfp_.setFromTriplets(tfp.begin(), tfp.end());
+    lu_.compute(kff);
+    if (lu_.info() != Eigen::Success) throw Error("Newmark: the effective stiffness is singular");
+    bf_.resize(nf_);
+  }
+  /// u on all dofs: Keff u = rhs on the free dofs, u = up (in the constructor's order) on the
+  /// prescribed ones.
+  void solve(const Eigen::VectorXd& rhs, const Eigen::VectorXd& up, Eigen::VectorXd& u) {
+    const auto n = static_cast<int>(reduced_.size());
+    for (int i = 0; i < n; ++i) {
+      if (reduced_[i] >= 0) bf_[reduced_[i]] = rhs[i];
+    }
+    if (!fixed_.empty()) bf_ -= kfp_ * up;
+    const Eigen::VectorXd uf = lu_.solve(bf_);
+    u.resize(n);
+    for (int i = 0; i < n; ++i) u[i] = reduced_[i] >= 0 ? uf[reduced_[i]] : 0.0;
+    for (std::size_t k = 0; k < fixed_.size(); ++k) u[fixed_[k]] = up[static_cast<int>(k)];
+  }
+
+ private:
+  std::vector<int> fixed_, reduced_;
+  int nf_ = 0;
+  SpMat kfp_;
+  Eigen::SparseLU<SpMat> lu_;
+  Eigen::VectorXd bf_;
+};
+
+void check_steps(const char* what, double dt_s, int steps, double speed_m_s) {
+  if (!(dt_s > 0.0) || steps < 1 || !(speed_m_s > 0.0)) {
+    throw InputError(std::string(what) + ": dt = " + number_text(dt_s, 6) + " s, steps = " +
+                     std::to_string(steps) + ", speed = " + number_text(speed_m_s, 6) +
+                     " m/s: allowed dt > 0 s, steps >= 1, speed > 0 m/s");
+  }
+}
+
 }  // namespace
 
 NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfile& road,
                                        double speed_m_s, double t_arrival_s, double dt_s,
                                        int steps) {
-  if (!(dt_s > 0.0) || steps < 1 || !(speed_m_s > 0.0)) {
-    throw InputError("integrate_cleat_newmark: dt = " + number_text(dt_s, 6) + " s, steps = " +
-                     std::to_string(steps) + ", speed = " + number_text(speed_m_s, 6) +
-                     " m/s: allowed dt > 0 s, steps >= 1, speed > 0 m/s");
-  }
+  check_steps("integrate_cleat_newmark", dt_s, steps, speed_m_s);
   const DirectDofs& d = model.dofs();
   const int n = d.size();
   // A(omega) = A0 + omega A1 + omega^2 A2 = K + j omega (G + C) - omega^2 M
@@ -62,41 +121,12 @@ NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfi
   const SpMat Keff = K + (2.0 / dt) * C + (4.0 / (dt * dt)) * M;  // average acceleration
 
   // Case II: v, w at the contact node and the axle x, z prescribed (Table 7.1)
-  const std::vector<int> fixed = {d.v(0), d.w(0), d.x(), d.z()};
-  std::vector<int> reduced(n, 0);
-  for (int f : fixed) reduced[f] = -1;
-  int nf = 0;
-  for (int i = 0; i < n; ++i) {
-    if (reduced[i] == 0) reduced[i] = nf++;
-  }
-  std::vector<Eigen::Triplet<double>> tff;
-  SpMat Kfp(nf, static_cast<int>(fixed.size()));
-  std::vector<Eigen::Triplet<double>> tfp;
-  for (int c = 0; c < n; ++c) {
-    for (SpMat::InnerIterator it(Keff, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (reduced[r] < 0) continue;
-      if (reduced[c] >= 0) {
-        tff.emplace_back(reduced[r], reduced[c], it.value());
-      } else {
-        for (std::size_t k = 0; k < fixed.size(); ++k) {
-          if (fixed[k] == c) tfp.emplace_back(reduced[r], static_cast<int>(k), it.value());
-        }
-      }
-    }
-  }
-  SpMat Kff(nf, nf);
-  Kff.setFromTriplets(tff.begin(), tff.end());
-  Kfp.setFromTriplets(tfp.begin(), tfp.end());
-  Eigen::SparseLU<SpMat> lu;
-  lu.compute(Kff);
-  if (lu.info() != Eigen::Success) throw Error("Newmark: the effective stiffness is singular");
+  Partition part(Keff, {d.v(0), d.w(0), d.x(), d.z()});
 
   auto road_w = [&](double t) {  // W = -z: outward (down) at the contact point
     return -road.height_m(road.start_m() + speed_m_s * (t - t_arrival_s));
   };
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, a = u, rhs(n), uf(nf), bf(nf);
-  Eigen::VectorXd up(static_cast<Eigen::Index>(fixed.size()));
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, a = u, rhs(n), u_new(n), up(4);
   NewmarkHistory h;
   h.t_s.reserve(steps + 1);
   auto record = [&](double t, const Eigen::VectorXd& r) {
@@ -110,14 +140,7 @@ NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfi
     const double t = s * dt;
     rhs = M * ((4.0 / (dt * dt)) * u + (4.0 / dt) * v + a) + C * ((2.0 / dt) * u + v);
     up << 0.0, road_w(t), 0.0, 0.0;
-    for (int i = 0; i < n; ++i) {
-      if (reduced[i] >= 0) bf[reduced[i]] = rhs[i];
-    }
-    bf -= Kfp * up;
-    uf = lu.solve(bf);
-    Eigen::VectorXd u_new(n);
-    for (int i = 0; i < n; ++i) u_new[i] = reduced[i] >= 0 ? uf[reduced[i]] : 0.0;
-    for (std::size_t k = 0; k < fixed.size(); ++k) u_new[fixed[k]] = up[static_cast<int>(k)];
+    part.solve(rhs, up, u_new);
     const Eigen::VectorXd a_new = (4.0 / (dt * dt)) * (u_new - u - dt * v) - a;
     v += 0.5 * dt * (a + a_new);
     a = a_new;
@@ -131,12 +154,7 @@ NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfi
 QuarterCarHistory integrate_quarter_car_newmark(const DirectModel& model, const QuarterCar& car,
                                                 const RoadProfile& road, double speed_m_s,
                                                 double t_arrival_s, double dt_s, int steps) {
-  if (!(dt_s > 0.0) || steps < 1 || !(speed_m_s > 0.0)) {
-    throw InputError("integrate_quarter_car_newmark: dt = " + number_text(dt_s, 6) +
-                     " s, steps = " + std::to_string(steps) +
-                     ", speed = " + number_text(speed_m_s, 6) +
-                     " m/s: allowed dt > 0 s, steps >= 1, speed > 0 m/s");
-  }
+  check_steps("integrate_quarter_car_newmark", dt_s, steps, speed_m_s);
   car.validate();
   const DirectDofs& d = model.dofs();
   const int n = d.size() + 1;  // the tire's dofs and the sprung mass
@@ -164,39 +182,12 @@ QuarterCarHistory integrate_quarter_car_newmark(const DirectModel& model, const 
   const SpMat Keff = K + (2.0 / dt) * C + (4.0 / (dt * dt)) * M;  // average acceleration
 
   // v, w at the contact node and the axle's x prescribed; z and the body free
-  const std::vector<int> fixed = {d.v(0), d.w(0), d.x()};
-  std::vector<int> reduced(n, 0);
-  for (int f : fixed) reduced[f] = -1;
-  int nf = 0;
-  for (int i = 0; i < n; ++i) {
-    if (reduced[i] == 0) reduced[i] = nf++;
-  }
-  std::vector<Eigen::Triplet<double>> tff, tfp;
-  for (int c = 0; c < n; ++c) {
-    for (SpMat::InnerIterator it(Keff, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (reduced[r] < 0) continue;
-      if (reduced[c] >= 0) {
-        tff.emplace_back(reduced[r], reduced[c], it.value());
-      } else {
-        for (std::size_t k = 0; k < fixed.size(); ++k) {
-          if (fixed[k] == c) tfp.emplace_back(reduced[r], static_cast<int>(k), it.value());
-        }
-      }
-    }
-  }
-  SpMat Kff(nf, nf), Kfp(nf, static_cast<int>(fixed.size()));
-  Kff.setFromTriplets(tff.begin(), tff.end());
-  Kfp.setFromTriplets(tfp.begin(), tfp.end());
-  Eigen::SparseLU<SpMat> lu;
-  lu.compute(Kff);
-  if (lu.info() != Eigen::Success) throw Error("Newmark: the effective stiffness is singular");
+  Partition part(Keff, {d.v(0), d.w(0), d.x()});
 
   auto road_w = [&](double t) {  // W = -z: outward (down) at the contact point
     return -road.height_m(road.start_m() + speed_m_s * (t - t_arrival_s));
   };
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, a = u, rhs(n), uf(nf), bf(nf);
-  Eigen::VectorXd up(static_cast<Eigen::Index>(fixed.size()));
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, a = u, rhs(n), u_new(n), up(3);
   QuarterCarHistory h;
   auto record = [&](double t, const Eigen::VectorXd& r) {
     h.t_s.push_back(t);
@@ -213,14 +204,7 @@ QuarterCarHistory integrate_quarter_car_newmark(const DirectModel& model, const 
     const double t = s * dt;
     rhs = M * ((4.0 / (dt * dt)) * u + (4.0 / dt) * v + a) + C * ((2.0 / dt) * u + v);
     up << 0.0, road_w(t), 0.0;
-    for (int i = 0; i < n; ++i) {
-      if (reduced[i] >= 0) bf[reduced[i]] = rhs[i];
-    }
-    bf -= Kfp * up;
-    uf = lu.solve(bf);
-    Eigen::VectorXd u_new(n);
-    for (int i = 0; i < n; ++i) u_new[i] = reduced[i] >= 0 ? uf[reduced[i]] : 0.0;
-    for (std::size_t k = 0; k < fixed.size(); ++k) u_new[fixed[k]] = up[static_cast<int>(k)];
+    part.solve(rhs, up, u_new);
     const Eigen::VectorXd a_new = (4.0 / (dt * dt)) * (u_new - u - dt * v) - a;
     v += 0.5 * dt * (a + a_new);
     a = a_new;
@@ -232,6 +216,81 @@ QuarterCarHistory integrate_quarter_car_newmark(const DirectModel& model, const 
     vr[d.w(0)] = (road_w(t + dt) - road_w(t - dt)) / (2.0 * dt);
     ar[d.w(0)] = (road_w(t + dt) - 2.0 * road_w(t) + road_w(t - dt)) / (dt * dt);
     record(t, M * ar + C * vr + K * u);
+  }
+  return h;
+}
+
+PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, const RoadProfile& road,
+                                                  double speed_m_s, double t_arrival_s, double dt_s,
+                                                  int steps) {
+  check_steps("integrate_cleat_newmark_patch", dt_s, steps, speed_m_s);
+  const std::vector<PatchCell> cells = patch_cells(model);
+  if (cells.empty()) {
+    throw InputError("integrate_cleat_newmark_patch: the direct model has no contact patch");
+  }
+  const DirectDofs& d = model.dofs();
+  const int n = d.size();
+  // A(omega) = A0 + omega A1 + omega^2 A2 = K + j omega (G + C) - omega^2 M, the tread in K
+  const SpMat K = real_matrix(model, model.a0, false, 1.0);
+  const SpMat C = real_matrix(model, model.a1, true, 1.0);
+  const SpMat M = real_matrix(model, model.a2, false, -1.0);
+  const SpMat Ksym = 0.5 * (K + SpMat(K.transpose()));
+  const SpMat Kskew = 0.5 * (K - SpMat(K.transpose()));
+  const double dt = dt_s;
+  const SpMat Keff = K + (2.0 / dt) * C + (4.0 / (dt * dt)) * M;  // average acceleration
+  // Case II on the patch: the axle fixed, the wheel free to turn (PatchWorkspace::fixed_axle)
+  Partition part(Keff, {d.x(), d.z()});
+  const Eigen::VectorXd up = Eigen::VectorXd::Zero(2);
+
+  // f(t): cell i carries road_load_i W_i, W_i = -z at its own position x_i ahead
+  auto road_force = [&](double t, Eigen::VectorXd& f) {
+    f.setZero(n);
+    const double x0 = road.start_m() + speed_m_s * (t - t_arrival_s);
+    for (const PatchCell& c : cells) {
+      const double W = -road.height_m(x0 + c.x_ahead_m);
+      for (const int dof : {d.w(c.node), d.v(c.node)}) {
+        f[dof] += model.road_load[static_cast<std::size_t>(dof)].real() * W;
+      }
+    }
+  };
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, a = u, f = u, f_new(n), rhs(n), u_new(n);
+  PatchNewmarkHistory h;
+  h.forces.t_s.reserve(static_cast<std::size_t>(steps) + 1);
+  double work = 0.0, damped = 0.0;
+  auto record = [&](double t) {
+    const Eigen::VectorXd r = M * a + C * v + K * u - f;  // the reactions at x, z
+    h.forces.t_s.push_back(t);
+    h.forces.road_m.push_back(road.height_m(road.start_m() + speed_m_s * (t - t_arrival_s)));
+    h.forces.Fz_N.push_back(-r[d.z()]);  // the force on the axle: minus the reaction
+    h.forces.Fx_N.push_back(-r[d.x()]);
+    h.energy.input_work_J.push_back(work);
+    h.energy.dissipated_J.push_back(damped);
+    h.energy.stored_J.push_back(0.5 * v.dot(M * v) + 0.5 * u.dot(Ksym * u));
+  };
+  road_force(0.0, f);
+  if (f.squaredNorm() != 0.0) {
+    throw InputError(
+        "integrate_cleat_newmark_patch: the road under the patch is not level at t = 0 "
+        "(t_arrival " +
+        number_text(t_arrival_s, 6) + " s is too early for the patch)");
+  }
+  record(0.0);
+  for (int s = 1; s <= steps; ++s) {
+    const double t = s * dt;
+    road_force(t, f_new);
+    rhs = f_new + M * ((4.0 / (dt * dt)) * u + (4.0 / dt) * v + a) + C * ((2.0 / dt) * u + v);
+    part.solve(rhs, up, u_new);
+    const Eigen::VectorXd a_new = (4.0 / (dt * dt)) * (u_new - u - dt * v) - a;
+    const Eigen::VectorXd v_new = v + 0.5 * dt * (a + a_new);
+    // the step's work: du^T f_mean of the road, dt v_mean^T C v_mean + du^T K_skew u_mean damped
+    const Eigen::VectorXd du = u_new - u, v_mean = 0.5 * (v + v_new), u_mean = 0.5 * (u + u_new);
+    work += 0.5 * du.dot(f + f_new);
+    damped += dt * v_mean.dot(C * v_mean) + du.dot(Kskew * u_mean);
+    u = u_new;
+    v = v_new;
+    a = a_new;
+    f = f_new;
+    record(t);
   }
   return h;
 }

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -885,6 +887,95 @@ TEST(CleatEnveloping, ReversedCleatOnTheStandingTireMirrorsTheLongitudinalForce)
   constexpr double kMirrorTol = 3e-3;
   EXPECT_LT(dx, kMirrorTol * peak_x);
   EXPECT_LT(dz, kMirrorTol * peak_z);
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// The enveloping FFT route (cleat_patch_contact) against Newmark on the same patch model, the
+/// road moving through the patch cells: a 10 mm x 0.1 m half-cosine bump on the static patch of
+/// 3000 N at a speed, grid 120. Returns the history and max |F_fft - F_newmark| / max |F_z fft|
+/// for F_z and F_x.
+struct PatchNewmarkRun {
+  PatchNewmarkHistory h;
+  double dz = 0.0, dx = 0.0, peak_N = 0.0;
+};
+PatchNewmarkRun patch_fft_against_newmark(double v) {
+  TireParams p = preset("bohm");
+  DirectOptions d;
+  d.grid = 120;  // both routes on the same discrete model: its accuracy is not the question
+  d.damping = relative_damping(p);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = v;
+  o.f_resonance_hz = 1500.0;  // covers the bump's spectrum to 1e-5 of its peak at both speeds
+  const ContactPatch patch = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  const CleatResponse f = cleat_patch_contact(p, road, o, d, patch);
+  EXPECT_TRUE(f.finite);
+  d.Omega_rad_s = o.Omega_rad_s(p);
+  const DirectModel model(p, d, patch);
+  // Newmark's period error (omega dt)^2 / 12 at 8 steps per FFT sample: 1e-4 at 200 Hz
+  constexpr int kSubSteps = 8;
+  PatchNewmarkRun run;
+  run.h = integrate_cleat_newmark_patch(model, road, v, f.grid.t_arrival_s, f.grid.dt_s / kSubSteps,
+                                        kSubSteps * (static_cast<int>(f.t_s.size()) - 1));
+  for (std::size_t i = 0; i < f.t_s.size(); ++i) {
+    const std::size_t j = i * kSubSteps;
+    run.peak_N = std::max(run.peak_N, std::abs(f.Fz_N[i]));
+    run.dz = std::max(run.dz, std::abs(f.Fz_N[i] - run.h.forces.Fz_N[j]));
+    run.dx = std::max(run.dx, std::abs(f.Fx_N[i] - run.h.forces.Fx_N[j]));
+  }
+  run.dz /= run.peak_N;
+  run.dx /= run.peak_N;
+  return run;
+}
+
+// "within 1 % of the peak force", as for point contact (kNewmarkTol)
+constexpr double kPatchNewmarkTol = 0.01;
+
+TEST(CleatNewmark, RoadMovingThroughThePatchCellsAgreesWithTheEnvelopingFftAtTwoSpeeds) {
+  for (const double v : {5.0, 15.0}) {
+    const PatchNewmarkRun r = patch_fft_against_newmark(v);
+    EXPECT_GT(r.peak_N, 100.0) << v << " m/s";  // a 10 mm bump on a ~1e5 N/m patch
+    EXPECT_LT(r.dz, kPatchNewmarkTol) << v << " m/s";
+    EXPECT_LT(r.dx, kPatchNewmarkTol) << v << " m/s";
+  }
+}
+
+TEST(CleatNewmark, WorkOfTheRoadIsTheDampedWorkPlusTheStoredEnergyAndAllIsDampedAtRest) {
+  for (const double v : {5.0, 15.0}) {
+    const PatchNewmarkHistory h = patch_fft_against_newmark(v).h;
+    const NewmarkEnergy& e = h.energy;
+    const double peak_work = *std::max_element(e.input_work_J.begin(), e.input_work_J.end());
+    const double peak_stored = *std::max_element(e.stored_J.begin(), e.stored_J.end());
+    ASSERT_GT(peak_stored, 0.0);
+    double imbalance = 0.0, lowest_damped = 0.0;
+    for (std::size_t i = 0; i < e.stored_J.size(); ++i) {
+      imbalance =
+          std::max(imbalance, std::abs(e.input_work_J[i] - e.dissipated_J[i] - e.stored_J[i]));
+      lowest_damped = std::min(lowest_damped, e.dissipated_J[i]);
+    }
+    // Newmark's average acceleration conserves the discrete energy exactly (M, K_sym symmetric,
+    // G skew): what is left is the rounding of the sparse solves over ~1e4 steps
+    constexpr double kBalanceTol = 1e-9;
+    EXPECT_LT(imbalance / peak_stored, kBalanceTol) << v << " m/s";
+    // the damping takes energy out: its work from the start is never negative beyond rounding,
+    // and the record ends at rest (the FFT record's settle tolerance 1e-4 of the peak response
+    // leaves ~1e-8 of the peak energy), so the road's work has all gone into the damping
+    EXPECT_GT(lowest_damped, -kBalanceTol * peak_stored) << v << " m/s";
+    constexpr double kAtRestTol = 1e-3;
+    EXPECT_LT(e.stored_J.back() / peak_stored, kAtRestTol) << v << " m/s";
+    EXPECT_NEAR(e.input_work_J.back(), e.dissipated_J.back(), kAtRestTol * peak_stored)
+        << v << " m/s";
+    EXPECT_GT(e.dissipated_J.back() / peak_work, kAtRestTol) << v << " m/s";  // damped: lost
+  }
 }
 
 }  // namespace

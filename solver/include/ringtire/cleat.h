@@ -114,6 +114,16 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch);
 
+/// A cell of the direct model's contact patch: a node that carries a share of the road load
+/// (DirectModel::road_load) and its position ahead of the contact point, x = -(R + tau) sin psi,
+/// psi the node's angle from the patch centre (positive towards the rear) [m].
+struct PatchCell {
+  int node = 0;
+  double x_ahead_m = 0.0;
+};
+/// The cells of a model with a patch, in node order (empty without a patch).
+std::vector<PatchCell> patch_cells(const DirectModel& model);
+
 /// Validity of the linear model about the static contact (docs/cleat.md). A sample is not valid
 /// when the total wheel load, the static load plus the dynamic F_z, is below zero (the tire would
 /// lift off the road: loss of contact), or when the tire's deflection changes by more than the
@@ -201,6 +211,32 @@ struct NewmarkHistory {
 NewmarkHistory integrate_cleat_newmark(const DirectModel& model, const RoadProfile& road,
                                        double speed_m_s, double t_arrival_s, double dt_s,
                                        int steps);
+
+/// The energy ledger of a time integration, per step [J]: the work W of the road on the tire from
+/// the start, the work D of the damping forces (the symmetric part of G + C on the velocity and
+/// the skew part of K on the displacement: the material damping of the rotating ring seen from the
+/// space-fixed grid; G's skew part does no work), and the stored energy
+/// E = v^T M v / 2 + u^T K_sym u / 2 (the tread springs' energy counted against the level road).
+/// Newmark's average-acceleration rule keeps W = D + E step by step, up to the rounding of the
+/// solves; at rest after the road has passed, E = 0 and W = D.
+struct NewmarkEnergy {
+  std::vector<double> input_work_J, dissipated_J, stored_J;
+};
+
+/// The time histories of integrate_cleat_newmark_patch.
+struct PatchNewmarkHistory {
+  NewmarkHistory forces;  ///< road_m: the height under the contact point (the patch centre)
+  NewmarkEnergy energy;
+};
+/// The enveloping counterpart of integrate_cleat_newmark: the model with a patch (its tread
+/// springs on the patch cells in K), the axle fixed (x = z = 0, the wheel free to turn), the road
+/// moving through the cells: cell i at x_i ahead carries the nodal forces road_load_i W_i(t),
+/// W_i(t) = -z(v (t - t_arrival) + start + x_i), the time-domain form of
+/// F(omega) = sum_i H_i(omega) Z(omega) e^{j omega x_i / v} (cleat_patch_contact). Newmark's
+/// average-acceleration rule from rest; the forces on the axle are minus the reactions at x, z.
+PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, const RoadProfile& road,
+                                                  double speed_m_s, double t_arrival_s, double dt_s,
+                                                  int steps);
 
 /// The time histories of integrate_quarter_car_newmark.
 struct QuarterCarHistory {
