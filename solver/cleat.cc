@@ -262,7 +262,7 @@ std::vector<PatchCell> patch_cells(const DirectModel& model) {
     if (model.road_load[w] == 0.0 && model.road_load[vv] == 0.0) continue;
     double psi = i * model.h_rad();  // from the patch centre (node 0), positive to the rear
     if (psi > kPi) psi -= 2.0 * kPi;
-    cells.push_back({i, -(p.R + p.tau) * std::sin(psi)});
+    cells.push_back({i, psi, -(p.R + p.tau) * std::sin(psi)});
   }
   return cells;
 }
@@ -373,21 +373,20 @@ std::array<cdouble, 5> quarter_car_channels(const FreeH& H, double omega, const 
   return {-Pw, -Fz, -Fx, Z, Zb};
 }
 
+/// The quarter car's five channels per unit road height at omega > 0; false when not finite.
+using QuarterCarChannels = std::function<bool(double omega, std::array<cdouble, 5>& c)>;
+
 QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOptions& options,
-                                      double Omega_rad_s, const QuarterCar& car,
-                                      const std::function<bool(double, FreeH&)>& free_h) {
+                                      double Omega_rad_s, const QuarterCarChannels& channels,
+                                      double ahead_m = 0.0, double behind_m = 0.0) {
   const ChannelSource source = [&](std::span<const double> omega, std::vector<cdouble>& out) {
     bool ok = true;
-    FreeH H{};
     for (std::size_t k = 0; k < omega.size(); ++k) {
       // the zero bin (record_channels' first frequency): at omega = 0 the quarter car, free
       // above the road, follows it as a rigid body (Z = Z_b = z, no dynamic force), where the
       // free system H itself is singular (its rigid-body modes)
       std::array<cdouble, 5> c = {0.0, 0.0, 0.0, 1.0, 1.0};
-      if (k > 0) {
-        ok = free_h(omega[k], H) && ok;
-        c = quarter_car_channels(H, omega[k], car);
-      }
+      if (k > 0) ok = channels(omega[k], c) && ok;
       for (std::size_t i = 0; i < 5; ++i) {
         ok = ok && std::isfinite(c[i].real()) && std::isfinite(c[i].imag());
         out[5 * k + i] = c[i];
@@ -397,8 +396,8 @@ QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOption
   };
   // F_x vanishes by symmetry at Omega = 0: measured against 1e-9 of the road force's peak; the
   // displacements against their own peaks
-  ChannelRecord c =
-      record_channels(road, options, 5, {false, false, true, false, false}, source, 0.0, 0.0);
+  ChannelRecord c = record_channels(road, options, 5, {false, false, true, false, false}, source,
+                                    ahead_m, behind_m);
   QuarterCarResponse r;
   r.grid = c.grid;
   r.Omega_rad_s = Omega_rad_s;
@@ -431,13 +430,17 @@ QuarterCarResponse quarter_car_point_contact(const TireParams& p, const RoadProf
   std::vector<const FunctionInfo*> fns;
   for (const char* name : kNames) fns.push_back(find_function(name));
   std::vector<cdouble> h(kElements.size());
-  return quarter_car_record(road, options, fo.Omega_rad_s, car, [&](double omega, FreeH& H) {
-    const std::array<double, 1> om = {omega};
-    const bool ok = evaluate_named_block(model, ws, om, fns, Quantity::receptance, h);
-    H = FreeH{};
-    for (std::size_t i = 0; i < kElements.size(); ++i) H[kElements[i][0]][kElements[i][1]] = h[i];
-    return ok;
-  });
+  return quarter_car_record(
+      road, options, fo.Omega_rad_s, [&](double omega, std::array<cdouble, 5>& c) {
+        const std::array<double, 1> om = {omega};
+        const bool ok = evaluate_named_block(model, ws, om, fns, Quantity::receptance, h);
+        FreeH H{};
+        for (std::size_t i = 0; i < kElements.size(); ++i) {
+          H[kElements[i][0]][kElements[i][1]] = h[i];
+        }
+        c = quarter_car_channels(H, omega, car);
+        return ok;
+      });
 }
 
 QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const RoadProfile& road,
@@ -451,11 +454,86 @@ QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const R
   DirectSelection sel;
   sel.contact = false;
   sel.case2 = false;
-  return quarter_car_record(road, options, direct.Omega_rad_s, car, [&](double omega, FreeH& H) {
-    const DirectPoint pt = evaluate_point_contact(ws, omega, sel);
-    H = pt.H;
-    return pt.free_status.ok();
-  });
+  return quarter_car_record(road, options, direct.Omega_rad_s,
+                            [&](double omega, std::array<cdouble, 5>& c) {
+                              const DirectPoint pt = evaluate_point_contact(ws, omega, sel);
+                              c = quarter_car_channels(pt.H, omega, car);
+                              return pt.free_status.ok();
+                            });
+}
+
+QuarterCarResponse quarter_car_patch_contact(const TireParams& p, const RoadProfile& road,
+                                             const CleatOptions& options, DirectOptions direct,
+                                             const ContactPatch& patch, const QuarterCar& car) {
+  options.validate(p);
+  car.validate();
+  direct.Omega_rad_s = options.Omega_rad_s(p);
+  auto model = std::make_shared<const DirectModel>(p, direct, patch);
+  const DirectDofs& d = model->dofs();
+  const std::vector<PatchCell> cells = patch_cells(*model);
+  // the link holds X = 0; Z and the wheel's rotation are free
+  DirectSystem system(model, {d.x()});
+  const std::size_t n = static_cast<std::size_t>(d.size());
+  std::vector<cdouble> load(n), u, reactions;
+  const std::vector<cdouble> none = {cdouble{0.0}};
+  // the tread's force of the road on the tire, up, for the response u to a road motion W_cell
+  // under one cell (none: 0): -(road_load_i . (W d_i) - sum_j road_load_j . u_j)
+  const auto tread_up = [&](const PatchCell* loaded) {
+    cdouble f = 0.0;
+    for (const PatchCell& c : cells) {
+      const auto w = static_cast<std::size_t>(d.w(c.node));
+      const auto vv = static_cast<std::size_t>(d.v(c.node));
+      f += model->road_load[w] * u[w] + model->road_load[vv] * u[vv];
+    }
+    if (loaded != nullptr) {
+      const auto w = static_cast<std::size_t>(d.w(loaded->node));
+      const auto vv = static_cast<std::size_t>(d.v(loaded->node));
+      f -= model->road_load[w] * std::cos(loaded->psi_rad) -
+           model->road_load[vv] * std::sin(loaded->psi_rad);
+    }
+    return f;
+  };
+  double ahead = 0.0, behind = 0.0;
+  for (const PatchCell& c : cells) {
+    ahead = std::max(ahead, c.x_ahead_m);
+    behind = std::max(behind, -c.x_ahead_m);
+  }
+  const double v = options.speed_m_s;
+  return quarter_car_record(
+      road, options, direct.Omega_rad_s,
+      [&](double omega, std::array<cdouble, 5>& out) {
+        const DirectStatus st = system.factorize(omega);
+        // per unit road height z (W = -z): the sums over the cells of the responses to W = 1
+        cdouble Z_road = 0.0, R_road = 0.0, P_road = 0.0;
+        for (const PatchCell& c : cells) {
+          std::fill(load.begin(), load.end(), cdouble{0.0});
+          const auto w = static_cast<std::size_t>(d.w(c.node));
+          const auto vv = static_cast<std::size_t>(d.v(c.node));
+          load[w] = model->road_load[w];
+          load[vv] = model->road_load[vv];
+          system.solve(load, none, u, reactions);
+          const cdouble shift = -std::exp(cdouble(0.0, omega * c.x_ahead_m / v));  // W = -z
+          Z_road += u[static_cast<std::size_t>(d.z())] * shift;
+          R_road += reactions[0] * shift;
+          P_road += tread_up(&c) * shift;
+        }
+        // a unit vertical force at the wheel centre
+        std::fill(load.begin(), load.end(), cdouble{0.0});
+        load[static_cast<std::size_t>(d.z())] = 1.0;
+        system.solve(load, none, u, reactions);
+        const cdouble Z_F = u[static_cast<std::size_t>(d.z())], R_F = reactions[0];
+        const cdouble P_F = tread_up(nullptr);
+        // the suspension on the axle, F_s = -D_s Z (quarter_car_channels)
+        const cdouble Ks(car.stiffness_N_per_m, omega * car.damping_N_s_per_m);
+        const cdouble mb_w2 = omega * omega * car.sprung_mass_kg;
+        const cdouble Ds = -mb_w2 * Ks / (Ks - mb_w2);
+        const cdouble Z = Z_road / (1.0 + Z_F * Ds);
+        const cdouble Fs = -Ds * Z;
+        // road on the tire, suspension on the body, tire on the link, axle, body
+        out = {P_road + P_F * Fs, -Fs, -(R_road + R_F * Fs), Z, Ks * Z / (Ks - mb_w2)};
+        return st.ok();
+      },
+      ahead, behind);
 }
 
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,

@@ -97,6 +97,84 @@ class Partition {
   Eigen::VectorXd bf_;
 };
 
+/// The tire's K, G + C, M (real_matrix) with the sprung mass as one more dof (the last) and the
+/// suspension's spring and damper between it and the axle's z.
+struct QuarterCarMatrices {
+  SpMat K, C, M;
+  QuarterCarMatrices(const DirectModel& model, const QuarterCar& car) {
+    const int n = model.dofs().size() + 1, z = model.dofs().z(), zb = n - 1;
+    auto extend = [&](const SpMat& a, double on_spring, double body_mass) {
+      std::vector<Eigen::Triplet<double>> t;
+      for (int c = 0; c < a.outerSize(); ++c) {
+        for (SpMat::InnerIterator it(a, c); it; ++it) {
+          t.emplace_back(static_cast<int>(it.row()), c, it.value());
+        }
+      }
+      t.emplace_back(z, z, on_spring);
+      t.emplace_back(z, zb, -on_spring);
+      t.emplace_back(zb, z, -on_spring);
+      t.emplace_back(zb, zb, on_spring + body_mass);
+      SpMat s(n, n);
+      s.setFromTriplets(t.begin(), t.end());  // duplicates are summed
+      return s;
+    };
+    K = extend(real_matrix(model, model.a0, false, 1.0), car.stiffness_N_per_m, 0.0);
+    C = extend(real_matrix(model, model.a1, true, 1.0), car.damping_N_s_per_m, 0.0);
+    M = extend(real_matrix(model, model.a2, false, -1.0), 0.0, car.sprung_mass_kg);
+  }
+};
+
+/// The road moving through the patch cells: cell i at x_i ahead carries the nodal forces
+/// road_load_i W_i(t), W_i = -z(v (t - t_arrival) + start + x_i).
+class CellLoads {
+ public:
+  CellLoads(const DirectModel& model, const RoadProfile& road, double speed_m_s, double t_arrival_s)
+      : model_(model),
+        road_(road),
+        cells_(patch_cells(model)),
+        v_(speed_m_s),
+        t_arrival_(t_arrival_s) {
+    if (cells_.empty()) throw InputError("Newmark on the patch: the direct model has no patch");
+  }
+  /// The nodal forces at t on the first `n` entries of f (the rest 0), f resized to `size`.
+  void forces(double t, int size, Eigen::VectorXd& f) const {
+    f.setZero(size);
+    const DirectDofs& d = model_.dofs();
+    for (const PatchCell& c : cells_) {
+      const double W = cell_W(t, c);
+      for (const int dof : {d.w(c.node), d.v(c.node)}) {
+        f[dof] += model_.road_load[static_cast<std::size_t>(dof)].real() * W;
+      }
+    }
+  }
+  /// The tread's force of the road on the tire at t, up, for the displacements u
+  /// (quarter_car_patch_contact): sum_i road_load_i . u_i - road_load_i . (W_i d_i).
+  [[nodiscard]] double tread_up(double t, const Eigen::VectorXd& u) const {
+    const DirectDofs& d = model_.dofs();
+    double f = 0.0;
+    for (const PatchCell& c : cells_) {
+      const double kw = model_.road_load[static_cast<std::size_t>(d.w(c.node))].real();
+      const double kv = model_.road_load[static_cast<std::size_t>(d.v(c.node))].real();
+      f += kw * u[d.w(c.node)] + kv * u[d.v(c.node)] -
+           (kw * std::cos(c.psi_rad) - kv * std::sin(c.psi_rad)) * cell_W(t, c);
+    }
+    return f;
+  }
+  /// The road's height under the contact point (the patch centre) at t [m].
+  [[nodiscard]] double height_m(double t) const {
+    return road_.height_m(road_.start_m() + v_ * (t - t_arrival_));
+  }
+
+ private:
+  [[nodiscard]] double cell_W(double t, const PatchCell& c) const {
+    return -road_.height_m(road_.start_m() + v_ * (t - t_arrival_) + c.x_ahead_m);
+  }
+  const DirectModel& model_;
+  const RoadProfile& road_;
+  std::vector<PatchCell> cells_;
+  double v_, t_arrival_;
+};
+
 void check_steps(const char* what, double dt_s, int steps, double speed_m_s) {
   if (!(dt_s > 0.0) || steps < 1 || !(speed_m_s > 0.0)) {
     throw InputError(std::string(what) + ": dt = " + number_text(dt_s, 6) + " s, steps = " +
@@ -160,24 +238,8 @@ QuarterCarHistory integrate_quarter_car_newmark(const DirectModel& model, const 
   const int n = d.size() + 1;  // the tire's dofs and the sprung mass
   const int zb = n - 1, z = d.z();
   // the tire's K, G + C, M (as integrate_cleat_newmark) with the suspension between z and z_b
-  auto extend = [&](const SpMat& a, double on_spring, double body_mass) {
-    std::vector<Eigen::Triplet<double>> t;
-    for (int c = 0; c < a.outerSize(); ++c) {
-      for (SpMat::InnerIterator it(a, c); it; ++it) {
-        t.emplace_back(static_cast<int>(it.row()), c, it.value());
-      }
-    }
-    t.emplace_back(z, z, on_spring);
-    t.emplace_back(z, zb, -on_spring);
-    t.emplace_back(zb, z, -on_spring);
-    t.emplace_back(zb, zb, on_spring + body_mass);
-    SpMat s(n, n);
-    s.setFromTriplets(t.begin(), t.end());  // duplicates are summed
-    return s;
-  };
-  const SpMat K = extend(real_matrix(model, model.a0, false, 1.0), car.stiffness_N_per_m, 0.0);
-  const SpMat C = extend(real_matrix(model, model.a1, true, 1.0), car.damping_N_s_per_m, 0.0);
-  const SpMat M = extend(real_matrix(model, model.a2, false, -1.0), 0.0, car.sprung_mass_kg);
+  const QuarterCarMatrices qm(model, car);
+  const SpMat &K = qm.K, &C = qm.C, &M = qm.M;
   const double dt = dt_s;
   const SpMat Keff = K + (2.0 / dt) * C + (4.0 / (dt * dt)) * M;  // average acceleration
 
@@ -224,10 +286,7 @@ PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, cons
                                                   double speed_m_s, double t_arrival_s, double dt_s,
                                                   int steps) {
   check_steps("integrate_cleat_newmark_patch", dt_s, steps, speed_m_s);
-  const std::vector<PatchCell> cells = patch_cells(model);
-  if (cells.empty()) {
-    throw InputError("integrate_cleat_newmark_patch: the direct model has no contact patch");
-  }
+  const CellLoads loads(model, road, speed_m_s, t_arrival_s);
   const DirectDofs& d = model.dofs();
   const int n = d.size();
   // A(omega) = A0 + omega A1 + omega^2 A2 = K + j omega (G + C) - omega^2 M, the tread in K
@@ -242,17 +301,7 @@ PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, cons
   Partition part(Keff, {d.x(), d.z()});
   const Eigen::VectorXd up = Eigen::VectorXd::Zero(2);
 
-  // f(t): cell i carries road_load_i W_i, W_i = -z at its own position x_i ahead
-  auto road_force = [&](double t, Eigen::VectorXd& f) {
-    f.setZero(n);
-    const double x0 = road.start_m() + speed_m_s * (t - t_arrival_s);
-    for (const PatchCell& c : cells) {
-      const double W = -road.height_m(x0 + c.x_ahead_m);
-      for (const int dof : {d.w(c.node), d.v(c.node)}) {
-        f[dof] += model.road_load[static_cast<std::size_t>(dof)].real() * W;
-      }
-    }
-  };
+  auto road_force = [&](double t, Eigen::VectorXd& f) { loads.forces(t, n, f); };
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, a = u, f = u, f_new(n), rhs(n), u_new(n);
   PatchNewmarkHistory h;
   h.forces.t_s.reserve(static_cast<std::size_t>(steps) + 1);
@@ -260,7 +309,7 @@ PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, cons
   auto record = [&](double t) {
     const Eigen::VectorXd r = M * a + C * v + K * u - f;  // the reactions at x, z
     h.forces.t_s.push_back(t);
-    h.forces.road_m.push_back(road.height_m(road.start_m() + speed_m_s * (t - t_arrival_s)));
+    h.forces.road_m.push_back(loads.height_m(t));
     h.forces.Fz_N.push_back(-r[d.z()]);  // the force on the axle: minus the reaction
     h.forces.Fx_N.push_back(-r[d.x()]);
     h.energy.input_work_J.push_back(work);
@@ -290,6 +339,57 @@ PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, cons
     v = v_new;
     a = a_new;
     f = f_new;
+    record(t);
+  }
+  return h;
+}
+
+QuarterCarHistory integrate_quarter_car_newmark_patch(const DirectModel& model,
+                                                      const QuarterCar& car,
+                                                      const RoadProfile& road, double speed_m_s,
+                                                      double t_arrival_s, double dt_s, int steps) {
+  check_steps("integrate_quarter_car_newmark_patch", dt_s, steps, speed_m_s);
+  car.validate();
+  const CellLoads loads(model, road, speed_m_s, t_arrival_s);
+  const DirectDofs& d = model.dofs();
+  const int n = d.size() + 1;  // the tire's dofs and the sprung mass
+  const int zb = n - 1, z = d.z();
+  const QuarterCarMatrices qm(model, car);
+  const SpMat &K = qm.K, &C = qm.C, &M = qm.M;
+  const double dt = dt_s;
+  const SpMat Keff = K + (2.0 / dt) * C + (4.0 / (dt * dt)) * M;  // average acceleration
+  Partition part(Keff, {d.x()});  // the link; z, the wheel's rotation and the body free
+  const Eigen::VectorXd up = Eigen::VectorXd::Zero(1);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, a = u, f = u, rhs(n), u_new(n);
+  QuarterCarHistory h;
+  auto record = [&](double t) {
+    const Eigen::VectorXd r = M * a + C * v + K * u - f;  // the reaction at x
+    h.t_s.push_back(t);
+    h.road_m.push_back(loads.height_m(t));
+    h.Fz_road_N.push_back(loads.tread_up(t, u));
+    h.Fz_suspension_N.push_back(car.stiffness_N_per_m * (u[z] - u[zb]) +
+                                car.damping_N_s_per_m * (v[z] - v[zb]));  // on the body
+    h.Fx_N.push_back(-r[d.x()]);
+    h.z_axle_m.push_back(u[z]);
+    h.z_body_m.push_back(u[zb]);
+  };
+  loads.forces(0.0, n, f);
+  if (f.squaredNorm() != 0.0) {
+    throw InputError(
+        "integrate_quarter_car_newmark_patch: the road under the patch is not level "
+        "at t = 0 (t_arrival " +
+        number_text(t_arrival_s, 6) + " s is too early)");
+  }
+  record(0.0);
+  for (int s = 1; s <= steps; ++s) {
+    const double t = s * dt;
+    loads.forces(t, n, f);
+    rhs = f + M * ((4.0 / (dt * dt)) * u + (4.0 / dt) * v + a) + C * ((2.0 / dt) * u + v);
+    part.solve(rhs, up, u_new);
+    const Eigen::VectorXd a_new = (4.0 / (dt * dt)) * (u_new - u - dt * v) - a;
+    v += 0.5 * dt * (a + a_new);
+    a = a_new;
+    u = u_new;
     record(t);
   }
   return h;

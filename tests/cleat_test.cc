@@ -741,7 +741,8 @@ TEST(QuarterCar, LongSmoothBumpAtLowSpeedCarriesTheBodyAlongWithNoDynamicTireFor
 /// The FFT route of the quarter car on the direct solver's free H against Newmark on its
 /// matrices with the suspension, a half-cosine bump at a speed: max differences over the record
 /// relative to the FFT peaks of the road force, the suspension force and the axle displacement.
-std::array<double, 3> quarter_car_fft_against_newmark(double v) {
+/// With `patch`: enveloping on the static patch of 3000 N, the road moving through its cells.
+std::array<double, 3> quarter_car_fft_against_newmark(double v, bool patch = false) {
   TireParams p = preset("bohm");
   DirectOptions d;
   d.grid = 120;
@@ -755,15 +756,19 @@ std::array<double, 3> quarter_car_fft_against_newmark(double v) {
   o.speed_m_s = v;
   o.f_resonance_hz = 1500.0;
   const QuarterCar car;
-  const QuarterCarResponse f = quarter_car_point_contact_direct(p, road, o, d, car);
+  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  const QuarterCarResponse f = patch ? quarter_car_patch_contact(p, road, o, d, cp, car)
+                                     : quarter_car_point_contact_direct(p, road, o, d, car);
   EXPECT_TRUE(f.finite);
   d.Omega_rad_s = o.Omega_rad_s(p);
-  const DirectModel model(p, d);
   constexpr int kSubSteps = 8;
   const double dt = f.grid.dt_s / kSubSteps;
+  const int steps = kSubSteps * (static_cast<int>(f.t_s.size()) - 1);
   const QuarterCarHistory h =
-      integrate_quarter_car_newmark(model, car, road, v, f.grid.t_arrival_s, dt,
-                                    kSubSteps * (static_cast<int>(f.t_s.size()) - 1));
+      patch ? integrate_quarter_car_newmark_patch(DirectModel(p, d, cp), car, road, v,
+                                                  f.grid.t_arrival_s, dt, steps)
+            : integrate_quarter_car_newmark(DirectModel(p, d), car, road, v, f.grid.t_arrival_s, dt,
+                                            steps);
   std::array<double, 3> peak{}, diff{};
   for (std::size_t i = 0; i < f.t_s.size(); ++i) {
     const std::size_t j = i * kSubSteps;
@@ -784,6 +789,67 @@ TEST(QuarterCar, TimeIntegrationOfTheDirectModelAgreesWithTheFftAtFiveMetresPerS
   EXPECT_LT(e[0], kQuarterCarNewmarkTol) << "road force";
   EXPECT_LT(e[1], kQuarterCarNewmarkTol) << "suspension force";
   EXPECT_LT(e[2], kQuarterCarNewmarkTol) << "axle displacement";
+}
+
+TEST(QuarterCar, EnvelopingTimeIntegrationThroughThePatchCellsAgreesWithTheFftAtTwoSpeeds) {
+  // "within 1 % of the peak", as for point contact
+  constexpr double kQuarterCarNewmarkTol = 0.01;
+  for (const double v : {5.0, 15.0}) {
+    const auto e = quarter_car_fft_against_newmark(v, true);
+    EXPECT_LT(e[1], kQuarterCarNewmarkTol) << "suspension force, " << v << " m/s";
+    EXPECT_LT(e[2], kQuarterCarNewmarkTol) << "axle displacement, " << v << " m/s";
+    // The road force is the tread's: it carries the tread band's own vibration, which the cells
+    // excite as the road moves through them, beyond the record's f_max of 1500 Hz at 15 m/s
+    // (measured there: 8.5 % at f_max 1500 Hz, 2.3 % at 3000 Hz, 0.6 % at 6000 Hz, the band
+    // limit's f^-2): the 5 m/s record covers it.
+    if (v == 5.0) {
+      EXPECT_LT(e[0], kQuarterCarNewmarkTol) << "road force, " << v << " m/s";
+    }
+  }
+}
+
+TEST(QuarterCar, EnvelopingWithAHugeSprungMassOnAStiffSpringGivesTheFixedAxlePatchForces) {
+  const TireParams p = preset("bohm");
+  DirectOptions d;
+  d.grid = 120;
+  d.damping = relative_damping(p);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  const CleatResponse fixed = cleat_patch_contact(p, road, o, d, cp);
+  QuarterCar car;
+  car.sprung_mass_kg = 1e6;
+  car.stiffness_N_per_m = 1e13;
+  o.max_samples = fixed.grid.samples;  // the body does not settle: the fixed axle's record
+  const QuarterCarResponse qc = quarter_car_patch_contact(p, road, o, d, cp, car);
+  ASSERT_TRUE(qc.finite && fixed.finite);
+  ASSERT_EQ(qc.t_s.size(), fixed.t_s.size());
+  // the free body carries no static force: the fixed axle's zero bin, the patch's static
+  // stiffness times the record's mean road height, is absent from the quarter car's
+  double mean_road = 0.0;
+  for (double z : fixed.road_m) mean_road += z / static_cast<double>(fixed.road_m.size());
+  d.Omega_rad_s = fixed.Omega_rad_s;
+  PatchWorkspace ws(std::make_shared<const DirectModel>(p, d, cp));
+  const double k = evaluate_patch(ws, 0.0).Fz.real();
+  double peak = 0.0, dz = 0.0, dx = 0.0, za = 0.0;
+  for (std::size_t i = 0; i < fixed.t_s.size(); ++i) {
+    peak = std::max(peak, std::abs(fixed.Fz_N[i]));
+    dz = std::max(dz, std::abs(qc.Fz_suspension_N[i] - (fixed.Fz_N[i] - k * mean_road)));
+    dx = std::max(dx, std::abs(qc.Fx_N[i] - fixed.Fx_N[i]));
+    za = std::max(za, std::abs(qc.z_axle_m[i] - mean_road));
+  }
+  // as for point contact (HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces): the body's
+  // bounce at sqrt(k / m_b) ~ 0.35 rad/s stays below 1e-3 of the peak
+  constexpr double kFixedAxleTol = 1e-3;
+  EXPECT_LT(dz, kFixedAxleTol * peak);
+  EXPECT_LT(dx, kFixedAxleTol * peak);
+  constexpr double kAxleTol_m = 1e-5;
+  EXPECT_LT(za, kAxleTol_m);
 }
 
 }  // namespace

@@ -119,7 +119,8 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
 /// psi the node's angle from the patch centre (positive towards the rear) [m].
 struct PatchCell {
   int node = 0;
-  double x_ahead_m = 0.0;
+  double psi_rad = 0.0;    ///< angle from the patch centre, positive towards the rear [rad]
+  double x_ahead_m = 0.0;  ///< [m]
 };
 /// The cells of a model with a patch, in node order (empty without a patch).
 std::vector<PatchCell> patch_cells(const DirectModel& model);
@@ -198,6 +199,21 @@ QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const R
                                                     const CleatOptions& options,
                                                     DirectOptions direct, const QuarterCar& car);
 
+/// The quarter car with enveloping: the direct model's patch (its tread springs on the cells,
+/// DirectModel with a ContactPatch) on the axle that the link holds at X = 0, free vertically under
+/// the suspension and free to turn (T = 0). Per frequency, the responses to the road under each
+/// cell alone (the nodal loads road_load_i, delayed by x_i / v as in cleat_patch_contact) and to a
+/// unit vertical force at the wheel centre are superposed with the suspension's force
+/// F_s = -D_s Z (QuarterCar):
+///   Z = Z_road / (1 + Z_F D_s),   Z_road = sum_i Z_i e^{j omega x_i / v} Z(omega),
+/// and F_x, the road force likewise. The road force on the tire is the tread's: the cell's spring
+/// force along the road's motion, road_load_i . (W_i d_i) - road_load_i . u_i (d_i the road's
+/// direction at cell i, (v, w) = (-sin psi_i, cos psi_i)). Outputs as quarter_car_point_contact's
+/// (the road under the contact point: the patch centre).
+QuarterCarResponse quarter_car_patch_contact(const TireParams& p, const RoadProfile& road,
+                                             const CleatOptions& options, DirectOptions direct,
+                                             const ContactPatch& patch, const QuarterCar& car);
+
 /// The time histories of integrate_cleat_newmark.
 struct NewmarkHistory {
   std::vector<double> t_s, road_m, Fz_N, Fx_N;  ///< as CleatResponse (forces on the axle)
@@ -242,6 +258,13 @@ PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, cons
 struct QuarterCarHistory {
   std::vector<double> t_s, road_m, Fz_road_N, Fz_suspension_N, Fx_N, z_axle_m, z_body_m;
 };
+/// The quarter car on the model with a patch: integrate_quarter_car_newmark's body and suspension
+/// with integrate_cleat_newmark_patch's road moving through the cells; only x prescribed. The road
+/// force is the tread's (quarter_car_patch_contact).
+QuarterCarHistory integrate_quarter_car_newmark_patch(const DirectModel& model,
+                                                      const QuarterCar& car,
+                                                      const RoadProfile& road, double speed_m_s,
+                                                      double t_arrival_s, double dt_s, int steps);
 /// integrate_cleat_newmark's model with the axle free vertically on the quarter car: v, w at the
 /// contact node and x prescribed, the sprung mass a further degree of freedom,
 ///   m_b z_b'' + c_s (z_b' - z') + k_s (z_b - z) = 0,
