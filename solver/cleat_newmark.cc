@@ -136,7 +136,7 @@ class CellLoads {
         t_arrival_(t_arrival_s) {
     if (cells_.empty()) throw InputError("Newmark on the patch: the direct model has no patch");
   }
-  /// The nodal forces at t on the first `n` entries of f (the rest 0), f resized to `size`.
+  /// The nodal forces at t on the tire's dofs of f, f of `size` entries (the rest 0).
   void forces(double t, int size, Eigen::VectorXd& f) const {
     f.setZero(size);
     const DirectDofs& d = model_.dofs();
@@ -159,6 +159,17 @@ class CellLoads {
            (kw * std::cos(c.psi_rad) - kv * std::sin(c.psi_rad)) * cell_W(t, c);
     }
     return f;
+  }
+  /// InputError naming `what` when a cell sees the road off the level at t = 0: the
+  /// integration starts from rest on the level road.
+  void require_level_start(const char* what) const {
+    for (const PatchCell& c : cells_) {
+      if (cell_W(0.0, c) != 0.0) {
+        throw InputError(std::string(what) +
+                         ": the road under the patch is not level at t = 0 (t_arrival " +
+                         number_text(t_arrival_, 6) + " s is too early for the patch)");
+      }
+    }
   }
   /// The road's height under the contact point (the patch centre) at t [m].
   [[nodiscard]] double height_m(double t) const {
@@ -316,13 +327,7 @@ PatchNewmarkHistory integrate_cleat_newmark_patch(const DirectModel& model, cons
     h.energy.dissipated_J.push_back(damped);
     h.energy.stored_J.push_back(0.5 * v.dot(M * v) + 0.5 * u.dot(Ksym * u));
   };
-  road_force(0.0, f);
-  if (f.squaredNorm() != 0.0) {
-    throw InputError(
-        "integrate_cleat_newmark_patch: the road under the patch is not level at t = 0 "
-        "(t_arrival " +
-        number_text(t_arrival_s, 6) + " s is too early for the patch)");
-  }
+  loads.require_level_start("integrate_cleat_newmark_patch");
   record(0.0);
   for (int s = 1; s <= steps; ++s) {
     const double t = s * dt;
@@ -373,13 +378,7 @@ QuarterCarHistory integrate_quarter_car_newmark_patch(const DirectModel& model,
     h.z_axle_m.push_back(u[z]);
     h.z_body_m.push_back(u[zb]);
   };
-  loads.forces(0.0, n, f);
-  if (f.squaredNorm() != 0.0) {
-    throw InputError(
-        "integrate_quarter_car_newmark_patch: the road under the patch is not level "
-        "at t = 0 (t_arrival " +
-        number_text(t_arrival_s, 6) + " s is too early)");
-  }
+  loads.require_level_start("integrate_quarter_car_newmark_patch");
   record(0.0);
   for (int s = 1; s <= steps; ++s) {
     const double t = s * dt;

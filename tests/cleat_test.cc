@@ -664,6 +664,28 @@ TEST(CleatCli, PsdRouteSaysWhenThreeTimesTheRmsForceExceedsTheStaticLoad) {
 namespace ringtire {
 namespace {
 
+/// The quarter car with a huge body on a stiff spring against the fixed axle: max differences of
+/// the suspension force from F_z less the fixed axle's zero bin (the static stiffness k times the
+/// record's mean road height, which a free body does not carry), of F_x, and of the axle from the
+/// mean road; and the peak F_z.
+struct FixedAxleLimit {
+  double dz = 0.0, dx = 0.0, za_m = 0.0, peak_N = 0.0;
+};
+FixedAxleLimit fixed_axle_limit(const CleatResponse& fixed, const QuarterCarResponse& qc,
+                                double k) {
+  EXPECT_EQ(qc.t_s.size(), fixed.t_s.size());
+  double mean_road = 0.0;
+  for (double z : fixed.road_m) mean_road += z / static_cast<double>(fixed.road_m.size());
+  FixedAxleLimit e;
+  for (std::size_t i = 0; i < std::min(fixed.t_s.size(), qc.t_s.size()); ++i) {
+    e.peak_N = std::max(e.peak_N, std::abs(fixed.Fz_N[i]));
+    e.dz = std::max(e.dz, std::abs(qc.Fz_suspension_N[i] - (fixed.Fz_N[i] - k * mean_road)));
+    e.dx = std::max(e.dx, std::abs(qc.Fx_N[i] - fixed.Fx_N[i]));
+    e.za_m = std::max(e.za_m, std::abs(qc.z_axle_m[i] - mean_road));
+  }
+  return e;
+}
+
 TEST(QuarterCar, HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces) {
   const TireParams p = preset("bohm");
   const RoadProfile road = RoadProfile::cleat(CleatSpec{});  // 10 x 20 mm
@@ -678,29 +700,19 @@ TEST(QuarterCar, HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces) {
   o.max_samples = fixed.grid.samples;
   const QuarterCarResponse qc = quarter_car_point_contact(p, road, o, car);
   ASSERT_TRUE(qc.finite);
-  ASSERT_EQ(qc.t_s.size(), fixed.t_s.size());
-  // a free body carries no static force: the fixed axle's zero-frequency bin, H_beta1(0) times
-  // the record's mean road height, is absent from the quarter car's
-  double mean_road = 0.0;
-  for (double z : fixed.road_m) mean_road += z / static_cast<double>(fixed.road_m.size());
-  const double k = case2_static_stiffness_N_per_m(p, fixed.Omega_rad_s, 20000);
-  double peak = 0.0, dz = 0.0, dx = 0.0, za = 0.0;
-  for (std::size_t i = 0; i < fixed.t_s.size(); ++i) {
-    peak = std::max(peak, std::abs(fixed.Fz_N[i]));
-    dz = std::max(dz, std::abs(qc.Fz_suspension_N[i] - (fixed.Fz_N[i] - k * mean_road)));
-    dx = std::max(dx, std::abs(qc.Fx_N[i] - fixed.Fx_N[i]));
-    za = std::max(za, std::abs(qc.z_axle_m[i] - mean_road));
-  }
+  // the fixed axle's zero bin: H_beta1(0) times the mean road
+  const FixedAxleLimit e =
+      fixed_axle_limit(fixed, qc, case2_static_stiffness_N_per_m(p, fixed.Omega_rad_s, 20000));
   // the body's bounce: the cleat's impulse k h L / v = 2.4 N s gives it a force amplitude of at
   // most sqrt(k / m_b) x 2.4 N s = 0.8 N, 8e-4 of the 1000 N peak (measured: 3e-5); the link
   // keeps X = 0 as the fixed axle does, so F_x follows Eq. (7.18) as closely (measured: 5e-7)
   constexpr double kFixedAxleTol = 1e-3;
-  EXPECT_LT(dz, kFixedAxleTol * peak);
-  EXPECT_LT(dx, kFixedAxleTol * peak);
+  EXPECT_LT(e.dz, kFixedAxleTol * e.peak_N);
+  EXPECT_LT(e.dx, kFixedAxleTol * e.peak_N);
   // the axle stays at the mean road level (the zero bin) to the spring's F / k_s = 1e-10 m and
   // the bounce's amplitude, at most 0.8 N / k = 7 micrometres (measured: 0.2 micrometres)
   constexpr double kAxleTol_m = 1e-5;
-  EXPECT_LT(za, kAxleTol_m);
+  EXPECT_LT(e.za_m, kAxleTol_m);
 }
 
 TEST(QuarterCar, LongSmoothBumpAtLowSpeedCarriesTheBodyAlongWithNoDynamicTireForce) {
@@ -828,28 +840,18 @@ TEST(QuarterCar, EnvelopingWithAHugeSprungMassOnAStiffSpringGivesTheFixedAxlePat
   o.max_samples = fixed.grid.samples;  // the body does not settle: the fixed axle's record
   const QuarterCarResponse qc = quarter_car_patch_contact(p, road, o, d, cp, car);
   ASSERT_TRUE(qc.finite && fixed.finite);
-  ASSERT_EQ(qc.t_s.size(), fixed.t_s.size());
-  // the free body carries no static force: the fixed axle's zero bin, the patch's static
-  // stiffness times the record's mean road height, is absent from the quarter car's
-  double mean_road = 0.0;
-  for (double z : fixed.road_m) mean_road += z / static_cast<double>(fixed.road_m.size());
+  // the fixed axle's zero bin: the patch's static stiffness (the patch functions at omega = 0)
+  // times the mean road
   d.Omega_rad_s = fixed.Omega_rad_s;
   PatchWorkspace ws(std::make_shared<const DirectModel>(p, d, cp));
-  const double k = evaluate_patch(ws, 0.0).Fz.real();
-  double peak = 0.0, dz = 0.0, dx = 0.0, za = 0.0;
-  for (std::size_t i = 0; i < fixed.t_s.size(); ++i) {
-    peak = std::max(peak, std::abs(fixed.Fz_N[i]));
-    dz = std::max(dz, std::abs(qc.Fz_suspension_N[i] - (fixed.Fz_N[i] - k * mean_road)));
-    dx = std::max(dx, std::abs(qc.Fx_N[i] - fixed.Fx_N[i]));
-    za = std::max(za, std::abs(qc.z_axle_m[i] - mean_road));
-  }
+  const FixedAxleLimit e = fixed_axle_limit(fixed, qc, evaluate_patch(ws, 0.0).Fz.real());
   // as for point contact (HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces): the body's
   // bounce at sqrt(k / m_b) ~ 0.35 rad/s stays below 1e-3 of the peak
   constexpr double kFixedAxleTol = 1e-3;
-  EXPECT_LT(dz, kFixedAxleTol * peak);
-  EXPECT_LT(dx, kFixedAxleTol * peak);
+  EXPECT_LT(e.dz, kFixedAxleTol * e.peak_N);
+  EXPECT_LT(e.dx, kFixedAxleTol * e.peak_N);
   constexpr double kAxleTol_m = 1e-5;
-  EXPECT_LT(za, kAxleTol_m);
+  EXPECT_LT(e.za_m, kAxleTol_m);
 }
 
 }  // namespace
