@@ -281,22 +281,39 @@ TEST(CleatCli, BadInputNamesTheOptionValueAndRangeAndExitsTwo) {
 namespace ringtire {
 namespace {
 
+/// The case of the Newmark checks: the bohm tire on the direct model of grid 120 (both routes on
+/// the same discrete model: its accuracy is not the question), relative damping, a 10 mm x 0.1 m
+/// half-cosine bump at the speed v, f_resonance 1500 Hz (the bump's spectrum to 1e-5 of its peak at
+/// 5 and 15 m/s).
+struct NewmarkCase {
+  TireParams p = preset("bohm");
+  DirectOptions d;
+  RoadProfile road = RoadProfile::cleat(bump());
+  CleatOptions o;
+  explicit NewmarkCase(double v) {
+    d.grid = 120;
+    d.damping = relative_damping(p);
+    o.speed_m_s = v;
+    o.f_resonance_hz = 1500.0;
+  }
+  static CleatSpec bump() {
+    CleatSpec c;
+    c.shape = CleatShape::half_cosine;
+    c.height_m = 0.01;
+    c.length_m = 0.1;
+    return c;
+  }
+};
+
 /// The FFT route on the direct solver's Case II functions against Newmark on its matrices, a
 /// half-cosine bump at a speed; returns max |F_fft - F_newmark| / max |F_fft| over the record for
 /// F_z and F_x (the F_x difference relative to the F_z peak).
 std::pair<double, double> fft_against_newmark(double v) {
-  TireParams p = preset("bohm");
-  DirectOptions d;
-  d.grid = 120;  // both routes on the same discrete model: its accuracy is not the question
-  d.damping = relative_damping(p);
-  CleatSpec c;
-  c.shape = CleatShape::half_cosine;
-  c.height_m = 0.01;
-  c.length_m = 0.1;
-  const RoadProfile road = RoadProfile::cleat(c);
-  CleatOptions o;
-  o.speed_m_s = v;
-  o.f_resonance_hz = 1500.0;  // covers the bump's spectrum to 1e-5 of its peak at both speeds
+  const NewmarkCase nc(v);
+  const TireParams& p = nc.p;
+  DirectOptions d = nc.d;
+  const RoadProfile& road = nc.road;
+  const CleatOptions& o = nc.o;
   const CleatResponse f = cleat_point_contact_direct(p, road, o, d);
   EXPECT_TRUE(f.finite);
   d.Omega_rad_s = o.Omega_rad_s(p);
@@ -755,18 +772,11 @@ TEST(QuarterCar, LongSmoothBumpAtLowSpeedCarriesTheBodyAlongWithNoDynamicTireFor
 /// relative to the FFT peaks of the road force, the suspension force and the axle displacement.
 /// With `patch`: enveloping on the static patch of 3000 N, the road moving through its cells.
 std::array<double, 3> quarter_car_fft_against_newmark(double v, bool patch = false) {
-  TireParams p = preset("bohm");
-  DirectOptions d;
-  d.grid = 120;
-  d.damping = relative_damping(p);
-  CleatSpec c;
-  c.shape = CleatShape::half_cosine;
-  c.height_m = 0.01;
-  c.length_m = 0.1;
-  const RoadProfile road = RoadProfile::cleat(c);
-  CleatOptions o;
-  o.speed_m_s = v;
-  o.f_resonance_hz = 1500.0;
+  const NewmarkCase nc(v);
+  const TireParams& p = nc.p;
+  DirectOptions d = nc.d;
+  const RoadProfile& road = nc.road;
+  const CleatOptions& o = nc.o;
   const QuarterCar car;
   const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
   const QuarterCarResponse f = patch ? quarter_car_patch_contact(p, road, o, d, cp, car)
@@ -972,18 +982,11 @@ struct PatchNewmarkRun {
   double dz = 0.0, dx = 0.0, peak_N = 0.0;
 };
 PatchNewmarkRun patch_fft_against_newmark(double v) {
-  TireParams p = preset("bohm");
-  DirectOptions d;
-  d.grid = 120;  // both routes on the same discrete model: its accuracy is not the question
-  d.damping = relative_damping(p);
-  CleatSpec c;
-  c.shape = CleatShape::half_cosine;
-  c.height_m = 0.01;
-  c.length_m = 0.1;
-  const RoadProfile road = RoadProfile::cleat(c);
-  CleatOptions o;
-  o.speed_m_s = v;
-  o.f_resonance_hz = 1500.0;  // covers the bump's spectrum to 1e-5 of its peak at both speeds
+  const NewmarkCase nc(v);
+  const TireParams& p = nc.p;
+  DirectOptions d = nc.d;
+  const RoadProfile& road = nc.road;
+  const CleatOptions& o = nc.o;
   const ContactPatch patch = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
   const CleatResponse f = cleat_patch_contact(p, road, o, d, patch);
   EXPECT_TRUE(f.finite);
