@@ -7,6 +7,7 @@
 //   ringtire cleat --profile road.csv --taper 0.1 --speed 20 --spectra road_spectra.csv
 //   ringtire cleat --case 3 --sprung-mass 400 --suspension-stiffness 20000 --speed 5
 //   ringtire cleat --height 0.01 --length 0.02 --speed 10 --load 300   (marks the loss of contact)
+//   ringtire cleat --iso-class C --speeds 5:30:6 --speed-table speeds.csv   (the PSD route per v)
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -15,9 +16,12 @@
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "cli/parsers.h"
 #include <ringtire/cleat.h>
 #include <ringtire/contact.h>
 #include <ringtire/road.h>
+#include <ringtire/sweep/road_psd.h>
+#include <ringtire/table_json.h>
 
 namespace ringtire::cli {
 namespace {
@@ -251,6 +255,82 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
   return 0;
 }
 
+/// --speeds: the PSD route of the random road at each speed (point contact, modal, fixed axle),
+/// one row per speed, printed in --format and written to --speed-table.
+int run_speed_range(const po::variables_map& vm, const CommonOptions& common,
+                    const CleatOptions& opt, const std::optional<IsoRoadSpec>& iso) {
+  if (!iso) throw InputError("--speeds needs a random road (--iso-class)");
+  if (vm["case"].as<int>() != 2 || vm["contact"].as<std::string>() != "point" ||
+      vm["solver"].as<std::string>() != "modal") {
+    throw InputError("--speeds is for --case 2 --contact point --solver modal only");
+  }
+  const std::vector<double> speeds = parse_speed_range(vm["speeds"].as<std::string>(), 100.0);
+  const double load = vm["load"].as<double>();
+  if (!(load > 0.0) || !(load <= kMaxContactLoad_N)) {
+    throw InputError("--load = " + fmt(load) + " N is out of range: allowed (0, " +
+                     fmt(kMaxContactLoad_N) + "] N");
+  }
+  std::vector<sweeps::SpeedPsd> rows;
+  try {
+    rows = sweeps::road_force_psd_over_speeds(common.params, opt, *iso, speeds, 200);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--speeds / --rolling-radius: ") + e.what());
+  }
+  ResultTable t;
+  t.columns = {{"v_m_s"},    {"Omega_rad_s"}, {"Omega_hz"},           {"road_rms_m"},
+               {"Fz_rms_N"}, {"Fx_rms_N"},    {"Fz_3sigma_per_load"}, {"contact_loss"}};
+  int lost = 0;
+  bool finite = true;
+  for (const sweeps::SpeedPsd& r : rows) {
+    const bool loss = psd_contact_loss(r.psd, load);
+    lost += loss ? 1 : 0;
+    finite = finite && r.psd.finite;
+    t.add_row({r.speed_m_s, r.Omega_rad_s, r.Omega_rad_s / kTwoPi, r.psd.road_rms_m, r.psd.Fz_rms_N,
+               r.psd.Fx_rms_N, kContactLossSigmas * r.psd.Fz_rms_N / load,
+               static_cast<double>(loss)});
+  }
+  if (!finite) {
+    std::cerr << "ringtire cleat: a Case II function is not finite on the PSD grid of a speed (an "
+                 "undamped resonance on a grid point): give --damping > 0\n";
+    return 1;
+  }
+  const nlohmann::json prov =
+      provenance_json(common, {{"road", "ISO 8608 class " + std::string(1, iso->road_class) + ", " +
+                                            fmt(iso->n_min_cycles_per_m) + " .. " +
+                                            fmt(iso->n_max_cycles_per_m) + " cycles/m"},
+                               {"speeds_m_s", vm["speeds"].as<std::string>()},
+                               {"contact", "point (Case II, fixed axle, modal n-series)"},
+                               {"n_modes", std::to_string(opt.frf.modes)},
+                               {"points_per_decade", "200"},
+                               {"static_load_N", fmt(load)}});
+  if (vm.count("speed-table")) {
+    OutputFile f(vm["speed-table"].as<std::string>(), "--speed-table");
+    write_csv(f.stream(), t, prov);
+    f.commit();
+  }
+  OutputFile out(common.output);
+  if (common.format == Format::json) {
+    out.stream() << nlohmann::json{{"provenance", prov}, {"speeds", output::rows_json(t)}}.dump(2)
+                 << "\n";
+  } else if (common.format == Format::csv) {
+    write_csv(out.stream(), t, prov);
+  } else {
+    output::write_text(out.stream(), t,
+                       "PSD route, point (Case II, fixed axle, modal n-series), preset " +
+                           common.preset_name + ", ISO 8608 class " +
+                           std::string(1, iso->road_class) + ", " + std::to_string(rows.size()) +
+                           " speeds, static load " + fmt(load) + " N");
+  }
+  out.commit();
+  if (lost > 0) {
+    std::cerr << "ringtire cleat: warning: at " << lost << " of " << rows.size()
+              << " speeds 3 x the RMS F_z of the PSD route exceeds the static load " << fmt(load)
+              << " N (contact_loss = 1): the wheel would lose contact (3 sigma), the linear model "
+                 "does not hold there\n";
+  }
+  return 0;
+}
+
 int run_cleat(const std::vector<std::string>& args) {
   po::options_description desc("options");
   add_common_options(desc);
@@ -320,6 +400,11 @@ int run_cleat(const std::vector<std::string>& args) {
       ("psd", po::value<std::string>(),
        "--iso-class: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, omega_rad_s, "
        "road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); the RMS are printed")
+      ("speeds", po::value<std::string>(),
+       "--iso-class: the PSD route at each speed FROM:TO:COUNT[:lin|log] [m/s] instead of the "
+       "time route at --speed: a table of v, Omega, the RMS of road, F_z, F_x and the 3-sigma "
+       "contact loss per speed")
+      ("speed-table", po::value<std::string>(), "--speeds: CSV file of that table")
       ("bands", po::value<std::string>(),
        "--iso-class: CSV of the 1/3-octave band RMS of the PSD route")
       ("spectra", po::value<std::string>(),
@@ -401,6 +486,7 @@ int run_cleat(const std::vector<std::string>& args) {
   direct.damping = relative_damping(common.params);
   direct.pressure = opt.frf.pressure;
   direct.validate();
+  if (vm.count("speeds")) return run_speed_range(vm, common, opt, iso);
   if (case_number == 3) {
     if (contact != "point") throw InputError("--case 3 takes --contact point only");
     for (const char* o : {"psd", "bands", "spectra"}) {

@@ -16,6 +16,7 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMaxGridFrequency = 1e6;  // [Hz or rad/s, as given]
 constexpr double kMaxGridCount = 1e6;
 constexpr double kMaxMeasuredHz = 1e5;
+constexpr double kMaxSpeedCount = 1e4;  // speeds of --speeds
 
 std::string text(double v) {
   std::ostringstream os;
@@ -36,14 +37,8 @@ double parse_hz(const std::string& t, const std::string& where) {
   return f;
 }
 
-}  // namespace
-
-// START:STOP:COUNT[:log|lin] in the given unit -> both units.
-FrequencyGrid parse_frequency_grid(const std::string& spec, const std::string& unit) {
-  const bool hz = unit == "hz" || unit == "Hz";
-  if (!hz && unit != "rad/s") {
-    throw InputError("--freq-unit '" + unit + "' is not one of: hz, rad/s");
-  }
+/// "a:b:c" -> {"a", "b", "c"}.
+std::vector<std::string> split_colons(const std::string& spec) {
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (true) {
@@ -52,6 +47,18 @@ FrequencyGrid parse_frequency_grid(const std::string& spec, const std::string& u
     if (c == std::string::npos) break;
     start = c + 1;
   }
+  return parts;
+}
+
+}  // namespace
+
+// START:STOP:COUNT[:log|lin] in the given unit -> both units.
+FrequencyGrid parse_frequency_grid(const std::string& spec, const std::string& unit) {
+  const bool hz = unit == "hz" || unit == "Hz";
+  if (!hz && unit != "rad/s") {
+    throw InputError("--freq-unit '" + unit + "' is not one of: hz, rad/s");
+  }
+  const std::vector<std::string> parts = split_colons(spec);
   const std::string form = "expected START:STOP:COUNT[:log|lin], e.g. 1:500:1000:log";
   if (parts.size() < 3 || parts.size() > 4) {
     throw InputError("--freq '" + spec + "': " + form);
@@ -94,6 +101,47 @@ FrequencyGrid parse_frequency_grid(const std::string& spec, const std::string& u
     g.omega_rad_s.push_back(hz ? kTwoPi * v : v);
   }
   return g;
+}
+
+// FROM:TO:COUNT[:lin|log] in m/s.
+std::vector<double> parse_speed_range(const std::string& spec, double max_m_s) {
+  const std::vector<std::string> parts = split_colons(spec);
+  const std::string form = "expected FROM:TO:COUNT[:lin|log] in m/s, e.g. 5:30:6";
+  if (parts.size() < 3 || parts.size() > 4) {
+    throw InputError("--speeds '" + spec + "': " + form);
+  }
+  auto number = [&](const std::string& s, const char* what) {
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) {
+      throw InputError("--speeds '" + spec + "': " + what + " '" + s + "' is not a number; " +
+                       form);
+    }
+    return v;
+  };
+  const double lo = number(parts[0], "FROM");
+  const double hi = number(parts[1], "TO");
+  const double count_d = number(parts[2], "COUNT");
+  const std::string spacing = parts.size() == 4 ? parts[3] : "lin";
+  if (spacing != "log" && spacing != "lin") {
+    throw InputError("--speeds '" + spec + "': spacing '" + spacing + "' is not one of: lin, log");
+  }
+  if (!(lo > 0.0) || hi < lo || hi > max_m_s) {
+    throw InputError("--speeds '" + spec + "': need 0 < FROM <= TO <= " + text(max_m_s) +
+                     " m/s (FROM = " + text(lo) + " m/s, TO = " + text(hi) + " m/s)");
+  }
+  if (count_d < 1 || count_d > kMaxSpeedCount || count_d != std::floor(count_d)) {
+    throw InputError("--speeds '" + spec + "': COUNT = " + text(count_d) +
+                     " must be an integer in [1, 10000]");
+  }
+  const auto count = static_cast<std::size_t>(count_d);
+  if (count == 1 && lo != hi) {
+    throw InputError("--speeds '" + spec + "': COUNT = 1 gives one speed, but FROM = " + text(lo) +
+                     " m/s and TO = " + text(hi) +
+                     " m/s differ: give COUNT >= 2 for a range, or FROM = TO for one speed");
+  }
+  return sweeps::range_values(spacing == "log" ? sweeps::AxisKind::log : sweeps::AxisKind::lin, lo,
+                              hi, count);
 }
 
 int parse_order(const std::string& t, const std::string& where) {

@@ -23,6 +23,10 @@ struct FrequencyGrid {
 /// 0 < START <= STOP <= 1e6; COUNT an integer in [1, 1e6], 1 only when START = STOP.
 FrequencyGrid parse_frequency_grid(const std::string& spec, const std::string& unit);
 
+/// --speeds FROM:TO:COUNT[:lin|log] in m/s -> the speeds [m/s], the end points as typed.
+/// 0 < FROM <= TO <= max_m_s; COUNT an integer in [1, 10000], 1 only when FROM = TO.
+std::vector<double> parse_speed_range(const std::string& spec, double max_m_s);
+
 /// --measured "n:f_hz,n:f_hz,...", e.g. "0:69,5:186,6:216".
 std::vector<MeasuredFrequency> parse_measured_pairs(const std::string& text);
 /// A --measured CSV file's text: '#' comments, a header naming the columns n and f_hz, one row per

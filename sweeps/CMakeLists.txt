@@ -16,6 +16,7 @@ add_library(ringtire_sweeps STATIC
   quantity_frf.cc
   quantity_modes.cc
   quantity_patch.cc
+  road_psd.cc
   sensitivity.cc
   sequences.cc
   spec.cc

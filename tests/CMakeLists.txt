@@ -3,6 +3,7 @@ include(GoogleTest)
 set(RINGTIRE_TESTS
   analyze_cli_test
   bad_input_catalog_test
+  cleat_psd_test
   cleat_test
   cli_test
   contact_cli_test
