@@ -255,11 +255,36 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
   return 0;
 }
 
+/// --road-psd FILE: the user's G_d(n) and a realisation over the file's band.
+RoadProfile user_psd_road(const po::variables_map& vm, std::optional<IsoRoadSpec>& iso,
+                          std::optional<RoadPsd>& road_psd) {
+  if (vm.count("iso-class")) throw InputError("--road-psd and --iso-class exclude each other");
+  const std::string path = vm["road-psd"].as<std::string>();
+  road_psd = RoadPsd::from_csv_text(read_text_file(path, "--road-psd"), path);
+  iso.emplace();
+  iso->n_min_cycles_per_m = road_psd->n_first_cycles_per_m();
+  iso->n_max_cycles_per_m = road_psd->n_last_cycles_per_m();
+  iso->length_m = vm["road-length"].as<double>();
+  iso->spacing_m = vm["road-spacing"].as<double>();
+  iso->seed = vm["seed"].as<unsigned long long>();
+  try {
+    iso->validate_band();
+  } catch (const InputError& e) {
+    throw InputError("--road-psd " + path +
+                     " (its band) / --road-length / --road-spacing: " + e.what());
+  }
+  const double taper =
+      vm.count("taper") ? vm["taper"].as<double>() : std::min(1.0, 0.1 * iso->length_m);
+  return random_road_profile(*iso, *road_psd, taper);
+}
+
 /// --speeds: the PSD route of the random road at each speed (point contact, modal, fixed axle),
 /// one row per speed, printed in --format and written to --speed-table.
 int run_speed_range(const po::variables_map& vm, const CommonOptions& common,
-                    const CleatOptions& opt, const std::optional<IsoRoadSpec>& iso) {
-  if (!iso) throw InputError("--speeds needs a random road (--iso-class)");
+                    const CleatOptions& opt, const std::optional<IsoRoadSpec>& iso,
+                    const std::optional<RoadPsd>& road_psd) {
+  if (!iso || !road_psd)
+    throw InputError("--speeds needs a random road (--iso-class or --road-psd)");
   if (vm["case"].as<int>() != 2 || vm["contact"].as<std::string>() != "point" ||
       vm["solver"].as<std::string>() != "modal") {
     throw InputError("--speeds is for --case 2 --contact point --solver modal only");
@@ -272,7 +297,7 @@ int run_speed_range(const po::variables_map& vm, const CommonOptions& common,
   }
   std::vector<sweeps::SpeedPsd> rows;
   try {
-    rows = sweeps::road_force_psd_over_speeds(common.params, opt, *iso, speeds, 200);
+    rows = sweeps::road_force_psd_over_speeds(common.params, opt, *iso, *road_psd, speeds, 200);
   } catch (const InputError& e) {
     throw InputError(std::string("--speeds / --rolling-radius: ") + e.what());
   }
@@ -294,15 +319,14 @@ int run_speed_range(const po::variables_map& vm, const CommonOptions& common,
                  "undamped resonance on a grid point): give --damping > 0\n";
     return 1;
   }
-  const nlohmann::json prov =
-      provenance_json(common, {{"road", "ISO 8608 class " + std::string(1, iso->road_class) + ", " +
-                                            fmt(iso->n_min_cycles_per_m) + " .. " +
-                                            fmt(iso->n_max_cycles_per_m) + " cycles/m"},
-                               {"speeds_m_s", vm["speeds"].as<std::string>()},
-                               {"contact", "point (Case II, fixed axle, modal n-series)"},
-                               {"n_modes", std::to_string(opt.frf.modes)},
-                               {"points_per_decade", "200"},
-                               {"static_load_N", fmt(load)}});
+  const nlohmann::json prov = provenance_json(
+      common, {{"road", road_psd->description() + ", " + fmt(iso->n_min_cycles_per_m) + " .. " +
+                            fmt(iso->n_max_cycles_per_m) + " cycles/m"},
+               {"speeds_m_s", vm["speeds"].as<std::string>()},
+               {"contact", "point (Case II, fixed axle, modal n-series)"},
+               {"n_modes", std::to_string(opt.frf.modes)},
+               {"points_per_decade", "200"},
+               {"static_load_N", fmt(load)}});
   if (vm.count("speed-table")) {
     OutputFile f(vm["speed-table"].as<std::string>(), "--speed-table");
     write_csv(f.stream(), t, prov);
@@ -317,9 +341,9 @@ int run_speed_range(const po::variables_map& vm, const CommonOptions& common,
   } else {
     output::write_text(out.stream(), t,
                        "PSD route, point (Case II, fixed axle, modal n-series), preset " +
-                           common.preset_name + ", ISO 8608 class " +
-                           std::string(1, iso->road_class) + ", " + std::to_string(rows.size()) +
-                           " speeds, static load " + fmt(load) + " N");
+                           common.preset_name + ", " + road_psd->description() + ", " +
+                           std::to_string(rows.size()) + " speeds, static load " + fmt(load) +
+                           " N");
   }
   out.commit();
   if (lost > 0) {
@@ -352,12 +376,16 @@ int run_cleat(const std::vector<std::string>& args) {
        "road profile file of 'x_m,z_m' lines (z upward) instead of a cleat")
       ("iso-class", po::value<std::string>(),
        "an ISO 8608 road of class A..H (a random realisation) instead of a cleat")
+      ("road-psd", po::value<std::string>(),
+       "a random road of the spatial displacement PSD in this file instead of a cleat: lines "
+       "'n_cycles_per_m,Gd_m3' (one-sided G_d(n), ISO 8608 units; n > 0 increasing, G_d >= 0, "
+       "at least 2), log-log in between, 0 outside the file's band, which is the road's band")
       ("road-length", po::value<double>()->default_value(IsoRoadSpec{}.length_m),
-       "--iso-class: length of the road [m], (0, 1e5]")
+       "--iso-class / --road-psd: length of the road [m], (0, 1e5]")
       ("road-spacing", po::value<double>()->default_value(IsoRoadSpec{}.spacing_m),
-       "--iso-class: sample spacing [m]")
+       "--iso-class / --road-psd: sample spacing [m], below 1 / (2 n_max)")
       ("seed", po::value<unsigned long long>()->default_value(IsoRoadSpec{}.seed),
-       "--iso-class: seed of the random phases [-]")
+       "--iso-class / --road-psd: seed of the random phases [-]")
       ("taper", po::value<double>(),
        "cosine taper of the profile file or ISO road at both ends [m], [0, half its length] "
        "(default 0 for a file; for an ISO road 1 m, at most a tenth of its length)")
@@ -436,7 +464,9 @@ int run_cleat(const std::vector<std::string>& args) {
   opt.frf.modes = vm["modes"].as<int>();
   opt.frf.pressure = read_pressure_term(vm);
   std::optional<IsoRoadSpec> iso;
+  std::optional<RoadPsd> road_psd;
   auto road = [&] {
+    if (vm.count("road-psd")) return user_psd_road(vm, iso, road_psd);
     if (vm.count("iso-class")) {
       iso.emplace();
       const std::string cls = vm["iso-class"].as<std::string>();
@@ -445,6 +475,7 @@ int run_cleat(const std::vector<std::string>& args) {
       iso->spacing_m = vm["road-spacing"].as<double>();
       iso->seed = vm["seed"].as<unsigned long long>();
       iso->validate();
+      road_psd = RoadPsd::iso8608(iso->road_class);
       const double taper =
           vm.count("taper") ? vm["taper"].as<double>() : std::min(1.0, 0.1 * iso->length_m);
       return iso8608_profile(*iso, taper);
@@ -486,7 +517,7 @@ int run_cleat(const std::vector<std::string>& args) {
   direct.damping = relative_damping(common.params);
   direct.pressure = opt.frf.pressure;
   direct.validate();
-  if (vm.count("speeds")) return run_speed_range(vm, common, opt, iso);
+  if (vm.count("speeds")) return run_speed_range(vm, common, opt, iso, road_psd);
   if (case_number == 3) {
     if (contact != "point") throw InputError("--case 3 takes --contact point only");
     for (const char* o : {"psd", "bands", "spectra"}) {
@@ -559,8 +590,10 @@ int run_cleat(const std::vector<std::string>& args) {
   // the PSD route of a random road (point contact, modal)
   std::optional<RoadForcePsd> psd;
   if (vm.count("psd") || vm.count("bands")) {
-    if (!iso) throw InputError("--psd / --bands need an ISO 8608 road (--iso-class)");
-    psd = random_road_force_psd(common.params, opt, *iso, 200);
+    if (!iso || !road_psd) {
+      throw InputError("--psd / --bands need a random road (--iso-class or --road-psd)");
+    }
+    psd = random_road_force_psd(common.params, opt, *iso, *road_psd, 200);
     std::vector<std::pair<std::string, std::string>> psd_settings = settings;
     psd_settings.emplace_back("validity",
                               psd_contact_loss(*psd, load)

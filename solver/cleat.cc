@@ -450,8 +450,16 @@ QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const R
 
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
                                    const IsoRoadSpec& road, int points_per_decade) {
-  options.validate(p);
   road.validate();
+  return random_road_force_psd(p, options, road, RoadPsd::iso8608(road.road_class),
+                               points_per_decade);
+}
+
+RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
+                                   const IsoRoadSpec& road, const RoadPsd& road_psd,
+                                   int points_per_decade) {
+  options.validate(p);
+  road.validate_band();
   check("points per decade", points_per_decade, "-", 10, 10000, false);
   const double v = options.speed_m_s;
   FrfOptions fo = options.frf;
@@ -476,7 +484,7 @@ RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& opti
   r.Fz_N2_per_hz.resize(n);
   r.Fx_N2_per_hz.resize(n);
   for (int k = 0; k < n; ++k) {
-    const double gz = iso8608_psd_m3(road.road_class, r.f_hz[k] / v) / v;  // G_d(f/v) / v
+    const double gz = road_psd.gd_m3(r.f_hz[k] / v) / v;  // G_z(f) = G_d(f/v) / v
     r.road_m2_per_hz[k] = gz;
     r.Fz_N2_per_hz[k] = std::norm(H[3 * k + 0]) * gz;  // S_F = |H|^2 G_z
     r.Fx_N2_per_hz[k] = std::norm(H[3 * k + 1]) * gz;

@@ -245,8 +245,116 @@ double iso8608_psd_m3(char road_class, double n) {
   return iso8608_gd0_m3(road_class) / (r * r);  // G_d(n) = G_d(n0) (n / n0)^-2
 }
 
+RoadPsd RoadPsd::iso8608(char road_class) {
+  iso8608_gd0_m3(road_class);
+  RoadPsd r;
+  r.road_class_ = road_class;
+  r.description_ = std::string("ISO 8608 class ") + road_class;
+  return r;
+}
+
+RoadPsd RoadPsd::table(std::vector<double> n, std::vector<double> gd, std::string description) {
+  if (n.size() < 2 || n.size() != gd.size()) {
+    throw InputError("road PSD: " + std::to_string(n.size()) + " n and " +
+                     std::to_string(gd.size()) +
+                     " G_d values: allowed at least 2 points (n, G_d), as many of each");
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string point = "road PSD point " + std::to_string(i + 1) + ": ";
+    if (!std::isfinite(n[i]) || !(n[i] > 0.0)) {
+      throw InputError(point + "n = " + num(n[i]) +
+                       " cycles/m is not a positive finite spatial frequency");
+    }
+    if (i > 0 && !(n[i] > n[i - 1])) {
+      throw InputError(point + "n = " + num(n[i]) + " cycles/m is not above the previous n = " +
+                       num(n[i - 1]) + " cycles/m: n must increase strictly");
+    }
+    if (!std::isfinite(gd[i]) || gd[i] < 0.0) {
+      throw InputError(point + "G_d = " + num(gd[i]) +
+                       " m^3 is out of range: allowed G_d >= 0 m^3");
+    }
+  }
+  RoadPsd r;
+  r.n_ = std::move(n);
+  r.gd_ = std::move(gd);
+  r.description_ = std::move(description);
+  return r;
+}
+
+RoadPsd RoadPsd::from_csv_text(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<double> n, gd;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const auto comma = line.find(',');
+    const std::string a = comma == std::string::npos ? line : line.substr(0, comma);
+    const std::string b = comma == std::string::npos ? "" : line.substr(comma + 1);
+    char* end_a = nullptr;
+    char* end_b = nullptr;
+    const double nv = std::strtod(a.c_str(), &end_a);
+    const double gv = std::strtod(b.c_str(), &end_b);
+    const auto rest_blank = [](const char* p) {
+      while (*p == ' ' || *p == '\t') ++p;
+      return *p == '\0';
+    };
+    const bool ok = comma != std::string::npos && end_a != a.c_str() && rest_blank(end_a) &&
+                    end_b != b.c_str() && rest_blank(end_b);
+    const std::string where = name + " line " + std::to_string(line_no) + ": ";
+    if (!ok) {
+      if (n.empty() && line.find('n') != std::string::npos) continue;  // the header line
+      throw InputError(where + "'" + line +
+                       "' is not 'n_cycles_per_m,Gd_m3' (two numbers: cycles/m, m^3)");
+    }
+    if (!std::isfinite(nv) || !(nv > 0.0)) {
+      throw InputError(where + "n = " + num(nv) +
+                       " cycles/m is out of range: allowed a positive finite spatial frequency");
+    }
+    if (!n.empty() && !(nv > n.back())) {
+      throw InputError(where + "n = " + num(nv) + " cycles/m is not above the previous n = " +
+                       num(n.back()) + " cycles/m: n must increase strictly");
+    }
+    if (!std::isfinite(gv) || gv < 0.0) {
+      throw InputError(where + "G_d = " + num(gv) + " m^3 is out of range: allowed G_d >= 0 m^3");
+    }
+    n.push_back(nv);
+    gd.push_back(gv);
+  }
+  if (n.size() < 2) {
+    throw InputError(name + ": " + std::to_string(n.size()) +
+                     " line(s) of 'n_cycles_per_m,Gd_m3': allowed at least 2");
+  }
+  return table(std::move(n), std::move(gd), "road PSD " + name);
+}
+
+double RoadPsd::gd_m3(double n) const {
+  if (road_class_ != 0) return iso8608_psd_m3(road_class_, n);
+  if (!(n >= n_.front() && n <= n_.back())) return 0.0;  // outside the table's band
+  const auto it = std::upper_bound(n_.begin(), n_.end(), n);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - n_.begin()),
+                                              n_.size() - 1);  // n_[i-1] <= n <= n_[i]
+  const double g0 = gd_[i - 1], g1 = gd_[i];
+  if (g0 > 0.0 && g1 > 0.0) {
+    // log-log: G_d = G_0 (n / n_0)^s, s = ln(G_1 / G_0) / ln(n_1 / n_0)
+    const double s = std::log(g1 / g0) / std::log(n_[i] / n_[i - 1]);
+    return g0 * std::pow(n / n_[i - 1], s);
+  }
+  return g0 + (g1 - g0) * (n - n_[i - 1]) / (n_[i] - n_[i - 1]);  // next to a zero: linear
+}
+
+double RoadPsd::n_first_cycles_per_m() const { return road_class_ != 0 ? 0.0 : n_.front(); }
+double RoadPsd::n_last_cycles_per_m() const { return road_class_ != 0 ? INFINITY : n_.back(); }
+
 void IsoRoadSpec::validate() const {
   iso8608_gd0_m3(road_class);
+  validate_band();
+}
+
+void IsoRoadSpec::validate_band() const {
   check_range("road length", length_m, "m", 0.0, 1e5, true);
   check_range("road sample spacing", spacing_m, "m", 0.0, 0.25 * length_m, true);
   check_range("n_min", n_min_cycles_per_m, "cycles/m", 0.0, 1e3, true);
@@ -268,15 +376,27 @@ std::pair<long, long> iso_harmonics(const IsoRoadSpec& s) {
 
 double iso8608_mean_square_m2(const IsoRoadSpec& spec) {
   spec.validate();
+  return random_road_mean_square_m2(spec, RoadPsd::iso8608(spec.road_class));
+}
+
+double random_road_mean_square_m2(const IsoRoadSpec& spec, const RoadPsd& psd) {
+  spec.validate_band();
   const auto [i0, i1] = iso_harmonics(spec);
   const double dn = 1.0 / spec.length_m;
   double ms = 0.0;
-  for (long i = i1; i >= i0; --i) ms += iso8608_psd_m3(spec.road_class, i * dn) * dn;
+  for (long i = i1; i >= i0; --i) ms += psd.gd_m3(i * dn) * dn;
   return ms;
 }
 
 RoadProfile iso8608_profile(const IsoRoadSpec& spec, double taper_m) {
   spec.validate();
+  return random_road_profile(spec, RoadPsd::iso8608(spec.road_class), taper_m)
+      .described(std::string("ISO 8608 class ") + spec.road_class + " road of " +
+                 num(spec.length_m) + " m, seed " + std::to_string(spec.seed));
+}
+
+RoadProfile random_road_profile(const IsoRoadSpec& spec, const RoadPsd& psd, double taper_m) {
+  spec.validate_band();
   const auto [i0, i1] = iso_harmonics(spec);
   const double dn = 1.0 / spec.length_m;
   const long n_samples = static_cast<long>(std::floor(spec.length_m / spec.spacing_m)) + 1;
@@ -287,12 +407,14 @@ RoadProfile iso8608_profile(const IsoRoadSpec& spec, double taper_m) {
     // a phase in [0, 2 pi) from the top 53 bits: the same numbers on every platform
     const double phase = 2.0 * kPi * static_cast<double>(rng() >> 11) * 0x1.0p-53;
     const double n = i * dn;
-    const double amp = std::sqrt(2.0 * iso8608_psd_m3(spec.road_class, n) * dn);
+    // z(x) = sum_i sqrt(2 G_d(n_i) dn) cos(2 pi n_i x + phi_i) (each harmonic carries G_d(n_i) dn)
+    const double amp = std::sqrt(2.0 * psd.gd_m3(n) * dn);
+    if (amp == 0.0) continue;  // outside a table's band: the phase is drawn all the same
     for (long k = 0; k < n_samples; ++k) z[k] += amp * std::cos(2.0 * kPi * n * x[k] + phase);
   }
   return RoadProfile::samples(std::move(x), std::move(z), taper_m)
-      .described(std::string("ISO 8608 class ") + spec.road_class + " road of " +
-                 num(spec.length_m) + " m, seed " + std::to_string(spec.seed));
+      .described("road of " + psd.description() + " of " + num(spec.length_m) + " m, seed " +
+                 std::to_string(spec.seed));
 }
 
 }  // namespace ringtire

@@ -11,8 +11,17 @@ std::vector<SpeedPsd> road_force_psd_over_speeds(const TireParams& p, const Clea
                                                  const IsoRoadSpec& road,
                                                  std::span<const double> speeds_m_s,
                                                  int points_per_decade, int threads) {
-  // every input checked before the parallel loop: an exception does not leave an OpenMP region
   road.validate();
+  return road_force_psd_over_speeds(p, options, road, RoadPsd::iso8608(road.road_class), speeds_m_s,
+                                    points_per_decade, threads);
+}
+
+std::vector<SpeedPsd> road_force_psd_over_speeds(const TireParams& p, const CleatOptions& options,
+                                                 const IsoRoadSpec& road, const RoadPsd& road_psd,
+                                                 std::span<const double> speeds_m_s,
+                                                 int points_per_decade, int threads) {
+  // every input checked before the parallel loop: an exception does not leave an OpenMP region
+  road.validate_band();
   std::vector<CleatOptions> per_speed(speeds_m_s.size(), options);
   for (std::size_t i = 0; i < speeds_m_s.size(); ++i) {
     per_speed[i].speed_m_s = speeds_m_s[i];
@@ -29,7 +38,7 @@ std::vector<SpeedPsd> road_force_psd_over_speeds(const TireParams& p, const Clea
     try {
       out[i].speed_m_s = per_speed[i].speed_m_s;
       out[i].Omega_rad_s = per_speed[i].Omega_rad_s(p);
-      out[i].psd = random_road_force_psd(p, per_speed[i], road, points_per_decade);
+      out[i].psd = random_road_force_psd(p, per_speed[i], road, road_psd, points_per_decade);
     } catch (...) {
 #pragma omp critical(road_psd_failure)
       if (!failure) failure = std::current_exception();

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
@@ -134,6 +136,167 @@ TEST(SpeedRangeCli, BadSpeedRangeNamesTheOptionItsValueAndTheRangeAndExitsTwo) {
   const test::RunResult c = test::run_cli("cleat --speeds 5:20:4");
   EXPECT_EQ(c.exit_code, 2);
   EXPECT_THAT(c.err, HasSubstr("--speeds needs a random road"));
+}
+
+}  // namespace
+}  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+/// "n_cycles_per_m,Gd_m3" lines of G_d(n) of an ISO class at `points` log-spaced n over
+/// [n_lo, n_hi], 17 digits.
+std::string iso_class_file(char road_class, double n_lo, double n_hi, int points) {
+  std::ostringstream os;
+  os << std::setprecision(17) << "# ISO 8608 class " << road_class << "\nn_cycles_per_m,Gd_m3\n";
+  for (int i = 0; i < points; ++i) {
+    const double n = i + 1 == points
+                         ? n_hi
+                         : n_lo * std::pow(n_hi / n_lo, static_cast<double>(i) / (points - 1));
+    os << n << "," << iso8608_psd_m3(road_class, n) << "\n";
+  }
+  return os.str();
+}
+
+TEST(RoadPsd, TableIsLogLogBetweenItsPointsLinearNextToAZeroAndZeroOutsideItsBand) {
+  const RoadPsd psd =
+      RoadPsd::table({0.1, 1.0, 2.0, 3.0}, {1e-4, 1e-6, 0.0, 4e-6}, "a constructed PSD");
+  // a straight line in log-log: at the geometric mean of n, the geometric mean of G_d
+  constexpr double kRoundingTol = 1e-14;  // exp / log / pow, a few ulp
+  EXPECT_NEAR(psd.gd_m3(std::sqrt(0.1)), 1e-5, kRoundingTol * 1e-5);
+  EXPECT_NEAR(psd.gd_m3(0.1 * std::pow(10.0, 0.25)), 1e-4 * std::pow(1e-2, 0.25),
+              kRoundingTol * 1e-4);
+  EXPECT_EQ(psd.gd_m3(0.1), 1e-4);  // the points themselves
+  EXPECT_EQ(psd.gd_m3(3.0), 4e-6);
+  EXPECT_NEAR(psd.gd_m3(1.5), 0.5e-6, kRoundingTol * 1e-6);  // next to the zero at 2: linear
+  EXPECT_NEAR(psd.gd_m3(2.25), 1e-6, kRoundingTol * 1e-6);
+  EXPECT_EQ(psd.gd_m3(0.0999), 0.0);  // outside the band
+  EXPECT_EQ(psd.gd_m3(3.0001), 0.0);
+  EXPECT_EQ(psd.n_first_cycles_per_m(), 0.1);
+  EXPECT_EQ(psd.n_last_cycles_per_m(), 3.0);
+}
+
+TEST(RoadPsd, FileOfTheIsoClassCurveGivesTheIsoClassRmsOfRoadAndForces) {
+  const TireParams p = preset("bohm");
+  IsoRoadSpec iso;
+  iso.road_class = 'C';
+  const RoadPsd file = RoadPsd::from_csv_text(
+      iso_class_file('C', iso.n_min_cycles_per_m, iso.n_max_cycles_per_m, 40), "classC.csv");
+  // log-log interpolation is exact for the power law n^-2 of ISO 8608: only the rounding of
+  // exp, log and pow (and of the 17 printed digits) separates the two
+  constexpr double kLogLogRoundingTol = 1e-12;
+  for (double v : {5.0, 20.0}) {
+    CleatOptions o;
+    o.speed_m_s = v;
+    const RoadForcePsd ref = random_road_force_psd(p, o, iso, 200);
+    const RoadForcePsd got = random_road_force_psd(p, o, iso, file, 200);
+    EXPECT_NEAR(got.road_rms_m, ref.road_rms_m, kLogLogRoundingTol * ref.road_rms_m);
+    EXPECT_NEAR(got.Fz_rms_N, ref.Fz_rms_N, kLogLogRoundingTol * ref.Fz_rms_N);
+    EXPECT_NEAR(got.Fx_rms_N, ref.Fx_rms_N, kLogLogRoundingTol * ref.Fx_rms_N);
+  }
+  // and through the command line, the file's band being the ISO band of --iso-class
+  const std::string dir = test::temp_dir("cleat_road_psd");
+  {
+    std::ofstream f(dir + "/classC.csv");
+    f << iso_class_file('C', iso.n_min_cycles_per_m, iso.n_max_cycles_per_m, 40);
+  }
+  const test::RunResult a =
+      test::run_cli("cleat --road-psd " + dir + "/classC.csv --speeds 5:20:4 --format json");
+  const test::RunResult b = test::run_cli("cleat --iso-class C --speeds 5:20:4 --format json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto ja = nlohmann::json::parse(a.out).at("speeds");
+  const auto jb = nlohmann::json::parse(b.out).at("speeds");
+  ASSERT_EQ(ja.size(), 4u);
+  ASSERT_EQ(jb.size(), 4u);
+  for (std::size_t i = 0; i < ja.size(); ++i) {
+    for (const char* key : {"road_rms_m", "Fz_rms_N", "Fx_rms_N"}) {
+      const double ref = jb[i].at(key).get<double>();
+      EXPECT_NEAR(ja[i].at(key).get<double>(), ref, kLogLogRoundingTol * ref) << key;
+    }
+  }
+}
+
+TEST(RoadPsd, PsdRouteAndTimeRouteGiveTheSameRmsOnAUserPsd) {
+  const TireParams p = preset("bohm");
+  // not a power law: a flatter, a steeper and a falling-to-zero stretch, zero above 2.83
+  const RoadPsd psd = RoadPsd::table({0.1, 0.3, 1.0, 2.0, 2.83}, {3e-4, 1e-4, 2e-6, 1e-6, 0.0},
+                                     "a constructed PSD");
+  IsoRoadSpec band;  // the harmonics and the sampling of the Parseval test of cleat_test.cc
+  band.length_m = 300.0;
+  band.spacing_m = 0.01;  // linear between samples: sinc^2 at 2.83 cycles/m ~ 0.3 % below
+  band.n_min_cycles_per_m = 0.1;
+  band.n_max_cycles_per_m = 2.83;
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 200.0;  // the road band ends at 28.3 Hz
+  const RoadForcePsd route = random_road_force_psd(p, o, band, psd, 400);
+  ASSERT_TRUE(route.finite);
+  const CleatResponse r = cleat_point_contact(p, random_road_profile(band, psd, 1.0), o);
+  ASSERT_TRUE(r.finite);
+  double mz = 0.0, mf = 0.0, mx = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const double x = o.speed_m_s * (r.t_s[i] - r.grid.t_arrival_s);
+    if (x < 10.0 || x > 290.0) continue;  // without the tapers and the start-up
+    mz += r.road_m[i] * r.road_m[i];
+    mf += r.Fz_N[i] * r.Fz_N[i];
+    mx += r.Fx_N[i] * r.Fx_N[i];
+    ++count;
+  }
+  // Parseval within 2 %: one realisation's harmonics against the PSD integral over a 280 m window
+  constexpr double kParsevalTol = 0.02;
+  EXPECT_NEAR(std::sqrt(mz / count), route.road_rms_m, kParsevalTol * route.road_rms_m);
+  EXPECT_NEAR(std::sqrt(mf / count), route.Fz_rms_N, kParsevalTol * route.Fz_rms_N);
+  EXPECT_NEAR(std::sqrt(mx / count), route.Fx_rms_N, kParsevalTol * route.Fx_rms_N);
+  // whole periods on a grid below Nyquist: the sampled cosines are orthogonal, so the samples'
+  // mean square over the road's period is the harmonics' sum of G_d(n_i) dn, to rounding (x +
+  // 1e-12 m: z = 0 at the support's ends by definition)
+  constexpr double kOrthogonalityTol = 1e-9;
+  const RoadProfile untapered = random_road_profile(band, psd, 0.0);
+  const long n = static_cast<long>(band.length_m / band.spacing_m);
+  double ms = 0.0;
+  for (long k = 0; k < n; ++k) ms += std::pow(untapered.height_m(k * band.spacing_m + 1e-12), 2);
+  ms /= static_cast<double>(n);
+  EXPECT_NEAR(ms, random_road_mean_square_m2(band, psd), kOrthogonalityTol * ms);
+}
+
+TEST(RoadPsd, BadFileNamesTheFileTheLineTheValueAndTheRule) {
+  auto error_of = [](const std::string& text) {
+    try {
+      RoadPsd::from_csv_text(text, "road.csv");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error_of("n_cycles_per_m,Gd_m3\n0.1,1e-4\n0.05,1e-5\n"),
+              HasSubstr("road.csv line 3: n = 0.05 cycles/m is not above the previous n = 0.1 "
+                        "cycles/m: n must increase strictly"));
+  EXPECT_THAT(error_of("0.1,1e-4\n0.2,-1e-5\n"),
+              HasSubstr("road.csv line 2: G_d = -1e-05 m^3 is out of range: allowed G_d >= 0 m^3"));
+  EXPECT_THAT(error_of("0,1e-4\n0.2,1e-5\n"),
+              HasSubstr("road.csv line 1: n = 0 cycles/m is out of range: allowed a positive"));
+  EXPECT_THAT(error_of("# one point\n0.1,1e-4\n"),
+              HasSubstr("road.csv: 1 line(s) of 'n_cycles_per_m,Gd_m3': allowed at least 2"));
+  EXPECT_THAT(error_of("0.1,1e-4\n0.2;1e-5\n"),
+              HasSubstr("road.csv line 2: '0.2;1e-5' is not 'n_cycles_per_m,Gd_m3'"));
+}
+
+TEST(RoadPsdCli, BadRoadPsdFileNamesTheFileAndLineAndExitsTwo) {
+  const std::string dir = test::temp_dir("cleat_road_psd_bad");
+  {
+    std::ofstream f(dir + "/bad.csv");
+    f << "n_cycles_per_m,Gd_m3\n0.1,1e-4\n0.1,1e-5\n";
+  }
+  const test::RunResult a =
+      test::run_cli("cleat --road-psd " + dir + "/bad.csv --history /dev/null");
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_THAT(a.err, HasSubstr(dir + "/bad.csv line 3: n = 0.1 cycles/m is not above"));
+  const test::RunResult b =
+      test::run_cli("cleat --road-psd " + dir + "/bad.csv --iso-class C --history /dev/null");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_THAT(b.err, HasSubstr("--road-psd and --iso-class exclude each other"));
 }
 
 }  // namespace

@@ -236,6 +236,11 @@ inline constexpr double kContactLossSigmas = 3.0;
 /// points_per_decade in [10, 10000].
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
                                    const IsoRoadSpec& road, int points_per_decade);
+/// The same for any road PSD G_d(n) (a user table, RoadPsd): the band n_min .. n_max of `road`,
+/// its class not used.
+RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
+                                   const IsoRoadSpec& road, const RoadPsd& road_psd,
+                                   int points_per_decade);
 /// The RMS in the 1/3-octave bands (centres 1000 * 2^(k/3) Hz, edges * 2^(-+1/6)) that the PSD
 /// grid reaches; a grid interval counts in the band of its midpoint.
 struct BandRms {

@@ -44,6 +44,34 @@ double iso8608_gd0_m3(char road_class);
 /// G_d(n) of a class [m^3] at spatial frequency n [cycles/m] > 0.
 double iso8608_psd_m3(char road_class, double n_cycles_per_m);
 
+/// A road's one-sided spatial displacement PSD G_d(n) [m^3] (ISO 8608 units: n in cycles/m): an
+/// ISO 8608 class, or a table of points (n_i, G_d_i), n_i > 0 strictly increasing, G_d_i >= 0, at
+/// least 2, interpolated log-log (a straight line in log G_d over log n, exact for a power law)
+/// between points where both G_d are positive, linearly where one is 0, and 0 outside
+/// [n_first, n_last]: a measured PSD says nothing beyond its band.
+class RoadPsd {
+ public:
+  /// The ISO 8608 class 'A'..'H' (iso8608_psd_m3); InputError naming the class otherwise.
+  static RoadPsd iso8608(char road_class);
+  /// The table; InputError naming the point (1-based), its value, unit and the rule otherwise.
+  static RoadPsd table(std::vector<double> n_cycles_per_m, std::vector<double> gd_m3,
+                       std::string description);
+  /// Reads "n_cycles_per_m,Gd_m3" lines (a header line and '#' comments allowed): InputError
+  /// naming the file, the line, the value and the rule for anything else.
+  static RoadPsd from_csv_text(const std::string& text, const std::string& name);
+  /// G_d(n) [m^3] at n [cycles/m] > 0.
+  [[nodiscard]] double gd_m3(double n_cycles_per_m) const;
+  /// The band of a table [n_first, n_last] [cycles/m]; an ISO class: (0, infinity).
+  [[nodiscard]] double n_first_cycles_per_m() const;
+  [[nodiscard]] double n_last_cycles_per_m() const;
+  [[nodiscard]] const std::string& description() const { return description_; }
+
+ private:
+  char road_class_ = 0;  ///< 'A'..'H', or 0 for a table
+  std::vector<double> n_, gd_;
+  std::string description_;
+};
+
 /// A realisation of an ISO 8608 road: z(x) = sum_i sqrt(2 G_d(n_i) dn) cos(2 pi n_i x + phi_i)
 /// with n_i = i / length in [n_min, n_max] (dn = 1 / length, whole periods over the length) and
 /// phases phi_i uniform in [0, 2 pi) from a 64-bit Mersenne twister of the seed.
@@ -54,13 +82,21 @@ struct IsoRoadSpec {
   double n_min_cycles_per_m = 0.011;  ///< (0, n_max) [cycles/m] (ISO 8608's lowest band)
   double n_max_cycles_per_m = 2.83;   ///< (n_min, 1 / (2 spacing)) [cycles/m] (its highest)
   unsigned long long seed = 1;        ///< the phases' seed [-]
+  /// The class, the band and the samples; InputError naming the field, value, unit and range.
   void validate() const;
+  /// The same without the class (a road of another RoadPsd).
+  void validate_band() const;
 };
 /// The realisation's samples (x_i = i spacing, i = 0..length / spacing), with the cosine taper.
 class RoadProfile;
 RoadProfile iso8608_profile(const IsoRoadSpec& spec, double taper_m);
 /// The mean square of the realisation without taper, sum_i G_d(n_i) dn [m^2].
 double iso8608_mean_square_m2(const IsoRoadSpec& spec);
+/// The same realisation of any G_d(n): the band, length, spacing and seed of `band` (its class
+/// is not used), the amplitudes from `psd`. iso8608_profile is this with RoadPsd::iso8608.
+RoadProfile random_road_profile(const IsoRoadSpec& band, const RoadPsd& psd, double taper_m);
+/// Its mean square without taper, sum_i G_d(n_i) dn [m^2].
+double random_road_mean_square_m2(const IsoRoadSpec& band, const RoadPsd& psd);
 
 /// An immutable road profile z(x): a cleat, or samples.
 class RoadProfile {

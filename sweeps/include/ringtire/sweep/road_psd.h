@@ -30,5 +30,10 @@ std::vector<SpeedPsd> road_force_psd_over_speeds(const TireParams& p, const Clea
                                                  const IsoRoadSpec& road,
                                                  std::span<const double> speeds_m_s,
                                                  int points_per_decade, int threads = 0);
+/// The same for any road PSD (a user table): the band of `road`, its class not used.
+std::vector<SpeedPsd> road_force_psd_over_speeds(const TireParams& p, const CleatOptions& options,
+                                                 const IsoRoadSpec& road, const RoadPsd& road_psd,
+                                                 std::span<const double> speeds_m_s,
+                                                 int points_per_decade, int threads = 0);
 
 }  // namespace ringtire::sweeps
