@@ -147,10 +147,67 @@ void add_validity_rows(std::vector<Row>& rows, const CleatValidity& validity) {
   }
 }
 
+/// --case 3 --psd FILE: the quarter car's PSD route on the random road, its CSV and summary rows.
+void add_quarter_car_psd(const po::variables_map& vm, const CommonOptions& common,
+                         const CleatOptions& opt, const QuarterCar& car,
+                         const std::optional<IsoRoadSpec>& iso,
+                         const std::optional<RoadPsd>& road_psd,
+                         std::vector<std::pair<std::string, std::string>> settings, double load,
+                         std::vector<Row>& rows) {
+  if (!iso || !road_psd) {
+    throw InputError("--psd needs a random road (--iso-class or --road-psd)");
+  }
+  const QuarterCarPsd q = quarter_car_road_psd(common.params, opt, car, *iso, *road_psd, 200);
+  if (!q.finite) {
+    throw InputError(
+        "--psd: a transfer function is not finite on the PSD grid (an undamped "
+        "resonance on a grid point): give --damping > 0");
+  }
+  const double three_sigma = kContactLossSigmas * q.Fz_road_rms_N;
+  settings.emplace_back("validity", "3 x RMS F_z of the road = " + fmt(three_sigma) + " N " +
+                                        (three_sigma > load ? "exceeds" : "is below") +
+                                        " the static load " + fmt(load) + " N");
+  ResultTable t;
+  t.columns = {{"f_hz"},
+               {"omega_rad_s"},
+               {"road_m2_per_hz"},
+               {"Fz_road_N2_per_hz"},
+               {"Fz_suspension_N2_per_hz"},
+               {"Fx_N2_per_hz"},
+               {"z_axle_m2_per_hz"},
+               {"z_body_m2_per_hz"},
+               {"deflection_change_m2_per_hz"}};
+  for (std::size_t k = 0; k < q.f_hz.size(); ++k) {
+    t.add_row({q.f_hz[k], kTwoPi * q.f_hz[k], q.road_m2_per_hz[k], q.Fz_road_N2_per_hz[k],
+               q.Fz_suspension_N2_per_hz[k], q.Fx_N2_per_hz[k], q.z_axle_m2_per_hz[k],
+               q.z_body_m2_per_hz[k], q.deflection_change_m2_per_hz[k]});
+  }
+  OutputFile f(vm["psd"].as<std::string>(), "--psd");
+  write_csv(f.stream(), t, provenance_json(common, settings));
+  f.commit();
+  rows.push_back({"RMS road height, PSD route [m]", "road_rms_m", q.road_rms_m});
+  rows.push_back({"RMS road force on the tire, PSD route [N]", "Fz_road_rms_N", q.Fz_road_rms_N});
+  rows.push_back(
+      {"RMS suspension force, PSD route [N]", "Fz_suspension_rms_N", q.Fz_suspension_rms_N});
+  rows.push_back({"RMS F_x on the link, PSD route [N]", "Fx_rms_N", q.Fx_rms_N});
+  rows.push_back({"RMS axle displacement, PSD route [m]", "z_axle_rms_m", q.z_axle_rms_m});
+  rows.push_back({"RMS body displacement, PSD route [m]", "z_body_rms_m", q.z_body_rms_m});
+  rows.push_back({"RMS deflection change, PSD route [m]", "deflection_change_rms_m",
+                  q.deflection_change_rms_m});
+  rows.push_back(
+      {"3 x RMS road force / static load [-]", "Fz_3sigma_per_load", three_sigma / load});
+  if (three_sigma > load) {
+    std::cerr << "ringtire cleat: warning: 3 x the RMS road force of the PSD route, "
+              << fmt(three_sigma) << " N, exceeds the static load " << fmt(load)
+              << " N: the wheel would lose contact (3 sigma), the linear model does not hold\n";
+  }
+}
+
 /// --case 3: the quarter car (Case III with the suspension at the wheel centre).
 int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
                     const CleatOptions& opt, const RoadProfile& road, bool direct_solver,
-                    const DirectOptions& direct) {
+                    const DirectOptions& direct, const std::optional<IsoRoadSpec>& iso,
+                    const std::optional<RoadPsd>& road_psd) {
   QuarterCar car;
   car.sprung_mass_kg = vm["sprung-mass"].as<double>();
   car.stiffness_N_per_m = vm["suspension-stiffness"].as<double>();
@@ -241,6 +298,8 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
       {"response in the last tenth / peak [-]", "settle_residual", g.settle_residual},
   };
   add_validity_rows(rows, validity);
+  if (vm.count("psd"))
+    add_quarter_car_psd(vm, common, opt, car, iso, road_psd, settings, load, rows);
   if (g.settle_residual > opt.settle_tolerance) {
     std::cerr << "ringtire cleat: warning: the record of " << g.samples
               << " samples does not end at rest (last tenth / peak = " << fmt(g.settle_residual)
@@ -426,8 +485,10 @@ int run_cleat(const std::vector<std::string>& args) {
        "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s, valid: 1 where the "
        "linear model holds, 0 where not)")
       ("psd", po::value<std::string>(),
-       "--iso-class: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, omega_rad_s, "
-       "road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); the RMS are printed")
+       "--iso-class / --road-psd: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, "
+       "omega_rad_s, road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); with --case 3 the quarter "
+       "car's channels (road and suspension force, F_x, axle, body, deflection change); the RMS "
+       "are printed")
       ("speeds", po::value<std::string>(),
        "--iso-class: the PSD route at each speed FROM:TO:COUNT[:lin|log] [m/s] instead of the "
        "time route at --speed: a table of v, Omega, the RMS of road, F_z, F_x and the 3-sigma "
@@ -520,10 +581,13 @@ int run_cleat(const std::vector<std::string>& args) {
   if (vm.count("speeds")) return run_speed_range(vm, common, opt, iso, road_psd);
   if (case_number == 3) {
     if (contact != "point") throw InputError("--case 3 takes --contact point only");
-    for (const char* o : {"psd", "bands", "spectra"}) {
+    for (const char* o : {"bands", "spectra"}) {
       if (vm.count(o)) throw InputError(std::string("--") + o + " is for --case 2 only");
     }
-    return run_quarter_car(vm, common, opt, road, solver == "direct", direct);
+    if (vm.count("psd") && solver != "modal") {
+      throw InputError("--case 3 --psd takes --solver modal only");
+    }
+    return run_quarter_car(vm, common, opt, road, solver == "direct", direct, iso, road_psd);
   }
   std::string contact_text = "point (Case II, fixed axle, modal n-series)";
   CleatResponse r;

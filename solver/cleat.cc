@@ -403,6 +403,34 @@ QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOption
   return r;
 }
 
+/// The free-system elements of Eq. (6.12) that V = T = 0, X = 0 involve (the others vanish), from
+/// the modal n-series at one frequency at a time.
+class ModalFreeH {
+ public:
+  ModalFreeH(const TireParams& p, const FrfOptions& fo) : model_(p, fo), ws_(model_) {
+    for (const char* name : kNames) fns_.push_back(find_function(name));
+  }
+  ModalFreeH(const ModalFreeH&) = delete;
+  ModalFreeH& operator=(const ModalFreeH&) = delete;
+  bool operator()(double omega, FreeH& H) {
+    const std::array<double, 1> om = {omega};
+    const bool ok = evaluate_named_block(model_, ws_, om, fns_, Quantity::receptance, h_);
+    H = FreeH{};
+    for (std::size_t i = 0; i < kElements.size(); ++i) H[kElements[i][0]][kElements[i][1]] = h_[i];
+    return ok;
+  }
+
+ private:
+  static constexpr std::array<std::array<int, 2>, 10> kElements = {
+      {{0, 0}, {0, 1}, {0, 3}, {1, 0}, {1, 1}, {1, 4}, {3, 0}, {3, 3}, {4, 1}, {4, 4}}};
+  static constexpr std::array<const char*, 10> kNames = {"H11", "H12", "H14", "H21", "H22",
+                                                         "H25", "H41", "H44", "H52", "H55"};
+  FrfModel model_;
+  FrfBlockWorkspace ws_;
+  std::vector<const FunctionInfo*> fns_;
+  std::vector<cdouble> h_ = std::vector<cdouble>(kElements.size());
+};
+
 }  // namespace
 
 QuarterCarResponse quarter_car_point_contact(const TireParams& p, const RoadProfile& road,
@@ -411,23 +439,9 @@ QuarterCarResponse quarter_car_point_contact(const TireParams& p, const RoadProf
   car.validate();
   FrfOptions fo = options.frf;
   fo.Omega_rad_s = options.Omega_rad_s(p);
-  const FrfModel model(p, fo);
-  FrfBlockWorkspace ws(model);
-  // the free-system elements of Eq. (6.12) that V = T = 0, X = 0 involve (the others vanish)
-  constexpr std::array<std::array<int, 2>, 10> kElements = {
-      {{0, 0}, {0, 1}, {0, 3}, {1, 0}, {1, 1}, {1, 4}, {3, 0}, {3, 3}, {4, 1}, {4, 4}}};
-  constexpr std::array<const char*, 10> kNames = {"H11", "H12", "H14", "H21", "H22",
-                                                  "H25", "H41", "H44", "H52", "H55"};
-  std::vector<const FunctionInfo*> fns;
-  for (const char* name : kNames) fns.push_back(find_function(name));
-  std::vector<cdouble> h(kElements.size());
-  return quarter_car_record(road, options, fo.Omega_rad_s, car, [&](double omega, FreeH& H) {
-    const std::array<double, 1> om = {omega};
-    const bool ok = evaluate_named_block(model, ws, om, fns, Quantity::receptance, h);
-    H = FreeH{};
-    for (std::size_t i = 0; i < kElements.size(); ++i) H[kElements[i][0]][kElements[i][1]] = h[i];
-    return ok;
-  });
+  ModalFreeH free_h(p, fo);
+  return quarter_car_record(road, options, fo.Omega_rad_s, car,
+                            [&](double omega, FreeH& H) { return free_h(omega, H); });
 }
 
 QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const RoadProfile& road,
@@ -447,6 +461,28 @@ QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const R
     return pt.free_status.ok();
   });
 }
+
+namespace {
+
+/// The PSD route's grid: points_per_decade log-spaced frequencies over the road band
+/// v n_min .. v n_max [Hz], both ends included.
+std::vector<double> road_band_grid_hz(const IsoRoadSpec& road, double v, int points_per_decade) {
+  const double f_lo = v * road.n_min_cycles_per_m, f_hi = v * road.n_max_cycles_per_m;
+  const int n =
+      std::max(2, static_cast<int>(std::ceil(points_per_decade * std::log10(f_hi / f_lo))) + 1);
+  std::vector<double> f(n);
+  for (int k = 0; k < n; ++k) f[k] = f_lo * std::pow(f_hi / f_lo, static_cast<double>(k) / (n - 1));
+  return f;
+}
+
+/// sqrt(int S df) by the trapezoidal rule on the grid f.
+double trapezoid_rms(const std::vector<double>& f, const std::vector<double>& s) {
+  double m = 0.0;
+  for (std::size_t k = 1; k < f.size(); ++k) m += 0.5 * (f[k] - f[k - 1]) * (s[k] + s[k - 1]);
+  return std::sqrt(m);
+}
+
+}  // namespace
 
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
                                    const IsoRoadSpec& road, int points_per_decade) {
@@ -468,16 +504,11 @@ RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& opti
   FrfBlockWorkspace ws(model);
   const std::array<const FunctionInfo*, 3> fns = {find_function("Hb1"), find_function("Hb2"),
                                                   find_function("Hb3")};
-  const double f_lo = v * road.n_min_cycles_per_m, f_hi = v * road.n_max_cycles_per_m;
-  const int n =
-      std::max(2, static_cast<int>(std::ceil(points_per_decade * std::log10(f_hi / f_lo))) + 1);
   RoadForcePsd r;
-  r.f_hz.resize(n);
+  r.f_hz = road_band_grid_hz(road, v, points_per_decade);
+  const int n = static_cast<int>(r.f_hz.size());
   std::vector<double> omega(n);
-  for (int k = 0; k < n; ++k) {
-    r.f_hz[k] = f_lo * std::pow(f_hi / f_lo, static_cast<double>(k) / (n - 1));
-    omega[k] = 2.0 * kPi * r.f_hz[k];
-  }
+  for (int k = 0; k < n; ++k) omega[k] = 2.0 * kPi * r.f_hz[k];
   std::vector<cdouble> H(3 * static_cast<std::size_t>(n));
   r.finite = evaluate_named_block(model, ws, omega, fns, Quantity::receptance, H);
   r.road_m2_per_hz.resize(n);
@@ -489,16 +520,55 @@ RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& opti
     r.Fz_N2_per_hz[k] = std::norm(H[3 * k + 0]) * gz;  // S_F = |H|^2 G_z
     r.Fx_N2_per_hz[k] = std::norm(H[3 * k + 1]) * gz;
   }
-  double mz = 0.0, mf = 0.0, mx = 0.0;
-  for (int k = 1; k < n; ++k) {
-    const double df = r.f_hz[k] - r.f_hz[k - 1];
-    mz += 0.5 * df * (r.road_m2_per_hz[k] + r.road_m2_per_hz[k - 1]);
-    mf += 0.5 * df * (r.Fz_N2_per_hz[k] + r.Fz_N2_per_hz[k - 1]);
-    mx += 0.5 * df * (r.Fx_N2_per_hz[k] + r.Fx_N2_per_hz[k - 1]);
+  r.road_rms_m = trapezoid_rms(r.f_hz, r.road_m2_per_hz);
+  r.Fz_rms_N = trapezoid_rms(r.f_hz, r.Fz_N2_per_hz);
+  r.Fx_rms_N = trapezoid_rms(r.f_hz, r.Fx_N2_per_hz);
+  return r;
+}
+
+QuarterCarPsd quarter_car_road_psd(const TireParams& p, const CleatOptions& options,
+                                   const QuarterCar& car, const IsoRoadSpec& road,
+                                   const RoadPsd& road_psd, int points_per_decade) {
+  options.validate(p);
+  car.validate();
+  road.validate_band();
+  check("points per decade", points_per_decade, "-", 10, 10000, false);
+  const double v = options.speed_m_s;
+  FrfOptions fo = options.frf;
+  fo.Omega_rad_s = options.Omega_rad_s(p);
+  ModalFreeH free_h(p, fo);
+  QuarterCarPsd r;
+  r.f_hz = road_band_grid_hz(road, v, points_per_decade);
+  const std::size_t n = r.f_hz.size();
+  for (std::vector<double>* s :
+       {&r.road_m2_per_hz, &r.Fz_road_N2_per_hz, &r.Fz_suspension_N2_per_hz, &r.Fx_N2_per_hz,
+        &r.z_axle_m2_per_hz, &r.z_body_m2_per_hz, &r.deflection_change_m2_per_hz}) {
+    s->resize(n);
   }
-  r.road_rms_m = std::sqrt(mz);
-  r.Fz_rms_N = std::sqrt(mf);
-  r.Fx_rms_N = std::sqrt(mx);
+  FreeH H{};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double omega = 2.0 * kPi * r.f_hz[k];
+    r.finite = free_h(omega, H) && r.finite;
+    // the channels per unit road height z, as the time route's (Eqs. 7.13-7.22)
+    const std::array<cdouble, 5> c = quarter_car_channels(H, omega, car);
+    for (const cdouble& x : c)
+      r.finite = r.finite && std::isfinite(x.real()) && std::isfinite(x.imag());
+    const double gz = road_psd.gd_m3(r.f_hz[k] / v) / v;  // G_z(f) = G_d(f/v) / v
+    r.road_m2_per_hz[k] = gz;
+    r.Fz_road_N2_per_hz[k] = std::norm(c[0]) * gz;  // S_c = |H_c|^2 G_z
+    r.Fz_suspension_N2_per_hz[k] = std::norm(c[1]) * gz;
+    r.Fx_N2_per_hz[k] = std::norm(c[2]) * gz;
+    r.z_axle_m2_per_hz[k] = std::norm(c[3]) * gz;
+    r.z_body_m2_per_hz[k] = std::norm(c[4]) * gz;
+    r.deflection_change_m2_per_hz[k] = std::norm(1.0 - c[3]) * gz;  // road less axle
+  }
+  r.road_rms_m = trapezoid_rms(r.f_hz, r.road_m2_per_hz);
+  r.Fz_road_rms_N = trapezoid_rms(r.f_hz, r.Fz_road_N2_per_hz);
+  r.Fz_suspension_rms_N = trapezoid_rms(r.f_hz, r.Fz_suspension_N2_per_hz);
+  r.Fx_rms_N = trapezoid_rms(r.f_hz, r.Fx_N2_per_hz);
+  r.z_axle_rms_m = trapezoid_rms(r.f_hz, r.z_axle_m2_per_hz);
+  r.z_body_rms_m = trapezoid_rms(r.f_hz, r.z_body_m2_per_hz);
+  r.deflection_change_rms_m = trapezoid_rms(r.f_hz, r.deflection_change_m2_per_hz);
   return r;
 }
 

@@ -301,3 +301,130 @@ TEST(RoadPsdCli, BadRoadPsdFileNamesTheFileAndLineAndExitsTwo) {
 
 }  // namespace
 }  // namespace ringtire
+
+namespace ringtire {
+namespace {
+
+TEST(QuarterCarPsd, HugeSprungMassOnAStiffSpringGivesTheFixedAxlePsd) {
+  const TireParams p = preset("bohm");
+  IsoRoadSpec band;
+  band.road_class = 'C';
+  // from 0.2 cycles/m: at 10 m/s the band starts at 2 Hz, far above the body's bounce on the
+  // tire at sqrt(k / m_b) = 0.35 rad/s
+  band.n_min_cycles_per_m = 0.2;
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  const RoadForcePsd fixed = random_road_force_psd(p, o, band, 200);  // Case II, Eq. (7.17)
+  QuarterCar car;
+  car.sprung_mass_kg = 1e6;
+  car.stiffness_N_per_m = 1e13;
+  const QuarterCarPsd qc =
+      quarter_car_road_psd(p, o, car, band, RoadPsd::iso8608(band.road_class), 200);
+  ASSERT_TRUE(qc.finite);
+  ASSERT_EQ(qc.f_hz, fixed.f_hz);
+  // the body, a mass m_b on the tire's stiffness k, moves by k z / (omega^2 m_b) and takes that
+  // share off the tire's force: the PSD differs by 2 k / (omega^2 m_b) (the square), at most at
+  // the band's lowest omega; twice that for |H_beta1| above k in the band (measured: 1.5e-3,
+  // the 2 k / (omega^2 m_b) at 2 Hz)
+  const double k = case2_static_stiffness_N_per_m(p, o.Omega_rad_s(p), 20000);
+  const double w_lo = 2.0 * kPi * qc.f_hz.front();
+  const double kHugeMassTol = 2.0 * 2.0 * k / (w_lo * w_lo * car.sprung_mass_kg);
+  ASSERT_LT(kHugeMassTol, 1e-2);
+  double worst_fz = 0.0, worst_fx = 0.0;
+  for (std::size_t i = 0; i < qc.f_hz.size(); ++i) {
+    worst_fz =
+        std::max(worst_fz, std::abs(qc.Fz_suspension_N2_per_hz[i] / fixed.Fz_N2_per_hz[i] - 1.0));
+    worst_fx = std::max(worst_fx, std::abs(qc.Fx_N2_per_hz[i] / fixed.Fx_N2_per_hz[i] - 1.0));
+    // the axle stays put: |Z|^2 against the road's G_z, the same ratio squared
+    EXPECT_LT(qc.z_axle_m2_per_hz[i], kHugeMassTol * kHugeMassTol * qc.road_m2_per_hz[i]);
+  }
+  EXPECT_LT(worst_fz, kHugeMassTol);
+  EXPECT_LT(worst_fx, kHugeMassTol);
+  EXPECT_NEAR(qc.Fz_suspension_rms_N, fixed.Fz_rms_N, kHugeMassTol * fixed.Fz_rms_N);
+  EXPECT_NEAR(qc.Fx_rms_N, fixed.Fx_rms_N, kHugeMassTol * fixed.Fx_rms_N);
+  EXPECT_EQ(qc.road_rms_m, fixed.road_rms_m);
+}
+
+TEST(QuarterCarPsd, PsdRouteAndTimeRouteGiveTheSameRmsOfForcesAndDisplacements) {
+  const TireParams p = preset("bohm");
+  const RoadPsd psd = RoadPsd::table({0.1, 0.3, 1.0, 2.0, 2.83}, {3e-4, 1e-4, 2e-6, 1e-6, 0.0},
+                                     "a constructed PSD");
+  IsoRoadSpec band;
+  // 1000 m: the body's response is narrow-band (its resonance, 1.1 Hz with zeta = 0.27, spans
+  // 0.6 Hz, 60 harmonics of dn = 1 / 1000 cycles/m at 10 m/s), and one realisation seen through a
+  // window that is not whole periods carries the harmonics' cross terms; on 300 m the body's RMS
+  // came out 3 % high, on 1000 m 0.2 %
+  band.length_m = 1000.0;
+  band.spacing_m = 0.01;
+  band.n_min_cycles_per_m = 0.1;
+  band.n_max_cycles_per_m = 2.83;
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 200.0;
+  const QuarterCar car;  // 400 kg, 20 kN/m, 1.5 kN s/m: the body at 1.1 Hz, the band from 1 Hz
+  const QuarterCarPsd route = quarter_car_road_psd(p, o, car, band, psd, 400);
+  ASSERT_TRUE(route.finite);
+  const QuarterCarResponse r =
+      quarter_car_point_contact(p, random_road_profile(band, psd, 1.0), o, car);
+  ASSERT_TRUE(r.finite);
+  // the window [20, 990] m: the body's start-up decays as exp(-zeta omega_b t), zeta = 0.27,
+  // by e^-3.6 over the first 20 m (2 s)
+  double m[6] = {};
+  int count = 0;
+  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
+    const double x = o.speed_m_s * (r.t_s[i] - r.grid.t_arrival_s);
+    if (x < 20.0 || x > band.length_m - 10.0) continue;
+    const double d = r.road_m[i] - r.z_axle_m[i];
+    const double y[6] = {r.Fz_road_N[i], r.Fz_suspension_N[i], r.Fx_N[i],
+                         r.z_axle_m[i],  r.z_body_m[i],        d};
+    for (int c = 0; c < 6; ++c) m[c] += y[c] * y[c];
+    ++count;
+  }
+  const double ref[6] = {route.Fz_road_rms_N, route.Fz_suspension_rms_N,
+                         route.Fx_rms_N,      route.z_axle_rms_m,
+                         route.z_body_rms_m,  route.deflection_change_rms_m};
+  const char* names[6] = {"Fz_road", "Fz_suspension", "Fx", "z_axle", "z_body", "deflection"};
+  constexpr double kParsevalTol = 0.02;  // one realisation's harmonics against the PSD integral
+  for (int c = 0; c < 6; ++c) {
+    EXPECT_NEAR(std::sqrt(m[c] / count), ref[c], kParsevalTol * ref[c]) << names[c];
+  }
+}
+
+TEST(QuarterCarPsdCli, CaseThreeWritesTheChannelPsdsAndPrintsTheirRms) {
+  const std::string dir = test::temp_dir("cleat_qc_psd");
+  const test::RunResult r = test::run_cli(
+      "cleat --case 3 --iso-class C --road-length 60 --road-spacing 0.05 --f-max 100 --speed 10 "
+      "--format json --history " +
+      dir + "/h.csv --psd " + dir + "/psd.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const TireParams p = preset("bohm");
+  IsoRoadSpec iso;
+  iso.road_class = 'C';
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  const QuarterCarPsd ref =
+      quarter_car_road_psd(p, o, QuarterCar{}, iso, RoadPsd::iso8608('C'), 200);
+  EXPECT_DOUBLE_EQ(j.at("Fz_road_rms_N").get<double>(), ref.Fz_road_rms_N);
+  EXPECT_DOUBLE_EQ(j.at("Fz_suspension_rms_N").get<double>(), ref.Fz_suspension_rms_N);
+  EXPECT_DOUBLE_EQ(j.at("z_body_rms_m").get<double>(), ref.z_body_rms_m);
+  EXPECT_DOUBLE_EQ(j.at("Fz_3sigma_per_load").get<double>(), 3.0 * ref.Fz_road_rms_N / 3000.0);
+  const test::CsvTable t = test::parse_csv(read_file(dir + "/psd.csv"));
+  ASSERT_EQ(t.rows.size(), ref.f_hz.size());
+  constexpr double kCsvDigitsTol = 1e-11;  // 12 significant digits in the CSV
+  for (const std::size_t i : {std::size_t{0}, ref.f_hz.size() / 2, ref.f_hz.size() - 1}) {
+    EXPECT_NEAR(t.num(i, "Fz_suspension_N2_per_hz"), ref.Fz_suspension_N2_per_hz[i],
+                kCsvDigitsTol * ref.Fz_suspension_N2_per_hz[i]);
+    EXPECT_NEAR(t.num(i, "z_axle_m2_per_hz"), ref.z_axle_m2_per_hz[i],
+                kCsvDigitsTol * ref.z_axle_m2_per_hz[i]);
+  }
+  t.col("deflection_change_m2_per_hz");
+  // the direct solver's quarter car has no PSD route: refused, not ignored
+  const test::RunResult d = test::run_cli("cleat --case 3 --solver direct --iso-class C --psd " +
+                                          dir + "/d.csv --history /dev/null");
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_THAT(d.err, HasSubstr("--case 3 --psd takes --solver modal only"));
+}
+
+}  // namespace
+}  // namespace ringtire

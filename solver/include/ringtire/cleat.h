@@ -241,6 +241,28 @@ RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& opti
 RoadForcePsd random_road_force_psd(const TireParams& p, const CleatOptions& options,
                                    const IsoRoadSpec& road, const RoadPsd& road_psd,
                                    int points_per_decade);
+/// The PSD route of the quarter car (Case III, point contact, the modal free-system H): with the
+/// channels H_c(omega) per unit road height of quarter_car_point_contact (Eqs. 7.13-7.22),
+///   S_c(f) = |H_c(2 pi f)|^2 G_d(f / v) / v,   c_rms^2 = int S_c df
+/// on the grid of random_road_force_psd. The tire's deflection change is the road less the axle.
+struct QuarterCarPsd {
+  std::vector<double> f_hz;                     ///< [Hz]
+  std::vector<double> road_m2_per_hz;           ///< G_z [m^2/Hz]
+  std::vector<double> Fz_road_N2_per_hz;        ///< road force on the tire [N^2/Hz]
+  std::vector<double> Fz_suspension_N2_per_hz;  ///< suspension force on the body [N^2/Hz]
+  std::vector<double> Fx_N2_per_hz;             ///< F_x on the link [N^2/Hz]
+  std::vector<double> z_axle_m2_per_hz, z_body_m2_per_hz;  ///< displacements, up [m^2/Hz]
+  std::vector<double> deflection_change_m2_per_hz;         ///< road less axle [m^2/Hz]
+  double road_rms_m = 0.0, Fz_road_rms_N = 0.0, Fz_suspension_rms_N = 0.0, Fx_rms_N = 0.0;
+  double z_axle_rms_m = 0.0, z_body_rms_m = 0.0, deflection_change_rms_m = 0.0;
+  bool finite = true;
+};
+/// The band n_min .. n_max of `road` (its class not used), G_d(n) from road_psd;
+/// points_per_decade in [10, 10000].
+QuarterCarPsd quarter_car_road_psd(const TireParams& p, const CleatOptions& options,
+                                   const QuarterCar& car, const IsoRoadSpec& road,
+                                   const RoadPsd& road_psd, int points_per_decade);
+
 /// The RMS in the 1/3-octave bands (centres 1000 * 2^(k/3) Hz, edges * 2^(-+1/6)) that the PSD
 /// grid reaches; a grid interval counts in the band of its midpoint.
 struct BandRms {
