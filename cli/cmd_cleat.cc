@@ -495,7 +495,7 @@ int run_cleat(const std::vector<std::string>& args) {
        "contact loss per speed")
       ("speed-table", po::value<std::string>(), "--speeds: CSV file of that table")
       ("bands", po::value<std::string>(),
-       "--iso-class: CSV of the 1/3-octave band RMS of the PSD route")
+       "--iso-class / --road-psd, --case 2: CSV of the 1/3-octave band RMS of the PSD route")
       ("spectra", po::value<std::string>(),
        "CSV of the amplitude spectra (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s)");
   // clang-format on
