@@ -7,6 +7,7 @@
 //   ringtire cleat --profile road.csv --taper 0.1 --speed 20 --spectra road_spectra.csv
 //   ringtire cleat --case 3 --sprung-mass 400 --suspension-stiffness 20000 --speed 5
 //   ringtire cleat --height 0.01 --length 0.02 --speed 10 --load 300   (marks the loss of contact)
+//   ringtire cleat --iso-class C --speeds 5:30:6 --speed-table speeds.csv   (the PSD route per v)
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -15,9 +16,12 @@
 
 #include "cli/command.h"
 #include "cli/common.h"
+#include "cli/parsers.h"
 #include <ringtire/cleat.h>
 #include <ringtire/contact.h>
 #include <ringtire/road.h>
+#include <ringtire/sweep/road_psd.h>
+#include <ringtire/table_json.h>
 
 namespace ringtire::cli {
 namespace {
@@ -143,10 +147,67 @@ void add_validity_rows(std::vector<Row>& rows, const CleatValidity& validity) {
   }
 }
 
+/// --case 3 --psd FILE: the quarter car's PSD route on the random road, its CSV and summary rows.
+void add_quarter_car_psd(const po::variables_map& vm, const CommonOptions& common,
+                         const CleatOptions& opt, const QuarterCar& car,
+                         const std::optional<IsoRoadSpec>& iso,
+                         const std::optional<RoadPsd>& road_psd,
+                         std::vector<std::pair<std::string, std::string>> settings, double load,
+                         std::vector<Row>& rows) {
+  if (!iso || !road_psd) {
+    throw InputError("--psd needs a random road (--iso-class or --road-psd)");
+  }
+  const QuarterCarPsd q = quarter_car_road_psd(common.params, opt, car, *iso, *road_psd, 200);
+  if (!q.finite) {
+    throw InputError(
+        "--psd: a transfer function is not finite on the PSD grid (an undamped "
+        "resonance on a grid point): give --damping > 0");
+  }
+  const double three_sigma = kContactLossSigmas * q.Fz_road_rms_N;
+  settings.emplace_back("validity", "3 x RMS F_z of the road = " + fmt(three_sigma) + " N " +
+                                        (three_sigma > load ? "exceeds" : "is below") +
+                                        " the static load " + fmt(load) + " N");
+  ResultTable t;
+  t.columns = {{"f_hz"},
+               {"omega_rad_s"},
+               {"road_m2_per_hz"},
+               {"Fz_road_N2_per_hz"},
+               {"Fz_suspension_N2_per_hz"},
+               {"Fx_N2_per_hz"},
+               {"z_axle_m2_per_hz"},
+               {"z_body_m2_per_hz"},
+               {"deflection_change_m2_per_hz"}};
+  for (std::size_t k = 0; k < q.f_hz.size(); ++k) {
+    t.add_row({q.f_hz[k], kTwoPi * q.f_hz[k], q.road_m2_per_hz[k], q.Fz_road_N2_per_hz[k],
+               q.Fz_suspension_N2_per_hz[k], q.Fx_N2_per_hz[k], q.z_axle_m2_per_hz[k],
+               q.z_body_m2_per_hz[k], q.deflection_change_m2_per_hz[k]});
+  }
+  OutputFile f(vm["psd"].as<std::string>(), "--psd");
+  write_csv(f.stream(), t, provenance_json(common, settings));
+  f.commit();
+  rows.push_back({"RMS road height, PSD route [m]", "road_rms_m", q.road_rms_m});
+  rows.push_back({"RMS road force on the tire, PSD route [N]", "Fz_road_rms_N", q.Fz_road_rms_N});
+  rows.push_back(
+      {"RMS suspension force, PSD route [N]", "Fz_suspension_rms_N", q.Fz_suspension_rms_N});
+  rows.push_back({"RMS F_x on the link, PSD route [N]", "Fx_rms_N", q.Fx_rms_N});
+  rows.push_back({"RMS axle displacement, PSD route [m]", "z_axle_rms_m", q.z_axle_rms_m});
+  rows.push_back({"RMS body displacement, PSD route [m]", "z_body_rms_m", q.z_body_rms_m});
+  rows.push_back({"RMS deflection change, PSD route [m]", "deflection_change_rms_m",
+                  q.deflection_change_rms_m});
+  rows.push_back(
+      {"3 x RMS road force / static load [-]", "Fz_3sigma_per_load", three_sigma / load});
+  if (three_sigma > load) {
+    std::cerr << "ringtire cleat: warning: 3 x the RMS road force of the PSD route, "
+              << fmt(three_sigma) << " N, exceeds the static load " << fmt(load)
+              << " N: the wheel would lose contact (3 sigma), the linear model does not hold\n";
+  }
+}
+
 /// --case 3: the quarter car (Case III with the suspension at the wheel centre).
 int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
                     const CleatOptions& opt, const RoadProfile& road, bool direct_solver,
-                    const DirectOptions& direct) {
+                    const DirectOptions& direct, const std::optional<IsoRoadSpec>& iso,
+                    const std::optional<RoadPsd>& road_psd) {
   QuarterCar car;
   car.sprung_mass_kg = vm["sprung-mass"].as<double>();
   car.stiffness_N_per_m = vm["suspension-stiffness"].as<double>();
@@ -237,6 +298,8 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
       {"response in the last tenth / peak [-]", "settle_residual", g.settle_residual},
   };
   add_validity_rows(rows, validity);
+  if (vm.count("psd"))
+    add_quarter_car_psd(vm, common, opt, car, iso, road_psd, settings, load, rows);
   if (g.settle_residual > opt.settle_tolerance) {
     std::cerr << "ringtire cleat: warning: the record of " << g.samples
               << " samples does not end at rest (last tenth / peak = " << fmt(g.settle_residual)
@@ -248,6 +311,106 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
                 "cleat test, " + contact_text + ", preset " + common.preset_name + ", " +
                     road.description() + ", v = " + fmt(opt.speed_m_s) +
                     " m/s; time histories in " + history);
+  return 0;
+}
+
+/// --road-psd FILE: the user's G_d(n) and a realisation over the file's band.
+RoadProfile user_psd_road(const po::variables_map& vm, std::optional<IsoRoadSpec>& iso,
+                          std::optional<RoadPsd>& road_psd) {
+  if (vm.count("iso-class")) throw InputError("--road-psd and --iso-class exclude each other");
+  const std::string path = vm["road-psd"].as<std::string>();
+  road_psd = RoadPsd::from_csv_text(read_text_file(path, "--road-psd"), path);
+  iso.emplace();
+  iso->n_min_cycles_per_m = road_psd->n_first_cycles_per_m();
+  iso->n_max_cycles_per_m = road_psd->n_last_cycles_per_m();
+  iso->length_m = vm["road-length"].as<double>();
+  iso->spacing_m = vm["road-spacing"].as<double>();
+  iso->seed = vm["seed"].as<unsigned long long>();
+  try {
+    iso->validate_band();
+  } catch (const InputError& e) {
+    throw InputError("--road-psd " + path +
+                     " (its band) / --road-length / --road-spacing: " + e.what());
+  }
+  const double taper =
+      vm.count("taper") ? vm["taper"].as<double>() : std::min(1.0, 0.1 * iso->length_m);
+  return random_road_profile(*iso, *road_psd, taper);
+}
+
+/// --speeds: the PSD route of the random road at each speed (point contact, modal, fixed axle),
+/// one row per speed, printed in --format and written to --speed-table.
+int run_speed_range(const po::variables_map& vm, const CommonOptions& common,
+                    const CleatOptions& opt, const std::optional<IsoRoadSpec>& iso,
+                    const std::optional<RoadPsd>& road_psd) {
+  if (!iso || !road_psd)
+    throw InputError("--speeds needs a random road (--iso-class or --road-psd)");
+  if (vm["case"].as<int>() != 2 || vm["contact"].as<std::string>() != "point" ||
+      vm["solver"].as<std::string>() != "modal") {
+    throw InputError("--speeds is for --case 2 --contact point --solver modal only");
+  }
+  const std::vector<double> speeds = parse_speed_range(vm["speeds"].as<std::string>(), 100.0);
+  const double load = vm["load"].as<double>();
+  if (!(load > 0.0) || !(load <= kMaxContactLoad_N)) {
+    throw InputError("--load = " + fmt(load) + " N is out of range: allowed (0, " +
+                     fmt(kMaxContactLoad_N) + "] N");
+  }
+  std::vector<sweeps::SpeedPsd> rows;
+  try {
+    rows = sweeps::road_force_psd_over_speeds(common.params, opt, *iso, *road_psd, speeds, 200);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--speeds / --rolling-radius: ") + e.what());
+  }
+  ResultTable t;
+  t.columns = {{"v_m_s"},    {"Omega_rad_s"}, {"Omega_hz"},           {"road_rms_m"},
+               {"Fz_rms_N"}, {"Fx_rms_N"},    {"Fz_3sigma_per_load"}, {"contact_loss"}};
+  int lost = 0;
+  bool finite = true;
+  for (const sweeps::SpeedPsd& r : rows) {
+    const bool loss = psd_contact_loss(r.psd, load);
+    lost += loss ? 1 : 0;
+    finite = finite && r.psd.finite;
+    t.add_row({r.speed_m_s, r.Omega_rad_s, r.Omega_rad_s / kTwoPi, r.psd.road_rms_m, r.psd.Fz_rms_N,
+               r.psd.Fx_rms_N, kContactLossSigmas * r.psd.Fz_rms_N / load,
+               static_cast<double>(loss)});
+  }
+  if (!finite) {
+    std::cerr << "ringtire cleat: a Case II function is not finite on the PSD grid of a speed (an "
+                 "undamped resonance on a grid point): give --damping > 0\n";
+    return 1;
+  }
+  const nlohmann::json prov = provenance_json(
+      common, {{"road", road_psd->description() + ", " + fmt(iso->n_min_cycles_per_m) + " .. " +
+                            fmt(iso->n_max_cycles_per_m) + " cycles/m"},
+               {"speeds_m_s", vm["speeds"].as<std::string>()},
+               {"contact", "point (Case II, fixed axle, modal n-series)"},
+               {"n_modes", std::to_string(opt.frf.modes)},
+               {"points_per_decade", "200"},
+               {"static_load_N", fmt(load)}});
+  if (vm.count("speed-table")) {
+    OutputFile f(vm["speed-table"].as<std::string>(), "--speed-table");
+    write_csv(f.stream(), t, prov);
+    f.commit();
+  }
+  OutputFile out(common.output);
+  if (common.format == Format::json) {
+    out.stream() << nlohmann::json{{"provenance", prov}, {"speeds", output::rows_json(t)}}.dump(2)
+                 << "\n";
+  } else if (common.format == Format::csv) {
+    write_csv(out.stream(), t, prov);
+  } else {
+    output::write_text(out.stream(), t,
+                       "PSD route, point (Case II, fixed axle, modal n-series), preset " +
+                           common.preset_name + ", " + road_psd->description() + ", " +
+                           std::to_string(rows.size()) + " speeds, static load " + fmt(load) +
+                           " N");
+  }
+  out.commit();
+  if (lost > 0) {
+    std::cerr << "ringtire cleat: warning: at " << lost << " of " << rows.size()
+              << " speeds 3 x the RMS F_z of the PSD route exceeds the static load " << fmt(load)
+              << " N (contact_loss = 1): the wheel would lose contact (3 sigma), the linear model "
+                 "does not hold there\n";
+  }
   return 0;
 }
 
@@ -272,12 +435,16 @@ int run_cleat(const std::vector<std::string>& args) {
        "road profile file of 'x_m,z_m' lines (z upward) instead of a cleat")
       ("iso-class", po::value<std::string>(),
        "an ISO 8608 road of class A..H (a random realisation) instead of a cleat")
+      ("road-psd", po::value<std::string>(),
+       "a random road of the spatial displacement PSD in this file instead of a cleat: lines "
+       "'n_cycles_per_m,Gd_m3' (one-sided G_d(n), ISO 8608 units; n > 0 increasing, G_d >= 0, "
+       "at least 2), log-log in between, 0 outside the file's band, which is the road's band")
       ("road-length", po::value<double>()->default_value(IsoRoadSpec{}.length_m),
-       "--iso-class: length of the road [m], (0, 1e5]")
+       "--iso-class / --road-psd: length of the road [m], (0, 1e5]")
       ("road-spacing", po::value<double>()->default_value(IsoRoadSpec{}.spacing_m),
-       "--iso-class: sample spacing [m]")
+       "--iso-class / --road-psd: sample spacing [m], below 1 / (2 n_max)")
       ("seed", po::value<unsigned long long>()->default_value(IsoRoadSpec{}.seed),
-       "--iso-class: seed of the random phases [-]")
+       "--iso-class / --road-psd: seed of the random phases [-]")
       ("taper", po::value<double>(),
        "cosine taper of the profile file or ISO road at both ends [m], [0, half its length] "
        "(default 0 for a file; for an ISO road 1 m, at most a tenth of its length)")
@@ -318,10 +485,17 @@ int run_cleat(const std::vector<std::string>& args) {
        "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s, valid: 1 where the "
        "linear model holds, 0 where not)")
       ("psd", po::value<std::string>(),
-       "--iso-class: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, omega_rad_s, "
-       "road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); the RMS are printed")
+       "--iso-class / --road-psd: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, "
+       "omega_rad_s, road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); with --case 3 the quarter "
+       "car's channels (road and suspension force, F_x, axle, body, deflection change); the RMS "
+       "are printed")
+      ("speeds", po::value<std::string>(),
+       "--iso-class: the PSD route at each speed FROM:TO:COUNT[:lin|log] [m/s] instead of the "
+       "time route at --speed: a table of v, Omega, the RMS of road, F_z, F_x and the 3-sigma "
+       "contact loss per speed")
+      ("speed-table", po::value<std::string>(), "--speeds: CSV file of that table")
       ("bands", po::value<std::string>(),
-       "--iso-class: CSV of the 1/3-octave band RMS of the PSD route")
+       "--iso-class / --road-psd, --case 2: CSV of the 1/3-octave band RMS of the PSD route")
       ("spectra", po::value<std::string>(),
        "CSV of the amplitude spectra (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s)");
   // clang-format on
@@ -351,7 +525,9 @@ int run_cleat(const std::vector<std::string>& args) {
   opt.frf.modes = vm["modes"].as<int>();
   opt.frf.pressure = read_pressure_term(vm);
   std::optional<IsoRoadSpec> iso;
+  std::optional<RoadPsd> road_psd;
   auto road = [&] {
+    if (vm.count("road-psd")) return user_psd_road(vm, iso, road_psd);
     if (vm.count("iso-class")) {
       iso.emplace();
       const std::string cls = vm["iso-class"].as<std::string>();
@@ -360,6 +536,7 @@ int run_cleat(const std::vector<std::string>& args) {
       iso->spacing_m = vm["road-spacing"].as<double>();
       iso->seed = vm["seed"].as<unsigned long long>();
       iso->validate();
+      road_psd = RoadPsd::iso8608(iso->road_class);
       const double taper =
           vm.count("taper") ? vm["taper"].as<double>() : std::min(1.0, 0.1 * iso->length_m);
       return iso8608_profile(*iso, taper);
@@ -401,12 +578,16 @@ int run_cleat(const std::vector<std::string>& args) {
   direct.damping = relative_damping(common.params);
   direct.pressure = opt.frf.pressure;
   direct.validate();
+  if (vm.count("speeds")) return run_speed_range(vm, common, opt, iso, road_psd);
   if (case_number == 3) {
     if (contact != "point") throw InputError("--case 3 takes --contact point only");
-    for (const char* o : {"psd", "bands", "spectra"}) {
+    for (const char* o : {"bands", "spectra"}) {
       if (vm.count(o)) throw InputError(std::string("--") + o + " is for --case 2 only");
     }
-    return run_quarter_car(vm, common, opt, road, solver == "direct", direct);
+    if (vm.count("psd") && solver != "modal") {
+      throw InputError("--case 3 --psd takes --solver modal only");
+    }
+    return run_quarter_car(vm, common, opt, road, solver == "direct", direct, iso, road_psd);
   }
   std::string contact_text = "point (Case II, fixed axle, modal n-series)";
   CleatResponse r;
@@ -473,8 +654,10 @@ int run_cleat(const std::vector<std::string>& args) {
   // the PSD route of a random road (point contact, modal)
   std::optional<RoadForcePsd> psd;
   if (vm.count("psd") || vm.count("bands")) {
-    if (!iso) throw InputError("--psd / --bands need an ISO 8608 road (--iso-class)");
-    psd = random_road_force_psd(common.params, opt, *iso, 200);
+    if (!iso || !road_psd) {
+      throw InputError("--psd / --bands need a random road (--iso-class or --road-psd)");
+    }
+    psd = random_road_force_psd(common.params, opt, *iso, *road_psd, 200);
     std::vector<std::pair<std::string, std::string>> psd_settings = settings;
     psd_settings.emplace_back("validity",
                               psd_contact_loss(*psd, load)
