@@ -10,6 +10,7 @@ set(RINGTIRE_REPORTS_SOURCES
   figures_ch6_7.cc
   figures_ch8.cc
   figures_check.cc
+  figures_road.cc
   frf_data.cc
   lint.cc
   mode_shapes.cc

@@ -14,6 +14,7 @@ const std::vector<FigureSpec>& figure_registry() {
     add_chapter3_figures(v);
     add_chapter5_figures(v);
     add_chapter6_7_figures(v);
+    add_road_input_figures(v);
     add_chapter8_figures(v);
     add_independent_check_figures(v);
     return v;
@@ -134,6 +135,11 @@ void complete_units(DataTable& t) {
 }
 
 FigureData compute_figure(const FigureSpec& f, const std::vector<Assignment>& extra, int threads) {
+  if (f.compute) {
+    FigureData d = f.compute(figure_params(f, extra));
+    complete_units(d.table);
+    return d;
+  }
   if (f.engine_sweeps.empty() || !f.from_sweeps) {
     throw std::logic_error("figure " + f.id + " declares no engine sweeps");
   }

@@ -92,7 +92,8 @@ struct FigureSpec {
   std::vector<std::pair<std::string, std::string>> settings;  ///< model settings shown
   std::vector<std::string> swept;  ///< parameter keys that are axes (marked in the table)
 
-  /// Data source, exactly one of: engine sweeps (below) or a reason why it is not computed.
+  /// Data source, exactly one of: engine sweeps (below), a direct computation (compute) or a
+  /// reason why it is not computed.
   /// Engine sweeps: typed specs of the sweep engine (a natural-frequency report::SweepSpec
   /// becomes them through engine_sweeps() and sweep_table(), reports/sweep_spec.h), run with the
   /// report's --set applied to their base and written beside the figure (to_toml) as
@@ -102,6 +103,10 @@ struct FigureSpec {
   std::vector<sweeps::SweepSpec> engine_sweeps;
   std::function<FigureData(const std::vector<sweeps::SweepResult>& results, const TireParams& base)>
       from_sweeps;
+  /// Direct computation from the solver's library functions, for data that are no sweep (the
+  /// time histories and road spectra of the road-input section, figures_road.cc): the figure's
+  /// parameters (its preset with --set) in, its table and plots out. No sweep file is written.
+  std::function<FigureData(const TireParams& p)> compute;
   std::string pending;          ///< why the figure is not reproducible (shown on its page)
   std::string pending_summary;  ///< the same in a few words, for the report's summary
 
@@ -111,7 +116,8 @@ struct FigureSpec {
   std::function<std::vector<std::string>(const std::vector<Assignment>& extra)> notes;
 };
 
-/// All figures in thesis order.
+/// All figures in thesis order (the road-input section after Chapter 7, the independent check
+/// last).
 const std::vector<FigureSpec>& figure_registry();
 /// The entry of an id, or nullptr.
 const FigureSpec* find_figure(const std::string& id);
@@ -153,5 +159,10 @@ void add_chapter6_7_figures(std::vector<FigureSpec>& out);
 void add_chapter8_figures(std::vector<FigureSpec>& out);
 /// The section "Independent check" (chapter id 10, figure ids X.1, X.2): figures_check.cc.
 void add_independent_check_figures(std::vector<FigureSpec>& out);
+/// The chapter id of the section "Road input" (beyond the thesis, shown after Chapter 7).
+inline constexpr int kRoadInputChapter = 11;
+/// The section "Road input: the cleat test and random roads" (chapter id kRoadInputChapter,
+/// figure ids R.1..R.4): figures_road.cc.
+void add_road_input_figures(std::vector<FigureSpec>& out);
 
 }  // namespace ringtire::report

@@ -160,7 +160,8 @@ std::vector<LintFinding> lint_figure(const std::string& dir, const std::string& 
     return std::string(
         "\nset border lc rgb 'white'\nset tics textcolor rgb 'white'\n"
         "set xlabel textcolor rgb 'white'\nset ylabel textcolor rgb 'white'\n"
-        "set y2label textcolor rgb 'white'\nset title textcolor rgb 'white'\n"
+        "set y2label textcolor rgb 'white'\nset x2label textcolor rgb 'white'\n"
+        "set title textcolor rgb 'white'\n"
         "unset label\nunset arrow\nunset object\nunset grid\n");
   };
   const char* const kinds[] = {"frame", "key", "curves"};

@@ -82,6 +82,8 @@ std::string chapter_title(int ch) {
     case 7: return "Boundary conditions (Cases I, II, III)";
     case 8: return "Parameter estimation and validation (Pirelli P4 175/70R13)";
     case 10: return "Independent check";
+    case kRoadInputChapter:
+      return "Road input: the cleat test and random roads (Sections 7.3.2, 9.2)";
     default: return "";
   }
 }
@@ -91,10 +93,29 @@ int table_chapter(const std::string& id) {
   return id.rfind("3.", 0) == 0 ? 3 : 8;
 }
 
+/// Whether a chapter id is a section beyond the thesis (10: "Independent check", the road input).
+bool beyond_thesis(int ch) { return ch == 10 || ch == kRoadInputChapter; }
+
 /// Section heading: "Chapter 3: ..." for the thesis chapters, the title alone for the sections
-/// beyond the thesis (chapter id 10: "Independent check").
+/// beyond the thesis.
 std::string chapter_heading(int ch) {
-  return ch == 10 ? chapter_title(ch) : "Chapter " + std::to_string(ch) + ": " + chapter_title(ch);
+  return beyond_thesis(ch) ? chapter_title(ch)
+                           : "Chapter " + std::to_string(ch) + ": " + chapter_title(ch);
+}
+
+/// The short name in the report's index of figures.
+std::string chapter_short_heading(int ch) {
+  if (ch == kRoadInputChapter) return "Road input";
+  return beyond_thesis(ch) ? chapter_title(ch) : "Ch. " + std::to_string(ch);
+}
+
+/// The paragraph under a section's heading: what a section beyond the thesis is ("" for none).
+std::string chapter_intro(int ch) {
+  if (ch != kRoadInputChapter) return "";
+  return "These figures extend the thesis; they do not reproduce figures of it. They apply the "
+         "Case II functions of Chapter 7 (Eqs. 7.17, 7.18) to the cleat test of Section 7.3.2 and "
+         "to ISO 8608 random roads, and the finite contact patch of the direct solver to the "
+         "enveloping of Section 9.2 (docs/cleat.md). Linear about the static contact, fixed axle.";
 }
 
 }  // namespace
@@ -826,13 +847,15 @@ mu::data report_page(const ReportOptions& o, const ReportResult& res) {
     chapter_tabs[ch].push_back(table_page_data(t));
   }
   mu::data chapters{mu::data::type::list};
-  for (int ch : {3, 5, 6, 7, 8, 10}) {
+  for (int ch : {3, 5, 6, 7, kRoadInputChapter, 8, 10}) {
     if (!chapter_figs.count(ch) && !chapter_tabs.count(ch)) continue;
     mu::data cd;
     cd.set("number", std::to_string(ch));
     cd.set("title", chapter_title(ch));
     cd.set("heading", chapter_heading(ch));
-    cd.set("short_heading", ch == 10 ? chapter_title(ch) : "Ch. " + std::to_string(ch));
+    cd.set("short_heading", chapter_short_heading(ch));
+    cd.set("intro", html_text(chapter_intro(ch)));
+    cd.set("has_intro", !chapter_intro(ch).empty());
     cd.set("figures", chapter_figs.count(ch) ? chapter_figs[ch] : mu::data{mu::data::type::list});
     cd.set("tables", chapter_tabs.count(ch) ? chapter_tabs[ch] : mu::data{mu::data::type::list});
     chapters.push_back(cd);

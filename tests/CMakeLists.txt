@@ -31,6 +31,7 @@ set(RINGTIRE_TESTS
   report_frf_figures_test
   report_lint_test
   report_patch_figure_test
+  report_road_figures_test
   report_tables_test
   rigid_ring_test
   sensitivity_test

@@ -40,6 +40,8 @@ Catalog read_catalog() {
   // the report's own section "Independent check" (beyond the thesis, docs/report.md)
   cat.ids.insert("X.1");
   cat.ids.insert("X.2");
+  // the report's own section "Road input" (beyond the thesis: the cleat test, random roads)
+  for (const char* id : {"R.1", "R.2", "R.3", "R.4"}) cat.ids.insert(id);
   return cat;
 }
 
@@ -62,7 +64,8 @@ TEST(ReportRegistry, HoldsEveryFigureOfTheCatalogAndNoOther) {
 
 TEST(ReportRegistry, DeclaresExactlyOneDataSourcePerFigure) {
   for (const auto& f : figure_registry()) {
-    const int sources = (f.engine_sweeps.empty() ? 0 : 1) + (f.pending.empty() ? 0 : 1);
+    const int sources =
+        (f.engine_sweeps.empty() ? 0 : 1) + (f.compute ? 1 : 0) + (f.pending.empty() ? 0 : 1);
     EXPECT_EQ(f.engine_sweeps.empty(), !f.from_sweeps) << f.id;
     EXPECT_EQ(sources, 1) << f.id;
     EXPECT_FALSE(f.caption.empty()) << f.id;
