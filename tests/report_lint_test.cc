@@ -122,7 +122,7 @@ TEST(ReportLint, EveryFigureOfTheReportPassesTheLintAndEveryChapterFitsTheWindow
   std::ostringstream log;
   log << log_in.rdbuf();
   EXPECT_EQ(rc, 0) << log.str();
-  EXPECT_THAT(log.str(), HasSubstr("6 chapters at 1280 and 420 px"));
+  EXPECT_THAT(log.str(), HasSubstr("7 chapters at 1280 and 420 px"));
 }
 
 TEST(ReportLint, IsRefusedWithoutPlots) {
