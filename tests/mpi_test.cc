@@ -132,6 +132,21 @@ TEST_F(MpiSweep, OneTwoAndThreeRanksWriteTheBytesOfTheSerialRunForAModalAndADire
   }
 }
 
+/// The build identity that the ringtire under test puts in its plans, "VERSION COMMIT", from its
+/// `--version` line "ringtire VERSION (COMMIT)": a test binary and a ringtire relinked at another
+/// commit would otherwise disagree on the checkpoint's fingerprint.
+std::string build_identity() {
+  const auto r = test::run_cli("--version");
+  std::istringstream line(r.out);
+  std::string name, version, commit;
+  line >> name >> version >> commit;
+  EXPECT_EQ(name, "ringtire") << r.out;
+  EXPECT_TRUE(commit.size() > 2 && commit.front() == '(' && commit.back() == ')') << r.out;
+  if (commit.size() > 2) commit = commit.substr(1, commit.size() - 2);
+  EXPECT_EQ(version, kVersion) << r.out;
+  return version + " " + commit;
+}
+
 /// The processes of session `sid` (field 6 of /proc/PID/stat, after the parenthesised name).
 std::vector<pid_t> session_members(pid_t sid) {
   std::vector<pid_t> out;
@@ -161,7 +176,7 @@ std::size_t chunks_done(const sweeps::Plan& plan, const std::string& journal) {
 TEST_F(MpiSweep, AJobKilledWithSigkillResumesOnAnotherNumberOfRanksToTheSerialResult) {
   const std::string reference = serial(kDirect);
   const sweeps::SweepSpec spec = sweeps::parse_sweep_spec(read_file(kDirect), kDirect);
-  const sweeps::Plan plan(spec, sweeps::Shard{}, std::string(kVersion) + " " + kGitCommit);
+  const sweeps::Plan plan(spec, sweeps::Shard{}, build_identity());
   ASSERT_GE(plan.total_chunks(), 8u) << "the example needs chunks enough to be killed mid-run";
   const std::string out = dir_ + "/killed.h5";
   const std::string journal = out + ".partial";
