@@ -764,6 +764,36 @@ void write_hdf5(const Plan& plan, const Journal& journal, const std::string& pat
   writer.finish(prov);
 }
 
+void write_hdf5_record(const std::string& path, const Hdf5Record& record) {
+  H5::Exception::dontPrint();
+  TempGuard guard{files::temp_path(path)};
+  errno = 0;
+  try {
+    H5::H5File file(guard.path, H5F_ACC_TRUNC);
+    for (const auto& [name, value] : record.attributes) attr(file, name, value);
+    for (const RecordGroup& rg : record.groups) {
+      H5::Group g = file.createGroup(rg.name);
+      for (const auto& [name, value] : rg.attributes) attr(g, name, value);
+      for (const RecordDataset& d : rg.datasets) {
+        const hsize_t n = d.values.size();
+        H5::DataSet ds =
+            g.createDataSet(d.name, H5::PredType::NATIVE_DOUBLE,
+                            d.scalar ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(1, &n));
+        // an empty series (no interval) is a dataset of length 0, with nothing to write
+        if (n > 0) ds.write(d.values.data(), H5::PredType::NATIVE_DOUBLE);
+        attr(ds, "unit", d.unit);
+        attr(ds, "quantity", d.quantity);
+      }
+    }
+    file.close();
+  } catch (const H5::Exception& e) {
+    hdf5_fail(path, e);
+  }
+  files::sync_file(guard.path, path);
+  files::commit_temp(guard.path, path);
+  guard.committed = true;
+}
+
 std::size_t csv_rows(const Plan& plan) {
   const bool grid = std::any_of(plan.quantities().begin(), plan.quantities().end(),
                                 [](const auto& q) { return q->on_frequency_grid; });

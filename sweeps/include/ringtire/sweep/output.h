@@ -30,6 +30,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ringtire/sweep/engine.h>
@@ -100,6 +101,32 @@ void write_csv(const Plan& plan, const Journal& journal, const std::string& path
 /// when `binary`), load case = the point index, the point's axis values in ID line 4.
 void write_uff58(const Plan& plan, const Journal& journal, const std::string& path,
                  const Provenance& provenance, bool binary);
+/// A small HDF5 file of named series and scalars (a command's result, e.g. `ringtire cleat
+/// --history FILE.h5`), written by write_hdf5_record. Layout:
+///   /                 text attributes (provenance: ringtire_version, command_line, ...)
+///   /GROUP            text attributes of the group
+///   /GROUP/NAME       float64 dataset, [n] (a series) or scalar, attributes unit, quantity
+struct RecordDataset {
+  std::string name;
+  std::string unit;      ///< "s", "N", "-" (dimensionless)
+  std::string quantity;  ///< what it is, in words
+  std::vector<double> values;
+  bool scalar = false;  ///< a scalar dataset (values[0], one value) instead of a series
+};
+struct RecordGroup {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> attributes;
+  std::vector<RecordDataset> datasets;
+};
+struct Hdf5Record {
+  std::vector<std::pair<std::string, std::string>> attributes;
+  std::vector<RecordGroup> groups;
+};
+/// Writes the record to `path` under a temporary name beside it, made durable and renamed onto
+/// `path` when complete (a failed write leaves no file). runtime_error "writing 'PATH' failed:
+/// REASON" for a failed write.
+void write_hdf5_record(const std::string& path, const Hdf5Record& record);
+
 /// Number of CSV data rows the plan would produce.
 std::size_t csv_rows(const Plan& plan);
 
