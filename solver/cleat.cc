@@ -399,6 +399,13 @@ QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOption
   r.Fx_N = std::move(c.y[2]);
   r.z_axle_m = std::move(c.y[3]);
   r.z_body_m = std::move(c.y[4]);
+  r.f_hz = std::move(c.f_hz);
+  r.road_spectrum_m_s = std::move(c.road_spectrum_m_s);
+  r.Fz_road_spectrum_N_s = std::move(c.spectra[0]);
+  r.Fz_suspension_spectrum_N_s = std::move(c.spectra[1]);
+  r.Fx_spectrum_N_s = std::move(c.spectra[2]);
+  r.z_axle_spectrum_m_s = std::move(c.spectra[3]);
+  r.z_body_spectrum_m_s = std::move(c.spectra[4]);
   r.finite = c.finite;
   return r;
 }

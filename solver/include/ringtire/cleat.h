@@ -176,6 +176,10 @@ struct QuarterCarResponse {
   std::vector<double> Fx_N;             ///< longitudinal force of the tire on the link at X = 0 [N]
   std::vector<double> z_axle_m;         ///< vertical displacement of the axle, up [m]
   std::vector<double> z_body_m;         ///< vertical displacement of the sprung mass, up [m]
+  /// One-sided spectra at f_k = k df, k = 0..N/2: |FFT| dt of each history [unit s].
+  std::vector<double> f_hz;
+  std::vector<double> road_spectrum_m_s, Fz_road_spectrum_N_s, Fz_suspension_spectrum_N_s,
+      Fx_spectrum_N_s, z_axle_spectrum_m_s, z_body_spectrum_m_s;
   bool finite = true;
 };
 
