@@ -8,9 +8,17 @@ target_include_directories(ringtire_cli_parsers PUBLIC ${CMAKE_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/fit/include)
 target_link_libraries(ringtire_cli_parsers PUBLIC ringtire_solver ringtire_sweeps)
 
+# The cleat command's HDF5 file and figure (cleat_output.h): a library of its own, which the tests
+# link to lint the figure and read the file's layout.
+add_library(ringtire_cli_cleat_output STATIC cleat_output.cc)
+target_include_directories(ringtire_cli_cleat_output PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ringtire_cli_cleat_output PUBLIC ringtire_reports ringtire_sweeps
+  ringtire_solver nlohmann_json::nlohmann_json)
+
 add_executable(ringtire
   main.cc
   common.cc
+  cleat_write.cc
   cmd_analyze.cc
   cmd_bench.cc
   cmd_cleat.cc
@@ -35,8 +43,9 @@ if(RINGTIRE_MPI)
   target_link_libraries(ringtire PRIVATE MPI::MPI_CXX)
 endif()
 target_include_directories(ringtire PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(ringtire PRIVATE ringtire_cli_parsers ringtire_reports ringtire_sweeps
-  ringtire_fit ringtire_solver Boost::program_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_link_libraries(ringtire PRIVATE ringtire_cli_parsers ringtire_cli_cleat_output
+  ringtire_reports ringtire_sweeps ringtire_fit ringtire_solver Boost::program_options
+  nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 # `ringtire bench` runs the NumPy baseline of the source tree.
 target_compile_definitions(ringtire PRIVATE RINGTIRE_BENCH_DIR="${CMAKE_SOURCE_DIR}/bench")
 install(TARGETS ringtire RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,12 +7,14 @@
 //   ringtire cleat --profile road.csv --taper 0.1 --speed 20 --spectra road_spectra.csv
 //   ringtire cleat --case 3 --sprung-mass 400 --suspension-stiffness 20000 --speed 5
 //   ringtire cleat --height 0.01 --length 0.02 --speed 10 --load 300   (marks the loss of contact)
+//   ringtire cleat --height 0.01 --length 0.02 --speed 10 --history cleat.h5 --plot cleat.png
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
 #include <optional>
 
+#include "cli/cleat_output.h"
 #include "cli/command.h"
 #include "cli/common.h"
 #include <ringtire/cleat.h>
@@ -193,18 +195,15 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
       {"df_hz", fmt(g.df_hz)}};
   const nlohmann::json prov = provenance_json(common, settings);
   const std::string history = vm["history"].as<std::string>();
-  {
-    ResultTable t;
-    t.columns = {{"t_s"},  {"road_m"},   {"Fz_road_N"}, {"Fz_suspension_N"},
-                 {"Fx_N"}, {"z_axle_m"}, {"z_body_m"},  {"valid"}};
-    for (std::size_t i = 0; i < r.t_s.size(); ++i) {
-      t.add_row({r.t_s[i], r.road_m[i], r.Fz_road_N[i], r.Fz_suspension_N[i], r.Fx_N[i],
-                 r.z_axle_m[i], r.z_body_m[i], static_cast<double>(validity.valid[i])});
-    }
-    OutputFile f(history, "--history");
-    write_csv(f.stream(), t, prov);
-    f.commit();
-  }
+  CleatRun run = quarter_car_run(r, validity);
+  run.tire = common.preset_name;
+  run.road = road.description();
+  run.contact = contact_text;
+  run.speed_m_s = opt.speed_m_s;
+  run.load_N = load;
+  run.provenance = prov;
+  write_cleat_files(run, history, vm.count("spectra") ? vm["spectra"].as<std::string>() : "",
+                    vm.count("plot") ? vm["plot"].as<std::string>() : "");
   const Peak fr = peak_of(r.t_s, r.Fz_road_N);
   const Peak fs = peak_of(r.t_s, r.Fz_suspension_N);
   const Peak fx = peak_of(r.t_s, r.Fx_N);
@@ -316,14 +315,20 @@ int run_cleat(const std::vector<std::string>& args) {
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("history", po::value<std::string>()->default_value("cleat.csv"),
        "CSV of the time histories (t_s, road_m, Fz_N, Fx_N, dOmega_rad_s, valid: 1 where the "
-       "linear model holds, 0 where not)")
+       "linear model holds, 0 where not); FILE.h5 / .hdf5: one HDF5 file with the histories, "
+       "the spectra, the record's grid, the validity intervals and the inputs")
+      ("plot", po::value<std::string>(),
+       "figure of the time histories, FILE.png or FILE.svg: road height [mm], the forces [N] "
+       "and the angular speed change [rad/s] (--case 3: the forces and displacements) against "
+       "time [s], the intervals not valid shaded")
       ("psd", po::value<std::string>(),
        "--iso-class: CSV of the PSD route, S_F(f) = |H_beta|^2 G_d(f/v) / v (f_hz, omega_rad_s, "
        "road_m2_per_hz, Fz_N2_per_hz, Fx_N2_per_hz); the RMS are printed")
       ("bands", po::value<std::string>(),
        "--iso-class: CSV of the 1/3-octave band RMS of the PSD route")
       ("spectra", po::value<std::string>(),
-       "CSV of the amplitude spectra (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s)");
+       "CSV of the amplitude spectra |FFT| dt (f_hz, omega_rad_s, road_m_s, Fz_N_s, Fx_N_s; "
+       "--case 3: road_m_s, Fz_road_N_s, Fz_suspension_N_s, Fx_N_s, z_axle_m_s, z_body_m_s)");
   // clang-format on
   po::variables_map vm;
   if (!parse_command_line(
@@ -342,6 +347,8 @@ int run_cleat(const std::vector<std::string>& args) {
     return 0;
   }
   CommonOptions common = read_common_options(vm);
+  check_cleat_outputs(vm["history"].as<std::string>(),
+                      vm.count("plot") ? vm["plot"].as<std::string>() : "");
   if (vm.count("damping")) set_param(common.params, "lambda", vm["damping"].as<double>());
   CleatOptions opt;
   opt.speed_m_s = vm["speed"].as<double>();
@@ -403,7 +410,7 @@ int run_cleat(const std::vector<std::string>& args) {
   direct.validate();
   if (case_number == 3) {
     if (contact != "point") throw InputError("--case 3 takes --contact point only");
-    for (const char* o : {"psd", "bands", "spectra"}) {
+    for (const char* o : {"psd", "bands"}) {
       if (vm.count(o)) throw InputError(std::string("--") + o + " is for --case 2 only");
     }
     return run_quarter_car(vm, common, opt, road, solver == "direct", direct);
@@ -447,28 +454,16 @@ int run_cleat(const std::vector<std::string>& args) {
       {"df_hz", fmt(g.df_hz)}};
   const nlohmann::json prov = provenance_json(common, settings);
 
-  {
-    ResultTable t;
-    t.columns = {{"t_s"}, {"road_m"}, {"Fz_N"}, {"Fx_N"}, {"dOmega_rad_s"}, {"valid"}};
-    for (std::size_t i = 0; i < r.t_s.size(); ++i) {
-      t.add_row({r.t_s[i], r.road_m[i], r.Fz_N[i], r.Fx_N[i], r.dOmega_rad_s[i],
-                 static_cast<double>(validity.valid[i])});
-    }
-    OutputFile f(vm["history"].as<std::string>(), "--history");
-    write_csv(f.stream(), t, prov);
-    f.commit();
-  }
-  if (vm.count("spectra")) {
-    ResultTable t;
-    t.columns = {{"f_hz"}, {"omega_rad_s"}, {"road_m_s"}, {"Fz_N_s"}, {"Fx_N_s"}};
-    for (std::size_t k = 0; k < r.f_hz.size(); ++k) {
-      t.add_row({r.f_hz[k], kTwoPi * r.f_hz[k], r.road_spectrum_m_s[k], r.Fz_spectrum_N_s[k],
-                 r.Fx_spectrum_N_s[k]});
-    }
-    OutputFile f(vm["spectra"].as<std::string>(), "--spectra");
-    write_csv(f.stream(), t, prov);
-    f.commit();
-  }
+  CleatRun run = case2_run(r, validity);
+  run.tire = common.preset_name;
+  run.road = road.description();
+  run.contact = contact_text;
+  run.speed_m_s = opt.speed_m_s;
+  run.load_N = load;
+  run.provenance = prov;
+  write_cleat_files(run, vm["history"].as<std::string>(),
+                    vm.count("spectra") ? vm["spectra"].as<std::string>() : "",
+                    vm.count("plot") ? vm["plot"].as<std::string>() : "");
 
   // the PSD route of a random road (point contact, modal)
   std::optional<RoadForcePsd> psd;

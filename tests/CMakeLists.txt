@@ -3,6 +3,7 @@ include(GoogleTest)
 set(RINGTIRE_TESTS
   analyze_cli_test
   bad_input_catalog_test
+  cleat_output_test
   cleat_test
   cli_test
   contact_cli_test
@@ -83,6 +84,9 @@ foreach(name ${RINGTIRE_TESTS})
     RINGTIRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     RINGTIRE_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} ringtire)
+  if(name STREQUAL "cleat_output_test")
+    target_link_libraries(${name} PRIVATE ringtire_cli_cleat_output)  # the figure and HDF5 file
+  endif()
   if(name STREQUAL "fit_test")
     target_link_libraries(${name} PRIVATE ringtire_fit ringtire_cli_parsers)  # Ceres: only here
   endif()
