@@ -244,8 +244,9 @@ report::FigureData cleat_figure(const CleatRun& run) {
   const std::vector<double>& t = find_series(run.history, "t_s")->values;
   const bool qc = run.case_number == 3;
   // the window: from the start to where every channel has decayed (at least the passage)
-  std::vector<std::string> channels = {"Fz_N", "Fx_N", "dOmega_rad_s"};
-  if (qc) channels = {"Fz_road_N", "Fz_suspension_N", "z_axle_m", "z_body_m"};
+  // the forces set it: the wheel's angular speed rings on much longer at small amplitude
+  std::vector<std::string> channels = {"Fz_N", "Fx_N"};
+  if (qc) channels = {"Fz_road_N", "Fz_suspension_N"};
   double t_end = run.grid.t_passed_s;
   for (const std::string& name : channels) {
     const std::vector<double>& y = find_series(run.history, name)->values;

@@ -76,14 +76,15 @@ void write_cleat_hdf5(const std::string& path, const CleatRun& run);
 /// The title of the figure: tire, road, contact, v and Omega in rad/s and Hz.
 std::string cleat_figure_title(const CleatRun& run);
 /// The figure of the time histories, stacked panels on a shared time axis [s] over the part of
-/// the record where the response is (the arrival, and until every channel has decayed below
-/// kPlotDecay of its peak): road height under the contact point [mm]; Case II F_z and F_x on the
-/// axle [N] and the angular speed change [rad/s]; the quarter car the road and suspension
-/// forces [N] and the axle and body displacements [mm]. The intervals where the model is not
-/// valid are shaded in every panel and named in the key.
+/// the record where the response is (the arrival, and until every force has decayed below
+/// kPlotDecay of its peak, a tenth more): road height under the contact point [mm]; Case II F_z and
+/// F_x on the axle [N] and the angular speed change [rad/s]; the quarter car the road and
+/// suspension forces [N] and the axle and body displacements [mm]. The intervals where the model is
+/// not valid are shaded in every panel and named in the key.
 report::FigureData cleat_figure(const CleatRun& run);
-/// A channel counts as quiet once below this fraction of its peak [-] (the figure's window).
-inline constexpr double kPlotDecay = 0.02;
+/// A force counts as settled once below this fraction of its peak [-] (the figure's window: the
+/// cleat's passage and the ringing after it, at a scale where both read).
+inline constexpr double kPlotDecay = 0.05;
 /// Writes the figure as `path` (PNG or SVG by plot_kind), atomically: rendered in a temporary
 /// folder beside it and renamed into place. runtime_error with gnuplot's message on failure.
 void write_cleat_plot(const std::string& path, const CleatRun& run);
