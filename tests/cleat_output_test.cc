@@ -126,8 +126,9 @@ void expect_columns_match_the_csv(const Compared& c, std::size_t expected_column
 }
 
 TEST(CleatHdf5, HistoryFileHoldsEveryColumnOfTheCsvAndTheRecordOfTheSameRun) {
-  const Compared c =
-      run_and_compare("cleat_h5", "--preset bohm --height 0.01 --length 0.02 --speed 10");
+  // f_max = 1000 Hz: a record of 2048 samples keeps the CSV writing short
+  const Compared c = run_and_compare(
+      "cleat_h5", "--preset bohm --height 0.01 --length 0.02 --speed 10 --f-max 1000");
   // t_s road_m Fz_N Fx_N dOmega_rad_s valid, f_hz omega_rad_s road_m_s Fz_N_s Fx_N_s
   expect_columns_match_the_csv(c, 11);
   EXPECT_EQ(c.h5.at("units").at("history/Fz_N"), "N");
@@ -264,8 +265,8 @@ TEST(CleatPlot, CommandWritesThePngAndTheSvgItIsAskedFor) {
   for (const std::string kind : {"png", "svg"}) {
     const std::string fig = dir + "/f." + kind;
     const test::RunResult r = test::run_cli(
-        "cleat --height 0.01 --length 0.02 --speed 10 --history /dev/null --output /dev/null "
-        "--plot " +
+        "cleat --height 0.01 --length 0.02 --speed 10 --f-max 1000 --history /dev/null "
+        "--output /dev/null --plot " +
         fig);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string bytes = read_file(fig);
