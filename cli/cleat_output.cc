@@ -137,15 +137,18 @@ std::string plot_kind(const std::string& path) {
                    "' is not a figure format: valid are .png, .svg");
 }
 
-void check_cleat_outputs(const std::string& history, const std::string& plot) {
-  if (is_hdf5_path(history)) {
-    const files::OutputTarget t = files::resolve_output(history, "--history", false);
-    files::check_writable_location(t.path, "--history");
-  }
+void check_cleat_outputs(const std::string& history, const std::string& spectra,
+                         const std::string& plot) {
+  // a CSV may go to a device or FIFO (/dev/null), HDF5 and figures only to regular files
+  const auto check = [](const std::string& path, const char* option, bool passthrough) {
+    const files::OutputTarget t = files::resolve_output(path, option, passthrough);
+    if (t.kind == files::OutputKind::regular) files::check_writable_location(t.path, option);
+  };
+  check(history, "--history", !is_hdf5_path(history));
+  if (!spectra.empty()) check(spectra, "--spectra", true);
   if (!plot.empty()) {
     plot_kind(plot);
-    const files::OutputTarget t = files::resolve_output(plot, "--plot", false);
-    files::check_writable_location(t.path, "--plot");
+    check(plot, "--plot", false);
   }
 }
 

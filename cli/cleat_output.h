@@ -65,10 +65,11 @@ bool is_hdf5_path(const std::string& path);
 /// "png" or "svg" from the extension of a --plot path; InputError naming --plot, the path and the
 /// extensions allowed otherwise.
 std::string plot_kind(const std::string& path);
-/// Checks before any work that the HDF5 history (when `history` is one) and the figure (when
-/// `plot` is not empty) can be written: a known extension, an existing writable folder, not a
-/// folder, device or FIFO. InputError naming the option.
-void check_cleat_outputs(const std::string& history, const std::string& plot);
+/// Checks before any work that the history, the spectra (when not empty) and the figure (when
+/// not empty) can be written: a known figure extension, an existing writable folder, not a
+/// folder (HDF5 and the figure: nor a device or FIFO). InputError naming the option.
+void check_cleat_outputs(const std::string& history, const std::string& spectra,
+                         const std::string& plot);
 
 /// Writes the run as HDF5 (layout above), atomically.
 void write_cleat_hdf5(const std::string& path, const CleatRun& run);

@@ -348,6 +348,7 @@ int run_cleat(const std::vector<std::string>& args) {
   }
   CommonOptions common = read_common_options(vm);
   check_cleat_outputs(vm["history"].as<std::string>(),
+                      vm.count("spectra") ? vm["spectra"].as<std::string>() : "",
                       vm.count("plot") ? vm["plot"].as<std::string>() : "");
   if (vm.count("damping")) set_param(common.params, "lambda", vm["damping"].as<double>());
   CleatOptions opt;

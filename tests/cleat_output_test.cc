@@ -189,6 +189,11 @@ TEST(CleatHdf5, RefusedRunLeavesNoFileBehind) {
                                           "/h.h5 --plot " + dir + "/f.jpg");
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_THAT(b.err, HasSubstr("--plot"));
+  // a spectra file in a missing folder: refused before the HDF5 history is written
+  const test::RunResult d = test::run_cli("cleat --height 0.01 --length 0.02 --history " + dir +
+                                          "/h.h5 --spectra " + dir + "/none/s.csv");
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_THAT(d.err, HasSubstr("--spectra"));
   // bad input found after the parsing (the quarter car's mass) also before any file
   const test::RunResult c = test::run_cli("cleat --case 3 --sprung-mass -1 --history " + dir +
                                           "/h.h5 --plot " + dir + "/f.png");
