@@ -208,8 +208,8 @@ void add_quarter_car_psd(const po::variables_map& vm, const CommonOptions& commo
 /// --case 3: the quarter car (Case III with the suspension at the wheel centre).
 int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
                     const CleatOptions& opt, const RoadProfile& road, bool direct_solver,
-                    const DirectOptions& direct, const std::optional<IsoRoadSpec>& iso,
-                    const std::optional<RoadPsd>& road_psd) {
+                    const DirectOptions& direct, const std::optional<ContactPatch>& patch,
+                    const std::optional<IsoRoadSpec>& iso, const std::optional<RoadPsd>& road_psd) {
   QuarterCar car;
   car.sprung_mass_kg = vm["sprung-mass"].as<double>();
   car.stiffness_N_per_m = vm["suspension-stiffness"].as<double>();
@@ -224,14 +224,19 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
     throw InputError(std::string(option) + ": " + m);
   }
   const std::string contact_text =
-      std::string("point (Case III quarter car, m_b = ") + fmt(car.sprung_mass_kg) +
+      (patch ? "patch of " + fmt(vm["load"].as<double>()) + " N, [" + fmt(patch->phi_f_rad) + ", " +
+                   fmt(patch->phi_r_rad) + "] rad"
+             : std::string("point")) +
+      " (Case III quarter car, m_b = " + fmt(car.sprung_mass_kg) +
       " kg, k_s = " + fmt(car.stiffness_N_per_m) + " N/m, c_s = " + fmt(car.damping_N_s_per_m) +
       " N s/m, " +
-      (direct_solver ? "direct solver, grid " + std::to_string(direct.grid) : "modal n-series") +
+      (direct_solver || patch ? "direct solver, grid " + std::to_string(direct.grid)
+                              : "modal n-series") +
       ")";
   const QuarterCarResponse r =
-      direct_solver ? quarter_car_point_contact_direct(common.params, road, opt, direct, car)
-                    : quarter_car_point_contact(common.params, road, opt, car);
+      patch           ? quarter_car_patch_contact(common.params, road, opt, direct, *patch, car)
+      : direct_solver ? quarter_car_point_contact_direct(common.params, road, opt, direct, car)
+                      : quarter_car_point_contact(common.params, road, opt, car);
   if (!r.finite) {
     std::cerr << "ringtire cleat: a transfer function is not finite on the frequency grid (an "
                  "undamped resonance on a grid point): give --damping > 0 or another --f-max\n";
@@ -458,7 +463,7 @@ int run_cleat(const std::vector<std::string>& args) {
       ("case", po::value<int>()->default_value(2),
        "2: the fixed axle (Case II, Eqs. 7.17-7.19); 3: the quarter car, the axle free "
        "vertically under a sprung mass (Case III, Eqs. 7.13-7.22, the suspension an impedance "
-       "at the wheel centre), point contact")
+       "at the wheel centre), point contact or the patch")
       ("sprung-mass", po::value<double>()->default_value(QuarterCar{}.sprung_mass_kg),
        "--case 3: sprung (body) mass m_b [kg], (0, 1e6]")
       ("suspension-stiffness", po::value<double>()->default_value(QuarterCar{}.stiffness_N_per_m),
@@ -468,7 +473,8 @@ int run_cleat(const std::vector<std::string>& args) {
       ("contact", po::value<std::string>()->default_value("point"),
        "point (the thesis's point contact, Eqs. 7.17-7.19) or patch (enveloping: the direct "
        "solver's tread springs on the static patch of --load, each cell with its own road "
-       "height and delay)")
+       "height and delay; the cost grows with --grid and f_max: one factorization and one "
+       "solve per cell per frequency)")
       ("solver", po::value<std::string>()->default_value("modal"),
        "point contact: modal (n-series, in-extensible ring) or direct (finite differences, "
        "extensible ring, relative damping); patch contact is always direct")
@@ -588,12 +594,16 @@ int run_cleat(const std::vector<std::string>& args) {
   direct.validate();
   if (vm.count("speeds")) return run_speed_range(vm, common, opt, iso, road_psd);
   if (case_number == 3) {
-    if (contact != "point") throw InputError("--case 3 takes --contact point only");
     if (vm.count("bands")) throw InputError("--bands is for --case 2 only");
-    if (vm.count("psd") && solver != "modal") {
-      throw InputError("--case 3 --psd takes --solver modal only");
+    if (vm.count("psd") && (solver != "modal" || contact != "point")) {
+      throw InputError("--case 3 --psd takes --solver modal and --contact point only");
     }
-    return run_quarter_car(vm, common, opt, road, solver == "direct", direct, iso, road_psd);
+    std::optional<ContactPatch> patch;
+    if (contact == "patch") {
+      patch = contact_patch_from_load(common.params, opt.Omega_rad_s(common.params),
+                                      vm["load"].as<double>());
+    }
+    return run_quarter_car(vm, common, opt, road, solver == "direct", direct, patch, iso, road_psd);
   }
   std::string contact_text = "point (Case II, fixed axle, modal n-series)";
   CleatResponse r;

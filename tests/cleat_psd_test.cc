@@ -423,7 +423,7 @@ TEST(QuarterCarPsdCli, CaseThreeWritesTheChannelPsdsAndPrintsTheirRms) {
   const test::RunResult d = test::run_cli("cleat --case 3 --solver direct --iso-class C --psd " +
                                           dir + "/d.csv --history /dev/null");
   EXPECT_EQ(d.exit_code, 2);
-  EXPECT_THAT(d.err, HasSubstr("--case 3 --psd takes --solver modal only"));
+  EXPECT_THAT(d.err, HasSubstr("--case 3 --psd takes --solver modal and --contact point only"));
 }
 
 }  // namespace

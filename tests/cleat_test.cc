@@ -911,9 +911,49 @@ TEST(QuarterCarCli, BadSuspensionNamesTheOptionValueAndRangeAndExitsTwo) {
   const test::RunResult b = test::run_cli("cleat --case 4 --history /dev/null");
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_THAT(b.err, HasSubstr("--case = 4 is not a boundary condition"));
-  const test::RunResult c = test::run_cli("cleat --case 3 --contact patch --history /dev/null");
+  const test::RunResult c =
+      test::run_cli("cleat --case 3 --contact patch --iso-class C --psd /dev/null");
   EXPECT_EQ(c.exit_code, 2);
-  EXPECT_THAT(c.err, HasSubstr("--case 3 takes --contact point only"));
+  EXPECT_THAT(c.err, HasSubstr("--case 3 --psd takes --solver modal and --contact point only"));
+}
+
+TEST(QuarterCarCli, CaseThreeWithThePatchIsTheEnvelopingQuarterCarOfTheLibrary) {
+  const std::string dir = test::temp_dir("cleat_qc_patch");
+  const std::string hist = dir + "/q.csv";
+  const test::RunResult r = test::run_cli(
+      "cleat --case 3 --contact patch --load 3000 --grid 120 --shape half-cosine --height 0.01 "
+      "--length 0.1 --speed 5 --f-resonance 500 --format json --history " +
+      hist);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.length_m = 0.1;
+  CleatOptions o;
+  o.speed_m_s = 5.0;
+  o.f_resonance_hz = 500.0;
+  DirectOptions d;
+  d.grid = 120;
+  d.damping = relative_damping(p);
+  const QuarterCarResponse ref =
+      quarter_car_patch_contact(p, RoadProfile::cleat(c), o, d,
+                                contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0), QuarterCar{});
+  ASSERT_TRUE(ref.finite);
+  EXPECT_DOUBLE_EQ(j.at("Fz_suspension_max_N").get<double>(),
+                   *std::max_element(ref.Fz_suspension_N.begin(), ref.Fz_suspension_N.end()));
+  EXPECT_DOUBLE_EQ(j.at("Fz_road_max_N").get<double>(),
+                   *std::max_element(ref.Fz_road_N.begin(), ref.Fz_road_N.end()));
+  const test::CsvTable h = test::parse_csv([&] {
+    std::ifstream in(hist);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }());
+  ASSERT_EQ(h.rows.size(), ref.t_s.size());
+  const double peak = *std::max_element(ref.Fz_road_N.begin(), ref.Fz_road_N.end());
+  constexpr double kCsvDigitsTol = 1e-11;  // the CSV's 12 significant digits
+  for (std::size_t i = 0; i < ref.t_s.size(); i += 97) {
+    EXPECT_NEAR(h.num(i, "Fz_road_N"), ref.Fz_road_N[i], kCsvDigitsTol * peak);
+  }
 }
 
 }  // namespace
