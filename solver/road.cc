@@ -30,6 +30,22 @@ void check_range(const char* field, double v, const char* unit, double lo, doubl
   }
 }
 
+/// A data line "a,b" of two numbers (blanks around them allowed): true and a, b; false otherwise.
+bool two_numbers(const std::string& line, double& a, double& b) {
+  const auto comma = line.find(',');
+  if (comma == std::string::npos) return false;
+  const std::string sa = line.substr(0, comma), sb = line.substr(comma + 1);
+  char* end_a = nullptr;
+  char* end_b = nullptr;
+  a = std::strtod(sa.c_str(), &end_a);
+  b = std::strtod(sb.c_str(), &end_b);
+  const auto rest_blank = [](const char* p) {
+    while (*p == ' ' || *p == '\t') ++p;
+    return *p == '\0';
+  };
+  return end_a != sa.c_str() && rest_blank(end_a) && end_b != sb.c_str() && rest_blank(end_b);
+}
+
 }  // namespace
 
 const char* to_string(CleatShape s) {
@@ -139,19 +155,8 @@ RoadProfile RoadProfile::from_csv_text(const std::string& text, const std::strin
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
-    const auto comma = line.find(',');
-    const std::string a = comma == std::string::npos ? line : line.substr(0, comma);
-    const std::string b = comma == std::string::npos ? "" : line.substr(comma + 1);
-    char* end_a = nullptr;
-    char* end_b = nullptr;
-    const double xv = std::strtod(a.c_str(), &end_a);
-    const double zv = std::strtod(b.c_str(), &end_b);
-    const auto rest_blank = [](const char* p) {
-      while (*p == ' ' || *p == '\t') ++p;
-      return *p == '\0';
-    };
-    const bool ok = comma != std::string::npos && end_a != a.c_str() && rest_blank(end_a) &&
-                    end_b != b.c_str() && rest_blank(end_b);
+    double xv = 0.0, zv = 0.0;
+    const bool ok = two_numbers(line, xv, zv);
     if (!ok) {
       if (x.empty() && line.find("x") != std::string::npos) continue;  // the header line
       throw InputError(name + " line " + std::to_string(line_no) + ": '" + line +
@@ -291,19 +296,8 @@ RoadPsd RoadPsd::from_csv_text(const std::string& text, const std::string& name)
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
-    const auto comma = line.find(',');
-    const std::string a = comma == std::string::npos ? line : line.substr(0, comma);
-    const std::string b = comma == std::string::npos ? "" : line.substr(comma + 1);
-    char* end_a = nullptr;
-    char* end_b = nullptr;
-    const double nv = std::strtod(a.c_str(), &end_a);
-    const double gv = std::strtod(b.c_str(), &end_b);
-    const auto rest_blank = [](const char* p) {
-      while (*p == ' ' || *p == '\t') ++p;
-      return *p == '\0';
-    };
-    const bool ok = comma != std::string::npos && end_a != a.c_str() && rest_blank(end_a) &&
-                    end_b != b.c_str() && rest_blank(end_b);
+    double nv = 0.0, gv = 0.0;
+    const bool ok = two_numbers(line, nv, gv);
     const std::string where = name + " line " + std::to_string(line_no) + ": ";
     if (!ok) {
       if (n.empty() && line.find('n') != std::string::npos) continue;  // the header line
