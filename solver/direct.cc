@@ -114,12 +114,18 @@ DirectDamping relative_damping(const TireParams& p) {
   return d;
 }
 
-void DirectOptions::validate() const {
+namespace {
+void check_grid(int grid) {
   if (grid < kDirectGridMin || grid > kDirectGridMax) {
     throw InputError("option 'grid' (number of grid points M) = " + std::to_string(grid) +
                      " is out of range: allowed [" + std::to_string(kDirectGridMin) + ", " +
                      std::to_string(kDirectGridMax) + "]");
   }
+}
+}  // namespace
+
+void DirectOptions::validate() const {
+  check_grid(grid);
   if (order != 2 && order != 4) {
     throw InputError("option 'order' (finite-difference order) = " + std::to_string(order) +
                      " is invalid: allowed 2 or 4");
@@ -156,6 +162,20 @@ void ContactPatch::validate() const {
     throw InputError("patch 'kt' (tangential tread stiffness) = " + number_text(kt) +
                      " N/m^2 is out of range: allowed (0, inf) N/m^2");
   }
+}
+
+std::vector<PatchShare> patch_shares(const ContactPatch& patch, int grid, double R_m) {
+  check_grid(grid);
+  const double h = 2.0 * kPi / grid;
+  std::vector<PatchShare> shares;
+  for (int i = 0; i < grid; ++i) {
+    double psi = i * h;  // angle from the patch centre (point 0)
+    if (psi > kPi) psi -= 2.0 * kPi;
+    const double lo = std::max(psi - 0.5 * h, patch.phi_f_rad);
+    const double hi = std::min(psi + 0.5 * h, patch.phi_r_rad);
+    if (hi > lo) shares.push_back({i, psi, R_m * (hi - lo)});
+  }
+  return shares;
 }
 
 namespace {
@@ -263,23 +283,17 @@ void add_sidewall(std::vector<Trip>& t0, std::vector<Trip>& t1, const DirectDofs
 /// The finite patch: tread springs k2 (and kt) on the nodes' shares of the patch (Eq. 5.2),
 /// added to t0; returns the road load per unit road displacement W.
 std::vector<cd> add_patch(std::vector<Trip>& t0, const DirectDofs& dofs, const ContactPatch& patch,
-                          double h, double R) {
-  const int M = dofs.M;
+                          double R) {
   std::vector<cd> road_load(static_cast<std::size_t>(dofs.size()), cd{0.0});
-  for (int i = 0; i < M; ++i) {
-    double psi = i * h;  // angle from the patch centre (node 0)
-    if (psi > kPi) psi -= 2.0 * kPi;
-    const double lo = std::max(psi - 0.5 * h, patch.phi_f_rad);
-    const double hi = std::min(psi + 0.5 * h, patch.phi_r_rad);
-    if (hi <= lo) continue;
-    const double L = R * (hi - lo);  // length of the node's share of the patch [m]
+  for (const PatchShare& s : patch_shares(patch, dofs.M, R)) {
+    const double L = s.length_m;
     // radial tread force on the ring: -k2 (w - W cos psi)
-    t0.emplace_back(dofs.w(i), dofs.w(i), patch.k2 * L);
-    road_load[static_cast<std::size_t>(dofs.w(i))] = patch.k2 * L * std::cos(psi);
+    t0.emplace_back(dofs.w(s.node), dofs.w(s.node), patch.k2 * L);
+    road_load[static_cast<std::size_t>(dofs.w(s.node))] = patch.k2 * L * std::cos(s.psi_rad);
     if (patch.tangential_tied) {
       // tangential tread force: -kt (v - v_road), v_road = -W sin psi
-      t0.emplace_back(dofs.v(i), dofs.v(i), patch.kt * L);
-      road_load[static_cast<std::size_t>(dofs.v(i))] = -patch.kt * L * std::sin(psi);
+      t0.emplace_back(dofs.v(s.node), dofs.v(s.node), patch.kt * L);
+      road_load[static_cast<std::size_t>(dofs.v(s.node))] = -patch.kt * L * std::sin(s.psi_rad);
     }
   }
   return road_load;
@@ -379,7 +393,7 @@ DirectModel::DirectModel(const TireParams& p, const DirectOptions& opt,
 
   add_sidewall(t0, t1, dofs_, p_, opt_.damping, D1, R, Rh, Om, [&](int i) { return phi_rad(i); });
   road_load.clear();
-  if (patch_) road_load = add_patch(t0, dofs_, *patch_, h, R);
+  if (patch_) road_load = add_patch(t0, dofs_, *patch_, R);
   assemble(N, {&t0, &t1, &t2}, col_ptr, row_idx, {&a0, &a1, &a2});
 }
 

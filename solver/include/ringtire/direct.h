@@ -94,6 +94,19 @@ struct ContactPatch {
   void validate() const;
 };
 
+/// The share of the patch that grid point i of M points around the ring carries (point i at the
+/// space angle -pi/2 + i 2 pi / M, point 0 below the wheel centre): psi, its angle from the patch
+/// centre in (-pi, pi] (positive towards the rear), and the length R (hi - lo) of the patch within
+/// its interval [psi - h/2, psi + h/2] [m]. The direct model's tread springs (k2 L radial, kt L
+/// tangential) and the modal enveloping route (cleat_patch_contact_modal) use the same shares.
+struct PatchShare {
+  int node = 0;
+  double psi_rad = 0.0;   ///< [rad]
+  double length_m = 0.0;  ///< [m]
+};
+/// The points with a share, in point order; grid M in [kDirectGridMin, kDirectGridMax].
+std::vector<PatchShare> patch_shares(const ContactPatch& patch, int grid, double R_m);
+
 /// `--contact-patch auto`: the edges of the rolling-contact solution (Chapter 5, solver/include/ringtire/contact.h)
 /// at deflection d0 and speed Omega, with the tread k2 = kt = p.k2, tangential tread tied. Throws
 /// InputError naming d0 when the contact iterations do not converge.
