@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <string>
 #include <numbers>
 
 #include <unsupported/Eigen/FFT>
@@ -24,6 +25,9 @@ constexpr double kPi = std::numbers::pi;
 /// modes make omega = 0 itself a singular point of the synthesis, and the Case II functions are
 /// flat there (their change over 1e-6 df is below 1e-12 relative).
 constexpr double kZeroBinFraction = 1e-6;
+/// The lowest frequency of the modal enveloping route, as a fraction of sqrt(kw / rhoA) [-]
+/// (cleat_patch_contact_modal).
+constexpr double kModalZeroFraction = 1e-4;
 /// The largest effective rolling radius accepted [m].
 constexpr double kMaxRollingRadius_m = 5.0;
 constexpr double kMaxSpeed_m_s = 100.0;
@@ -63,7 +67,11 @@ void CleatOptions::validate(const TireParams& p) const {
   check("road harmonics", road_harmonics, "-", 1.0, 100.0, false);
   check("settle tolerance", settle_tolerance, "-", 0.0, 0.1, true);
   check("settle time", settle_s, "s", 0.0, 100.0, true);
-  check("max samples", max_samples, "-", 1024, kMaxCleatSamples, false);
+  if (max_samples < 1024 || max_samples > kMaxCleatSamples) {
+    throw InputError("max samples = " + std::to_string(max_samples) +
+                     " is out of range: allowed [1024, " + std::to_string(kMaxCleatSamples) +
+                     "] samples");
+  }
   check_Omega(Omega_rad_s(p));
   FrfOptions f = frf;
   f.Omega_rad_s = Omega_rad_s(p);
@@ -298,20 +306,18 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
         for (std::size_t k = 0; k < omega.size(); ++k) {
           const DirectStatus st = ws.fixed_axle().factorize(omega[k]);
           ok = ok && st.ok();
-          cdouble fz = 0.0, fx = 0.0, th = 0.0;
+          // F = sum_i H_i e^{j omega x_i / v} Z: cell i sees the road x_i / v earlier; by
+          // linearity one solve with the delayed loads of all cells
           for (const Cell& c : cells) {
-            std::fill(load.begin(), load.end(), cdouble{0.0});
             const auto w = static_cast<std::size_t>(d.w(c.node));
             const auto vv = static_cast<std::size_t>(d.v(c.node));
-            load[w] = model->road_load[w];
-            load[vv] = model->road_load[vv];
-            ws.fixed_axle().solve(load, {cdouble{0.0}, cdouble{0.0}}, ws.u, ws.reactions);
-            // F = sum_i H_i e^{j omega x_i / v} Z: cell i sees the road x_i / v earlier
             const cdouble shift = std::exp(cdouble(0.0, omega[k] * c.delay_s));
-            fz += ws.reactions[1] * shift;
-            fx += ws.reactions[0] * shift;
-            th += ws.u[static_cast<std::size_t>(d.theta())] * shift;
+            load[w] = model->road_load[w] * shift;
+            load[vv] = model->road_load[vv] * shift;
           }
+          ws.fixed_axle().solve(load, {cdouble{0.0}, cdouble{0.0}}, ws.u, ws.reactions);
+          const cdouble fz = ws.reactions[1], fx = ws.reactions[0];
+          const cdouble th = ws.u[static_cast<std::size_t>(d.theta())];
           out[3 * k + 0] = fz;
           out[3 * k + 1] = fx;
           out[3 * k + 2] = th;
@@ -319,6 +325,236 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
         return ok;
       },
       ahead, behind);
+}
+
+namespace {
+
+/// The modal enveloping system of cleat_patch_contact_modal and quarter_car_patch_contact_modal:
+/// the cells of the patch on the ring of the free system's T(phi, phi0) (Eq. 6.10), the axle held
+/// at x = 0 and either held at z = 0 (the fixed axle) or on the suspension's impedance D_s
+/// (F_z = -D_s Z), the wheel free to turn (T = 0). Per frequency, with the wheel forces
+/// f = (f_x, f_z) = -S sum_j T_wr(phi_j) p_j,
+///   S = T_ww^-1 (fixed axle),  S = [T_xx, T_xz; D_s T_zx, D_s T_zz + 1]^-1 diag(1, D_s),
+/// the ring's receptance between the cells R_ij = T_rr(phi_i, phi_j) - T_rw(phi_i) S T_wr(phi_j)
+/// and the tread forces p of the road under the cells (I + K_c R) p = sum_i g_i e^{j omega x_i/v}.
+class ModalPatch {
+ public:
+  /// The responses per unit road displacement W (down) under the contact point.
+  struct Point {
+    cdouble fx, fz;   ///< the wheel forces: the link's reaction and the axle's (or suspension's)
+    cdouble theta;    ///< the wheel's rotation [rad/m]
+    cdouble z;        ///< the axle's vertical displacement [m/m]
+    cdouble road_up;  ///< the road's force on the tire, up: -sum_i d_i . p_i [N/m]
+  };
+  /// D_s at omega, or nullptr for the fixed axle.
+  using Suspension = std::function<cdouble(double omega)>;
+
+  ModalPatch(const TireParams& p, const FrfOptions& fo, const ContactPatch& patch, int grid,
+             double speed_m_s)
+      : omega_floor_(kModalZeroFraction * std::sqrt(p.kw / p.rhoA)) {
+    patch.validate();
+    const std::vector<PatchShare> shares = patch_shares(patch, grid, p.R);
+    const double h = 2.0 * kPi / grid;
+    int k_min = 0, k_max = 0;
+    for (const PatchShare& s : shares) {
+      const int k = static_cast<int>(std::lround(s.psi_rad / h));
+      const double kv = patch.tangential_tied ? patch.kt * s.length_m : 0.0;
+      const double kw = patch.k2 * s.length_m;
+      const double x = -(p.R + p.tau) * std::sin(s.psi_rad);
+      cells_.push_back({k, kv, kw, -std::sin(s.psi_rad), std::cos(s.psi_rad), x / speed_m_s});
+      k_min = std::min(k_min, k);
+      k_max = std::max(k_max, k);
+      ahead_m = std::max(ahead_m, x);
+      behind_m = std::max(behind_m, -x);
+    }
+    span_ = k_max - k_min;
+    // one n-series per cell offset k_i - k_j (the ring block) and per cell (the wheel rows and
+    // columns at phi = phi0 = phi_i)
+    const auto model_at = [&](double phi, double phi0) {
+      FrfOptions o = fo;
+      o.phi_rad = phi;
+      o.phi0_rad = phi0;
+      return FrfModel(p, o);
+    };
+    offset_models_.reserve(static_cast<std::size_t>(2 * span_ + 1));
+    for (int d = -span_; d <= span_; ++d) {
+      offset_models_.push_back(model_at(kContactPointRad + d * h, kContactPointRad));
+    }
+    cell_models_.reserve(cells_.size());
+    for (const Cell& c : cells_) {
+      cell_models_.push_back(model_at(kContactPointRad + c.k * h, kContactPointRad + c.k * h));
+    }
+    for (int r = 1; r <= 5; ++r) {
+      for (int col = 1; col <= 5; ++col) {
+        const std::string name{'T', static_cast<char>('0' + r), static_cast<char>('0' + col)};
+        all_fns_.push_back(find_function(name));
+        if (r <= 2 && col <= 2) ring_fns_.push_back(find_function(name));
+      }
+    }
+    offset_ws_.reserve(offset_models_.size());
+    cell_ws_.reserve(cell_models_.size());
+    for (const FrfModel& m : offset_models_) offset_ws_.emplace_back(m);
+    for (const FrfModel& m : cell_models_) cell_ws_.emplace_back(m);
+    offset_T_.assign(offset_models_.size(), std::vector<cdouble>(kChunk * ring_fns_.size()));
+    cell_T_.assign(cell_models_.size(), std::vector<cdouble>(kChunk * all_fns_.size()));
+    const auto n = static_cast<Eigen::Index>(cells_.size());
+    A_.resize(2 * n, 2 * n);
+    Twr_.resize(2, 2 * n);
+    Ttr_.resize(1, 2 * n);
+    g_.resize(2 * n);
+  }
+
+  double ahead_m = 0.0, behind_m = 0.0;  ///< the patch's reach ahead of and behind G [m]
+
+  /// The responses at every omega (out resized); false when a value is not finite.
+  bool evaluate(std::span<const double> omega, const Suspension& suspension,
+                std::vector<Point>& out) {
+    out.resize(omega.size());
+    bool ok = true;
+    // the T elements by the batched kernel, kChunk frequencies at a time
+    for (std::size_t q0 = 0; q0 < omega.size(); q0 += kChunk) {
+      const std::size_t nq = std::min(kChunk, omega.size() - q0);
+      w_chunk_.resize(nq);
+      for (std::size_t q = 0; q < nq; ++q) w_chunk_[q] = std::max(omega[q0 + q], omega_floor_);
+      for (std::size_t m = 0; m < offset_models_.size(); ++m) {
+        ok = evaluate_named_block(offset_models_[m], offset_ws_[m], w_chunk_, ring_fns_,
+                                  Quantity::receptance, offset_T_[m]) &&
+             ok;
+      }
+      for (std::size_t m = 0; m < cell_models_.size(); ++m) {
+        ok = evaluate_named_block(cell_models_[m], cell_ws_[m], w_chunk_, all_fns_,
+                                  Quantity::receptance, cell_T_[m]) &&
+             ok;
+      }
+      for (std::size_t q = 0; q < nq; ++q) {
+        out[q0 + q] = solve(q, w_chunk_[q], suspension);
+        const Point& pt = out[q0 + q];
+        for (const cdouble v : {pt.fx, pt.fz, pt.theta, pt.z, pt.road_up}) {
+          ok = ok && std::isfinite(v.real()) && std::isfinite(v.imag());
+        }
+      }
+    }
+    return ok;
+  }
+
+ private:
+  static constexpr std::size_t kChunk = 256;  ///< frequencies per batched evaluation
+  struct Cell {
+    int k;           // offset from the patch centre in grid steps (psi = k h)
+    double kv, kw;   // tread stiffness of the cell: kt L (0 when free), k2 L [N/m]
+    double dv, dw;   // the road's direction at the cell, (-sin psi, cos psi)
+    double delay_s;  // x_i / v
+  };
+
+  /// Element (r, c) (0-based) of the cell model i's T at chunk frequency q.
+  [[nodiscard]] cdouble Tc(std::size_t i, std::size_t q, int r, int c) const {
+    return cell_T_[i][q * all_fns_.size() + static_cast<std::size_t>(5 * r + c)];
+  }
+
+  Point solve(std::size_t q, double w, const Suspension& suspension) {
+    const auto n = static_cast<Eigen::Index>(cells_.size());
+    Eigen::Matrix2cd Tww;
+    Tww << Tc(0, q, 3, 3), Tc(0, q, 3, 4), Tc(0, q, 4, 3), Tc(0, q, 4, 4);  // not cell-dependent
+    Eigen::Matrix2cd S;
+    if (!suspension) {
+      S = Tww.inverse();  // x = z = 0
+    } else {
+      const cdouble D = suspension(w);  // x = 0, f_z = -D_s z
+      Eigen::Matrix2cd Mw;
+      Mw << Tww(0, 0), Tww(0, 1), D * Tww(1, 0), D * Tww(1, 1) + 1.0;
+      S = Mw.inverse() * Eigen::DiagonalMatrix<cdouble, 2>(1.0, D);
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const auto cj = static_cast<std::size_t>(j);
+      Twr_(0, 2 * j) = Tc(cj, q, 3, 0);
+      Twr_(0, 2 * j + 1) = Tc(cj, q, 3, 1);
+      Twr_(1, 2 * j) = Tc(cj, q, 4, 0);
+      Twr_(1, 2 * j + 1) = Tc(cj, q, 4, 1);
+      Ttr_(0, 2 * j) = Tc(cj, q, 2, 0);
+      Ttr_(0, 2 * j + 1) = Tc(cj, q, 2, 1);
+    }
+    const Eigen::MatrixXcd reduce = S * Twr_;  // 2 x 2n: wheel forces per tread force
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      const Cell& ci = cells_[si];
+      Eigen::Matrix2cd Trw;
+      Trw << Tc(si, q, 0, 3), Tc(si, q, 0, 4), Tc(si, q, 1, 3), Tc(si, q, 1, 4);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const Cell& cj = cells_[static_cast<std::size_t>(j)];
+        const cdouble* Tij =
+            &offset_T_[static_cast<std::size_t>(ci.k - cj.k + span_)][q * ring_fns_.size()];
+        // R_ij, the reduced receptance; row i of I + K_c R
+        Eigen::Matrix2cd Rij;
+        Rij << Tij[0], Tij[1], Tij[2], Tij[3];
+        Rij -= Trw * reduce.middleCols<2>(2 * j);
+        A_.block<1, 2>(2 * i, 2 * j) = ci.kv * Rij.row(0);
+        A_.block<1, 2>(2 * i + 1, 2 * j) = ci.kw * Rij.row(1);
+      }
+      A_(2 * i, 2 * i) += 1.0;
+      A_(2 * i + 1, 2 * i + 1) += 1.0;
+      // F = sum_i H_i e^{j omega x_i / v} W: cell i sees the road x_i / v earlier; its load per
+      // unit road displacement K_c d_i (the direct model's road_load)
+      const cdouble shift = std::exp(cdouble(0.0, w * ci.delay_s));
+      g_(2 * i) = ci.kv * ci.dv * shift;
+      g_(2 * i + 1) = ci.kw * ci.dw * shift;
+    }
+    const Eigen::VectorXcd tread = A_.partialPivLu().solve(g_);
+    const Eigen::Vector2cd f = -(reduce * tread);
+    Point pt;
+    pt.fx = f(0);
+    pt.fz = f(1);
+    pt.theta = (Ttr_ * tread)(0) + Tc(0, q, 2, 3) * f(0) + Tc(0, q, 2, 4) * f(1);
+    cdouble z = Tc(0, q, 4, 3) * f(0) + Tc(0, q, 4, 4) * f(1);
+    cdouble up = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Cell& cj = cells_[static_cast<std::size_t>(j)];
+      z += Twr_(1, 2 * j) * tread(2 * j) + Twr_(1, 2 * j + 1) * tread(2 * j + 1);
+      up -= cj.dv * tread(2 * j) + cj.dw * tread(2 * j + 1);
+    }
+    pt.z = z;
+    pt.road_up = up;
+    return pt;
+  }
+
+  /// The lowest frequency evaluated: the free system's rigid-body receptances grow as
+  /// 1 / omega^2 and R is their difference, so near omega = 0 it loses (omega_r / omega)^2 ulps
+  /// (omega_r ~ sqrt(kw / rhoA), the ring's translation on its sidewall), while the response is
+  /// flat there, changing by (omega / omega_1)^2: at kModalZeroFraction omega_r both are ~1e-8.
+  double omega_floor_;
+  std::vector<Cell> cells_;
+  int span_ = 0;
+  std::vector<FrfModel> offset_models_, cell_models_;
+  std::vector<const FunctionInfo*> ring_fns_, all_fns_;
+  std::vector<FrfBlockWorkspace> offset_ws_, cell_ws_;
+  std::vector<std::vector<cdouble>> offset_T_, cell_T_;  // out[k * fns.size() + i] per model
+  std::vector<double> w_chunk_;
+  Eigen::MatrixXcd A_, Twr_, Ttr_;
+  Eigen::VectorXcd g_;
+};
+
+}  // namespace
+
+CleatResponse cleat_patch_contact_modal(const TireParams& p, const RoadProfile& road,
+                                        const CleatOptions& options, const ContactPatch& patch,
+                                        int grid) {
+  options.validate(p);
+  FrfOptions fo = options.frf;
+  fo.Omega_rad_s = options.Omega_rad_s(p);
+  fo.validate();
+  ModalPatch system(p, fo, patch, grid, options.speed_m_s);
+  std::vector<ModalPatch::Point> pts;
+  return respond(
+      road, options, fo.Omega_rad_s,
+      [&](std::span<const double> omega, std::vector<cdouble>& out) {
+        const bool ok = system.evaluate(omega, nullptr, pts);
+        for (std::size_t k = 0; k < omega.size(); ++k) {
+          out[3 * k + 0] = pts[k].fz;  // the reactions per unit W, as the direct route's
+          out[3 * k + 1] = pts[k].fx;
+          out[3 * k + 2] = pts[k].theta;
+        }
+        return ok;
+      },
+      system.ahead_m, system.behind_m);
 }
 
 void QuarterCar::validate() const {
@@ -335,6 +571,18 @@ using FreeH = std::array<std::array<cdouble, 5>, 5>;
 
 /// The quarter car's channels per unit road height z at omega (QuarterCar, docs/cleat.md):
 /// Fz_road, Fz_suspension, Fx, z_axle, z_body.
+/// The suspension as an impedance at the wheel centre, F_z = -D_s Z (QuarterCar):
+/// D_s = -omega^2 m_b K_s / (K_s - omega^2 m_b), K_s = k_s + j omega c_s, and the body's
+/// Z_b / Z = K_s / (K_s - omega^2 m_b).
+struct Suspension {
+  cdouble Ds, body_per_axle;
+};
+Suspension suspension_at(const QuarterCar& car, double omega) {
+  const cdouble Ks(car.stiffness_N_per_m, omega * car.damping_N_s_per_m);
+  const cdouble mb_w2 = omega * omega * car.sprung_mass_kg;
+  return {-mb_w2 * Ks / (Ks - mb_w2), Ks / (Ks - mb_w2)};
+}
+
 std::array<cdouble, 5> quarter_car_channels(const FreeH& H, double omega, const QuarterCar& car) {
   constexpr int kV = 0, kW = 1, kX = 3, kZ = 4;  // rows / columns of H
   const cdouble W = -1.0;                        // W = -z per unit z
@@ -352,9 +600,8 @@ std::array<cdouble, 5> quarter_car_channels(const FreeH& H, double omega, const 
   const cdouble a44 = a_f(kX, kX), a45 = a_f(kX, kZ);  // Eqs. (7.22), (7.21)
   const cdouble a54 = a_f(kZ, kX), a55 = a_f(kZ, kZ);  // a55: Eq. (7.20)
   // the suspension as an impedance at the wheel centre: F_z = -D_s Z
-  const cdouble Ks(car.stiffness_N_per_m, omega * car.damping_N_s_per_m);
-  const cdouble mb_w2 = omega * omega * car.sprung_mass_kg;
-  const cdouble Ds = -mb_w2 * Ks / (Ks - mb_w2);
+  const Suspension sus = suspension_at(car, omega);
+  const cdouble Ds = sus.Ds;
   // X = a42 W + a44 F_x + a45 F_z = 0 and Z = a52 W + a54 F_x + a55 F_z with F_z = -D_s Z:
   //   a44 F_x - a45 D_s Z = -a42 W,   a54 F_x - (1 + a55 D_s) Z = -a52 W   (Cramer)
   const cdouble m11 = a44, m12 = -a45 * Ds, m21 = a54, m22 = -(1.0 + a55 * Ds);
@@ -363,7 +610,7 @@ std::array<cdouble, 5> quarter_car_channels(const FreeH& H, double omega, const 
   const cdouble Fx = (b1 * m22 - m12 * b2) / dm;
   const cdouble Z = (m11 * b2 - m21 * b1) / dm;
   const cdouble Fz = -Ds * Z;
-  const cdouble Zb = Ks * Z / (Ks - mb_w2);
+  const cdouble Zb = sus.body_per_axle * Z;
   // Eq. (7.13), first block row: P_w = [H_bb^-1 ((V, W) - H_br (T, F_x, F_z))]_W, V = T = 0
   const cdouble rv = -(H[kV][kX] * Fx + H[kV][kZ] * Fz);
   const cdouble rw = W - (H[kW][kX] * Fx + H[kW][kZ] * Fz);
@@ -376,20 +623,25 @@ std::array<cdouble, 5> quarter_car_channels(const FreeH& H, double omega, const 
 /// The quarter car's five channels per unit road height at omega > 0; false when not finite.
 using QuarterCarChannels = std::function<bool(double omega, std::array<cdouble, 5>& c)>;
 
-QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOptions& options,
-                                      double Omega_rad_s, const QuarterCarChannels& channels,
-                                      double ahead_m = 0.0, double behind_m = 0.0) {
+/// The channels at a block of frequencies: c[k] at omega[k].
+using QuarterCarBlock =
+    std::function<bool(std::span<const double> omega, std::span<std::array<cdouble, 5>> c)>;
+
+QuarterCarResponse quarter_car_record_blocks(const RoadProfile& road, const CleatOptions& options,
+                                             double Omega_rad_s, const QuarterCarBlock& channels,
+                                             double ahead_m = 0.0, double behind_m = 0.0) {
+  std::vector<std::array<cdouble, 5>> ch;
   const ChannelSource source = [&](std::span<const double> omega, std::vector<cdouble>& out) {
-    bool ok = true;
+    ch.resize(omega.size());
+    // the zero bin (record_channels' first frequency): at omega = 0 the quarter car, free above
+    // the road, follows it as a rigid body (Z = Z_b = z, no dynamic force), where the free
+    // system H itself is singular (its rigid-body modes)
+    ch[0] = {0.0, 0.0, 0.0, 1.0, 1.0};
+    bool ok = channels(omega.subspan(1), std::span(ch).subspan(1));
     for (std::size_t k = 0; k < omega.size(); ++k) {
-      // the zero bin (record_channels' first frequency): at omega = 0 the quarter car, free
-      // above the road, follows it as a rigid body (Z = Z_b = z, no dynamic force), where the
-      // free system H itself is singular (its rigid-body modes)
-      std::array<cdouble, 5> c = {0.0, 0.0, 0.0, 1.0, 1.0};
-      if (k > 0) ok = channels(omega[k], c) && ok;
       for (std::size_t i = 0; i < 5; ++i) {
-        ok = ok && std::isfinite(c[i].real()) && std::isfinite(c[i].imag());
-        out[5 * k + i] = c[i];
+        ok = ok && std::isfinite(ch[k][i].real()) && std::isfinite(ch[k][i].imag());
+        out[5 * k + i] = ch[k][i];
       }
     }
     return ok;
@@ -417,6 +669,19 @@ QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOption
   r.z_body_spectrum_m_s = std::move(c.spectra[4]);
   r.finite = c.finite;
   return r;
+}
+
+QuarterCarResponse quarter_car_record(const RoadProfile& road, const CleatOptions& options,
+                                      double Omega_rad_s, const QuarterCarChannels& channels,
+                                      double ahead_m = 0.0, double behind_m = 0.0) {
+  return quarter_car_record_blocks(
+      road, options, Omega_rad_s,
+      [&](std::span<const double> omega, std::span<std::array<cdouble, 5>> c) {
+        bool ok = true;
+        for (std::size_t k = 0; k < omega.size(); ++k) ok = channels(omega[k], c[k]) && ok;
+        return ok;
+      },
+      ahead_m, behind_m);
 }
 
 /// The free-system elements of Eq. (6.12) that V = T = 0, X = 0 involve (the others vanish), from
@@ -498,23 +763,22 @@ QuarterCarResponse quarter_car_patch_contact(const TireParams& p, const RoadProf
   const std::size_t n = static_cast<std::size_t>(d.size());
   std::vector<cdouble> load(n), u, reactions;
   const std::vector<cdouble> none = {cdouble{0.0}};
-  // the tread's force of the road on the tire, up, for the response u to a road motion W_cell
-  // under one cell (none: 0): -(road_load_i . (W d_i) - sum_j road_load_j . u_j)
-  const auto tread_up = [&](const PatchCell* loaded) {
+  // the tread's force of the road on the tire, up, for the response u to the road motions W_i
+  // under the cells: -(sum_i road_load_i . (W_i d_i) - sum_j road_load_j . u_j)
+  const auto tread_up = [&](std::span<const cdouble> W) {
     cdouble f = 0.0;
-    for (const PatchCell& c : cells) {
-      const auto w = static_cast<std::size_t>(d.w(c.node));
-      const auto vv = static_cast<std::size_t>(d.v(c.node));
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const auto w = static_cast<std::size_t>(d.w(cells[i].node));
+      const auto vv = static_cast<std::size_t>(d.v(cells[i].node));
       f += model->road_load[w] * u[w] + model->road_load[vv] * u[vv];
-    }
-    if (loaded != nullptr) {
-      const auto w = static_cast<std::size_t>(d.w(loaded->node));
-      const auto vv = static_cast<std::size_t>(d.v(loaded->node));
-      f -= model->road_load[w] * std::cos(loaded->psi_rad) -
-           model->road_load[vv] * std::sin(loaded->psi_rad);
+      if (!W.empty()) {
+        f -= W[i] * (model->road_load[w] * std::cos(cells[i].psi_rad) -
+                     model->road_load[vv] * std::sin(cells[i].psi_rad));
+      }
     }
     return f;
   };
+  std::vector<cdouble> W_cells(cells.size());
   double ahead = 0.0, behind = 0.0;
   for (const PatchCell& c : cells) {
     ahead = std::max(ahead, c.x_ahead_m);
@@ -525,37 +789,62 @@ QuarterCarResponse quarter_car_patch_contact(const TireParams& p, const RoadProf
       road, options, direct.Omega_rad_s,
       [&](double omega, std::array<cdouble, 5>& out) {
         const DirectStatus st = system.factorize(omega);
-        // per unit road height z (W = -z): the sums over the cells of the responses to W = 1
-        cdouble Z_road = 0.0, R_road = 0.0, P_road = 0.0;
-        for (const PatchCell& c : cells) {
-          std::fill(load.begin(), load.end(), cdouble{0.0});
-          const auto w = static_cast<std::size_t>(d.w(c.node));
-          const auto vv = static_cast<std::size_t>(d.v(c.node));
-          load[w] = model->road_load[w];
-          load[vv] = model->road_load[vv];
-          system.solve(load, none, u, reactions);
-          const cdouble shift = -std::exp(cdouble(0.0, omega * c.x_ahead_m / v));  // W = -z
-          Z_road += u[static_cast<std::size_t>(d.z())] * shift;
-          R_road += reactions[0] * shift;
-          P_road += tread_up(&c) * shift;
+        // per unit road height z (W = -z): the road under cell i arrives x_i / v earlier; by
+        // linearity one solve with the delayed loads of all cells
+        std::fill(load.begin(), load.end(), cdouble{0.0});
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+          const auto w = static_cast<std::size_t>(d.w(cells[i].node));
+          const auto vv = static_cast<std::size_t>(d.v(cells[i].node));
+          W_cells[i] = -std::exp(cdouble(0.0, omega * cells[i].x_ahead_m / v));  // W = -z
+          load[w] = model->road_load[w] * W_cells[i];
+          load[vv] = model->road_load[vv] * W_cells[i];
         }
+        system.solve(load, none, u, reactions);
+        const cdouble Z_road = u[static_cast<std::size_t>(d.z())], R_road = reactions[0];
+        const cdouble P_road = tread_up(W_cells);
         // a unit vertical force at the wheel centre
         std::fill(load.begin(), load.end(), cdouble{0.0});
         load[static_cast<std::size_t>(d.z())] = 1.0;
         system.solve(load, none, u, reactions);
         const cdouble Z_F = u[static_cast<std::size_t>(d.z())], R_F = reactions[0];
-        const cdouble P_F = tread_up(nullptr);
-        // the suspension on the axle, F_s = -D_s Z (quarter_car_channels)
-        const cdouble Ks(car.stiffness_N_per_m, omega * car.damping_N_s_per_m);
-        const cdouble mb_w2 = omega * omega * car.sprung_mass_kg;
-        const cdouble Ds = -mb_w2 * Ks / (Ks - mb_w2);
-        const cdouble Z = Z_road / (1.0 + Z_F * Ds);
-        const cdouble Fs = -Ds * Z;
+        const cdouble P_F = tread_up({});
+        // the suspension on the axle, F_s = -D_s Z
+        const Suspension sus = suspension_at(car, omega);
+        const cdouble Z = Z_road / (1.0 + Z_F * sus.Ds);
+        const cdouble Fs = -sus.Ds * Z;
         // road on the tire, suspension on the body, tire on the link, axle, body
-        out = {P_road + P_F * Fs, -Fs, -(R_road + R_F * Fs), Z, Ks * Z / (Ks - mb_w2)};
+        out = {P_road + P_F * Fs, -Fs, -(R_road + R_F * Fs), Z, sus.body_per_axle * Z};
         return st.ok();
       },
       ahead, behind);
+}
+
+QuarterCarResponse quarter_car_patch_contact_modal(const TireParams& p, const RoadProfile& road,
+                                                   const CleatOptions& options,
+                                                   const ContactPatch& patch, int grid,
+                                                   const QuarterCar& car) {
+  options.validate(p);
+  car.validate();
+  FrfOptions fo = options.frf;
+  fo.Omega_rad_s = options.Omega_rad_s(p);
+  fo.validate();
+  ModalPatch system(p, fo, patch, grid, options.speed_m_s);
+  std::vector<ModalPatch::Point> pts;
+  const ModalPatch::Suspension Ds = [&](double omega) { return suspension_at(car, omega).Ds; };
+  return quarter_car_record_blocks(
+      road, options, fo.Omega_rad_s,
+      [&](std::span<const double> omega, std::span<std::array<cdouble, 5>> c) {
+        const bool ok = system.evaluate(omega, Ds, pts);
+        for (std::size_t k = 0; k < omega.size(); ++k) {
+          // per unit road height z, W = -z: road on the tire, suspension on the body (-F_s), tire
+          // on the link (-f_x), axle, body
+          const ModalPatch::Point& q = pts[k];
+          const cdouble Z = -q.z;
+          c[k] = {-q.road_up, q.fz, q.fx, Z, suspension_at(car, omega[k]).body_per_axle * Z};
+        }
+        return ok;
+      },
+      system.ahead_m, system.behind_m);
 }
 
 namespace {

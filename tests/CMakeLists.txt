@@ -4,6 +4,7 @@ set(RINGTIRE_TESTS
   analyze_cli_test
   bad_input_catalog_test
   cleat_psd_test
+  cleat_modal_test
   cleat_output_test
   cleat_test
   cli_test

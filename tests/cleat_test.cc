@@ -16,6 +16,7 @@
 #include <ringtire/cleat.h>
 #include <ringtire/frf_functions.h>
 #include <ringtire/road.h>
+#include "tests/cleat_test_support.h"
 #include "tests/test_support.h"
 
 namespace ringtire {
@@ -362,19 +363,6 @@ DirectOptions patch_direct(const TireParams& p) {
   d.grid = 180;
   d.damping = relative_damping(p);
   return d;
-}
-
-/// The length over which |F_z| exceeds a fraction of its peak, times v [m].
-double loaded_length(const CleatResponse& r, double v, double fraction) {
-  const double peak = *std::max_element(r.Fz_N.begin(), r.Fz_N.end());
-  double first = NAN, last = NAN;
-  for (std::size_t i = 0; i < r.t_s.size(); ++i) {
-    if (r.Fz_N[i] > fraction * peak) {
-      if (std::isnan(first)) first = r.t_s[i];
-      last = r.t_s[i];
-    }
-  }
-  return (last - first) * v;
 }
 
 /// The road coordinate under the contact point at sample i [m] (the profile starts at x = 0).
@@ -917,12 +905,13 @@ TEST(QuarterCarCli, BadSuspensionNamesTheOptionValueAndRangeAndExitsTwo) {
   EXPECT_THAT(c.err, HasSubstr("--case 3 --psd takes --solver modal and --contact point only"));
 }
 
-TEST(QuarterCarCli, CaseThreeWithThePatchIsTheEnvelopingQuarterCarOfTheLibrary) {
+TEST(QuarterCarCli, CaseThreeWithThePatchOnTheDirectSolverIsTheEnvelopingQuarterCarOfTheLibrary) {
   const std::string dir = test::temp_dir("cleat_qc_patch");
   const std::string hist = dir + "/q.csv";
   const test::RunResult r = test::run_cli(
-      "cleat --case 3 --contact patch --load 3000 --grid 120 --shape half-cosine --height 0.01 "
-      "--length 0.1 --speed 5 --f-resonance 500 --format json --history " +
+      "cleat --case 3 --contact patch --solver direct --load 3000 --grid 120 --shape "
+      "half-cosine --height 0.01 --length 0.1 --speed 5 --f-resonance 500 --format json "
+      "--history " +
       hist);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -114,6 +114,23 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch);
 
+/// Enveloping with the modal ring (Section 9.2's extension of Eq. 6.10): the ring of
+/// options.frf (in-extensible or extensible, its damping model, Omega from v) with the tread
+/// springs of `patch` on the cells of patch_shares(patch, grid, R). Per frequency, the free
+/// system's T(phi_i, phi_j) of Eq. (6.10) between the cells (its ring block depends on
+/// phi_i - phi_j only: one n-series per cell offset) is reduced to the fixed axle (x = z = 0, the
+/// wheel free to turn: T = 0),
+///   R_ij = T_rr(phi_i, phi_j) - T_rw(phi_i) T_ww^-1 T_wr(phi_j)   (2 x 2, v and w),
+/// and the tread forces p of the road under the cells follow from
+///   (I + K_c R) p = sum_i g_i e^{j omega x_i / v} Z(omega),
+/// K_c = diag(kt L_i, k2 L_i), g_i = (-kt L_i sin psi_i, k2 L_i cos psi_i) (the direct model's
+/// road_load). The axle reactions are -T_ww^-1 sum_j T_wr(phi_j) p_j. Outputs as
+/// cleat_patch_contact's; one cell on stiff tread gives the point contact of Eqs. (7.17)-(7.19).
+/// grid in [kDirectGridMin, kDirectGridMax].
+CleatResponse cleat_patch_contact_modal(const TireParams& p, const RoadProfile& road,
+                                        const CleatOptions& options, const ContactPatch& patch,
+                                        int grid);
+
 /// A cell of the direct model's contact patch: a node that carries a share of the road load
 /// (DirectModel::road_load) and its position ahead of the contact point, x = -(R + tau) sin psi,
 /// psi the node's angle from the patch centre (positive towards the rear) [m].
@@ -217,6 +234,17 @@ QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const R
 QuarterCarResponse quarter_car_patch_contact(const TireParams& p, const RoadProfile& road,
                                              const CleatOptions& options, DirectOptions direct,
                                              const ContactPatch& patch, const QuarterCar& car);
+
+/// The quarter car with enveloping on the modal ring: cleat_patch_contact_modal's cells, the axle
+/// held at X = 0 by the link and on the suspension's impedance (F_z = -D_s Z, QuarterCar), the
+/// wheel free to turn (T = 0): its wheel forces f = -S sum_j T_wr(phi_j) p_j with
+/// S = [T_xx, T_xz; D_s T_zx, D_s T_zz + 1]^-1 diag(1, D_s) (D_s -> infinity: the fixed axle).
+/// The road force on the tire is the tread's, -sum_i d_i . p_i. Outputs as
+/// quarter_car_patch_contact's; grid in [kDirectGridMin, kDirectGridMax].
+QuarterCarResponse quarter_car_patch_contact_modal(const TireParams& p, const RoadProfile& road,
+                                                   const CleatOptions& options,
+                                                   const ContactPatch& patch, int grid,
+                                                   const QuarterCar& car);
 
 /// The time histories of integrate_cleat_newmark.
 struct NewmarkHistory {

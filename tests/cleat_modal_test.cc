@@ -1,0 +1,323 @@
+// The enveloping cleat test with the modal ring (cleat_patch_contact_modal, Eq. 6.10 between the
+// patch cells): the rotational symmetry its n-series rest on, the point-contact limit of one stiff
+// cell (Eqs. 7.17-7.19), the direct solver's patch route on the same cells converging to it at the
+// second order of its scheme, and the enveloping property.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <ringtire/cleat.h>
+#include <ringtire/direct.h>
+#include <ringtire/road.h>
+#include <ringtire/transfer.h>
+#include "tests/cleat_test_support.h"
+#include "tests/test_support.h"
+
+namespace ringtire {
+namespace {
+
+double peak_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    m = std::max(m, std::abs(a[i] - b[i]));
+  }
+  return m;
+}
+
+// The route evaluates the ring block of T(phi_i, phi_j) once per offset phi_i - phi_j: the free
+// tire-wheel system is symmetric under a rotation of both points, so the two must agree to the
+// rounding of the n-series.
+TEST(CleatModal, RingBlockBetweenTwoCellsDependsOnTheirOffsetOnly) {
+  const TireParams p = preset("bohm");
+  constexpr double kSymmetryTol = 1e-11;  // relative to the block's largest element
+  for (const RingType ring : {RingType::inextensible, RingType::extensible}) {
+    FrfOptions o;
+    o.ring = ring;
+    o.Omega_rad_s = 40.0;
+    o.damping = ring == RingType::extensible ? DampingModel::local : DampingModel::thesis;
+    const double phi_i = kContactPointRad + 0.07, phi_j = kContactPointRad - 0.12;
+    FrfOptions pair = o, offset = o;
+    pair.phi_rad = phi_i;
+    pair.phi0_rad = phi_j;
+    offset.phi_rad = kContactPointRad + (phi_i - phi_j);
+    offset.phi0_rad = kContactPointRad;
+    const FrfModel a(p, pair), b(p, offset);
+    FrfWorkspace ws(a);
+    for (const double w : {3.0, 400.0, 1500.0}) {
+      TransferMatrix ta, tb;
+      evaluate_transfer(a, ws, w, ta);
+      evaluate_transfer(b, ws, w, tb);
+      const double scale = ta.T.block<2, 2>(0, 0).cwiseAbs().maxCoeff();
+      EXPECT_LT((ta.T.block<2, 2>(0, 0) - tb.T.block<2, 2>(0, 0)).cwiseAbs().maxCoeff(),
+                kSymmetryTol * scale)
+          << to_string(ring) << " at " << w << " rad/s";
+    }
+  }
+}
+
+// One cell under the contact point on a tread much stiffer than the ring holds the ring's v and w
+// there to the road's: Case II's point contact V = 0, W = -z (Eqs. 7.17-7.19).
+TEST(CleatModal, OneStiffCellUnderTheContactPointGivesThePointContactOfCaseTwo) {
+  const TireParams p = preset("bohm");
+  constexpr int kGrid = 360;
+  const double h = 2.0 * std::numbers::pi / kGrid;
+  ContactPatch cell;
+  cell.phi_f_rad = -0.4 * h;
+  cell.phi_r_rad = 0.4 * h;
+  const double L = p.R * 0.8 * h;
+  // the tread against the ring's point stiffness ~2e5 N/m: a compliance ratio of 2e-8
+  cell.k2 = 1e13 / L;
+  cell.kt = 1e13 / L;
+  CleatSpec c;
+  c.height_m = 0.01;
+  c.length_m = 0.02;
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 2000.0;
+  const RoadProfile road = RoadProfile::cleat(c);
+  const CleatResponse env = cleat_patch_contact_modal(p, road, o, cell, kGrid);
+  const CleatResponse point = cleat_point_contact(p, road, o);
+  ASSERT_TRUE(env.finite && point.finite);
+  ASSERT_EQ(env.t_s.size(), point.t_s.size());
+  // the tread's compliance and the conditioning of the stiff cell system (1e7) each ~1e-8
+  constexpr double kPointLimitTol = 1e-6;
+  const double peak = peak_abs(point.Fz_N);
+  EXPECT_LT(max_diff(env.Fz_N, point.Fz_N), kPointLimitTol * peak);
+  EXPECT_LT(max_diff(env.Fx_N, point.Fx_N), kPointLimitTol * peak);
+  EXPECT_LT(max_diff(env.dOmega_rad_s, point.dOmega_rad_s),
+            kPointLimitTol * peak_abs(point.dOmega_rad_s));
+}
+
+/// The largest difference of F_z, F_x, dOmega between the direct patch route on grid M and the
+/// modal one on the same cells (extensible ring, local damping: the direct solver's model),
+/// relative to the direct route's peak of each.
+struct RouteDifference {
+  double Fz = 0.0, Fx = 0.0, dOmega = 0.0;
+};
+RouteDifference direct_against_modal(int grid) {
+  const TireParams p = preset("bohm");
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 1000.0;  // the bump's spectrum ends near 300 Hz
+  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  DirectOptions d;
+  d.grid = grid;
+  d.damping = relative_damping(p);
+  const CleatResponse dir = cleat_patch_contact(p, road, o, d, cp);
+  o.frf.ring = RingType::extensible;
+  o.frf.damping = DampingModel::local;
+  const CleatResponse mod = cleat_patch_contact_modal(p, road, o, cp, grid);
+  EXPECT_TRUE(dir.finite && mod.finite);
+  EXPECT_EQ(dir.t_s.size(), mod.t_s.size());
+  return {max_diff(dir.Fz_N, mod.Fz_N) / peak_abs(dir.Fz_N),
+          max_diff(dir.Fx_N, mod.Fx_N) / peak_abs(dir.Fx_N),
+          max_diff(dir.dOmega_rad_s, mod.dOmega_rad_s) / peak_abs(dir.dOmega_rad_s)};
+}
+
+TEST(CleatModal, DirectPatchRouteConvergesToTheModalOneAtSecondOrder) {
+  const RouteDifference coarse = direct_against_modal(360), fine = direct_against_modal(720);
+  // the central differences of the direct ring err by O(h^2): halving h divides the difference
+  // by 4 (measured 3.9-4.0); 3.5 leaves room for the O(h^4) term
+  constexpr double kMinRatio = 3.5;
+  EXPECT_GT(coarse.Fz / fine.Fz, kMinRatio) << coarse.Fz << " " << fine.Fz;
+  EXPECT_GT(coarse.Fx / fine.Fx, kMinRatio) << coarse.Fx << " " << fine.Fx;
+  EXPECT_GT(coarse.dOmega / fine.dOmega, kMinRatio) << coarse.dOmega << " " << fine.dOmega;
+  // and on the fine grid (a cell of 2.4 mm) the routes agree within 0.2 % of the peak
+  constexpr double kFineGridTol = 2e-3;
+  EXPECT_LT(fine.Fz, kFineGridTol);
+  EXPECT_LT(fine.Fx, kFineGridTol);
+  EXPECT_LT(fine.dOmega, kFineGridTol);
+}
+
+// The thesis's in-extensible ring through the patch: a cleat shorter than the patch is enveloped
+// (a lower peak than the point contact of the same ring) over the length of patch + cleat.
+TEST(CleatModal, CleatShorterThanThePatchGivesALowerPeakOverTheLengthOfPatchPlusCleat) {
+  const TireParams p = preset("bohm");
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  const double patch_length =
+      (p.R + p.tau) * (std::sin(patch.phi_r_rad) - std::sin(patch.phi_f_rad));
+  CleatSpec c;
+  c.shape = CleatShape::trapezoidal;
+  c.height_m = 0.005;
+  c.length_m = 0.02;
+  c.ramp_m = 0.005;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = 0.5;   // quasi-static: the passage of patch + cleat takes 0.3 s
+  o.f_max_hz = 400.0;  // the 5 mm ramps pass in 10 ms
+  o.max_samples = 4096;
+  constexpr int kGrid = 180;  // a cell of 9.5 mm
+  const CleatResponse env = cleat_patch_contact_modal(p, road, o, patch, kGrid);
+  const CleatResponse point = cleat_point_contact(p, road, o);
+  ASSERT_TRUE(env.finite && point.finite);
+  EXPECT_LE(env.grid.settle_residual, o.settle_tolerance) << env.grid.samples << " samples";
+  const double peak_env = *std::max_element(env.Fz_N.begin(), env.Fz_N.end());
+  const double peak_point = *std::max_element(point.Fz_N.begin(), point.Fz_N.end());
+  EXPECT_LT(peak_env, 0.5 * peak_point)
+      << "enveloping " << peak_env << " N, point " << peak_point << " N";
+  // at 5 % of its peak (above the ringing of the band limit) the ends are cut by about a cell
+  constexpr double kLengthTol_m = 0.02;  // two cells
+  EXPECT_NEAR(loaded_length(env, o.speed_m_s, 0.05), patch_length + c.length_m, kLengthTol_m);
+}
+
+/// The quarter car's counterpart of direct_against_modal: the largest difference of the road
+/// force, F_x and the axle's displacement, relative to the direct route's peak of each.
+struct QuarterCarDifference {
+  double Fz_road = 0.0, Fx = 0.0, z_axle = 0.0;
+};
+QuarterCarDifference quarter_car_direct_against_modal(int grid) {
+  const TireParams p = preset("bohm");
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 1000.0;
+  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.height_m = 0.01;
+  c.length_m = 0.1;
+  const RoadProfile road = RoadProfile::cleat(c);
+  DirectOptions d;
+  d.grid = grid;
+  d.damping = relative_damping(p);
+  o.max_samples = 4096;  // the body settles slowly: both routes on the same periodic record
+  const QuarterCar car;
+  const QuarterCarResponse dir = quarter_car_patch_contact(p, road, o, d, cp, car);
+  o.frf.ring = RingType::extensible;
+  o.frf.damping = DampingModel::local;
+  const QuarterCarResponse mod = quarter_car_patch_contact_modal(p, road, o, cp, grid, car);
+  EXPECT_TRUE(dir.finite && mod.finite);
+  EXPECT_EQ(dir.t_s.size(), mod.t_s.size());
+  return {max_diff(dir.Fz_road_N, mod.Fz_road_N) / peak_abs(dir.Fz_road_N),
+          max_diff(dir.Fx_N, mod.Fx_N) / peak_abs(dir.Fx_N),
+          max_diff(dir.z_axle_m, mod.z_axle_m) / peak_abs(dir.z_axle_m)};
+}
+
+TEST(CleatModal, DirectQuarterCarPatchRouteConvergesToTheModalOneAtSecondOrder) {
+  const QuarterCarDifference coarse = quarter_car_direct_against_modal(360),
+                             fine = quarter_car_direct_against_modal(720);
+  constexpr double kMinRatio = 3.5;  // O(h^2), as for the fixed axle
+  EXPECT_GT(coarse.Fz_road / fine.Fz_road, kMinRatio) << coarse.Fz_road << " " << fine.Fz_road;
+  EXPECT_GT(coarse.Fx / fine.Fx, kMinRatio) << coarse.Fx << " " << fine.Fx;
+  EXPECT_GT(coarse.z_axle / fine.z_axle, kMinRatio) << coarse.z_axle << " " << fine.z_axle;
+  // the road force is the tread's, set by the ring's local deformation under the cells, which
+  // the grid resolves less well than the axle's force (measured 2.8e-3 against 1.1e-3)
+  constexpr double kFineGridTol = 4e-3;
+  EXPECT_LT(fine.Fz_road, kFineGridTol);
+  EXPECT_LT(fine.Fx, kFineGridTol);
+  EXPECT_LT(fine.z_axle, kFineGridTol);
+}
+
+/// v less its mean over the record.
+std::vector<double> demeaned(std::vector<double> v) {
+  double mean = 0.0;
+  for (double x : v) mean += x / static_cast<double>(v.size());
+  for (double& x : v) x -= mean;
+  return v;
+}
+
+// A huge sprung mass on a stiff spring holds the axle: the force the suspension carries and F_x
+// are the fixed axle's (D_s -> infinity in S). The record's zero bins differ (the free quarter
+// car follows the mean road as a rigid body, the fixed axle carries it), which shifts each
+// history by a constant: compared about their means.
+TEST(CleatModal, QuarterCarOnAHugeStiffSuspensionGivesTheFixedAxleForces) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.height_m = 0.01;
+  c.length_m = 0.02;
+  const RoadProfile road = RoadProfile::cleat(c);
+  CleatOptions o;
+  o.speed_m_s = 10.0;
+  o.f_max_hz = 2000.0;
+  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  constexpr int kGrid = 180;
+  const CleatResponse fixed = cleat_patch_contact_modal(p, road, o, cp, kGrid);
+  QuarterCar car;
+  car.sprung_mass_kg = 1e6;
+  car.stiffness_N_per_m = 1e13;
+  o.max_samples = fixed.grid.samples;  // the body does not settle: the fixed axle's record
+  const QuarterCarResponse qc = quarter_car_patch_contact_modal(p, road, o, cp, kGrid, car);
+  ASSERT_TRUE(qc.finite && fixed.finite);
+  ASSERT_EQ(qc.t_s.size(), fixed.t_s.size());
+  // as for point contact (HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces): the body's
+  // bounce at sqrt(k / m_b) ~ 0.35 rad/s stays below 1e-3 of the peak
+  const double peak = peak_abs(fixed.Fz_N);
+  constexpr double kFixedAxleTol = 1e-3;
+  EXPECT_LT(max_diff(demeaned(qc.Fz_suspension_N), demeaned(fixed.Fz_N)), kFixedAxleTol * peak);
+  EXPECT_LT(max_diff(demeaned(qc.Fx_N), demeaned(fixed.Fx_N)), kFixedAxleTol * peak);
+  constexpr double kAxleTol_m = 1e-6;  // against the cleat's 1e-2 m
+  EXPECT_LT(peak_abs(demeaned(qc.z_axle_m)), kAxleTol_m);
+}
+
+// `ringtire cleat --contact patch` (the modal solver by default) prints the library's modal
+// enveloping peaks, on the fixed axle and on the quarter car.
+TEST(CleatModalCli, PatchContactOnTheModalSolverIsTheLibrarysModalEnveloping) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.length_m = 0.1;
+  CleatOptions o;
+  o.speed_m_s = 5.0;
+  o.f_resonance_hz = 500.0;
+  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  const std::string args =
+      "cleat --contact patch --load 3000 --grid 120 --shape half-cosine --height 0.01 --length 0.1 "
+      "--speed 5 --f-resonance 500 --format json --history " +
+      test::temp_dir("cleat_modal_cli") + "/h.csv";
+  const test::RunResult two = test::run_cli(args);
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const auto j2 = nlohmann::json::parse(two.out);
+  const CleatResponse ref2 = cleat_patch_contact_modal(p, RoadProfile::cleat(c), o, cp, 120);
+  EXPECT_DOUBLE_EQ(j2.at("Fz_max_N").get<double>(),
+                   *std::max_element(ref2.Fz_N.begin(), ref2.Fz_N.end()));
+  EXPECT_DOUBLE_EQ(j2.at("Fx_max_N").get<double>(),
+                   *std::max_element(ref2.Fx_N.begin(), ref2.Fx_N.end()));
+  const test::RunResult three = test::run_cli(args + " --case 3");
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  const auto j3 = nlohmann::json::parse(three.out);
+  const QuarterCarResponse ref3 =
+      quarter_car_patch_contact_modal(p, RoadProfile::cleat(c), o, cp, 120, QuarterCar{});
+  EXPECT_DOUBLE_EQ(j3.at("Fz_road_max_N").get<double>(),
+                   *std::max_element(ref3.Fz_road_N.begin(), ref3.Fz_road_N.end()));
+  EXPECT_DOUBLE_EQ(j3.at("Fz_suspension_max_N").get<double>(),
+                   *std::max_element(ref3.Fz_suspension_N.begin(), ref3.Fz_suspension_N.end()));
+}
+
+TEST(CleatModalCli, MaxSamplesOutsideItsRangeIsRefusedNamingIt) {
+  const test::RunResult r = test::run_cli("cleat --max-samples 100");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-samples"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("max samples = 100 is out of range: allowed [1024, 16777216] samples"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(CleatModal, GridOutsideItsRangeIsRefusedNamingIt) {
+  const TireParams p = preset("bohm");
+  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
+  CleatSpec c;
+  try {
+    (void)cleat_patch_contact_modal(p, RoadProfile::cleat(c), CleatOptions{}, patch, 8);
+    FAIL() << "grid 8 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'grid'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[16, 2000000]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ringtire
