@@ -230,11 +230,15 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
       " (Case III quarter car, m_b = " + fmt(car.sprung_mass_kg) +
       " kg, k_s = " + fmt(car.stiffness_N_per_m) + " N/m, c_s = " + fmt(car.damping_N_s_per_m) +
       " N s/m, " +
-      (direct_solver || patch ? "direct solver, grid " + std::to_string(direct.grid)
-                              : "modal n-series") +
+      (direct_solver ? "direct solver, grid " + std::to_string(direct.grid)
+       : patch       ? "modal n-series, grid " + std::to_string(direct.grid)
+                     : std::string("modal n-series")) +
       ")";
   const QuarterCarResponse r =
-      patch           ? quarter_car_patch_contact(common.params, road, opt, direct, *patch, car)
+      patch           ? (direct_solver
+                             ? quarter_car_patch_contact(common.params, road, opt, direct, *patch, car)
+                             : quarter_car_patch_contact_modal(common.params, road, opt, *patch, direct.grid,
+                                                               car))
       : direct_solver ? quarter_car_point_contact_direct(common.params, road, opt, direct, car)
                       : quarter_car_point_contact(common.params, road, opt, car);
   if (!r.finite) {
@@ -460,6 +464,10 @@ int run_cleat(const std::vector<std::string>& args) {
        "highest frequency of the record [Hz]; 0: max(--f-resonance, 8 v / shortest feature)")
       ("f-resonance", po::value<double>()->default_value(doo.f_resonance_hz),
        "highest resonance the default f_max covers [Hz]")
+      ("max-samples", po::value<int>()->default_value(doo.max_samples),
+       "longest record [samples], 1024..16777216: the record doubles until it ends at rest or "
+       "reaches this; then it is kept and a warning gives its residual (the road force of a sharp "
+       "cleat through the patch settles slowly: cap it here, or use a smooth profile)")
       ("case", po::value<int>()->default_value(2),
        "2: the fixed axle (Case II, Eqs. 7.17-7.19); 3: the quarter car, the axle free "
        "vertically under a sprung mass (Case III, Eqs. 7.13-7.22, the suspension an impedance "
@@ -471,19 +479,20 @@ int run_cleat(const std::vector<std::string>& args) {
       ("suspension-damping", po::value<double>()->default_value(QuarterCar{}.damping_N_s_per_m),
        "--case 3: suspension damper c_s [N s/m], [0, 1e9]")
       ("contact", po::value<std::string>()->default_value("point"),
-       "point (the thesis's point contact, Eqs. 7.17-7.19) or patch (enveloping: the direct "
-       "solver's tread springs on the static patch of --load, each cell with its own road "
-       "height and delay; the cost grows with --grid and f_max: one factorization and one "
-       "solve per cell per frequency)")
+       "point (the thesis's point contact, Eqs. 7.17-7.19) or patch (enveloping: tread springs "
+       "on the cells of the static patch of --load, one cell per --grid point, each with its own "
+       "road height and delay; the cost grows with the cells and f_max)")
       ("solver", po::value<std::string>()->default_value("modal"),
-       "point contact: modal (n-series, in-extensible ring) or direct (finite differences, "
-       "extensible ring, relative damping); patch contact is always direct")
+       "modal (n-series, in-extensible ring; with --contact patch the T(phi, phi0) of Eq. 6.10 "
+       "between the cells) or direct (finite differences, extensible ring, relative damping; "
+       "with --contact patch one sparse factorization and solve per frequency)")
       ("load", po::value<double>()->default_value(3000.0),
        "static vertical wheel load [N], (0, 1e7]: with its static deflection (Ch. 5) it sets the "
        "validity flags (loss of contact, road above the deflection) and, with --contact patch, "
        "the patch")
       ("grid", po::value<int>()->default_value(360),
-       "--solver direct / --contact patch: grid points M around the ring [-], 16..2000000")
+       "--solver direct / --contact patch: grid points M around the ring [-], 16..2000000 (the "
+       "patch's cells: the points within it)")
       ("modes", po::value<int>()->default_value(doo.frf.modes), "orders n = 0..N of the n-series")
       ("damping", po::value<double>(), "damping coefficient lambda [-] (default: the preset's)")
       ("history", po::value<std::string>()->default_value("cleat.csv"),
@@ -536,6 +545,7 @@ int run_cleat(const std::vector<std::string>& args) {
   opt.rolling_radius_m = vm["rolling-radius"].as<double>();
   opt.f_max_hz = vm["f-max"].as<double>();
   opt.f_resonance_hz = vm["f-resonance"].as<double>();
+  opt.max_samples = vm["max-samples"].as<int>();
   opt.frf.modes = vm["modes"].as<int>();
   opt.frf.pressure = read_pressure_term(vm);
   std::optional<IsoRoadSpec> iso;
@@ -571,7 +581,9 @@ int run_cleat(const std::vector<std::string>& args) {
   try {
     opt.validate(common.params);
   } catch (const InputError& e) {
-    throw InputError(std::string("--speed / --rolling-radius / --f-max: ") + e.what());
+    throw InputError(
+        std::string("--speed / --rolling-radius / --f-max / --f-resonance / --max-samples: ") +
+        e.what());
   }
 
   const int case_number = vm["case"].as<int>();
@@ -612,9 +624,12 @@ int run_cleat(const std::vector<std::string>& args) {
     const ContactPatch patch =
         contact_patch_from_load(common.params, opt.Omega_rad_s(common.params), load);
     contact_text = "patch of " + fmt(load) + " N, [" + fmt(patch.phi_f_rad) + ", " +
-                   fmt(patch.phi_r_rad) + "] rad (Case II, fixed axle, direct solver, grid " +
+                   fmt(patch.phi_r_rad) + "] rad (Case II, fixed axle, " +
+                   (solver == "direct" ? "direct solver" : "modal n-series") + ", grid " +
                    std::to_string(direct.grid) + ")";
-    r = cleat_patch_contact(common.params, road, opt, direct, patch);
+    r = solver == "direct"
+            ? cleat_patch_contact(common.params, road, opt, direct, patch)
+            : cleat_patch_contact_modal(common.params, road, opt, patch, direct.grid);
   } else if (solver == "direct") {
     contact_text =
         "point (Case II, fixed axle, direct solver, grid " + std::to_string(direct.grid) + ")";
