@@ -104,24 +104,38 @@ TEST(CleatModal, OneStiffCellUnderTheContactPointGivesThePointContactOfCaseTwo) 
 struct RouteDifference {
   double Fz = 0.0, Fx = 0.0, dOmega = 0.0;
 };
-RouteDifference direct_against_modal(int grid) {
-  const TireParams p = preset("bohm");
-  CleatOptions o;
-  o.speed_m_s = 10.0;
-  o.f_max_hz = 1000.0;  // the bump's spectrum ends near 300 Hz
-  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+/// The case both route comparisons run: a 10 mm x 0.1 m half-cosine at 10 m/s on the 3000 N
+/// patch; the direct solver on grid M with relative damping, the modal one (options_modal) on the
+/// extensible ring with local damping, the same model.
+struct SmoothBump {
+  TireParams p = preset("bohm");
+  CleatOptions o, o_modal;
+  ContactPatch cp;
+  RoadProfile road = RoadProfile::cleat(CleatSpec{});
+  DirectOptions d;
+};
+SmoothBump smooth_bump(int grid) {
+  SmoothBump b;
+  b.o.speed_m_s = 10.0;
+  b.o.f_max_hz = 1000.0;  // the bump's spectrum ends near 300 Hz
+  b.o_modal = b.o;
+  b.o_modal.frf.ring = RingType::extensible;
+  b.o_modal.frf.damping = DampingModel::local;
+  b.cp = contact_patch_from_load(b.p, b.o.Omega_rad_s(b.p), 3000.0);
   CleatSpec c;
   c.shape = CleatShape::half_cosine;
   c.height_m = 0.01;
   c.length_m = 0.1;
-  const RoadProfile road = RoadProfile::cleat(c);
-  DirectOptions d;
-  d.grid = grid;
-  d.damping = relative_damping(p);
+  b.road = RoadProfile::cleat(c);
+  b.d.grid = grid;
+  b.d.damping = relative_damping(b.p);
+  return b;
+}
+
+RouteDifference direct_against_modal(int grid) {
+  const auto [p, o, o_modal, cp, road, d] = smooth_bump(grid);
   const CleatResponse dir = cleat_patch_contact(p, road, o, d, cp);
-  o.frf.ring = RingType::extensible;
-  o.frf.damping = DampingModel::local;
-  const CleatResponse mod = cleat_patch_contact_modal(p, road, o, cp, grid);
+  const CleatResponse mod = cleat_patch_contact_modal(p, road, o_modal, cp, grid);
   EXPECT_TRUE(dir.finite && mod.finite);
   EXPECT_EQ(dir.t_s.size(), mod.t_s.size());
   return {max_diff(dir.Fz_N, mod.Fz_N) / peak_abs(dir.Fz_N),
@@ -147,32 +161,10 @@ TEST(CleatModal, DirectPatchRouteConvergesToTheModalOneAtSecondOrder) {
 // The thesis's in-extensible ring through the patch: a cleat shorter than the patch is enveloped
 // (a lower peak than the point contact of the same ring) over the length of patch + cleat.
 TEST(CleatModal, CleatShorterThanThePatchGivesALowerPeakOverTheLengthOfPatchPlusCleat) {
-  const TireParams p = preset("bohm");
-  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
-  const double patch_length =
-      (p.R + p.tau) * (std::sin(patch.phi_r_rad) - std::sin(patch.phi_f_rad));
-  CleatSpec c;
-  c.shape = CleatShape::trapezoidal;
-  c.height_m = 0.005;
-  c.length_m = 0.02;
-  c.ramp_m = 0.005;
-  const RoadProfile road = RoadProfile::cleat(c);
-  CleatOptions o;
-  o.speed_m_s = 0.5;   // quasi-static: the passage of patch + cleat takes 0.3 s
-  o.f_max_hz = 400.0;  // the 5 mm ramps pass in 10 ms
-  o.max_samples = 4096;
+  const ShortCleat s = short_cleat();
   constexpr int kGrid = 180;  // a cell of 9.5 mm
-  const CleatResponse env = cleat_patch_contact_modal(p, road, o, patch, kGrid);
-  const CleatResponse point = cleat_point_contact(p, road, o);
-  ASSERT_TRUE(env.finite && point.finite);
-  EXPECT_LE(env.grid.settle_residual, o.settle_tolerance) << env.grid.samples << " samples";
-  const double peak_env = *std::max_element(env.Fz_N.begin(), env.Fz_N.end());
-  const double peak_point = *std::max_element(point.Fz_N.begin(), point.Fz_N.end());
-  EXPECT_LT(peak_env, 0.5 * peak_point)
-      << "enveloping " << peak_env << " N, point " << peak_point << " N";
-  // at 5 % of its peak (above the ringing of the band limit) the ends are cut by about a cell
-  constexpr double kLengthTol_m = 0.02;  // two cells
-  EXPECT_NEAR(loaded_length(env, o.speed_m_s, 0.05), patch_length + c.length_m, kLengthTol_m);
+  expect_enveloped(s, cleat_patch_contact_modal(s.p, s.road, s.o, s.patch, kGrid),
+                   cleat_point_contact(s.p, s.road, s.o));
 }
 
 /// The quarter car's counterpart of direct_against_modal: the largest difference of the road
@@ -181,25 +173,13 @@ struct QuarterCarDifference {
   double Fz_road = 0.0, Fx = 0.0, z_axle = 0.0;
 };
 QuarterCarDifference quarter_car_direct_against_modal(int grid) {
-  const TireParams p = preset("bohm");
-  CleatOptions o;
-  o.speed_m_s = 10.0;
-  o.f_max_hz = 1000.0;
-  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
-  CleatSpec c;
-  c.shape = CleatShape::half_cosine;
-  c.height_m = 0.01;
-  c.length_m = 0.1;
-  const RoadProfile road = RoadProfile::cleat(c);
-  DirectOptions d;
-  d.grid = grid;
-  d.damping = relative_damping(p);
-  o.max_samples = 4096;  // the body settles slowly: both routes on the same periodic record
+  SmoothBump b = smooth_bump(grid);
+  // the body settles slowly: both routes on the same periodic record
+  b.o.max_samples = b.o_modal.max_samples = 4096;
+  const auto& [p, o, o_modal, cp, road, d] = b;
   const QuarterCar car;
   const QuarterCarResponse dir = quarter_car_patch_contact(p, road, o, d, cp, car);
-  o.frf.ring = RingType::extensible;
-  o.frf.damping = DampingModel::local;
-  const QuarterCarResponse mod = quarter_car_patch_contact_modal(p, road, o, cp, grid, car);
+  const QuarterCarResponse mod = quarter_car_patch_contact_modal(p, road, o_modal, cp, grid, car);
   EXPECT_TRUE(dir.finite && mod.finite);
   EXPECT_EQ(dir.t_s.size(), mod.t_s.size());
   return {max_diff(dir.Fz_road_N, mod.Fz_road_N) / peak_abs(dir.Fz_road_N),
@@ -246,9 +226,7 @@ TEST(CleatModal, QuarterCarOnAHugeStiffSuspensionGivesTheFixedAxleForces) {
   const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
   constexpr int kGrid = 180;
   const CleatResponse fixed = cleat_patch_contact_modal(p, road, o, cp, kGrid);
-  QuarterCar car;
-  car.sprung_mass_kg = 1e6;
-  car.stiffness_N_per_m = 1e13;
+  const QuarterCar car = axle_holding_car();
   o.max_samples = fixed.grid.samples;  // the body does not settle: the fixed axle's record
   const QuarterCarResponse qc = quarter_car_patch_contact_modal(p, road, o, cp, kGrid, car);
   ASSERT_TRUE(qc.finite && fixed.finite);

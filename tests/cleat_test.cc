@@ -418,33 +418,10 @@ TEST(CleatEnveloping, LongSmoothBumpAtLowSpeedGivesThePatchStaticStiffnessTimesT
 }
 
 TEST(CleatEnveloping, CleatShorterThanThePatchGivesALowerPeakOverTheLengthOfPatchPlusCleat) {
-  const TireParams p = preset("bohm");
-  const ContactPatch patch = contact_patch_from_load(p, 0.0, 3000.0);
-  const double patch_length =
-      (p.R + p.tau) * (std::sin(patch.phi_r_rad) - std::sin(patch.phi_f_rad));
-  CleatSpec c;
-  c.shape = CleatShape::trapezoidal;
-  c.height_m = 0.005;
-  c.length_m = 0.02;
-  c.ramp_m = 0.005;
-  const RoadProfile road = RoadProfile::cleat(c);
-  CleatOptions o;
-  o.speed_m_s = 0.5;   // quasi-static: the passage of patch + cleat takes 0.3 s
-  o.f_max_hz = 400.0;  // the 5 mm ramps pass in 10 ms
-  o.max_samples = 4096;
-  const CleatResponse env = cleat_patch_contact(p, road, o, patch_direct(p), patch);
-  const CleatResponse point = cleat_point_contact_direct(p, road, o, patch_direct(p));
-  ASSERT_TRUE(env.finite && point.finite);
-  EXPECT_LE(env.grid.settle_residual, o.settle_tolerance) << env.grid.samples << " samples";
-  const double peak_env = *std::max_element(env.Fz_N.begin(), env.Fz_N.end());
-  const double peak_point = *std::max_element(point.Fz_N.begin(), point.Fz_N.end());
-  EXPECT_LT(peak_env, 0.5 * peak_point)
-      << "enveloping " << peak_env << " N, point " << peak_point << " N";
-  // the effective profile: nonzero while any cell is on the cleat, patch + cleat long; at 5 % of
-  // its peak (above the ringing of the band limit) the ends are cut by about a cell each
-  constexpr double kLengthTol_m = 0.02;  // two cells of 9.5 mm
-  EXPECT_NEAR(loaded_length(env, o.speed_m_s, 0.05), patch_length + c.length_m, kLengthTol_m);
-  EXPECT_NEAR(loaded_length(point, o.speed_m_s, 0.05), c.length_m, kLengthTol_m);
+  const ShortCleat s = short_cleat();
+  const CleatResponse point = cleat_point_contact_direct(s.p, s.road, s.o, patch_direct(s.p));
+  expect_enveloped(s, cleat_patch_contact(s.p, s.road, s.o, patch_direct(s.p), s.patch), point);
+  EXPECT_NEAR(loaded_length(point, s.o.speed_m_s, 0.05), s.cleat.length_m, kShortCleatLengthTol_m);
 }
 
 }  // namespace
@@ -697,9 +674,7 @@ TEST(QuarterCar, HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces) {
   CleatOptions o;
   o.speed_m_s = 10.0;
   const CleatResponse fixed = cleat_point_contact(p, road, o);  // Eq. (7.17), Case II
-  QuarterCar car;
-  car.sprung_mass_kg = 1e6;
-  car.stiffness_N_per_m = 1e13;
+  const QuarterCar car = axle_holding_car();
   // the body bounces on the tire at sqrt(k / m_b) = 0.35 rad/s and does not settle: the same
   // record as the fixed axle's, periodic
   o.max_samples = fixed.grid.samples;
@@ -832,9 +807,7 @@ TEST(QuarterCar, EnvelopingWithAHugeSprungMassOnAStiffSpringGivesTheFixedAxlePat
   o.speed_m_s = 10.0;
   const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
   const CleatResponse fixed = cleat_patch_contact(p, road, o, d, cp);
-  QuarterCar car;
-  car.sprung_mass_kg = 1e6;
-  car.stiffness_N_per_m = 1e13;
+  const QuarterCar car = axle_holding_car();
   o.max_samples = fixed.grid.samples;  // the body does not settle: the fixed axle's record
   const QuarterCarResponse qc = quarter_car_patch_contact(p, road, o, d, cp, car);
   ASSERT_TRUE(qc.finite && fixed.finite);
