@@ -465,9 +465,10 @@ int run_cleat(const std::vector<std::string>& args) {
       ("f-resonance", po::value<double>()->default_value(doo.f_resonance_hz),
        "highest resonance the default f_max covers [Hz]")
       ("max-samples", po::value<int>()->default_value(doo.max_samples),
-       "longest record [samples], 1024..16777216: the record doubles until it ends at rest or "
-       "reaches this; then it is kept and a warning gives its residual (the road force of a sharp "
-       "cleat through the patch settles slowly: cap it here, or use a smooth profile)")
+       "cap of the record [samples], 1024..16777216: the record doubles until it ends at rest or "
+       "has at least this many samples; then it is kept and a warning gives its residual (the "
+       "road force of a sharp cleat through the patch settles slowly: cap it here, or use a "
+       "smooth profile)")
       ("case", po::value<int>()->default_value(2),
        "2: the fixed axle (Case II, Eqs. 7.17-7.19); 3: the quarter car, the axle free "
        "vertically under a sprung mass (Case III, Eqs. 7.13-7.22, the suspension an impedance "
@@ -484,8 +485,9 @@ int run_cleat(const std::vector<std::string>& args) {
        "road height and delay; the cost grows with the cells and f_max)")
       ("solver", po::value<std::string>()->default_value("modal"),
        "modal (n-series, in-extensible ring; with --contact patch the T(phi, phi0) of Eq. 6.10 "
-       "between the cells) or direct (finite differences, extensible ring, relative damping; "
-       "with --contact patch one sparse factorization and solve per frequency)")
+       "between the cells, a dense solve per frequency, at most 500 cells) or direct (finite "
+       "differences, extensible ring, relative damping; with --contact patch one sparse "
+       "factorization per frequency)")
       ("load", po::value<double>()->default_value(3000.0),
        "static vertical wheel load [N], (0, 1e7]: with its static deflection (Ch. 5) it sets the "
        "validity flags (loss of contact, road above the deflection) and, with --contact patch, "

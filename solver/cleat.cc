@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <numbers>
 
@@ -25,9 +26,13 @@ constexpr double kPi = std::numbers::pi;
 /// modes make omega = 0 itself a singular point of the synthesis, and the Case II functions are
 /// flat there (their change over 1e-6 df is below 1e-12 relative).
 constexpr double kZeroBinFraction = 1e-6;
-/// The lowest frequency of the modal enveloping route, as a fraction of sqrt(kw / rhoA) [-]
-/// (cleat_patch_contact_modal).
+/// The lowest frequency of the modal enveloping routes (cleat_patch_contact_modal,
+/// quarter_car_patch_contact_modal), as a fraction of omega_r = sqrt((kw + kv + EI / R^4) / rhoA)
+/// [-] (ModalPatch).
 constexpr double kModalZeroFraction = 1e-4;
+/// The most cells the modal enveloping routes take: their dense system of 2 x cells unknowns is
+/// factorized per frequency, (2 x 500)^3 / 3 ~ 3e8 complex operations.
+constexpr std::size_t kMaxModalPatchCells = 500;
 /// The largest effective rolling radius accepted [m].
 constexpr double kMaxRollingRadius_m = 5.0;
 constexpr double kMaxSpeed_m_s = 100.0;
@@ -345,15 +350,27 @@ class ModalPatch {
     cdouble theta;    ///< the wheel's rotation [rad/m]
     cdouble z;        ///< the axle's vertical displacement [m/m]
     cdouble road_up;  ///< the road's force on the tire, up: -sum_i d_i . p_i [N/m]
+    double omega_rad_s;  ///< the frequency evaluated: omega, or the floor below it [rad/s]
   };
   /// D_s at omega, or nullptr for the fixed axle.
   using Suspension = std::function<cdouble(double omega)>;
 
   ModalPatch(const TireParams& p, const FrfOptions& fo, const ContactPatch& patch, int grid,
              double speed_m_s)
-      : omega_floor_(kModalZeroFraction * std::sqrt(p.kw / p.rhoA)) {
+      : omega_floor_(kModalZeroFraction *
+                     std::sqrt((p.kw + p.kv + p.EI / (p.R * p.R * p.R * p.R)) / p.rhoA)) {
     patch.validate();
     const std::vector<PatchShare> shares = patch_shares(patch, grid, p.R);
+    // ContactPatch::validate keeps 0 inside the patch, so point 0 always has a share
+    if (shares.empty()) throw std::logic_error("ModalPatch: the patch covers no grid point");
+    if (shares.size() > kMaxModalPatchCells) {
+      throw InputError("grid", "option 'grid' (number of grid points M) = " + std::to_string(grid) +
+                                   " puts " + std::to_string(shares.size()) +
+                                   " cells on the patch: the modal route takes at most " +
+                                   std::to_string(kMaxModalPatchCells) +
+                                   " (a dense system per frequency); give a smaller grid or the "
+                                   "direct solver");
+    }
     const double h = 2.0 * kPi / grid;
     int k_min = 0, k_max = 0;
     for (const PatchShare& s : shares) {
@@ -501,6 +518,7 @@ class ModalPatch {
     const Eigen::VectorXcd tread = A_.partialPivLu().solve(g_);
     const Eigen::Vector2cd f = -(reduce * tread);
     Point pt;
+    pt.omega_rad_s = w;
     pt.fx = f(0);
     pt.fz = f(1);
     pt.theta = (Ttr_ * tread)(0) + Tc(0, q, 2, 3) * f(0) + Tc(0, q, 2, 4) * f(1);
@@ -518,8 +536,11 @@ class ModalPatch {
 
   /// The lowest frequency evaluated: the free system's rigid-body receptances grow as
   /// 1 / omega^2 and R is their difference, so near omega = 0 it loses (omega_r / omega)^2 ulps
-  /// (omega_r ~ sqrt(kw / rhoA), the ring's translation on its sidewall), while the response is
-  /// flat there, changing by (omega / omega_1)^2: at kModalZeroFraction omega_r both are ~1e-8.
+  /// (omega_r ~ sqrt(kw / rhoA), the ring's translation on its sidewall). The fixed axle's
+  /// response is flat there, changing by (omega / omega_1)^2: at kModalZeroFraction omega_r both
+  /// are ~1e-8. The quarter car varies on its body's scale (~6 rad/s), so a bin below the floor
+  /// (records longer than 2 pi / floor ~ 90 s) is evaluated at the floor, the whole system
+  /// (D_s, the delays, the body) at that one frequency.
   double omega_floor_;
   std::vector<Cell> cells_;
   int span_ = 0;
@@ -840,7 +861,7 @@ QuarterCarResponse quarter_car_patch_contact_modal(const TireParams& p, const Ro
           // on the link (-f_x), axle, body
           const ModalPatch::Point& q = pts[k];
           const cdouble Z = -q.z;
-          c[k] = {-q.road_up, q.fz, q.fx, Z, suspension_at(car, omega[k]).body_per_axle * Z};
+          c[k] = {-q.road_up, q.fz, q.fx, Z, suspension_at(car, q.omega_rad_s).body_per_axle * Z};
         }
         return ok;
       },

@@ -34,33 +34,49 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
   return m;
 }
 
-// The route evaluates the ring block of T(phi_i, phi_j) once per offset phi_i - phi_j: the free
-// tire-wheel system is symmetric under a rotation of both points, so the two must agree to the
-// rounding of the n-series.
-TEST(CleatModal, RingBlockBetweenTwoCellsDependsOnTheirOffsetOnly) {
+// The route evaluates the ring block of T(phi_i, phi_j) once per offset phi_i - phi_j, the wheel
+// rows at phi = phi0 = phi_j and the wheel columns at phi = phi0 = phi_i: the free tire-wheel
+// system is symmetric under a rotation of both points, the wheel's response to a ring force
+// depends on the force's point only, the ring's response to a wheel force on the response's
+// point only, and the wheel block on neither. Each must hold to the rounding of the n-series.
+TEST(CleatModal, BlocksOfTBetweenTwoCellsDependOnlyOnWhatTheRouteAssumes) {
   const TireParams p = preset("bohm");
   constexpr double kSymmetryTol = 1e-11;  // relative to the block's largest element
+  const auto at = [&](FrfOptions o, double phi, double phi0) {
+    o.phi_rad = phi;
+    o.phi0_rad = phi0;
+    return FrfModel(p, o);
+  };
+  const auto expect_block = [&](const Matrix5c& a, const Matrix5c& b, int r, int c, int rows,
+                                int cols, const std::string& what) {
+    const double scale = a.block(r, c, rows, cols).cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0) << what;
+    EXPECT_LT((a.block(r, c, rows, cols) - b.block(r, c, rows, cols)).cwiseAbs().maxCoeff(),
+              kSymmetryTol * scale)
+        << what;
+  };
   for (const RingType ring : {RingType::inextensible, RingType::extensible}) {
     FrfOptions o;
     o.ring = ring;
     o.Omega_rad_s = 40.0;
     o.damping = ring == RingType::extensible ? DampingModel::local : DampingModel::thesis;
     const double phi_i = kContactPointRad + 0.07, phi_j = kContactPointRad - 0.12;
-    FrfOptions pair = o, offset = o;
-    pair.phi_rad = phi_i;
-    pair.phi0_rad = phi_j;
-    offset.phi_rad = kContactPointRad + (phi_i - phi_j);
-    offset.phi0_rad = kContactPointRad;
-    const FrfModel a(p, pair), b(p, offset);
-    FrfWorkspace ws(a);
+    const FrfModel pair = at(o, phi_i, phi_j);
+    const FrfModel offset = at(o, kContactPointRad + (phi_i - phi_j), kContactPointRad);
+    const FrfModel cell_i = at(o, phi_i, phi_i), cell_j = at(o, phi_j, phi_j);
+    FrfWorkspace ws(pair);
     for (const double w : {3.0, 400.0, 1500.0}) {
-      TransferMatrix ta, tb;
-      evaluate_transfer(a, ws, w, ta);
-      evaluate_transfer(b, ws, w, tb);
-      const double scale = ta.T.block<2, 2>(0, 0).cwiseAbs().maxCoeff();
-      EXPECT_LT((ta.T.block<2, 2>(0, 0) - tb.T.block<2, 2>(0, 0)).cwiseAbs().maxCoeff(),
-                kSymmetryTol * scale)
-          << to_string(ring) << " at " << w << " rad/s";
+      TransferMatrix tp, to, ti, tj;
+      evaluate_transfer(pair, ws, w, tp);
+      evaluate_transfer(offset, ws, w, to);
+      evaluate_transfer(cell_i, ws, w, ti);
+      evaluate_transfer(cell_j, ws, w, tj);
+      const std::string at_w = std::string(to_string(ring)) + " at " + std::to_string(w);
+      expect_block(tp.T, to.T, 0, 0, 2, 2, "ring block, " + at_w);
+      expect_block(tp.T, ti.T, 0, 3, 2, 2, "ring rows, wheel columns (phi_i), " + at_w);
+      expect_block(tp.T, tj.T, 2, 0, 3, 2,
+                   "wheel rows (theta, x, z), ring columns (phi_j), " + at_w);
+      expect_block(tp.T, ti.T, 2, 3, 3, 2, "wheel block, " + at_w);
     }
   }
 }
@@ -170,7 +186,7 @@ TEST(CleatModal, CleatShorterThanThePatchGivesALowerPeakOverTheLengthOfPatchPlus
 /// The quarter car's counterpart of direct_against_modal: the largest difference of the road
 /// force, F_x and the axle's displacement, relative to the direct route's peak of each.
 struct QuarterCarDifference {
-  double Fz_road = 0.0, Fx = 0.0, z_axle = 0.0;
+  double Fz_road = 0.0, Fz_suspension = 0.0, Fx = 0.0, z_axle = 0.0, z_body = 0.0;
 };
 QuarterCarDifference quarter_car_direct_against_modal(int grid) {
   SmoothBump b = smooth_bump(grid);
@@ -183,8 +199,10 @@ QuarterCarDifference quarter_car_direct_against_modal(int grid) {
   EXPECT_TRUE(dir.finite && mod.finite);
   EXPECT_EQ(dir.t_s.size(), mod.t_s.size());
   return {max_diff(dir.Fz_road_N, mod.Fz_road_N) / peak_abs(dir.Fz_road_N),
+          max_diff(dir.Fz_suspension_N, mod.Fz_suspension_N) / peak_abs(dir.Fz_suspension_N),
           max_diff(dir.Fx_N, mod.Fx_N) / peak_abs(dir.Fx_N),
-          max_diff(dir.z_axle_m, mod.z_axle_m) / peak_abs(dir.z_axle_m)};
+          max_diff(dir.z_axle_m, mod.z_axle_m) / peak_abs(dir.z_axle_m),
+          max_diff(dir.z_body_m, mod.z_body_m) / peak_abs(dir.z_body_m)};
 }
 
 TEST(CleatModal, DirectQuarterCarPatchRouteConvergesToTheModalOneAtSecondOrder) {
@@ -194,12 +212,17 @@ TEST(CleatModal, DirectQuarterCarPatchRouteConvergesToTheModalOneAtSecondOrder) 
   EXPECT_GT(coarse.Fz_road / fine.Fz_road, kMinRatio) << coarse.Fz_road << " " << fine.Fz_road;
   EXPECT_GT(coarse.Fx / fine.Fx, kMinRatio) << coarse.Fx << " " << fine.Fx;
   EXPECT_GT(coarse.z_axle / fine.z_axle, kMinRatio) << coarse.z_axle << " " << fine.z_axle;
+  EXPECT_GT(coarse.Fz_suspension / fine.Fz_suspension, kMinRatio)
+      << coarse.Fz_suspension << " " << fine.Fz_suspension;
+  EXPECT_GT(coarse.z_body / fine.z_body, kMinRatio) << coarse.z_body << " " << fine.z_body;
   // the road force is the tread's, set by the ring's local deformation under the cells, which
   // the grid resolves less well than the axle's force (measured 2.8e-3 against 1.1e-3)
   constexpr double kFineGridTol = 4e-3;
   EXPECT_LT(fine.Fz_road, kFineGridTol);
   EXPECT_LT(fine.Fx, kFineGridTol);
   EXPECT_LT(fine.z_axle, kFineGridTol);
+  EXPECT_LT(fine.Fz_suspension, kFineGridTol);
+  EXPECT_LT(fine.z_body, kFineGridTol);
 }
 
 /// v less its mean over the record.
@@ -232,7 +255,7 @@ TEST(CleatModal, QuarterCarOnAHugeStiffSuspensionGivesTheFixedAxleForces) {
   ASSERT_TRUE(qc.finite && fixed.finite);
   ASSERT_EQ(qc.t_s.size(), fixed.t_s.size());
   // as for point contact (HugeSprungMassOnAStiffSpringGivesTheFixedAxleForces): the body's
-  // bounce at sqrt(k / m_b) ~ 0.35 rad/s stays below 1e-3 of the peak
+  // bounce on the tire, sqrt(k_tire / m_b) ~ 0.35 rad/s, stays below 1e-3 of the peak
   const double peak = peak_abs(fixed.Fz_N);
   constexpr double kFixedAxleTol = 1e-3;
   EXPECT_LT(max_diff(demeaned(qc.Fz_suspension_N), demeaned(fixed.Fz_N)), kFixedAxleTol * peak);
@@ -260,6 +283,7 @@ TEST(CleatModalCli, PatchContactOnTheModalSolverIsTheLibrarysModalEnveloping) {
   ASSERT_EQ(two.exit_code, 0) << two.err;
   const auto j2 = nlohmann::json::parse(two.out);
   const CleatResponse ref2 = cleat_patch_contact_modal(p, RoadProfile::cleat(c), o, cp, 120);
+  ASSERT_TRUE(ref2.finite);
   EXPECT_DOUBLE_EQ(j2.at("Fz_max_N").get<double>(),
                    *std::max_element(ref2.Fz_N.begin(), ref2.Fz_N.end()));
   EXPECT_DOUBLE_EQ(j2.at("Fx_max_N").get<double>(),
@@ -269,10 +293,49 @@ TEST(CleatModalCli, PatchContactOnTheModalSolverIsTheLibrarysModalEnveloping) {
   const auto j3 = nlohmann::json::parse(three.out);
   const QuarterCarResponse ref3 =
       quarter_car_patch_contact_modal(p, RoadProfile::cleat(c), o, cp, 120, QuarterCar{});
+  ASSERT_TRUE(ref3.finite);
   EXPECT_DOUBLE_EQ(j3.at("Fz_road_max_N").get<double>(),
                    *std::max_element(ref3.Fz_road_N.begin(), ref3.Fz_road_N.end()));
   EXPECT_DOUBLE_EQ(j3.at("Fz_suspension_max_N").get<double>(),
                    *std::max_element(ref3.Fz_suspension_N.begin(), ref3.Fz_suspension_N.end()));
+}
+
+// `--solver direct` keeps the direct solver's enveloping on the fixed axle.
+TEST(CleatModalCli, PatchContactOnTheDirectSolverIsTheLibrarysDirectEnveloping) {
+  const TireParams p = preset("bohm");
+  CleatSpec c;
+  c.shape = CleatShape::half_cosine;
+  c.length_m = 0.1;
+  CleatOptions o;
+  o.speed_m_s = 5.0;
+  o.f_resonance_hz = 500.0;
+  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  const test::RunResult r = test::run_cli(
+      "cleat --contact patch --solver direct --load 3000 --grid 120 --shape half-cosine --height "
+      "0.01 --length 0.1 --speed 5 --f-resonance 500 --format json --history " +
+      test::temp_dir("cleat_direct_cli") + "/h.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  DirectOptions d;
+  d.grid = 120;
+  d.damping = relative_damping(p);
+  const CleatResponse ref = cleat_patch_contact(p, RoadProfile::cleat(c), o, d, cp);
+  ASSERT_TRUE(ref.finite);
+  EXPECT_DOUBLE_EQ(j.at("Fz_max_N").get<double>(),
+                   *std::max_element(ref.Fz_N.begin(), ref.Fz_N.end()));
+  EXPECT_DOUBLE_EQ(j.at("Fx_max_N").get<double>(),
+                   *std::max_element(ref.Fx_N.begin(), ref.Fx_N.end()));
+}
+
+// A grid that puts more cells on the patch than the dense modal system takes is refused before
+// any n-series is built, naming the grid and the way out.
+TEST(CleatModalCli, GridWithTooManyPatchCellsForTheModalRouteIsRefused) {
+  const test::RunResult r = test::run_cli("cleat --contact patch --grid 20000");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("option 'grid' (number of grid points M) = 20000 puts"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("at most 500"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("direct solver"), std::string::npos) << r.err;
 }
 
 TEST(CleatModalCli, MaxSamplesOutsideItsRangeIsRefusedNamingIt) {

@@ -52,8 +52,8 @@ struct CleatOptions {
   /// The response in the last tenth of the record must be below this fraction of its peak
   /// [-], (0, 0.1].
   double settle_tolerance = 1e-4;
-  /// The longest record the doubling may reach [samples], [1024, kMaxCleatSamples]: beyond it the
-  /// record is kept and its settle_residual reported.
+  /// The record stops doubling once it has at least this many samples [samples],
+  /// [1024, kMaxCleatSamples]; it is then kept and its settle_residual reported.
   int max_samples = kMaxCleatSamples;
   /// The shortest record after the profile has passed [s], (0, 100].
   double settle_s = 0.25;
@@ -108,8 +108,8 @@ CleatResponse cleat_point_contact_direct(const TireParams& p, const RoadProfile&
 /// angle from the patch centre, positive towards the rear), so with the fixed axle
 ///   F(omega) = sum_i H_i(omega) Z(omega) e^{j omega x_i / v},
 /// H_i the axle force per unit road displacement under cell i alone. The outputs are as
-/// CleatResponse's (dOmega from the fixed-axle Theta_r of the cells). One factorization and one
-/// solve per cell per frequency.
+/// CleatResponse's (dOmega from the fixed-axle Theta_r of the cells). By linearity one
+/// factorization and one solve with the delayed loads of all cells per frequency.
 CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
                                   const CleatOptions& options, DirectOptions direct,
                                   const ContactPatch& patch);
@@ -121,12 +121,16 @@ CleatResponse cleat_patch_contact(const TireParams& p, const RoadProfile& road,
 /// phi_i - phi_j only: one n-series per cell offset) is reduced to the fixed axle (x = z = 0, the
 /// wheel free to turn: T = 0),
 ///   R_ij = T_rr(phi_i, phi_j) - T_rw(phi_i) T_ww^-1 T_wr(phi_j)   (2 x 2, v and w),
-/// and the tread forces p of the road under the cells follow from
-///   (I + K_c R) p = sum_i g_i e^{j omega x_i / v} Z(omega),
-/// K_c = diag(kt L_i, k2 L_i), g_i = (-kt L_i sin psi_i, k2 L_i cos psi_i) (the direct model's
-/// road_load). The axle reactions are -T_ww^-1 sum_j T_wr(phi_j) p_j. Outputs as
-/// cleat_patch_contact's; one cell on stiff tread gives the point contact of Eqs. (7.17)-(7.19).
-/// grid in [kDirectGridMin, kDirectGridMax].
+/// and the tread forces p (stacked per cell: p_v, p_w) of the road displacement W = -Z under the
+/// cells follow from
+///   (I + K_c R) p = (g_i e^{j omega x_i / v})_i W(omega),
+/// K_c = diag(kt L_i, k2 L_i) (kt = 0 for a free tangential tread),
+/// g_i = (-kt L_i sin psi_i, k2 L_i cos psi_i) (the direct model's road_load). The axle reactions
+/// are -T_ww^-1 sum_j T_wr(phi_j) p_j. Outputs as cleat_patch_contact's; one cell on stiff tread
+/// gives the point contact of Eqs. (7.17)-(7.19). The lowest bins are evaluated at
+/// 1e-4 sqrt((kw + kv + EI / R^4) / rhoA), where the reduction keeps its digits. grid in
+/// [kDirectGridMin, kDirectGridMax], at most 500 cells on the patch (InputError naming grid): one
+/// dense solve of 2 x cells unknowns per frequency.
 CleatResponse cleat_patch_contact_modal(const TireParams& p, const RoadProfile& road,
                                         const CleatOptions& options, const ContactPatch& patch,
                                         int grid);
@@ -222,10 +226,10 @@ QuarterCarResponse quarter_car_point_contact_direct(const TireParams& p, const R
 
 /// The quarter car with enveloping: the direct model's patch (its tread springs on the cells,
 /// DirectModel with a ContactPatch) on the axle that the link holds at X = 0, free vertically under
-/// the suspension and free to turn (T = 0). Per frequency, the responses to the road under each
-/// cell alone (the nodal loads road_load_i, delayed by x_i / v as in cleat_patch_contact) and to a
-/// unit vertical force at the wheel centre are superposed with the suspension's force
-/// F_s = -D_s Z (QuarterCar):
+/// the suspension and free to turn (T = 0). Per frequency, the response to the road under the
+/// cells (the nodal loads road_load_i, delayed by x_i / v as in cleat_patch_contact, in one solve)
+/// and the response to a unit vertical force at the wheel centre (a second solve) are superposed
+/// with the suspension's force F_s = -D_s Z (QuarterCar):
 ///   Z = Z_road / (1 + Z_F D_s),   Z_road = sum_i Z_i e^{j omega x_i / v} Z(omega),
 /// and F_x, the road force likewise. The road force on the tire is the tread's: the cell's spring
 /// force along the road's motion, road_load_i . (W_i d_i) - road_load_i . u_i (d_i the road's
@@ -240,7 +244,8 @@ QuarterCarResponse quarter_car_patch_contact(const TireParams& p, const RoadProf
 /// wheel free to turn (T = 0): its wheel forces f = -S sum_j T_wr(phi_j) p_j with
 /// S = [T_xx, T_xz; D_s T_zx, D_s T_zz + 1]^-1 diag(1, D_s) (D_s -> infinity: the fixed axle).
 /// The road force on the tire is the tread's, -sum_i d_i . p_i. Outputs as
-/// quarter_car_patch_contact's; grid in [kDirectGridMin, kDirectGridMax].
+/// quarter_car_patch_contact's; the grid's range and the floor of the lowest bins as
+/// cleat_patch_contact_modal's.
 QuarterCarResponse quarter_car_patch_contact_modal(const TireParams& p, const RoadProfile& road,
                                                    const CleatOptions& options,
                                                    const ContactPatch& patch, int grid,
