@@ -267,22 +267,14 @@ TEST(CleatModal, QuarterCarOnAHugeStiffSuspensionGivesTheFixedAxleForces) {
 // `ringtire cleat --contact patch` (the modal solver by default) prints the library's modal
 // enveloping peaks, on the fixed axle and on the quarter car.
 TEST(CleatModalCli, PatchContactOnTheModalSolverIsTheLibrarysModalEnveloping) {
-  const TireParams p = preset("bohm");
-  CleatSpec c;
-  c.shape = CleatShape::half_cosine;
-  c.length_m = 0.1;
-  CleatOptions o;
-  o.speed_m_s = 5.0;
-  o.f_resonance_hz = 500.0;
-  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
-  const std::string args =
-      "cleat --contact patch --load 3000 --grid 120 --shape half-cosine --height 0.01 --length 0.1 "
-      "--speed 5 --f-resonance 500 --format json --history " +
-      test::temp_dir("cleat_modal_cli") + "/h.csv";
+  const CliBump b;
+  const std::string args = std::string("cleat --contact patch ") + b.cli_args +
+                           " --format json --history " + test::temp_dir("cleat_modal_cli") +
+                           "/h.csv";
   const test::RunResult two = test::run_cli(args);
   ASSERT_EQ(two.exit_code, 0) << two.err;
   const auto j2 = nlohmann::json::parse(two.out);
-  const CleatResponse ref2 = cleat_patch_contact_modal(p, RoadProfile::cleat(c), o, cp, 120);
+  const CleatResponse ref2 = cleat_patch_contact_modal(b.p, b.road, b.o, b.patch, b.grid);
   ASSERT_TRUE(ref2.finite);
   EXPECT_DOUBLE_EQ(j2.at("Fz_max_N").get<double>(),
                    *std::max_element(ref2.Fz_N.begin(), ref2.Fz_N.end()));
@@ -292,7 +284,7 @@ TEST(CleatModalCli, PatchContactOnTheModalSolverIsTheLibrarysModalEnveloping) {
   ASSERT_EQ(three.exit_code, 0) << three.err;
   const auto j3 = nlohmann::json::parse(three.out);
   const QuarterCarResponse ref3 =
-      quarter_car_patch_contact_modal(p, RoadProfile::cleat(c), o, cp, 120, QuarterCar{});
+      quarter_car_patch_contact_modal(b.p, b.road, b.o, b.patch, b.grid, QuarterCar{});
   ASSERT_TRUE(ref3.finite);
   EXPECT_DOUBLE_EQ(j3.at("Fz_road_max_N").get<double>(),
                    *std::max_element(ref3.Fz_road_N.begin(), ref3.Fz_road_N.end()));
@@ -302,24 +294,16 @@ TEST(CleatModalCli, PatchContactOnTheModalSolverIsTheLibrarysModalEnveloping) {
 
 // `--solver direct` keeps the direct solver's enveloping on the fixed axle.
 TEST(CleatModalCli, PatchContactOnTheDirectSolverIsTheLibrarysDirectEnveloping) {
-  const TireParams p = preset("bohm");
-  CleatSpec c;
-  c.shape = CleatShape::half_cosine;
-  c.length_m = 0.1;
-  CleatOptions o;
-  o.speed_m_s = 5.0;
-  o.f_resonance_hz = 500.0;
-  const ContactPatch cp = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
-  const test::RunResult r = test::run_cli(
-      "cleat --contact patch --solver direct --load 3000 --grid 120 --shape half-cosine --height "
-      "0.01 --length 0.1 --speed 5 --f-resonance 500 --format json --history " +
-      test::temp_dir("cleat_direct_cli") + "/h.csv");
+  const CliBump b;
+  const test::RunResult r =
+      test::run_cli(std::string("cleat --contact patch --solver direct ") + b.cli_args +
+                    " --format json --history " + test::temp_dir("cleat_direct_cli") + "/h.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   DirectOptions d;
-  d.grid = 120;
-  d.damping = relative_damping(p);
-  const CleatResponse ref = cleat_patch_contact(p, RoadProfile::cleat(c), o, d, cp);
+  d.grid = b.grid;
+  d.damping = relative_damping(b.p);
+  const CleatResponse ref = cleat_patch_contact(b.p, b.road, b.o, d, b.patch);
   ASSERT_TRUE(ref.finite);
   EXPECT_DOUBLE_EQ(j.at("Fz_max_N").get<double>(),
                    *std::max_element(ref.Fz_N.begin(), ref.Fz_N.end()));

@@ -881,26 +881,17 @@ TEST(QuarterCarCli, BadSuspensionNamesTheOptionValueAndRangeAndExitsTwo) {
 TEST(QuarterCarCli, CaseThreeWithThePatchOnTheDirectSolverIsTheEnvelopingQuarterCarOfTheLibrary) {
   const std::string dir = test::temp_dir("cleat_qc_patch");
   const std::string hist = dir + "/q.csv";
-  const test::RunResult r = test::run_cli(
-      "cleat --case 3 --contact patch --solver direct --load 3000 --grid 120 --shape "
-      "half-cosine --height 0.01 --length 0.1 --speed 5 --f-resonance 500 --format json "
-      "--history " +
-      hist);
+  const CliBump b;
+  const test::RunResult r =
+      test::run_cli(std::string("cleat --case 3 --contact patch --solver direct ") + b.cli_args +
+                    " --format json --history " + hist);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  const TireParams p = preset("bohm");
-  CleatSpec c;
-  c.shape = CleatShape::half_cosine;
-  c.length_m = 0.1;
-  CleatOptions o;
-  o.speed_m_s = 5.0;
-  o.f_resonance_hz = 500.0;
   DirectOptions d;
-  d.grid = 120;
-  d.damping = relative_damping(p);
+  d.grid = b.grid;
+  d.damping = relative_damping(b.p);
   const QuarterCarResponse ref =
-      quarter_car_patch_contact(p, RoadProfile::cleat(c), o, d,
-                                contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0), QuarterCar{});
+      quarter_car_patch_contact(b.p, b.road, b.o, d, b.patch, QuarterCar{});
   ASSERT_TRUE(ref.finite);
   EXPECT_DOUBLE_EQ(j.at("Fz_suspension_max_N").get<double>(),
                    *std::max_element(ref.Fz_suspension_N.begin(), ref.Fz_suspension_N.end()));

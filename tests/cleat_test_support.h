@@ -36,6 +36,30 @@ inline QuarterCar axle_holding_car() {
   return car;
 }
 
+/// The command-line case of the enveloping CLI tests: a 10 mm x 0.1 m half-cosine at 5 m/s,
+/// --f-resonance 500 Hz, the 3000 N patch at that speed, grid 120; cli_args are the options of
+/// `ringtire cleat` that give it (add --contact, --solver, --case, the outputs).
+struct CliBump {
+  TireParams p = preset("bohm");
+  RoadProfile road = [] {
+    CleatSpec c;
+    c.shape = CleatShape::half_cosine;
+    c.length_m = 0.1;
+    return RoadProfile::cleat(c);
+  }();
+  CleatOptions o = [] {
+    CleatOptions x;
+    x.speed_m_s = 5.0;
+    x.f_resonance_hz = 500.0;
+    return x;
+  }();
+  ContactPatch patch = contact_patch_from_load(p, o.Omega_rad_s(p), 3000.0);
+  int grid = 120;
+  const char* cli_args =
+      "--load 3000 --grid 120 --shape half-cosine --height 0.01 --length 0.1 --speed 5 "
+      "--f-resonance 500";
+};
+
 /// The short-cleat case of the enveloping tests: a 5 x 20 mm trapezoid (5 mm ramps) at 0.5 m/s
 /// (quasi-static: the passage of patch + cleat takes 0.3 s) on the standing tire's 3000 N patch,
 /// f_max 400 Hz (the ramps pass in 10 ms), at most 4096 samples.
