@@ -234,13 +234,16 @@ int run_quarter_car(const po::variables_map& vm, const CommonOptions& common,
        : patch       ? "modal n-series, grid " + std::to_string(direct.grid)
                      : std::string("modal n-series")) +
       ")";
-  const QuarterCarResponse r =
-      patch           ? (direct_solver
-                             ? quarter_car_patch_contact(common.params, road, opt, direct, *patch, car)
-                             : quarter_car_patch_contact_modal(common.params, road, opt, *patch, direct.grid,
-                                                               car))
-      : direct_solver ? quarter_car_point_contact_direct(common.params, road, opt, direct, car)
-                      : quarter_car_point_contact(common.params, road, opt, car);
+  QuarterCarResponse r;
+  if (patch && direct_solver) {
+    r = quarter_car_patch_contact(common.params, road, opt, direct, *patch, car);
+  } else if (patch) {
+    r = quarter_car_patch_contact_modal(common.params, road, opt, *patch, direct.grid, car);
+  } else if (direct_solver) {
+    r = quarter_car_point_contact_direct(common.params, road, opt, direct, car);
+  } else {
+    r = quarter_car_point_contact(common.params, road, opt, car);
+  }
   if (!r.finite) {
     std::cerr << "ringtire cleat: a transfer function is not finite on the frequency grid (an "
                  "undamped resonance on a grid point): give --damping > 0 or another --f-max\n";

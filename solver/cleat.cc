@@ -346,7 +346,7 @@ class ModalPatch {
  public:
   /// The responses per unit road displacement W (down) under the contact point.
   struct Point {
-    cdouble fx, fz;   ///< the wheel forces: the link's reaction and the axle's (or suspension's)
+    cdouble fx, fz;   ///< the wheel forces: the link's reaction, the axle's (or suspension's) [N/m]
     cdouble theta;    ///< the wheel's rotation [rad/m]
     cdouble z;        ///< the axle's vertical displacement [m/m]
     cdouble road_up;  ///< the road's force on the tire, up: -sum_i d_i . p_i [N/m]
